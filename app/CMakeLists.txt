@@ -1,0 +1,16 @@
+find_package(CLI11 REQUIRED)
+
+add_library(ringcal_cli STATIC
+  cli/cli_app.cpp
+  cli/cmd_check.cpp
+  cli/cmd_evaluate.cpp
+  cli/cmd_export.cpp
+)
+target_include_directories(ringcal_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ringcal_cli PUBLIC ringcal_core PRIVATE CLI11::CLI11)
+ringcal_warnings(ringcal_cli)
+
+add_executable(ringcal ringcal_main.cpp)
+target_link_libraries(ringcal PRIVATE ringcal_cli)
+ringcal_warnings(ringcal)
+install(TARGETS ringcal RUNTIME DESTINATION bin)

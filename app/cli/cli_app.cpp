@@ -1,0 +1,62 @@
+#include "cli/cli_app.h"
+
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "common/version.h"
+
+namespace ringcal::cli {
+
+int BadInput(const std::string& message) {
+  std::cerr << "ringcal: error: " << message << "\n";
+  return kExitBadInput;
+}
+
+int Run(int argc, char** argv) {
+  try {
+    spdlog::set_default_logger(spdlog::stderr_color_mt("ringcal"));
+    spdlog::set_pattern("ringcal: %^%l%$: %v");
+
+    CLI::App app{
+        "ringcal: extrinsic calibration between a multi-layer lidar and a camera, from a board "
+        "with a printed black ring around a circular hole.",
+        "ringcal"};
+    app.set_version_flag("--version", std::string(kSoftware));
+    app.require_subcommand(1);
+    app.footer(
+        "Exit status: 0 success, 2 bad input (the file and the reason on stderr), 3 calibration "
+        "not possible.\nFile formats: docs/formats.md.");
+    bool verbose = false;
+    app.add_flag("-v,--verbose", verbose, "Log debug messages");
+
+    int exit_code = kExitOk;
+    AddCheckCommand(app, &exit_code);
+    AddEvaluateCommand(app, &exit_code);
+    AddExportCommand(app, &exit_code);
+    app.parse_complete_callback(
+        [&] { spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info); });
+
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+      return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+      return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+      return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+      app.exit(e);  // prints the reason and the usage
+      return kExitBadInput;
+    }
+    return exit_code;
+  } catch (const std::exception& e) {
+    std::cerr << "ringcal: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace ringcal::cli

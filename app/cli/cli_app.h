@@ -1,0 +1,29 @@
+// The `ringcal` command line: subcommands built on CLI11, each in a cmd_*.cpp of its own.
+#pragma once
+
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace ringcal::cli {
+
+// Exit status of every subcommand (docs/formats.md section 4).
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitBadInput = 2;         // unreadable or invalid file or option
+inline constexpr int kExitCannotCalibrate = 3;  // too few usable poses, degenerate, not converged
+
+// Parses argv, runs the subcommand, returns the exit status. Never throws.
+int Run(int argc, char** argv);
+
+// "ringcal: error: <message>" on stderr; returns kExitBadInput.
+int BadInput(const std::string& message);
+
+// Each subcommand registers its options on `app` and returns the callback's exit code through
+// *exit_code when it runs.
+void AddCheckCommand(CLI::App& app, int* exit_code);
+void AddEvaluateCommand(CLI::App& app, int* exit_code);
+void AddExportCommand(CLI::App& app, int* exit_code);
+
+}  // namespace ringcal::cli

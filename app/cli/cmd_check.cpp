@@ -1,0 +1,94 @@
+// `ringcal check DATASET`: reads every file of a dataset and says what is wrong with each, so a
+// user finds a bad scan before a calibration run does.
+#include <CLI/CLI.hpp>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include "cli/cli_app.h"
+#include "io/dataset.h"
+#include "io/image_io.h"
+#include "io/intrinsics_io.h"
+#include "io/scan_io.h"
+
+namespace ringcal::cli {
+
+namespace {
+
+struct CheckOptions {
+  std::string dataset;
+  std::string write_manifest;
+};
+
+int RunCheck(const CheckOptions& o) {
+  std::vector<std::string> warnings;
+  auto dataset = OpenDataset(o.dataset, &warnings);
+  for (const std::string& w : warnings) std::cerr << "ringcal: warning: " << w << "\n";
+  if (!dataset) return BadInput(dataset.message());
+
+  int problems = 0;
+  auto problem = [&](const std::string& message) {
+    std::cerr << "ringcal: error: " << message << "\n";
+    ++problems;
+  };
+  if (!dataset->camera.intrinsics.empty()) {
+    auto k = ReadIntrinsics(dataset->Resolve(dataset->camera.intrinsics));
+    if (!k)
+      problem(k.message());
+    else
+      std::cout << "intrinsics: fx " << k->fx << ", fy " << k->fy << ", cx " << k->cx << ", cy "
+                << k->cy << ", " << k->distortion.size() << " distortion coefficients\n";
+  }
+  std::cout << "target: ring radii " << dataset->target.outer_radius << " m / "
+            << dataset->target.inner_radius << " m\n";
+  std::cout << std::left << std::setw(12) << "pose" << std::setw(12) << "image" << std::setw(7)
+            << "scans" << std::setw(10) << "points"
+            << "layers\n";
+  for (const PoseEntry& pose : dataset->poses) {
+    std::string size = "-";
+    auto image = ReadImage(dataset->Resolve(pose.image));
+    if (!image)
+      problem("pose '" + pose.id + "': " + image.message());
+    else
+      size = std::to_string(image->cols) + "x" + std::to_string(image->rows);
+    size_t points = 0;
+    bool layers = true;
+    for (const std::string& s : pose.scans) {
+      auto scan = ReadScan(dataset->Resolve(s));
+      if (!scan) {
+        problem("pose '" + pose.id + "': " + scan.message());
+        continue;
+      }
+      points += scan->points.size();
+      layers = layers && scan->has_layer;
+    }
+    std::cout << std::setw(12) << pose.id << std::setw(12) << size << std::setw(7)
+              << pose.scans.size() << std::setw(10) << points
+              << (layers ? "from file" : "from elevation") << "\n";
+  }
+  if (!o.write_manifest.empty()) {
+    const Status written = WriteDatasetManifest(*dataset, o.write_manifest);
+    if (!written.ok()) return BadInput(written.message());
+    std::cout << "manifest written to " << o.write_manifest << "\n";
+  }
+  if (problems > 0) {
+    std::cerr << "ringcal: " << problems << " problem(s) in " << o.dataset << "\n";
+    return kExitBadInput;
+  }
+  std::cout << dataset->poses.size() << " poses, every file readable\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddCheckCommand(CLI::App& app, int* exit_code) {
+  auto o = std::make_shared<CheckOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "check", "Read every file of a dataset (manifest, images, scans, intrinsics) and report");
+  cmd->add_option("DATASET", o->dataset, "Dataset folder or its dataset.yaml")->required();
+  cmd->add_option("--write-manifest", o->write_manifest,
+                  "Write the dataset's manifest (e.g. of a folder paired by name) to this file");
+  cmd->callback([o, exit_code] { *exit_code = RunCheck(*o); });
+}
+
+}  // namespace ringcal::cli

@@ -1,0 +1,36 @@
+# Fails the configure step when a Qt or VTK target (or library file) is on ringcal_core's link
+# interface, directly or through another target. Runs at the end of the top-level configure,
+# after every target_link_libraries call anywhere in the tree.
+function(ringcal_collect_links target out_var)
+  set(seen ${${out_var}})
+  foreach(prop LINK_LIBRARIES INTERFACE_LINK_LIBRARIES)
+    get_target_property(libs ${target} ${prop})
+    if(NOT libs)
+      continue()
+    endif()
+    foreach(lib IN LISTS libs)
+      string(REGEX REPLACE "^\\$<LINK_ONLY:(.*)>$" "\\1" lib "${lib}")
+      if(lib IN_LIST seen)
+        continue()
+      endif()
+      list(APPEND seen "${lib}")
+      if(TARGET ${lib})
+        ringcal_collect_links(${lib} seen)
+      endif()
+    endforeach()
+  endforeach()
+  set(${out_var} ${seen} PARENT_SCOPE)
+endfunction()
+
+function(ringcal_check_core_links)
+  set(all "")
+  ringcal_collect_links(ringcal_core all)
+  foreach(lib IN LISTS all)
+    if(lib MATCHES "(^|[/:])(Qt5?|VTK|vtk)" OR lib MATCHES "lib(Qt5|vtk)[^/]*$")
+      message(FATAL_ERROR "ringcal_core must not link Qt or VTK, but it links '${lib}'. "
+        "Keep GUI and visualisation code in ui/ (see docs/architecture.md).")
+    endif()
+  endforeach()
+endfunction()
+
+cmake_language(DEFER DIRECTORY ${CMAKE_SOURCE_DIR} CALL ringcal_check_core_links)

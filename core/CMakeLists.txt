@@ -1,0 +1,43 @@
+# ringcal_core: the calibration engine. Qt-free and VTK-free, so the CLI and the tests build and
+# run without a display. cmake/RingcalCoreLinkCheck.cmake fails the configure step if a Qt or VTK
+# target ever reaches this library's link interface.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Ceres 2.1 REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(spdlog REQUIRED)
+include(RingcalPcl)
+
+configure_file(common/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/common/version.h @ONLY)
+
+add_library(ringcal_core STATIC
+  camera/intrinsics.cpp
+  common/files.cpp
+  geometry/rigid3.cpp
+  geometry/rotation.cpp
+  io/dataset_manifest.cpp
+  io/dataset_pairing.cpp
+  io/image_io.cpp
+  io/intrinsics_io.cpp
+  io/result_io.cpp
+  io/result_json.cpp
+  io/scan_io.cpp
+  io/scan_pcd.cpp
+  io/export_kitti.cpp
+  io/export_opencv.cpp
+  io/export_ros.cpp
+  io/exports.cpp
+  io/yaml_util.cpp
+)
+add_library(ringcal::core ALIAS ringcal_core)
+target_include_directories(ringcal_core PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(ringcal_core
+  PUBLIC Eigen3::Eigen opencv_core spdlog::spdlog
+  PRIVATE Ceres::ceres opencv_imgproc opencv_imgcodecs opencv_calib3d yaml-cpp
+          nlohmann_json::nlohmann_json ringcal::pcl)
+set_target_properties(ringcal_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+ringcal_warnings(ringcal_core)
+
+include(RingcalCoreLinkCheck)

@@ -1,0 +1,63 @@
+#include "camera/intrinsics.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace ringcal {
+
+std::string ToString(CameraModel model) {
+  switch (model) {
+    case CameraModel::kGiven:
+      return "given";
+    case CameraModel::kOneFocal:
+      return "one-focal";
+    case CameraModel::kTwoFocal:
+      return "two-focal";
+  }
+  return "given";
+}
+
+std::optional<CameraModel> CameraModelFromString(const std::string& name) {
+  for (CameraModel m : {CameraModel::kGiven, CameraModel::kOneFocal, CameraModel::kTwoFocal})
+    if (ToString(m) == name) return m;
+  return std::nullopt;
+}
+
+Eigen::Matrix3d Intrinsics::K() const {
+  Eigen::Matrix3d k;
+  k << fx, 0, cx, 0, fy, cy, 0, 0, 1;
+  return k;
+}
+
+bool Intrinsics::HasDistortion() const {
+  for (double d : distortion)
+    if (d != 0.0) return true;
+  return false;
+}
+
+bool IsValidDistortionLength(size_t n) {
+  return n == 0 || n == 4 || n == 5 || n == 8 || n == 12 || n == 14;
+}
+
+bool Intrinsics::Check(std::string* why) const {
+  auto fail = [&](const std::string& reason) {
+    if (why) *why = reason;
+    return false;
+  };
+  for (double v : {fx, fy, cx, cy})
+    if (!std::isfinite(v)) return fail("the camera matrix holds NaN or infinite values");
+  if (fx <= 0 || fy <= 0) {
+    std::ostringstream s;
+    s << "the focal lengths must be positive (fx = " << fx << ", fy = " << fy << ")";
+    return fail(s.str());
+  }
+  for (double d : distortion)
+    if (!std::isfinite(d)) return fail("the distortion coefficients hold NaN or infinite values");
+  if (!IsValidDistortionLength(distortion.size()))
+    return fail("there are " + std::to_string(distortion.size()) +
+                " distortion coefficients; OpenCV takes 4, 5, 8, 12 or 14");
+  if (image_width < 0 || image_height < 0) return fail("the image size is negative");
+  return true;
+}
+
+}  // namespace ringcal

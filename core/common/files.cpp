@@ -1,0 +1,79 @@
+#include "common/files.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <system_error>
+
+namespace ringcal {
+
+namespace fs = std::filesystem;
+
+std::string FileError(const fs::path& path, const std::string& reason) {
+  return "'" + path.string() + "': " + reason;
+}
+
+std::string LowerExtension(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+StatusOr<std::string> ReadFileBytes(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return Status::Error(FileError(path, "file does not exist"));
+  if (fs::is_directory(path, ec)) return Status::Error(FileError(path, "is a folder, not a file"));
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Status::Error(FileError(path, "cannot be opened for reading"));
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) return Status::Error(FileError(path, "read error"));
+  return bytes;
+}
+
+Status WriteFileAtomically(const fs::path& path, const std::string& content) {
+  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    return Status::Error(FileError(path, "its folder '" + dir.string() + "' does not exist"));
+
+  std::random_device rd;
+  const fs::path tmp =
+      dir / ("." + path.filename().string() + ".tmp-" + std::to_string(rd() % 1000000));
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0)
+    return Status::Error(
+        FileError(path, std::string("cannot be written: ") + std::strerror(errno)));
+
+  size_t written = 0;
+  while (written < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const std::string reason = std::strerror(errno);
+      ::close(fd);
+      fs::remove(tmp, ec);
+      return Status::Error(FileError(path, "write failed: " + reason));
+    }
+    written += static_cast<size_t>(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    const std::string reason = std::strerror(errno);
+    fs::remove(tmp, ec);
+    return Status::Error(FileError(path, "write failed: " + reason));
+  }
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    return Status::Error(FileError(path, "cannot replace the file: " + ec.message()));
+  }
+  return Status::Ok();
+}
+
+}  // namespace ringcal

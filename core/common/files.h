@@ -1,0 +1,25 @@
+// Small file helpers shared by the readers and writers of core/io.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "common/status.h"
+
+namespace ringcal {
+
+// The whole file as bytes, or an error naming the file ("does not exist", "is a folder", ...).
+StatusOr<std::string> ReadFileBytes(const std::filesystem::path& path);
+
+// Writes `content` to `path` so that a reader sees either the old file or the whole new one: the
+// bytes go to a temporary file in the same folder, are flushed, then renamed over `path`. On any
+// failure the temporary file is removed and `path` is left as it was.
+Status WriteFileAtomically(const std::filesystem::path& path, const std::string& content);
+
+// "'<path>': <reason>", the shape of every file error message.
+std::string FileError(const std::filesystem::path& path, const std::string& reason);
+
+// Lower-case extension with its dot (".pcd"), "" when there is none.
+std::string LowerExtension(const std::filesystem::path& path);
+
+}  // namespace ringcal

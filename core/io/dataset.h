@@ -1,0 +1,73 @@
+// The dataset: a folder with a manifest `dataset.yaml` (format ringcal-dataset/1, see
+// docs/formats.md), or a folder of images and scans paired by file-name stem.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/status.h"
+
+namespace ringcal {
+
+inline constexpr const char* kDatasetFormat = "ringcal-dataset/1";
+inline constexpr const char* kManifestName = "dataset.yaml";
+
+struct TargetSpec {
+  double outer_radius = 0.33;          // m, outer edge of the printed black ring
+  double inner_radius = 0.23;          // m, inner edge of the ring = border of the hole
+  std::optional<double> board_width;   // m
+  std::optional<double> board_height;  // m
+  bool Check(std::string* why) const;
+};
+
+struct CameraSpec {
+  std::string intrinsics;  // path relative to the dataset folder; empty = estimate from the target
+  std::optional<int> image_width;
+  std::optional<int> image_height;
+};
+
+struct LidarSpec {
+  std::optional<int> layers;  // hint only
+};
+
+struct PoseEntry {
+  std::string id;
+  std::string image;               // relative to the dataset folder
+  std::vector<std::string> scans;  // relative to the dataset folder; one or more
+};
+
+struct Dataset {
+  std::filesystem::path root;  // folder that relative paths are resolved against
+  TargetSpec target;
+  CameraSpec camera;
+  LidarSpec lidar;
+  std::vector<PoseEntry> poses;
+
+  std::filesystem::path Resolve(const std::string& relative) const { return root / relative; }
+  const PoseEntry* FindPose(const std::string& id) const;
+};
+
+// Reads `dataset.yaml` (a path to the manifest, or to the folder holding it). Checks the keys'
+// types and values, that pose ids are unique, and that every referenced file exists inside the
+// dataset folder. Unknown keys are appended to *warnings (never an error).
+StatusOr<Dataset> ReadDatasetManifest(const std::filesystem::path& manifest_or_folder,
+                                      std::vector<std::string>* warnings = nullptr);
+
+// Writes the manifest atomically. Paths are written as they are held (relative).
+Status WriteDatasetManifest(const Dataset& dataset, const std::filesystem::path& manifest_path);
+
+// A folder without a manifest: pairs `NAME.<image>` with `NAME.<scan>` or `NAME_*.<scan>`
+// (images: .png .jpg .jpeg .bmp .tif .tiff; scans: .pcd .ply .bin). Images without a scan and
+// scans without an image are reported in *warnings. Target radii take their defaults (with a
+// warning), since no manifest states them.
+StatusOr<Dataset> PairDatasetByStem(const std::filesystem::path& folder,
+                                    std::vector<std::string>* warnings = nullptr);
+
+// What `ringcal` and the workbench call: a manifest file, a folder with a manifest, or a folder
+// without one (paired by stem).
+StatusOr<Dataset> OpenDataset(const std::filesystem::path& path,
+                              std::vector<std::string>* warnings = nullptr);
+
+}  // namespace ringcal

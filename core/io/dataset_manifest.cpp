@@ -1,0 +1,250 @@
+// Reading and writing `dataset.yaml`.
+#include <spdlog/spdlog.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "common/files.h"
+#include "io/dataset.h"
+#include "io/yaml_util.h"
+
+namespace ringcal {
+
+namespace fs = std::filesystem;
+
+bool TargetSpec::Check(std::string* why) const {
+  auto fail = [&](const std::string& reason) {
+    if (why) *why = reason;
+    return false;
+  };
+  if (!std::isfinite(outer_radius) || !std::isfinite(inner_radius) || inner_radius <= 0)
+    return fail("target radii must be positive numbers");
+  if (inner_radius >= outer_radius) {
+    std::ostringstream s;
+    s << "target inner_radius (" << inner_radius << " m) must be smaller than outer_radius ("
+      << outer_radius << " m)";
+    return fail(s.str());
+  }
+  for (const auto& side : {board_width, board_height})
+    if (side && (!std::isfinite(*side) || *side < 2 * outer_radius))
+      return fail("the board must be larger than the ring (board_width and board_height >= " +
+                  std::to_string(2 * outer_radius) + " m)");
+  return true;
+}
+
+const PoseEntry* Dataset::FindPose(const std::string& id) const {
+  for (const PoseEntry& p : poses)
+    if (p.id == id) return &p;
+  return nullptr;
+}
+
+namespace {
+
+// Checks that `relative` names an existing file inside `root`; returns the reason otherwise.
+std::string CheckInside(const fs::path& root, const std::string& relative) {
+  if (relative.empty()) return "an empty path";
+  const fs::path rel(relative);
+  if (rel.is_absolute()) return "'" + relative + "' is an absolute path; paths must be relative";
+  std::error_code ec;
+  const fs::path full = fs::weakly_canonical(root / rel, ec);
+  const fs::path base = fs::weakly_canonical(root, ec);
+  auto [b, f] = std::mismatch(base.begin(), base.end(), full.begin(), full.end());
+  if (b != base.end()) return "'" + relative + "' points outside the dataset folder";
+  if (!fs::exists(full, ec)) return "'" + relative + "' does not exist";
+  if (fs::is_directory(full, ec)) return "'" + relative + "' is a folder, not a file";
+  return "";
+}
+
+void WarnUnknownKeys(const YAML::Node& map, const std::set<std::string>& known,
+                     const std::string& prefix, std::vector<std::string>* warnings) {
+  if (!map.IsMap()) return;
+  for (const auto& kv : map) {
+    const std::string key = kv.first.Scalar();
+    if (!known.count(key)) warnings->push_back("unknown key '" + prefix + key + "' ignored");
+  }
+}
+
+StatusOr<Dataset> ParseManifest(const YAML::Node& doc, const fs::path& manifest,
+                                std::vector<std::string>* warnings) {
+  auto error = [&](const std::string& reason) {
+    return Status::Error(FileError(manifest, reason));
+  };
+  if (!doc.IsMap()) return error("the manifest is not a YAML mapping of keys");
+  std::string err;
+  const auto format = yaml::Get<std::string>(doc["format"], "format", "a string", &err);
+  if (!format)
+    return error("key 'format' is missing (expected '" + std::string(kDatasetFormat) + "')");
+  if (*format != kDatasetFormat)
+    return error("format is '" + *format + "', this ringcal reads '" + kDatasetFormat + "'");
+  WarnUnknownKeys(doc, {"format", "target", "camera", "lidar", "poses"}, "", warnings);
+
+  Dataset d;
+  d.root = manifest.parent_path().empty() ? fs::path(".") : manifest.parent_path();
+
+  const YAML::Node target = doc["target"];
+  if (target.IsDefined() && !target.IsNull()) {
+    if (!target.IsMap()) return error("key 'target' should be a mapping");
+    WarnUnknownKeys(target, {"outer_radius", "inner_radius", "board_width", "board_height"},
+                    "target.", warnings);
+    const char* num = "a number in metres";
+    if (auto v = yaml::Get<double>(target["outer_radius"], "target.outer_radius", num, &err))
+      d.target.outer_radius = *v;
+    if (auto v = yaml::Get<double>(target["inner_radius"], "target.inner_radius", num, &err))
+      d.target.inner_radius = *v;
+    d.target.board_width =
+        yaml::Get<double>(target["board_width"], "target.board_width", num, &err);
+    d.target.board_height =
+        yaml::Get<double>(target["board_height"], "target.board_height", num, &err);
+    if (!err.empty()) return error(err);
+  } else {
+    warnings->push_back("no 'target' given; assuming the ring radii 0.33 m and 0.23 m");
+  }
+  std::string why;
+  if (!d.target.Check(&why)) return error(why);
+
+  const YAML::Node camera = doc["camera"];
+  if (camera.IsDefined() && !camera.IsNull()) {
+    if (!camera.IsMap()) return error("key 'camera' should be a mapping");
+    WarnUnknownKeys(camera, {"intrinsics", "image_width", "image_height"}, "camera.", warnings);
+    if (auto v = yaml::Get<std::string>(camera["intrinsics"], "camera.intrinsics", "a path", &err))
+      d.camera.intrinsics = *v;
+    const char* px = "a whole number of pixels";
+    d.camera.image_width = yaml::Get<int>(camera["image_width"], "camera.image_width", px, &err);
+    d.camera.image_height = yaml::Get<int>(camera["image_height"], "camera.image_height", px, &err);
+    if (!err.empty()) return error(err);
+    for (const auto& side : {d.camera.image_width, d.camera.image_height})
+      if (side && *side <= 0) return error("camera image size must be positive");
+    if (!d.camera.intrinsics.empty()) {
+      const std::string bad = CheckInside(d.root, d.camera.intrinsics);
+      if (!bad.empty()) return error("camera intrinsics: " + bad);
+    }
+  }
+
+  const YAML::Node lidar = doc["lidar"];
+  if (lidar.IsDefined() && !lidar.IsNull()) {
+    if (!lidar.IsMap()) return error("key 'lidar' should be a mapping");
+    WarnUnknownKeys(lidar, {"layers"}, "lidar.", warnings);
+    d.lidar.layers = yaml::Get<int>(lidar["layers"], "lidar.layers", "a whole number", &err);
+    if (!err.empty()) return error(err);
+    if (d.lidar.layers && *d.lidar.layers <= 0) return error("lidar.layers must be positive");
+  }
+
+  const YAML::Node poses = doc["poses"];
+  if (!poses.IsDefined() || poses.IsNull()) return error("key 'poses' is missing");
+  if (!poses.IsSequence()) return error("key 'poses' should be a list of poses");
+  if (poses.size() == 0) return error("the list 'poses' is empty");
+  std::set<std::string> ids;
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const YAML::Node p = poses[i];
+    const std::string at = "poses[" + std::to_string(i) + "]";
+    if (!p.IsMap()) return error(at + " should be a mapping with id, image and scans");
+    WarnUnknownKeys(p, {"id", "image", "scans"}, at + ".", warnings);
+    PoseEntry e;
+    auto id = yaml::Get<std::string>(p["id"], at + ".id", "a string", &err);
+    if (!err.empty()) return error(err);
+    if (!id || id->empty()) return error(at + " has no 'id'");
+    e.id = *id;
+    const std::string pose = "pose '" + e.id + "'";
+    if (!ids.insert(e.id).second) return error(pose + ": the id is used twice");
+    auto image = yaml::Get<std::string>(p["image"], at + ".image", "a path", &err);
+    if (!err.empty()) return error(pose + ": " + err);
+    if (!image) return error(pose + " has no 'image'");
+    e.image = *image;
+    const YAML::Node scans = p["scans"];
+    if (!scans.IsDefined() || scans.IsNull()) return error(pose + " has no 'scans'");
+    if (scans.IsScalar()) {
+      e.scans.push_back(scans.Scalar());
+    } else if (scans.IsSequence()) {
+      for (size_t k = 0; k < scans.size(); ++k) {
+        auto s = yaml::Get<std::string>(scans[k], at + ".scans", "a list of paths", &err);
+        if (!err.empty()) return error(pose + ": " + err);
+        if (s) e.scans.push_back(*s);
+      }
+    } else {
+      return error(pose + ": 'scans' should be a list of paths");
+    }
+    if (e.scans.empty()) return error(pose + ": the list 'scans' is empty");
+    std::string bad = CheckInside(d.root, e.image);
+    if (!bad.empty()) return error(pose + " image: " + bad);
+    for (const std::string& s : e.scans) {
+      bad = CheckInside(d.root, s);
+      if (!bad.empty()) return error(pose + " scan: " + bad);
+    }
+    d.poses.push_back(std::move(e));
+  }
+  return d;
+}
+
+}  // namespace
+
+StatusOr<Dataset> ReadDatasetManifest(const fs::path& manifest_or_folder,
+                                      std::vector<std::string>* warnings) {
+  std::vector<std::string> local;
+  if (!warnings) warnings = &local;
+  std::error_code ec;
+  const fs::path manifest = fs::is_directory(manifest_or_folder, ec)
+                                ? manifest_or_folder / kManifestName
+                                : manifest_or_folder;
+  auto bytes = ReadFileBytes(manifest);
+  if (!bytes) return bytes.status();
+  std::string err;
+  const YAML::Node doc = yaml::Parse(*bytes, &err);
+  if (!err.empty()) return Status::Error(FileError(manifest, err));
+  const size_t first_warning = warnings->size();
+  auto dataset = ParseManifest(doc, manifest, warnings);
+  for (size_t i = first_warning; i < warnings->size(); ++i)
+    (*warnings)[i] = FileError(manifest, (*warnings)[i]);
+  return dataset;
+}
+
+Status WriteDatasetManifest(const Dataset& d, const fs::path& manifest_path) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(15);
+  out << YAML::BeginMap;
+  out << YAML::Key << "format" << YAML::Value << kDatasetFormat;
+  out << YAML::Key << "target" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "outer_radius" << YAML::Value << d.target.outer_radius;
+  out << YAML::Key << "inner_radius" << YAML::Value << d.target.inner_radius;
+  if (d.target.board_width)
+    out << YAML::Key << "board_width" << YAML::Value << *d.target.board_width;
+  if (d.target.board_height)
+    out << YAML::Key << "board_height" << YAML::Value << *d.target.board_height;
+  out << YAML::EndMap;
+  if (!d.camera.intrinsics.empty() || d.camera.image_width || d.camera.image_height) {
+    out << YAML::Key << "camera" << YAML::Value << YAML::BeginMap;
+    if (!d.camera.intrinsics.empty())
+      out << YAML::Key << "intrinsics" << YAML::Value << d.camera.intrinsics;
+    if (d.camera.image_width)
+      out << YAML::Key << "image_width" << YAML::Value << *d.camera.image_width;
+    if (d.camera.image_height)
+      out << YAML::Key << "image_height" << YAML::Value << *d.camera.image_height;
+    out << YAML::EndMap;
+  }
+  if (d.lidar.layers) {
+    out << YAML::Key << "lidar" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "layers" << YAML::Value << *d.lidar.layers << YAML::EndMap;
+  }
+  out << YAML::Key << "poses" << YAML::Value << YAML::BeginSeq;
+  for (const PoseEntry& p : d.poses) {
+    out << YAML::BeginMap;
+    out << YAML::Key << "id" << YAML::Value << YAML::DoubleQuoted << p.id;
+    out << YAML::Key << "image" << YAML::Value << p.image;
+    out << YAML::Key << "scans" << YAML::Value << YAML::Flow << p.scans;
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq << YAML::EndMap;
+  if (!out.good()) return Status::Error(FileError(manifest_path, out.GetLastError()));
+  return WriteFileAtomically(manifest_path, std::string(out.c_str()) + "\n");
+}
+
+StatusOr<Dataset> OpenDataset(const fs::path& path, std::vector<std::string>* warnings) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return Status::Error(FileError(path, "does not exist"));
+  if (fs::is_directory(path, ec) && !fs::exists(path / kManifestName, ec))
+    return PairDatasetByStem(path, warnings);
+  return ReadDatasetManifest(path, warnings);
+}
+
+}  // namespace ringcal

@@ -1,0 +1,91 @@
+// The OpenCV FileStorage and Autoware CameraExtrinsicMat exports (both OpenCV YAML).
+#include <Eigen/Core>  // before OpenCV's Eigen bridge, which needs it
+#include <opencv2/core.hpp>
+#include <opencv2/core/eigen.hpp>
+
+#include "io/exports.h"
+
+namespace ringcal::exports {
+
+namespace {
+
+cv::Mat ToCv(const Eigen::Matrix4d& m) {
+  cv::Mat out;
+  cv::eigen2cv(m, out);
+  return out;
+}
+
+void WriteCamera(cv::FileStorage& fs, const CalibrationResult& r, const char* k_key,
+                 const char* d_key) {
+  if (!r.intrinsics) {
+    fs.writeComment("No camera intrinsics in this result.");
+    return;
+  }
+  const Intrinsics& k = *r.intrinsics;
+  const cv::Mat km = (cv::Mat_<double>(3, 3) << k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
+  fs << k_key << km;
+  std::vector<double> d = k.distortion;
+  if (d.empty()) d.assign(5, 0.0);
+  fs << d_key << cv::Mat(1, static_cast<int>(d.size()), CV_64F, d.data()).clone();
+}
+
+StatusOr<Rigid3> ReadMatrix4(const std::string& text, const char* key) {
+  try {
+    cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+    if (!fs.isOpened()) return Status::Error("OpenCV cannot parse the text");
+    cv::Mat m;
+    fs[key] >> m;
+    if (m.rows != 4 || m.cols != 4)
+      return Status::Error(std::string("'") + key + "' should be a 4x4 matrix");
+    m.convertTo(m, CV_64F);
+    Eigen::Matrix4d e;
+    cv::cv2eigen(m, e);
+    return Rigid3::FromMatrix(e);
+  } catch (const cv::Exception& e) {
+    return Status::Error("OpenCV cannot parse the text: " + e.msg);
+  }
+}
+
+}  // namespace
+
+std::string OpenCvText(const CalibrationResult& r) {
+  cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+  fs.writeComment(
+      "ringcal calibration. T_camera_lidar maps lidar points into the camera optical frame "
+      "(x right, y down, z forward): p_camera = R * p_lidar + t, metres.");
+  fs << "T_camera_lidar" << ToCv(r.T_camera_lidar.Matrix());
+  WriteCamera(fs, r, "camera_matrix", "distortion_coefficients");
+  if (r.intrinsics && r.intrinsics->image_width > 0) {
+    fs << "image_width" << r.intrinsics->image_width;
+    fs << "image_height" << r.intrinsics->image_height;
+  }
+  return fs.releaseAndGetString();
+}
+
+std::string AutowareText(const CalibrationResult& r) {
+  cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+  fs.writeComment(
+      "ringcal calibration for Autoware. CameraExtrinsicMat is T_lidar_camera: the camera pose "
+      "in the lidar frame, p_lidar = R * p_camera + t (the inverse of T_camera_lidar).");
+  fs << "CameraExtrinsicMat" << ToCv(r.T_camera_lidar.Inverse().Matrix());
+  WriteCamera(fs, r, "CameraMat", "DistCoeff");
+  const int w = r.intrinsics ? r.intrinsics->image_width : 0;
+  const int h = r.intrinsics ? r.intrinsics->image_height : 0;
+  fs << "ImageSize" << std::vector<int>{w, h};
+  fs << "ReprojectionError" << 0;
+  fs << "DistModel"
+     << "plumb_bob";
+  return fs.releaseAndGetString();
+}
+
+StatusOr<Rigid3> ParseOpenCv(const std::string& text) {
+  return ReadMatrix4(text, "T_camera_lidar");
+}
+
+StatusOr<Rigid3> ParseAutoware(const std::string& text) {
+  auto T_lidar_camera = ReadMatrix4(text, "CameraExtrinsicMat");
+  if (!T_lidar_camera) return T_lidar_camera.status();
+  return T_lidar_camera->Inverse();
+}
+
+}  // namespace ringcal::exports

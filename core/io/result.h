@@ -1,0 +1,52 @@
+// The calibration result ("the transform file"), format ringcal-result/1, written as JSON or
+// YAML with the same keys (docs/formats.md). Ground truth from `ringcal simulate` uses it too.
+#pragma once
+
+#include <Eigen/Core>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "camera/intrinsics.h"
+#include "common/status.h"
+#include "geometry/rigid3.h"
+
+namespace ringcal {
+
+inline constexpr const char* kResultFormat = "ringcal-result/1";
+inline constexpr const char* kCovarianceConvention =
+    "6x6 over [rotation vector (rad) of a right perturbation R*exp([w]x), translation (m)], "
+    "order wx wy wz tx ty tz";
+
+struct PoseOutcome {
+  std::string id;
+  bool used = true;
+  double residual_rms = 0;  // m
+  std::string reason;       // why not used (empty when used)
+};
+
+struct CalibrationResult {
+  Rigid3 T_camera_lidar;
+  std::optional<Eigen::Matrix<double, 6, 6>> covariance;  // absent = not estimated
+  std::optional<Intrinsics> intrinsics;
+  CameraModel camera_model = CameraModel::kGiven;
+  std::vector<PoseOutcome> poses;
+  double residual_rms = 0;  // m
+  std::string created;      // ISO 8601; filled in when written if empty
+  std::string software;     // "ringcal VERSION"; filled in when written if empty
+};
+
+// Reads a result file; the format is chosen by extension (.json, or .yaml/.yml).
+StatusOr<CalibrationResult> ReadResult(const std::filesystem::path& path);
+// Writes a result file atomically; the format is chosen by extension (.json, .yaml, .yml).
+Status WriteResult(const CalibrationResult& result, const std::filesystem::path& path);
+
+// The same in memory, for previews and tests.
+std::string ResultToJson(const CalibrationResult& result);
+std::string ResultToYaml(const CalibrationResult& result);
+
+// Current UTC time as ISO 8601 ("2026-12-13T10:57:47Z").
+std::string NowIso8601();
+
+}  // namespace ringcal

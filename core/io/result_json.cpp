@@ -1,0 +1,243 @@
+#include "io/result_json.h"
+
+#include <cmath>
+
+#include "common/version.h"
+#include "geometry/rotation.h"
+
+namespace ringcal {
+
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+namespace {
+
+template <typename M>
+ordered_json MatrixRows(const M& m) {
+  ordered_json rows = ordered_json::array();
+  for (int r = 0; r < m.rows(); ++r) {
+    ordered_json row = ordered_json::array();
+    for (int c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// Reads a rows x cols matrix of finite numbers from a list of lists.
+template <int R, int C>
+bool ReadMatrix(const json& node, const std::string& key, Eigen::Matrix<double, R, C>* m,
+                std::string* error) {
+  if (!node.is_array() || node.size() != R) {
+    *error = "'" + key + "' should be a " + std::to_string(R) + "x" + std::to_string(C) +
+             " matrix (a list of " + std::to_string(R) + " rows)";
+    return false;
+  }
+  for (int r = 0; r < R; ++r) {
+    if (!node[r].is_array() || node[r].size() != C) {
+      *error = "'" + key + "' row " + std::to_string(r) + " should hold " + std::to_string(C) +
+               " numbers";
+      return false;
+    }
+    for (int c = 0; c < C; ++c) {
+      if (!node[r][c].is_number() || !std::isfinite(node[r][c].get<double>())) {
+        *error = "'" + key + "' holds a value that is not a finite number";
+        return false;
+      }
+      (*m)(r, c) = node[r][c].get<double>();
+    }
+  }
+  return true;
+}
+
+bool ReadNumber(const json& obj, const char* key, double* out, std::string* error) {
+  if (!obj.contains(key)) return true;
+  if (!obj[key].is_number() || !std::isfinite(obj[key].get<double>())) {
+    *error = std::string("'") + key + "' should be a finite number";
+    return false;
+  }
+  *out = obj[key].get<double>();
+  return true;
+}
+
+}  // namespace
+
+ordered_json ResultToTree(const CalibrationResult& r) {
+  ordered_json j;
+  j["format"] = kResultFormat;
+  j["T_camera_lidar"] = MatrixRows(r.T_camera_lidar.Matrix());
+  const Eigen::Vector3d& t = r.T_camera_lidar.translation();
+  j["translation"] = {t.x(), t.y(), t.z()};
+  const Eigen::Quaterniond& q = r.T_camera_lidar.rotation();
+  j["quaternion_xyzw"] = {q.x(), q.y(), q.z(), q.w()};
+  if (r.covariance) {
+    j["covariance"] = MatrixRows(*r.covariance);
+    j["covariance_convention"] = kCovarianceConvention;
+  }
+  if (r.intrinsics) {
+    const Intrinsics& k = *r.intrinsics;
+    ordered_json in;
+    in["model"] = ToString(r.camera_model);
+    in["fx"] = k.fx;
+    in["fy"] = k.fy;
+    in["cx"] = k.cx;
+    in["cy"] = k.cy;
+    in["distortion"] = k.distortion;
+    if (k.image_width > 0) in["image_width"] = k.image_width;
+    if (k.image_height > 0) in["image_height"] = k.image_height;
+    j["intrinsics"] = in;
+  }
+  ordered_json poses = ordered_json::array();
+  for (const PoseOutcome& p : r.poses) {
+    ordered_json pj;
+    pj["id"] = p.id;
+    pj["used"] = p.used;
+    pj["residual_rms"] = p.residual_rms;
+    if (!p.reason.empty()) pj["reason"] = p.reason;
+    poses.push_back(pj);
+  }
+  j["poses"] = poses;
+  j["residual_rms"] = r.residual_rms;
+  j["created"] = r.created.empty() ? NowIso8601() : r.created;
+  j["software"] = r.software.empty() ? std::string(kSoftware) : r.software;
+  return j;
+}
+
+std::optional<CalibrationResult> ResultFromTree(const json& j, std::string* error) {
+  if (!j.is_object()) {
+    *error = "not a ringcal result (the top level is not a mapping)";
+    return std::nullopt;
+  }
+  if (!j.contains("format") || !j["format"].is_string()) {
+    *error = "key 'format' is missing (expected '" + std::string(kResultFormat) + "')";
+    return std::nullopt;
+  }
+  if (j["format"].get<std::string>() != kResultFormat) {
+    *error = "format is '" + j["format"].get<std::string>() + "', this ringcal reads '" +
+             kResultFormat + "'";
+    return std::nullopt;
+  }
+  CalibrationResult r;
+  if (!j.contains("T_camera_lidar")) {
+    *error = "key 'T_camera_lidar' is missing";
+    return std::nullopt;
+  }
+  Eigen::Matrix4d m;
+  if (!ReadMatrix<4, 4>(j["T_camera_lidar"], "T_camera_lidar", &m, error)) return std::nullopt;
+  auto T = Rigid3::FromMatrix(m, 1e-6);
+  if (!T) {
+    *error = "'T_camera_lidar': " + T.message();
+    return std::nullopt;
+  }
+  r.T_camera_lidar = *T;
+
+  // translation and quaternion_xyzw are redundant copies; when present they must agree.
+  if (j.contains("translation")) {
+    Eigen::Matrix<double, 1, 3> tr;
+    if (!ReadMatrix<1, 3>(json::array({j["translation"]}), "translation", &tr, error))
+      return std::nullopt;
+    if ((tr.transpose() - r.T_camera_lidar.translation()).norm() > 1e-6) {
+      *error = "'translation' disagrees with the last column of 'T_camera_lidar'";
+      return std::nullopt;
+    }
+  }
+  if (j.contains("quaternion_xyzw")) {
+    Eigen::Matrix<double, 1, 4> qv;
+    if (!ReadMatrix<1, 4>(json::array({j["quaternion_xyzw"]}), "quaternion_xyzw", &qv, error))
+      return std::nullopt;
+    const Eigen::Quaterniond q(qv(3), qv(0), qv(1), qv(2));
+    if (std::abs(q.norm() - 1.0) > 1e-6 ||
+        q.normalized().angularDistance(r.T_camera_lidar.rotation()) > 1e-6) {
+      *error = "'quaternion_xyzw' disagrees with the rotation of 'T_camera_lidar'";
+      return std::nullopt;
+    }
+  }
+  if (j.contains("covariance") && !j["covariance"].is_null()) {
+    Eigen::Matrix<double, 6, 6> c;
+    if (!ReadMatrix<6, 6>(j["covariance"], "covariance", &c, error)) return std::nullopt;
+    r.covariance = c;
+  }
+  if (j.contains("intrinsics") && !j["intrinsics"].is_null()) {
+    const json& in = j["intrinsics"];
+    if (!in.is_object()) {
+      *error = "'intrinsics' should be a mapping";
+      return std::nullopt;
+    }
+    Intrinsics k;
+    for (auto [key, out] : {std::pair{"fx", &k.fx}, {"fy", &k.fy}, {"cx", &k.cx}, {"cy", &k.cy}})
+      if (!ReadNumber(in, key, out, error)) return std::nullopt;
+    if (in.contains("model")) {
+      const auto model = in["model"].is_string()
+                             ? CameraModelFromString(in["model"].get<std::string>())
+                             : std::nullopt;
+      if (!model) {
+        *error = "'intrinsics.model' should be one of given, one-focal, two-focal";
+        return std::nullopt;
+      }
+      r.camera_model = *model;
+    }
+    if (in.contains("distortion")) {
+      if (!in["distortion"].is_array()) {
+        *error = "'intrinsics.distortion' should be a list of numbers";
+        return std::nullopt;
+      }
+      for (const json& v : in["distortion"]) {
+        if (!v.is_number()) {
+          *error = "'intrinsics.distortion' should be a list of numbers";
+          return std::nullopt;
+        }
+        k.distortion.push_back(v.get<double>());
+      }
+    }
+    for (auto [key, out] :
+         {std::pair{"image_width", &k.image_width}, {"image_height", &k.image_height}}) {
+      if (!in.contains(key)) continue;
+      if (!in[key].is_number_integer()) {
+        *error = std::string("'intrinsics.") + key + "' should be a whole number";
+        return std::nullopt;
+      }
+      *out = in[key].get<int>();
+    }
+    std::string why;
+    if (!k.Check(&why)) {
+      *error = "'intrinsics': " + why;
+      return std::nullopt;
+    }
+    r.intrinsics = k;
+  }
+  if (j.contains("poses")) {
+    if (!j["poses"].is_array()) {
+      *error = "'poses' should be a list";
+      return std::nullopt;
+    }
+    for (const json& pj : j["poses"]) {
+      if (!pj.is_object() || !pj.contains("id") || !pj["id"].is_string()) {
+        *error = "every entry of 'poses' needs a string 'id'";
+        return std::nullopt;
+      }
+      PoseOutcome p;
+      p.id = pj["id"].get<std::string>();
+      if (pj.contains("used")) {
+        if (!pj["used"].is_boolean()) {
+          *error = "pose '" + p.id + "': 'used' should be true or false";
+          return std::nullopt;
+        }
+        p.used = pj["used"].get<bool>();
+      }
+      if (!ReadNumber(pj, "residual_rms", &p.residual_rms, error)) {
+        *error = "pose '" + p.id + "': " + *error;
+        return std::nullopt;
+      }
+      if (pj.contains("reason") && pj["reason"].is_string())
+        p.reason = pj["reason"].get<std::string>();
+      r.poses.push_back(p);
+    }
+  }
+  if (!ReadNumber(j, "residual_rms", &r.residual_rms, error)) return std::nullopt;
+  if (j.contains("created") && j["created"].is_string())
+    r.created = j["created"].get<std::string>();
+  if (j.contains("software") && j["software"].is_string())
+    r.software = j["software"].get<std::string>();
+  return r;
+}
+
+}  // namespace ringcal

@@ -1,0 +1,39 @@
+// Lidar scans: PCD v0.7 (ascii, binary, binary_compressed) through PCL's reader, KITTI .bin
+// (float32 x y z reflectance) and PLY. PCL types stay inside the .cpp files.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "common/status.h"
+
+namespace ringcal {
+
+struct ScanPoint {
+  float x = 0, y = 0, z = 0;  // metres, lidar frame
+  float intensity = 0;
+  int layer = -1;  // scan layer (ring) index; -1 when the file has no layer field
+};
+
+struct Scan {
+  std::vector<ScanPoint> points;  // finite points only
+  bool has_intensity = false;
+  bool has_layer = false;
+  size_t skipped_nan = 0;  // points with a NaN coordinate (no return), dropped
+};
+
+// Layer field names accepted in PCD and PLY files, in order of preference.
+const std::vector<std::string>& LayerFieldNames();
+
+// Reads a scan by extension (.pcd, .bin, .ply). Errors name the file: missing, empty, truncated,
+// point count not matching the header, no x/y/z fields, infinite coordinates, no finite point.
+StatusOr<Scan> ReadScan(const std::filesystem::path& path);
+
+enum class PcdEncoding { kAscii, kBinary, kBinaryCompressed };
+// Writes fields `x y z intensity ring` (ring as uint16), atomically.
+Status WriteScanPcd(const Scan& scan, const std::filesystem::path& path,
+                    PcdEncoding encoding = PcdEncoding::kBinary);
+
+}  // namespace ringcal

@@ -1,0 +1,279 @@
+// PCD and PLY scans through PCL's readers (pcl::PCLPointCloud2, so that any field layout works).
+#include <pcl/PCLPointCloud2.h>
+#include <pcl/console/print.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/io/ply_io.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <optional>
+#include <random>
+
+#include "common/files.h"
+#include "io/scan_io.h"
+
+namespace ringcal {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+size_t FieldSize(uint8_t datatype) {
+  switch (datatype) {
+    case pcl::PCLPointField::INT8:
+    case pcl::PCLPointField::UINT8:
+      return 1;
+    case pcl::PCLPointField::INT16:
+    case pcl::PCLPointField::UINT16:
+      return 2;
+    case pcl::PCLPointField::INT32:
+    case pcl::PCLPointField::UINT32:
+    case pcl::PCLPointField::FLOAT32:
+      return 4;
+    case pcl::PCLPointField::FLOAT64:
+      return 8;
+    default:
+      return 0;
+  }
+}
+
+// Reads one value of any PCL field type as double.
+double ReadValue(const uint8_t* p, uint8_t datatype) {
+  auto get = [p](auto v) {
+    std::memcpy(&v, p, sizeof(v));
+    return static_cast<double>(v);
+  };
+  switch (datatype) {
+    case pcl::PCLPointField::INT8:
+      return get(int8_t{});
+    case pcl::PCLPointField::UINT8:
+      return get(uint8_t{});
+    case pcl::PCLPointField::INT16:
+      return get(int16_t{});
+    case pcl::PCLPointField::UINT16:
+      return get(uint16_t{});
+    case pcl::PCLPointField::INT32:
+      return get(int32_t{});
+    case pcl::PCLPointField::UINT32:
+      return get(uint32_t{});
+    case pcl::PCLPointField::FLOAT32:
+      return get(float{});
+    case pcl::PCLPointField::FLOAT64:
+      return get(double{});
+    default:
+      return NAN;
+  }
+}
+
+const pcl::PCLPointField* FindField(const pcl::PCLPointCloud2& cloud, const std::string& name) {
+  for (const auto& f : cloud.fields)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+// PCL prints its own reasons on stderr; ringcal gives one message naming the file instead.
+struct QuietPcl {
+  QuietPcl() : level(pcl::console::getVerbosityLevel()) {
+    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+  }
+  ~QuietPcl() { pcl::console::setVerbosityLevel(level); }
+  pcl::console::VERBOSITY_LEVEL level;
+};
+
+// Checks the header of a PCD against the file size before PCL maps the body, and that an ASCII
+// body has as many points as the header says.
+std::string CheckPcdBody(const fs::path& path) {
+  pcl::PCLPointCloud2 header;
+  Eigen::Vector4f origin;
+  Eigen::Quaternionf orientation;
+  int version = 0, type = 0;
+  unsigned int data_idx = 0;
+  pcl::PCDReader reader;
+  if (reader.readHeader(path.string(), header, origin, orientation, version, type, data_idx) < 0)
+    return "not a readable PCD file (bad or missing header)";
+  if (header.fields.empty()) return "not a readable PCD file (no FIELDS in the header)";
+  {
+    std::ifstream in(path, std::ios::binary);
+    std::string head(4096, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<size_t>(in.gcount()));
+    if (head.find("\nDATA ") == std::string::npos)
+      return "not a readable PCD file (no DATA line in the header)";
+  }
+  const size_t points = static_cast<size_t>(header.width) * header.height;
+  if (points == 0) return "the scan is empty (0 points)";
+  std::error_code ec;
+  const auto size = fs::file_size(path, ec);
+  if (type == 0) {  // ascii: count the non-empty lines after the header
+    std::ifstream in(path);
+    in.seekg(data_idx);
+    size_t lines = 0;
+    std::string line;
+    while (std::getline(in, line))
+      if (line.find_first_not_of(" \t\r") != std::string::npos) ++lines;
+    if (lines != points)
+      return "the header says " + std::to_string(points) + " points but the file holds " +
+             std::to_string(lines);
+  } else if (type == 1) {  // binary: the body must hold points * point_step bytes
+    const size_t need = data_idx + points * header.point_step;
+    if (size < need)
+      return "truncated: the header says " + std::to_string(points) + " points (" +
+             std::to_string(need) + " bytes) but the file has " + std::to_string(size) + " bytes";
+  } else if (size < data_idx + 8) {  // binary_compressed: two uint32 sizes at least
+    return "truncated: no compressed body after the header";
+  }
+  return "";
+}
+
+StatusOr<Scan> Extract(const pcl::PCLPointCloud2& cloud, const fs::path& path) {
+  auto error = [&](const std::string& reason) { return Status::Error(FileError(path, reason)); };
+  const size_t n = static_cast<size_t>(cloud.width) * cloud.height;
+  if (n == 0) return error("the scan is empty (0 points)");
+  if (cloud.point_step == 0 || cloud.data.size() < n * cloud.point_step)
+    return error("the point data is shorter than the header says (" + std::to_string(n) +
+                 " points)");
+  const pcl::PCLPointField* xyz[3] = {FindField(cloud, "x"), FindField(cloud, "y"),
+                                      FindField(cloud, "z")};
+  if (!xyz[0] || !xyz[1] || !xyz[2]) return error("the scan has no x, y, z fields");
+  const pcl::PCLPointField* intensity = FindField(cloud, "intensity");
+  if (!intensity) intensity = FindField(cloud, "reflectance");
+  const pcl::PCLPointField* layer = nullptr;
+  for (const std::string& name : LayerFieldNames())
+    if (!layer) layer = FindField(cloud, name);
+  for (const pcl::PCLPointField* f : {xyz[0], xyz[1], xyz[2], intensity, layer}) {
+    if (!f) continue;
+    if (FieldSize(f->datatype) == 0 || f->offset + FieldSize(f->datatype) > cloud.point_step)
+      return error("field '" + f->name + "' has an unknown type or lies outside the point record");
+  }
+
+  Scan scan;
+  scan.has_intensity = intensity != nullptr;
+  scan.has_layer = layer != nullptr;
+  scan.points.reserve(n);
+  for (size_t i = 0; i < n; ++i) {
+    const uint8_t* rec = cloud.data.data() + i * cloud.point_step;
+    double v[3];
+    for (int k = 0; k < 3; ++k) v[k] = ReadValue(rec + xyz[k]->offset, xyz[k]->datatype);
+    if (std::isnan(v[0]) || std::isnan(v[1]) || std::isnan(v[2])) {
+      ++scan.skipped_nan;
+      continue;
+    }
+    if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
+      return error("point " + std::to_string(i) + " has an infinite coordinate");
+    ScanPoint p;
+    p.x = static_cast<float>(v[0]);
+    p.y = static_cast<float>(v[1]);
+    p.z = static_cast<float>(v[2]);
+    if (intensity) {
+      const double value = ReadValue(rec + intensity->offset, intensity->datatype);
+      p.intensity = std::isfinite(value) ? static_cast<float>(value) : 0.0f;
+    }
+    if (layer) {
+      const double value = ReadValue(rec + layer->offset, layer->datatype);
+      if (!std::isfinite(value) || value < 0 || value > 100000 || value != std::floor(value))
+        return error("point " + std::to_string(i) + " has layer index " + std::to_string(value) +
+                     "; layers are whole numbers from 0");
+      p.layer = static_cast<int>(value);
+    }
+    scan.points.push_back(p);
+  }
+  if (scan.points.empty()) return error("no finite point in the scan (all NaN)");
+  return scan;
+}
+
+}  // namespace
+
+StatusOr<Scan> ReadPclScan(const fs::path& path, bool ply) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return Status::Error(FileError(path, "file does not exist"));
+  if (fs::is_directory(path, ec)) return Status::Error(FileError(path, "is a folder, not a file"));
+  if (fs::file_size(path, ec) == 0) return Status::Error(FileError(path, "the file is empty"));
+  QuietPcl quiet;
+  pcl::PCLPointCloud2 cloud;
+  try {
+    if (ply) {
+      pcl::PLYReader reader;
+      if (reader.read(path.string(), cloud) < 0)
+        return Status::Error(FileError(path, "not a readable PLY file (PCL's reader failed)"));
+    } else {
+      const std::string bad = CheckPcdBody(path);
+      if (!bad.empty()) return Status::Error(FileError(path, bad));
+      pcl::PCDReader reader;
+      if (reader.read(path.string(), cloud) < 0)
+        return Status::Error(FileError(path, "corrupt PCD body (PCL's reader failed)"));
+    }
+  } catch (const std::exception& e) {
+    return Status::Error(FileError(path, std::string("PCL cannot read the scan: ") + e.what()));
+  }
+  return Extract(cloud, path);
+}
+
+Status WriteScanPcd(const Scan& scan, const fs::path& path, PcdEncoding encoding) {
+  pcl::PCLPointCloud2 cloud;
+  cloud.width = static_cast<uint32_t>(scan.points.size());
+  cloud.height = 1;
+  cloud.is_dense = true;
+  const char* names[] = {"x", "y", "z", "intensity"};
+  for (uint32_t k = 0; k < 4; ++k) {
+    pcl::PCLPointField f;
+    f.name = names[k];
+    f.offset = 4 * k;
+    f.datatype = pcl::PCLPointField::FLOAT32;
+    f.count = 1;
+    cloud.fields.push_back(f);
+  }
+  pcl::PCLPointField ring;
+  ring.name = "ring";
+  ring.offset = 16;
+  ring.datatype = pcl::PCLPointField::UINT16;
+  ring.count = 1;
+  cloud.fields.push_back(ring);
+  cloud.point_step = 18;
+  cloud.row_step = cloud.point_step * cloud.width;
+  cloud.data.resize(static_cast<size_t>(cloud.row_step));
+  for (size_t i = 0; i < scan.points.size(); ++i) {
+    const ScanPoint& p = scan.points[i];
+    uint8_t* rec = cloud.data.data() + i * cloud.point_step;
+    const float v[4] = {p.x, p.y, p.z, p.intensity};
+    std::memcpy(rec, v, sizeof(v));
+    const uint16_t r = static_cast<uint16_t>(p.layer < 0 ? 0 : p.layer);
+    std::memcpy(rec + 16, &r, sizeof(r));
+  }
+
+  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  std::random_device rd;
+  const fs::path tmp = dir / ("." + path.filename().string() + ".tmp-" + std::to_string(rd()));
+  QuietPcl quiet;
+  pcl::PCDWriter writer;
+  int rc = -1;
+  try {
+    switch (encoding) {
+      case PcdEncoding::kAscii:
+        rc = writer.writeASCII(tmp.string(), cloud, Eigen::Vector4f::Zero(),
+                               Eigen::Quaternionf::Identity(), 9);
+        break;
+      case PcdEncoding::kBinary:
+        rc = writer.writeBinary(tmp.string(), cloud);
+        break;
+      case PcdEncoding::kBinaryCompressed:
+        rc = writer.writeBinaryCompressed(tmp.string(), cloud);
+        break;
+    }
+  } catch (const std::exception&) {
+    rc = -1;
+  }
+  std::error_code ec;
+  if (rc < 0) {
+    fs::remove(tmp, ec);
+    return Status::Error(FileError(path, "PCL cannot write the scan"));
+  }
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    return Status::Error(FileError(path, "cannot replace the file: " + ec.message()));
+  }
+  return Status::Ok();
+}
+
+}  // namespace ringcal

@@ -1,0 +1,16 @@
+#include "io/yaml_util.h"
+
+namespace ringcal::yaml {
+
+YAML::Node Parse(const std::string& text, std::string* error) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    *error = "not valid YAML: " + e.msg + " (line " + std::to_string(e.mark.line + 1) + ")";
+  } catch (const YAML::Exception& e) {
+    *error = std::string("not valid YAML: ") + e.what();
+  }
+  return YAML::Node();
+}
+
+}  // namespace ringcal::yaml

@@ -1,0 +1,31 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(RINGCAL_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+# Scratch folders, test data paths and sample objects shared by every test binary.
+add_library(ringcal_test_support STATIC support/test_util.cpp)
+target_include_directories(ringcal_test_support PUBLIC support)
+target_link_libraries(ringcal_test_support PUBLIC ringcal_core)
+target_compile_definitions(ringcal_test_support PRIVATE RINGCAL_TEST_DATA="${RINGCAL_TEST_DATA}")
+ringcal_warnings(ringcal_test_support)
+
+# ringcal_test(NAME PREFIX SOURCES... [LIBS ...]): one GoogleTest binary whose tests register with
+# CTest as PREFIX/Suite.Name (core/..., ui/..., e2e/...).
+function(ringcal_test name prefix)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main GTest::gmock
+    ringcal_test_support ${ARG_LIBS})
+  target_compile_definitions(${name} PRIVATE RINGCAL_TEST_DATA="${RINGCAL_TEST_DATA}"
+    RINGCAL_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  ringcal_warnings(${name})
+  gtest_discover_tests(${name} TEST_PREFIX "${prefix}/" DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "RINGCAL_TEST_DATA=${RINGCAL_TEST_DATA}")
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(e2e)
+if(RINGCAL_BUILD_GUI)
+  add_subdirectory(ui)
+endif()

@@ -1,0 +1,7 @@
+%YAML:1.0
+---
+camera_matrix: !!opencv-matrix
+   rows: 2
+   cols: 2
+   dt: d
+   data: [ 500., 0., 0., 500. ]

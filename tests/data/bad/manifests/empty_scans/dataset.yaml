@@ -1,0 +1,5 @@
+format: ringcal-dataset/1
+poses:
+  - id: p01
+    image: image.png
+    scans: []

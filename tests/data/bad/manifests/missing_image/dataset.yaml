@@ -1,0 +1,5 @@
+format: ringcal-dataset/1
+poses:
+  - id: p01
+    image: nothere.png
+    scans: [scan.pcd]

@@ -1,0 +1,4 @@
+poses:
+  - id: p01
+    image: image.png
+    scans: [scan.pcd]

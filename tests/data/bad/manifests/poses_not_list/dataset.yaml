@@ -1,0 +1,2 @@
+format: ringcal-dataset/1
+poses: p01

@@ -1,0 +1,8 @@
+format: ringcal-dataset/1
+target:
+  outer_radius: big
+  inner_radius: 0.23
+poses:
+  - id: p01
+    image: image.png
+    scans: [scan.pcd]

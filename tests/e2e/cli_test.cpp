@@ -1,0 +1,124 @@
+// The `ringcal` binary, run as a user would: exit codes, messages, files written.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "common/version.h"
+#include "io/exports.h"
+#include "test_util.h"
+
+namespace ringcal {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int code = -1;
+  std::string out, err;
+};
+
+CliRun Ringcal(const std::string& args, const test::TempDir& dir) {
+  const std::string cmd = std::string(RINGCAL_CLI) + " " + args + " >" + (dir / "out").string() +
+                          " 2>" + (dir / "err").string();
+  const int status = std::system(cmd.c_str());
+  CliRun r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = test::ReadText(dir / "out");
+  r.err = test::ReadText(dir / "err");
+  return r;
+}
+
+TEST(Cli, HelpAndVersion) {
+  test::TempDir dir;
+  const CliRun help = Ringcal("--help", dir);
+  EXPECT_EQ(help.code, 0) << help.err;
+  EXPECT_NE(help.out.find("evaluate"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("Exit status"), std::string::npos);
+  const CliRun version = Ringcal("--version", dir);
+  EXPECT_EQ(version.code, 0);
+  EXPECT_NE(version.out.find(kVersion), std::string::npos) << version.out;
+}
+
+TEST(Cli, UnknownOptionsAndCommandsExitTwoWithUsage) {
+  test::TempDir dir;
+  for (const char* args : {"--no-such-option", "frobnicate", "evaluate --bogus a b", ""}) {
+    const CliRun r = Ringcal(args, dir);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_FALSE(r.err.empty()) << args;
+  }
+}
+
+TEST(Cli, CheckNamesTheBadFile) {
+  test::TempDir dir;
+  const CliRun r = Ringcal("check " + (test::BadDir() / "manifests/missing_image").string(), dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("nothere.png"), std::string::npos) << r.err;
+}
+
+TEST(Cli, CheckReportsEveryUnreadableScanOfADataset) {
+  test::TempDir dir;
+  fs::copy_file(test::BadDir() / "images/good_reference.png", dir / "a.png");
+  fs::copy_file(test::BadDir() / "images/good_reference.png", dir / "b.png");
+  fs::copy_file(test::BadDir() / "scans/binary_truncated.pcd", dir / "a.pcd");
+  fs::copy_file(test::BadDir() / "scans/inf.pcd", dir / "b.pcd");
+  const CliRun r = Ringcal("check " + dir.path().string(), dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("a.pcd"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("b.pcd"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("2 problem(s)"), std::string::npos) << r.err;
+}
+
+TEST(Cli, ExportWritesEveryFormatThatReadsBack) {
+  test::TempDir dir;
+  const CalibrationResult truth = test::SampleResult();
+  ASSERT_TRUE(WriteResult(truth, dir / "result.json").ok());
+  std::string args = "export " + (dir / "result.json").string();
+  for (ExportFormat f : AllExportFormats())
+    args += " --export " + ToString(f) + ":" + (dir / DefaultExportFileName(f)).string();
+  const CliRun r = Ringcal(args, dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (ExportFormat f : AllExportFormats()) {
+    auto T = TransformFromExport(f, test::ReadText(dir / DefaultExportFileName(f)));
+    ASSERT_TRUE(T.ok()) << ToString(f) << ": " << T.message();
+    EXPECT_LT((T->Matrix() - truth.T_camera_lidar.Matrix()).cwiseAbs().maxCoeff(), 1e-9);
+  }
+}
+
+TEST(Cli, ExportOfABadResultExitsTwoAndLeavesExistingFilesAlone) {
+  test::TempDir dir;
+  test::WriteText(dir / "calib.txt", "precious");
+  const CliRun r = Ringcal("export " + (test::BadDir() / "results/not_rotation.json").string() +
+                               " --export kitti:" + (dir / "calib.txt").string(),
+                           dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("not_rotation.json"), std::string::npos) << r.err;
+  EXPECT_EQ(test::ReadText(dir / "calib.txt"), "precious");
+}
+
+TEST(Cli, EvaluateMeasuresTranslationAndRotationError) {
+  test::TempDir dir;
+  CalibrationResult truth = test::SampleResult();
+  CalibrationResult estimate = truth;
+  // 3 mm along x and 0.1 deg about z, applied on the camera side.
+  estimate.T_camera_lidar =
+      Rigid3(Eigen::Quaterniond(Eigen::AngleAxisd(0.1 * M_PI / 180, Eigen::Vector3d::UnitZ())),
+             Eigen::Vector3d::Zero()) *
+      truth.T_camera_lidar;
+  estimate.T_camera_lidar =
+      Rigid3(estimate.T_camera_lidar.rotation(),
+             truth.T_camera_lidar.translation() + Eigen::Vector3d(0.003, 0, 0));
+  ASSERT_TRUE(WriteResult(truth, dir / "truth.yaml").ok());
+  ASSERT_TRUE(WriteResult(estimate, dir / "estimate.json").ok());
+  const CliRun r = Ringcal(
+      "evaluate " + (dir / "estimate.json").string() + " " + (dir / "truth.yaml").string(), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("translation error: 3.000 mm"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("rotation error:    0.100 deg"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace ringcal
