@@ -10,12 +10,16 @@ target_link_libraries(ringcal_test_support PUBLIC ringcal_core)
 target_compile_definitions(ringcal_test_support PRIVATE RINGCAL_TEST_DATA="${RINGCAL_TEST_DATA}")
 ringcal_warnings(ringcal_test_support)
 
-# ringcal_test(NAME PREFIX SOURCES... [LIBS ...]): one GoogleTest binary whose tests register with
+# ringcal_test(NAME PREFIX [OWN_MAIN] SOURCES... [LIBS ...]): one GoogleTest binary whose tests register with
 # CTest as PREFIX/Suite.Name (core/..., ui/..., e2e/...).
 function(ringcal_test name prefix)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "OWN_MAIN" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main GTest::gmock
+  set(main GTest::gtest_main)
+  if(ARG_OWN_MAIN)
+    set(main "")
+  endif()
+  target_link_libraries(${name} PRIVATE GTest::gtest ${main} GTest::gmock
     ringcal_test_support ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE RINGCAL_TEST_DATA="${RINGCAL_TEST_DATA}"
     RINGCAL_BINARY_DIR="${CMAKE_BINARY_DIR}")
