@@ -5,6 +5,8 @@ add_library(ringcal_cli STATIC
   cli/cmd_check.cpp
   cli/cmd_evaluate.cpp
   cli/cmd_export.cpp
+  cli/cmd_simulate.cpp
+  cli/progress.cpp
 )
 target_include_directories(ringcal_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ringcal_cli PUBLIC ringcal_core PRIVATE CLI11::CLI11)

@@ -13,6 +13,7 @@ configure_file(common/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/common/
 
 add_library(ringcal_core STATIC
   camera/intrinsics.cpp
+  camera/projection.cpp
   common/files.cpp
   geometry/rigid3.cpp
   geometry/rotation.cpp
@@ -29,6 +30,13 @@ add_library(ringcal_core STATIC
   io/export_ros.cpp
   io/exports.cpp
   io/yaml_util.cpp
+  sim/camera_sim.cpp
+  sim/contours.cpp
+  sim/lidar_sim.cpp
+  sim/pose_sampler.cpp
+  sim/scene.cpp
+  sim/simulation_options.cpp
+  sim/simulator.cpp
 )
 add_library(ringcal::core ALIAS ringcal_core)
 target_include_directories(ringcal_core PUBLIC

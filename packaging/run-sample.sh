@@ -3,9 +3,7 @@
 #   packaging/run-sample.sh RINGCAL DATASET OUTDIR
 set -euo pipefail
 ringcal=$1 dataset=$2 out=$3
-if [ ! -f "$dataset/dataset.yaml" ]; then
-  echo "run-sample: no sample dataset at $dataset yet" >&2
-  exit 0
-fi
-"$ringcal" check "$dataset"
-echo "run-sample: outputs in $out"
+mkdir -p "$out"
+# Every file of the dataset read and reported.
+"$ringcal" check "$dataset" | tee "$out/check.txt"
+echo "run-sample: report in $out/check.txt"

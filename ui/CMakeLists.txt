@@ -10,9 +10,12 @@ add_library(ringcal_ui STATIC
 set_target_properties(ringcal_ui PROPERTIES AUTOMOC ON)
 target_include_directories(ringcal_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ringcal_ui PUBLIC ringcal_core Qt5::Widgets)
+target_compile_definitions(ringcal_ui PRIVATE
+  RINGCAL_SAMPLE_DIR="${PROJECT_SOURCE_DIR}/resources/sample")
 ringcal_warnings(ringcal_ui)
 
 add_executable(ringcal-gui ${PROJECT_SOURCE_DIR}/app/ringcal_gui_main.cpp)
 target_link_libraries(ringcal-gui PRIVATE ringcal_ui)
 ringcal_warnings(ringcal-gui)
 install(TARGETS ringcal-gui RUNTIME DESTINATION bin)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/sample DESTINATION share/ringcal)

@@ -1,8 +1,11 @@
 #include "main_window.h"
 
 #include <QAction>
+#include <QCoreApplication>
+#include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QHeaderView>
 #include <QImage>
 #include <QLabel>
@@ -53,6 +56,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   pose_view_->setSelectionBehavior(QAbstractItemView::SelectRows);
   pose_view_->setSelectionMode(QAbstractItemView::SingleSelection);
   pose_view_->horizontalHeader()->setStretchLastSection(true);
+  pose_view_->verticalHeader()->setDefaultSectionSize(pose_view_->fontMetrics().height() + 8);
   pose_view_->verticalHeader()->hide();
   auto* poses = new QDockWidget(tr("Poses"), this);
   poses->setObjectName("posesDock");
@@ -68,10 +72,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   log_dock->setObjectName("logDock");
   log_dock->setWidget(log_);
   addDockWidget(Qt::BottomDockWidgetArea, log_dock);
+  resizeDocks({poses}, {340}, Qt::Horizontal);
+  resizeDocks({log_dock}, {140}, Qt::Vertical);
 
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* open = file->addAction(tr("&Open dataset..."), this, &MainWindow::OpenDatasetDialog);
   open->setShortcut(QKeySequence::Open);
+  file->addAction(tr("Open the &sample data"), this, &MainWindow::OpenSample);
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
@@ -90,10 +97,21 @@ bool MainWindow::OpenDataset(const QString& path) {
     return false;
   }
   pose_model_->SetDataset(*dataset);
+  pose_view_->resizeColumnsToContents();
   Log(tr("opened %1: %2 poses").arg(path).arg(dataset->poses.size()));
   statusBar()->showMessage(tr("%1 — %2 poses").arg(path).arg(dataset->poses.size()));
   if (pose_model_->rowCount() > 0) pose_view_->selectRow(0);
   return true;
+}
+
+bool MainWindow::OpenSample() {
+  // Next to an installed binary (share/ringcal/sample), else in the source tree it was built from.
+  const QString installed = QCoreApplication::applicationDirPath() + "/../share/ringcal/sample";
+  for (const QString& dir : {installed, QStringLiteral(RINGCAL_SAMPLE_DIR)})
+    if (QFileInfo::exists(dir + "/dataset.yaml")) return OpenDataset(QDir(dir).canonicalPath());
+  ReportError(tr("No sample data"), tr("The sample dataset is not installed (looked in %1 and %2).")
+                                        .arg(installed, QStringLiteral(RINGCAL_SAMPLE_DIR)));
+  return false;
 }
 
 void MainWindow::ShowPose(int row) {

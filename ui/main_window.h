@@ -21,6 +21,8 @@ class MainWindow : public QMainWindow {
   // Opens a dataset folder or manifest. On failure shows a dialog naming the file and the
   // reason, keeps whatever was open before, and returns false.
   bool OpenDataset(const QString& path);
+  // Opens the sample dataset bundled with ringcal (resources/sample); false when it is missing.
+  bool OpenSample();
 
   PoseTableModel* pose_model() const { return pose_model_; }
   QTableView* pose_view() const { return pose_view_; }

@@ -37,6 +37,7 @@ int Run(int argc, char** argv) {
     AddCheckCommand(app, &exit_code);
     AddEvaluateCommand(app, &exit_code);
     AddExportCommand(app, &exit_code);
+    AddSimulateCommand(app, &exit_code);
     app.parse_complete_callback(
         [&] { spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info); });
 

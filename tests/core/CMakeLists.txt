@@ -1,4 +1,5 @@
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs imgproc)
+find_package(nlohmann_json 3 REQUIRED)
 ringcal_test(ringcal_core_tests core
   SOURCES
     bad_input_test.cpp
@@ -11,4 +12,5 @@ ringcal_test(ringcal_core_tests core
     rigid3_test.cpp
     rotation_test.cpp
     scan_io_test.cpp
-  LIBS ringcal_core opencv_imgcodecs)
+    sim_test.cpp
+  LIBS ringcal_core opencv_imgcodecs opencv_imgproc nlohmann_json::nlohmann_json)

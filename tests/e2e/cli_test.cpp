@@ -1,12 +1,11 @@
 // The `ringcal` binary, run as a user would: exit codes, messages, files written.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "cli_run.h"
 #include "common/version.h"
 #include "io/exports.h"
 #include "test_util.h"
@@ -16,21 +15,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
-
-CliRun Ringcal(const std::string& args, const test::TempDir& dir) {
-  const std::string cmd = std::string(RINGCAL_CLI) + " " + args + " >" + (dir / "out").string() +
-                          " 2>" + (dir / "err").string();
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = test::ReadText(dir / "out");
-  r.err = test::ReadText(dir / "err");
-  return r;
-}
+using test::CliRun;
+using test::Ringcal;
 
 TEST(Cli, HelpAndVersion) {
   test::TempDir dir;
@@ -57,6 +43,13 @@ TEST(Cli, CheckNamesTheBadFile) {
   const CliRun r = Ringcal("check " + (test::BadDir() / "manifests/missing_image").string(), dir);
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("nothere.png"), std::string::npos) << r.err;
+}
+
+TEST(Cli, CheckReadsTheBundledSample) {
+  test::TempDir dir;
+  const CliRun r = Ringcal("check " + (test::DataDir() / "../../resources/sample").string(), dir);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("8 poses, every file readable"), std::string::npos) << r.out;
 }
 
 TEST(Cli, CheckReportsEveryUnreadableScanOfADataset) {

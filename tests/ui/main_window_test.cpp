@@ -62,6 +62,14 @@ TEST(MainWindow, ABadDatasetShowsADialogNamingTheFileAndKeepsWhatWasOpen) {
   EXPECT_EQ(window.pose_model()->rowCount(), 2);
 }
 
+TEST(MainWindow, OpensTheBundledSampleData) {
+  ui::MainWindow window;
+  window.show();
+  ASSERT_TRUE(window.OpenSample());
+  EXPECT_EQ(window.pose_model()->rowCount(), 8);
+  EXPECT_EQ(window.image_view()->pixmap(Qt::ReturnByValue).width(), 640);
+}
+
 }  // namespace
 }  // namespace ringcal
 

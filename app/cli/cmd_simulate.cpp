@@ -1,0 +1,145 @@
+// `ringcal simulate OUTDIR`: a synthetic dataset with known ground truth (paper section V.A).
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "cli/cli_app.h"
+#include "cli/progress.h"
+#include "sim/simulator.h"
+
+namespace ringcal::cli {
+
+namespace {
+
+struct SimulateCommandOptions {
+  std::string out_dir;
+  std::string preset = "default";
+  std::optional<int> poses, scans, layers;
+  uint64_t seed = 1;
+  double pixel_noise = 0.0;
+  std::optional<double> lidar_noise, image_noise, distance_min, distance_max;
+  std::string ground_truth;
+  std::string distortion;
+  std::vector<std::string> faults;
+  std::string image_format = "png";
+  bool no_intrinsics = false;
+  bool no_ground = false;
+};
+
+// "k1,k2,p1,p2[,k3...]"
+bool ParseNumbers(const std::string& text, std::vector<double>* out) {
+  std::stringstream s(text);
+  std::string item;
+  while (std::getline(s, item, ',')) {
+    try {
+      size_t used = 0;
+      out->push_back(std::stod(item, &used));
+      if (used != item.size()) return false;
+    } catch (const std::exception&) {
+      return false;
+    }
+  }
+  return !out->empty();
+}
+
+// "mismatched=2", "occluded", "second-board=1", "few-layers=1"
+std::string ApplyFault(const std::string& spec, sim::Faults* f) {
+  const size_t eq = spec.find('=');
+  const std::string name = spec.substr(0, eq);
+  int count = 1;
+  if (eq != std::string::npos) {
+    try {
+      count = std::stoi(spec.substr(eq + 1));
+    } catch (const std::exception&) {
+      return "--fault '" + spec + "': the count is not a whole number";
+    }
+  }
+  if (name == "mismatched")
+    f->mismatched_pairs = count;
+  else if (name == "occluded")
+    f->occluded = count;
+  else if (name == "second-board")
+    f->second_board = count;
+  else if (name == "few-layers")
+    f->few_layers = count;
+  else
+    return "--fault '" + spec + "': unknown fault (mismatched, occluded, second-board, few-layers)";
+  return "";
+}
+
+int RunSimulate(const SimulateCommandOptions& c) {
+  sim::SimulationOptions o =
+      c.preset == "paper" ? sim::SimulationOptions::Paper() : sim::SimulationOptions::Default();
+  o.seed = c.seed;
+  if (c.poses) o.poses = *c.poses;
+  if (c.scans) o.scans_per_pose = *c.scans;
+  if (c.layers) o.lidar.layers = *c.layers;
+  if (c.lidar_noise) o.lidar.range_noise = *c.lidar_noise;
+  if (c.image_noise) o.render.noise_levels = *c.image_noise;
+  if (c.distance_min) o.distance_min = *c.distance_min;
+  if (c.distance_max) o.distance_max = *c.distance_max;
+  o.contour_noise_px = c.pixel_noise;
+  o.image_format = c.image_format;
+  o.write_intrinsics = !c.no_intrinsics;
+  if (c.no_ground) o.ground_height = 0;
+  if (!c.distortion.empty() && !ParseNumbers(c.distortion, &o.camera.distortion))
+    return BadInput("--distortion '" + c.distortion + "' should be numbers separated by commas");
+  for (const std::string& f : c.faults) {
+    const std::string bad = ApplyFault(f, &o.faults);
+    if (!bad.empty()) return BadInput(bad);
+  }
+  ProgressLine progress;
+  auto summary = sim::SimulateDataset(
+      o, c.out_dir, c.ground_truth,
+      [&](const std::string& stage, double fraction) { progress.Update(stage, fraction); });
+  progress.Done();
+  if (!summary) return BadInput(summary.message());
+  std::cout << "simulated " << summary->poses << " poses x " << o.scans_per_pose << " scans in "
+            << summary->seconds << " s\n"
+            << "dataset:      " << summary->dataset.string() << "\n"
+            << "ground truth: " << summary->ground_truth.string() << "\n"
+            << "per-pose truth: " << summary->truth_poses.string() << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddSimulateCommand(CLI::App& app, int* exit_code) {
+  auto o = std::make_shared<SimulateCommandOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "simulate", "Write a synthetic dataset (lidar scans, camera images) with its ground truth");
+  cmd->add_option("OUTDIR", o->out_dir, "Folder to create (must not exist, or be empty)")
+      ->required();
+  cmd->add_option("--preset", o->preset, "default (bumper lidar, windshield camera) or paper")
+      ->check(CLI::IsMember({"default", "paper"}))
+      ->capture_default_str();
+  cmd->add_option("--poses", o->poses, "Number of target poses (default 8; paper 7)");
+  cmd->add_option("--scans", o->scans, "Scans per pose (default 10; paper 20)");
+  cmd->add_option("--seed", o->seed, "Random seed; the same seed gives the same bytes")
+      ->capture_default_str();
+  cmd->add_option("--pixel-noise", o->pixel_noise,
+                  "Also write ring contours with this much Gaussian noise, pixels (the paper's "
+                  "sigma_b; 0 = no contour file)")
+      ->capture_default_str();
+  cmd->add_option("--lidar-noise", o->lidar_noise, "Range noise along the beam, m (default 0.02)");
+  cmd->add_option("--image-noise", o->image_noise,
+                  "Image intensity noise, grey levels (default 2)");
+  cmd->add_option("--layers", o->layers, "Lidar layers (default 4, 0.8 deg apart)");
+  cmd->add_option("--distance-min", o->distance_min, "Nearest target distance, m (default 3)");
+  cmd->add_option("--distance-max", o->distance_max, "Farthest target distance, m (default 8)");
+  cmd->add_option("--distortion", o->distortion, "Lens distortion k1,k2,p1,p2[,k3] (OpenCV)");
+  cmd->add_option("--fault", o->faults,
+                  "Inject a fault: mismatched=N (pairs), occluded=N, second-board=N, few-layers=N");
+  cmd->add_option("--image-format", o->image_format, "png or jpg")
+      ->check(CLI::IsMember({"png", "jpg"}))
+      ->capture_default_str();
+  cmd->add_flag("--no-intrinsics", o->no_intrinsics,
+                "Leave camera.yaml out of the dataset (intrinsics to be estimated)");
+  cmd->add_flag("--no-ground", o->no_ground, "No ground plane");
+  cmd->add_option("--ground-truth", o->ground_truth,
+                  "Where to write the ground truth (default OUTDIR/ground_truth.json)");
+  cmd->callback([o, exit_code] { *exit_code = RunSimulate(*o); });
+}
+
+}  // namespace ringcal::cli

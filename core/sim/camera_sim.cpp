@@ -1,0 +1,105 @@
+#include "sim/camera_sim.h"
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "camera/projection.h"
+
+namespace ringcal::sim {
+
+bool CameraRenderOptions::Check(std::string* why) const {
+  auto fail = [&](const char* reason) {
+    if (why) *why = reason;
+    return false;
+  };
+  if (supersampling < 1 || supersampling > 16) return fail("supersampling must be 1 to 16");
+  if (!(blur_sigma_px >= 0)) return fail("the blur must not be negative");
+  if (!(noise_levels >= 0)) return fail("the image noise must not be negative");
+  return true;
+}
+
+CameraRenderer::CameraRenderer(const Intrinsics& intrinsics, const CameraRenderOptions& options)
+    : k_(intrinsics), options_(options) {
+  if (!k_.HasDistortion()) return;
+  const int s = options_.supersampling;
+  std::vector<Eigen::Vector2d> pixels;
+  pixels.reserve(static_cast<size_t>(k_.image_width) * k_.image_height * s * s);
+  for (int v = 0; v < k_.image_height; ++v)
+    for (int i = 0; i < s; ++i)
+      for (int u = 0; u < k_.image_width; ++u)
+        for (int j = 0; j < s; ++j)
+          pixels.emplace_back(u + (j + 0.5) / s - 0.5, v + (i + 0.5) / s - 0.5);
+  const std::vector<Eigen::Vector2d> norm = UndistortPixels(k_, pixels);
+  rays_.reserve(norm.size());
+  for (const Eigen::Vector2d& n : norm)
+    rays_.push_back(Eigen::Vector3f(static_cast<float>(n.x()), static_cast<float>(n.y()), 1.0f));
+}
+
+cv::Mat CameraRenderer::RenderIdeal(const Scene& scene, const Rigid3& T_camera_lidar) const {
+  const SceneInFrame world(scene, T_camera_lidar);
+  const int w = k_.image_width, h = k_.image_height, s = options_.supersampling;
+  cv::Mat out(h, w, CV_64F);
+  auto shade = [&](Surface surface) {
+    switch (surface) {
+      case Surface::kBoard:
+        return options_.board;
+      case Surface::kRing:
+        return options_.ring;
+      case Surface::kWall:
+        return options_.wall;
+      case Surface::kGround:
+        return options_.ground;
+      case Surface::kNone:
+        break;
+    }
+    return options_.sky;
+  };
+  cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& rows) {
+    for (int v = rows.start; v < rows.end; ++v) {
+      double* row = out.ptr<double>(v);
+      for (int u = 0; u < w; ++u) {
+        double sum = 0;
+        for (int i = 0; i < s; ++i) {
+          for (int j = 0; j < s; ++j) {
+            Eigen::Vector3d ray;
+            if (rays_.empty()) {
+              ray = {(u + (j + 0.5) / s - 0.5 - k_.cx) / k_.fx,
+                     (v + (i + 0.5) / s - 0.5 - k_.cy) / k_.fy, 1.0};
+            } else {
+              const size_t idx = ((static_cast<size_t>(v) * s + i) * w + u) * s + j;
+              ray = rays_[idx].cast<double>();
+            }
+            sum += shade(world.Cast(Eigen::Vector3d::Zero(), ray.normalized()).surface);
+          }
+        }
+        row[u] = sum / (s * s);
+      }
+    }
+  });
+  return out;
+}
+
+cv::Mat CameraRenderer::Finish(const cv::Mat& ideal, std::mt19937_64& rng) const {
+  cv::Mat blurred = ideal.clone();
+  if (options_.blur_sigma_px > 0)
+    cv::GaussianBlur(ideal, blurred, cv::Size(0, 0), options_.blur_sigma_px, options_.blur_sigma_px,
+                     cv::BORDER_REPLICATE);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  cv::Mat out(ideal.size(), CV_8UC1);
+  for (int v = 0; v < out.rows; ++v) {
+    const double* in = blurred.ptr<double>(v);
+    uint8_t* o = out.ptr<uint8_t>(v);
+    for (int u = 0; u < out.cols; ++u) {
+      const double value = in[u] + options_.noise_levels * noise(rng);
+      o[u] = static_cast<uint8_t>(std::clamp(std::lround(value), 0L, 255L));
+    }
+  }
+  return out;
+}
+
+cv::Mat CameraRenderer::Render(const Scene& scene, const Rigid3& T_camera_lidar,
+                               std::mt19937_64& rng) const {
+  return Finish(RenderIdeal(scene, T_camera_lidar), rng);
+}
+
+}  // namespace ringcal::sim

@@ -1,0 +1,162 @@
+#include "sim/pose_sampler.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "camera/projection.h"
+#include "geometry/rotation.h"
+
+namespace ringcal::sim {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr int kMaxTries = 20000;
+
+// A board at `centre` (lidar frame) facing the lidar, then turned by yaw (about the lidar's z),
+// pitch (about the board's x) and roll (about its normal).
+Rigid3 PlaceBoard(const Eigen::Vector3d& centre, double yaw, double pitch, double roll) {
+  Eigen::Vector3d z0(-centre.x(), -centre.y(), 0.0);
+  z0.normalize();
+  const Eigen::Vector3d y0 = Eigen::Vector3d::UnitZ();
+  Eigen::Matrix3d face;
+  face.col(0) = y0.cross(z0);
+  face.col(1) = y0;
+  face.col(2) = z0;
+  return Rigid3(RotationZ(yaw) * face * RotationX(pitch) * RotationZ(roll), centre);
+}
+
+int LayersCrossing(const std::vector<int>& beams, int min_beams) {
+  return static_cast<int>(
+      std::count_if(beams.begin(), beams.end(), [&](int n) { return n >= min_beams; }));
+}
+
+}  // namespace
+
+std::string PoseFaults::Describe() const {
+  std::string s;
+  auto add = [&](const std::string& part) { s += (s.empty() ? "" : "; ") + part; };
+  if (swapped_with >= 0) add("mismatched pair: image of another pose");
+  if (occluded) add("ring partly occluded in the image");
+  if (second_board) add("second board without a hole in view");
+  if (few_layers) add("at most 2 layers cross the hole");
+  return s;
+}
+
+Eigen::Vector3d BoardCentre(const Rigid3& T_frame_board) {
+  return T_frame_board.translation();
+}
+Eigen::Vector3d BoardNormal(const Rigid3& T_frame_board) {
+  return T_frame_board.rotation() * Eigen::Vector3d::UnitZ();
+}
+
+bool RingInImage(const Board& target, const SimulationOptions& o) {
+  const Rigid3 T_camera_board = o.T_camera_lidar * target.T_lidar_board;
+  const Eigen::Vector3d c = BoardCentre(T_camera_board);
+  const Eigen::Vector3d n = BoardNormal(T_camera_board);
+  if (c.z() < 0.5) return false;
+  if (n.dot(-c.normalized()) < std::cos(75.0 * kDeg)) return false;  // front face, not grazing
+  std::vector<Eigen::Vector3d> ring;
+  for (int k = 0; k < 72; ++k) {
+    const double a = 2 * M_PI * k / 72;
+    const Eigen::Vector3d p =
+        T_camera_board * Eigen::Vector3d(target.shape.outer_radius * std::cos(a),
+                                         target.shape.outer_radius * std::sin(a), 0);
+    if (p.z() < 0.2) return false;
+    ring.push_back(p);
+  }
+  const double m = o.image_margin_px;
+  for (const Eigen::Vector2d& q : ProjectPoints(o.camera, ring))
+    if (q.x() < m || q.y() < m || q.x() > o.camera.image_width - 1 - m ||
+        q.y() > o.camera.image_height - 1 - m)
+      return false;
+  return true;
+}
+
+StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& o, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto uniform = [&](double a, double b) { return a + (b - a) * unit(rng); };
+
+  // Which poses get which fault: a fixed shuffle of the indices, so faults do not cluster.
+  std::vector<int> order(static_cast<size_t>(o.poses));
+  std::iota(order.begin(), order.end(), 0);
+  std::shuffle(order.begin(), order.end(), rng);
+  std::vector<PoseFaults> faults(static_cast<size_t>(o.poses));
+  size_t next = 0;
+  for (int k = 0; k < o.faults.mismatched_pairs; ++k) {
+    const int a = order[next++], b = order[next++];
+    faults[static_cast<size_t>(a)].swapped_with = b;
+    faults[static_cast<size_t>(b)].swapped_with = a;
+  }
+  for (int k = 0; k < o.faults.occluded; ++k)
+    faults[static_cast<size_t>(order[next++])].occluded = true;
+  for (int k = 0; k < o.faults.second_board; ++k)
+    faults[static_cast<size_t>(order[next++])].second_board = true;
+  for (int k = 0; k < o.faults.few_layers; ++k)
+    faults[static_cast<size_t>(order[next++])].few_layers = true;
+
+  const double az_margin = 4.0;  // deg inside the lidar's field of view
+  const double fan = 0.5 * (o.lidar.layers - 1) * o.lidar.layer_spacing_deg * kDeg;
+  std::vector<SampledPose> poses;
+  for (int i = 0; i < o.poses; ++i) {
+    const PoseFaults& f = faults[static_cast<size_t>(i)];
+    bool placed = false;
+    for (int attempt = 0; attempt < kMaxTries && !placed; ++attempt) {
+      const double d = uniform(o.distance_min, o.distance_max);
+      const double az =
+          uniform(o.lidar.azimuth_min_deg + az_margin, o.lidar.azimuth_max_deg - az_margin) * kDeg;
+      // Height of the ring centre: near the layer fan, or off it for a few-layers fault.
+      const double mid = d * std::tan(o.lidar.elevation_offset_deg * kDeg);
+      const double spread = o.target.inner_radius - d * std::tan(fan);
+      double z = mid + uniform(-1.0, 1.0) * std::max(0.02, spread);
+      if (f.few_layers)
+        z = mid + (unit(rng) < 0.5 ? -1 : 1) * (o.target.inner_radius + d * std::tan(fan) * 0.3);
+      const Eigen::Vector3d centre(d * std::cos(az), d * std::sin(az), z);
+      Board target{PlaceBoard(centre, uniform(-1, 1) * o.yaw_max_deg * kDeg,
+                              uniform(-1, 1) * o.pitch_max_deg * kDeg,
+                              uniform(-1, 1) * o.roll_max_deg * kDeg),
+                   o.target};
+      SampledPose pose;
+      pose.scene.boards.push_back(target);
+      pose.scene.wall_distance = o.wall_distance;
+      if (o.ground_height > 0) pose.scene.ground_height = o.ground_height;
+      pose.beams_through_hole = BeamsThroughHole(pose.scene, o.lidar);
+      const int crossing = LayersCrossing(pose.beams_through_hole, o.min_beams_through_hole);
+      if (f.few_layers ? (crossing > 2 || crossing < 1) : crossing != o.lidar.layers) continue;
+      if (!RingInImage(target, o)) continue;
+      if (f.second_board) {
+        // A plain board beside the target, at a similar distance and height, facing the lidar.
+        // Placed clear of the target in azimuth, so that it never hides the hole.
+        const double side = unit(rng) < 0.5 ? -1.0 : 1.0;
+        const double d2 = d + uniform(-0.5, 0.5);
+        auto half_width = [](const BoardShape& b, double dist) {
+          return std::atan(0.5 * std::hypot(b.width, b.height) / dist);
+        };
+        BoardShape plain = o.target;
+        plain.has_hole = plain.has_ring = false;
+        const double az2 = az + side * (half_width(o.target, d) + half_width(plain, d2) +
+                                        uniform(1.0, 4.0) * kDeg);
+        if (az2 < o.lidar.azimuth_min_deg * kDeg + 0.05 ||
+            az2 > o.lidar.azimuth_max_deg * kDeg - 0.05)
+          continue;
+        pose.scene.boards.push_back(
+            {PlaceBoard(Eigen::Vector3d(d2 * std::cos(az2), d2 * std::sin(az2), mid), 0, 0, 0),
+             plain});
+      }
+      pose.faults = f;
+      char id[16];
+      std::snprintf(id, sizeof(id), "p%02d", i + 1);
+      pose.id = id;
+      poses.push_back(std::move(pose));
+      placed = true;
+    }
+    if (!placed)
+      return Status::Error("cannot place pose " + std::to_string(i + 1) +
+                           " so that every layer crosses the hole and the ring is inside the "
+                           "image; check the extrinsic, the fields of view and the distances");
+  }
+  return poses;
+}
+
+}  // namespace ringcal::sim

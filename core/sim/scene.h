@@ -1,0 +1,70 @@
+// The simulated world (paper section V.A): target boards with a printed black ring and a hole,
+// a background wall behind them and an optional ground plane, all placed in the lidar frame.
+//
+// Board frame (T_lidar_board maps it into the lidar frame): origin at the ring centre, x to the
+// board's right and y to its top as seen from the sensors, z the board normal pointing toward the
+// sensors. The board is the rectangle |x| <= width/2, |y| <= height/2 of the plane z = 0.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "geometry/rigid3.h"
+
+namespace ringcal::sim {
+
+// What a ray hits.
+enum class Surface { kNone, kBoard, kRing, kWall, kGround };
+
+struct BoardShape {
+  double outer_radius = 0.33;  // m, outer edge of the printed ring
+  double inner_radius = 0.23;  // m, inner edge of the ring = border of the hole
+  double width = 1.0, height = 1.0;
+  bool has_hole = true;  // false: a plain board (a distractor for the lidar)
+  bool has_ring = true;
+};
+
+struct Board {
+  Rigid3 T_lidar_board;
+  BoardShape shape;
+};
+
+struct Scene {
+  std::vector<Board> boards;            // boards[0] is the calibration target
+  double wall_distance = 15.0;          // m, plane x = wall_distance in the lidar frame
+  std::optional<double> ground_height;  // m below the lidar origin: plane z = -ground_height
+};
+
+struct RayHit {
+  Surface surface = Surface::kNone;
+  double distance = 0;  // along the unit ray
+  int board = -1;       // index into Scene::boards when a board was hit
+};
+
+// The nearest surface hit by the ray origin + s * direction (direction of unit length), s > 0,
+// everything expressed in the lidar frame.
+RayHit CastRay(const Scene& scene, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction);
+
+// The same scene seen from another frame: T_frame_lidar maps lidar points into that frame.
+class SceneInFrame {
+ public:
+  SceneInFrame(const Scene& scene, const Rigid3& T_frame_lidar);
+  RayHit Cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) const;
+
+ private:
+  struct Plane {
+    Eigen::Vector3d normal;
+    double offset;  // points p with normal . p = offset
+    Surface surface;
+  };
+  struct FramedBoard {
+    Eigen::Matrix3d R_board_frame;
+    Eigen::Vector3d t_board_frame;
+    BoardShape shape;
+  };
+  std::vector<FramedBoard> boards_;
+  std::vector<Plane> planes_;
+};
+
+}  // namespace ringcal::sim

@@ -1,0 +1,73 @@
+#include "sim/simulation_options.h"
+
+#include <cmath>
+
+#include "geometry/rotation.h"
+
+namespace ringcal::sim {
+
+Rigid3 ExtrinsicFromAngles(double alpha_deg, double beta_deg, double rho_deg,
+                           const Eigen::Vector3d& delta) {
+  constexpr double kDeg = M_PI / 180.0;
+  Eigen::Matrix3d r0;
+  r0 << 0, -1, 0, 0, 0, -1, 1, 0, 0;
+  return Rigid3(
+      RotationX(alpha_deg * kDeg) * RotationY(beta_deg * kDeg) * RotationZ(rho_deg * kDeg) * r0,
+      delta);
+}
+
+SimulationOptions SimulationOptions::Default() {
+  SimulationOptions o;
+  o.camera.fx = 820.0;
+  o.camera.fy = 805.0;
+  o.camera.cx = 323.4;
+  o.camera.cy = 238.7;
+  o.camera.image_width = 640;
+  o.camera.image_height = 480;
+  o.T_camera_lidar = ExtrinsicFromAngles(6.0, 0.4, -0.3, Eigen::Vector3d(0.05, 1.0, 1.6));
+  return o;
+}
+
+SimulationOptions SimulationOptions::Paper() {
+  SimulationOptions o = Default();
+  o.poses = 7;
+  o.scans_per_pose = 20;
+  o.T_camera_lidar = ExtrinsicFromAngles(11.0, -1.0, 0.5, Eigen::Vector3d(-0.2, 0.8, 1.8));
+  return o;
+}
+
+bool SimulationOptions::Check(std::string* why) const {
+  auto fail = [&](const std::string& reason) {
+    if (why) *why = reason;
+    return false;
+  };
+  if (poses < 1 || poses > 1000) return fail("--poses must be 1 to 1000");
+  if (scans_per_pose < 1 || scans_per_pose > 1000) return fail("--scans must be 1 to 1000");
+  if (!(distance_min > 0.5) || !(distance_max >= distance_min))
+    return fail("the target distances must satisfy 0.5 m < min <= max");
+  if (!(yaw_max_deg >= 0 && yaw_max_deg < 80 && pitch_max_deg >= 0 && pitch_max_deg < 80))
+    return fail("yaw and pitch limits must be in [0, 80) deg");
+  if (!(target.inner_radius > 0 && target.outer_radius > target.inner_radius))
+    return fail("the target radii must satisfy 0 < inner < outer");
+  if (2 * target.outer_radius > std::min(target.width, target.height))
+    return fail("the ring does not fit on the board");
+  std::string reason;
+  if (!lidar.Check(&reason)) return fail(reason);
+  if (!camera.Check(&reason)) return fail("camera: " + reason);
+  if (camera.image_width < 16 || camera.image_height < 16)
+    return fail("the camera image must be at least 16x16 pixels");
+  if (!render.Check(&reason)) return fail(reason);
+  if (!(wall_distance > distance_max + 1.0))
+    return fail("the wall must stand at least 1 m behind the farthest target");
+  if (faults.mismatched_pairs < 0 || faults.occluded < 0 || faults.second_board < 0 ||
+      faults.few_layers < 0)
+    return fail("fault counts must not be negative");
+  if (faults.Total() > poses)
+    return fail("more faulty poses (" + std::to_string(faults.Total()) + ") than poses");
+  if (image_format != "png" && image_format != "jpg")
+    return fail("the image format must be png or jpg");
+  if (!(contour_noise_px >= 0)) return fail("--pixel-noise must not be negative");
+  return true;
+}
+
+}  // namespace ringcal::sim

@@ -1,0 +1,64 @@
+// `ringcal simulate` through the binary, and its PCD files through PCL's own command-line tools.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "cli_run.h"
+#include "io/result.h"
+#include "io/scan_io.h"
+#include "test_util.h"
+
+namespace ringcal {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(SimulateCli, WritesADatasetWhosePcdFilesPclsToolsLoad) {
+  test::TempDir dir;
+  const auto ds = dir / "ds";
+  const test::CliRun r =
+      test::Ringcal("simulate " + ds.string() + " --poses 3 --scans 2 --seed 9", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("simulated 3 poses x 2 scans"), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(ds / "dataset.yaml"));
+  EXPECT_TRUE(ReadResult(ds / "ground_truth.json").ok());
+
+  const fs::path converter = "/usr/bin/pcl_pcd2ply";
+  ASSERT_TRUE(fs::exists(converter)) << "pcl-tools is not installed (packaging/install-deps.sh)";
+  const std::string cmd = converter.string() + " " + (ds / "p01/scan_000.pcd").string() + " " +
+                          (dir / "scan.ply").string() + " >/dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  auto pcd = ReadScan(ds / "p01/scan_000.pcd");
+  auto ply = ReadScan(dir / "scan.ply");
+  ASSERT_TRUE(pcd.ok() && ply.ok()) << ply.message();
+  ASSERT_EQ(ply->points.size(), pcd->points.size());
+  EXPECT_EQ(ply->points[10].x, pcd->points[10].x);
+  EXPECT_EQ(ply->points[10].layer, pcd->points[10].layer);
+}
+
+TEST(SimulateCli, PaperPresetAndGroundTruthElsewhere) {
+  test::TempDir dir;
+  const test::CliRun r =
+      test::Ringcal("simulate " + (dir / "ds").string() +
+                        " --preset paper --scans 1 --ground-truth " + (dir / "truth.yaml").string(),
+                    dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto gt = ReadResult(dir / "truth.yaml");
+  ASSERT_TRUE(gt.ok()) << gt.message();
+  EXPECT_EQ(gt->poses.size(), 7u);
+  EXPECT_LT((gt->T_camera_lidar.translation() - Eigen::Vector3d(-0.2, 0.8, 1.8)).norm(), 1e-12);
+}
+
+TEST(SimulateCli, BadOptionsExitTwoAndWriteNothing) {
+  test::TempDir dir;
+  for (const char* args : {" --poses 0", " --fault mismatched=9", " --fault smoke",
+                           " --distortion 0.1,x", " --preset moon"}) {
+    const test::CliRun r = test::Ringcal("simulate " + (dir / "ds").string() + args, dir);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_FALSE(r.err.empty()) << args;
+    EXPECT_FALSE(fs::exists(dir / "ds")) << args;
+  }
+}
+
+}  // namespace
+}  // namespace ringcal
