@@ -5,6 +5,7 @@ project(ringcal VERSION 0.1.0 LANGUAGES C CXX
 
 option(RINGCAL_BUILD_GUI "Build the Qt5/VTK workbench (ringcal-gui) and its tests" ON)
 option(RINGCAL_BUILD_TESTS "Build the test suite" ON)
+option(RINGCAL_BUILD_BENCHMARKS "Build the accuracy and speed benchmarks (bench/)" ON)
 option(RINGCAL_WERROR "Treat compiler warnings in ringcal's own code as errors" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -29,6 +30,10 @@ add_subdirectory(core)
 add_subdirectory(app)
 if(RINGCAL_BUILD_GUI)
   add_subdirectory(ui)
+endif()
+
+if(RINGCAL_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
 endif()
 
 if(RINGCAL_BUILD_TESTS)

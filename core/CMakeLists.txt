@@ -30,6 +30,11 @@ add_library(ringcal_core STATIC
   io/export_ros.cpp
   io/exports.cpp
   io/yaml_util.cpp
+  lidar/beams.cpp
+  lidar/board_finder.cpp
+  lidar/circle_fit.cpp
+  lidar/hole_border.cpp
+  lidar/lidar_detector.cpp
   sim/camera_sim.cpp
   sim/contours.cpp
   sim/lidar_sim.cpp
@@ -42,8 +47,8 @@ add_library(ringcal::core ALIAS ringcal_core)
 target_include_directories(ringcal_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(ringcal_core
-  PUBLIC Eigen3::Eigen opencv_core spdlog::spdlog
-  PRIVATE Ceres::ceres opencv_imgproc opencv_imgcodecs opencv_calib3d yaml-cpp
+  PUBLIC Eigen3::Eigen opencv_core spdlog::spdlog Ceres::ceres
+  PRIVATE opencv_imgproc opencv_imgcodecs opencv_calib3d yaml-cpp
           nlohmann_json::nlohmann_json ringcal::pcl)
 set_target_properties(ringcal_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 ringcal_warnings(ringcal_core)

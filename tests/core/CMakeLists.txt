@@ -3,11 +3,13 @@ find_package(nlohmann_json 3 REQUIRED)
 ringcal_test(ringcal_core_tests core
   SOURCES
     bad_input_test.cpp
+    circle_cost_test.cpp
     dataset_test.cpp
     exports_test.cpp
     files_test.cpp
     image_io_test.cpp
     intrinsics_io_test.cpp
+    lidar_test.cpp
     result_io_test.cpp
     rigid3_test.cpp
     rotation_test.cpp

@@ -1,0 +1,4 @@
+# Accuracy and speed benchmarks: their numbers go into the notes, not into test assertions.
+add_executable(ringcal_bench_lidar lidar_accuracy.cpp)
+target_link_libraries(ringcal_bench_lidar PRIVATE ringcal_core)
+ringcal_warnings(ringcal_bench_lidar)

@@ -1,0 +1,72 @@
+#include "lidar/beams.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace ringcal::lidar {
+
+Eigen::Vector3d BeamDirection(double azimuth, double elevation) {
+  return {std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
+          std::sin(elevation)};
+}
+
+std::vector<Beam> ToBeams(const Scan& scan, int scan_index, const LayerOptions& options,
+                          std::string* note) {
+  std::vector<Beam> beams;
+  beams.reserve(scan.points.size());
+  for (const ScanPoint& q : scan.points) {
+    Beam b;
+    b.point = Eigen::Vector3d(q.x, q.y, q.z);
+    b.range = b.point.norm();
+    if (b.range < 1e-6) continue;
+    b.azimuth = std::atan2(b.point.y(), b.point.x());
+    b.elevation = std::asin(std::clamp(b.point.z() / b.range, -1.0, 1.0));
+    b.layer = scan.has_layer ? q.layer : -1;
+    b.scan = scan_index;
+    beams.push_back(b);
+  }
+  if (scan.has_layer || beams.empty()) return beams;
+
+  // Layers from elevation: sort, split where the elevation jumps.
+  std::vector<size_t> order(beams.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+            [&](size_t a, size_t b) { return beams[a].elevation < beams[b].elevation; });
+  const double gap = options.elevation_gap_deg * M_PI / 180.0;
+  int layer = 0;
+  for (size_t k = 0; k < order.size(); ++k) {
+    if (k > 0 && beams[order[k]].elevation - beams[order[k - 1]].elevation > gap) ++layer;
+    beams[order[k]].layer = layer;
+  }
+  if (note && layer + 1 > 128)
+    *note = "found " + std::to_string(layer + 1) +
+            " elevation clusters: the scan may not come from a multi-layer lidar";
+  return beams;
+}
+
+std::vector<std::vector<const Beam*>> LayersByAzimuth(const std::vector<Beam>& beams, int scan) {
+  int layers = 0;
+  for (const Beam& b : beams) layers = std::max(layers, b.layer + 1);
+  std::vector<std::vector<const Beam*>> out(static_cast<size_t>(layers));
+  for (const Beam& b : beams)
+    if (b.scan == scan && b.layer >= 0) out[static_cast<size_t>(b.layer)].push_back(&b);
+  for (auto& layer : out)
+    std::sort(layer.begin(), layer.end(),
+              [](const Beam* a, const Beam* b) { return a->azimuth < b->azimuth; });
+  return out;
+}
+
+double EstimateAzimuthStep(const std::vector<std::vector<const Beam*>>& layers) {
+  std::vector<double> steps;
+  for (const auto& layer : layers)
+    for (size_t i = 1; i < layer.size(); ++i) {
+      const double d = layer[i]->azimuth - layer[i - 1]->azimuth;
+      if (d > 1e-7) steps.push_back(d);
+    }
+  if (steps.empty()) return 0.0;
+  std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+  return steps[steps.size() / 2];
+}
+
+}  // namespace ringcal::lidar

@@ -1,0 +1,44 @@
+// Lidar returns as beams: each point with its range, azimuth, elevation, layer and scan, the form
+// the hole-border search works on.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "io/scan_io.h"
+
+namespace ringcal::lidar {
+
+struct Beam {
+  Eigen::Vector3d point;  // lidar frame, m
+  double range = 0;       // m
+  double azimuth = 0;     // rad, atan2(y, x)
+  double elevation = 0;   // rad
+  int layer = -1;
+  int scan = 0;  // index of the scan among the pose's scans
+};
+
+// Unit direction of a beam at (azimuth, elevation).
+Eigen::Vector3d BeamDirection(double azimuth, double elevation);
+
+struct LayerOptions {
+  // Without a layer field, points whose elevations differ by more than this start a new layer.
+  // Beams of one layer share one elevation; adjacent layers of a multi-layer lidar are 0.8 deg
+  // apart (some 0.1 deg at the least).
+  double elevation_gap_deg = 0.05;
+};
+
+// Beams of one scan. When the scan has no layer field, layers are found from the elevation angle
+// (clusters of equal elevation, numbered from the lowest); *note explains a clustering that does
+// not look like a multi-layer lidar (left untouched otherwise).
+std::vector<Beam> ToBeams(const Scan& scan, int scan_index, const LayerOptions& options = {},
+                          std::string* note = nullptr);
+
+// Beams of each layer of one scan, in increasing azimuth: result[layer] (empty layers kept).
+std::vector<std::vector<const Beam*>> LayersByAzimuth(const std::vector<Beam>& beams, int scan);
+
+// Median azimuth step between neighbouring beams of the layers (rad), 0 when unknown.
+double EstimateAzimuthStep(const std::vector<std::vector<const Beam*>>& layers);
+
+}  // namespace ringcal::lidar

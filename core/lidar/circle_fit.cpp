@@ -1,0 +1,149 @@
+#include "lidar/circle_fit.h"
+
+#include <ceres/ceres.h>
+
+#include <cmath>
+
+#include "lidar/circle_cost.h"
+
+namespace ringcal::lidar {
+
+bool CircleFitOptions::Check(std::string* why) const {
+  if (radius > 0 && border_sigma > 0 && plane_sigma > 0 && robust_scale > 0 && max_iterations > 0)
+    return true;
+  if (why) *why = "the circle fit needs a positive radius, sigmas, robust scale and iterations";
+  return false;
+}
+
+namespace {
+
+// In-plane basis: u horizontal (along the layers), v across them.
+void PlaneBasis(const Eigen::Vector3d& n, Eigen::Vector3d* u, Eigen::Vector3d* v) {
+  *u = n.cross(Eigen::Vector3d::UnitZ());
+  if (u->norm() < 1e-6) *u = n.cross(Eigen::Vector3d::UnitX());
+  u->normalize();
+  *v = n.cross(*u).normalized();
+}
+
+}  // namespace
+
+Eigen::Vector3d InitialCentre(const std::vector<BorderPoint>& border, const std::vector<Gap>& gaps,
+                              const PlaneFit& plane, double radius) {
+  Eigen::Vector3d u, v;
+  PlaneBasis(plane.normal, &u, &v);
+  const Eigen::Vector3d origin = -plane.offset * plane.normal;  // the plane's point nearest 0
+  // Border points come in pairs, one pair a gap.
+  struct Chord {
+    double mid_u, v, half;
+  };
+  std::vector<Chord> chords;
+  for (size_t i = 0; i + 1 < border.size() && i / 2 < gaps.size(); i += 2) {
+    const Eigen::Vector3d a = border[i].point - origin, b = border[i + 1].point - origin;
+    chords.push_back({0.5 * (a.dot(u) + b.dot(u)), 0.5 * (a.dot(v) + b.dot(v)),
+                      0.5 * std::abs(a.dot(u) - b.dot(u))});
+  }
+  if (chords.empty()) return origin;
+  double cu = 0, mean_v = 0;
+  for (const Chord& c : chords) cu += c.mid_u, mean_v += c.v;
+  cu /= static_cast<double>(chords.size());
+  mean_v /= static_cast<double>(chords.size());
+  // Across: (v_i - cv)^2 + half_i^2 = r^2 for every chord; search cv on a fine grid.
+  double best_cv = mean_v, best_cost = INFINITY;
+  for (double cv = mean_v - radius; cv <= mean_v + radius; cv += radius / 400) {
+    double cost = 0;
+    for (const Chord& c : chords) {
+      const double e = (c.v - cv) * (c.v - cv) + c.half * c.half - radius * radius;
+      cost += e * e;
+    }
+    if (cost < best_cost) best_cost = cost, best_cv = cv;
+  }
+  return origin + cu * u + best_cv * v;
+}
+
+CircleFitResult FitKnownRadiusCircle(const std::vector<BorderPoint>& border,
+                                     const std::vector<Eigen::Vector3d>& board,
+                                     const Eigen::Vector3d& initial_centre,
+                                     const Eigen::Vector3d& initial_normal,
+                                     const CircleFitOptions& o) {
+  CircleFitResult result;
+  double centre[3] = {initial_centre.x(), initial_centre.y(), initial_centre.z()};
+  const Eigen::Vector3d n0 = initial_normal.normalized();
+  double angles[2] = {std::asin(std::clamp(n0.z(), -1.0, 1.0)), std::atan2(n0.y(), n0.x())};
+
+  ceres::Problem problem;
+  std::vector<ceres::ResidualBlockId> border_blocks;
+  for (const BorderPoint& p : border)
+    border_blocks.push_back(
+        problem.AddResidualBlock(CircleBorderCost::Create(p.point, o.radius, o.border_sigma),
+                                 new ceres::CauchyLoss(o.robust_scale), centre, angles));
+  for (const Eigen::Vector3d& p : board)
+    problem.AddResidualBlock(BoardPlaneCost::Create(p, o.plane_sigma),
+                             new ceres::CauchyLoss(o.robust_scale), centre, angles);
+
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.max_num_iterations = o.max_iterations;
+  options.function_tolerance = 1e-10;
+  options.parameter_tolerance = 1e-10;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+  result.iterations = static_cast<int>(summary.iterations.size());
+  result.converged = summary.IsSolutionUsable() && summary.termination_type == ceres::CONVERGENCE;
+  if (!result.converged) result.message = summary.message;
+
+  double n[3];
+  CircleAxis(angles, n);
+  result.centre = Eigen::Vector3d(centre[0], centre[1], centre[2]);
+  result.normal = Eigen::Vector3d(n[0], n[1], n[2]);
+  if (result.normal.dot(result.centre) > 0) result.normal = -result.normal;
+
+  // Residuals and the Cauchy weights the solution gave each border point.
+  double sum2 = 0;
+  for (const BorderPoint& p : border) {
+    double r[2];
+    BorderResidual(p.point, centre, angles, o.radius, 1.0, r);
+    const double d = std::hypot(r[0], r[1]);
+    const double s = d / (o.border_sigma * o.robust_scale);
+    result.residuals.push_back(d);
+    result.weights.push_back(1.0 / (1.0 + s * s));
+    sum2 += d * d;
+  }
+  result.border_rms = border.empty() ? 0 : std::sqrt(sum2 / static_cast<double>(border.size()));
+
+  // Covariance of (centre, angles), scaled by how well the sigmas matched the residuals.
+  ceres::Covariance::Options cov_options;
+  ceres::Covariance covariance(cov_options);
+  std::vector<std::pair<const double*, const double*>> blocks = {{centre, centre},
+                                                                 {angles, angles}};
+  if (covariance.Compute(blocks, &problem)) {
+    Eigen::Matrix<double, 3, 3, Eigen::RowMajor> cc;
+    Eigen::Matrix<double, 2, 2, Eigen::RowMajor> ca;
+    covariance.GetCovarianceBlock(centre, centre, cc.data());
+    covariance.GetCovarianceBlock(angles, angles, ca.data());
+    const int dof = std::max(1, summary.num_residuals - 5);
+    const double scale = std::max(1.0, 2.0 * summary.final_cost / dof);
+    Eigen::Matrix<double, 3, 2> J;  // d N / d (alpha, beta)
+    J << -std::sin(angles[0]) * std::cos(angles[1]), -std::cos(angles[0]) * std::sin(angles[1]),
+        -std::sin(angles[0]) * std::sin(angles[1]), std::cos(angles[0]) * std::cos(angles[1]),
+        std::cos(angles[0]), 0.0;
+    result.centre_covariance = scale * cc;
+    result.normal_covariance = scale * J * ca * J.transpose();
+  }
+
+  // The radius fitted as well, from the known-radius solution: a check of the target's size.
+  double radius = o.radius;
+  double c2[3] = {centre[0], centre[1], centre[2]}, a2[2] = {angles[0], angles[1]};
+  ceres::Problem free;
+  for (const BorderPoint& p : border)
+    free.AddResidualBlock(FreeRadiusBorderCost::Create(p.point, o.border_sigma),
+                          new ceres::CauchyLoss(o.robust_scale), c2, a2, &radius);
+  for (const Eigen::Vector3d& p : board)
+    free.AddResidualBlock(BoardPlaneCost::Create(p, o.plane_sigma),
+                          new ceres::CauchyLoss(o.robust_scale), c2, a2);
+  ceres::Solver::Summary free_summary;
+  ceres::Solve(options, &free, &free_summary);
+  result.free_radius = radius;
+  return result;
+}
+
+}  // namespace ringcal::lidar

@@ -1,0 +1,47 @@
+// The known-radius 3D circle fit of the hole (paper III-A, eqs. 7-8): Levenberg-Marquardt in
+// Ceres over the centre and the axis angles, a robust loss against stray border points, and the
+// board's points holding the circle's plane.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "lidar/hole_border.h"
+
+namespace ringcal::lidar {
+
+struct CircleFitOptions {
+  double radius = 0.23;        // m, the hole's radius (known)
+  double border_sigma = 0.01;  // m, expected scatter of the border points
+  double plane_sigma = 0.02;   // m, expected scatter of the board points off their plane
+  double robust_scale = 2.5;   // Cauchy loss scale, in sigmas
+  int max_iterations = 100;
+  bool Check(std::string* why) const;
+};
+
+struct CircleFitResult {
+  bool converged = false;
+  std::string message;  // Ceres' report when not converged
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();             // toward the lidar
+  Eigen::Matrix3d centre_covariance = Eigen::Matrix3d::Zero();  // m^2
+  Eigen::Matrix3d normal_covariance = Eigen::Matrix3d::Zero();  // of the unit normal
+  double border_rms = 0;   // m, RMS distance of the border points to the circle
+  double free_radius = 0;  // m, the radius when it is fitted too (a check of the target size)
+  std::vector<double> residuals, weights;  // per border point
+  int iterations = 0;
+};
+
+// A starting centre on the plane: across each layer the chord's middle gives the centre's
+// position along the layer; the chords' lengths at their heights give the position across.
+Eigen::Vector3d InitialCentre(const std::vector<BorderPoint>& border, const std::vector<Gap>& gaps,
+                              const PlaneFit& plane, double radius);
+
+CircleFitResult FitKnownRadiusCircle(const std::vector<BorderPoint>& border,
+                                     const std::vector<Eigen::Vector3d>& board,
+                                     const Eigen::Vector3d& initial_centre,
+                                     const Eigen::Vector3d& initial_normal,
+                                     const CircleFitOptions& options);
+
+}  // namespace ringcal::lidar

@@ -1,0 +1,51 @@
+// The lidar side of a pose (paper III-A): from the pose's scans to the hole's 3D circle, with a
+// verdict that says, in words, whether the pose can be used and why not.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "io/dataset.h"
+#include "io/scan_io.h"
+#include "lidar/board_finder.h"
+#include "lidar/circle_fit.h"
+#include "lidar/hole_border.h"
+
+namespace ringcal::lidar {
+
+struct LidarDetectionOptions {
+  LayerOptions layers;
+  GapOptions gaps;
+  BoardFinderOptions board;
+  std::optional<RegionOfInterest> roi;  // only points inside are used
+  bool correct_edge_bias = true;        // see BorderPoints()
+  int min_layers_on_hole = 3;           // fewer layers crossing the hole: the pose is not used
+  double max_radius_misfit = 0.02;      // m, |fitted free radius - known radius|
+  double max_border_rms = 0.03;         // m
+  double robust_scale = 2.5;            // Cauchy loss scale of the circle fit, in sigmas
+  bool Check(std::string* why) const;
+};
+
+struct LidarDetection {
+  bool usable = false;
+  std::string verdict;                               // "ok", or why the pose cannot be used
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // lidar frame, m
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit, toward the lidar
+  Eigen::Matrix3d centre_covariance = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d normal_covariance = Eigen::Matrix3d::Zero();
+  std::vector<BorderPoint> border;            // with residuals and robust weights
+  std::vector<Eigen::Vector3d> board_points;  // the target board's points
+  PlaneFit board_plane;
+  int layers_on_hole = 0;
+  int layers = 0;  // layers in the scans
+  double border_rms = 0, free_radius = 0;
+  std::vector<std::string> notes;  // what else was seen (rejected candidates, layer clustering)
+};
+
+// Merges the pose's scans (their azimuths differ, so the border is sampled finely), finds the
+// board with the hole and fits the circle of the target's inner radius.
+LidarDetection DetectLidarTarget(const std::vector<Scan>& scans, const TargetSpec& target,
+                                 const LidarDetectionOptions& options = {});
+
+}  // namespace ringcal::lidar
