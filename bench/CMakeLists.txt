@@ -2,3 +2,7 @@
 add_executable(ringcal_bench_lidar lidar_accuracy.cpp)
 target_link_libraries(ringcal_bench_lidar PRIVATE ringcal_core)
 ringcal_warnings(ringcal_bench_lidar)
+
+add_executable(ringcal_bench_camera camera_accuracy.cpp)
+target_link_libraries(ringcal_bench_camera PRIVATE ringcal_core)
+ringcal_warnings(ringcal_bench_camera)

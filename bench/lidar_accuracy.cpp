@@ -1,6 +1,8 @@
 // Lidar-side accuracy on simulated poses: centre and normal errors of the hole's circle against
 // the simulator's truth, with and without the edge-bias correction, and the time per pose.
 //   ringcal_bench_lidar [SEEDS=20] [POSES=8] [SCANS=10]
+// Environment: RINGCAL_BENCH_LIDAR_NOISE=M (range noise), RINGCAL_BENCH_SECOND_BOARD=1 (a plain
+// board beside the target in every pose), RINGCAL_BENCH_VERBOSE=1 (one line a pose).
 #include <algorithm>
 #include <chrono>
 #include <cmath>

@@ -12,8 +12,13 @@ include(RingcalPcl)
 configure_file(common/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/common/version.h @ONLY)
 
 add_library(ringcal_core STATIC
+  camera/camera_detector.cpp
+  camera/circle_pose.cpp
+  camera/ellipse.cpp
+  camera/ellipse_fit.cpp
   camera/intrinsics.cpp
   camera/projection.cpp
+  camera/ring_segmentation.cpp
   common/files.cpp
   geometry/rigid3.cpp
   geometry/rotation.cpp

@@ -1,0 +1,136 @@
+#include "camera/camera_detector.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "camera/ellipse_fit.h"
+#include "camera/projection.h"
+
+namespace ringcal {
+
+namespace {
+
+// Edge points in ideal (undistorted) pixels, and in normalised coordinates.
+void Undistort(const Intrinsics& k, const std::vector<Eigen::Vector2d>& px,
+               std::vector<Eigen::Vector2d>* ideal, std::vector<Eigen::Vector2d>* normalised) {
+  *normalised = UndistortPixels(k, px);
+  ideal->clear();
+  for (const Eigen::Vector2d& n : *normalised)
+    ideal->emplace_back(k.fx * n.x() + k.cx, k.fy * n.y() + k.cy);
+}
+
+// Keeps the points within `limit` pixels of the ellipse.
+std::vector<size_t> Inliers(const Ellipse& e, const std::vector<Eigen::Vector2d>& pts,
+                            double limit) {
+  std::vector<size_t> keep;
+  for (size_t i = 0; i < pts.size(); ++i)
+    if (e.Distance(pts[i]) < limit) keep.push_back(i);
+  return keep;
+}
+
+template <typename T>
+std::vector<T> Pick(const std::vector<T>& v, const std::vector<size_t>& idx) {
+  std::vector<T> out;
+  for (size_t i : idx) out.push_back(v[i]);
+  return out;
+}
+
+std::string Percent(double f) {
+  std::ostringstream s;
+  s << static_cast<int>(std::round(100 * f)) << " %";
+  return s.str();
+}
+
+}  // namespace
+
+CameraDetection DetectCameraTarget(const cv::Mat& gray, const Intrinsics& k,
+                                   const TargetSpec& target, const CameraDetectionOptions& o) {
+  CameraDetection d;
+  std::string why;
+  if (!k.Check(&why)) {
+    d.verdict = "camera intrinsics: " + why;
+    return d;
+  }
+  if (gray.empty() || gray.type() != CV_8UC1) {
+    d.verdict = "the image is empty or not 8-bit grey";
+    return d;
+  }
+  const RingSearch search =
+      FindRings(gray, target.inner_radius / target.outer_radius, o.segmentation);
+  d.rings_found = static_cast<int>(search.rings.size());
+  if (search.rings.empty()) {
+    d.verdict = search.why_none;
+    return d;
+  }
+  const RingEdges& ring = search.rings.front();
+  d.outer_edges = ring.outer;
+  d.inner_edges = ring.inner;
+  if (search.rings.size() > 1) {
+    d.verdict = std::to_string(search.rings.size()) +
+                " rings in view: give a region of interest around the target";
+    return d;
+  }
+
+  std::vector<Eigen::Vector2d> outer_ideal, inner_ideal, outer_norm, inner_norm;
+  Undistort(k, ring.outer, &outer_ideal, &outer_norm);
+  Undistort(k, ring.inner, &inner_ideal, &inner_norm);
+  EllipseFitOptions fit;
+  fit.huber_px = 1.0;
+  auto outer = FitEllipseGeometric(outer_ideal, std::nullopt, fit);
+  auto inner = FitEllipseGeometric(inner_ideal, std::nullopt, fit);
+  if (!outer || !inner) {
+    d.verdict = "the ring's edges do not fit an ellipse";
+    return d;
+  }
+  // Edge points off the ellipse (an occluder, a reflection) are dropped, then the fit redone.
+  const auto keep_outer = Inliers(*outer, outer_ideal, 1.5),
+             keep_inner = Inliers(*inner, inner_ideal, 1.5);
+  const double coverage = std::min(static_cast<double>(keep_outer.size()) / ring.outer_samples,
+                                   static_cast<double>(keep_inner.size()) / ring.inner_samples);
+  if (coverage < o.min_edge_coverage) {
+    d.verdict = "the ring is partly hidden or unclear: only " + Percent(coverage) +
+                " of its edge was found (" + Percent(o.min_edge_coverage) + " needed)";
+    d.outer = *outer;
+    d.inner = *inner;
+    return d;
+  }
+  outer_ideal = Pick(outer_ideal, keep_outer);
+  outer_norm = Pick(outer_norm, keep_outer);
+  inner_ideal = Pick(inner_ideal, keep_inner);
+  inner_norm = Pick(inner_norm, keep_inner);
+  outer = FitEllipseGeometric(outer_ideal, outer, fit);
+  inner = FitEllipseGeometric(inner_ideal, inner, fit);
+  if (!outer || !inner) {
+    d.verdict = "the ring's edges do not fit an ellipse";
+    return d;
+  }
+  d.outer = *outer;
+  d.inner = *inner;
+  if (outer->rms > o.max_edge_rms_px || inner->rms > o.max_edge_rms_px) {
+    std::ostringstream s;
+    s.precision(2);
+    s << "the ring's edges scatter by " << std::max(outer->rms, inner->rms)
+      << " px about their ellipses (blur, or not a ring)";
+    d.verdict = s.str();
+    return d;
+  }
+  const Eigen::Matrix3d K = k.K();
+  const RingPoseResult pose = EstimateRingPose(
+      outer_norm, inner_norm, NormalisedConic(outer->Conic(), K),
+      NormalisedConic(inner->Conic(), K), target.outer_radius, target.inner_radius, k.fx, k.fy);
+  if (!pose.ok) {
+    d.verdict = pose.why;
+    return d;
+  }
+  d.closed_form = pose.closed_form;
+  d.centre = pose.refined.centre;
+  d.normal = pose.refined.normal;
+  d.centre_covariance = pose.centre_covariance;
+  d.normal_covariance = pose.normal_covariance;
+  d.rms_px = pose.rms_px;
+  d.usable = true;
+  d.verdict = "ok";
+  return d;
+}
+
+}  // namespace ringcal

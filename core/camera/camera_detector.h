@@ -1,0 +1,41 @@
+// The camera side of a pose (paper III-B) with given intrinsics: the ring in the image, its two
+// ellipses and the circle's pose in the camera frame, with a verdict in words.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "camera/circle_pose.h"
+#include "camera/ellipse.h"
+#include "camera/intrinsics.h"
+#include "camera/ring_segmentation.h"
+#include "io/dataset.h"
+
+namespace ringcal {
+
+struct CameraDetectionOptions {
+  RingSegmentationOptions segmentation;
+  double min_edge_coverage = 0.7;  // fraction of each boundary's normals with an edge on the fit
+  double max_edge_rms_px = 1.0;    // edge points about the fitted ellipse
+};
+
+struct CameraDetection {
+  bool usable = false;
+  std::string verdict;   // "ok", or why the pose cannot be used
+  Ellipse outer, inner;  // fitted ellipses in (undistorted, ideal) pixels
+  std::vector<Eigen::Vector2d> outer_edges, inner_edges;  // sub-pixel edge points, image pixels
+  CirclePose closed_form;  // eqs. 10-11 from the outer ellipse, disambiguated by the inner one
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // camera frame, m (the rings' common centre)
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // toward the camera
+  Eigen::Matrix3d centre_covariance = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d normal_covariance = Eigen::Matrix3d::Zero();
+  double rms_px = 0;
+  int rings_found = 0;
+};
+
+CameraDetection DetectCameraTarget(const cv::Mat& gray, const Intrinsics& intrinsics,
+                                   const TargetSpec& target,
+                                   const CameraDetectionOptions& options = {});
+
+}  // namespace ringcal

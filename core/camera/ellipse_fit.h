@@ -1,0 +1,27 @@
+// Ellipse fitting: the algebraic direct fit (Fitzgibbon, Pilu and Fisher) as a start, then the
+// geometric least-squares fit of Gander, Golub and Strebel: minimise the sum of squared
+// orthogonal distances over the ellipse's five parameters and one parameter per point.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "camera/ellipse.h"
+
+namespace ringcal {
+
+// Direct least-squares fit (always an ellipse); nullopt for fewer than 5 points or degenerate ones.
+std::optional<Ellipse> FitEllipseAlgebraic(const std::vector<Eigen::Vector2d>& points);
+
+struct EllipseFitOptions {
+  int max_iterations = 50;
+  double huber_px = 0;  // > 0: Huber loss of this scale (pixels) against stray points
+};
+
+// Geometric fit started from `start` (the algebraic fit when absent).
+std::optional<Ellipse> FitEllipseGeometric(const std::vector<Eigen::Vector2d>& points,
+                                           const std::optional<Ellipse>& start = std::nullopt,
+                                           const EllipseFitOptions& options = {});
+
+}  // namespace ringcal

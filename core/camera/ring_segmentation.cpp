@@ -1,0 +1,147 @@
+#include "camera/ring_segmentation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "camera/ellipse_fit.h"
+
+namespace ringcal {
+
+namespace {
+
+std::vector<Eigen::Vector2d> ToPoints(const std::vector<cv::Point>& contour,
+                                      const cv::Point& offset) {
+  std::vector<Eigen::Vector2d> out;
+  out.reserve(contour.size());
+  for (const cv::Point& p : contour) out.emplace_back(p.x + offset.x, p.y + offset.y);
+  return out;
+}
+
+double Bilinear(const cv::Mat& img, double x, double y) {
+  x = std::clamp(x, 0.0, img.cols - 1.001);
+  y = std::clamp(y, 0.0, img.rows - 1.001);
+  const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+  const double fx = x - x0, fy = y - y0;
+  const float* r0 = img.ptr<float>(y0);
+  const float* r1 = img.ptr<float>(y0 + 1);
+  return (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x0 + 1]) +
+         fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
+}
+
+// Sub-pixel edge points along the normals of `guess`. `rising`: intensity grows outward (dark
+// ring inside, white board outside); otherwise it falls outward (hole inside, ring outside).
+std::vector<Eigen::Vector2d> EdgePoints(const cv::Mat& smooth, const Ellipse& guess, bool rising,
+                                        const RingSegmentationOptions& o) {
+  std::vector<Eigen::Vector2d> out;
+  const double step = 0.25;
+  const int n = static_cast<int>(std::round(2 * o.edge_search_px / step));
+  std::vector<double> grad(static_cast<size_t>(n + 1));
+  for (int k = 0; k < o.edge_samples; ++k) {
+    const double phi = 2 * M_PI * k / o.edge_samples;
+    const Eigen::Vector2d q = guess.PointAt(phi);
+    const Eigen::Vector2d t = guess.PointAt(phi + 1e-4) - guess.PointAt(phi - 1e-4);
+    Eigen::Vector2d normal(t.y(), -t.x());
+    normal.normalize();
+    if (normal.dot(q - guess.centre) < 0) normal = -normal;  // outward
+    double best = 0;
+    int best_i = -1;
+    for (int i = 0; i <= n; ++i) {
+      const double s = -o.edge_search_px + i * step;
+      const Eigen::Vector2d a = q + (s - 0.5) * normal, b = q + (s + 0.5) * normal;
+      const double g = Bilinear(smooth, b.x(), b.y()) - Bilinear(smooth, a.x(), a.y());
+      grad[static_cast<size_t>(i)] = rising ? g : -g;
+      if (grad[static_cast<size_t>(i)] > best) best = grad[static_cast<size_t>(i)], best_i = i;
+    }
+    if (best_i <= 0 || best_i >= n || best < 8.0) continue;  // no edge, or at the search's end
+    // Parabola through the peak and its neighbours.
+    const double gm = grad[static_cast<size_t>(best_i - 1)], g0 = grad[static_cast<size_t>(best_i)],
+                 gp = grad[static_cast<size_t>(best_i + 1)];
+    const double den = gm - 2 * g0 + gp;
+    const double delta = std::abs(den) > 1e-12 ? 0.5 * (gm - gp) / den : 0.0;
+    out.push_back(q + (-o.edge_search_px + (best_i + delta) * step) * normal);
+  }
+  return out;
+}
+
+}  // namespace
+
+RingSearch FindRings(const cv::Mat& gray_in, double radius_ratio,
+                     const RingSegmentationOptions& o) {
+  RingSearch search;
+  cv::Mat gray = gray_in;
+  cv::Point offset(0, 0);
+  if (o.roi) {
+    const cv::Rect r = *o.roi & cv::Rect(0, 0, gray_in.cols, gray_in.rows);
+    if (r.area() == 0) {
+      search.why_none = "the region of interest lies outside the image";
+      return search;
+    }
+    gray = gray_in(r);
+    offset = r.tl();
+  }
+  struct Candidate {
+    Ellipse outer, inner;
+    double score;
+  };
+  std::vector<Candidate> found;
+  for (int level : {40, 55, 70, 85, 100, 120, 140, 165}) {
+    cv::Mat mask = gray < level;
+    std::vector<std::vector<cv::Point>> contours;
+    std::vector<cv::Vec4i> hierarchy;
+    cv::findContours(mask, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+    for (size_t i = 0; i < contours.size(); ++i) {
+      if (hierarchy[i][3] >= 0 || hierarchy[i][2] < 0) continue;  // outer contours with a hole
+      if (contours[i].size() < 20) continue;
+      auto outer = FitEllipseAlgebraic(ToPoints(contours[i], offset));
+      if (!outer || outer->b < o.min_outer_axis_px || outer->rms > 1.5) continue;
+      // The largest hole of the region is the ring's inside.
+      int best_child = -1;
+      double best_area = 0;
+      for (int c = hierarchy[i][2]; c >= 0; c = hierarchy[static_cast<size_t>(c)][0]) {
+        const double area = std::abs(cv::contourArea(contours[static_cast<size_t>(c)]));
+        if (area > best_area) best_area = area, best_child = c;
+      }
+      if (best_child < 0 || contours[static_cast<size_t>(best_child)].size() < 12) continue;
+      auto inner = FitEllipseAlgebraic(ToPoints(contours[static_cast<size_t>(best_child)], offset));
+      if (!inner || inner->rms > 1.5) continue;
+      const double ra = inner->a / outer->a, rb = inner->b / outer->b;
+      if (std::abs(ra - radius_ratio) > o.ratio_tolerance ||
+          std::abs(rb - radius_ratio) > o.ratio_tolerance)
+        continue;
+      if ((inner->centre - outer->centre).norm() > o.max_centre_offset * outer->b) continue;
+      const double score = std::abs(ra - radius_ratio) + std::abs(rb - radius_ratio) +
+                           0.05 * (outer->rms + inner->rms);
+      bool merged = false;
+      for (Candidate& c : found) {
+        if ((c.outer.centre - outer->centre).norm() < 0.5 * outer->b) {
+          if (score < c.score) c = {*outer, *inner, score};
+          merged = true;
+        }
+      }
+      if (!merged) found.push_back({*outer, *inner, score});
+    }
+  }
+  if (found.empty()) {
+    search.why_none = "no ring found: no dark region with a concentric hole in the ratio " +
+                      std::to_string(radius_ratio).substr(0, 4) + " of the ring's radii";
+    return search;
+  }
+  std::sort(found.begin(), found.end(),
+            [](const Candidate& a, const Candidate& b) { return a.score < b.score; });
+  cv::Mat smooth;
+  gray_in.convertTo(smooth, CV_32F);
+  cv::GaussianBlur(smooth, smooth, cv::Size(0, 0), 0.8);
+  for (const Candidate& c : found) {
+    RingEdges edges;
+    edges.outer_guess = c.outer;
+    edges.inner_guess = c.inner;
+    edges.outer = EdgePoints(smooth, c.outer, true, o);
+    edges.inner = EdgePoints(smooth, c.inner, false, o);
+    edges.outer_samples = edges.inner_samples = o.edge_samples;
+    search.rings.push_back(std::move(edges));
+  }
+  return search;
+}
+
+}  // namespace ringcal

@@ -1,0 +1,40 @@
+// Finding the black ring in an image: dark regions (at several grey levels, since what shows
+// through the hole can be anything but the printed black) whose outer and inner boundaries are
+// nested, concentric ellipses in the ratio of the ring's radii. Then sub-pixel edge points along
+// both boundaries: gradient maxima along the normals of the first ellipses.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "camera/ellipse.h"
+
+namespace ringcal {
+
+struct RingSegmentationOptions {
+  double min_outer_axis_px = 8;    // smallest ring taken (semi-axis), pixels
+  double ratio_tolerance = 0.12;   // |inner/outer axis ratio - radius ratio|
+  double max_centre_offset = 0.2;  // concentricity, as a fraction of the outer semi-minor axis
+  std::optional<cv::Rect> roi;     // only this part of the image
+  int edge_samples = 240;          // normals per boundary for the sub-pixel edges
+  double edge_search_px = 4;       // how far along a normal the edge is looked for
+};
+
+struct RingEdges {
+  Ellipse outer_guess, inner_guess;           // from the region's contours
+  std::vector<Eigen::Vector2d> outer, inner;  // sub-pixel edge points, pixels
+  int outer_samples = 0, inner_samples = 0;   // normals tried (for coverage)
+};
+
+struct RingSearch {
+  std::vector<RingEdges> rings;  // every ring found, best first
+  std::string why_none;          // when none
+};
+
+// radius_ratio: inner_radius / outer_radius of the target.
+RingSearch FindRings(const cv::Mat& gray, double radius_ratio,
+                     const RingSegmentationOptions& options);
+
+}  // namespace ringcal
