@@ -2,7 +2,8 @@
 // the simulator's truth, with and without the edge-bias correction, and the time per pose.
 //   ringcal_bench_lidar [SEEDS=20] [POSES=8] [SCANS=10]
 // Environment: RINGCAL_BENCH_LIDAR_NOISE=M (range noise), RINGCAL_BENCH_SECOND_BOARD=1 (a plain
-// board beside the target in every pose), RINGCAL_BENCH_VERBOSE=1 (one line a pose).
+// board beside the target in every pose), RINGCAL_BENCH_TILT_DEG=D (layer fan tilted by D deg;
+// -2 puts the ground in view), RINGCAL_BENCH_VERBOSE=1 (one line a pose).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -41,6 +42,11 @@ int main(int argc, char** argv) {
       o.poses = poses;
       if (const char* noise = std::getenv("RINGCAL_BENCH_LIDAR_NOISE"))
         o.lidar.range_noise = std::atof(noise);
+      // A plain board beside the target in every pose: is the right board found?
+      if (std::getenv("RINGCAL_BENCH_SECOND_BOARD")) o.faults.second_board = poses;
+      // A lidar tilted down sees the ground (0.5 m below it) in front of the wall.
+      if (const char* tilt = std::getenv("RINGCAL_BENCH_TILT_DEG"))
+        o.lidar.elevation_offset_deg = std::atof(tilt);
       std::mt19937_64 rng(o.seed);
       auto sampled = sim::SamplePoses(o, rng);
       if (!sampled) {

@@ -1,5 +1,6 @@
 #include "lidar/hole_border.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ringcal::lidar {
@@ -24,8 +25,15 @@ std::vector<Gap> FindGaps(const std::vector<Beam>& beams, int scans, const GapOp
         const int through = std::max(static_cast<int>(j - i - 1), missing);
         if (through < 1) continue;
         if (std::abs(right->range - left->range) > o.side_agreement) continue;
+        // Through beams are behind both sides; a nearer surface among them (another board
+        // between two boards) means this is no hole.
+        double nearest_through = INFINITY;
+        for (size_t k = i + 1; k < j; ++k)
+          nearest_through = std::min(nearest_through, layer[k]->range);
+        if (nearest_through < std::max(left->range, right->range) + o.depth_jump) continue;
         Gap g{scan, static_cast<int>(l), left, right, through, step};
-        if (g.Chord() <= o.max_chord) gaps.push_back(g);
+        if (g.Chord() > o.max_chord) continue;
+        gaps.push_back(g);
         i = j - 1;
       }
     }

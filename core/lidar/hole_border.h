@@ -23,7 +23,7 @@ struct Gap {
 struct GapOptions {
   double depth_jump = 0.5;      // m: a beam this much farther than both sides went through
   double side_agreement = 0.6;  // m: the two sides' ranges differ by at most this much
-  double max_chord = 0.6;       // m: the widest gap taken for a hole (hole diameter + margin)
+  double max_chord = 0.8;       // m: the widest gap taken for a hole (hole diameter + margin)
 };
 
 // Every gap of every layer of every scan.

@@ -128,7 +128,9 @@ LidarDetection DetectLidarTarget(const std::vector<Scan>& scans, const TargetSpe
   }
 
   GapOptions gap_options = o.gaps;
-  gap_options.max_chord = std::min(gap_options.max_chord, 2.0 * target.inner_radius * 1.3);
+  // The widest chord is the hole's diameter plus a beam step on each side, stretched by the
+  // board's yaw (1 / cos 35 deg): 1.5 diameters leaves room.
+  gap_options.max_chord = std::min(gap_options.max_chord, 3.0 * target.inner_radius);
   const std::vector<Gap> gaps = FindGaps(beams, static_cast<int>(scans.size()), gap_options);
   if (gaps.empty()) {
     d.verdict =

@@ -85,6 +85,18 @@ TEST(LidarDetection, FindsTheTargetBesideAWallTheGroundAndAHoleLessBoard) {
   o.poses = 6;
   o.faults.second_board = 6;  // every pose has a plain board beside the target
   o.scans_per_pose = 5;
+  // Layers tilted 2 deg down: the lowest meets the ground (0.5 m below) at some 9 m, before the
+  // wall at 15 m.
+  o.lidar.elevation_offset_deg = -2.0;
+  {
+    std::mt19937_64 rng(1);
+    auto poses = sim::SamplePoses(o, rng);
+    ASSERT_TRUE(poses.ok()) << poses.message();
+    int ground = 0;
+    for (const ScanPoint& p : sim::SimulateScan((*poses)[0].scene, o.lidar, rng).points)
+      ground += std::abs(p.z + 0.5f) < 0.1f;
+    ASSERT_GT(ground, 50) << "the ground is not in the lidar's view";
+  }
   const Errors e = Measure(o, 2, {});
   EXPECT_EQ(e.failed, 0);
   ASSERT_EQ(e.centre_mm.size(), 12u);
