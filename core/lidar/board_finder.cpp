@@ -9,6 +9,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 namespace ringcal::lidar {
@@ -47,13 +48,13 @@ std::vector<HoleCluster> ClusterGaps(const std::vector<Gap>& gaps, double tolera
   return clusters;
 }
 
-std::string Where(const Eigen::Vector3d& p) {
+}  // namespace
+
+std::string FormatPoint(const Eigen::Vector3d& p) {
   char buf[96];
-  std::snprintf(buf, sizeof(buf), "at (%.2f, %.2f, %.2f) m", p.x(), p.y(), p.z());
+  std::snprintf(buf, sizeof(buf), "(%.2f, %.2f, %.2f) m", p.x(), p.y(), p.z());
   return buf;
 }
-
-}  // namespace
 
 PlaneFit FitPlane(const std::vector<Eigen::Vector3d>& points) {
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
@@ -77,7 +78,7 @@ BoardSearch FindBoard(const std::vector<Beam>& beams, const std::vector<Gap>& ga
   int examined = 0;
   for (const HoleCluster& hole : holes) {
     if (examined++ >= o.max_candidates) break;
-    const std::string where = Where(hole.centre);
+    const std::string where = "at " + FormatPoint(hole.centre);
     // Points around the hole candidate.
     pcl::PointCloud<pcl::PointXYZ>::Ptr region(new pcl::PointCloud<pcl::PointXYZ>);
     std::vector<const Beam*> region_beams;

@@ -48,6 +48,9 @@ BoardSearch FindBoard(const std::vector<Beam>& beams, const std::vector<Gap>& ga
                       double outer_radius, double board_half_diagonal,
                       const BoardFinderOptions& options);
 
+// "(x, y, z) m" with centimetre precision, for messages.
+std::string FormatPoint(const Eigen::Vector3d& p);
+
 // Least-squares plane through points, normal oriented toward the lidar origin.
 PlaneFit FitPlane(const std::vector<Eigen::Vector3d>& points);
 

@@ -98,12 +98,6 @@ LidarDetection FitCandidate(const BoardCandidate& board, const TargetSpec& targe
   return d;
 }
 
-std::string Where(const Eigen::Vector3d& p) {
-  char buf[96];
-  std::snprintf(buf, sizeof(buf), "(%.2f, %.2f, %.2f) m", p.x(), p.y(), p.z());
-  return buf;
-}
-
 }  // namespace
 
 LidarDetection DetectLidarTarget(const std::vector<Scan>& scans, const TargetSpec& target,
@@ -161,10 +155,11 @@ LidarDetection DetectLidarTarget(const std::vector<Scan>& scans, const TargetSpe
     if (!best || (c.usable && !best->usable) ||
         (c.usable == best->usable && score(c) < score(*best))) {
       if (best)
-        d.notes.push_back("a hole candidate at " + Where(best->centre) + ": " + best->verdict);
+        d.notes.push_back("a hole candidate at " + FormatPoint(best->centre) + ": " +
+                          best->verdict);
       best = std::move(c);
     } else {
-      d.notes.push_back("a hole candidate at " + Where(c.centre) + ": " + c.verdict);
+      d.notes.push_back("a hole candidate at " + FormatPoint(c.centre) + ": " + c.verdict);
     }
   }
   best->notes.insert(best->notes.begin(), d.notes.begin(), d.notes.end());

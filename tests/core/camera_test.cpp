@@ -14,6 +14,7 @@
 #include "geometry/rotation.h"
 #include "sim/camera_sim.h"
 #include "sim/pose_sampler.h"
+#include "test_util.h"
 
 namespace ringcal {
 namespace {
@@ -23,10 +24,7 @@ constexpr double kCentreMedianMm = 6.0;
 constexpr double kCentreP95Mm = 15.0;
 constexpr double kNormalMedianDeg = 0.3;
 
-double Percentile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  return v[static_cast<size_t>(std::floor(q * (v.size() - 1) + 0.5))];
-}
+using test::Percentile;
 
 std::vector<Eigen::Vector3d> Circle(const Rigid3& T_camera_board, double r, int n = 72) {
   std::vector<Eigen::Vector3d> pts;

@@ -8,6 +8,7 @@
 #include "lidar/lidar_detector.h"
 #include "sim/lidar_sim.h"
 #include "sim/pose_sampler.h"
+#include "test_util.h"
 
 namespace ringcal {
 namespace {
@@ -18,10 +19,7 @@ constexpr double kCentreP95Mm = 15.0;
 constexpr double kNormalMedianDeg = 0.5;
 constexpr double kNormalP95Deg = 1.5;
 
-double Percentile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  return v[static_cast<size_t>(std::floor(q * (v.size() - 1) + 0.5))];
-}
+using test::Percentile;
 
 struct Errors {
   std::vector<double> centre_mm, normal_deg;

@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -41,6 +43,12 @@ fs::path DataDir() {
 }
 fs::path BadDir() {
   return DataDir() / "bad";
+}
+
+double Percentile(std::vector<double> values, double q) {
+  if (values.empty()) return NAN;
+  std::sort(values.begin(), values.end());
+  return values[static_cast<size_t>(std::floor(q * (values.size() - 1) + 0.5))];
 }
 
 CalibrationResult SampleResult() {

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "io/result.h"
 
@@ -28,6 +29,9 @@ std::string ReadText(const std::filesystem::path& path);
 // tests/data, and tests/data/bad.
 std::filesystem::path DataDir();
 std::filesystem::path BadDir();
+
+// The q-quantile (0..1) of values, nearest rank.
+double Percentile(std::vector<double> values, double q);
 
 // A result with a non-trivial transform, intrinsics, covariance and poses.
 CalibrationResult SampleResult();
