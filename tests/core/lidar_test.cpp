@@ -159,6 +159,28 @@ TEST(LidarDetection, VerdictsSayWhyAPoseCannotBeUsed) {
   EXPECT_FALSE(nothing.usable);
 }
 
+TEST(LidarDetection, ARegionOfInterestKeepsOrExcludesTheTarget) {
+  sim::SimulationOptions o = sim::SimulationOptions::Default();
+  o.poses = 1;
+  std::mt19937_64 rng(12);
+  auto poses = sim::SamplePoses(o, rng);
+  ASSERT_TRUE(poses.ok());
+  std::vector<Scan> scans;
+  for (int k = 0; k < 5; ++k) scans.push_back(sim::SimulateScan((*poses)[0].scene, o.lidar, rng));
+  const Eigen::Vector3d c = sim::BoardCentre((*poses)[0].scene.boards[0].T_lidar_board);
+  lidar::LidarDetectionOptions around;
+  around.roi = lidar::RegionOfInterest{c - Eigen::Vector3d::Constant(1.0),
+                                       c + Eigen::Vector3d::Constant(1.0)};
+  const auto inside = lidar::DetectLidarTarget(scans, {}, around);
+  ASSERT_TRUE(inside.usable) << inside.verdict;
+  EXPECT_LT((inside.centre - c).norm(), 0.015);
+  lidar::LidarDetectionOptions elsewhere;
+  elsewhere.roi = lidar::RegionOfInterest{Eigen::Vector3d(0, 20, -1), Eigen::Vector3d(5, 25, 1)};
+  const auto outside = lidar::DetectLidarTarget(scans, {}, elsewhere);
+  EXPECT_FALSE(outside.usable);
+  EXPECT_NE(outside.verdict.find("region of interest"), std::string::npos) << outside.verdict;
+}
+
 TEST(LidarDetection, ReportsBorderPointsWithResidualsAndWeights) {
   sim::SimulationOptions o = sim::SimulationOptions::Default();
   o.poses = 1;

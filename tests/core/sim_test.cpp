@@ -13,6 +13,8 @@
 #include "io/intrinsics_io.h"
 #include "io/result.h"
 #include "io/scan_io.h"
+#include "sim/contours.h"
+#include "sim/pose_sampler.h"
 #include "sim/simulator.h"
 #include "test_util.h"
 
@@ -308,6 +310,55 @@ TEST(Simulator, RefusesToOverwriteAFolderAndBadOptions) {
   bad.faults.mismatched_pairs = 3;
   EXPECT_FALSE(sim::SimulateDataset(bad, dir / "other").ok());
   EXPECT_FALSE(fs::exists(dir / "other"));
+}
+
+TEST(Simulator, ContourModeGivesProjectedRingContoursWithTheRequestedNoise) {
+  sim::SimulationOptions o = SmallOptions(6);
+  std::mt19937_64 rng(6);
+  auto poses = sim::SamplePoses(o, rng);
+  ASSERT_TRUE(poses.ok());
+  const sim::Board& board = (*poses)[0].scene.boards[0];
+  const Rigid3 T_camera_board = o.T_camera_lidar * board.T_lidar_board;
+  for (double sigma : {0.0, 2.0}) {
+    const auto pts = sim::RingContour(board, o.T_camera_lidar, o.camera, 0.33, 400, sigma, rng);
+    ASSERT_EQ(pts.size(), 400u);
+    // Distance of each point to the exactly projected circle, through a fine sampling of it.
+    double sum2 = 0;
+    for (const Eigen::Vector2d& q : pts) {
+      double best = INFINITY;
+      for (int k = 0; k < 3600; ++k) {
+        const double a = 2 * M_PI * k / 3600;
+        const Eigen::Vector2d c = ProjectPoint(
+            o.camera, T_camera_board * Eigen::Vector3d(0.33 * std::cos(a), 0.33 * std::sin(a), 0));
+        best = std::min(best, (c - q).norm());
+      }
+      sum2 += best * best;
+    }
+    const double rms = std::sqrt(sum2 / pts.size());
+    // Only the noise across the curve shows: one of the two coordinates' worth.
+    if (sigma == 0)
+      EXPECT_LT(rms, 0.05);
+    else
+      EXPECT_NEAR(rms, sigma, 0.25 * sigma);
+  }
+  const Intrinsics k = sim::PerturbIntrinsics(o.camera, 0.01, 2.0, rng);
+  EXPECT_NE(k.fx, o.camera.fx);
+  EXPECT_NEAR(k.fx / o.camera.fx, 1.0, 0.05);
+  EXPECT_NEAR(k.cx, o.camera.cx, 10.0);
+}
+
+TEST(Simulator, PixelNoiseWritesTheContourFile) {
+  test::TempDir dir;
+  sim::SimulationOptions o = SmallOptions(2);
+  o.scans_per_pose = 1;
+  o.contour_noise_px = 1.5;
+  ASSERT_TRUE(sim::SimulateDataset(o, dir / "ds").ok());
+  const json c = ReadJson(dir / "ds/contours.json");
+  EXPECT_EQ(c["format"], "ringcal-contours/1");
+  EXPECT_EQ(c["sigma_px"].get<double>(), 1.5);
+  ASSERT_EQ(c["poses"].size(), 4u);
+  EXPECT_EQ(c["poses"][0]["outer"].size(), 180u);
+  EXPECT_EQ(c["poses"][0]["inner"].size(), 180u);
 }
 
 TEST(Simulator, PaperPresetHasThePapersRig) {
