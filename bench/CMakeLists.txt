@@ -6,3 +6,7 @@ ringcal_warnings(ringcal_bench_lidar)
 add_executable(ringcal_bench_camera camera_accuracy.cpp)
 target_link_libraries(ringcal_bench_camera PRIVATE ringcal_core)
 ringcal_warnings(ringcal_bench_camera)
+
+add_executable(ringcal_bench_extrinsic extrinsic_accuracy.cpp)
+target_link_libraries(ringcal_bench_extrinsic PRIVATE ringcal_core)
+ringcal_warnings(ringcal_bench_extrinsic)

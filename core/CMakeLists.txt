@@ -20,6 +20,10 @@ add_library(ringcal_core STATIC
   camera/projection.cpp
   camera/ring_segmentation.cpp
   common/files.cpp
+  extrinsic/arun.cpp
+  extrinsic/calibrate.cpp
+  extrinsic/icp_reference.cpp
+  extrinsic/refine.cpp
   geometry/rigid3.cpp
   geometry/rotation.cpp
   io/dataset_manifest.cpp
@@ -40,6 +44,8 @@ add_library(ringcal_core STATIC
   lidar/circle_fit.cpp
   lidar/hole_border.cpp
   lidar/lidar_detector.cpp
+  pipeline/overlay.cpp
+  pipeline/session.cpp
   sim/camera_sim.cpp
   sim/contours.cpp
   sim/lidar_sim.cpp

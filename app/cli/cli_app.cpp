@@ -34,9 +34,11 @@ int Run(int argc, char** argv) {
     app.add_flag("-v,--verbose", verbose, "Log debug messages");
 
     int exit_code = kExitOk;
+    AddCalibrateCommand(app, &exit_code);
     AddCheckCommand(app, &exit_code);
     AddEvaluateCommand(app, &exit_code);
     AddExportCommand(app, &exit_code);
+    AddOverlayCommand(app, &exit_code);
     AddSimulateCommand(app, &exit_code);
     app.parse_complete_callback(
         [&] { spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info); });

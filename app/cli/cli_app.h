@@ -22,9 +22,11 @@ int BadInput(const std::string& message);
 
 // Each subcommand registers its options on `app` and returns the callback's exit code through
 // *exit_code when it runs.
+void AddCalibrateCommand(CLI::App& app, int* exit_code);
 void AddCheckCommand(CLI::App& app, int* exit_code);
 void AddEvaluateCommand(CLI::App& app, int* exit_code);
 void AddExportCommand(CLI::App& app, int* exit_code);
+void AddOverlayCommand(CLI::App& app, int* exit_code);
 void AddSimulateCommand(CLI::App& app, int* exit_code);
 
 }  // namespace ringcal::cli

@@ -31,7 +31,7 @@ double Bilinear(const cv::Mat& img, double x, double y) {
 
 // Sub-pixel edge points along the normals of `guess`. `rising`: intensity grows outward (dark
 // ring inside, white board outside); otherwise it falls outward (hole inside, ring outside).
-std::vector<Eigen::Vector2d> EdgePoints(const cv::Mat& smooth, const Ellipse& guess, bool rising,
+std::vector<Eigen::Vector2d> EdgePoints(const cv::Mat& image, const Ellipse& guess, bool rising,
                                         const RingSegmentationOptions& o) {
   std::vector<Eigen::Vector2d> out;
   const double step = 0.25;
@@ -49,7 +49,7 @@ std::vector<Eigen::Vector2d> EdgePoints(const cv::Mat& smooth, const Ellipse& gu
     for (int i = 0; i <= n; ++i) {
       const double s = -o.edge_search_px + i * step;
       const Eigen::Vector2d a = q + (s - 0.5) * normal, b = q + (s + 0.5) * normal;
-      const double g = Bilinear(smooth, b.x(), b.y()) - Bilinear(smooth, a.x(), a.y());
+      const double g = Bilinear(image, b.x(), b.y()) - Bilinear(image, a.x(), a.y());
       grad[static_cast<size_t>(i)] = rising ? g : -g;
       if (grad[static_cast<size_t>(i)] > best) best = grad[static_cast<size_t>(i)], best_i = i;
     }
@@ -129,15 +129,17 @@ RingSearch FindRings(const cv::Mat& gray_in, double radius_ratio,
   }
   std::sort(found.begin(), found.end(),
             [](const Candidate& a, const Candidate& b) { return a.score < b.score; });
-  cv::Mat smooth;
-  gray_in.convertTo(smooth, CV_32F);
-  cv::GaussianBlur(smooth, smooth, cv::Size(0, 0), 0.8);
+  // No smoothing beyond the optics' own: a blur moves the gradient maximum of a curved edge
+  // toward the centre of curvature (by about sigma^2 / 2R), which shows as a depth bias (0.8 px
+  // of extra blur doubled the median depth error, 0.027 % to 0.048 %).
+  cv::Mat grey;
+  gray_in.convertTo(grey, CV_32F);
   for (const Candidate& c : found) {
     RingEdges edges;
     edges.outer_guess = c.outer;
     edges.inner_guess = c.inner;
-    edges.outer = EdgePoints(smooth, c.outer, true, o);
-    edges.inner = EdgePoints(smooth, c.inner, false, o);
+    edges.outer = EdgePoints(grey, c.outer, true, o);
+    edges.inner = EdgePoints(grey, c.inner, false, o);
     edges.outer_samples = edges.inner_samples = o.edge_samples;
     search.rings.push_back(std::move(edges));
   }

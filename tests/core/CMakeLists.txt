@@ -3,10 +3,12 @@ find_package(nlohmann_json 3 REQUIRED)
 ringcal_test(ringcal_core_tests core
   SOURCES
     bad_input_test.cpp
+    calibration_test.cpp
     camera_test.cpp
     circle_cost_test.cpp
     dataset_test.cpp
     exports_test.cpp
+    extrinsic_test.cpp
     files_test.cpp
     image_io_test.cpp
     intrinsics_io_test.cpp

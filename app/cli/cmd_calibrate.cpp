@@ -1,0 +1,139 @@
+// `ringcal calibrate DATASET`: detections, the extrinsic solve and the result file, with a
+// progress line on a terminal and a readable summary at the end.
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "cli/cli_app.h"
+#include "cli/progress.h"
+#include "geometry/rotation.h"
+#include "io/exports.h"
+#include "pipeline/session.h"
+
+namespace ringcal::cli {
+
+namespace {
+
+struct CalibrateCommandOptions {
+  std::string dataset;
+  std::string output = "result.json";
+  std::string camera_model;
+  std::string intrinsics;
+  std::string reject;
+  std::vector<std::string> exports;
+  std::string method = "refine";
+  bool no_leave_one_out = false;
+};
+
+void PrintSummary(const pipeline::Session& session, const extrinsic::CalibrateSummary& s,
+                  const CalibrationResult& r) {
+  const Rigid3& T = r.T_camera_lidar;
+  const Eigen::Matrix4d m = T.Matrix();
+  std::printf("T_camera_lidar (p_camera = R * p_lidar + t):\n");
+  for (int i = 0; i < 4; ++i)
+    std::printf("  [% .6f % .6f % .6f % .6f]\n", m(i, 0), m(i, 1), m(i, 2), m(i, 3));
+  const Eigen::Vector3d rpy = RollPitchYawFromMatrix(T.RotationMatrix()) * 180 / M_PI;
+  const Eigen::Quaterniond& q = T.rotation();
+  std::printf("translation [m]:        % .4f % .4f % .4f\n", T.translation().x(),
+              T.translation().y(), T.translation().z());
+  std::printf("roll pitch yaw [deg]:   % .4f % .4f % .4f\n", rpy.x(), rpy.y(), rpy.z());
+  std::printf("quaternion xyzw:        % .6f % .6f % .6f % .6f\n", q.x(), q.y(), q.z(), q.w());
+  if (r.covariance) {
+    const auto& c = *r.covariance;
+    std::printf("1-sigma rotation [deg]: %.4f %.4f %.4f   translation [mm]: %.2f %.2f %.2f\n",
+                std::sqrt(c(0, 0)) * 180 / M_PI, std::sqrt(c(1, 1)) * 180 / M_PI,
+                std::sqrt(c(2, 2)) * 180 / M_PI, 1000 * std::sqrt(c(3, 3)),
+                1000 * std::sqrt(c(4, 4)), 1000 * std::sqrt(c(5, 5)));
+  }
+  std::printf("residual RMS: %.2f mm over the used poses\n\n", 1000 * r.residual_rms);
+  std::printf("%-8s %-5s %9s %9s %9s  %s\n", "pose", "used", "rms[mm]", "loo[mm]", "loo[deg]",
+              "verdict");
+  for (const PoseOutcome& p : r.poses) {
+    double loo_t = 0, loo_r = 0;
+    for (const auto& v : s.poses)
+      if (v.id == p.id) loo_t = v.loo_translation, loo_r = v.loo_rotation;
+    std::printf("%-8s %-5s %9.2f %9.2f %9.3f  %s\n", p.id.c_str(), p.used ? "yes" : "no",
+                1000 * p.residual_rms, 1000 * loo_t, loo_r * 180 / M_PI,
+                p.used ? "ok" : p.reason.c_str());
+  }
+  for (const std::string& w : s.warnings) std::printf("warning: %s\n", w.c_str());
+  (void)session;
+}
+
+int RunCalibrate(const CalibrateCommandOptions& c) {
+  pipeline::SessionOptions options;
+  if (!c.camera_model.empty()) {
+    const auto model = CameraModelFromString(c.camera_model);
+    if (!model) return BadInput("--camera-model must be one-focal, two-focal or given");
+    options.camera_model = *model;
+  }
+  const auto method = extrinsic::MethodFromString(c.method);
+  if (!method) return BadInput("--method must be refine, arun or icp");
+  options.solver.method = *method;
+  options.solver.leave_one_out = !c.no_leave_one_out;
+  std::vector<ExportRequest> exports;
+  for (const std::string& spec : c.exports) {
+    auto request = ParseExportRequest(spec);
+    if (!request) return BadInput(request.message());
+    exports.push_back(*request);
+  }
+  const std::string ext = std::filesystem::path(c.output).extension().string();
+  if (ext != ".json" && ext != ".yaml" && ext != ".yml")
+    return BadInput("-o '" + c.output + "': the result file must end in .json, .yaml or .yml");
+
+  std::vector<std::string> warnings;
+  auto session = pipeline::Session::Open(c.dataset, c.intrinsics, options, &warnings);
+  for (const std::string& w : warnings) std::cerr << "ringcal: warning: " << w << "\n";
+  if (!session) return BadInput(session.message());
+  std::stringstream ids(c.reject);
+  std::string id;
+  while (std::getline(ids, id, ','))
+    if (!id.empty() && !session->Reject(id))
+      return BadInput("--reject: no pose '" + id + "' in the dataset");
+
+  ProgressLine progress;
+  auto outcome = session->Solve(
+      nullptr, [&](const std::string& stage, double f) { progress.Update(stage, f); });
+  progress.Done();
+  for (const pipeline::PoseState& p : session->poses())
+    if (!p.Usable())
+      std::cerr << "ringcal: pose '" << p.id << "' not usable: " << p.Verdict() << "\n";
+  if (!outcome.result) {
+    std::cerr << "ringcal: calibration not possible: " << outcome.summary.message << "\n";
+    return kExitCannotCalibrate;
+  }
+  const Status written = WriteResult(*outcome.result, c.output);
+  if (!written.ok()) return BadInput(written.message());
+  for (const ExportRequest& e : exports) {
+    const Status s = WriteExport(e.format, *outcome.result, e.path);
+    if (!s.ok()) return BadInput(s.message());
+  }
+  PrintSummary(*session, outcome.summary, *outcome.result);
+  std::printf("\nresult written to %s\n", c.output.c_str());
+  for (const ExportRequest& e : exports)
+    std::printf("%s export written to %s\n", ToString(e.format).c_str(), e.path.string().c_str());
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddCalibrateCommand(CLI::App& app, int* exit_code) {
+  auto o = std::make_shared<CalibrateCommandOptions>();
+  CLI::App* cmd = app.add_subcommand("calibrate", "Solve T_camera_lidar from a dataset");
+  cmd->add_option("DATASET", o->dataset, "Dataset folder or its dataset.yaml")->required();
+  cmd->add_option("-o,--output", o->output, "Result file (.json or .yaml)")->capture_default_str();
+  cmd->add_option("--camera-model", o->camera_model,
+                  "given (default with intrinsics), one-focal or two-focal");
+  cmd->add_option("--intrinsics", o->intrinsics, "Camera intrinsics file (OpenCV or ROS YAML)");
+  cmd->add_option("--reject", o->reject, "Pose ids to leave out, comma-separated");
+  cmd->add_option("--export", o->exports, "FORMAT:FILE (opencv, kitti, ros, urdf, autoware)");
+  cmd->add_option("--method", o->method, "refine (default), arun (initial guess only) or icp")
+      ->capture_default_str();
+  cmd->add_flag("--no-leave-one-out", o->no_leave_one_out, "Skip the per-pose influence check");
+  cmd->callback([o, exit_code] { *exit_code = RunCalibrate(*o); });
+}
+
+}  // namespace ringcal::cli

@@ -1,0 +1,247 @@
+#include "extrinsic/calibrate.h"
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "extrinsic/icp_reference.h"
+
+namespace ringcal::extrinsic {
+
+std::string ToString(Method method) {
+  switch (method) {
+    case Method::kRefine:
+      return "refine";
+    case Method::kArun:
+      return "arun";
+    case Method::kIcp:
+      return "icp";
+  }
+  return "refine";
+}
+
+std::optional<Method> MethodFromString(const std::string& name) {
+  for (Method m : {Method::kRefine, Method::kArun, Method::kIcp})
+    if (ToString(m) == name) return m;
+  return std::nullopt;
+}
+
+namespace {
+
+std::string Cm(double m) {
+  std::ostringstream s;
+  s.precision(1);
+  s << std::fixed << 100 * m << " cm";
+  return s.str();
+}
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+struct Solved {
+  bool ok = false;
+  bool cancelled = false;
+  std::string message;
+  Rigid3 T, initial;
+  std::vector<double> rms, weight;
+  int rounds = 0;
+};
+
+// Arun's guess on every triple of poses (or 500 of them), keeping the one most poses agree with
+// (centre within 15 cm, normal within 10 deg), then Arun on those: a mismatched pair among the
+// poses can turn the plain guess upside down, and the refinement would not recover from that.
+StatusOr<Rigid3> RobustInitialGuess(const std::vector<PosePair>& poses, const ArunOptions& o) {
+  const size_t n = poses.size();
+  if (n < 4) return ArunInitialGuess(poses, o);
+  std::vector<std::array<size_t, 3>> triples;
+  for (size_t a = 0; a < n; ++a)
+    for (size_t b = a + 1; b < n; ++b)
+      for (size_t c = b + 1; c < n; ++c) triples.push_back({a, b, c});
+  if (triples.size() > 500) {
+    std::mt19937 rng(12345);  // fixed: the same poses give the same result
+    std::shuffle(triples.begin(), triples.end(), rng);
+    triples.resize(500);
+  }
+  std::vector<size_t> best;
+  double best_cost = INFINITY;
+  for (const auto& t : triples) {
+    auto T = ArunInitialGuess({poses[t[0]], poses[t[1]], poses[t[2]]}, o);
+    if (!T) continue;
+    std::vector<size_t> agree;
+    double cost = 0;
+    for (size_t i = 0; i < n; ++i) {
+      const double dc = (poses[i].camera.centre - *T * poses[i].lidar.centre).norm();
+      const double dn = std::acos(
+          std::clamp(poses[i].camera.normal.dot(T->rotation() * poses[i].lidar.normal), -1.0, 1.0));
+      if (dc < 0.15 && dn < 10 * M_PI / 180) agree.push_back(i), cost += dc;
+    }
+    if (agree.size() > best.size() || (agree.size() == best.size() && cost < best_cost))
+      best = agree, best_cost = cost;
+  }
+  if (best.size() < 3) return ArunInitialGuess(poses, o);
+  std::vector<PosePair> inliers;
+  for (size_t i : best) inliers.push_back(poses[i]);
+  return ArunInitialGuess(inliers, o);
+}
+
+Solved Solve(const std::vector<PosePair>& poses, const CalibrateOptions& o,
+             const std::atomic<bool>* cancel, const ProgressFn& progress) {
+  Solved s;
+  auto guess = RobustInitialGuess(poses, o.arun);
+  if (!guess) {
+    s.message = guess.message();
+    return s;
+  }
+  s.initial = *guess;
+  s.weight.assign(poses.size(), 1.0);
+  switch (o.method) {
+    case Method::kArun:
+      s.T = *guess;
+      break;
+    case Method::kIcp: {
+      auto icp = IcpReference(poses, *guess, o.refine.points_per_circle);
+      if (!icp) {
+        s.message = icp.message();
+        return s;
+      }
+      s.T = *icp;
+      break;
+    }
+    case Method::kRefine: {
+      const RefineSummary r = RefineExtrinsic(poses, *guess, o.refine, cancel, progress);
+      if (!r.usable) {
+        s.cancelled = r.cancelled;
+        s.message = r.message;
+        return s;
+      }
+      s.T = r.T_camera_lidar;
+      s.weight = r.pose_weight;
+      s.rounds = r.rounds;
+      break;
+    }
+  }
+  s.rms = PoseResiduals(poses, s.T, o.refine.points_per_circle);
+  s.ok = true;
+  return s;
+}
+
+}  // namespace
+
+CalibrateSummary Calibrate(const std::vector<PosePair>& all, const CalibrateOptions& o,
+                           const std::atomic<bool>* cancel, const ProgressFn& progress) {
+  CalibrateSummary out;
+  for (const PosePair& p : all) {
+    PoseVerdict v;
+    v.id = p.id;
+    out.poses.push_back(v);
+  }
+  std::vector<size_t> active(all.size());
+  for (size_t i = 0; i < all.size(); ++i) active[i] = i;
+
+  Solved solved;
+  for (int pass = 0; pass < 4; ++pass) {
+    if (static_cast<int>(active.size()) < o.min_poses) {
+      out.message = "only " + std::to_string(active.size()) + " usable pose" +
+                    (active.size() == 1 ? "" : "s") + " (" + std::to_string(o.min_poses) +
+                    " needed, 6 recommended): add poses seen by both sensors";
+      return out;
+    }
+    std::vector<PosePair> poses;
+    for (size_t i : active) poses.push_back(all[i]);
+    // Degenerate spreads: centres (nearly) on one line leave a rotation about it free.
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const PosePair& p : poses) mean += p.lidar.centre / static_cast<double>(poses.size());
+    Eigen::MatrixXd centred(3, poses.size());
+    for (size_t k = 0; k < poses.size(); ++k)
+      centred.col(static_cast<Eigen::Index>(k)) = poses[k].lidar.centre - mean;
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(centred);
+    const Eigen::VectorXd sv = svd.singularValues();
+    if (sv(0) < 1e-6 || sv(1) < o.min_spread_ratio * sv(0)) {
+      out.message =
+          "the target centres lie almost on one line: add poses at other heights and "
+          "distances, and across the field of view";
+      return out;
+    }
+    solved = Solve(poses, o, cancel, progress);
+    if (solved.cancelled) {
+      out.outcome = CalibrateSummary::Outcome::kCancelled;
+      out.message = "cancelled";
+      return out;
+    }
+    if (!solved.ok) {
+      out.message = "the solver failed: " + solved.message;
+      return out;
+    }
+    // Poses whose circles disagree with the rest: a mismatched pair or a bad detection. The test
+    // is on each pose's own residual, since two exchanged images barely move the result.
+    const double med = Median(solved.rms);
+    std::vector<double> dev;
+    for (double r : solved.rms) dev.push_back(std::abs(r - med));
+    const double mad = 1.4826 * Median(dev);
+    const double limit =
+        std::max({o.outlier_factor * med, med + o.outlier_mads * mad, o.outlier_floor});
+    std::vector<size_t> keep;
+    for (size_t k = 0; k < active.size(); ++k) {
+      PoseVerdict& v = out.poses[active[k]];
+      v.residual_rms = solved.rms[k];
+      v.weight = solved.weight[k];
+      if (solved.rms[k] > limit) {
+        v.used = false;
+        v.reason = "camera and lidar circles disagree by " + Cm(solved.rms[k]) + " (median pose " +
+                   Cm(med) + "): a mismatched image/scan pair or a bad detection";
+      } else {
+        keep.push_back(active[k]);
+      }
+    }
+    if (keep.size() == active.size()) break;
+    active = keep;
+  }
+
+  std::vector<PosePair> used;
+  for (size_t i : active) used.push_back(all[i]);
+  out.T_camera_lidar = solved.T;
+  out.initial_guess = solved.initial;
+  out.rounds = solved.rounds;
+  Eigen::Matrix<double, 6, 6> cov;
+  if (ExtrinsicCovariance(used, solved.T, solved.weight, o.camera_scale_sigma, &cov))
+    out.covariance = cov;
+  double sum2 = 0;
+  for (double r : solved.rms) sum2 += r * r;
+  out.residual_rms = std::sqrt(sum2 / std::max<size_t>(1, solved.rms.size()));
+  if (static_cast<int>(used.size()) < o.recommended_poses)
+    out.warnings.push_back("only " + std::to_string(used.size()) +
+                           " poses used; 6 or more are recommended");
+
+  if (o.leave_one_out && used.size() > static_cast<size_t>(o.min_poses)) {
+    CalibrateOptions loo = o;
+    loo.refine.max_rounds = std::min(o.refine.max_rounds, 10);
+    for (size_t k = 0; k < used.size(); ++k) {
+      if (cancel && cancel->load()) {
+        out.outcome = CalibrateSummary::Outcome::kCancelled;
+        out.message = "cancelled";
+        return out;
+      }
+      if (progress)
+        progress("leave-one-out " + std::to_string(k + 1) + "/" + std::to_string(used.size()),
+                 static_cast<double>(k) / used.size());
+      std::vector<PosePair> rest;
+      for (size_t j = 0; j < used.size(); ++j)
+        if (j != k) rest.push_back(used[j]);
+      const Solved s = Solve(rest, loo, cancel, {});
+      if (!s.ok) continue;
+      PoseVerdict& v = out.poses[active[k]];
+      v.loo_translation = TranslationDistance(s.T, solved.T);
+      v.loo_rotation = RotationDistance(s.T, solved.T);
+    }
+  }
+  out.outcome = CalibrateSummary::Outcome::kOk;
+  return out;
+}
+
+}  // namespace ringcal::extrinsic

@@ -1,0 +1,68 @@
+// The whole extrinsic solve from the poses' circle pairs: checks for degenerate input, Arun's
+// guess, the robust refinement (or the Arun-only and ICP references), the flagging of poses whose
+// circles disagree, the covariance and the leave-one-pose-out influence.
+#pragma once
+
+#include <Eigen/Core>
+#include <atomic>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "extrinsic/arun.h"
+#include "extrinsic/pose_pair.h"
+#include "extrinsic/refine.h"
+
+namespace ringcal::extrinsic {
+
+enum class Method { kRefine, kArun, kIcp };  // "refine", "arun", "icp"
+std::string ToString(Method method);
+std::optional<Method> MethodFromString(const std::string& name);
+
+struct CalibrateOptions {
+  Method method = Method::kRefine;
+  ArunOptions arun;
+  RefineOptions refine;
+  // A pose is set aside when its residual exceeds all of: outlier_factor x the median pose
+  // residual, the median plus outlier_mads robust deviations, and outlier_floor.
+  double outlier_factor = 3.0;
+  double outlier_mads = 5.0;
+  double outlier_floor = 0.02;  // m
+  int min_poses = 3;
+  int recommended_poses = 6;       // the paper asks for 6
+  double min_spread_ratio = 0.02;  // second over first singular value of the lidar centres
+  bool leave_one_out = true;
+  // Relative 1-sigma of a depth error common to all camera poses (see ExtrinsicCovariance). The
+  // default is what ringcal's ring detection shows on simulated images with exact intrinsics
+  // (median depth error 0.027 %, bench/camera_accuracy.cpp); with intrinsics of a real camera,
+  // whose focal length is rarely known better than 0.1 %, raise it to that.
+  double camera_scale_sigma = 0.0004;
+};
+
+struct PoseVerdict {
+  std::string id;
+  bool used = true;
+  std::string reason;
+  double residual_rms = 0;                       // m
+  double weight = 1;                             // mean robust weight
+  double loo_translation = 0, loo_rotation = 0;  // m and rad the result moves without this pose
+};
+
+struct CalibrateSummary {
+  enum class Outcome { kOk, kNotPossible, kCancelled };
+  Outcome outcome = Outcome::kNotPossible;
+  std::string message;  // for kNotPossible: what the user can do
+  Rigid3 T_camera_lidar;
+  Rigid3 initial_guess;  // Arun's
+  std::optional<Eigen::Matrix<double, 6, 6>> covariance;
+  std::vector<PoseVerdict> poses;  // in the input order
+  std::vector<std::string> warnings;
+  double residual_rms = 0;  // m, over the used poses
+  int rounds = 0;
+};
+
+CalibrateSummary Calibrate(const std::vector<PosePair>& poses, const CalibrateOptions& options = {},
+                           const std::atomic<bool>* cancel = nullptr,
+                           const ProgressFn& progress = {});
+
+}  // namespace ringcal::extrinsic

@@ -1,0 +1,34 @@
+#include "extrinsic/icp_reference.h"
+
+#include <pcl/point_types.h>
+#include <pcl/registration/icp.h>
+
+namespace ringcal::extrinsic {
+
+StatusOr<Rigid3> IcpReference(const std::vector<PosePair>& poses, const Rigid3& initial,
+                              int points_per_circle) {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr source(new pcl::PointCloud<pcl::PointXYZ>);
+  pcl::PointCloud<pcl::PointXYZ>::Ptr target(new pcl::PointCloud<pcl::PointXYZ>);
+  for (const PosePair& p : poses) {
+    for (const Eigen::Vector3d& q : SampleCircle(p.lidar, points_per_circle))
+      source->push_back(
+          pcl::PointXYZ(q.cast<float>().x(), q.cast<float>().y(), q.cast<float>().z()));
+    for (const Eigen::Vector3d& q : SampleCircle(p.camera, points_per_circle))
+      target->push_back(
+          pcl::PointXYZ(q.cast<float>().x(), q.cast<float>().y(), q.cast<float>().z()));
+  }
+  pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ, double> icp;
+  icp.setInputSource(source);
+  icp.setInputTarget(target);
+  icp.setMaximumIterations(200);
+  icp.setTransformationEpsilon(1e-12);
+  icp.setEuclideanFitnessEpsilon(1e-12);
+  icp.setMaxCorrespondenceDistance(1.0);
+  pcl::PointCloud<pcl::PointXYZ> aligned;
+  icp.align(aligned, initial.Matrix());
+  if (!icp.hasConverged()) return Status::Error("PCL's ICP did not converge");
+  const Eigen::Matrix4d m = icp.getFinalTransformation();
+  return Rigid3::FromMatrix(m, 1e-4);
+}
+
+}  // namespace ringcal::extrinsic

@@ -1,0 +1,16 @@
+// The paper's reference (V.A, [18]): PCL's IterativeClosestPoint between the same point sets the
+// refinement uses (m points on every pose's lidar and camera circle), from Arun's guess.
+#pragma once
+
+#include <vector>
+
+#include "common/status.h"
+#include "extrinsic/pose_pair.h"
+#include "geometry/rigid3.h"
+
+namespace ringcal::extrinsic {
+
+StatusOr<Rigid3> IcpReference(const std::vector<PosePair>& poses, const Rigid3& initial,
+                              int points_per_circle = 36);
+
+}  // namespace ringcal::extrinsic

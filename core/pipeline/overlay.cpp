@@ -1,0 +1,80 @@
+#include "pipeline/overlay.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "camera/projection.h"
+#include "extrinsic/pose_pair.h"
+
+namespace ringcal::pipeline {
+
+namespace {
+
+std::vector<cv::Point> Polyline(const std::vector<Eigen::Vector2d>& pts) {
+  std::vector<cv::Point> out;
+  for (const auto& p : pts) out.emplace_back(cvRound(p.x()), cvRound(p.y()));
+  return out;
+}
+
+}  // namespace
+
+cv::Mat DrawOverlay(const cv::Mat& image, const std::vector<Scan>& scans, const Rigid3& T,
+                    const Intrinsics& k, const PoseState* detection, double hole_radius,
+                    const OverlayOptions& o) {
+  cv::Mat out = image.channels() == 3 ? image.clone() : cv::Mat();
+  if (out.empty()) cv::cvtColor(image, out, cv::COLOR_GRAY2BGR);
+  std::vector<Eigen::Vector3d> cam;
+  std::vector<double> ranges;
+  for (const Scan& s : scans)
+    for (const ScanPoint& p : s.points) {
+      const Eigen::Vector3d l(p.x, p.y, p.z);
+      const Eigen::Vector3d c = T * l;
+      if (c.z() < 0.3) continue;
+      cam.push_back(c);
+      ranges.push_back(l.norm());
+    }
+  double lo = o.min_range, hi = o.max_range;
+  if (!(hi > lo) && !ranges.empty()) {
+    std::vector<double> sorted = ranges;
+    std::sort(sorted.begin(), sorted.end());
+    lo = sorted[sorted.size() / 50];
+    hi = sorted[sorted.size() - 1 - sorted.size() / 50];
+    if (!(hi > lo)) hi = lo + 1;
+  }
+  cv::Mat layer = out.clone();
+  const std::vector<Eigen::Vector2d> px = ProjectPoints(k, cam);
+  for (size_t i = 0; i < px.size(); ++i) {
+    if (px[i].x() < 0 || px[i].y() < 0 || px[i].x() >= out.cols || px[i].y() >= out.rows) continue;
+    cv::Mat v(1, 1, CV_8UC1,
+              cv::Scalar(255.0 * std::clamp((ranges[i] - lo) / (hi - lo), 0.0, 1.0)));
+    cv::Mat colour;
+    cv::applyColorMap(v, colour, cv::COLORMAP_TURBO);
+    const cv::Vec3b c = colour.at<cv::Vec3b>(0, 0);
+    cv::circle(layer, cv::Point(cvRound(px[i].x()), cvRound(px[i].y())), o.point_radius,
+               cv::Scalar(c[0], c[1], c[2]), cv::FILLED, cv::LINE_AA);
+  }
+  cv::addWeighted(layer, o.opacity, out, 1.0 - o.opacity, 0.0, out);
+  if (detection && detection->camera.usable) {
+    for (const Ellipse* e : {&detection->camera.outer, &detection->camera.inner}) {
+      std::vector<Eigen::Vector2d> pts;
+      for (int a = 0; a < 360; a += 3) {
+        // The ellipses live in undistorted pixels: back to the image through the distortion.
+        const Eigen::Vector2d ideal = e->PointAt(a * M_PI / 180);
+        const Eigen::Vector3d ray((ideal.x() - k.cx) / k.fx, (ideal.y() - k.cy) / k.fy, 1.0);
+        pts.push_back(ProjectPoint(k, ray));
+      }
+      cv::polylines(out, Polyline(pts), true, cv::Scalar(60, 220, 60), 1, cv::LINE_AA);
+    }
+  }
+  if (detection && detection->lidar.usable) {
+    extrinsic::Circle3 c{T * detection->lidar.centre, T.rotation() * detection->lidar.normal,
+                         hole_radius};
+    std::vector<Eigen::Vector3d> circle = extrinsic::SampleCircle(c, 120);
+    cv::polylines(out, Polyline(ProjectPoints(k, circle)), true, cv::Scalar(255, 60, 255), 1,
+                  cv::LINE_AA);
+  }
+  return out;
+}
+
+}  // namespace ringcal::pipeline

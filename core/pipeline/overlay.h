@@ -1,0 +1,29 @@
+// The picture the user judges a calibration by: a pose's lidar impacts projected into its image,
+// coloured by range, and the lidar's hole circle projected over the camera's detected ring.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "camera/intrinsics.h"
+#include "geometry/rigid3.h"
+#include "io/scan_io.h"
+#include "pipeline/session.h"
+
+namespace ringcal::pipeline {
+
+struct OverlayOptions {
+  double min_range = 0, max_range = 0;  // colour scale, m; 0 = from the points
+  int point_radius = 2;                 // pixels
+  double opacity = 0.85;
+};
+
+// `image` in colour (BGR). The scans' points go through T_camera_lidar and the intrinsics (with
+// distortion); points behind the camera or outside the image are left out. With a detection, the
+// camera's fitted ellipses (green) and the lidar circle (magenta) are drawn too.
+cv::Mat DrawOverlay(const cv::Mat& image, const std::vector<Scan>& scans,
+                    const Rigid3& T_camera_lidar, const Intrinsics& intrinsics,
+                    const PoseState* detection, double hole_radius,
+                    const OverlayOptions& options = {});
+
+}  // namespace ringcal::pipeline

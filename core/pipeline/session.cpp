@@ -1,0 +1,159 @@
+#include "pipeline/session.h"
+
+#include <algorithm>
+#include <exception>
+
+#include "common/files.h"
+
+#include "common/version.h"
+#include "io/image_io.h"
+#include "io/intrinsics_io.h"
+#include "io/scan_io.h"
+
+namespace ringcal::pipeline {
+
+std::string PoseState::Verdict() const {
+  if (!detected) return "not detected yet";
+  if (!load_error.empty()) return load_error;
+  if (!lidar.usable) return "lidar: " + lidar.verdict;
+  if (!camera.usable) return "camera: " + camera.verdict;
+  return "ok";
+}
+
+StatusOr<Session> Session::Open(const std::filesystem::path& path,
+                                const std::filesystem::path& intrinsics_file,
+                                const SessionOptions& options, std::vector<std::string>* warnings) {
+  auto dataset = OpenDataset(path, warnings);
+  if (!dataset) return dataset.status();
+  Session s;
+  s.dataset_ = std::move(*dataset);
+  s.options_ = options;
+  std::filesystem::path k_file = intrinsics_file;
+  if (k_file.empty() && !s.dataset_.camera.intrinsics.empty())
+    k_file = s.dataset_.Resolve(s.dataset_.camera.intrinsics);
+  if (options.camera_model != CameraModel::kGiven)
+    return Status::Error("--camera-model " + ToString(options.camera_model) +
+                         ": estimating the intrinsics from the target is not built yet; use "
+                         "--camera-model given with --intrinsics FILE");
+  if (k_file.empty())
+    return Status::Error(FileError(path,
+                                   "no camera intrinsics: the dataset names none "
+                                   "(camera.intrinsics) and no --intrinsics FILE was given"));
+  auto k = ReadIntrinsics(k_file);
+  if (!k) return k.status();
+  s.intrinsics_ = *k;
+  for (const PoseEntry& p : s.dataset_.poses) s.poses_.push_back(PoseState::Named(p.id));
+  return s;
+}
+
+bool Session::Reject(const std::string& id, const std::string& reason) {
+  if (!dataset_.FindPose(id)) return false;
+  rejected_[id] = reason;
+  return true;
+}
+
+bool Session::Accept(const std::string& id) {
+  return rejected_.erase(id) > 0;
+}
+
+void Session::SetOptions(const SessionOptions& options) {
+  options_ = options;
+  for (PoseState& p : poses_) p = PoseState::Named(p.id);
+}
+
+PoseState DetectPose(const Dataset& dataset, const PoseEntry& entry, const Intrinsics& k,
+                     const SessionOptions& options) {
+  PoseState state = PoseState::Named(entry.id);
+  state.detected = true;
+  try {
+    auto image = ReadImage(dataset.Resolve(entry.image));
+    if (!image) {
+      state.load_error = image.message();
+      return state;
+    }
+    std::vector<Scan> scans;
+    for (const std::string& s : entry.scans) {
+      auto scan = ReadScan(dataset.Resolve(s));
+      if (!scan) {
+        state.load_error = scan.message();
+        return state;
+      }
+      scans.push_back(std::move(*scan));
+    }
+    state.lidar = lidar::DetectLidarTarget(scans, dataset.target, options.lidar);
+    state.camera = DetectCameraTarget(*image, k, dataset.target, options.camera);
+  } catch (const std::exception& e) {
+    state.load_error = std::string("internal error while detecting: ") + e.what();
+  }
+  return state;
+}
+
+bool Session::Detect(const std::atomic<bool>* cancel, const ProgressFn& progress) {
+  for (size_t i = 0; i < poses_.size(); ++i) {
+    if (poses_[i].detected) continue;
+    if (cancel && cancel->load()) return false;
+    if (progress)
+      progress("detecting pose " + std::to_string(i + 1) + "/" + std::to_string(poses_.size()),
+               static_cast<double>(i) / poses_.size());
+    poses_[i] = DetectPose(dataset_, dataset_.poses[i], intrinsics_, options_);
+  }
+  return true;
+}
+
+Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const ProgressFn& progress) {
+  SolveOutcome out;
+  if (!Detect(cancel, progress)) {
+    out.summary.outcome = extrinsic::CalibrateSummary::Outcome::kCancelled;
+    out.summary.message = "cancelled";
+    return out;
+  }
+  std::vector<extrinsic::PosePair> pairs;
+  for (const PoseState& p : poses_) {
+    if (!p.Usable() || rejected_.count(p.id)) continue;
+    extrinsic::PosePair pair;
+    pair.id = p.id;
+    pair.lidar = {p.lidar.centre, p.lidar.normal, dataset_.target.inner_radius};
+    pair.camera = {p.camera.centre, p.camera.normal, dataset_.target.inner_radius};
+    pairs.push_back(pair);
+  }
+  try {
+    out.summary = extrinsic::Calibrate(pairs, options_.solver, cancel, progress);
+  } catch (const std::exception& e) {
+    out.summary.outcome = extrinsic::CalibrateSummary::Outcome::kNotPossible;
+    out.summary.message = std::string("internal error in the solver: ") + e.what();
+  }
+  if (out.summary.outcome != extrinsic::CalibrateSummary::Outcome::kOk) return out;
+
+  CalibrationResult r;
+  r.T_camera_lidar = out.summary.T_camera_lidar;
+  r.covariance = out.summary.covariance;
+  r.intrinsics = intrinsics_;
+  r.camera_model = options_.camera_model;
+  r.residual_rms = out.summary.residual_rms;
+  r.created = NowIso8601();
+  r.software = kSoftware;
+  for (const PoseState& p : poses_) {
+    PoseOutcome o;
+    o.id = p.id;
+    const auto rejected = rejected_.find(p.id);
+    const auto solved = std::find_if(out.summary.poses.begin(), out.summary.poses.end(),
+                                     [&](const extrinsic::PoseVerdict& v) { return v.id == p.id; });
+    if (rejected != rejected_.end()) {
+      o.used = false;
+      o.reason = rejected->second;
+    } else if (!p.Usable()) {
+      o.used = false;
+      o.reason = p.Verdict();
+    } else if (solved != out.summary.poses.end()) {
+      o.used = solved->used;
+      o.reason = solved->reason;
+      o.residual_rms = solved->residual_rms;
+    }
+    r.poses.push_back(o);
+  }
+  last_result_ = r;
+  out.result = r;
+  return out;
+}
+
+}  // namespace ringcal::pipeline

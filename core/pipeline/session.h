@@ -1,0 +1,94 @@
+// Session: what the CLI and the workbench both drive. It holds the dataset, the camera
+// intrinsics, each pose's detections (computed once and cached), the operator's accept/reject
+// flags and the last result. Long work (detection, solving) takes a cancel flag and reports
+// progress; tests run it synchronously, the workbench on a worker thread.
+#pragma once
+
+#include <atomic>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "camera/camera_detector.h"
+#include "camera/intrinsics.h"
+#include "common/status.h"
+#include "extrinsic/calibrate.h"
+#include "io/dataset.h"
+#include "io/result.h"
+#include "lidar/lidar_detector.h"
+
+namespace ringcal::pipeline {
+
+using ProgressFn = std::function<void(const std::string& stage, double fraction)>;
+
+struct PoseState {
+  static PoseState Named(const std::string& id) {
+    PoseState s;
+    s.id = id;
+    return s;
+  }
+  std::string id;
+  bool detected = false;
+  std::string load_error;  // an unreadable image or scan: the pose is failed, the rest goes on
+  lidar::LidarDetection lidar;
+  CameraDetection camera;
+  bool Usable() const { return detected && load_error.empty() && lidar.usable && camera.usable; }
+  std::string Verdict() const;  // "ok", or the first reason the pose cannot be used
+};
+
+struct SessionOptions {
+  CameraModel camera_model = CameraModel::kGiven;
+  lidar::LidarDetectionOptions lidar;
+  CameraDetectionOptions camera;
+  extrinsic::CalibrateOptions solver;
+};
+
+class Session {
+ public:
+  // Opens a dataset (see OpenDataset). `intrinsics_file` overrides the dataset's; the camera
+  // model must be `given` for now, with intrinsics from one or the other.
+  static StatusOr<Session> Open(const std::filesystem::path& dataset,
+                                const std::filesystem::path& intrinsics_file,
+                                const SessionOptions& options, std::vector<std::string>* warnings);
+
+  const Dataset& dataset() const { return dataset_; }
+  const Intrinsics& intrinsics() const { return intrinsics_; }
+  const SessionOptions& options() const { return options_; }
+  const std::vector<PoseState>& poses() const { return poses_; }
+
+  // Operator flags. Reject returns false for an unknown pose id.
+  bool Reject(const std::string& id, const std::string& reason = "rejected by the operator");
+  bool Accept(const std::string& id);
+  const std::map<std::string, std::string>& rejected() const { return rejected_; }
+
+  // Detects every pose not detected yet (cached; SetOptions with other detection options clears
+  // the cache). Returns false when cancelled.
+  bool Detect(const std::atomic<bool>* cancel = nullptr, const ProgressFn& progress = {});
+  void SetOptions(const SessionOptions& options);
+
+  // Solves from the cached detections (detecting first where needed). The result, also kept as
+  // last_result(), lists every pose of the dataset with why it was not used.
+  struct SolveOutcome {
+    extrinsic::CalibrateSummary summary;
+    std::optional<CalibrationResult> result;  // when summary.outcome is kOk
+  };
+  SolveOutcome Solve(const std::atomic<bool>* cancel = nullptr, const ProgressFn& progress = {});
+  const std::optional<CalibrationResult>& last_result() const { return last_result_; }
+
+ private:
+  Dataset dataset_;
+  Intrinsics intrinsics_;
+  SessionOptions options_;
+  std::vector<PoseState> poses_;
+  std::map<std::string, std::string> rejected_;
+  std::optional<CalibrationResult> last_result_;
+};
+
+// Detects one pose: reads its image and scans and runs both detectors.
+PoseState DetectPose(const Dataset& dataset, const PoseEntry& pose, const Intrinsics& intrinsics,
+                     const SessionOptions& options);
+
+}  // namespace ringcal::pipeline

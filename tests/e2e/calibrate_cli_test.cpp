@@ -1,0 +1,115 @@
+// simulate -> calibrate -> evaluate through the binary, and the calibrations that cannot be done.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <regex>
+
+#include "cli_run.h"
+#include "io/exports.h"
+#include "io/result.h"
+#include "test_util.h"
+
+namespace ringcal {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(CalibrateCli, SimulateCalibrateEvaluate) {
+  test::TempDir dir;
+  const auto ds = dir / "ds";
+  ASSERT_EQ(test::Ringcal("simulate " + ds.string() + " --seed 21 --scans 5", dir).code, 0);
+  const auto result = dir / "result.yaml";
+  const test::CliRun c = test::Ringcal("calibrate " + ds.string() + " -o " + result.string() +
+                                           " --export kitti:" + (dir / "calib.txt").string(),
+                                       dir);
+  ASSERT_EQ(c.code, 0) << c.err;
+  EXPECT_NE(c.out.find("T_camera_lidar"), std::string::npos);
+  EXPECT_NE(c.out.find("1-sigma"), std::string::npos);
+  EXPECT_NE(c.out.find("p08"), std::string::npos) << c.out;
+  auto r = ReadResult(result);
+  ASSERT_TRUE(r.ok()) << r.message();
+  EXPECT_EQ(r->poses.size(), 8u);
+  EXPECT_TRUE(r->covariance.has_value());
+  auto kitti = TransformFromExport(ExportFormat::kKitti, test::ReadText(dir / "calib.txt"));
+  ASSERT_TRUE(kitti.ok());
+  EXPECT_LT(TranslationDistance(*kitti, r->T_camera_lidar), 1e-9);
+
+  const test::CliRun e =
+      test::Ringcal("evaluate " + result.string() + " " + (ds / "ground_truth.json").string(), dir);
+  ASSERT_EQ(e.code, 0) << e.err;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(e.out, m, std::regex("translation error: ([0-9.]+) mm"))) << e.out;
+  EXPECT_LT(std::stod(m[1]), 20.0);
+  ASSERT_TRUE(std::regex_search(e.out, m, std::regex("rotation error: +([0-9.]+) deg"))) << e.out;
+  EXPECT_LT(std::stod(m[1]), 0.4);
+
+  const test::CliRun o = test::Ringcal(
+      "overlay " + ds.string() + " " + result.string() + " -o " + (dir / "overlay").string(), dir);
+  ASSERT_EQ(o.code, 0) << o.err;
+  for (const char* id : {"p01", "p08"})
+    EXPECT_TRUE(fs::exists(dir / "overlay" / (std::string(id) + ".png")));
+}
+
+TEST(CalibrateCli, MismatchedPairsAreReportedUnused) {
+  test::TempDir dir;
+  const auto ds = dir / "ds";
+  ASSERT_EQ(
+      test::Ringcal(
+          "simulate " + ds.string() + " --seed 5 --poses 10 --scans 3 --fault mismatched=2", dir)
+          .code,
+      0);
+  const test::CliRun c =
+      test::Ringcal("calibrate " + ds.string() + " -o " + (dir / "r.json").string(), dir);
+  ASSERT_EQ(c.code, 0) << c.err;
+  auto r = ReadResult(dir / "r.json");
+  auto truth = ReadResult(ds / "ground_truth.json");
+  ASSERT_TRUE(r.ok() && truth.ok());
+  for (size_t i = 0; i < r->poses.size(); ++i)
+    EXPECT_EQ(r->poses[i].used, truth->poses[i].used)
+        << r->poses[i].id << ": " << r->poses[i].reason;
+}
+
+TEST(CalibrateCli, NotPossibleExitsThreeAndWritesNoResult) {
+  test::TempDir dir;
+  const auto ds = dir / "ds";
+  ASSERT_EQ(test::Ringcal("simulate " + ds.string() + " --seed 6 --poses 4 --scans 2", dir).code,
+            0);
+  // Two poses left.
+  const test::CliRun two = test::Ringcal(
+      "calibrate " + ds.string() + " --reject p01,p02 -o " + (dir / "r.json").string(), dir);
+  EXPECT_EQ(two.code, 3) << two.err;
+  EXPECT_NE(two.err.find("add poses"), std::string::npos) << two.err;
+  EXPECT_FALSE(fs::exists(dir / "r.json"));
+  // Every pose fails detection: the images show no ring.
+  for (const char* id : {"p01", "p02", "p03", "p04"})
+    fs::copy_file(test::BadDir() / "images/good_reference.png", ds / id / "image.png",
+                  fs::copy_options::overwrite_existing);
+  const test::CliRun none =
+      test::Ringcal("calibrate " + ds.string() + " -o " + (dir / "r.json").string(), dir);
+  EXPECT_EQ(none.code, 3) << none.err;
+  EXPECT_NE(none.err.find("no ring"), std::string::npos) << none.err;
+  EXPECT_FALSE(fs::exists(dir / "r.json"));
+}
+
+TEST(CalibrateCli, BadInputExitsTwo) {
+  test::TempDir dir;
+  const auto ds = dir / "ds";
+  ASSERT_EQ(test::Ringcal(
+                "simulate " + ds.string() + " --seed 7 --poses 3 --scans 1 --no-intrinsics", dir)
+                .code,
+            0);
+  const test::CliRun no_k = test::Ringcal("calibrate " + ds.string(), dir);
+  EXPECT_EQ(no_k.code, 2);
+  EXPECT_NE(no_k.err.find("intrinsics"), std::string::npos) << no_k.err;
+  const test::CliRun bad_id = test::Ringcal(
+      "calibrate " + ds.string() + " --intrinsics " + (dir / "missing.yaml").string(), dir);
+  EXPECT_EQ(bad_id.code, 2);
+  EXPECT_NE(bad_id.err.find("missing.yaml"), std::string::npos) << bad_id.err;
+  const test::CliRun bad_reject = test::Ringcal(
+      "calibrate " + (test::DataDir() / "../../resources/sample").string() + " --reject p99", dir);
+  EXPECT_EQ(bad_reject.code, 2);
+  EXPECT_NE(bad_reject.err.find("p99"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ringcal
