@@ -4,6 +4,7 @@ add_library(ringcal_cli STATIC
   cli/cli_app.cpp
   cli/cmd_calibrate.cpp
   cli/cmd_check.cpp
+  cli/cmd_detect.cpp
   cli/cmd_evaluate.cpp
   cli/cmd_export.cpp
   cli/cmd_overlay.cpp

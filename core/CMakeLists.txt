@@ -7,6 +7,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(spdlog REQUIRED)
+find_package(Threads REQUIRED)
 include(RingcalPcl)
 
 configure_file(common/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/common/version.h @ONLY)
@@ -44,6 +45,7 @@ add_library(ringcal_core STATIC
   lidar/circle_fit.cpp
   lidar/hole_border.cpp
   lidar/lidar_detector.cpp
+  pipeline/detections_json.cpp
   pipeline/overlay.cpp
   pipeline/session.cpp
   sim/camera_sim.cpp
@@ -58,7 +60,7 @@ add_library(ringcal::core ALIAS ringcal_core)
 target_include_directories(ringcal_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(ringcal_core
-  PUBLIC Eigen3::Eigen opencv_core spdlog::spdlog Ceres::ceres
+  PUBLIC Eigen3::Eigen opencv_core spdlog::spdlog Ceres::ceres Threads::Threads
   PRIVATE opencv_imgproc opencv_imgcodecs opencv_calib3d yaml-cpp
           nlohmann_json::nlohmann_json ringcal::pcl)
 set_target_properties(ringcal_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -36,6 +36,7 @@ int Run(int argc, char** argv) {
     int exit_code = kExitOk;
     AddCalibrateCommand(app, &exit_code);
     AddCheckCommand(app, &exit_code);
+    AddDetectCommand(app, &exit_code);
     AddEvaluateCommand(app, &exit_code);
     AddExportCommand(app, &exit_code);
     AddOverlayCommand(app, &exit_code);

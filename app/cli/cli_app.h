@@ -24,6 +24,7 @@ int BadInput(const std::string& message);
 // *exit_code when it runs.
 void AddCalibrateCommand(CLI::App& app, int* exit_code);
 void AddCheckCommand(CLI::App& app, int* exit_code);
+void AddDetectCommand(CLI::App& app, int* exit_code);
 void AddEvaluateCommand(CLI::App& app, int* exit_code);
 void AddExportCommand(CLI::App& app, int* exit_code);
 void AddOverlayCommand(CLI::App& app, int* exit_code);

@@ -163,8 +163,6 @@ RingPoseResult EstimateRingPose(const std::vector<Eigen::Vector2d>& outer,
   result.rms_px = std::sqrt(2.0 * summary.final_cost / std::max(1, summary.num_residuals));
 
   ceres::Covariance::Options cov_options;
-  cov_options.algorithm_type = ceres::DENSE_SVD;
-  cov_options.null_space_rank = -1;
   ceres::Covariance covariance(cov_options);
   std::vector<std::pair<const double*, const double*>> blocks = {{c, c}, {angles, angles}};
   if (covariance.Compute(blocks, &problem)) {

@@ -220,7 +220,7 @@ CalibrateSummary Calibrate(const std::vector<PosePair>& all, const CalibrateOpti
 
   if (o.leave_one_out && used.size() > static_cast<size_t>(o.min_poses)) {
     CalibrateOptions loo = o;
-    loo.refine.max_rounds = std::min(o.refine.max_rounds, 10);
+    loo.refine.max_rounds = std::min(o.refine.max_rounds, 5);  // from a nearby start
     for (size_t k = 0; k < used.size(); ++k) {
       if (cancel && cancel->load()) {
         out.outcome = CalibrateSummary::Outcome::kCancelled;

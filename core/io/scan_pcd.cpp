@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <mutex>
 #include <optional>
 #include <random>
 
@@ -72,13 +73,14 @@ const pcl::PCLPointField* FindField(const pcl::PCLPointCloud2& cloud, const std:
   return nullptr;
 }
 
-// PCL prints its own reasons on stderr; ringcal gives one message naming the file instead.
+// PCL prints its own reasons on stderr; ringcal gives one message naming the file instead. The
+// verbosity is global in PCL, so it is set once, not around each call (poses are read on several
+// threads at once).
 struct QuietPcl {
-  QuietPcl() : level(pcl::console::getVerbosityLevel()) {
-    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+  QuietPcl() {
+    static std::once_flag once;
+    std::call_once(once, [] { pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS); });
   }
-  ~QuietPcl() { pcl::console::setVerbosityLevel(level); }
-  pcl::console::VERBOSITY_LEVEL level;
 };
 
 // Checks the header of a PCD against the file size before PCL maps the body, and that an ASCII

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <exception>
+#include <mutex>
+#include <thread>
 
 #include "common/files.h"
 
@@ -89,15 +91,33 @@ PoseState DetectPose(const Dataset& dataset, const PoseEntry& entry, const Intri
 }
 
 bool Session::Detect(const std::atomic<bool>* cancel, const ProgressFn& progress) {
-  for (size_t i = 0; i < poses_.size(); ++i) {
-    if (poses_[i].detected) continue;
-    if (cancel && cancel->load()) return false;
-    if (progress)
-      progress("detecting pose " + std::to_string(i + 1) + "/" + std::to_string(poses_.size()),
-               static_cast<double>(i) / poses_.size());
-    poses_[i] = DetectPose(dataset_, dataset_.poses[i], intrinsics_, options_);
-  }
-  return true;
+  // Poses are independent: one worker a core, each taking the next pose not detected yet.
+  std::vector<size_t> todo;
+  for (size_t i = 0; i < poses_.size(); ++i)
+    if (!poses_[i].detected) todo.push_back(i);
+  std::atomic<size_t> next{0}, done{0};
+  std::mutex report;
+  auto work = [&] {
+    for (size_t k = next++; k < todo.size(); k = next++) {
+      if (cancel && cancel->load()) return;
+      const size_t i = todo[k];
+      PoseState state = DetectPose(dataset_, dataset_.poses[i], intrinsics_, options_);
+      std::lock_guard<std::mutex> lock(report);
+      poses_[i] = std::move(state);
+      ++done;
+      if (progress)
+        progress(
+            "detecting pose " + std::to_string(done.load()) + "/" + std::to_string(todo.size()),
+            static_cast<double>(done.load()) / todo.size());
+    }
+  };
+  const size_t workers =
+      std::min<size_t>(todo.size(), std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> threads;
+  for (size_t w = 1; w < workers; ++w) threads.emplace_back(work);
+  work();
+  for (std::thread& t : threads) t.join();
+  return !(cancel && cancel->load());
 }
 
 Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const ProgressFn& progress) {

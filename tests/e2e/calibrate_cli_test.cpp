@@ -50,6 +50,20 @@ TEST(CalibrateCli, SimulateCalibrateEvaluate) {
     EXPECT_TRUE(fs::exists(dir / "overlay" / (std::string(id) + ".png")));
 }
 
+TEST(CalibrateCli, DetectWritesEveryPosesDetections) {
+  test::TempDir dir;
+  const test::CliRun d =
+      test::Ringcal("detect " + (test::DataDir() / "../../resources/sample").string() + " -o " +
+                        (dir / "det.json").string(),
+                    dir);
+  ASSERT_EQ(d.code, 0) << d.err;
+  EXPECT_NE(d.out.find("8 of 8 poses usable"), std::string::npos) << d.out;
+  const std::string json = test::ReadText(dir / "det.json");
+  EXPECT_NE(json.find("ringcal-detections/1"), std::string::npos);
+  EXPECT_NE(json.find("\"layers_on_hole\": 4"), std::string::npos);
+  EXPECT_NE(json.find("outer_ellipse"), std::string::npos);
+}
+
 TEST(CalibrateCli, MismatchedPairsAreReportedUnused) {
   test::TempDir dir;
   const auto ds = dir / "ds";

@@ -1,0 +1,54 @@
+// `ringcal detect DATASET [-o DETECTIONS.json]`: every pose's lidar circle and camera ring, with
+// the verdicts, without solving.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "cli/cli_app.h"
+#include "cli/progress.h"
+#include "common/files.h"
+#include "pipeline/detections_json.h"
+
+namespace ringcal::cli {
+
+namespace {
+
+struct DetectCommandOptions {
+  std::string dataset, output = "detections.json", intrinsics;
+};
+
+int RunDetect(const DetectCommandOptions& c) {
+  std::vector<std::string> warnings;
+  auto session = pipeline::Session::Open(c.dataset, c.intrinsics, {}, &warnings);
+  for (const std::string& w : warnings) std::cerr << "ringcal: warning: " << w << "\n";
+  if (!session) return BadInput(session.message());
+  ProgressLine progress;
+  session->Detect(nullptr, [&](const std::string& stage, double f) { progress.Update(stage, f); });
+  progress.Done();
+  const Status s = WriteFileAtomically(c.output, pipeline::DetectionsToJson(*session));
+  if (!s.ok()) return BadInput(s.message());
+  int usable = 0;
+  std::printf("%-8s %-7s %-7s  %s\n", "pose", "lidar", "camera", "verdict");
+  for (const pipeline::PoseState& p : session->poses()) {
+    usable += p.Usable();
+    std::printf("%-8s %-7s %-7s  %s\n", p.id.c_str(), p.lidar.usable ? "ok" : "-",
+                p.camera.usable ? "ok" : "-", p.Verdict().c_str());
+  }
+  std::printf("%d of %zu poses usable; detections written to %s\n", usable, session->poses().size(),
+              c.output.c_str());
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddDetectCommand(CLI::App& app, int* exit_code) {
+  auto o = std::make_shared<DetectCommandOptions>();
+  CLI::App* cmd = app.add_subcommand("detect", "Detect the target in every pose, without solving");
+  cmd->add_option("DATASET", o->dataset, "Dataset folder or its dataset.yaml")->required();
+  cmd->add_option("-o,--output", o->output, "Detections file (JSON)")->capture_default_str();
+  cmd->add_option("--intrinsics", o->intrinsics, "Camera intrinsics file (OpenCV or ROS YAML)");
+  cmd->callback([o, exit_code] { *exit_code = RunDetect(*o); });
+}
+
+}  // namespace ringcal::cli
