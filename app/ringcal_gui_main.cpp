@@ -1,5 +1,5 @@
 // ringcal-gui: the calibration workbench. `ringcal-gui [DATASET]`; with no dataset it opens the
-// bundled sample data.
+// bundled sample data. --calibrate, --tab and --screenshot make the pictures of docs/.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
@@ -20,10 +20,18 @@ int main(int argc, char** argv) {
   const QCommandLineOption screenshot(
       "screenshot", "Save a picture of the window to FILE once it is shown, then quit.", "FILE");
   parser.addOption(screenshot);
+  const QCommandLineOption calibrate("calibrate", "Calibrate as soon as the dataset is detected.");
+  parser.addOption(calibrate);
+  const QCommandLineOption tab("tab", "Show this view: image or overlay.", "VIEW");
+  parser.addOption(tab);
   parser.process(app);
 
   ringcal::ui::MainWindow window;
   window.show();
+  if (parser.isSet(calibrate))
+    QObject::connect(&window, &ringcal::ui::MainWindow::detectionFinished, &window,
+                     [&window] { window.Calibrate(); });
+  if (parser.value(tab) == "overlay") window.ShowView(1);
   const QStringList args = parser.positionalArguments();
   if (!args.isEmpty())
     window.OpenDataset(args[0]);
@@ -31,10 +39,16 @@ int main(int argc, char** argv) {
     window.OpenSample();
   if (parser.isSet(screenshot)) {
     const QString file = parser.value(screenshot);
-    QTimer::singleShot(800, &window, [&window, file] {
-      const bool saved = window.grab().save(file);
-      QApplication::exit(saved ? 0 : 1);
-    });
+    auto take = [&window, file] {
+      QTimer::singleShot(500, &window, [&window, file] {
+        const bool saved = window.grab().save(file);
+        QApplication::exit(saved ? 0 : 1);
+      });
+    };
+    if (parser.isSet(calibrate))
+      QObject::connect(&window, &ringcal::ui::MainWindow::calibrationFinished, &window, take);
+    else
+      take();
   }
   return QApplication::exec();
 }

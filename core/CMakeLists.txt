@@ -48,6 +48,7 @@ add_library(ringcal_core STATIC
   pipeline/detections_json.cpp
   pipeline/overlay.cpp
   pipeline/session.cpp
+  pipeline/summary_text.cpp
   sim/camera_sim.cpp
   sim/contours.cpp
   sim/lidar_sim.cpp

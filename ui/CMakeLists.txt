@@ -2,8 +2,12 @@
 find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets)
 
 add_library(ringcal_ui STATIC
+  job_runner.cpp
+  job_runner.h
   main_window.cpp
   main_window.h
+  pose_pictures.cpp
+  pose_pictures.h
   pose_table_model.cpp
   pose_table_model.h
 )

@@ -6,48 +6,58 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFontDatabase>
 #include <QHeaderView>
-#include <QImage>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPixmap>
 #include <QPlainTextEdit>
+#include <QProgressBar>
+#include <QPushButton>
 #include <QScrollArea>
 #include <QStatusBar>
+#include <QTabWidget>
 #include <QTableView>
-#include <opencv2/imgproc.hpp>
+#include <QToolBar>
 
-#include "io/image_io.h"
+#include "job_runner.h"
+#include "pipeline/summary_text.h"
+#include "pose_pictures.h"
 #include "pose_table_model.h"
 
 namespace ringcal::ui {
 
 namespace {
 
-QImage ToQImage(const cv::Mat& image) {
-  cv::Mat rgb;
-  if (image.channels() == 1)
-    cv::cvtColor(image, rgb, cv::COLOR_GRAY2RGB);
-  else
-    cv::cvtColor(image, rgb, cv::COLOR_BGR2RGB);
-  return QImage(rgb.data, rgb.cols, rgb.rows, static_cast<int>(rgb.step), QImage::Format_RGB888)
-      .copy();
+QLabel* PictureLabel(const QString& name, const QString& text) {
+  auto* label = new QLabel(text);
+  label->setObjectName(name);
+  label->setAlignment(Qt::AlignCenter);
+  return label;
+}
+
+QScrollArea* Scrolled(QWidget* w) {
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(w);
+  scroll->setWidgetResizable(true);
+  return scroll;
 }
 
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle(tr("ringcal workbench"));
-  resize(1200, 800);
+  resize(1280, 820);
+  jobs_ = new JobRunner(this);
 
-  image_view_ = new QLabel(tr("Open a dataset (File > Open dataset...)"));
-  image_view_->setAlignment(Qt::AlignCenter);
-  image_view_->setObjectName("imageView");
-  auto* scroll = new QScrollArea;
-  scroll->setWidget(image_view_);
-  scroll->setWidgetResizable(true);
-  setCentralWidget(scroll);
+  image_view_ = PictureLabel("imageView", tr("Open a dataset (File > Open dataset...)"));
+  overlay_view_ =
+      PictureLabel("overlayView", tr("Calibrate (Ctrl+R) to see the lidar over the image"));
+  views_ = new QTabWidget;
+  views_->addTab(Scrolled(image_view_), tr("Image"));
+  views_->addTab(Scrolled(overlay_view_), tr("Overlay"));
+  setCentralWidget(views_);
 
   pose_model_ = new PoseTableModel(this);
   pose_view_ = new QTableView;
@@ -56,14 +66,26 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   pose_view_->setSelectionBehavior(QAbstractItemView::SelectRows);
   pose_view_->setSelectionMode(QAbstractItemView::SingleSelection);
   pose_view_->horizontalHeader()->setStretchLastSection(true);
-  pose_view_->verticalHeader()->setDefaultSectionSize(pose_view_->fontMetrics().height() + 8);
   pose_view_->verticalHeader()->hide();
+  pose_view_->verticalHeader()->setDefaultSectionSize(pose_view_->fontMetrics().height() + 8);
   auto* poses = new QDockWidget(tr("Poses"), this);
   poses->setObjectName("posesDock");
   poses->setWidget(pose_view_);
   addDockWidget(Qt::LeftDockWidgetArea, poses);
   connect(pose_view_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
           [this](const QModelIndex& current) { ShowPose(current.row()); });
+  connect(pose_model_, &PoseTableModel::useToggled, this, &MainWindow::OnUseToggled);
+
+  results_ = new QPlainTextEdit;
+  results_->setObjectName("results");
+  results_->setReadOnly(true);
+  results_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+  results_->setPlaceholderText(tr("No calibration yet"));
+  results_->setLineWrapMode(QPlainTextEdit::NoWrap);
+  auto* results_dock = new QDockWidget(tr("Results"), this);
+  results_dock->setObjectName("resultsDock");
+  results_dock->setWidget(results_);
+  addDockWidget(Qt::RightDockWidgetArea, results_dock);
 
   log_ = new QPlainTextEdit;
   log_->setObjectName("log");
@@ -72,8 +94,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   log_dock->setObjectName("logDock");
   log_dock->setWidget(log_);
   addDockWidget(Qt::BottomDockWidgetArea, log_dock);
-  resizeDocks({poses}, {340}, Qt::Horizontal);
-  resizeDocks({log_dock}, {140}, Qt::Vertical);
+  resizeDocks({poses, results_dock}, {360, 470}, Qt::Horizontal);
+  resizeDocks({log_dock}, {120}, Qt::Vertical);
 
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* open = file->addAction(tr("&Open dataset..."), this, &MainWindow::OpenDatasetDialog);
@@ -82,13 +104,46 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
+  QMenu* calib = menuBar()->addMenu(tr("&Calibration"));
+  calibrate_action_ = calib->addAction(tr("&Calibrate"), this, &MainWindow::Calibrate);
+  calibrate_action_->setShortcut(QKeySequence(tr("Ctrl+R")));
   QMenu* view = menuBar()->addMenu(tr("&View"));
-  view->addAction(poses->toggleViewAction());
-  view->addAction(log_dock->toggleViewAction());
+  for (QDockWidget* d : {poses, results_dock, log_dock}) view->addAction(d->toggleViewAction());
+  QToolBar* bar = addToolBar(tr("Main"));
+  bar->setObjectName("mainToolBar");
+  bar->addAction(open);
+  bar->addAction(calibrate_action_);
+
+  progress_ = new QProgressBar;
+  progress_->setRange(0, 1000);
+  progress_->setMaximumWidth(260);
+  progress_->setFormat("%v");
+  progress_->hide();
+  cancel_ = new QPushButton(tr("Cancel"));
+  cancel_->setObjectName("cancelButton");
+  cancel_->hide();
+  statusBar()->addPermanentWidget(progress_);
+  statusBar()->addPermanentWidget(cancel_);
+  connect(cancel_, &QPushButton::clicked, this, &MainWindow::CancelJob);
+  connect(jobs_, &JobRunner::progress, this, [this](const QString& stage, double fraction) {
+    progress_->setValue(static_cast<int>(1000 * fraction));
+    progress_->setFormat(stage);
+  });
+  connect(jobs_, &JobRunner::finished, this, &MainWindow::OnJobFinished);
   statusBar()->showMessage(tr("No dataset open"));
+  UpdateActions();
+}
+
+MainWindow::~MainWindow() {
+  jobs_->Cancel();
+  jobs_->Wait();
 }
 
 bool MainWindow::OpenDataset(const QString& path) {
+  if (jobs_->busy()) {
+    ReportError(tr("Busy"), tr("Wait for the running job to end, or cancel it, first."));
+    return false;
+  }
   std::vector<std::string> warnings;
   auto dataset = ringcal::OpenDataset(path.toStdString(), &warnings);
   for (const std::string& w : warnings) Log(tr("warning: %1").arg(QString::fromStdString(w)));
@@ -96,10 +151,26 @@ bool MainWindow::OpenDataset(const QString& path) {
     ReportError(tr("Cannot open the dataset"), QString::fromStdString(dataset.message()));
     return false;
   }
+  auto session = pipeline::Session::Open(path.toStdString(), {}, {}, nullptr);
+  session_.reset();
+  last_solve_ = {};
   pose_model_->SetDataset(*dataset);
   pose_view_->resizeColumnsToContents();
+  results_->clear();
+  overlay_view_->setPixmap({});
   Log(tr("opened %1: %2 poses").arg(path).arg(dataset->poses.size()));
   statusBar()->showMessage(tr("%1 — %2 poses").arg(path).arg(dataset->poses.size()));
+  if (!session) {
+    ReportError(tr("The dataset cannot be calibrated yet"),
+                QString::fromStdString(session.message()));
+  } else {
+    session_ = std::make_unique<pipeline::Session>(std::move(*session));
+    pipeline::Session* s = session_.get();
+    jobs_->Start("detect", [s](const std::atomic<bool>* cancel, const pipeline::ProgressFn& p) {
+      s->Detect(cancel, p);
+    });
+  }
+  UpdateActions();
   if (pose_model_->rowCount() > 0) pose_view_->selectRow(0);
   return true;
 }
@@ -114,20 +185,113 @@ bool MainWindow::OpenSample() {
   return false;
 }
 
+bool MainWindow::Calibrate() {
+  if (!session_ || jobs_->busy()) return false;
+  pipeline::Session* s = session_.get();
+  pipeline::Session::SolveOutcome* out = &last_solve_;
+  const bool started = jobs_->Start(
+      "calibrate", [s, out](const std::atomic<bool>* cancel, const pipeline::ProgressFn& p) {
+        *out = s->Solve(cancel, p);
+      });
+  UpdateActions();
+  return started;
+}
+
+void MainWindow::ShowView(int index) {
+  views_->setCurrentIndex(index);
+}
+
+void MainWindow::CancelJob() {
+  jobs_->Cancel();
+  Log(tr("cancelling..."));
+}
+
+void MainWindow::OnJobFinished(const QString& name, bool cancelled) {
+  UpdateActions();
+  if (!session_) return;
+  pose_model_->SetDetections(session_->poses());
+  if (name == "detect") {
+    int usable = 0;
+    for (const auto& p : session_->poses()) usable += p.Usable();
+    Log(cancelled
+            ? tr("detection cancelled")
+            : tr("detections: %1 of %2 poses usable").arg(usable).arg(session_->poses().size()));
+    for (const auto& p : session_->poses())
+      if (p.detected && !p.Usable())
+        Log(tr("pose '%1': %2")
+                .arg(QString::fromStdString(p.id), QString::fromStdString(p.Verdict())));
+    emit detectionFinished();
+  } else if (name == "calibrate") {
+    const auto& summary = last_solve_.summary;
+    if (last_solve_.result) {
+      pose_model_->SetResult(last_solve_.result);
+      results_->setPlainText(
+          QString::fromStdString(pipeline::FormatSummary(summary, *last_solve_.result)));
+      Log(tr("calibrated: residual %1 mm").arg(1000 * last_solve_.result->residual_rms, 0, 'f', 2));
+    } else {
+      pose_model_->SetResult(std::nullopt);
+      const QString why = QString::fromStdString(summary.message);
+      results_->setPlainText(tr("Calibration not possible: %1").arg(why));
+      if (summary.outcome == extrinsic::CalibrateSummary::Outcome::kCancelled)
+        Log(tr("calibration cancelled"));
+      else
+        ReportError(tr("Calibration not possible"), why);
+    }
+    emit calibrationFinished(last_solve_.result.has_value());
+  }
+  ShowPose(pose_view_->currentIndex().row());
+  ApplyPendingFlags();
+}
+
+void MainWindow::OnUseToggled(const QString& id, bool use) {
+  if (!session_) return;
+  pending_flags_.emplace_back(id.toStdString(), use);
+  Log(use ? tr("pose '%1' accepted").arg(id) : tr("pose '%1' rejected").arg(id));
+  if (!jobs_->busy()) ApplyPendingFlags();  // else when the running job ends
+}
+
+void MainWindow::ApplyPendingFlags() {
+  if (pending_flags_.empty()) return;
+  for (const auto& [id, use] : pending_flags_) {
+    if (use)
+      session_->Accept(id);
+    else
+      session_->Reject(id);
+  }
+  pending_flags_.clear();
+  // Re-solve on its own from the cached detections once there is a result to update.
+  if (last_solve_.result ||
+      last_solve_.summary.outcome == extrinsic::CalibrateSummary::Outcome::kNotPossible)
+    Calibrate();
+}
+
 void MainWindow::ShowPose(int row) {
-  const Dataset& dataset = pose_model_->dataset();
-  if (row < 0 || row >= static_cast<int>(dataset.poses.size())) return;
-  const PoseEntry& pose = dataset.poses[static_cast<size_t>(row)];
-  auto image = ReadImage(dataset.Resolve(pose.image), ImageColor::kColor);
-  if (!image) {
+  // While a job runs the session is the worker's; the views update when it ends.
+  if (!session_ || jobs_->busy() || row < 0 || row >= pose_model_->rowCount()) return;
+  const Dataset& d = session_->dataset();
+  const PoseEntry& entry = d.poses[static_cast<size_t>(row)];
+  const pipeline::PoseState& pose = session_->poses()[static_cast<size_t>(row)];
+  std::optional<Rigid3> T;
+  if (last_solve_.result) T = last_solve_.result->T_camera_lidar;
+  const QImage picture = DetectionPicture(d, entry, pose, session_->intrinsics(), T);
+  if (picture.isNull()) {
     image_view_->setPixmap({});
     image_view_->setText(
-        tr("Pose %1: the image cannot be read").arg(QString::fromStdString(pose.id)));
-    Log(tr("error: pose '%1': %2")
-            .arg(QString::fromStdString(pose.id), QString::fromStdString(image.message())));
-    return;
+        tr("Pose %1: the image cannot be read").arg(QString::fromStdString(entry.id)));
+  } else {
+    image_view_->setPixmap(QPixmap::fromImage(picture));
   }
-  image_view_->setPixmap(QPixmap::fromImage(ToQImage(*image)));
+  if (T)
+    overlay_view_->setPixmap(
+        QPixmap::fromImage(OverlayPicture(d, entry, pose, session_->intrinsics(), *T)));
+}
+
+void MainWindow::UpdateActions() {
+  const bool busy = jobs_->busy();
+  calibrate_action_->setEnabled(session_ && !busy);
+  progress_->setVisible(busy);
+  cancel_->setVisible(busy);
+  if (busy) progress_->setValue(0);
 }
 
 void MainWindow::Log(const QString& line) {

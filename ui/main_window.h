@@ -1,15 +1,27 @@
-// The workbench's main window: the pose list, the selected pose's image and the log.
+// The workbench's main window: the pose list, the selected pose's image with its detections and
+// its overlay, the results panel and the log. It drives a pipeline::Session through a JobRunner
+// and computes no geometry itself.
 #pragma once
 
 #include <QMainWindow>
 #include <QString>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "pipeline/session.h"
 
 class QLabel;
 class QPlainTextEdit;
+class QProgressBar;
+class QPushButton;
 class QTableView;
+class QTabWidget;
+class QAction;
 
 namespace ringcal::ui {
 
+class JobRunner;
 class PoseTableModel;
 
 class MainWindow : public QMainWindow {
@@ -17,30 +29,57 @@ class MainWindow : public QMainWindow {
 
  public:
   explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
 
-  // Opens a dataset folder or manifest. On failure shows a dialog naming the file and the
-  // reason, keeps whatever was open before, and returns false.
+  // Opens a dataset folder or manifest and starts detecting its poses on the worker. On failure
+  // shows a dialog naming the file and the reason, keeps whatever was open before, returns false.
   bool OpenDataset(const QString& path);
   // Opens the sample dataset bundled with ringcal (resources/sample); false when it is missing.
   bool OpenSample();
+  // Solves on the worker thread (detecting first where needed); false when busy or nothing open.
+  bool Calibrate();
+  void CancelJob();
+  void ShowView(int index);  // 0 = image, 1 = overlay
 
   PoseTableModel* pose_model() const { return pose_model_; }
   QTableView* pose_view() const { return pose_view_; }
   QLabel* image_view() const { return image_view_; }
+  QLabel* overlay_view() const { return overlay_view_; }
+  QPlainTextEdit* results_view() const { return results_; }
+  JobRunner* jobs() const { return jobs_; }
+  const pipeline::Session* session() const { return session_.get(); }
 
  signals:
   void errorReported(const QString& message);
+  void detectionFinished();
+  void calibrationFinished(bool ok);
 
  private:
   void ShowPose(int row);
   void Log(const QString& line);
   void ReportError(const QString& title, const QString& message);
   void OpenDatasetDialog();
+  void OnJobFinished(const QString& name, bool cancelled);
+  void OnUseToggled(const QString& id, bool use);
+  void ApplyPendingFlags();
+  void UpdateActions();
 
+  std::unique_ptr<pipeline::Session> session_;
+  pipeline::Session::SolveOutcome last_solve_;  // written by the worker, read after it ends
+  JobRunner* jobs_ = nullptr;
   PoseTableModel* pose_model_ = nullptr;
   QTableView* pose_view_ = nullptr;
+  QTabWidget* views_ = nullptr;
   QLabel* image_view_ = nullptr;
+  QLabel* overlay_view_ = nullptr;
+  QPlainTextEdit* results_ = nullptr;
   QPlainTextEdit* log_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  QPushButton* cancel_ = nullptr;
+  QAction* calibrate_action_ = nullptr;
+  // Accept/reject flags ticked while a job ran: applied (and the solve rerun) when it ends, since
+  // the session is the worker's until then.
+  std::vector<std::pair<std::string, bool>> pending_flags_;
 };
 
 }  // namespace ringcal::ui

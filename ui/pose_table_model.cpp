@@ -1,17 +1,60 @@
 #include "pose_table_model.h"
 
+#include <QBrush>
+#include <QColor>
+
 namespace ringcal::ui {
 
 PoseTableModel::PoseTableModel(QObject* parent) : QAbstractTableModel(parent) {}
 
 void PoseTableModel::SetDataset(const Dataset& dataset) {
   beginResetModel();
-  dataset_ = dataset;
+  rows_.clear();
+  for (const PoseEntry& p : dataset.poses) {
+    PoseRow r;
+    r.id = p.id;
+    r.image = p.image;
+    r.scans = static_cast<int>(p.scans.size());
+    rows_.push_back(r);
+  }
   endResetModel();
 }
 
+void PoseTableModel::SetDetections(const std::vector<pipeline::PoseState>& poses) {
+  for (size_t i = 0; i < rows_.size() && i < poses.size(); ++i) {
+    const pipeline::PoseState& p = poses[i];
+    rows_[i].detected = p.detected;
+    if (!p.detected) continue;
+    if (!p.load_error.empty()) {
+      rows_[i].camera = rows_[i].lidar = p.load_error;
+    } else {
+      rows_[i].camera = p.camera.verdict;
+      rows_[i].lidar = p.lidar.verdict;
+    }
+  }
+  emit dataChanged(index(0, 0), index(rowCount() - 1, kColumnCount - 1));
+}
+
+void PoseTableModel::SetResult(const std::optional<CalibrationResult>& result) {
+  for (PoseRow& r : rows_) {
+    r.outcome.reset();
+    if (!result) continue;
+    for (const PoseOutcome& o : result->poses)
+      if (o.id == r.id) r.outcome = o;
+  }
+  emit dataChanged(index(0, 0), index(rowCount() - 1, kColumnCount - 1));
+}
+
+void PoseTableModel::SetRejected(const std::string& id, bool rejected) {
+  for (size_t i = 0; i < rows_.size(); ++i) {
+    if (rows_[i].id != id) continue;
+    rows_[i].rejected = rejected;
+    emit dataChanged(index(static_cast<int>(i), 0), index(static_cast<int>(i), kColumnCount - 1));
+  }
+}
+
 int PoseTableModel::rowCount(const QModelIndex& parent) const {
-  return parent.isValid() ? 0 : static_cast<int>(dataset_.poses.size());
+  return parent.isValid() ? 0 : static_cast<int>(rows_.size());
 }
 
 int PoseTableModel::columnCount(const QModelIndex& parent) const {
@@ -20,36 +63,79 @@ int PoseTableModel::columnCount(const QModelIndex& parent) const {
 
 QVariant PoseTableModel::data(const QModelIndex& index, int role) const {
   if (!index.isValid() || index.row() >= rowCount()) return {};
-  const PoseEntry& pose = dataset_.poses[static_cast<size_t>(index.row())];
+  const PoseRow& r = rows_[static_cast<size_t>(index.row())];
+  auto short_verdict = [&](const std::string& v) {
+    if (!r.detected) return QString("…");
+    return v == "ok" ? QString("ok") : QString("failed");
+  };
+  if (role == Qt::CheckStateRole && index.column() == kUse)
+    return r.rejected ? Qt::Unchecked : Qt::Checked;
   if (role == Qt::DisplayRole) {
     switch (index.column()) {
       case kId:
-        return QString::fromStdString(pose.id);
-      case kImage:
-        return QString::fromStdString(pose.image);
-      case kScans:
-        return static_cast<int>(pose.scans.size());
+        return QString::fromStdString(r.id);
+      case kCamera:
+        return short_verdict(r.camera);
+      case kLidar:
+        return short_verdict(r.lidar);
+      case kResidual:
+        if (r.outcome && r.outcome->residual_rms > 0)
+          return QString::number(1000 * r.outcome->residual_rms, 'f', 1);
+        return {};
+      case kStatus:
+        if (r.rejected) return tr("rejected");
+        if (r.outcome) return r.outcome->used ? tr("used") : tr("not used");
+        return {};
       default:
         return {};
     }
   }
-  if (role == Qt::ToolTipRole && index.column() == kScans) {
-    QStringList scans;
-    for (const std::string& s : pose.scans) scans << QString::fromStdString(s);
-    return scans.join('\n');
+  if (role == Qt::UserRole && index.column() == kResidual)  // for sorting
+    return r.outcome ? r.outcome->residual_rms : -1.0;
+  if (role == Qt::ToolTipRole) {
+    if (index.column() == kCamera) return QString::fromStdString(r.camera);
+    if (index.column() == kLidar) return QString::fromStdString(r.lidar);
+    if (index.column() == kStatus && r.outcome) return QString::fromStdString(r.outcome->reason);
+  }
+  if (role == Qt::ForegroundRole && (index.column() == kCamera || index.column() == kLidar)) {
+    const std::string& v = index.column() == kCamera ? r.camera : r.lidar;
+    if (r.detected && v != "ok") return QBrush(QColor(190, 30, 30));
   }
   return {};
+}
+
+bool PoseTableModel::setData(const QModelIndex& index, const QVariant& value, int role) {
+  if (!index.isValid() || index.column() != kUse || role != Qt::CheckStateRole) return false;
+  PoseRow& r = rows_[static_cast<size_t>(index.row())];
+  const bool use = value.toInt() == Qt::Checked;
+  if (use == !r.rejected) return false;
+  r.rejected = !use;
+  emit dataChanged(index, index.siblingAtColumn(kColumnCount - 1));
+  emit useToggled(QString::fromStdString(r.id), use);
+  return true;
+}
+
+Qt::ItemFlags PoseTableModel::flags(const QModelIndex& index) const {
+  Qt::ItemFlags f = QAbstractTableModel::flags(index);
+  if (index.column() == kUse) f |= Qt::ItemIsUserCheckable;
+  return f;
 }
 
 QVariant PoseTableModel::headerData(int section, Qt::Orientation orientation, int role) const {
   if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
   switch (section) {
+    case kUse:
+      return tr("Use");
     case kId:
       return tr("Pose");
-    case kImage:
-      return tr("Image");
-    case kScans:
-      return tr("Scans");
+    case kCamera:
+      return tr("Camera");
+    case kLidar:
+      return tr("Lidar");
+    case kResidual:
+      return tr("Residual [mm]");
+    case kStatus:
+      return tr("Status");
     default:
       return {};
   }

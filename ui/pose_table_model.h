@@ -1,31 +1,54 @@
-// The pose list of the workbench: one row per pose of the open dataset.
+// The pose list of the workbench: one row per pose, from value snapshots of the session (never
+// the session itself, which a worker thread may be using).
 #pragma once
 
 #include <QAbstractTableModel>
+#include <optional>
+#include <vector>
 
 #include "io/dataset.h"
+#include "io/result.h"
+#include "pipeline/session.h"
 
 namespace ringcal::ui {
+
+struct PoseRow {
+  std::string id, image;
+  int scans = 0;
+  bool detected = false;
+  std::string camera, lidar;           // verdicts ("ok" or the reason)
+  bool rejected = false;               // by the operator
+  std::optional<PoseOutcome> outcome;  // after a calibration
+};
 
 class PoseTableModel : public QAbstractTableModel {
   Q_OBJECT
 
  public:
-  enum Column { kId, kImage, kScans, kColumnCount };
+  enum Column { kUse, kId, kCamera, kLidar, kResidual, kStatus, kColumnCount };
 
   explicit PoseTableModel(QObject* parent = nullptr);
 
   void SetDataset(const Dataset& dataset);
-  const Dataset& dataset() const { return dataset_; }
+  void SetDetections(const std::vector<pipeline::PoseState>& poses);
+  void SetResult(const std::optional<CalibrationResult>& result);
+  void SetRejected(const std::string& id, bool rejected);
+  const std::vector<PoseRow>& rows() const { return rows_; }
 
   int rowCount(const QModelIndex& parent = {}) const override;
   int columnCount(const QModelIndex& parent = {}) const override;
   QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
+  bool setData(const QModelIndex& index, const QVariant& value, int role) override;
+  Qt::ItemFlags flags(const QModelIndex& index) const override;
   QVariant headerData(int section, Qt::Orientation orientation,
                       int role = Qt::DisplayRole) const override;
 
+ signals:
+  // The operator ticked or unticked a pose's "use" box.
+  void useToggled(const QString& id, bool use);
+
  private:
-  Dataset dataset_;
+  std::vector<PoseRow> rows_;
 };
 
 }  // namespace ringcal::ui

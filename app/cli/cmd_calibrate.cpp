@@ -9,9 +9,9 @@
 
 #include "cli/cli_app.h"
 #include "cli/progress.h"
-#include "geometry/rotation.h"
 #include "io/exports.h"
 #include "pipeline/session.h"
+#include "pipeline/summary_text.h"
 
 namespace ringcal::cli {
 
@@ -27,41 +27,6 @@ struct CalibrateCommandOptions {
   std::string method = "refine";
   bool no_leave_one_out = false;
 };
-
-void PrintSummary(const pipeline::Session& session, const extrinsic::CalibrateSummary& s,
-                  const CalibrationResult& r) {
-  const Rigid3& T = r.T_camera_lidar;
-  const Eigen::Matrix4d m = T.Matrix();
-  std::printf("T_camera_lidar (p_camera = R * p_lidar + t):\n");
-  for (int i = 0; i < 4; ++i)
-    std::printf("  [% .6f % .6f % .6f % .6f]\n", m(i, 0), m(i, 1), m(i, 2), m(i, 3));
-  const Eigen::Vector3d rpy = RollPitchYawFromMatrix(T.RotationMatrix()) * 180 / M_PI;
-  const Eigen::Quaterniond& q = T.rotation();
-  std::printf("translation [m]:        % .4f % .4f % .4f\n", T.translation().x(),
-              T.translation().y(), T.translation().z());
-  std::printf("roll pitch yaw [deg]:   % .4f % .4f % .4f\n", rpy.x(), rpy.y(), rpy.z());
-  std::printf("quaternion xyzw:        % .6f % .6f % .6f % .6f\n", q.x(), q.y(), q.z(), q.w());
-  if (r.covariance) {
-    const auto& c = *r.covariance;
-    std::printf("1-sigma rotation [deg]: %.4f %.4f %.4f   translation [mm]: %.2f %.2f %.2f\n",
-                std::sqrt(c(0, 0)) * 180 / M_PI, std::sqrt(c(1, 1)) * 180 / M_PI,
-                std::sqrt(c(2, 2)) * 180 / M_PI, 1000 * std::sqrt(c(3, 3)),
-                1000 * std::sqrt(c(4, 4)), 1000 * std::sqrt(c(5, 5)));
-  }
-  std::printf("residual RMS: %.2f mm over the used poses\n\n", 1000 * r.residual_rms);
-  std::printf("%-8s %-5s %9s %9s %9s  %s\n", "pose", "used", "rms[mm]", "loo[mm]", "loo[deg]",
-              "verdict");
-  for (const PoseOutcome& p : r.poses) {
-    double loo_t = 0, loo_r = 0;
-    for (const auto& v : s.poses)
-      if (v.id == p.id) loo_t = v.loo_translation, loo_r = v.loo_rotation;
-    std::printf("%-8s %-5s %9.2f %9.2f %9.3f  %s\n", p.id.c_str(), p.used ? "yes" : "no",
-                1000 * p.residual_rms, 1000 * loo_t, loo_r * 180 / M_PI,
-                p.used ? "ok" : p.reason.c_str());
-  }
-  for (const std::string& w : s.warnings) std::printf("warning: %s\n", w.c_str());
-  (void)session;
-}
 
 int RunCalibrate(const CalibrateCommandOptions& c) {
   pipeline::SessionOptions options;
@@ -111,7 +76,7 @@ int RunCalibrate(const CalibrateCommandOptions& c) {
     const Status s = WriteExport(e.format, *outcome.result, e.path);
     if (!s.ok()) return BadInput(s.message());
   }
-  PrintSummary(*session, outcome.summary, *outcome.result);
+  std::fputs(pipeline::FormatSummary(outcome.summary, *outcome.result).c_str(), stdout);
   std::printf("\nresult written to %s\n", c.output.c_str());
   for (const ExportRequest& e : exports)
     std::printf("%s export written to %s\n", ToString(e.format).c_str(), e.path.string().c_str());

@@ -19,6 +19,22 @@ std::vector<cv::Point> Polyline(const std::vector<Eigen::Vector2d>& pts) {
 
 }  // namespace
 
+std::vector<Eigen::Vector2d> EllipseInImage(const Ellipse& e, const Intrinsics& k, int count) {
+  std::vector<Eigen::Vector3d> rays;
+  for (int i = 0; i < count; ++i) {
+    const Eigen::Vector2d ideal = e.PointAt(2 * M_PI * i / count);
+    rays.emplace_back((ideal.x() - k.cx) / k.fx, (ideal.y() - k.cy) / k.fy, 1.0);
+  }
+  return ProjectPoints(k, rays);
+}
+
+std::vector<Eigen::Vector2d> LidarCircleInImage(const lidar::LidarDetection& lidar, const Rigid3& T,
+                                                const Intrinsics& k, double hole_radius,
+                                                int count) {
+  const extrinsic::Circle3 c{T * lidar.centre, T.rotation() * lidar.normal, hole_radius};
+  return ProjectPoints(k, extrinsic::SampleCircle(c, count));
+}
+
 cv::Mat DrawOverlay(const cv::Mat& image, const std::vector<Scan>& scans, const Rigid3& T,
                     const Intrinsics& k, const PoseState* detection, double hole_radius,
                     const OverlayOptions& o) {
@@ -56,16 +72,9 @@ cv::Mat DrawOverlay(const cv::Mat& image, const std::vector<Scan>& scans, const 
   }
   cv::addWeighted(layer, o.opacity, out, 1.0 - o.opacity, 0.0, out);
   if (detection && detection->camera.usable) {
-    for (const Ellipse* e : {&detection->camera.outer, &detection->camera.inner}) {
-      std::vector<Eigen::Vector2d> pts;
-      for (int a = 0; a < 360; a += 3) {
-        // The ellipses live in undistorted pixels: back to the image through the distortion.
-        const Eigen::Vector2d ideal = e->PointAt(a * M_PI / 180);
-        const Eigen::Vector3d ray((ideal.x() - k.cx) / k.fx, (ideal.y() - k.cy) / k.fy, 1.0);
-        pts.push_back(ProjectPoint(k, ray));
-      }
-      cv::polylines(out, Polyline(pts), true, cv::Scalar(60, 220, 60), 1, cv::LINE_AA);
-    }
+    for (const Ellipse* e : {&detection->camera.outer, &detection->camera.inner})
+      cv::polylines(out, Polyline(EllipseInImage(*e, k)), true, cv::Scalar(60, 220, 60), 1,
+                    cv::LINE_AA);
   }
   if (detection && detection->lidar.usable) {
     extrinsic::Circle3 c{T * detection->lidar.centre, T.rotation() * detection->lidar.normal,

@@ -18,6 +18,17 @@ struct OverlayOptions {
   double opacity = 0.85;
 };
 
+// Points of an ellipse fitted in undistorted pixels, taken back into the image through the lens
+// distortion (what is drawn over the image).
+std::vector<Eigen::Vector2d> EllipseInImage(const Ellipse& ellipse, const Intrinsics& intrinsics,
+                                            int count = 120);
+
+// The lidar's hole circle of a pose, taken into the camera by T_camera_lidar and projected.
+std::vector<Eigen::Vector2d> LidarCircleInImage(const lidar::LidarDetection& lidar,
+                                                const Rigid3& T_camera_lidar,
+                                                const Intrinsics& intrinsics, double hole_radius,
+                                                int count = 120);
+
 // `image` in colour (BGR). The scans' points go through T_camera_lidar and the intrinsics (with
 // distortion); points behind the camera or outside the image are left out. With a detection, the
 // camera's fitted ellipses (green) and the lidar circle (magenta) are drawn too.

@@ -2,14 +2,18 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QLabel>
 #include <QMessageBox>
+#include <QPlainTextEdit>
 #include <QSignalSpy>
 #include <QTableView>
 #include <QTest>
+#include <QTimer>
 #include <filesystem>
 
 #include "io/scan_io.h"
+#include "job_runner.h"
 #include "main_window.h"
 #include "pose_table_model.h"
 #include "test_util.h"
@@ -19,7 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Two poses whose images and scans are readable.
+// Two poses whose images and scans are readable, without intrinsics.
 void MakeDataset(const test::TempDir& dir) {
   Scan scan;
   scan.points = {{1, 2, 3, 0, 0}, {4, 5, 6, 0, 1}};
@@ -29,27 +33,37 @@ void MakeDataset(const test::TempDir& dir) {
   }
 }
 
-TEST(MainWindow, OpeningADatasetFillsThePoseTableAndShowsTheFirstImage) {
+QString Cell(const ui::MainWindow& w, int row, int column) {
+  return w.pose_model()->index(row, column).data().toString();
+}
+
+// Opens the sample and waits for its detections.
+void OpenSample(ui::MainWindow& window) {
+  QSignalSpy detected(&window, &ui::MainWindow::detectionFinished);
+  ASSERT_TRUE(window.OpenSample());
+  ASSERT_TRUE(detected.wait(20000));
+}
+
+TEST(MainWindow, ADatasetWithoutIntrinsicsOpensItsPosesAndSaysWhyItCannotBeCalibrated) {
   test::TempDir dir;
   MakeDataset(dir);
   ui::MainWindow window;
   window.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  QSignalSpy errors(&window, &ui::MainWindow::errorReported);
   ASSERT_TRUE(window.OpenDataset(QString::fromStdString(dir.path().string())));
   EXPECT_EQ(window.pose_model()->rowCount(), 2);
-  EXPECT_EQ(window.pose_model()->index(1, ui::PoseTableModel::kId).data().toString(), "p02");
-  EXPECT_EQ(window.pose_view()->currentIndex().row(), 0);
-  const QPixmap shown = window.image_view()->pixmap(Qt::ReturnByValue);
-  EXPECT_EQ(shown.width(), 64);
-  EXPECT_EQ(shown.height(), 48);
+  EXPECT_EQ(Cell(window, 1, ui::PoseTableModel::kId), "p02");
+  ASSERT_EQ(errors.count(), 1);
+  EXPECT_TRUE(errors[0][0].toString().contains("intrinsics"))
+      << errors[0][0].toString().toStdString();
+  EXPECT_FALSE(window.Calibrate());
 }
 
 TEST(MainWindow, ABadDatasetShowsADialogNamingTheFileAndKeepsWhatWasOpen) {
-  test::TempDir dir;
-  MakeDataset(dir);
   ui::MainWindow window;
   window.show();
-  ASSERT_TRUE(window.OpenDataset(QString::fromStdString(dir.path().string())));
+  OpenSample(window);
   QSignalSpy errors(&window, &ui::MainWindow::errorReported);
   const fs::path bad = test::BadDir() / "manifests/duplicate_ids";
   EXPECT_FALSE(window.OpenDataset(QString::fromStdString(bad.string())));
@@ -59,15 +73,80 @@ TEST(MainWindow, ABadDatasetShowsADialogNamingTheFileAndKeepsWhatWasOpen) {
   QMessageBox* box = window.findChild<QMessageBox*>();
   ASSERT_NE(box, nullptr);
   EXPECT_TRUE(box->isVisible());
-  EXPECT_EQ(window.pose_model()->rowCount(), 2);
+  EXPECT_EQ(window.pose_model()->rowCount(), 8);
 }
 
-TEST(MainWindow, OpensTheBundledSampleData) {
+TEST(MainWindow, TheSampleOpensWithEveryPoseDetected) {
   ui::MainWindow window;
   window.show();
-  ASSERT_TRUE(window.OpenSample());
-  EXPECT_EQ(window.pose_model()->rowCount(), 8);
+  OpenSample(window);
+  ASSERT_EQ(window.pose_model()->rowCount(), 8);
+  for (int row = 0; row < 8; ++row) {
+    EXPECT_EQ(Cell(window, row, ui::PoseTableModel::kCamera), "ok") << row;
+    EXPECT_EQ(Cell(window, row, ui::PoseTableModel::kLidar), "ok") << row;
+  }
+  EXPECT_EQ(window.pose_view()->currentIndex().row(), 0);
   EXPECT_EQ(window.image_view()->pixmap(Qt::ReturnByValue).width(), 640);
+}
+
+TEST(MainWindow, CalibratesOnTheWorkerWhileTheWindowStaysResponsive) {
+  ui::MainWindow window;
+  window.show();
+  OpenSample(window);
+  // A timer on the GUI thread: the longest gap between its ticks is how long the loop stalled.
+  QElapsedTimer clock;
+  qint64 last = 0, longest = 0;
+  QTimer ticker;
+  QObject::connect(&ticker, &QTimer::timeout, [&] {
+    const qint64 now = clock.elapsed();
+    longest = std::max(longest, now - last);
+    last = now;
+  });
+  QSignalSpy done(&window, &ui::MainWindow::calibrationFinished);
+  clock.start();
+  ticker.start(10);
+  ASSERT_TRUE(window.Calibrate());
+  EXPECT_TRUE(window.jobs()->busy());
+  ASSERT_TRUE(done.wait(30000));
+  ticker.stop();
+  EXPECT_TRUE(done[0][0].toBool());
+  EXPECT_LT(longest, 100) << "the event loop stalled for " << longest << " ms";
+  EXPECT_TRUE(window.results_view()->toPlainText().contains("T_camera_lidar"));
+  EXPECT_FALSE(Cell(window, 0, ui::PoseTableModel::kResidual).isEmpty());
+  EXPECT_FALSE(window.overlay_view()->pixmap(Qt::ReturnByValue).isNull());
+}
+
+TEST(MainWindow, CancelStopsACalibrationWithinASecond) {
+  ui::MainWindow window;
+  window.show();
+  OpenSample(window);
+  QSignalSpy done(&window, &ui::MainWindow::calibrationFinished);
+  QElapsedTimer clock;
+  ASSERT_TRUE(window.Calibrate());
+  clock.start();
+  window.CancelJob();
+  ASSERT_TRUE(done.wait(5000));
+  EXPECT_LT(clock.elapsed(), 1000);
+  EXPECT_FALSE(done[0][0].toBool());
+  EXPECT_FALSE(window.jobs()->busy());
+}
+
+TEST(MainWindow, RejectingAPoseResolvesAndUpdatesTheTable) {
+  ui::MainWindow window;
+  window.show();
+  OpenSample(window);
+  QSignalSpy done(&window, &ui::MainWindow::calibrationFinished);
+  ASSERT_TRUE(window.Calibrate());
+  ASSERT_TRUE(done.wait(30000));
+  const QString before = window.results_view()->toPlainText();
+  // Untick pose p03's "use" box: the workbench re-solves on its own.
+  ASSERT_TRUE(window.pose_model()->setData(window.pose_model()->index(2, ui::PoseTableModel::kUse),
+                                           Qt::Unchecked, Qt::CheckStateRole));
+  ASSERT_TRUE(done.wait(30000));
+  EXPECT_EQ(Cell(window, 2, ui::PoseTableModel::kStatus), "rejected");
+  const QString after = window.results_view()->toPlainText();
+  EXPECT_NE(before, after);
+  EXPECT_TRUE(after.contains("rejected by the operator"));
 }
 
 }  // namespace

@@ -1,0 +1,59 @@
+#include "pipeline/summary_text.h"
+
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+
+#include "geometry/rotation.h"
+
+namespace ringcal::pipeline {
+
+namespace {
+
+void Append(std::string* out, const char* fmt, ...) {
+  char buf[512];
+  va_list args;
+  va_start(args, fmt);
+  std::vsnprintf(buf, sizeof(buf), fmt, args);
+  va_end(args);
+  *out += buf;
+}
+
+}  // namespace
+
+std::string FormatSummary(const extrinsic::CalibrateSummary& s, const CalibrationResult& r) {
+  std::string out;
+  const Rigid3& T = r.T_camera_lidar;
+  const Eigen::Matrix4d m = T.Matrix();
+  Append(&out, "T_camera_lidar (p_camera = R * p_lidar + t):\n");
+  for (int i = 0; i < 4; ++i)
+    Append(&out, "  [% .6f % .6f % .6f % .6f]\n", m(i, 0), m(i, 1), m(i, 2), m(i, 3));
+  const Eigen::Vector3d rpy = RollPitchYawFromMatrix(T.RotationMatrix()) * 180 / M_PI;
+  const Eigen::Quaterniond& q = T.rotation();
+  Append(&out, "translation [m]:        % .4f % .4f % .4f\n", T.translation().x(),
+         T.translation().y(), T.translation().z());
+  Append(&out, "roll pitch yaw [deg]:   % .4f % .4f % .4f\n", rpy.x(), rpy.y(), rpy.z());
+  Append(&out, "quaternion xyzw:        % .6f % .6f % .6f % .6f\n", q.x(), q.y(), q.z(), q.w());
+  if (r.covariance) {
+    const auto& c = *r.covariance;
+    Append(&out, "1-sigma rotation [deg]: %.4f %.4f %.4f   translation [mm]: %.2f %.2f %.2f\n",
+           std::sqrt(c(0, 0)) * 180 / M_PI, std::sqrt(c(1, 1)) * 180 / M_PI,
+           std::sqrt(c(2, 2)) * 180 / M_PI, 1000 * std::sqrt(c(3, 3)), 1000 * std::sqrt(c(4, 4)),
+           1000 * std::sqrt(c(5, 5)));
+  }
+  Append(&out, "residual RMS: %.2f mm over the used poses\n\n", 1000 * r.residual_rms);
+  Append(&out, "%-8s %-5s %9s %9s %9s  %s\n", "pose", "used", "rms[mm]", "loo[mm]", "loo[deg]",
+         "verdict");
+  for (const PoseOutcome& p : r.poses) {
+    double loo_t = 0, loo_r = 0;
+    for (const auto& v : s.poses)
+      if (v.id == p.id) loo_t = v.loo_translation, loo_r = v.loo_rotation;
+    Append(&out, "%-8s %-5s %9.2f %9.2f %9.3f  %s\n", p.id.c_str(), p.used ? "yes" : "no",
+           1000 * p.residual_rms, 1000 * loo_t, loo_r * 180 / M_PI,
+           p.used ? "ok" : p.reason.c_str());
+  }
+  for (const std::string& w : s.warnings) Append(&out, "warning: %s\n", w.c_str());
+  return out;
+}
+
+}  // namespace ringcal::pipeline
