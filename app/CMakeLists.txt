@@ -7,6 +7,7 @@ add_library(ringcal_cli STATIC
   cli/cmd_detect.cpp
   cli/cmd_evaluate.cpp
   cli/cmd_export.cpp
+  cli/cmd_intrinsics.cpp
   cli/cmd_overlay.cpp
   cli/cmd_simulate.cpp
   cli/progress.cpp

@@ -10,3 +10,7 @@ ringcal_warnings(ringcal_bench_camera)
 add_executable(ringcal_bench_extrinsic extrinsic_accuracy.cpp)
 target_link_libraries(ringcal_bench_extrinsic PRIVATE ringcal_core)
 ringcal_warnings(ringcal_bench_extrinsic)
+
+add_executable(ringcal_bench_ellipse ellipse_fits.cpp)
+target_link_libraries(ringcal_bench_ellipse PRIVATE ringcal_core opencv_imgproc)
+ringcal_warnings(ringcal_bench_ellipse)

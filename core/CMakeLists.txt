@@ -14,6 +14,7 @@ configure_file(common/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/common/
 
 add_library(ringcal_core STATIC
   camera/camera_detector.cpp
+  camera/chessboard.cpp
   camera/circle_pose.cpp
   camera/ellipse.cpp
   camera/ellipse_fit.cpp

@@ -39,6 +39,7 @@ int Run(int argc, char** argv) {
     AddDetectCommand(app, &exit_code);
     AddEvaluateCommand(app, &exit_code);
     AddExportCommand(app, &exit_code);
+    AddIntrinsicsCommand(app, &exit_code);
     AddOverlayCommand(app, &exit_code);
     AddSimulateCommand(app, &exit_code);
     app.parse_complete_callback(

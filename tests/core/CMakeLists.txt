@@ -5,6 +5,7 @@ ringcal_test(ringcal_core_tests core
     bad_input_test.cpp
     calibration_test.cpp
     camera_test.cpp
+    chessboard_test.cpp
     circle_cost_test.cpp
     dataset_test.cpp
     exports_test.cpp

@@ -1,0 +1,80 @@
+// ringcal's geometric ellipse fit against cv::fitEllipse, cv::fitEllipseAMS and
+// cv::fitEllipseDirect on the same noisy contour points (1-3 px, full and partial arcs): mean
+// centre error, mean semi-axis error and time per fit.
+//   ringcal_bench_ellipse [TRIALS=200]
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <opencv2/imgproc.hpp>
+#include <random>
+
+#include "camera/ellipse_fit.h"
+
+using namespace ringcal;
+
+namespace {
+
+Ellipse FromRect(const cv::RotatedRect& r) {
+  Ellipse e;
+  e.centre = {r.center.x, r.center.y};
+  e.a = r.size.width / 2.0;
+  e.b = r.size.height / 2.0;
+  if (e.b > e.a) std::swap(e.a, e.b);
+  return e;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int trials = argc > 1 ? std::atoi(argv[1]) : 200;
+  using Fit = std::function<Ellipse(const std::vector<Eigen::Vector2d>&)>;
+  auto cv_points = [](const std::vector<Eigen::Vector2d>& p) {
+    std::vector<cv::Point2f> out;
+    for (const auto& q : p) out.emplace_back(static_cast<float>(q.x()), static_cast<float>(q.y()));
+    return out;
+  };
+  const std::vector<std::pair<const char*, Fit>> fits = {
+      {"ringcal geometric",
+       [](const auto& p) { return FitEllipseGeometric(p).value_or(Ellipse{}); }},
+      {"cv::fitEllipse", [&](const auto& p) { return FromRect(cv::fitEllipse(cv_points(p))); }},
+      {"cv::fitEllipseAMS",
+       [&](const auto& p) { return FromRect(cv::fitEllipseAMS(cv_points(p))); }},
+      {"cv::fitEllipseDirect",
+       [&](const auto& p) { return FromRect(cv::fitEllipseDirect(cv_points(p))); }},
+  };
+  std::printf("%-22s %-6s %-9s %12s %12s %10s\n", "fit", "noise", "arc", "centre [px]", "axes [px]",
+              "time [us]");
+  for (double noise : {1.0, 2.0, 3.0}) {
+    for (double arc : {360.0, 180.0, 120.0}) {
+      for (const auto& [name, fit] : fits) {
+        std::mt19937_64 rng(7);  // the same points for every fit
+        std::normal_distribution<double> g(0, noise);
+        std::uniform_real_distribution<double> u(0, 1);
+        double centre = 0, axes = 0, seconds = 0;
+        for (int t = 0; t < trials; ++t) {
+          Ellipse truth;
+          truth.centre = {320 + 50 * u(rng), 240 + 50 * u(rng)};
+          truth.a = 40 + 60 * u(rng);
+          truth.b = truth.a * (0.5 + 0.45 * u(rng));
+          truth.angle = M_PI * u(rng);
+          const double start = 2 * M_PI * u(rng);
+          std::vector<Eigen::Vector2d> pts;
+          for (int i = 0; i < 120; ++i) {
+            const Eigen::Vector2d n(g(rng), g(rng));
+            pts.push_back(truth.PointAt(start + arc * M_PI / 180 * i / 120) + n);
+          }
+          const auto t0 = std::chrono::steady_clock::now();
+          const Ellipse e = fit(pts);
+          seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          centre += (e.centre - truth.centre).norm() / trials;
+          axes += 0.5 * (std::abs(e.a - truth.a) + std::abs(e.b - truth.b)) / trials;
+        }
+        std::printf("%-22s %-6.0f %-9.0f %12.3f %12.3f %10.1f\n", name, noise, arc, centre, axes,
+                    1e6 * seconds / trials);
+      }
+    }
+  }
+  return 0;
+}

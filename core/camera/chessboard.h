@@ -1,0 +1,31 @@
+// Camera intrinsics from chessboard images (Zhang's method, through OpenCV), as the paper took the
+// principal point from it (V.B).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "camera/intrinsics.h"
+#include "common/status.h"
+
+namespace ringcal {
+
+struct ChessboardOptions {
+  int columns = 9, rows = 6;      // inner corners
+  double square = 0.025;          // m
+  bool fix_aspect_ratio = false;  // fx = fy (OpenCV's CALIB_FIX_ASPECT_RATIO)
+  int distortion_coefficients = 5;
+  bool Check(std::string* why) const;
+};
+
+struct ChessboardCalibration {
+  Intrinsics intrinsics;
+  double rms_px = 0;                       // reprojection error
+  std::vector<std::string> used, skipped;  // image files, skipped with the reason
+};
+
+StatusOr<ChessboardCalibration> CalibrateFromChessboards(
+    const std::vector<std::filesystem::path>& images, const ChessboardOptions& options);
+
+}  // namespace ringcal
