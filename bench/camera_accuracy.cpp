@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <vector>
 
+#include "bench_stats.h"
+
 #include "camera/camera_detector.h"
 #include "camera/ellipse_fit.h"
 #include "camera/projection.h"
@@ -15,13 +17,9 @@
 #include "sim/pose_sampler.h"
 
 using namespace ringcal;
+using bench::Percentile;
 
 namespace {
-double Percentile(std::vector<double> v, double q) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<size_t>(std::floor(q * (v.size() - 1) + 0.5))];
-}
 double Deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::acos(std::clamp(a.dot(b), -1.0, 1.0)) * 180 / M_PI;
 }

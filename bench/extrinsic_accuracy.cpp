@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <vector>
 
+#include "bench_stats.h"
+
 #include "camera/camera_detector.h"
 #include "extrinsic/calibrate.h"
 #include "geometry/rotation.h"
@@ -18,13 +20,9 @@
 #include "sim/pose_sampler.h"
 
 using namespace ringcal;
+using bench::Percentile;
 
 namespace {
-double Percentile(std::vector<double> v, double q) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<size_t>(std::floor(q * (v.size() - 1) + 0.5))];
-}
 double Seconds(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }

@@ -11,22 +11,14 @@
 #include <cstdlib>
 #include <vector>
 
+#include "bench_stats.h"
+
 #include "lidar/lidar_detector.h"
 #include "sim/lidar_sim.h"
 #include "sim/pose_sampler.h"
 
 using namespace ringcal;
-
-namespace {
-
-double Percentile(std::vector<double> v, double q) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<size_t>(
-      std::min<double>(v.size() - 1, std::floor(q * (v.size() - 1) + 0.5)))];
-}
-
-}  // namespace
+using bench::Percentile;
 
 int main(int argc, char** argv) {
   const int seeds = argc > 1 ? std::atoi(argv[1]) : 20;

@@ -1,0 +1,17 @@
+// Small statistics shared by the benchmarks.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace ringcal::bench {
+
+// The q-quantile (0..1) of values, nearest rank; NaN for none.
+inline double Percentile(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  return v[static_cast<size_t>(std::floor(q * (v.size() - 1) + 0.5))];
+}
+
+}  // namespace ringcal::bench
