@@ -16,7 +16,8 @@ int main(int argc, char** argv) {
   parser.setApplicationDescription("ringcal workbench: lidar-camera extrinsic calibration");
   parser.addHelpOption();
   parser.addVersionOption();
-  parser.addPositionalArgument("dataset", "Dataset folder or dataset.yaml to open");
+  parser.addPositionalArgument("dataset",
+                               "Dataset folder, dataset.yaml or session (.ringcal) to open");
   const QCommandLineOption screenshot(
       "screenshot", "Save a picture of the window to FILE once it is shown, then quit.", "FILE");
   parser.addOption(screenshot);
@@ -33,7 +34,9 @@ int main(int argc, char** argv) {
                      [&window] { window.Calibrate(); });
   if (parser.value(tab) == "overlay") window.ShowView(1);
   const QStringList args = parser.positionalArguments();
-  if (!args.isEmpty())
+  if (!args.isEmpty() && args[0].endsWith(".ringcal"))
+    window.OpenSession(args[0]);
+  else if (!args.isEmpty())
     window.OpenDataset(args[0]);
   else
     window.OpenSample();

@@ -2,6 +2,8 @@
 find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets)
 
 add_library(ringcal_ui STATIC
+  export_dialog.cpp
+  export_dialog.h
   job_runner.cpp
   job_runner.h
   main_window.cpp

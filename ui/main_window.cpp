@@ -1,6 +1,7 @@
 #include "main_window.h"
 
 #include <QAction>
+#include <QCloseEvent>
 #include <QCoreApplication>
 #include <QDir>
 #include <QDockWidget>
@@ -16,12 +17,16 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QSettings>
+#include <QShortcut>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTableView>
 #include <QToolBar>
 
+#include "export_dialog.h"
 #include "job_runner.h"
+#include "pipeline/session_file.h"
 #include "pipeline/summary_text.h"
 #include "pose_pictures.h"
 #include "pose_table_model.h"
@@ -58,6 +63,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   views_->addTab(Scrolled(image_view_), tr("Image"));
   views_->addTab(Scrolled(overlay_view_), tr("Overlay"));
   setCentralWidget(views_);
+  connect(views_, &QTabWidget::currentChanged, this, [this](int index) {
+    if (index == 1 && overlay_row_ != pose_view_->currentIndex().row())
+      ShowPose(pose_view_->currentIndex().row());
+  });
 
   pose_model_ = new PoseTableModel(this);
   pose_view_ = new QTableView;
@@ -101,12 +110,30 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   QAction* open = file->addAction(tr("&Open dataset..."), this, &MainWindow::OpenDatasetDialog);
   open->setShortcut(QKeySequence::Open);
   file->addAction(tr("Open the &sample data"), this, &MainWindow::OpenSample);
+  file->addAction(tr("Open s&ession..."), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open a session"), QString(),
+                                                      tr("ringcal sessions (*.ringcal)"));
+    if (!path.isEmpty()) OpenSession(path);
+  });
+  QAction* save = file->addAction(tr("&Save session..."), this, [this] {
+    QString path = session_path_;
+    if (path.isEmpty())
+      path = QFileDialog::getSaveFileName(this, tr("Save the session"), "calibration.ringcal",
+                                          tr("ringcal sessions (*.ringcal)"));
+    if (!path.isEmpty()) SaveSession(path);
+  });
+  save->setShortcut(QKeySequence::Save);
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
   QMenu* calib = menuBar()->addMenu(tr("&Calibration"));
   calibrate_action_ = calib->addAction(tr("&Calibrate"), this, &MainWindow::Calibrate);
   calibrate_action_->setShortcut(QKeySequence(tr("Ctrl+R")));
+  QAction* export_action = calib->addAction(tr("&Export..."), this, [this] { OpenExportDialog(); });
+  export_action->setShortcut(QKeySequence(tr("Ctrl+E")));
+  auto* space = new QShortcut(QKeySequence(Qt::Key_Space), pose_view_);
+  space->setContext(Qt::WidgetShortcut);
+  connect(space, &QShortcut::activated, this, &MainWindow::ToggleSelectedPose);
   QMenu* view = menuBar()->addMenu(tr("&View"));
   for (QDockWidget* d : {poses, results_dock, log_dock}) view->addAction(d->toggleViewAction());
   QToolBar* bar = addToolBar(tr("Main"));
@@ -132,6 +159,105 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(jobs_, &JobRunner::finished, this, &MainWindow::OnJobFinished);
   statusBar()->showMessage(tr("No dataset open"));
   UpdateActions();
+  // The window's layout of the last run.
+  QSettings settings("ringcal", "workbench");
+  restoreGeometry(settings.value("geometry").toByteArray());
+  restoreState(settings.value("state").toByteArray());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (dirty_) {
+    const auto answer = QMessageBox::question(
+        this, tr("Unsaved changes"), tr("The session has unsaved changes. Save them first?"),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (answer == QMessageBox::Cancel) {
+      event->ignore();
+      return;
+    }
+    if (answer == QMessageBox::Save) {
+      QString path = session_path_;
+      if (path.isEmpty())
+        path = QFileDialog::getSaveFileName(this, tr("Save the session"), "calibration.ringcal");
+      if (path.isEmpty() || !SaveSession(path)) {
+        event->ignore();
+        return;
+      }
+    }
+  }
+  QSettings settings("ringcal", "workbench");
+  settings.setValue("geometry", saveGeometry());
+  settings.setValue("state", saveState());
+  event->accept();
+}
+
+void MainWindow::SetDirty(bool dirty) {
+  dirty_ = dirty;
+  setWindowModified(dirty);
+  setWindowTitle(tr("ringcal workbench") + (dirty ? " *" : ""));
+}
+
+bool MainWindow::SaveSession(const QString& path) {
+  if (!session_) return false;
+  pipeline::SessionFile f;
+  f.dataset = session_->dataset().root;
+  f.rejected = session_->rejected();
+  f.method = session_->options().solver.method;
+  f.result = last_solve_.result;
+  const Status s = pipeline::WriteSessionFile(f, path.toStdString());
+  if (!s.ok()) {
+    ReportError(tr("Cannot save the session"), QString::fromStdString(s.message()));
+    return false;
+  }
+  session_path_ = path;
+  SetDirty(false);
+  Log(tr("session saved to %1").arg(path));
+  return true;
+}
+
+bool MainWindow::OpenSession(const QString& path) {
+  auto f = pipeline::ReadSessionFile(path.toStdString());
+  if (!f) {
+    ReportError(tr("Cannot open the session"), QString::fromStdString(f.message()));
+    return false;
+  }
+  if (!OpenDataset(QString::fromStdString(f->dataset.string()))) return false;
+  if (session_) {
+    for (const auto& [id, reason] : f->rejected) {
+      session_->Reject(id, reason);  // only rejected_, which the detection worker never touches
+      pose_model_->SetRejected(id, true);
+    }
+  }
+  last_solve_ = {};
+  last_solve_.result = f->result;
+  calibrated_once_ = f->result.has_value();
+  if (f->result) {
+    last_solve_.summary.outcome = extrinsic::CalibrateSummary::Outcome::kOk;
+    pose_model_->SetResult(f->result);
+    results_->setPlainText(
+        QString::fromStdString(pipeline::FormatSummary(last_solve_.summary, *f->result)));
+  }
+  session_path_ = path;
+  SetDirty(false);
+  return true;
+}
+
+void MainWindow::ToggleSelectedPose() {
+  const int row = pose_view_->currentIndex().row();
+  if (row < 0) return;
+  const QModelIndex use = pose_model_->index(row, PoseTableModel::kUse);
+  const bool used = use.data(Qt::CheckStateRole).toInt() == Qt::Checked;
+  pose_model_->setData(use, used ? Qt::Unchecked : Qt::Checked, Qt::CheckStateRole);
+}
+
+ExportDialog* MainWindow::OpenExportDialog() {
+  if (!last_solve_.result) {
+    ReportError(tr("Nothing to export"), tr("Calibrate first (Ctrl+R)."));
+    return nullptr;
+  }
+  auto* dialog = new ExportDialog(*last_solve_.result, this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->open();
+  return dialog;
 }
 
 MainWindow::~MainWindow() {
@@ -154,6 +280,7 @@ bool MainWindow::OpenDataset(const QString& path) {
   auto session = pipeline::Session::Open(path.toStdString(), {}, {}, nullptr);
   session_.reset();
   last_solve_ = {};
+  calibrated_once_ = false;
   pose_model_->SetDataset(*dataset);
   pose_view_->resizeColumnsToContents();
   results_->clear();
@@ -222,12 +349,14 @@ void MainWindow::OnJobFinished(const QString& name, bool cancelled) {
                 .arg(QString::fromStdString(p.id), QString::fromStdString(p.Verdict())));
     emit detectionFinished();
   } else if (name == "calibrate") {
+    calibrated_once_ = true;
     const auto& summary = last_solve_.summary;
     if (last_solve_.result) {
       pose_model_->SetResult(last_solve_.result);
       results_->setPlainText(
           QString::fromStdString(pipeline::FormatSummary(summary, *last_solve_.result)));
       Log(tr("calibrated: residual %1 mm").arg(1000 * last_solve_.result->residual_rms, 0, 'f', 2));
+      SetDirty(true);
     } else {
       pose_model_->SetResult(std::nullopt);
       const QString why = QString::fromStdString(summary.message);
@@ -246,6 +375,7 @@ void MainWindow::OnJobFinished(const QString& name, bool cancelled) {
 void MainWindow::OnUseToggled(const QString& id, bool use) {
   if (!session_) return;
   pending_flags_.emplace_back(id.toStdString(), use);
+  SetDirty(true);
   Log(use ? tr("pose '%1' accepted").arg(id) : tr("pose '%1' rejected").arg(id));
   if (!jobs_->busy()) ApplyPendingFlags();  // else when the running job ends
 }
@@ -259,10 +389,8 @@ void MainWindow::ApplyPendingFlags() {
       session_->Reject(id);
   }
   pending_flags_.clear();
-  // Re-solve on its own from the cached detections once there is a result to update.
-  if (last_solve_.result ||
-      last_solve_.summary.outcome == extrinsic::CalibrateSummary::Outcome::kNotPossible)
-    Calibrate();
+  // Re-solve on its own from the cached detections once the user has calibrated.
+  if (calibrated_once_) Calibrate();
 }
 
 void MainWindow::ShowPose(int row) {

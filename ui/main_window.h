@@ -39,6 +39,14 @@ class MainWindow : public QMainWindow {
   // Solves on the worker thread (detecting first where needed); false when busy or nothing open.
   bool Calibrate();
   void CancelJob();
+  // Session files (.ringcal): the dataset, the flags, the method and the last result.
+  bool SaveSession(const QString& path);
+  bool OpenSession(const QString& path);
+  bool dirty() const { return dirty_; }
+  // Toggles the "use" flag of the selected pose (the Space key).
+  void ToggleSelectedPose();
+  // Opens the export dialog on the last result (non-modal); null without a result.
+  class ExportDialog* OpenExportDialog();
   void ShowView(int index);  // 0 = image, 1 = overlay
 
   PoseTableModel* pose_model() const { return pose_model_; }
@@ -48,6 +56,7 @@ class MainWindow : public QMainWindow {
   QPlainTextEdit* results_view() const { return results_; }
   JobRunner* jobs() const { return jobs_; }
   const pipeline::Session* session() const { return session_.get(); }
+  const std::optional<CalibrationResult>& last_result() const { return last_solve_.result; }
 
  signals:
   void errorReported(const QString& message);
@@ -63,6 +72,8 @@ class MainWindow : public QMainWindow {
   void OnUseToggled(const QString& id, bool use);
   void ApplyPendingFlags();
   void UpdateActions();
+  void closeEvent(QCloseEvent* event) override;
+  void SetDirty(bool dirty);
 
   std::unique_ptr<pipeline::Session> session_;
   pipeline::Session::SolveOutcome last_solve_;  // written by the worker, read after it ends
@@ -80,6 +91,10 @@ class MainWindow : public QMainWindow {
   // Accept/reject flags ticked while a job ran: applied (and the solve rerun) when it ends, since
   // the session is the worker's until then.
   std::vector<std::pair<std::string, bool>> pending_flags_;
+  bool dirty_ = false;
+  int overlay_row_ = -1;          // the pose the overlay tab shows
+  bool calibrated_once_ = false;  // flag changes re-solve only once the user has calibrated
+  QString session_path_;
 };
 
 }  // namespace ringcal::ui

@@ -59,14 +59,15 @@ cv::Mat DrawOverlay(const cv::Mat& image, const std::vector<Scan>& scans, const 
     if (!(hi > lo)) hi = lo + 1;
   }
   cv::Mat layer = out.clone();
+  // The colour scale once: 256 turbo colours.
+  cv::Mat ramp(1, 256, CV_8UC1), lut;
+  for (int i = 0; i < 256; ++i) ramp.at<uint8_t>(0, i) = static_cast<uint8_t>(i);
+  cv::applyColorMap(ramp, lut, cv::COLORMAP_TURBO);
   const std::vector<Eigen::Vector2d> px = ProjectPoints(k, cam);
   for (size_t i = 0; i < px.size(); ++i) {
     if (px[i].x() < 0 || px[i].y() < 0 || px[i].x() >= out.cols || px[i].y() >= out.rows) continue;
-    cv::Mat v(1, 1, CV_8UC1,
-              cv::Scalar(255.0 * std::clamp((ranges[i] - lo) / (hi - lo), 0.0, 1.0)));
-    cv::Mat colour;
-    cv::applyColorMap(v, colour, cv::COLORMAP_TURBO);
-    const cv::Vec3b c = colour.at<cv::Vec3b>(0, 0);
+    const int level = static_cast<int>(255.0 * std::clamp((ranges[i] - lo) / (hi - lo), 0.0, 1.0));
+    const cv::Vec3b c = lut.at<cv::Vec3b>(0, level);
     cv::circle(layer, cv::Point(cvRound(px[i].x()), cvRound(px[i].y())), o.point_radius,
                cv::Scalar(c[0], c[1], c[2]), cv::FILLED, cv::LINE_AA);
   }

@@ -11,7 +11,10 @@
 #include <QTest>
 #include <QTimer>
 #include <filesystem>
+#include <iostream>
 
+#include "export_dialog.h"
+#include "io/exports.h"
 #include "io/scan_io.h"
 #include "job_runner.h"
 #include "main_window.h"
@@ -111,8 +114,10 @@ TEST(MainWindow, CalibratesOnTheWorkerWhileTheWindowStaysResponsive) {
   ticker.stop();
   EXPECT_TRUE(done[0][0].toBool());
   EXPECT_LT(longest, 100) << "the event loop stalled for " << longest << " ms";
+  std::cout << "longest event-loop stall during the calibration: " << longest << " ms\n";
   EXPECT_TRUE(window.results_view()->toPlainText().contains("T_camera_lidar"));
   EXPECT_FALSE(Cell(window, 0, ui::PoseTableModel::kResidual).isEmpty());
+  window.ShowView(1);  // the overlay view draws the projected points when shown
   EXPECT_FALSE(window.overlay_view()->pixmap(Qt::ReturnByValue).isNull());
 }
 
@@ -147,6 +152,71 @@ TEST(MainWindow, RejectingAPoseResolvesAndUpdatesTheTable) {
   const QString after = window.results_view()->toPlainText();
   EXPECT_NE(before, after);
   EXPECT_TRUE(after.contains("rejected by the operator"));
+}
+
+TEST(MainWindow, ExportDialogWritesEveryFormatThatReadsBack) {
+  ui::MainWindow window;
+  window.show();
+  OpenSample(window);
+  QSignalSpy done(&window, &ui::MainWindow::calibrationFinished);
+  ASSERT_TRUE(window.Calibrate());
+  ASSERT_TRUE(done.wait(30000));
+  ui::ExportDialog* dialog = window.OpenExportDialog();
+  ASSERT_NE(dialog, nullptr);
+  test::TempDir dir;
+  ASSERT_TRUE(window.last_result().has_value());
+  const Rigid3 T = window.last_result()->T_camera_lidar;
+  for (ExportFormat f : AllExportFormats()) {
+    dialog->SetFormat(f);
+    EXPECT_FALSE(dialog->Preview().isEmpty());
+    const fs::path path = dir / DefaultExportFileName(f);
+    ASSERT_TRUE(dialog->SaveTo(QString::fromStdString(path.string()))) << ToString(f);
+    auto back = TransformFromExport(f, test::ReadText(path));
+    ASSERT_TRUE(back.ok()) << ToString(f) << ": " << back.message();
+    EXPECT_LT(TranslationDistance(*back, T), 1e-9);
+  }
+}
+
+TEST(MainWindow, ASessionSavedAndReopenedHasTheSameFlagsAndResult) {
+  test::TempDir dir;
+  const QString file = QString::fromStdString((dir / "cal.ringcal").string());
+  std::optional<CalibrationResult> saved;
+  {
+    ui::MainWindow window;
+    window.show();
+    OpenSample(window);
+    QSignalSpy done(&window, &ui::MainWindow::calibrationFinished);
+    window.pose_view()->selectRow(4);
+    window.ToggleSelectedPose();  // the Space key: reject p05
+    ASSERT_TRUE(window.Calibrate());
+    ASSERT_TRUE(done.wait(30000));
+    EXPECT_TRUE(window.dirty());
+    ASSERT_TRUE(window.SaveSession(file));
+    EXPECT_FALSE(window.dirty());
+    ASSERT_TRUE(window.last_result().has_value());
+    saved = window.last_result();
+  }
+  ui::MainWindow again;
+  again.show();
+  QSignalSpy detected(&again, &ui::MainWindow::detectionFinished);
+  ASSERT_TRUE(again.OpenSession(file));
+  ASSERT_TRUE(detected.wait(20000));
+  EXPECT_EQ(Cell(again, 4, ui::PoseTableModel::kStatus), "rejected");
+  EXPECT_EQ(again.session()->rejected().count("p05"), 1u);
+  EXPECT_TRUE(again.results_view()->toPlainText().contains("T_camera_lidar"));
+  // The very result that was saved, back from the file (to the last bits of the rotation, which
+  // goes through a quaternion).
+  ASSERT_TRUE(again.last_result().has_value() && saved.has_value());
+  const CalibrationResult& back = *again.last_result();
+  EXPECT_LT((back.T_camera_lidar.Matrix() - saved->T_camera_lidar.Matrix()).cwiseAbs().maxCoeff(),
+            1e-12);
+  EXPECT_EQ(back.created, saved->created);
+  ASSERT_EQ(back.poses.size(), saved->poses.size());
+  for (size_t i = 0; i < back.poses.size(); ++i) {
+    EXPECT_EQ(back.poses[i].used, saved->poses[i].used);
+    EXPECT_EQ(back.poses[i].reason, saved->poses[i].reason);
+  }
+  EXPECT_NE(Cell(again, 0, ui::PoseTableModel::kResidual), "");
 }
 
 }  // namespace
