@@ -101,6 +101,22 @@ EdgeFit MeasureEdges(const cv::Mat& img, const Rigid3& T_camera_board, const Int
   return fit;
 }
 
+// Every pose's image: the true outer and inner circles, projected, lie on the strongest gradient
+// (mean |offset| <= 0.3 px) with no bias (mean signed offset <= 0.05 px).
+void ExpectImagesOnTheTrueCircles(const fs::path& dataset, const json& truth,
+                                  const sim::SimulationOptions& o) {
+  for (const json& p : truth["poses"]) {
+    auto image = ReadImage(dataset / p["id"].get<std::string>() / "image.png");
+    ASSERT_TRUE(image.ok());
+    const Rigid3 T_camera_board = o.T_camera_lidar * *Rigid3::FromMatrix(Mat4(p["T_lidar_board"]));
+    for (double r : {o.target.outer_radius, o.target.inner_radius}) {
+      const EdgeFit fit = MeasureEdges(*image, T_camera_board, o.camera, r);
+      EXPECT_LE(fit.mean_abs, 0.3) << p["id"] << " radius " << r;
+      EXPECT_LE(std::abs(fit.mean_signed), 0.05) << p["id"] << " radius " << r;
+    }
+  }
+}
+
 class Simulated : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -166,16 +182,7 @@ TEST_F(Simulated, TrueTransformMapsLidarCentresAndNormalsOntoCameraOnes) {
 TEST_F(Simulated, ProjectedTrueCirclesLieOnTheRenderedRingEdges) {
   const json truth = ReadJson(Dir() / "truth_poses.json");
   const sim::SimulationOptions o = SmallOptions(11);
-  for (const json& p : truth["poses"]) {
-    auto image = ReadImage(Dir() / p["id"].get<std::string>() / "image.png");
-    ASSERT_TRUE(image.ok());
-    const Rigid3 T_camera_board = o.T_camera_lidar * *Rigid3::FromMatrix(Mat4(p["T_lidar_board"]));
-    for (double r : {o.target.outer_radius, o.target.inner_radius}) {
-      const EdgeFit fit = MeasureEdges(*image, T_camera_board, o.camera, r);
-      EXPECT_LE(fit.mean_abs, 0.3) << p["id"] << " radius " << r;
-      EXPECT_LE(std::abs(fit.mean_signed), 0.05) << p["id"] << " radius " << r;
-    }
-  }
+  ExpectImagesOnTheTrueCircles(Dir(), truth, o);
 }
 
 TEST(Simulator, RingEdgesMatchWithLensDistortionToo) {
@@ -190,16 +197,7 @@ TEST(Simulator, RingEdgesMatchWithLensDistortionToo) {
   auto k = ReadIntrinsics(dir / "ds/camera.yaml");
   ASSERT_TRUE(k.ok());
   EXPECT_EQ(k->distortion, o.camera.distortion);
-  for (const json& p : truth["poses"]) {
-    auto image = ReadImage(dir / "ds" / p["id"].get<std::string>() / "image.png");
-    ASSERT_TRUE(image.ok());
-    const Rigid3 T_camera_board = o.T_camera_lidar * *Rigid3::FromMatrix(Mat4(p["T_lidar_board"]));
-    for (double r : {o.target.outer_radius, o.target.inner_radius}) {
-      const EdgeFit fit = MeasureEdges(*image, T_camera_board, o.camera, r);
-      EXPECT_LE(fit.mean_abs, 0.3) << p["id"] << " radius " << r;
-      EXPECT_LE(std::abs(fit.mean_signed), 0.05) << p["id"] << " radius " << r;
-    }
-  }
+  ExpectImagesOnTheTrueCircles(dir / "ds", truth, o);
 }
 
 // Points of a layer next to the hole gap: board points whose azimuth neighbour went through.

@@ -47,6 +47,13 @@ void OpenSample(ui::MainWindow& window) {
   ASSERT_TRUE(detected.wait(20000));
 }
 
+// Opens the sample, calibrates it and waits for the result.
+void OpenAndCalibrateSample(ui::MainWindow& window, QSignalSpy& done) {
+  OpenSample(window);
+  ASSERT_TRUE(window.Calibrate());
+  ASSERT_TRUE(done.wait(30000));
+}
+
 TEST(MainWindow, ADatasetWithoutIntrinsicsOpensItsPosesAndSaysWhyItCannotBeCalibrated) {
   test::TempDir dir;
   MakeDataset(dir);
@@ -139,10 +146,8 @@ TEST(MainWindow, CancelStopsACalibrationWithinASecond) {
 TEST(MainWindow, RejectingAPoseResolvesAndUpdatesTheTable) {
   ui::MainWindow window;
   window.show();
-  OpenSample(window);
   QSignalSpy done(&window, &ui::MainWindow::calibrationFinished);
-  ASSERT_TRUE(window.Calibrate());
-  ASSERT_TRUE(done.wait(30000));
+  OpenAndCalibrateSample(window, done);
   const QString before = window.results_view()->toPlainText();
   // Untick pose p03's "use" box: the workbench re-solves on its own.
   ASSERT_TRUE(window.pose_model()->setData(window.pose_model()->index(2, ui::PoseTableModel::kUse),
@@ -157,10 +162,8 @@ TEST(MainWindow, RejectingAPoseResolvesAndUpdatesTheTable) {
 TEST(MainWindow, ExportDialogWritesEveryFormatThatReadsBack) {
   ui::MainWindow window;
   window.show();
-  OpenSample(window);
   QSignalSpy done(&window, &ui::MainWindow::calibrationFinished);
-  ASSERT_TRUE(window.Calibrate());
-  ASSERT_TRUE(done.wait(30000));
+  OpenAndCalibrateSample(window, done);
   ui::ExportDialog* dialog = window.OpenExportDialog();
   ASSERT_NE(dialog, nullptr);
   test::TempDir dir;
