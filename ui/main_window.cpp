@@ -277,7 +277,7 @@ bool MainWindow::OpenDataset(const QString& path) {
     ReportError(tr("Cannot open the dataset"), QString::fromStdString(dataset.message()));
     return false;
   }
-  auto session = pipeline::Session::Open(path.toStdString(), {}, {}, nullptr);
+  auto session = pipeline::Session::FromDataset(*dataset, {}, {});
   session_.reset();
   last_solve_ = {};
   calibrated_once_ = false;

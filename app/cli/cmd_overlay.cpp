@@ -33,6 +33,7 @@ int RunOverlay(const OverlayCommandOptions& c) {
   std::filesystem::create_directories(c.out_dir, ec);
   if (ec) return BadInput("'" + c.out_dir + "': cannot create the folder: " + ec.message());
   ProgressLine progress;
+  session->Detect(nullptr, [&](const std::string& stage, double f) { progress.Update(stage, f); });
   const Dataset& d = session->dataset();
   int written = 0;
   for (size_t i = 0; i < d.poses.size(); ++i) {
@@ -49,9 +50,8 @@ int RunOverlay(const OverlayCommandOptions& c) {
       auto scan = ReadScan(d.Resolve(s));
       if (scan) scans.push_back(std::move(*scan));
     }
-    const pipeline::PoseState detection = pipeline::DetectPose(d, pose, k, options);
-    cv::Mat picture = pipeline::DrawOverlay(*image, scans, result->T_camera_lidar, k, &detection,
-                                            d.target.inner_radius);
+    cv::Mat picture = pipeline::DrawOverlay(*image, scans, result->T_camera_lidar, k,
+                                            &session->poses()[i], d.target.inner_radius);
     cv::putText(picture, pose.id, cv::Point(8, 22), cv::FONT_HERSHEY_SIMPLEX, 0.6,
                 cv::Scalar(255, 255, 255), 2, cv::LINE_AA);
     const auto path = std::filesystem::path(c.out_dir) / (pose.id + ".png");

@@ -123,10 +123,11 @@ Solved Solve(const std::vector<PosePair>& poses, const CalibrateOptions& o,
       s.T = r.T_camera_lidar;
       s.weight = r.pose_weight;
       s.rounds = r.rounds;
+      s.rms = r.pose_rms;
       break;
     }
   }
-  s.rms = PoseResiduals(poses, s.T, o.refine.points_per_circle);
+  if (s.rms.empty()) s.rms = PoseResiduals(poses, s.T, o.refine.points_per_circle);
   s.ok = true;
   return s;
 }

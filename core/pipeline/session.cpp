@@ -27,8 +27,14 @@ StatusOr<Session> Session::Open(const std::filesystem::path& path,
                                 const SessionOptions& options, std::vector<std::string>* warnings) {
   auto dataset = OpenDataset(path, warnings);
   if (!dataset) return dataset.status();
+  return FromDataset(std::move(*dataset), intrinsics_file, options);
+}
+
+StatusOr<Session> Session::FromDataset(Dataset dataset,
+                                       const std::filesystem::path& intrinsics_file,
+                                       const SessionOptions& options) {
   Session s;
-  s.dataset_ = std::move(*dataset);
+  s.dataset_ = std::move(dataset);
   s.options_ = options;
   std::filesystem::path k_file = intrinsics_file;
   if (k_file.empty() && !s.dataset_.camera.intrinsics.empty())
@@ -38,7 +44,7 @@ StatusOr<Session> Session::Open(const std::filesystem::path& path,
                          ": estimating the intrinsics from the target is not built yet; use "
                          "--camera-model given with --intrinsics FILE");
   if (k_file.empty())
-    return Status::Error(FileError(path,
+    return Status::Error(FileError(s.dataset_.root,
                                    "no camera intrinsics: the dataset names none "
                                    "(camera.intrinsics) and no --intrinsics FILE was given"));
   auto k = ReadIntrinsics(k_file);

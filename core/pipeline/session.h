@@ -53,6 +53,10 @@ class Session {
   static StatusOr<Session> Open(const std::filesystem::path& dataset,
                                 const std::filesystem::path& intrinsics_file,
                                 const SessionOptions& options, std::vector<std::string>* warnings);
+  // The same from a dataset already read.
+  static StatusOr<Session> FromDataset(Dataset dataset,
+                                       const std::filesystem::path& intrinsics_file,
+                                       const SessionOptions& options);
 
   const Dataset& dataset() const { return dataset_; }
   const Intrinsics& intrinsics() const { return intrinsics_; }
