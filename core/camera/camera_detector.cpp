@@ -10,13 +10,21 @@ namespace ringcal {
 
 namespace {
 
-// Edge points in ideal (undistorted) pixels, and in normalised coordinates.
-void Undistort(const Intrinsics& k, const std::vector<Eigen::Vector2d>& px,
-               std::vector<Eigen::Vector2d>* ideal, std::vector<Eigen::Vector2d>* normalised) {
-  *normalised = UndistortPixels(k, px);
-  ideal->clear();
-  for (const Eigen::Vector2d& n : *normalised)
-    ideal->emplace_back(k.fx * n.x() + k.cx, k.fy * n.y() + k.cy);
+// Edge points in ideal (undistorted) pixels; as they are without intrinsics.
+std::vector<Eigen::Vector2d> Ideal(const Intrinsics* k, const std::vector<Eigen::Vector2d>& px) {
+  if (!k || !k->HasDistortion()) return px;
+  std::vector<Eigen::Vector2d> ideal;
+  for (const Eigen::Vector2d& n : UndistortPixels(*k, px))
+    ideal.emplace_back(k->fx * n.x() + k->cx, k->fy * n.y() + k->cy);
+  return ideal;
+}
+
+std::vector<Eigen::Vector2d> Normalised(const Intrinsics& k,
+                                        const std::vector<Eigen::Vector2d>& ideal) {
+  std::vector<Eigen::Vector2d> out;
+  for (const Eigen::Vector2d& p : ideal)
+    out.emplace_back((p.x() - k.cx) / k.fx, (p.y() - k.cy) / k.fy);
+  return out;
 }
 
 // Keeps the points within `limit` pixels of the ellipse.
@@ -43,11 +51,11 @@ std::string Percent(double f) {
 
 }  // namespace
 
-CameraDetection DetectCameraTarget(const cv::Mat& gray, const Intrinsics& k,
-                                   const TargetSpec& target, const CameraDetectionOptions& o) {
+CameraDetection MeasureCameraRing(const cv::Mat& gray, const Intrinsics* k,
+                                  const TargetSpec& target, const CameraDetectionOptions& o) {
   CameraDetection d;
   std::string why;
-  if (!k.Check(&why)) {
+  if (k && !k->Check(&why)) {
     d.verdict = "camera intrinsics: " + why;
     return d;
   }
@@ -71,9 +79,8 @@ CameraDetection DetectCameraTarget(const cv::Mat& gray, const Intrinsics& k,
     return d;
   }
 
-  std::vector<Eigen::Vector2d> outer_ideal, inner_ideal, outer_norm, inner_norm;
-  Undistort(k, ring.outer, &outer_ideal, &outer_norm);
-  Undistort(k, ring.inner, &inner_ideal, &inner_norm);
+  std::vector<Eigen::Vector2d> outer_ideal = Ideal(k, ring.outer),
+                               inner_ideal = Ideal(k, ring.inner);
   EllipseFitOptions fit;
   fit.huber_px = 1.0;
   auto outer = FitEllipseGeometric(outer_ideal, std::nullopt, fit);
@@ -95,9 +102,7 @@ CameraDetection DetectCameraTarget(const cv::Mat& gray, const Intrinsics& k,
     return d;
   }
   outer_ideal = Pick(outer_ideal, keep_outer);
-  outer_norm = Pick(outer_norm, keep_outer);
   inner_ideal = Pick(inner_ideal, keep_inner);
-  inner_norm = Pick(inner_norm, keep_inner);
   outer = FitEllipseGeometric(outer_ideal, outer, fit);
   inner = FitEllipseGeometric(inner_ideal, inner, fit);
   if (!outer || !inner) {
@@ -114,13 +119,30 @@ CameraDetection DetectCameraTarget(const cv::Mat& gray, const Intrinsics& k,
     d.verdict = s.str();
     return d;
   }
+  d.outer_ideal = std::move(outer_ideal);
+  d.inner_ideal = std::move(inner_ideal);
+  d.ring_measured = true;
+  d.verdict = "ring found, its pose waits for the camera intrinsics";
+  return d;
+}
+
+void EstimateCameraPose(const Intrinsics& k, const TargetSpec& target, CameraDetection* det) {
+  CameraDetection& d = *det;
+  d.usable = false;
+  if (!d.ring_measured) return;
+  std::string why;
+  if (!k.Check(&why)) {
+    d.verdict = "camera intrinsics: " + why;
+    return;
+  }
   const Eigen::Matrix3d K = k.K();
-  const RingPoseResult pose = EstimateRingPose(
-      outer_norm, inner_norm, NormalisedConic(outer->Conic(), K),
-      NormalisedConic(inner->Conic(), K), target.outer_radius, target.inner_radius, k.fx, k.fy);
+  const RingPoseResult pose =
+      EstimateRingPose(Normalised(k, d.outer_ideal), Normalised(k, d.inner_ideal),
+                       NormalisedConic(d.outer.Conic(), K), NormalisedConic(d.inner.Conic(), K),
+                       target.outer_radius, target.inner_radius, k.fx, k.fy);
   if (!pose.ok) {
     d.verdict = pose.why;
-    return d;
+    return;
   }
   d.closed_form = pose.closed_form;
   d.centre = pose.refined.centre;
@@ -130,6 +152,12 @@ CameraDetection DetectCameraTarget(const cv::Mat& gray, const Intrinsics& k,
   d.rms_px = pose.rms_px;
   d.usable = true;
   d.verdict = "ok";
+}
+
+CameraDetection DetectCameraTarget(const cv::Mat& gray, const Intrinsics& k,
+                                   const TargetSpec& target, const CameraDetectionOptions& o) {
+  CameraDetection d = MeasureCameraRing(gray, &k, target, o);
+  EstimateCameraPose(k, target, &d);
   return d;
 }
 

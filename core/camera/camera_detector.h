@@ -21,10 +21,13 @@ struct CameraDetectionOptions {
 };
 
 struct CameraDetection {
-  bool usable = false;
-  std::string verdict;   // "ok", or why the pose cannot be used
-  Ellipse outer, inner;  // fitted ellipses in (undistorted, ideal) pixels
+  bool usable = false;         // the pose in the camera frame is known
+  bool ring_measured = false;  // one ring found and its two ellipses fitted
+  std::string verdict;         // "ok", or why the pose cannot be used
+  Ellipse outer, inner;        // fitted ellipses in (undistorted, ideal) pixels
   std::vector<Eigen::Vector2d> outer_edges, inner_edges;  // sub-pixel edge points, image pixels
+  // The edge points kept for the fits (those on the ellipses), in ideal pixels.
+  std::vector<Eigen::Vector2d> outer_ideal, inner_ideal;
   CirclePose closed_form;  // eqs. 10-11 from the outer ellipse, disambiguated by the inner one
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // camera frame, m (the rings' common centre)
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // toward the camera
@@ -34,6 +37,19 @@ struct CameraDetection {
   int rings_found = 0;
 };
 
+// The ring in the image and its ellipses, without the pose. With `intrinsics` the edge points are
+// undistorted first; without them (intrinsics still to be estimated from the target) the camera
+// is taken to have no lens distortion. Sets ring_measured, or the verdict saying why not.
+CameraDetection MeasureCameraRing(const cv::Mat& gray, const Intrinsics* intrinsics,
+                                  const TargetSpec& target,
+                                  const CameraDetectionOptions& options = {});
+
+// The circle's pose from a measured ring and the intrinsics it was measured with (or estimated
+// from it): sets usable, the pose and its covariance, or the verdict.
+void EstimateCameraPose(const Intrinsics& intrinsics, const TargetSpec& target,
+                        CameraDetection* detection);
+
+// Both steps.
 CameraDetection DetectCameraTarget(const cv::Mat& gray, const Intrinsics& intrinsics,
                                    const TargetSpec& target,
                                    const CameraDetectionOptions& options = {});

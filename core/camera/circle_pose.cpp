@@ -1,5 +1,7 @@
 #include "camera/circle_pose.h"
 
+#include "camera/circle_model.h"
+
 #include <ceres/ceres.h>
 
 #include <Eigen/Eigenvalues>
@@ -10,34 +12,17 @@ namespace ringcal {
 
 namespace {
 
-template <typename T>
-void Axis(const T* angles, T* n) {
-  n[0] = ceres::cos(angles[0]) * ceres::cos(angles[1]);
-  n[1] = ceres::cos(angles[0]) * ceres::sin(angles[1]);
-  n[2] = ceres::sin(angles[0]);
-}
-
 // An edge point against the projected circle: residual in pixels between the normalised point
-// and the projection of C + r (cos(psi) e1 + sin(psi) e2), e1 and e2 spanning the circle's plane.
+// and the projection of the circle's point at psi.
 struct ProjectedCircleCost {
   ProjectedCircleCost(const Eigen::Vector2d& x, double radius, double fx, double fy)
       : x_(x), r_(radius), fx_(fx), fy_(fy) {}
   template <typename T>
   bool operator()(const T* c, const T* angles, const T* psi, T* res) const {
-    T n[3];
-    Axis(angles, n);
-    // e1: the camera's x axis made orthogonal to n; e2 = n x e1.
-    T e1[3] = {T(1) - n[0] * n[0], -n[0] * n[1], -n[0] * n[2]};
-    const T len = ceres::sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
-    for (T& v : e1) v /= len;
-    const T e2[3] = {n[1] * e1[2] - n[2] * e1[1], n[2] * e1[0] - n[0] * e1[2],
-                     n[0] * e1[1] - n[1] * e1[0]};
-    const T cp = ceres::cos(psi[0]) * T(r_), sp = ceres::sin(psi[0]) * T(r_);
-    const T X = c[0] + cp * e1[0] + sp * e2[0];
-    const T Y = c[1] + cp * e1[1] + sp * e2[1];
-    const T Z = c[2] + cp * e1[2] + sp * e2[2];
-    res[0] = (X / Z - T(x_.x())) * T(fx_);
-    res[1] = (Y / Z - T(x_.y())) * T(fy_);
+    T X[3];
+    circle_model::Point(c, angles, r_, psi[0], X);
+    res[0] = (X[0] / X[2] - T(x_.x())) * T(fx_);
+    res[1] = (X[1] / X[2] - T(x_.y())) * T(fy_);
     return true;
   }
   Eigen::Vector2d x_;
@@ -92,47 +77,65 @@ std::vector<CirclePose> CirclePosesFromConic(const Eigen::Matrix3d& conic, doubl
   return poses;
 }
 
+std::optional<CirclePose> ClosedFormRingPose(const Eigen::Matrix3d& outer_conic,
+                                             const Eigen::Matrix3d& inner_conic,
+                                             double outer_radius, double inner_radius) {
+  const auto po = CirclePosesFromConic(outer_conic, outer_radius);
+  const auto pi = CirclePosesFromConic(inner_conic, inner_radius);
+  if (po.empty() || pi.empty()) return std::nullopt;
+  // The true plane is the one both circles agree on: smallest normal angle plus centre distance.
+  double best = INFINITY;
+  CirclePose chosen;
+  for (const CirclePose& a : po)
+    for (const CirclePose& b : pi) {
+      const double cost = std::acos(std::clamp(a.normal.dot(b.normal), -1.0, 1.0)) +
+                          (a.centre - b.centre).norm() / outer_radius;
+      if (cost < best) best = cost, chosen = a;
+    }
+  return chosen;
+}
+
+void NormalToAngles(const Eigen::Vector3d& n, double* angles) {
+  angles[0] = std::asin(std::clamp(n.z(), -1.0, 1.0));
+  angles[1] = std::atan2(n.y(), n.x());
+}
+
+double CircleAngleOfRay(const CirclePose& pose, const Eigen::Vector2d& x) {
+  const Eigen::Vector3d& n = pose.normal;
+  const Eigen::Vector3d e1 = (Eigen::Vector3d::UnitX() - n.x() * n).normalized(), e2 = n.cross(e1);
+  // The ray through x meets the circle's plane at X.
+  const Eigen::Vector3d ray(x.x(), x.y(), 1.0);
+  const Eigen::Vector3d d = ray * (n.dot(pose.centre) / n.dot(ray)) - pose.centre;
+  return std::atan2(d.dot(e2), d.dot(e1));
+}
+
 RingPoseResult EstimateRingPose(const std::vector<Eigen::Vector2d>& outer,
                                 const std::vector<Eigen::Vector2d>& inner,
                                 const Eigen::Matrix3d& outer_conic,
                                 const Eigen::Matrix3d& inner_conic, double outer_radius,
                                 double inner_radius, double fx, double fy, bool refine_with_inner) {
   RingPoseResult result;
-  const auto po = CirclePosesFromConic(outer_conic, outer_radius);
-  const auto pi = CirclePosesFromConic(inner_conic, inner_radius);
-  if (po.empty() || pi.empty()) {
+  const auto closed = ClosedFormRingPose(outer_conic, inner_conic, outer_radius, inner_radius);
+  if (!closed) {
     result.why = "the ellipses are not the image of a circle in front of the camera";
     return result;
   }
-  // The true plane is the one both circles agree on: smallest normal angle plus centre distance.
-  double best = INFINITY;
-  for (const CirclePose& a : po)
-    for (const CirclePose& b : pi) {
-      const double cost = std::acos(std::clamp(a.normal.dot(b.normal), -1.0, 1.0)) +
-                          (a.centre - b.centre).norm() / outer_radius;
-      if (cost < best) best = cost, result.closed_form = a;
-    }
+  result.closed_form = *closed;
 
   double c[3] = {result.closed_form.centre.x(), result.closed_form.centre.y(),
                  result.closed_form.centre.z()};
   const Eigen::Vector3d n0 = result.closed_form.normal;
-  double angles[2] = {std::asin(std::clamp(n0.z(), -1.0, 1.0)), std::atan2(n0.y(), n0.x())};
+  double angles[2];
+  NormalToAngles(n0, angles);
   ceres::Problem problem;
   auto* ordering = new ceres::ParameterBlockOrdering;
   std::vector<double> psi(outer.size() + (refine_with_inner ? inner.size() : 0));
-  // Start each point's angle at its direction from the centre in the circle's plane.
-  const Eigen::Vector3d e1 = (Eigen::Vector3d::UnitX() - n0.x() * n0).normalized(),
-                        e2 = n0.cross(e1);
   size_t k = 0;
   for (int ring = 0; ring < (refine_with_inner ? 2 : 1); ++ring) {
     const auto& pts = ring == 0 ? outer : inner;
     const double r = ring == 0 ? outer_radius : inner_radius;
     for (const Eigen::Vector2d& x : pts) {
-      // The ray through x meets the closed-form plane at X.
-      const Eigen::Vector3d ray(x.x(), x.y(), 1.0);
-      const Eigen::Vector3d X = ray * (n0.dot(result.closed_form.centre) / n0.dot(ray));
-      const Eigen::Vector3d d = X - result.closed_form.centre;
-      psi[k] = std::atan2(d.dot(e2), d.dot(e1));
+      psi[k] = CircleAngleOfRay(result.closed_form, x);
       problem.AddResidualBlock(new ceres::AutoDiffCostFunction<ProjectedCircleCost, 2, 3, 2, 1>(
                                    new ProjectedCircleCost(x, r, fx, fy)),
                                new ceres::HuberLoss(1.5), c, angles, &psi[k]);
@@ -155,7 +158,7 @@ RingPoseResult EstimateRingPose(const std::vector<Eigen::Vector2d>& outer,
     return result;
   }
   double n[3];
-  Axis(angles, n);
+  circle_model::Axis(angles, n);
   result.refined.centre = Eigen::Vector3d(c[0], c[1], c[2]);
   result.refined.normal = Eigen::Vector3d(n[0], n[1], n[2]);
   if (result.refined.normal.dot(result.refined.centre) > 0) result.refined.normal *= -1;

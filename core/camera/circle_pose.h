@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,18 @@ struct CirclePose {
 std::vector<CirclePose> CirclePosesFromConic(const Eigen::Matrix3d& normalised_conic,
                                              double radius);
 
+// The closed form of the ring (eqs. 10-11 on the outer conic), the two-fold ambiguity resolved by
+// the inner, concentric circle; nullopt when either conic is not the image of a circle.
+std::optional<CirclePose> ClosedFormRingPose(const Eigen::Matrix3d& outer_conic,
+                                             const Eigen::Matrix3d& inner_conic,
+                                             double outer_radius, double inner_radius);
+
+// The (elevation, azimuth) angles of circle_model::Axis for a unit normal.
+void NormalToAngles(const Eigen::Vector3d& normal, double* angles);
+// The angle psi of circle_model::Point at which the ray through the normalised image point x
+// meets the circle's plane: the starting value of that edge point's parameter.
+double CircleAngleOfRay(const CirclePose& pose, const Eigen::Vector2d& x);
+
 struct RingPoseResult {
   bool ok = false;
   std::string why;         // when not ok
@@ -33,9 +46,11 @@ struct RingPoseResult {
 
 // outer/inner: undistorted edge points in normalised image coordinates; fx, fy scale residuals
 // to pixels. The conics come from ellipses fitted to the same points. The refinement uses the
-// outer edge only unless refine_with_inner: on simulated images adding the inner edge made the
-// centre worse (median 5.4 mm against 1.8 mm over 16 poses) although its edge points are as
-// accurate as the outer ones (0.13 px); see issue 5's notes.
+// outer edge only unless refine_with_inner. With the intrinsics known, the outer edge alone
+// already fixes the pose (its geometric ellipse fit and the closed form are the optimum), and the
+// inner edge adds nothing measurable: over 160 simulated poses the centre error was median 1.98
+// against 2.04 mm, 95th percentile 10.15 against 9.29 mm (ringcal_bench_camera 20 8). The inner
+// edge carries the information about the intrinsics instead (camera/target_intrinsics.h).
 RingPoseResult EstimateRingPose(const std::vector<Eigen::Vector2d>& outer,
                                 const std::vector<Eigen::Vector2d>& inner,
                                 const Eigen::Matrix3d& outer_conic,
