@@ -1,6 +1,8 @@
 // Camera-side accuracy with the true intrinsics given: centre and normal errors of the ring's
 // circle in the camera frame against the simulator's truth, closed form and refined, and the time.
 //   ringcal_bench_camera [SEEDS=20] [POSES=8] [K1=0]
+// Environment: NOISE, BLUR, SS override the renderer's noise (grey levels), blur (px) and
+// supersampling; RINGCAL_BENCH_VERBOSE=1 prints each pose's edge offsets from the true ellipses.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -34,6 +36,9 @@ int main(int argc, char** argv) {
   double seconds = 0;
   sim::SimulationOptions o = sim::SimulationOptions::Default();
   if (k1 != 0) o.camera.distortion = {k1, 0, 0, 0, 0};
+  if (std::getenv("NOISE")) o.render.noise_levels = std::atof(std::getenv("NOISE"));
+  if (std::getenv("SS")) o.render.supersampling = std::atoi(std::getenv("SS"));
+  if (std::getenv("BLUR")) o.render.blur_sigma_px = std::atof(std::getenv("BLUR"));
   const sim::CameraRenderer renderer(o.camera, o.render);
   for (int seed = 1; seed <= seeds; ++seed) {
     o.seed = static_cast<uint64_t>(seed);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 #include "camera/ellipse_fit.h"
 
@@ -29,11 +30,86 @@ double Bilinear(const cv::Mat& img, double x, double y) {
          fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
 }
 
+// Keys' cubic convolution (a = -0.5): less ripple than bilinear between pixel centres.
+double Bicubic(const cv::Mat& img, double x, double y) {
+  x = std::clamp(x, 1.0, img.cols - 2.001);
+  y = std::clamp(y, 1.0, img.rows - 2.001);
+  const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+  auto w = [](double t) {
+    t = std::abs(t);
+    return t < 1 ? (1.5 * t - 2.5) * t * t + 1 : t < 2 ? ((-0.5 * t + 2.5) * t - 4) * t + 2 : 0.0;
+  };
+  double sum = 0;
+  for (int j = -1; j <= 2; ++j) {
+    const float* row = img.ptr<float>(y0 + j);
+    const double wy = w(y - (y0 + j));
+    for (int i = -1; i <= 2; ++i) sum += wy * w(x - (x0 + i)) * row[x0 + i];
+  }
+  return sum;
+}
+
+// The edge's position along the normal by its area: across a step from level lo to level hi at e,
+// the integral of (I - lo) / (hi - lo) over [a, b] is b - e, whatever the (symmetric or not) blur.
+// Integrating the profile averages the pixel noise and the interpolation's ripple that pin a
+// gradient maximum to the pixel grid. nullopt when the plateaus are not clear.
+struct AreaEdge {
+  double s;         // along the normal, pixels
+  double variance;  // of the edge's gradient profile about s, pixels^2 (the blur's width)
+};
+
+std::optional<AreaEdge> EdgeByArea(const cv::Mat& image, const Eigen::Vector2d& q,
+                                   const Eigen::Vector2d& normal, double peak, bool rising) {
+  const double half = 2.0, step = 0.125, plateau = 0.5;
+  const int n = static_cast<int>(std::round(2 * half / step));
+  std::vector<double> v(static_cast<size_t>(n + 1));
+  // The profile is averaged over a strip one pixel wide: lines at other sub-pixel phases ripple
+  // differently, and their mean ripples less.
+  const Eigen::Vector2d tangent(-normal.y(), normal.x());
+  for (int i = 0; i <= n; ++i) {
+    const Eigen::Vector2d p = q + (peak - half + i * step) * normal;
+    double sum = 0;
+    for (double t : {-0.5, -0.25, 0.0, 0.25, 0.5}) {
+      const Eigen::Vector2d pt = p + t * tangent;
+      sum += Bicubic(image, pt.x(), pt.y());
+    }
+    v[static_cast<size_t>(i)] = (rising ? sum : -sum) / 5;
+  }
+  const int m = static_cast<int>(std::round(plateau / step));
+  double lo = 0, hi = 0;
+  for (int i = 0; i <= m; ++i) lo += v[static_cast<size_t>(i)], hi += v[static_cast<size_t>(n - i)];
+  lo /= m + 1;
+  hi /= m + 1;
+  if (!(hi - lo > 8.0)) return std::nullopt;
+  double area = 0;
+  for (int i = 0; i < n; ++i)
+    area += 0.5 * step * (v[static_cast<size_t>(i)] + v[static_cast<size_t>(i + 1)] - 2 * lo);
+  const double e = peak + half - area / (hi - lo);
+  if (std::abs(e - peak) > 1.0) return std::nullopt;
+  double second = 0;
+  for (int i = 0; i < n; ++i) {
+    const double d = peak - half + (i + 0.5) * step - e;
+    second += (v[static_cast<size_t>(i + 1)] - v[static_cast<size_t>(i)]) * d * d;
+  }
+  return AreaEdge{e, second / (hi - lo)};
+}
+
+// Curvature of the ellipse at parameter phi, 1/pixels.
+double Curvature(const Ellipse& e, double phi) {
+  const double sa = e.a * std::sin(phi), cb = e.b * std::cos(phi);
+  return e.a * e.b / std::pow(sa * sa + cb * cb, 1.5);
+}
+
 // Sub-pixel edge points along the normals of `guess`. `rising`: intensity grows outward (dark
 // ring inside, white board outside); otherwise it falls outward (hole inside, ring outside).
 std::vector<Eigen::Vector2d> EdgePoints(const cv::Mat& image, const Ellipse& guess, bool rising,
                                         const RingSegmentationOptions& o) {
   std::vector<Eigen::Vector2d> out;
+  struct Shift {
+    Eigen::Vector2d normal;
+    double curvature;
+  };
+  std::vector<Shift> shifts;
+  std::vector<double> variances;
   const double step = 0.25;
   const int n = static_cast<int>(std::round(2 * o.edge_search_px / step));
   std::vector<double> grad(static_cast<size_t>(n + 1));
@@ -54,12 +130,29 @@ std::vector<Eigen::Vector2d> EdgePoints(const cv::Mat& image, const Ellipse& gue
       if (grad[static_cast<size_t>(i)] > best) best = grad[static_cast<size_t>(i)], best_i = i;
     }
     if (best_i <= 0 || best_i >= n || best < 8.0) continue;  // no edge, or at the search's end
+    const double peak = -o.edge_search_px + best_i * step;
+    if (const auto edge = EdgeByArea(image, q, normal, peak, rising)) {
+      out.push_back(q + edge->s * normal);
+      shifts.push_back({normal, Curvature(guess, phi)});
+      variances.push_back(edge->variance);
+      continue;
+    }
     // Parabola through the peak and its neighbours.
     const double gm = grad[static_cast<size_t>(best_i - 1)], g0 = grad[static_cast<size_t>(best_i)],
                  gp = grad[static_cast<size_t>(best_i + 1)];
     const double den = gm - 2 * g0 + gp;
     const double delta = std::abs(den) > 1e-12 ? 0.5 * (gm - gp) / den : 0.0;
     out.push_back(q + (-o.edge_search_px + (best_i + delta) * step) * normal);
+    shifts.push_back({normal, 0.0});
+  }
+  // A blurred convex edge looks smaller than it is: its half-level sits sigma^2 kappa / 2 toward
+  // the centre of curvature (kappa the curvature, sigma^2 the blur's variance as the profiles
+  // themselves show it: optics, pixel area and interpolation together). Undone here.
+  if (!variances.empty()) {
+    std::nth_element(variances.begin(), variances.begin() + variances.size() / 2, variances.end());
+    const double sigma2 = variances[variances.size() / 2];
+    for (size_t i = 0; i < out.size(); ++i)
+      out[i] += 0.5 * sigma2 * shifts[i].curvature * shifts[i].normal;
   }
   return out;
 }

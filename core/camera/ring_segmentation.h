@@ -18,7 +18,7 @@ struct RingSegmentationOptions {
   double ratio_tolerance = 0.12;   // |inner/outer axis ratio - radius ratio|
   double max_centre_offset = 0.2;  // concentricity, as a fraction of the outer semi-minor axis
   std::optional<cv::Rect> roi;     // only this part of the image
-  int edge_samples = 240;          // normals per boundary for the sub-pixel edges
+  int edge_samples = 480;          // normals per boundary for the sub-pixel edges
   double edge_search_px = 4;       // how far along a normal the edge is looked for
 };
 
