@@ -13,6 +13,8 @@ bool CameraRenderOptions::Check(std::string* why) const {
     return false;
   };
   if (supersampling < 1 || supersampling > 16) return fail("supersampling must be 1 to 16");
+  if (edge_supersampling < 0 || edge_supersampling > 64)
+    return fail("edge supersampling must be 0 to 64");
   if (!(blur_sigma_px >= 0)) return fail("the blur must not be negative");
   if (!(noise_levels >= 0)) return fail("the image noise must not be negative");
   return true;
@@ -33,6 +35,28 @@ CameraRenderer::CameraRenderer(const Intrinsics& intrinsics, const CameraRenderO
   rays_.reserve(norm.size());
   for (const Eigen::Vector2d& n : norm)
     rays_.push_back(Eigen::Vector3f(static_cast<float>(n.x()), static_cast<float>(n.y()), 1.0f));
+}
+
+template <typename Shade>
+double CameraRenderer::EdgePixel(const SceneInFrame& world, int u, int v,
+                                 const Shade& shade) const {
+  const int e = options_.edge_supersampling;
+  std::vector<Eigen::Vector2d> px;
+  px.reserve(static_cast<size_t>(e * e));
+  for (int i = 0; i < e; ++i)
+    for (int j = 0; j < e; ++j) px.emplace_back(u + (j + 0.5) / e - 0.5, v + (i + 0.5) / e - 0.5);
+  std::vector<Eigen::Vector2d> norm;
+  if (k_.HasDistortion()) {
+    norm = UndistortPixels(k_, px);
+  } else {
+    for (const Eigen::Vector2d& p : px)
+      norm.emplace_back((p.x() - k_.cx) / k_.fx, (p.y() - k_.cy) / k_.fy);
+  }
+  double sum = 0;
+  for (const Eigen::Vector2d& n : norm)
+    sum += shade(
+        world.Cast(Eigen::Vector3d::Zero(), Eigen::Vector3d(n.x(), n.y(), 1).normalized()).surface);
+  return sum / static_cast<double>(norm.size());
 }
 
 cv::Mat CameraRenderer::RenderIdeal(const Scene& scene, const Rigid3& T_camera_lidar) const {
@@ -58,7 +82,7 @@ cv::Mat CameraRenderer::RenderIdeal(const Scene& scene, const Rigid3& T_camera_l
     for (int v = rows.start; v < rows.end; ++v) {
       double* row = out.ptr<double>(v);
       for (int u = 0; u < w; ++u) {
-        double sum = 0;
+        double sum = 0, lo = INFINITY, hi = -INFINITY;
         for (int i = 0; i < s; ++i) {
           for (int j = 0; j < s; ++j) {
             Eigen::Vector3d ray;
@@ -69,10 +93,15 @@ cv::Mat CameraRenderer::RenderIdeal(const Scene& scene, const Rigid3& T_camera_l
               const size_t idx = ((static_cast<size_t>(v) * s + i) * w + u) * s + j;
               ray = rays_[idx].cast<double>();
             }
-            sum += shade(world.Cast(Eigen::Vector3d::Zero(), ray.normalized()).surface);
+            const double value =
+                shade(world.Cast(Eigen::Vector3d::Zero(), ray.normalized()).surface);
+            sum += value;
+            lo = std::min(lo, value);
+            hi = std::max(hi, value);
           }
         }
-        row[u] = sum / (s * s);
+        row[u] = hi > lo && options_.edge_supersampling > s ? EdgePixel(world, u, v, shade)
+                                                            : sum / (s * s);
       }
     }
   });

@@ -12,7 +12,11 @@
 namespace ringcal::sim {
 
 struct CameraRenderOptions {
-  int supersampling = 4;       // rays per pixel along each axis (4 -> 16 rays a pixel)
+  int supersampling = 4;  // rays per pixel along each axis (4 -> 16 rays a pixel)
+  // Pixels whose rays disagree (an edge crosses them) are cast again at this rate along each
+  // axis: a 4x4 grid alone pins a ring's edge to 1/16 coverage steps, which showed as a 0.5 %
+  // error of the focal lengths estimated from the ring. 0 = off.
+  int edge_supersampling = 16;
   double blur_sigma_px = 0.6;  // optical blur, Gaussian sigma in pixels (0 = none)
   double noise_levels = 2.0;   // intensity noise, 1-sigma in grey levels
   // Grey levels of the surfaces.
@@ -34,6 +38,9 @@ class CameraRenderer {
   cv::Mat Finish(const cv::Mat& ideal, std::mt19937_64& rng) const;
 
  private:
+  template <typename Shade>
+  double EdgePixel(const SceneInFrame& world, int u, int v, const Shade& shade) const;
+
   Intrinsics k_;
   CameraRenderOptions options_;
   std::vector<Eigen::Vector3f> rays_;  // only with distortion: per sub-sample, row-major
