@@ -14,3 +14,7 @@ ringcal_warnings(ringcal_bench_extrinsic)
 add_executable(ringcal_bench_ellipse ellipse_fits.cpp)
 target_link_libraries(ringcal_bench_ellipse PRIVATE ringcal_core opencv_imgproc)
 ringcal_warnings(ringcal_bench_ellipse)
+
+add_executable(ringcal_bench_intrinsics intrinsics_accuracy.cpp)
+target_link_libraries(ringcal_bench_intrinsics PRIVATE ringcal_core)
+ringcal_warnings(ringcal_bench_intrinsics)

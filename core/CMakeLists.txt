@@ -21,6 +21,7 @@ add_library(ringcal_core STATIC
   camera/intrinsics.cpp
   camera/projection.cpp
   camera/ring_segmentation.cpp
+  camera/target_intrinsics.cpp
   common/files.cpp
   extrinsic/arun.cpp
   extrinsic/calibrate.cpp

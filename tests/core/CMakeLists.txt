@@ -19,4 +19,5 @@ ringcal_test(ringcal_core_tests core
     rotation_test.cpp
     scan_io_test.cpp
     sim_test.cpp
+    target_intrinsics_test.cpp
   LIBS ringcal_core opencv_imgcodecs opencv_imgproc nlohmann_json::nlohmann_json)
