@@ -50,6 +50,7 @@ add_library(ringcal_core STATIC
   pipeline/detections_json.cpp
   pipeline/overlay.cpp
   pipeline/session.cpp
+  pipeline/session_intrinsics.cpp
   pipeline/session_file.cpp
   pipeline/summary_text.cpp
   sim/camera_sim.cpp

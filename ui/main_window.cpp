@@ -347,6 +347,15 @@ void MainWindow::OnJobFinished(const QString& name, bool cancelled) {
       if (p.detected && !p.Usable())
         Log(tr("pose '%1': %2")
                 .arg(QString::fromStdString(p.id), QString::fromStdString(p.Verdict())));
+    if (!cancelled && session_->IntrinsicsEstimated() && session_->intrinsics_estimate()) {
+      const auto& estimate = *session_->intrinsics_estimate();
+      const QString text = QString::fromStdString(
+          pipeline::FormatIntrinsicsEstimate(session_->camera_model(), estimate));
+      Log(text.trimmed());
+      if (!estimate.ok)
+        ReportError(tr("The camera intrinsics could not be estimated"),
+                    QString::fromStdString(estimate.why));
+    }
     emit detectionFinished();
   } else if (name == "calibrate") {
     calibrated_once_ = true;

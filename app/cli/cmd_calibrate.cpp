@@ -22,6 +22,7 @@ struct CalibrateCommandOptions {
   std::string output = "result.json";
   std::string camera_model;
   std::string intrinsics;
+  std::string principal_point;
   std::string reject;
   std::vector<std::string> exports;
   std::string method = "refine";
@@ -34,6 +35,25 @@ int RunCalibrate(const CalibrateCommandOptions& c) {
     const auto model = CameraModelFromString(c.camera_model);
     if (!model) return BadInput("--camera-model must be one-focal, two-focal or given");
     options.camera_model = *model;
+  }
+  if (!c.principal_point.empty()) {
+    const std::string& p = c.principal_point;
+    double x = 0, y = 0;
+    char comma = 0, extra = 0;
+    if (p == "free") {
+      options.principal_point = pipeline::PrincipalPoint::kFree;
+    } else if (p == "centre" || p == "center") {
+      options.principal_point = pipeline::PrincipalPoint::kCentre;
+    } else if (p == "given") {
+      options.principal_point = pipeline::PrincipalPoint::kGiven;
+    } else if (std::sscanf(p.c_str(), "%lf %c %lf %c", &x, &comma, &y, &extra) == 3 &&
+               comma == ',' && std::isfinite(x) && std::isfinite(y)) {
+      options.principal_point = pipeline::PrincipalPoint::kValue;
+      options.principal_point_value = Eigen::Vector2d(x, y);
+    } else {
+      return BadInput("--principal-point must be free, centre, given or X,Y in pixels, not '" + p +
+                      "'");
+    }
   }
   const auto method = extrinsic::MethodFromString(c.method);
   if (!method) return BadInput("--method must be refine, arun or icp");
@@ -66,6 +86,11 @@ int RunCalibrate(const CalibrateCommandOptions& c) {
   for (const pipeline::PoseState& p : session->poses())
     if (!p.Usable())
       std::cerr << "ringcal: pose '" << p.id << "' not usable: " << p.Verdict() << "\n";
+  if (session->IntrinsicsEstimated() && session->intrinsics_estimate())
+    std::fputs(
+        pipeline::FormatIntrinsicsEstimate(session->camera_model(), *session->intrinsics_estimate())
+            .c_str(),
+        stdout);
   if (!outcome.result) {
     std::cerr << "ringcal: calibration not possible: " << outcome.summary.message << "\n";
     return kExitCannotCalibrate;
@@ -93,6 +118,9 @@ void AddCalibrateCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--camera-model", o->camera_model,
                   "given (default with intrinsics), one-focal or two-focal");
   cmd->add_option("--intrinsics", o->intrinsics, "Camera intrinsics file (OpenCV or ROS YAML)");
+  cmd->add_option("--principal-point", o->principal_point,
+                  "With one-focal/two-focal: free, centre, given (the intrinsics file's) or X,Y; "
+                  "default given with a file, else free");
   cmd->add_option("--reject", o->reject, "Pose ids to leave out, comma-separated");
   cmd->add_option("--export", o->exports, "FORMAT:FILE (opencv, kitti, ros, urdf, autoware)");
   cmd->add_option("--method", o->method, "refine (default), arun (initial guess only) or icp")

@@ -54,6 +54,8 @@ std::string Percent(double f) {
 CameraDetection MeasureCameraRing(const cv::Mat& gray, const Intrinsics* k,
                                   const TargetSpec& target, const CameraDetectionOptions& o) {
   CameraDetection d;
+  d.image_width = gray.cols;
+  d.image_height = gray.rows;
   std::string why;
   if (k && !k->Check(&why)) {
     d.verdict = "camera intrinsics: " + why;

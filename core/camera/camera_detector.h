@@ -35,6 +35,7 @@ struct CameraDetection {
   Eigen::Matrix3d normal_covariance = Eigen::Matrix3d::Zero();
   double rms_px = 0;
   int rings_found = 0;
+  int image_width = 0, image_height = 0;
 };
 
 // The ring in the image and its ellipses, without the pose. With `intrinsics` the edge points are

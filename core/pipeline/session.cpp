@@ -14,6 +14,22 @@
 
 namespace ringcal::pipeline {
 
+std::string ToString(PrincipalPoint p) {
+  switch (p) {
+    case PrincipalPoint::kAuto:
+      return "auto";
+    case PrincipalPoint::kFree:
+      return "free";
+    case PrincipalPoint::kCentre:
+      return "centre";
+    case PrincipalPoint::kGiven:
+      return "given";
+    case PrincipalPoint::kValue:
+      return "value";
+  }
+  return "auto";
+}
+
 std::string PoseState::Verdict() const {
   if (!detected) return "not detected yet";
   if (!load_error.empty()) return load_error;
@@ -39,17 +55,32 @@ StatusOr<Session> Session::FromDataset(Dataset dataset,
   std::filesystem::path k_file = intrinsics_file;
   if (k_file.empty() && !s.dataset_.camera.intrinsics.empty())
     k_file = s.dataset_.Resolve(s.dataset_.camera.intrinsics);
-  if (options.camera_model != CameraModel::kGiven)
-    return Status::Error("--camera-model " + ToString(options.camera_model) +
-                         ": estimating the intrinsics from the target is not built yet; use "
-                         "--camera-model given with --intrinsics FILE");
-  if (k_file.empty())
-    return Status::Error(FileError(s.dataset_.root,
-                                   "no camera intrinsics: the dataset names none "
-                                   "(camera.intrinsics) and no --intrinsics FILE was given"));
-  auto k = ReadIntrinsics(k_file);
-  if (!k) return k.status();
-  s.intrinsics_ = *k;
+  if (!k_file.empty()) {
+    auto k = ReadIntrinsics(k_file);
+    if (!k) return k.status();
+    s.given_ = *k;
+  }
+  s.model_ = options.camera_model.value_or(s.given_ ? CameraModel::kGiven : CameraModel::kTwoFocal);
+  if (s.model_ == CameraModel::kGiven) {
+    if (!s.given_)
+      return Status::Error(FileError(s.dataset_.root,
+                                     "no camera intrinsics: the dataset names none "
+                                     "(camera.intrinsics) and no --intrinsics FILE was given; "
+                                     "use --camera-model two-focal to estimate them from the "
+                                     "target"));
+    s.intrinsics_ = *s.given_;
+  } else {
+    if ((options.principal_point == PrincipalPoint::kGiven) && !s.given_)
+      return Status::Error(FileError(s.dataset_.root,
+                                     "--principal-point given: no intrinsics file to take it "
+                                     "from (camera.intrinsics or --intrinsics FILE)"));
+    s.intrinsics_.image_width = s.dataset_.camera.image_width.value_or(0);
+    s.intrinsics_.image_height = s.dataset_.camera.image_height.value_or(0);
+    if (s.given_ && s.intrinsics_.image_width == 0) {
+      s.intrinsics_.image_width = s.given_->image_width;
+      s.intrinsics_.image_height = s.given_->image_height;
+    }
+  }
   for (const PoseEntry& p : s.dataset_.poses) s.poses_.push_back(PoseState::Named(p.id));
   return s;
 }
@@ -66,10 +97,14 @@ bool Session::Accept(const std::string& id) {
 
 void Session::SetOptions(const SessionOptions& options) {
   options_ = options;
+  if (options.camera_model && (*options.camera_model != CameraModel::kGiven || given_))
+    model_ = *options.camera_model;
+  if (model_ == CameraModel::kGiven && given_) intrinsics_ = *given_;
+  estimate_.reset();
   for (PoseState& p : poses_) p = PoseState::Named(p.id);
 }
 
-PoseState DetectPose(const Dataset& dataset, const PoseEntry& entry, const Intrinsics& k,
+PoseState DetectPose(const Dataset& dataset, const PoseEntry& entry, const Intrinsics* k,
                      const SessionOptions& options) {
   PoseState state = PoseState::Named(entry.id);
   state.detected = true;
@@ -89,7 +124,8 @@ PoseState DetectPose(const Dataset& dataset, const PoseEntry& entry, const Intri
       scans.push_back(std::move(*scan));
     }
     state.lidar = lidar::DetectLidarTarget(scans, dataset.target, options.lidar);
-    state.camera = DetectCameraTarget(*image, k, dataset.target, options.camera);
+    state.camera = MeasureCameraRing(*image, k, dataset.target, options.camera);
+    if (k) EstimateCameraPose(*k, dataset.target, &state.camera);
   } catch (const std::exception& e) {
     state.load_error = std::string("internal error while detecting: ") + e.what();
   }
@@ -107,7 +143,8 @@ bool Session::Detect(const std::atomic<bool>* cancel, const ProgressFn& progress
     for (size_t k = next++; k < todo.size(); k = next++) {
       if (cancel && cancel->load()) return;
       const size_t i = todo[k];
-      PoseState state = DetectPose(dataset_, dataset_.poses[i], intrinsics_, options_);
+      PoseState state = DetectPose(dataset_, dataset_.poses[i],
+                                   IntrinsicsEstimated() ? nullptr : &intrinsics_, options_);
       std::lock_guard<std::mutex> lock(report);
       poses_[i] = std::move(state);
       ++done;
@@ -123,7 +160,9 @@ bool Session::Detect(const std::atomic<bool>* cancel, const ProgressFn& progress
   for (size_t w = 1; w < workers; ++w) threads.emplace_back(work);
   work();
   for (std::thread& t : threads) t.join();
-  return !(cancel && cancel->load());
+  if (cancel && cancel->load()) return false;
+  if (IntrinsicsEstimated() && (!todo.empty() || !estimate_)) EstimateIntrinsics(progress);
+  return true;
 }
 
 Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const ProgressFn& progress) {
@@ -154,7 +193,7 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
   r.T_camera_lidar = out.summary.T_camera_lidar;
   r.covariance = out.summary.covariance;
   r.intrinsics = intrinsics_;
-  r.camera_model = options_.camera_model;
+  r.camera_model = model_;
   r.residual_rms = out.summary.residual_rms;
   r.created = NowIso8601();
   r.software = kSoftware;

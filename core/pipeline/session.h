@@ -14,6 +14,7 @@
 
 #include "camera/camera_detector.h"
 #include "camera/intrinsics.h"
+#include "camera/target_intrinsics.h"
 #include "common/status.h"
 #include "extrinsic/calibrate.h"
 #include "io/dataset.h"
@@ -39,8 +40,21 @@ struct PoseState {
   std::string Verdict() const;  // "ok", or the first reason the pose cannot be used
 };
 
+// With intrinsics estimated from the target: where the principal point comes from.
+enum class PrincipalPoint {
+  kAuto,    // the intrinsics file's when there is one, else estimated
+  kFree,    // estimated
+  kCentre,  // held at the image centre
+  kGiven,   // held at the intrinsics file's
+  kValue,   // held at principal_point_value
+};
+std::string ToString(PrincipalPoint p);
+
 struct SessionOptions {
-  CameraModel camera_model = CameraModel::kGiven;
+  // nullopt: `given` when the dataset or --intrinsics names an intrinsics file, else two-focal.
+  std::optional<CameraModel> camera_model;
+  PrincipalPoint principal_point = PrincipalPoint::kAuto;
+  Eigen::Vector2d principal_point_value = Eigen::Vector2d::Zero();
   lidar::LidarDetectionOptions lidar;
   CameraDetectionOptions camera;
   extrinsic::CalibrateOptions solver;
@@ -48,8 +62,9 @@ struct SessionOptions {
 
 class Session {
  public:
-  // Opens a dataset (see OpenDataset). `intrinsics_file` overrides the dataset's; the camera
-  // model must be `given` for now, with intrinsics from one or the other.
+  // Opens a dataset (see OpenDataset). `intrinsics_file` overrides the dataset's. With the
+  // one-focal or two-focal model the intrinsics are estimated from the rings of every pose
+  // during Detect (a given file then only lends its principal point, if asked).
   static StatusOr<Session> Open(const std::filesystem::path& dataset,
                                 const std::filesystem::path& intrinsics_file,
                                 const SessionOptions& options, std::vector<std::string>* warnings);
@@ -59,7 +74,12 @@ class Session {
                                        const SessionOptions& options);
 
   const Dataset& dataset() const { return dataset_; }
+  // The camera's intrinsics: given, or estimated from the target once every pose is detected.
   const Intrinsics& intrinsics() const { return intrinsics_; }
+  CameraModel camera_model() const { return model_; }
+  bool IntrinsicsEstimated() const { return model_ != CameraModel::kGiven; }
+  // With an estimated model: the estimate's details (views used, 1-sigma, why it failed).
+  const std::optional<TargetIntrinsicsResult>& intrinsics_estimate() const { return estimate_; }
   const SessionOptions& options() const { return options_; }
   const std::vector<PoseState>& poses() const { return poses_; }
 
@@ -83,16 +103,24 @@ class Session {
   const std::optional<CalibrationResult>& last_result() const { return last_result_; }
 
  private:
+  // Estimates the intrinsics from every measured ring and gives each pose its camera pose.
+  void EstimateIntrinsics(const ProgressFn& progress);
+  std::optional<Eigen::Vector2d> HeldPrincipalPoint() const;
+
   Dataset dataset_;
   Intrinsics intrinsics_;
+  std::optional<Intrinsics> given_;  // the intrinsics file's, when one was named
+  CameraModel model_ = CameraModel::kGiven;
+  std::optional<TargetIntrinsicsResult> estimate_;
   SessionOptions options_;
   std::vector<PoseState> poses_;
   std::map<std::string, std::string> rejected_;
   std::optional<CalibrationResult> last_result_;
 };
 
-// Detects one pose: reads its image and scans and runs both detectors.
-PoseState DetectPose(const Dataset& dataset, const PoseEntry& pose, const Intrinsics& intrinsics,
+// Detects one pose: reads its image and scans and runs both detectors. Without intrinsics
+// (estimated later) the camera side stops at the measured ring.
+PoseState DetectPose(const Dataset& dataset, const PoseEntry& pose, const Intrinsics* intrinsics,
                      const SessionOptions& options);
 
 }  // namespace ringcal::pipeline

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
+#include <sstream>
 
 #include "geometry/rotation.h"
 
@@ -54,6 +55,36 @@ std::string FormatSummary(const extrinsic::CalibrateSummary& s, const Calibratio
   }
   for (const std::string& w : s.warnings) Append(&out, "warning: %s\n", w.c_str());
   return out;
+}
+
+std::string FormatIntrinsicsEstimate(CameraModel model, const TargetIntrinsicsResult& e) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(2);
+  if (!e.ok) {
+    s << "camera intrinsics (" << ToString(model) << "): not estimated: " << e.why << "\n";
+    return s.str();
+  }
+  const Intrinsics& k = e.intrinsics;
+  auto value = [&](const char* name, double v, double sigma) {
+    s << "  " << name << " " << v;
+    if (sigma > 0)
+      s << " +- " << sigma;
+    else
+      s << " (held)";
+    s << "\n";
+  };
+  s << "camera intrinsics estimated from the target (" << ToString(model) << ", "
+    << e.views_used.size() << " views, edge RMS " << e.rms_px << " px):\n";
+  value("fx", k.fx, e.sigma(0));
+  if (model == CameraModel::kOneFocal)
+    s << "  fy = fx (one-focal)\n";
+  else
+    value("fy", k.fy, e.sigma(1));
+  value("cx", k.cx, e.sigma(2));
+  value("cy", k.cy, e.sigma(3));
+  for (const std::string& w : e.warnings) s << "  note: " << w << "\n";
+  return s.str();
 }
 
 }  // namespace ringcal::pipeline

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "camera/target_intrinsics.h"
 #include "extrinsic/calibrate.h"
 #include "io/result.h"
 
@@ -11,5 +12,8 @@ namespace ringcal::pipeline {
 
 std::string FormatSummary(const extrinsic::CalibrateSummary& summary,
                           const CalibrationResult& result);
+
+// The intrinsics estimated from the target, with their 1-sigma and the views they came from.
+std::string FormatIntrinsicsEstimate(CameraModel model, const TargetIntrinsicsResult& estimate);
 
 }  // namespace ringcal::pipeline

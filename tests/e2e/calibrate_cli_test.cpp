@@ -50,6 +50,53 @@ TEST(CalibrateCli, SimulateCalibrateEvaluate) {
     EXPECT_TRUE(fs::exists(dir / "overlay" / (std::string(id) + ".png")));
 }
 
+// A dataset without intrinsics: they are estimated from the target (two-focal by default), and
+// the result carries them.
+TEST(CalibrateCli, IntrinsicsFromTheTargetWhenNoneAreGiven) {
+  test::TempDir dir;
+  const auto ds = dir / "ds";
+  ASSERT_EQ(test::Ringcal("simulate " + ds.string() + " --seed 3 --poses 10 --scans 3", dir).code,
+            0);
+  fs::remove(ds / "camera.yaml");
+  std::string manifest = test::ReadText(ds / "dataset.yaml");
+  manifest = std::regex_replace(manifest, std::regex(".*intrinsics: camera.yaml\n"), "");
+  test::WriteText(ds / "dataset.yaml", manifest);
+  const auto truth = ReadResult(ds / "ground_truth.json");
+  ASSERT_TRUE(truth.ok() && truth->intrinsics);
+
+  const auto result = dir / "result.json";
+  test::CliRun c = test::Ringcal("calibrate " + ds.string() + " -o " + result.string(), dir);
+  ASSERT_EQ(c.code, 0) << c.err;
+  EXPECT_NE(c.out.find("camera intrinsics estimated from the target (two-focal, 10 views"),
+            std::string::npos)
+      << c.out;
+  auto r = ReadResult(result);
+  ASSERT_TRUE(r.ok() && r->intrinsics) << r.message();
+  EXPECT_EQ(r->camera_model, CameraModel::kTwoFocal);
+  EXPECT_NEAR(r->intrinsics->fx, truth->intrinsics->fx, 0.02 * truth->intrinsics->fx);
+  EXPECT_NEAR(r->intrinsics->fy, truth->intrinsics->fy, 0.02 * truth->intrinsics->fy);
+  EXPECT_LT(TranslationDistance(r->T_camera_lidar, truth->T_camera_lidar), 0.1);
+
+  // One focal length with the principal point held at the image centre: fx == fy in the result.
+  c = test::Ringcal("calibrate " + ds.string() + " -o " + result.string() +
+                        " --camera-model one-focal --principal-point centre",
+                    dir);
+  ASSERT_EQ(c.code, 0) << c.err;
+  r = ReadResult(result);
+  ASSERT_TRUE(r.ok() && r->intrinsics) << r.message();
+  EXPECT_EQ(r->camera_model, CameraModel::kOneFocal);
+  EXPECT_EQ(r->intrinsics->fx, r->intrinsics->fy);
+  EXPECT_DOUBLE_EQ(r->intrinsics->cx, 319.5);
+
+  // Bad principal points and a given model without a file are refused before any work.
+  for (const char* bad :
+       {"--principal-point 3,x", "--principal-point given", "--camera-model given"}) {
+    c = test::Ringcal("calibrate " + ds.string() + " -o " + result.string() + " " + bad, dir);
+    EXPECT_EQ(c.code, 2) << bad;
+    EXPECT_FALSE(c.err.empty()) << bad;
+  }
+}
+
 TEST(CalibrateCli, DetectWritesEveryPosesDetections) {
   test::TempDir dir;
   const test::CliRun d =
@@ -112,7 +159,8 @@ TEST(CalibrateCli, BadInputExitsTwo) {
                 "simulate " + ds.string() + " --seed 7 --poses 3 --scans 1 --no-intrinsics", dir)
                 .code,
             0);
-  const test::CliRun no_k = test::Ringcal("calibrate " + ds.string(), dir);
+  const test::CliRun no_k =
+      test::Ringcal("calibrate " + ds.string() + " --camera-model given", dir);
   EXPECT_EQ(no_k.code, 2);
   EXPECT_NE(no_k.err.find("intrinsics"), std::string::npos) << no_k.err;
   const test::CliRun bad_id = test::Ringcal(

@@ -61,13 +61,21 @@ TEST(MainWindow, ADatasetWithoutIntrinsicsOpensItsPosesAndSaysWhyItCannotBeCalib
   window.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
   QSignalSpy errors(&window, &ui::MainWindow::errorReported);
+  QSignalSpy detected(&window, &ui::MainWindow::detectionFinished);
+  // Without intrinsics they are to be estimated from the target, which two views cannot give.
   ASSERT_TRUE(window.OpenDataset(QString::fromStdString(dir.path().string())));
   EXPECT_EQ(window.pose_model()->rowCount(), 2);
   EXPECT_EQ(Cell(window, 1, ui::PoseTableModel::kId), "p02");
+  ASSERT_TRUE(detected.wait(20000));
   ASSERT_EQ(errors.count(), 1);
   EXPECT_TRUE(errors[0][0].toString().contains("intrinsics"))
       << errors[0][0].toString().toStdString();
-  EXPECT_FALSE(window.Calibrate());
+  // Calibrating says it is not possible, in a second dialog.
+  QSignalSpy done(&window, &ui::MainWindow::calibrationFinished);
+  ASSERT_TRUE(window.Calibrate());
+  ASSERT_TRUE(done.wait(20000));
+  EXPECT_FALSE(done[0][0].toBool());
+  EXPECT_EQ(errors.count(), 2);
 }
 
 TEST(MainWindow, ABadDatasetShowsADialogNamingTheFileAndKeepsWhatWasOpen) {
