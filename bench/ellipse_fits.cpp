@@ -1,6 +1,6 @@
 // ringcal's geometric ellipse fit against cv::fitEllipse, cv::fitEllipseAMS and
-// cv::fitEllipseDirect on the same noisy contour points (1-3 px, full and partial arcs): mean
-// centre error, mean semi-axis error and time per fit.
+// cv::fitEllipseDirect on the same noisy contour points (1-3 px, full and partial arcs): mean and
+// median centre error, mean and median semi-axis error, and time per fit.
 //   ringcal_bench_ellipse [TRIALS=200]
 #include <chrono>
 #include <cmath>
@@ -9,6 +9,9 @@
 #include <functional>
 #include <opencv2/imgproc.hpp>
 #include <random>
+#include <vector>
+
+#include "bench_stats.h"
 
 #include "camera/ellipse_fit.h"
 
@@ -44,8 +47,8 @@ int main(int argc, char** argv) {
       {"cv::fitEllipseDirect",
        [&](const auto& p) { return FromRect(cv::fitEllipseDirect(cv_points(p))); }},
   };
-  std::printf("%-22s %-6s %-9s %12s %12s %10s\n", "fit", "noise", "arc", "centre [px]", "axes [px]",
-              "time [us]");
+  std::printf("%-22s %-6s %-5s %12s %12s %12s %12s %10s\n", "fit", "noise", "arc", "centre mean",
+              "centre med", "axes mean", "axes med", "time [us]");
   for (double noise : {1.0, 2.0, 3.0}) {
     for (double arc : {360.0, 180.0, 120.0}) {
       for (const auto& [name, fit] : fits) {
@@ -53,6 +56,7 @@ int main(int argc, char** argv) {
         std::normal_distribution<double> g(0, noise);
         std::uniform_real_distribution<double> u(0, 1);
         double centre = 0, axes = 0, seconds = 0;
+        std::vector<double> centres, axes_errors;
         for (int t = 0; t < trials; ++t) {
           Ellipse truth;
           truth.centre = {320 + 50 * u(rng), 240 + 50 * u(rng)};
@@ -68,11 +72,14 @@ int main(int argc, char** argv) {
           const auto t0 = std::chrono::steady_clock::now();
           const Ellipse e = fit(pts);
           seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          centre += (e.centre - truth.centre).norm() / trials;
-          axes += 0.5 * (std::abs(e.a - truth.a) + std::abs(e.b - truth.b)) / trials;
+          centres.push_back((e.centre - truth.centre).norm());
+          axes_errors.push_back(0.5 * (std::abs(e.a - truth.a) + std::abs(e.b - truth.b)));
+          centre += centres.back() / trials;
+          axes += axes_errors.back() / trials;
         }
-        std::printf("%-22s %-6.0f %-9.0f %12.3f %12.3f %10.1f\n", name, noise, arc, centre, axes,
-                    1e6 * seconds / trials);
+        std::printf("%-22s %-6.0f %-5.0f %12.3f %12.3f %12.3f %12.3f %10.1f\n", name, noise, arc,
+                    centre, bench::Percentile(centres, 0.5), axes,
+                    bench::Percentile(axes_errors, 0.5), 1e6 * seconds / trials);
       }
     }
   }
