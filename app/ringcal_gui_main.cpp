@@ -6,9 +6,11 @@
 #include <QTimer>
 
 #include "common/version.h"
+#include "lidar_view.h"
 #include "main_window.h"
 
 int main(int argc, char** argv) {
+  ringcal::ui::SetDefaultSurfaceFormat();
   QApplication app(argc, argv);
   QApplication::setApplicationName("ringcal");
   QApplication::setApplicationVersion(ringcal::kVersion);
@@ -23,7 +25,7 @@ int main(int argc, char** argv) {
   parser.addOption(screenshot);
   const QCommandLineOption calibrate("calibrate", "Calibrate as soon as the dataset is detected.");
   parser.addOption(calibrate);
-  const QCommandLineOption tab("tab", "Show this view: image or overlay.", "VIEW");
+  const QCommandLineOption tab("tab", "Show this view: image, overlay or 3d.", "VIEW");
   parser.addOption(tab);
   parser.process(app);
 
@@ -33,6 +35,7 @@ int main(int argc, char** argv) {
     QObject::connect(&window, &ringcal::ui::MainWindow::detectionFinished, &window,
                      [&window] { window.Calibrate(); });
   if (parser.value(tab) == "overlay") window.ShowView(1);
+  if (parser.value(tab) == "3d") window.ShowView(2);
   const QStringList args = parser.positionalArguments();
   if (!args.isEmpty() && args[0].endsWith(".ringcal"))
     window.OpenSession(args[0]);

@@ -26,6 +26,7 @@
 
 #include "export_dialog.h"
 #include "job_runner.h"
+#include "lidar_view.h"
 #include "pipeline/session_file.h"
 #include "pipeline/summary_text.h"
 #include "pose_pictures.h"
@@ -62,9 +63,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   views_ = new QTabWidget;
   views_->addTab(Scrolled(image_view_), tr("Image"));
   views_->addTab(Scrolled(overlay_view_), tr("Overlay"));
+  lidar_view_ = new LidarView;
+  lidar_view_->setObjectName("lidarView");
+  views_->addTab(lidar_view_, tr("3D lidar"));
   setCentralWidget(views_);
   connect(views_, &QTabWidget::currentChanged, this, [this](int index) {
-    if (index == 1 && overlay_row_ != pose_view_->currentIndex().row())
+    if ((index == 1 && overlay_row_ != pose_view_->currentIndex().row()) ||
+        (index == 2 && lidar_row_ != pose_view_->currentIndex().row()))
       ShowPose(pose_view_->currentIndex().row());
   });
 
@@ -421,6 +426,13 @@ void MainWindow::ShowPose(int row) {
   if (T)
     overlay_view_->setPixmap(
         QPixmap::fromImage(OverlayPicture(d, entry, pose, session_->intrinsics(), *T)));
+  // The 3D view reads the pose's scans: only when it is looked at.
+  if (views_->currentIndex() == 2) {
+    lidar_view_->SetPoses(d, session_->poses(), session_->intrinsics(), row, T);
+    lidar_row_ = row;
+  } else {
+    lidar_row_ = -1;
+  }
 }
 
 void MainWindow::UpdateActions() {

@@ -47,12 +47,15 @@ class MainWindow : public QMainWindow {
   void ToggleSelectedPose();
   // Opens the export dialog on the last result (non-modal); null without a result.
   class ExportDialog* OpenExportDialog();
-  void ShowView(int index);  // 0 = image, 1 = overlay
+  void ShowView(int index);  // 0 = image, 1 = overlay, 2 = 3D lidar
 
   PoseTableModel* pose_model() const { return pose_model_; }
   QTableView* pose_view() const { return pose_view_; }
   QLabel* image_view() const { return image_view_; }
   QLabel* overlay_view() const { return overlay_view_; }
+  class LidarView* lidar_view() const {
+    return lidar_view_;
+  }
   QPlainTextEdit* results_view() const { return results_; }
   JobRunner* jobs() const { return jobs_; }
   const pipeline::Session* session() const { return session_.get(); }
@@ -83,6 +86,8 @@ class MainWindow : public QMainWindow {
   QTabWidget* views_ = nullptr;
   QLabel* image_view_ = nullptr;
   QLabel* overlay_view_ = nullptr;
+  class LidarView* lidar_view_ = nullptr;
+  int lidar_row_ = -1;  // the pose the 3D view shows
   QPlainTextEdit* results_ = nullptr;
   QPlainTextEdit* log_ = nullptr;
   QProgressBar* progress_ = nullptr;

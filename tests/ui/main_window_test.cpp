@@ -1,6 +1,7 @@
 // The real main window under a real X server (the test command runs ctest inside xvfb-run).
 #include <gtest/gtest.h>
 
+#include <QVTKOpenGLNativeWidget.h>
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QLabel>
@@ -17,6 +18,7 @@
 #include "io/exports.h"
 #include "io/scan_io.h"
 #include "job_runner.h"
+#include "lidar_view.h"
 #include "main_window.h"
 #include "pose_table_model.h"
 #include "test_util.h"
@@ -76,6 +78,38 @@ TEST(MainWindow, ADatasetWithoutIntrinsicsOpensItsPosesAndSaysWhyItCannotBeCalib
   ASSERT_TRUE(done.wait(20000));
   EXPECT_FALSE(done[0][0].toBool());
   EXPECT_EQ(errors.count(), 2);
+}
+
+TEST(MainWindow, TheLidarViewHoldsThePosesPointsAndCirclesAndTheCameraAfterCalibration) {
+  ui::MainWindow window;
+  window.show();
+  QSignalSpy done(&window, &ui::MainWindow::calibrationFinished);
+  OpenSample(window);
+  window.pose_view()->selectRow(2);
+  window.ShowView(2);
+  ui::LidarView* view = window.lidar_view();
+  EXPECT_EQ(view->ActorCount("points"), 1);
+  EXPECT_EQ(view->ActorCount("border"), 1);
+  EXPECT_EQ(view->ActorCount("circle"), 1);
+  EXPECT_EQ(view->ActorCount("normal"), 1);
+  EXPECT_EQ(view->ActorCount("plane"), 1);
+  EXPECT_EQ(view->ActorCount("camera-circle"), 0);  // not calibrated yet
+  EXPECT_EQ(view->ActorCount("frustum"), 0);
+  view->SetAllPoses(true);
+  EXPECT_EQ(view->ActorCount("circle"), 8);
+  EXPECT_EQ(view->ActorCount("points"), 8);
+  view->SetAllPoses(false);
+  ASSERT_TRUE(window.Calibrate());
+  ASSERT_TRUE(done.wait(30000));
+  EXPECT_EQ(view->ActorCount("camera-circle"), 1);
+  EXPECT_EQ(view->ActorCount("frustum"), 5);  // the image's outline and four edges
+  // What was drawn is on screen: the render window holds more than the background.
+  const QImage frame = view->vtk_widget()->grabFramebuffer();
+  ASSERT_FALSE(frame.isNull());
+  int lit = 0;
+  for (int y = 0; y < frame.height(); y += 4)
+    for (int x = 0; x < frame.width(); x += 4) lit += qGray(frame.pixel(x, y)) > 80;
+  EXPECT_GT(lit, 20);
 }
 
 TEST(MainWindow, ABadDatasetShowsADialogNamingTheFileAndKeepsWhatWasOpen) {
@@ -237,6 +271,7 @@ int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   // Listing the tests (CTest's discovery at build time) needs no display.
   if (::testing::GTEST_FLAG(list_tests)) return RUN_ALL_TESTS();
+  ringcal::ui::SetDefaultSurfaceFormat();
   QApplication app(argc, argv);
   return RUN_ALL_TESTS();
 }

@@ -1,0 +1,298 @@
+#include "lidar_view.h"
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkLineSource.h>
+#include <vtkNew.h>
+#include <vtkPlaneSource.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPolyLine.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QSurfaceFormat>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "camera/projection.h"
+#include "io/scan_io.h"
+
+namespace ringcal::ui {
+
+namespace {
+
+using Rgb = std::array<unsigned char, 3>;
+
+Rgb LayerColour(int layer) {
+  static const Rgb palette[] = {{230, 85, 13},   {49, 163, 84},   {49, 130, 189},  {222, 45, 38},
+                                {117, 107, 177}, {253, 174, 107}, {116, 196, 118}, {158, 202, 225}};
+  return palette[static_cast<size_t>(std::max(0, layer)) % 8];
+}
+
+// Black (weight 0, ignored by the fit) through red to green (weight 1).
+Rgb WeightColour(double w) {
+  w = std::clamp(w, 0.0, 1.0);
+  return {static_cast<unsigned char>(255 * (1 - w)), static_cast<unsigned char>(220 * w), 40};
+}
+
+vtkSmartPointer<vtkActor> PointCloud(const std::vector<Eigen::Vector3d>& points,
+                                     const std::vector<Rgb>& colours, float size) {
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> verts;
+  vtkNew<vtkUnsignedCharArray> rgb;
+  rgb->SetNumberOfComponents(3);
+  for (size_t i = 0; i < points.size(); ++i) {
+    const vtkIdType id = pts->InsertNextPoint(points[i].data());
+    verts->InsertNextCell(1, &id);
+    rgb->InsertNextTypedTuple(colours[i].data());
+  }
+  vtkNew<vtkPolyData> data;
+  data->SetPoints(pts);
+  data->SetVerts(verts);
+  data->GetPointData()->SetScalars(rgb);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(data);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetPointSize(size);
+  return actor;
+}
+
+vtkSmartPointer<vtkActor> Polyline(const std::vector<Eigen::Vector3d>& points, const Rgb& colour,
+                                   float width, bool closed) {
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkPolyLine> line;
+  for (const Eigen::Vector3d& p : points) pts->InsertNextPoint(p.data());
+  const size_t n = points.size() + (closed ? 1 : 0);
+  line->GetPointIds()->SetNumberOfIds(static_cast<vtkIdType>(n));
+  for (size_t i = 0; i < n; ++i)
+    line->GetPointIds()->SetId(static_cast<vtkIdType>(i),
+                               static_cast<vtkIdType>(i % points.size()));
+  vtkNew<vtkCellArray> cells;
+  cells->InsertNextCell(line);
+  vtkNew<vtkPolyData> data;
+  data->SetPoints(pts);
+  data->SetLines(cells);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(data);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(colour[0] / 255.0, colour[1] / 255.0, colour[2] / 255.0);
+  actor->GetProperty()->SetLineWidth(width);
+  return actor;
+}
+
+std::vector<Eigen::Vector3d> CirclePoints(const Eigen::Vector3d& c, const Eigen::Vector3d& n,
+                                          double r) {
+  const Eigen::Vector3d e1 = n.unitOrthogonal(), e2 = n.cross(e1);
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i < 96; ++i) {
+    const double a = 2 * M_PI * i / 96;
+    pts.push_back(c + r * (std::cos(a) * e1 + std::sin(a) * e2));
+  }
+  return pts;
+}
+
+}  // namespace
+
+void SetDefaultSurfaceFormat() {
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+}
+
+LidarView::LidarView(QWidget* parent) : QWidget(parent) {
+  widget_ = new QVTKOpenGLNativeWidget(this);
+  window_ = vtkGenericOpenGLRenderWindow::New();
+  renderer_ = vtkRenderer::New();
+  renderer_->SetBackground(0.12, 0.13, 0.15);
+  window_->AddRenderer(renderer_);
+  widget_->setRenderWindow(window_);
+  all_ = new QCheckBox(tr("All poses"));
+  colour_ = new QComboBox;
+  colour_->addItems({tr("Colour by layer"), tr("Colour by intensity")});
+  auto* legend = new QLabel(
+      tr("border: green = full weight, red = down-weighted · white: lidar circle · cyan: "
+         "camera circle and frustum"));
+  legend->setWordWrap(true);
+  auto* bar = new QHBoxLayout;
+  bar->addWidget(all_);
+  bar->addWidget(colour_);
+  bar->addWidget(legend, 1);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addLayout(bar);
+  layout->addWidget(widget_, 1);
+  connect(all_, &QCheckBox::toggled, this, [this] {
+    reset_camera_ = true;
+    Rebuild();
+  });
+  connect(colour_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { Rebuild(); });
+}
+
+LidarView::~LidarView() {
+  Clear();
+  renderer_->Delete();
+  window_->Delete();
+}
+
+void LidarView::SetPoses(const Dataset& dataset, const std::vector<pipeline::PoseState>& poses,
+                         const Intrinsics& intrinsics, int selected,
+                         const std::optional<Rigid3>& T_camera_lidar) {
+  if (selected != selected_ || dataset.root != dataset_.root) reset_camera_ = true;
+  dataset_ = dataset;
+  poses_ = poses;
+  intrinsics_ = intrinsics;
+  selected_ = selected;
+  T_camera_lidar_ = T_camera_lidar;
+  Rebuild();
+}
+
+void LidarView::SetAllPoses(bool all) {
+  all_->setChecked(all);
+}
+
+void LidarView::Clear() {
+  for (auto& [kind, actor] : actors_) {
+    renderer_->RemoveActor(actor);
+    actor->Delete();
+  }
+  actors_.clear();
+}
+
+int LidarView::ActorCount(const std::string& kind) const {
+  return static_cast<int>(actors_.count(kind));
+}
+
+void LidarView::Add(const std::string& kind, vtkActor* actor) {
+  actor->Register(nullptr);
+  renderer_->AddActor(actor);
+  actors_.emplace(kind, actor);
+}
+
+void LidarView::AddPose(size_t index, bool selected) {
+  const pipeline::PoseState& pose = poses_[index];
+  const PoseEntry& entry = dataset_.poses[index];
+  const double radius = dataset_.target.inner_radius;
+  if (selected || all_->isChecked()) {
+    std::vector<Eigen::Vector3d> pts;
+    std::vector<Rgb> colours;
+    const bool by_intensity = colour_->currentIndex() == 1;
+    for (const std::string& file : entry.scans) {
+      auto scan = ReadScan(dataset_.Resolve(file));
+      if (!scan) continue;
+      float top = 1;
+      for (const ScanPoint& p : scan->points) top = std::max(top, p.intensity);
+      for (const ScanPoint& p : scan->points) {
+        pts.emplace_back(p.x, p.y, p.z);
+        if (by_intensity) {
+          const auto v = static_cast<unsigned char>(60 + 195 * p.intensity / top);
+          colours.push_back({v, v, static_cast<unsigned char>(v / 2)});
+        } else {
+          colours.push_back(LayerColour(p.layer));
+        }
+      }
+    }
+    if (!pts.empty()) Add("points", PointCloud(pts, colours, selected ? 2.0f : 1.0f));
+  }
+  if (!pose.detected || !pose.load_error.empty()) return;
+  const lidar::LidarDetection& d = pose.lidar;
+  if (!d.border.empty()) {
+    std::vector<Eigen::Vector3d> pts;
+    std::vector<Rgb> colours;
+    for (const lidar::BorderPoint& b : d.border) {
+      pts.push_back(b.point);
+      colours.push_back(WeightColour(b.weight));
+    }
+    Add("border", PointCloud(pts, colours, selected ? 7.0f : 4.0f));
+  }
+  if (d.normal.norm() < 0.5) return;
+  const Rgb white{240, 240, 240};
+  Add("circle",
+      Polyline(CirclePoints(d.centre, d.normal, radius), white, selected ? 3.0f : 2.0f, true));
+  Add("normal", Polyline({d.centre, d.centre + 0.3 * d.normal}, {255, 200, 0}, 2.0f, false));
+  vtkNew<vtkPlaneSource> plane;
+  const double half = dataset_.target.board_width.value_or(2.4 * dataset_.target.outer_radius) / 2;
+  const Eigen::Vector3d e1 = d.normal.unitOrthogonal() * half, e2 = d.normal.cross(e1);
+  Eigen::Vector3d origin = d.centre - e1 - e2, p1 = d.centre + e1 - e2, p2 = d.centre - e1 + e2;
+  plane->SetOrigin(origin.data());
+  plane->SetPoint1(p1.data());
+  plane->SetPoint2(p2.data());
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(plane->GetOutputPort());
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(0.55, 0.6, 0.7);
+  actor->GetProperty()->SetOpacity(0.18);
+  Add("plane", actor);
+  if (T_camera_lidar_ && pose.camera.usable) {
+    const Rigid3 T_lidar_camera = T_camera_lidar_->Inverse();
+    const Eigen::Vector3d c = T_lidar_camera * pose.camera.centre;
+    const Eigen::Vector3d n = T_lidar_camera.RotationMatrix() * pose.camera.normal;
+    Add("camera-circle", Polyline(CirclePoints(c, n, radius), {0, 220, 255}, 2.0f, true));
+  }
+}
+
+void LidarView::Rebuild() {
+  Clear();
+  for (size_t i = 0; i < poses_.size() && i < dataset_.poses.size(); ++i) {
+    const bool selected = static_cast<int>(i) == selected_;
+    if (selected || all_->isChecked()) AddPose(i, selected);
+  }
+  if (T_camera_lidar_ && intrinsics_.fx > 0 && intrinsics_.image_width > 0) {
+    // The camera's frustum to 1 m, in the lidar frame.
+    const Rigid3 T_lidar_camera = T_camera_lidar_->Inverse();
+    const Eigen::Vector3d o = T_lidar_camera * Eigen::Vector3d::Zero();
+    const double w = intrinsics_.image_width - 1, h = intrinsics_.image_height - 1;
+    const auto rays = UndistortPixels(intrinsics_, {{0, 0}, {w, 0}, {w, h}, {0, h}});
+    std::vector<Eigen::Vector3d> corners;
+    for (const Eigen::Vector2d& r : rays)
+      corners.push_back(T_lidar_camera * Eigen::Vector3d(r.x(), r.y(), 1));
+    const Rgb colour{0, 220, 255};
+    Add("frustum", Polyline(corners, colour, 1.5f, true));
+    for (const Eigen::Vector3d& c : corners) Add("frustum", Polyline({o, c}, colour, 1.5f, false));
+  }
+  if (reset_camera_ && !actors_.empty()) {
+    // From behind, left of and above the lidar, looking at the target(s): the wall and the
+    // ground behind them would make them specks if the whole scene were framed.
+    Eigen::Vector3d focus = Eigen::Vector3d::Zero();
+    int n = 0;
+    for (size_t i = 0; i < poses_.size(); ++i) {
+      const bool shown = static_cast<int>(i) == selected_ || all_->isChecked();
+      if (shown && poses_[i].detected && poses_[i].lidar.normal.norm() > 0.5) {
+        focus += poses_[i].lidar.centre;
+        ++n;
+      }
+    }
+    if (n > 0) {
+      focus /= n;
+      const double range = focus.norm();
+      const Eigen::Vector3d eye = focus * 0.25 + Eigen::Vector3d(-0.45, 0.35, 0.3) * range;
+      vtkCamera* camera = renderer_->GetActiveCamera();
+      camera->SetFocalPoint(focus.data());
+      camera->SetPosition(eye.data());
+      camera->SetViewUp(0, 0, 1);
+      camera->SetViewAngle(40);
+      renderer_->ResetCameraClippingRange();
+    } else {
+      renderer_->ResetCamera();
+    }
+    reset_camera_ = false;
+  }
+  window_->Render();
+  widget_->update();
+}
+
+}  // namespace ringcal::ui
