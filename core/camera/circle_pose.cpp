@@ -1,6 +1,7 @@
 #include "camera/circle_pose.h"
 
 #include "camera/circle_model.h"
+#include "camera/point_parameter_solver.h"
 
 #include <ceres/ceres.h>
 
@@ -145,12 +146,7 @@ RingPoseResult EstimateRingPose(const std::vector<Eigen::Vector2d>& outer,
   }
   ordering->AddElementToGroup(c, 1);
   ordering->AddElementToGroup(angles, 1);
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::DENSE_SCHUR;
-  options.linear_solver_ordering.reset(ordering);
-  options.max_num_iterations = 100;
-  options.function_tolerance = 1e-12;
-  options.parameter_tolerance = 1e-12;
+  const ceres::Solver::Options options = PointParameterSolverOptions(ordering, 100);
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   if (!summary.IsSolutionUsable()) {

@@ -1,4 +1,5 @@
 #include "camera/ellipse_fit.h"
+#include "camera/point_parameter_solver.h"
 
 #include <ceres/ceres.h>
 
@@ -82,12 +83,7 @@ std::optional<Ellipse> FitEllipseGeometric(const std::vector<Eigen::Vector2d>& p
     ordering->AddElementToGroup(&phi[i], 0);
   }
   ordering->AddElementToGroup(e, 1);
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::DENSE_SCHUR;
-  options.linear_solver_ordering.reset(ordering);
-  options.max_num_iterations = o.max_iterations;
-  options.function_tolerance = 1e-12;
-  options.parameter_tolerance = 1e-12;
+  const ceres::Solver::Options options = PointParameterSolverOptions(ordering, o.max_iterations);
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   if (!summary.IsSolutionUsable() || !(std::abs(e[2]) > 0 && std::abs(e[3]) > 0))

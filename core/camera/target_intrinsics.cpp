@@ -10,6 +10,7 @@
 
 #include "camera/circle_model.h"
 #include "camera/circle_pose.h"
+#include "camera/point_parameter_solver.h"
 
 namespace ringcal {
 
@@ -175,12 +176,7 @@ bool Refine(const std::vector<const RingView*>& views, const TargetIntrinsicsOpt
   if (o.principal_point) held.insert(held.end(), {2, 3});
   if (!held.empty()) problem.SetManifold(kp, new ceres::SubsetManifold(4, held));
 
-  ceres::Solver::Options options;
-  options.linear_solver_type = ceres::DENSE_SCHUR;
-  options.linear_solver_ordering.reset(ordering);
-  options.max_num_iterations = 100;
-  options.function_tolerance = 1e-12;
-  options.parameter_tolerance = 1e-12;
+  const ceres::Solver::Options options = PointParameterSolverOptions(ordering, 100);
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   if (!summary.IsSolutionUsable() || !(kp[0] > 0) || !((one_focal ? kp[0] : kp[1]) > 0)) {
