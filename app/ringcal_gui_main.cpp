@@ -1,5 +1,6 @@
-// ringcal-gui: the calibration workbench. `ringcal-gui [DATASET]`; with no dataset it opens the
-// bundled sample data. --calibrate, --tab and --screenshot make the pictures of docs/.
+// ringcal-gui: the calibration workbench. `ringcal-gui [DATASET | SESSION]`; with neither it
+// shows the start page (recent sessions, the sample data), --sample opens the bundled sample.
+// --calibrate, --tab and --screenshot make the pictures of docs/.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
@@ -25,6 +26,8 @@ int main(int argc, char** argv) {
   parser.addOption(screenshot);
   const QCommandLineOption calibrate("calibrate", "Calibrate as soon as the dataset is detected.");
   parser.addOption(calibrate);
+  const QCommandLineOption sample("sample", "Open the bundled sample dataset.");
+  parser.addOption(sample);
   const QCommandLineOption tab("tab", "Show this view: image, overlay or 3d.", "VIEW");
   parser.addOption(tab);
   parser.process(app);
@@ -41,7 +44,7 @@ int main(int argc, char** argv) {
     window.OpenSession(args[0]);
   else if (!args.isEmpty())
     window.OpenDataset(args[0]);
-  else
+  else if (parser.isSet(sample))
     window.OpenSample();
   if (parser.isSet(screenshot)) {
     const QString file = parser.value(screenshot);

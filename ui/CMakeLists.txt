@@ -14,10 +14,13 @@ add_library(ringcal_ui STATIC
   lidar_view.h
   main_window.cpp
   main_window.h
+  main_window_session.cpp
   pose_pictures.cpp
   pose_pictures.h
   pose_table_model.cpp
   pose_table_model.h
+  start_page.cpp
+  start_page.h
 )
 set_target_properties(ringcal_ui PROPERTIES AUTOMOC ON)
 target_include_directories(ringcal_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

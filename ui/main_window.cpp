@@ -12,6 +12,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QPixmap>
 #include <QPlainTextEdit>
 #include <QProgressBar>
@@ -19,10 +20,12 @@
 #include <QScrollArea>
 #include <QSettings>
 #include <QShortcut>
+#include <QStackedWidget>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTableView>
 #include <QToolBar>
+#include <QUrl>
 
 #include "export_dialog.h"
 #include "job_runner.h"
@@ -31,6 +34,7 @@
 #include "pipeline/summary_text.h"
 #include "pose_pictures.h"
 #include "pose_table_model.h"
+#include "start_page.h"
 
 namespace ringcal::ui {
 
@@ -66,7 +70,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   lidar_view_ = new LidarView;
   lidar_view_->setObjectName("lidarView");
   views_->addTab(lidar_view_, tr("3D lidar"));
-  setCentralWidget(views_);
+  start_page_ = new StartPage;
+  connect(start_page_, &StartPage::openPath, this, &MainWindow::OpenPath);
+  connect(start_page_, &StartPage::browseDataset, this, &MainWindow::OpenDatasetDialog);
+  connect(start_page_, &StartPage::browseSession, this, &MainWindow::OpenSessionDialog);
+  connect(start_page_, &StartPage::openSample, this, &MainWindow::OpenSample);
+  pages_ = new QStackedWidget;
+  pages_->addWidget(start_page_);
+  pages_->addWidget(views_);
+  setCentralWidget(pages_);
+  setAcceptDrops(true);
   connect(views_, &QTabWidget::currentChanged, this, [this](int index) {
     if ((index == 1 && overlay_row_ != pose_view_->currentIndex().row()) ||
         (index == 2 && lidar_row_ != pose_view_->currentIndex().row()))
@@ -115,11 +128,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   QAction* open = file->addAction(tr("&Open dataset..."), this, &MainWindow::OpenDatasetDialog);
   open->setShortcut(QKeySequence::Open);
   file->addAction(tr("Open the &sample data"), this, &MainWindow::OpenSample);
-  file->addAction(tr("Open s&ession..."), this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open a session"), QString(),
-                                                      tr("ringcal sessions (*.ringcal)"));
-    if (!path.isEmpty()) OpenSession(path);
-  });
+  file->addAction(tr("Open s&ession..."), this, &MainWindow::OpenSessionDialog);
   QAction* save = file->addAction(tr("&Save session..."), this, [this] {
     QString path = session_path_;
     if (path.isEmpty())
@@ -170,82 +179,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   restoreState(settings.value("state").toByteArray());
 }
 
-void MainWindow::closeEvent(QCloseEvent* event) {
-  if (dirty_) {
-    const auto answer = QMessageBox::question(
-        this, tr("Unsaved changes"), tr("The session has unsaved changes. Save them first?"),
-        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
-    if (answer == QMessageBox::Cancel) {
-      event->ignore();
-      return;
-    }
-    if (answer == QMessageBox::Save) {
-      QString path = session_path_;
-      if (path.isEmpty())
-        path = QFileDialog::getSaveFileName(this, tr("Save the session"), "calibration.ringcal");
-      if (path.isEmpty() || !SaveSession(path)) {
-        event->ignore();
-        return;
-      }
-    }
-  }
-  QSettings settings("ringcal", "workbench");
-  settings.setValue("geometry", saveGeometry());
-  settings.setValue("state", saveState());
-  event->accept();
-}
-
-void MainWindow::SetDirty(bool dirty) {
-  dirty_ = dirty;
-  setWindowModified(dirty);
-  setWindowTitle(tr("ringcal workbench") + (dirty ? " *" : ""));
-}
-
-bool MainWindow::SaveSession(const QString& path) {
-  if (!session_) return false;
-  pipeline::SessionFile f;
-  f.dataset = session_->dataset().root;
-  f.rejected = session_->rejected();
-  f.method = session_->options().solver.method;
-  f.result = last_solve_.result;
-  const Status s = pipeline::WriteSessionFile(f, path.toStdString());
-  if (!s.ok()) {
-    ReportError(tr("Cannot save the session"), QString::fromStdString(s.message()));
-    return false;
-  }
-  session_path_ = path;
-  SetDirty(false);
-  Log(tr("session saved to %1").arg(path));
-  return true;
-}
-
-bool MainWindow::OpenSession(const QString& path) {
-  auto f = pipeline::ReadSessionFile(path.toStdString());
-  if (!f) {
-    ReportError(tr("Cannot open the session"), QString::fromStdString(f.message()));
-    return false;
-  }
-  if (!OpenDataset(QString::fromStdString(f->dataset.string()))) return false;
-  if (session_) {
-    for (const auto& [id, reason] : f->rejected) {
-      session_->Reject(id, reason);  // only rejected_, which the detection worker never touches
-      pose_model_->SetRejected(id, true);
-    }
-  }
-  last_solve_ = {};
-  last_solve_.result = f->result;
-  calibrated_once_ = f->result.has_value();
-  if (f->result) {
-    last_solve_.summary.outcome = extrinsic::CalibrateSummary::Outcome::kOk;
-    pose_model_->SetResult(f->result);
-    results_->setPlainText(
-        QString::fromStdString(pipeline::FormatSummary(last_solve_.summary, *f->result)));
-  }
-  session_path_ = path;
-  SetDirty(false);
-  return true;
-}
-
 void MainWindow::ToggleSelectedPose() {
   const int row = pose_view_->currentIndex().row();
   if (row < 0) return;
@@ -291,6 +224,8 @@ bool MainWindow::OpenDataset(const QString& path) {
   results_->clear();
   overlay_view_->setPixmap({});
   Log(tr("opened %1: %2 poses").arg(path).arg(dataset->poses.size()));
+  pages_->setCurrentWidget(views_);
+  if (!opening_session_) AddRecentPath(path);
   statusBar()->showMessage(tr("%1 — %2 poses").arg(path).arg(dataset->poses.size()));
   if (!session) {
     ReportError(tr("The dataset cannot be calibrated yet"),
@@ -458,6 +393,32 @@ void MainWindow::ReportError(const QString& title, const QString& message) {
 void MainWindow::OpenDatasetDialog() {
   const QString dir = QFileDialog::getExistingDirectory(this, tr("Open a dataset folder"));
   if (!dir.isEmpty()) OpenDataset(dir);
+}
+
+void MainWindow::OpenSessionDialog() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open a session"), QString(),
+                                                    tr("ringcal sessions (*.ringcal)"));
+  if (!path.isEmpty()) OpenSession(path);
+}
+
+bool MainWindow::OpenPath(const QString& path) {
+  return path.endsWith(".ringcal") ? OpenSession(path) : OpenDataset(path);
+}
+
+bool MainWindow::showing_start_page() const {
+  return pages_->currentWidget() == start_page_;
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  const auto urls = event->mimeData()->urls();
+  if (!urls.isEmpty() && urls.front().isLocalFile()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  const auto urls = event->mimeData()->urls();
+  if (urls.isEmpty() || !urls.front().isLocalFile()) return;
+  event->acceptProposedAction();
+  OpenPath(urls.front().toLocalFile());
 }
 
 }  // namespace ringcal::ui

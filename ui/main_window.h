@@ -16,8 +16,11 @@ class QPlainTextEdit;
 class QProgressBar;
 class QPushButton;
 class QTableView;
+class QStackedWidget;
 class QTabWidget;
 class QAction;
+class QDragEnterEvent;
+class QDropEvent;
 
 namespace ringcal::ui {
 
@@ -36,6 +39,13 @@ class MainWindow : public QMainWindow {
   bool OpenDataset(const QString& path);
   // Opens the sample dataset bundled with ringcal (resources/sample); false when it is missing.
   bool OpenSample();
+  // A session file (.ringcal) or else a dataset: what the start page's recent list and a drop
+  // on the window open.
+  bool OpenPath(const QString& path);
+  bool showing_start_page() const;
+  class StartPage* start_page() const {
+    return start_page_;
+  }
   // Solves on the worker thread (detecting first where needed); false when busy or nothing open.
   bool Calibrate();
   void CancelJob();
@@ -71,6 +81,9 @@ class MainWindow : public QMainWindow {
   void Log(const QString& line);
   void ReportError(const QString& title, const QString& message);
   void OpenDatasetDialog();
+  void OpenSessionDialog();
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
   void OnJobFinished(const QString& name, bool cancelled);
   void OnUseToggled(const QString& id, bool use);
   void ApplyPendingFlags();
@@ -84,6 +97,9 @@ class MainWindow : public QMainWindow {
   PoseTableModel* pose_model_ = nullptr;
   QTableView* pose_view_ = nullptr;
   QTabWidget* views_ = nullptr;
+  QStackedWidget* pages_ = nullptr;  // the start page, or the views
+  class StartPage* start_page_ = nullptr;
+  bool opening_session_ = false;  // the session, not its dataset, goes on the recent list
   QLabel* image_view_ = nullptr;
   QLabel* overlay_view_ = nullptr;
   class LidarView* lidar_view_ = nullptr;

@@ -1,4 +1,4 @@
 find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Test)
 ringcal_test(ringcal_ui_tests ui OWN_MAIN
-  SOURCES main_window_test.cpp
+  SOURCES main_window_test.cpp workbench_test.cpp ui_test_main.cpp
   LIBS ringcal_ui Qt5::Test)

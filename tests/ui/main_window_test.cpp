@@ -22,39 +22,16 @@
 #include "main_window.h"
 #include "pose_table_model.h"
 #include "test_util.h"
+#include "ui_test_util.h"
 
 namespace ringcal {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Two poses whose images and scans are readable, without intrinsics.
-void MakeDataset(const test::TempDir& dir) {
-  Scan scan;
-  scan.points = {{1, 2, 3, 0, 0}, {4, 5, 6, 0, 1}};
-  for (const char* id : {"p01", "p02"}) {
-    fs::copy_file(test::BadDir() / "images/good_reference.png", dir / (std::string(id) + ".png"));
-    ASSERT_TRUE(WriteScanPcd(scan, dir / (std::string(id) + ".pcd")).ok());
-  }
-}
-
-QString Cell(const ui::MainWindow& w, int row, int column) {
-  return w.pose_model()->index(row, column).data().toString();
-}
-
-// Opens the sample and waits for its detections.
-void OpenSample(ui::MainWindow& window) {
-  QSignalSpy detected(&window, &ui::MainWindow::detectionFinished);
-  ASSERT_TRUE(window.OpenSample());
-  ASSERT_TRUE(detected.wait(20000));
-}
-
-// Opens the sample, calibrates it and waits for the result.
-void OpenAndCalibrateSample(ui::MainWindow& window, QSignalSpy& done) {
-  OpenSample(window);
-  ASSERT_TRUE(window.Calibrate());
-  ASSERT_TRUE(done.wait(30000));
-}
+using test::Cell;
+using test::MakeDataset;
+using test::OpenAndCalibrateSample;
+using test::OpenSample;
 
 TEST(MainWindow, ADatasetWithoutIntrinsicsOpensItsPosesAndSaysWhyItCannotBeCalibrated) {
   test::TempDir dir;
@@ -266,12 +243,3 @@ TEST(MainWindow, ASessionSavedAndReopenedHasTheSameFlagsAndResult) {
 
 }  // namespace
 }  // namespace ringcal
-
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  // Listing the tests (CTest's discovery at build time) needs no display.
-  if (::testing::GTEST_FLAG(list_tests)) return RUN_ALL_TESTS();
-  ringcal::ui::SetDefaultSurfaceFormat();
-  QApplication app(argc, argv);
-  return RUN_ALL_TESTS();
-}

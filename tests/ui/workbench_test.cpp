@@ -1,0 +1,100 @@
+// The workbench around the views: the start page and its recent list, drag and drop, a dataset
+// with a corrupt scan.
+#include <gtest/gtest.h>
+
+#include <QDropEvent>
+#include <QListWidget>
+#include <QMimeData>
+#include <QPlainTextEdit>
+#include <QSignalSpy>
+#include <QTest>
+#include <QUrl>
+#include <filesystem>
+#include <fstream>
+
+#include "main_window.h"
+#include "pose_table_model.h"
+#include "start_page.h"
+#include "test_util.h"
+#include "ui_test_util.h"
+
+namespace ringcal {
+namespace {
+
+namespace fs = std::filesystem;
+using test::Cell;
+
+fs::path Sample() {
+  return fs::canonical(test::DataDir() / "../../resources/sample");
+}
+
+TEST(Workbench, StartsOnTheStartPageAndListsWhatWasOpened) {
+  {
+    ui::MainWindow window;
+    window.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+    EXPECT_TRUE(window.showing_start_page());
+    test::OpenSample(window);
+    EXPECT_FALSE(window.showing_start_page());
+  }
+  // The next window's start page offers the sample again; activating it opens it.
+  ui::MainWindow again;
+  again.show();
+  QListWidget* recent = again.start_page()->recent_list();
+  ASSERT_GE(recent->count(), 1);
+  EXPECT_EQ(recent->item(0)->data(Qt::UserRole).toString().toStdString(), Sample().string());
+  QSignalSpy detected(&again, &ui::MainWindow::detectionFinished);
+  emit recent->itemActivated(recent->item(0));
+  ASSERT_TRUE(detected.wait(20000));
+  EXPECT_EQ(again.pose_model()->rowCount(), 8);
+}
+
+TEST(Workbench, AFolderDroppedOnTheWindowOpens) {
+  ui::MainWindow window;
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  QMimeData mime;
+  mime.setUrls({QUrl::fromLocalFile(QString::fromStdString(Sample().string()))});
+  QSignalSpy detected(&window, &ui::MainWindow::detectionFinished);
+  QDragEnterEvent enter(QPoint(50, 50), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(&window, &enter);
+  EXPECT_TRUE(enter.isAccepted());
+  QDropEvent drop(QPointF(50, 50), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(&window, &drop);
+  ASSERT_TRUE(detected.wait(20000));
+  EXPECT_EQ(window.pose_model()->rowCount(), 8);
+}
+
+TEST(Workbench, ACorruptScanFailsItsPoseAndTheRestCalibrates) {
+  test::TempDir dir;
+  const fs::path ds = dir / "ds";
+  fs::copy(Sample(), ds, fs::copy_options::recursive);
+  {
+    std::ofstream broken(ds / "p03/scan_002.pcd", std::ios::trunc);
+    broken << "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+              "WIDTH 100\nHEIGHT 1\nPOINTS 100\nDATA binary\n\x01\x02";
+  }
+  ui::MainWindow window;
+  window.show();
+  QSignalSpy detected(&window, &ui::MainWindow::detectionFinished);
+  ASSERT_TRUE(window.OpenDataset(QString::fromStdString(ds.string())));
+  ASSERT_TRUE(detected.wait(20000));
+  EXPECT_EQ(Cell(window, 2, ui::PoseTableModel::kLidar), "failed");
+  const QString tip =
+      window.pose_model()->index(2, ui::PoseTableModel::kLidar).data(Qt::ToolTipRole).toString();
+  EXPECT_TRUE(tip.contains("scan_002.pcd")) << tip.toStdString();
+  for (int row : {0, 1, 3, 4, 5, 6, 7})
+    EXPECT_EQ(Cell(window, row, ui::PoseTableModel::kLidar), "ok") << row;
+  // The log says which pose failed and why.
+  const QString log = window.findChild<QPlainTextEdit*>("log")->toPlainText();
+  EXPECT_TRUE(log.contains("pose 'p03'") && log.contains("scan_002.pcd")) << log.toStdString();
+  QSignalSpy done(&window, &ui::MainWindow::calibrationFinished);
+  ASSERT_TRUE(window.Calibrate());
+  ASSERT_TRUE(done.wait(30000));
+  EXPECT_TRUE(done[0][0].toBool());
+  EXPECT_EQ(Cell(window, 2, ui::PoseTableModel::kStatus), "not used");
+  EXPECT_EQ(Cell(window, 3, ui::PoseTableModel::kStatus), "used");
+}
+
+}  // namespace
+}  // namespace ringcal

@@ -1,0 +1,96 @@
+// The workbench's session files (.ringcal) and the unsaved-changes guard.
+#include <QCloseEvent>
+#include <QFileDialog>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QSettings>
+
+#include "main_window.h"
+#include "pipeline/session_file.h"
+#include "pipeline/summary_text.h"
+#include "pose_table_model.h"
+#include "start_page.h"
+
+namespace ringcal::ui {
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (dirty_) {
+    const auto answer = QMessageBox::question(
+        this, tr("Unsaved changes"), tr("The session has unsaved changes. Save them first?"),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (answer == QMessageBox::Cancel) {
+      event->ignore();
+      return;
+    }
+    if (answer == QMessageBox::Save) {
+      QString path = session_path_;
+      if (path.isEmpty())
+        path = QFileDialog::getSaveFileName(this, tr("Save the session"), "calibration.ringcal");
+      if (path.isEmpty() || !SaveSession(path)) {
+        event->ignore();
+        return;
+      }
+    }
+  }
+  QSettings settings("ringcal", "workbench");
+  settings.setValue("geometry", saveGeometry());
+  settings.setValue("state", saveState());
+  event->accept();
+}
+
+void MainWindow::SetDirty(bool dirty) {
+  dirty_ = dirty;
+  setWindowModified(dirty);
+  setWindowTitle(tr("ringcal workbench") + (dirty ? " *" : ""));
+}
+
+bool MainWindow::SaveSession(const QString& path) {
+  if (!session_) return false;
+  pipeline::SessionFile f;
+  f.dataset = session_->dataset().root;
+  f.rejected = session_->rejected();
+  f.method = session_->options().solver.method;
+  f.result = last_solve_.result;
+  const Status s = pipeline::WriteSessionFile(f, path.toStdString());
+  if (!s.ok()) {
+    ReportError(tr("Cannot save the session"), QString::fromStdString(s.message()));
+    return false;
+  }
+  session_path_ = path;
+  SetDirty(false);
+  Log(tr("session saved to %1").arg(path));
+  return true;
+}
+
+bool MainWindow::OpenSession(const QString& path) {
+  auto f = pipeline::ReadSessionFile(path.toStdString());
+  if (!f) {
+    ReportError(tr("Cannot open the session"), QString::fromStdString(f.message()));
+    return false;
+  }
+  opening_session_ = true;
+  const bool opened = OpenDataset(QString::fromStdString(f->dataset.string()));
+  opening_session_ = false;
+  if (!opened) return false;
+  AddRecentPath(path);
+  if (session_) {
+    for (const auto& [id, reason] : f->rejected) {
+      session_->Reject(id, reason);  // only rejected_, which the detection worker never touches
+      pose_model_->SetRejected(id, true);
+    }
+  }
+  last_solve_ = {};
+  last_solve_.result = f->result;
+  calibrated_once_ = f->result.has_value();
+  if (f->result) {
+    last_solve_.summary.outcome = extrinsic::CalibrateSummary::Outcome::kOk;
+    pose_model_->SetResult(f->result);
+    results_->setPlainText(
+        QString::fromStdString(pipeline::FormatSummary(last_solve_.summary, *f->result)));
+  }
+  session_path_ = path;
+  SetDirty(false);
+  return true;
+}
+
+}  // namespace ringcal::ui
