@@ -19,6 +19,8 @@ add_library(ringcal_ui STATIC
   pose_pictures.h
   pose_table_model.cpp
   pose_table_model.h
+  residual_chart.cpp
+  residual_chart.h
   start_page.cpp
   start_page.h
 )

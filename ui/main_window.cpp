@@ -20,6 +20,8 @@
 #include <QScrollArea>
 #include <QSettings>
 #include <QShortcut>
+#include <QSortFilterProxyModel>
+#include <QSplitter>
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -34,6 +36,7 @@
 #include "pipeline/summary_text.h"
 #include "pose_pictures.h"
 #include "pose_table_model.h"
+#include "residual_chart.h"
 #include "start_page.h"
 
 namespace ringcal::ui {
@@ -45,6 +48,21 @@ QLabel* PictureLabel(const QString& name, const QString& text) {
   label->setObjectName(name);
   label->setAlignment(Qt::AlignCenter);
   return label;
+}
+
+const QSize kThumbnail(48, 36);
+
+// Small pictures of the poses' images for the pose table; run on the worker after detection.
+std::vector<QImage> Thumbnails(const Dataset& dataset, const std::atomic<bool>* cancel) {
+  std::vector<QImage> out;
+  for (const PoseEntry& p : dataset.poses) {
+    if (cancel && cancel->load()) break;
+    QImage image(QString::fromStdString(dataset.Resolve(p.image).string()));
+    out.push_back(image.isNull()
+                      ? QImage()
+                      : image.scaled(kThumbnail, Qt::KeepAspectRatio, Qt::SmoothTransformation));
+  }
+  return out;
 }
 
 QScrollArea* Scrolled(QWidget* w) {
@@ -81,26 +99,35 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setCentralWidget(pages_);
   setAcceptDrops(true);
   connect(views_, &QTabWidget::currentChanged, this, [this](int index) {
-    if ((index == 1 && overlay_row_ != pose_view_->currentIndex().row()) ||
-        (index == 2 && lidar_row_ != pose_view_->currentIndex().row()))
-      ShowPose(pose_view_->currentIndex().row());
+    if ((index == 1 && overlay_row_ != CurrentPose()) ||
+        (index == 2 && lidar_row_ != CurrentPose()))
+      ShowPose(CurrentPose());
   });
 
   pose_model_ = new PoseTableModel(this);
+  // Sorted through a proxy (click a header: by residual, to find the worst poses); the rest of
+  // the window speaks in the model's (the dataset's) rows.
+  pose_sort_ = new QSortFilterProxyModel(this);
+  pose_sort_->setSourceModel(pose_model_);
+  pose_sort_->setSortRole(PoseTableModel::kSortRole);
   pose_view_ = new QTableView;
   pose_view_->setObjectName("poseTable");
-  pose_view_->setModel(pose_model_);
+  pose_view_->setModel(pose_sort_);
+  pose_view_->horizontalHeader()->setSortIndicator(-1, Qt::AscendingOrder);
+  pose_view_->setSortingEnabled(true);
   pose_view_->setSelectionBehavior(QAbstractItemView::SelectRows);
   pose_view_->setSelectionMode(QAbstractItemView::SingleSelection);
   pose_view_->horizontalHeader()->setStretchLastSection(true);
   pose_view_->verticalHeader()->hide();
-  pose_view_->verticalHeader()->setDefaultSectionSize(pose_view_->fontMetrics().height() + 8);
+  pose_view_->verticalHeader()->setDefaultSectionSize(
+      std::max(kThumbnail.height() + 4, pose_view_->fontMetrics().height() + 8));
+  pose_view_->setIconSize(kThumbnail);
   auto* poses = new QDockWidget(tr("Poses"), this);
   poses->setObjectName("posesDock");
   poses->setWidget(pose_view_);
   addDockWidget(Qt::LeftDockWidgetArea, poses);
   connect(pose_view_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
-          [this](const QModelIndex& current) { ShowPose(current.row()); });
+          [this](const QModelIndex& current) { ShowPose(pose_sort_->mapToSource(current).row()); });
   connect(pose_model_, &PoseTableModel::useToggled, this, &MainWindow::OnUseToggled);
 
   results_ = new QPlainTextEdit;
@@ -111,7 +138,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   results_->setLineWrapMode(QPlainTextEdit::NoWrap);
   auto* results_dock = new QDockWidget(tr("Results"), this);
   results_dock->setObjectName("resultsDock");
-  results_dock->setWidget(results_);
+  chart_ = new ResidualChart;
+  auto* results_split = new QSplitter(Qt::Vertical);
+  results_split->addWidget(results_);
+  results_split->addWidget(chart_);
+  results_split->setStretchFactor(0, 3);
+  results_split->setStretchFactor(1, 2);
+  results_dock->setWidget(results_split);
   addDockWidget(Qt::RightDockWidgetArea, results_dock);
 
   log_ = new QPlainTextEdit;
@@ -180,7 +213,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 }
 
 void MainWindow::ToggleSelectedPose() {
-  const int row = pose_view_->currentIndex().row();
+  const int row = CurrentPose();
   if (row < 0) return;
   const QModelIndex use = pose_model_->index(row, PoseTableModel::kUse);
   const bool used = use.data(Qt::CheckStateRole).toInt() == Qt::Checked;
@@ -222,6 +255,7 @@ bool MainWindow::OpenDataset(const QString& path) {
   pose_model_->SetDataset(*dataset);
   pose_view_->resizeColumnsToContents();
   results_->clear();
+  chart_->SetBars({});
   overlay_view_->setPixmap({});
   Log(tr("opened %1: %2 poses").arg(path).arg(dataset->poses.size()));
   pages_->setCurrentWidget(views_);
@@ -233,12 +267,15 @@ bool MainWindow::OpenDataset(const QString& path) {
   } else {
     session_ = std::make_unique<pipeline::Session>(std::move(*session));
     pipeline::Session* s = session_.get();
-    jobs_->Start("detect", [s](const std::atomic<bool>* cancel, const pipeline::ProgressFn& p) {
-      s->Detect(cancel, p);
-    });
+    std::vector<QImage>* thumbs = &thumbnails_;
+    jobs_->Start("detect",
+                 [s, thumbs](const std::atomic<bool>* cancel, const pipeline::ProgressFn& p) {
+                   s->Detect(cancel, p);
+                   *thumbs = Thumbnails(s->dataset(), cancel);
+                 });
   }
   UpdateActions();
-  if (pose_model_->rowCount() > 0) pose_view_->selectRow(0);
+  if (pose_model_->rowCount() > 0) SelectPose(0);
   return true;
 }
 
@@ -278,6 +315,8 @@ void MainWindow::OnJobFinished(const QString& name, bool cancelled) {
   if (!session_) return;
   pose_model_->SetDetections(session_->poses());
   if (name == "detect") {
+    pose_model_->SetThumbnails(thumbnails_);
+    pose_view_->resizeColumnsToContents();
     int usable = 0;
     for (const auto& p : session_->poses()) usable += p.Usable();
     Log(cancelled
@@ -300,16 +339,12 @@ void MainWindow::OnJobFinished(const QString& name, bool cancelled) {
   } else if (name == "calibrate") {
     calibrated_once_ = true;
     const auto& summary = last_solve_.summary;
+    ShowResult();
     if (last_solve_.result) {
-      pose_model_->SetResult(last_solve_.result);
-      results_->setPlainText(
-          QString::fromStdString(pipeline::FormatSummary(summary, *last_solve_.result)));
       Log(tr("calibrated: residual %1 mm").arg(1000 * last_solve_.result->residual_rms, 0, 'f', 2));
       SetDirty(true);
     } else {
-      pose_model_->SetResult(std::nullopt);
       const QString why = QString::fromStdString(summary.message);
-      results_->setPlainText(tr("Calibration not possible: %1").arg(why));
       if (summary.outcome == extrinsic::CalibrateSummary::Outcome::kCancelled)
         Log(tr("calibration cancelled"));
       else
@@ -317,7 +352,7 @@ void MainWindow::OnJobFinished(const QString& name, bool cancelled) {
     }
     emit calibrationFinished(last_solve_.result.has_value());
   }
-  ShowPose(pose_view_->currentIndex().row());
+  ShowPose(CurrentPose());
   ApplyPendingFlags();
 }
 
@@ -393,6 +428,35 @@ void MainWindow::ReportError(const QString& title, const QString& message) {
 void MainWindow::OpenDatasetDialog() {
   const QString dir = QFileDialog::getExistingDirectory(this, tr("Open a dataset folder"));
   if (!dir.isEmpty()) OpenDataset(dir);
+}
+
+void MainWindow::ShowResult() {
+  const auto& result = last_solve_.result;
+  pose_model_->SetResult(result);
+  if (!result) {
+    results_->setPlainText(tr("Calibration not possible: %1")
+                               .arg(QString::fromStdString(last_solve_.summary.message)));
+    chart_->SetBars({});
+    return;
+  }
+  results_->setPlainText(
+      QString::fromStdString(pipeline::FormatSummary(last_solve_.summary, *result)));
+  std::vector<ResidualBar> bars;
+  for (const PoseOutcome& o : result->poses) {
+    ResidualBar b{QString::fromStdString(o.id), 1000 * o.residual_rms, 0, o.used};
+    for (const extrinsic::PoseVerdict& v : last_solve_.summary.poses)
+      if (v.id == o.id) b.loo_mm = 1000 * v.loo_translation;
+    if (o.residual_rms > 0 || o.used) bars.push_back(b);
+  }
+  chart_->SetBars(bars);
+}
+
+int MainWindow::CurrentPose() const {
+  return pose_sort_->mapToSource(pose_view_->currentIndex()).row();
+}
+
+void MainWindow::SelectPose(int row) {
+  pose_view_->selectRow(pose_sort_->mapFromSource(pose_model_->index(row, 0)).row());
 }
 
 void MainWindow::OpenSessionDialog() {

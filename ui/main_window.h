@@ -3,6 +3,7 @@
 // and computes no geometry itself.
 #pragma once
 
+#include <QImage>
 #include <QMainWindow>
 #include <QString>
 #include <memory>
@@ -16,6 +17,7 @@ class QPlainTextEdit;
 class QProgressBar;
 class QPushButton;
 class QTableView;
+class QSortFilterProxyModel;
 class QStackedWidget;
 class QTabWidget;
 class QAction;
@@ -43,6 +45,9 @@ class MainWindow : public QMainWindow {
   // on the window open.
   bool OpenPath(const QString& path);
   bool showing_start_page() const;
+  // The selected pose, as a row of pose_model() (the dataset's order, whatever the sorting).
+  int CurrentPose() const;
+  void SelectPose(int row);
   class StartPage* start_page() const {
     return start_page_;
   }
@@ -67,6 +72,9 @@ class MainWindow : public QMainWindow {
     return lidar_view_;
   }
   QPlainTextEdit* results_view() const { return results_; }
+  class ResidualChart* residual_chart() const {
+    return chart_;
+  }
   JobRunner* jobs() const { return jobs_; }
   const pipeline::Session* session() const { return session_.get(); }
   const std::optional<CalibrationResult>& last_result() const { return last_solve_.result; }
@@ -78,6 +86,7 @@ class MainWindow : public QMainWindow {
 
  private:
   void ShowPose(int row);
+  void ShowResult();  // the results text, the chart and the table from last_solve_
   void Log(const QString& line);
   void ReportError(const QString& title, const QString& message);
   void OpenDatasetDialog();
@@ -95,6 +104,7 @@ class MainWindow : public QMainWindow {
   pipeline::Session::SolveOutcome last_solve_;  // written by the worker, read after it ends
   JobRunner* jobs_ = nullptr;
   PoseTableModel* pose_model_ = nullptr;
+  QSortFilterProxyModel* pose_sort_ = nullptr;
   QTableView* pose_view_ = nullptr;
   QTabWidget* views_ = nullptr;
   QStackedWidget* pages_ = nullptr;  // the start page, or the views
@@ -103,8 +113,10 @@ class MainWindow : public QMainWindow {
   QLabel* image_view_ = nullptr;
   QLabel* overlay_view_ = nullptr;
   class LidarView* lidar_view_ = nullptr;
-  int lidar_row_ = -1;  // the pose the 3D view shows
+  int lidar_row_ = -1;              // the pose the 3D view shows
+  std::vector<QImage> thumbnails_;  // written by the detection job, read after it ends
   QPlainTextEdit* results_ = nullptr;
+  class ResidualChart* chart_ = nullptr;
   QPlainTextEdit* log_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QPushButton* cancel_ = nullptr;

@@ -84,9 +84,7 @@ bool MainWindow::OpenSession(const QString& path) {
   calibrated_once_ = f->result.has_value();
   if (f->result) {
     last_solve_.summary.outcome = extrinsic::CalibrateSummary::Outcome::kOk;
-    pose_model_->SetResult(f->result);
-    results_->setPlainText(
-        QString::fromStdString(pipeline::FormatSummary(last_solve_.summary, *f->result)));
+    ShowResult();
   }
   session_path_ = path;
   SetDirty(false);

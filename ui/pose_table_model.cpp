@@ -10,6 +10,7 @@ PoseTableModel::PoseTableModel(QObject* parent) : QAbstractTableModel(parent) {}
 void PoseTableModel::SetDataset(const Dataset& dataset) {
   beginResetModel();
   rows_.clear();
+  thumbnails_.clear();
   for (const PoseEntry& p : dataset.poses) {
     PoseRow r;
     r.id = p.id;
@@ -90,8 +91,15 @@ QVariant PoseTableModel::data(const QModelIndex& index, int role) const {
         return {};
     }
   }
-  if (role == Qt::UserRole && index.column() == kResidual)  // for sorting
-    return r.outcome ? r.outcome->residual_rms : -1.0;
+  if (role == kSortRole) {
+    if (index.column() == kResidual)
+      return r.outcome && r.outcome->residual_rms > 0 ? r.outcome->residual_rms : 1e9;
+    if (index.column() == kUse) return r.rejected ? 1 : 0;
+    return data(index, Qt::DisplayRole);
+  }
+  if (role == Qt::DecorationRole && index.column() == kId &&
+      static_cast<size_t>(index.row()) < thumbnails_.size())
+    return thumbnails_[static_cast<size_t>(index.row())];
   if (role == Qt::ToolTipRole) {
     if (index.column() == kCamera) return QString::fromStdString(r.camera);
     if (index.column() == kLidar) return QString::fromStdString(r.lidar);
@@ -139,6 +147,11 @@ QVariant PoseTableModel::headerData(int section, Qt::Orientation orientation, in
     default:
       return {};
   }
+}
+
+void PoseTableModel::SetThumbnails(const std::vector<QImage>& thumbnails) {
+  thumbnails_ = thumbnails;
+  if (!rows_.empty()) emit dataChanged(index(0, kId), index(rowCount() - 1, kId));
 }
 
 }  // namespace ringcal::ui

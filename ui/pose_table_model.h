@@ -3,6 +3,7 @@
 #pragma once
 
 #include <QAbstractTableModel>
+#include <QImage>
 #include <optional>
 #include <vector>
 
@@ -26,6 +27,9 @@ class PoseTableModel : public QAbstractTableModel {
 
  public:
   enum Column { kUse, kId, kCamera, kLidar, kResidual, kStatus, kColumnCount };
+  // What the pose table sorts by: the residual as a number (poses without one last), else the
+  // text shown.
+  static constexpr int kSortRole = Qt::UserRole;
 
   explicit PoseTableModel(QObject* parent = nullptr);
 
@@ -33,6 +37,8 @@ class PoseTableModel : public QAbstractTableModel {
   void SetDetections(const std::vector<pipeline::PoseState>& poses);
   void SetResult(const std::optional<CalibrationResult>& result);
   void SetRejected(const std::string& id, bool rejected);
+  // Small pictures of the poses' images, shown beside their ids (in the dataset's order).
+  void SetThumbnails(const std::vector<QImage>& thumbnails);
   const std::vector<PoseRow>& rows() const { return rows_; }
 
   int rowCount(const QModelIndex& parent = {}) const override;
@@ -49,6 +55,7 @@ class PoseTableModel : public QAbstractTableModel {
 
  private:
   std::vector<PoseRow> rows_;
+  std::vector<QImage> thumbnails_;
 };
 
 }  // namespace ringcal::ui

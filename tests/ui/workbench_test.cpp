@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <QDropEvent>
+#include <QImage>
 #include <QListWidget>
 #include <QMimeData>
 #include <QPlainTextEdit>
 #include <QSignalSpy>
+#include <QTableView>
 #include <QTest>
 #include <QUrl>
 #include <filesystem>
@@ -14,6 +16,7 @@
 
 #include "main_window.h"
 #include "pose_table_model.h"
+#include "residual_chart.h"
 #include "start_page.h"
 #include "test_util.h"
 #include "ui_test_util.h"
@@ -94,6 +97,45 @@ TEST(Workbench, ACorruptScanFailsItsPoseAndTheRestCalibrates) {
   EXPECT_TRUE(done[0][0].toBool());
   EXPECT_EQ(Cell(window, 2, ui::PoseTableModel::kStatus), "not used");
   EXPECT_EQ(Cell(window, 3, ui::PoseTableModel::kStatus), "used");
+}
+
+TEST(Workbench, ThumbnailsChartAndSortingByResidualAfterCalibrating) {
+  ui::MainWindow window;
+  window.show();
+  QSignalSpy done(&window, &ui::MainWindow::calibrationFinished);
+  test::OpenAndCalibrateSample(window, done);
+  ASSERT_TRUE(done[0][0].toBool());
+  // Every pose has its thumbnail beside its id.
+  for (int row = 0; row < 8; ++row) {
+    const QVariant icon =
+        window.pose_model()->index(row, ui::PoseTableModel::kId).data(Qt::DecorationRole);
+    ASSERT_TRUE(icon.canConvert<QImage>()) << row;
+    EXPECT_EQ(icon.value<QImage>().width(), 48) << row;
+  }
+  // The chart has a bar per pose with the table's residual and a leave-one-out mark.
+  const auto& bars = window.residual_chart()->bars();
+  ASSERT_EQ(bars.size(), 8u);
+  for (int row = 0; row < 8; ++row) {
+    EXPECT_EQ(bars[static_cast<size_t>(row)].id, Cell(window, row, ui::PoseTableModel::kId));
+    EXPECT_NEAR(bars[static_cast<size_t>(row)].residual_mm,
+                Cell(window, row, ui::PoseTableModel::kResidual).toDouble(), 0.051);
+    EXPECT_GT(bars[static_cast<size_t>(row)].loo_mm, 0.0);
+  }
+  // Sorting by residual puts the table in increasing residual; the selection still names the
+  // dataset's pose.
+  window.pose_view()->sortByColumn(ui::PoseTableModel::kResidual, Qt::AscendingOrder);
+  QAbstractItemModel* shown = window.pose_view()->model();
+  double previous = -1;
+  for (int row = 0; row < 8; ++row) {
+    const double r = shown->index(row, ui::PoseTableModel::kResidual).data().toDouble();
+    EXPECT_GE(r, previous) << row;
+    previous = r;
+  }
+  window.pose_view()->selectRow(7);  // the worst
+  const int worst = window.CurrentPose();
+  double top = 0;
+  for (const auto& b : bars) top = std::max(top, b.residual_mm);
+  EXPECT_NEAR(bars[static_cast<size_t>(worst)].residual_mm, top, 1e-9);
 }
 
 }  // namespace

@@ -1,0 +1,78 @@
+#include "residual_chart.h"
+
+#include <QPainter>
+#include <algorithm>
+#include <cmath>
+
+namespace ringcal::ui {
+
+namespace {
+constexpr int kRow = 18, kTop = 22, kLabel = 56, kRight = 16;
+
+// A round step for the axis ticks: 1, 2 or 5 times a power of ten.
+double NiceStep(double span) {
+  const double raw = span / 4, p = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0})
+    if (raw <= m * p) return m * p;
+  return 10 * p;
+}
+}  // namespace
+
+ResidualChart::ResidualChart(QWidget* parent) : QWidget(parent) {
+  setObjectName("residualChart");
+  setMinimumHeight(60);
+}
+
+void ResidualChart::SetBars(std::vector<ResidualBar> bars) {
+  bars_ = std::move(bars);
+  setMinimumHeight(sizeHint().height());  // every pose's bar and the axis, the text gives way
+  updateGeometry();
+  update();
+}
+
+QSize ResidualChart::sizeHint() const {
+  return {360, kTop + kRow * static_cast<int>(std::max<size_t>(bars_.size(), 2)) + 24};
+}
+
+void ResidualChart::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  p.fillRect(rect(), palette().base());
+  p.setRenderHint(QPainter::Antialiasing);
+  if (bars_.empty()) {
+    p.setPen(palette().color(QPalette::PlaceholderText));
+    p.drawText(rect(), Qt::AlignCenter, tr("Per-pose residuals appear after a calibration"));
+    return;
+  }
+  double top = 1e-3;
+  for (const ResidualBar& b : bars_) top = std::max({top, b.residual_mm, b.loo_mm});
+  const double step = NiceStep(top);
+  top = step * std::ceil(top / step);
+  const int width = std::max(40, this->width() - kLabel - kRight);
+  auto x = [&](double mm) { return kLabel + static_cast<int>(width * mm / top); };
+  p.setPen(palette().color(QPalette::Text));
+  p.drawText(QRect(kLabel, 2, width, kTop - 4), Qt::AlignLeft | Qt::AlignVCenter,
+             tr("residual, mm (bar) · leave-one-out shift, mm (orange)"));
+  const int bottom = kTop + kRow * static_cast<int>(bars_.size());
+  for (double t = 0; t <= top + 1e-9; t += step) {
+    p.setPen(QPen(palette().color(QPalette::Mid), 1, Qt::DotLine));
+    p.drawLine(x(t), kTop, x(t), bottom);
+    p.setPen(palette().color(QPalette::Text));
+    p.drawText(QRect(x(t) - 30, bottom + 2, 60, 16), Qt::AlignCenter, QString::number(t, 'g', 3));
+  }
+  for (size_t i = 0; i < bars_.size(); ++i) {
+    const ResidualBar& b = bars_[i];
+    const int y = kTop + kRow * static_cast<int>(i);
+    p.setPen(palette().color(QPalette::Text));
+    p.drawText(QRect(2, y, kLabel - 6, kRow), Qt::AlignRight | Qt::AlignVCenter, b.id);
+    const QColor fill = b.used ? QColor(49, 130, 189) : QColor(170, 170, 170);
+    p.fillRect(QRect(kLabel, y + 3, x(b.residual_mm) - kLabel, kRow - 6), fill);
+    if (b.loo_mm > 0) {
+      const int lx = x(b.loo_mm), cy = y + kRow / 2;
+      p.setPen(Qt::NoPen);
+      p.setBrush(QColor(253, 141, 60));
+      p.drawPolygon(QPolygon({{lx, cy - 6}, {lx + 5, cy}, {lx, cy + 6}, {lx - 5, cy}}));
+    }
+  }
+}
+
+}  // namespace ringcal::ui

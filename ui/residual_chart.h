@@ -1,0 +1,35 @@
+// The results panel's bar chart: each pose's residual after calibration (a bar; grey when the
+// pose was not used) and how far the result moves without it (leave-one-out, an orange mark), on
+// one millimetre scale, so the poses that pull the result stand out.
+#pragma once
+
+#include <QString>
+#include <QWidget>
+#include <vector>
+
+namespace ringcal::ui {
+
+struct ResidualBar {
+  QString id;
+  double residual_mm = 0;
+  double loo_mm = 0;  // 0 = not computed
+  bool used = true;
+};
+
+class ResidualChart : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit ResidualChart(QWidget* parent = nullptr);
+  void SetBars(std::vector<ResidualBar> bars);
+  const std::vector<ResidualBar>& bars() const { return bars_; }
+  QSize sizeHint() const override;
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+
+ private:
+  std::vector<ResidualBar> bars_;
+};
+
+}  // namespace ringcal::ui
