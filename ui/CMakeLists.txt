@@ -14,11 +14,16 @@ add_library(ringcal_ui STATIC
   lidar_view.h
   main_window.cpp
   main_window.h
+  main_window_menus.cpp
   main_window_session.cpp
+  main_window_undo.cpp
+  main_window_views.cpp
   pose_pictures.cpp
   pose_pictures.h
   pose_table_model.cpp
   pose_table_model.h
+  parameters_panel.cpp
+  parameters_panel.h
   residual_chart.cpp
   residual_chart.h
   start_page.cpp

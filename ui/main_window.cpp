@@ -27,11 +27,13 @@
 #include <QTabWidget>
 #include <QTableView>
 #include <QToolBar>
+#include <QUndoStack>
 #include <QUrl>
 
 #include "export_dialog.h"
 #include "job_runner.h"
 #include "lidar_view.h"
+#include "parameters_panel.h"
 #include "pipeline/session_file.h"
 #include "pipeline/summary_text.h"
 #include "pose_pictures.h"
@@ -136,6 +138,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   results_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
   results_->setPlaceholderText(tr("No calibration yet"));
   results_->setLineWrapMode(QPlainTextEdit::NoWrap);
+  parameters_ = new ParametersPanel;
+  connect(parameters_, &ParametersPanel::edited, this, &MainWindow::OnParametersEdited);
+  auto* parameters_dock = new QDockWidget(tr("Parameters"), this);
+  parameters_dock->setObjectName("parametersDock");
+  auto* parameters_scroll = new QScrollArea;
+  parameters_scroll->setWidget(parameters_);
+  parameters_scroll->setWidgetResizable(true);
+  parameters_dock->setWidget(parameters_scroll);
+  undo_ = new QUndoStack(this);
   auto* results_dock = new QDockWidget(tr("Results"), this);
   results_dock->setObjectName("resultsDock");
   chart_ = new ResidualChart;
@@ -146,6 +157,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   results_split->setStretchFactor(1, 2);
   results_dock->setWidget(results_split);
   addDockWidget(Qt::RightDockWidgetArea, results_dock);
+  addDockWidget(Qt::RightDockWidgetArea, parameters_dock);
+  tabifyDockWidget(results_dock, parameters_dock);
+  results_dock->raise();
 
   log_ = new QPlainTextEdit;
   log_->setObjectName("log");
@@ -157,36 +171,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   resizeDocks({poses, results_dock}, {360, 470}, Qt::Horizontal);
   resizeDocks({log_dock}, {120}, Qt::Vertical);
 
-  QMenu* file = menuBar()->addMenu(tr("&File"));
-  QAction* open = file->addAction(tr("&Open dataset..."), this, &MainWindow::OpenDatasetDialog);
-  open->setShortcut(QKeySequence::Open);
-  file->addAction(tr("Open the &sample data"), this, &MainWindow::OpenSample);
-  file->addAction(tr("Open s&ession..."), this, &MainWindow::OpenSessionDialog);
-  QAction* save = file->addAction(tr("&Save session..."), this, [this] {
-    QString path = session_path_;
-    if (path.isEmpty())
-      path = QFileDialog::getSaveFileName(this, tr("Save the session"), "calibration.ringcal",
-                                          tr("ringcal sessions (*.ringcal)"));
-    if (!path.isEmpty()) SaveSession(path);
-  });
-  save->setShortcut(QKeySequence::Save);
-  file->addSeparator();
-  QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
-  quit->setShortcut(QKeySequence::Quit);
-  QMenu* calib = menuBar()->addMenu(tr("&Calibration"));
-  calibrate_action_ = calib->addAction(tr("&Calibrate"), this, &MainWindow::Calibrate);
-  calibrate_action_->setShortcut(QKeySequence(tr("Ctrl+R")));
-  QAction* export_action = calib->addAction(tr("&Export..."), this, [this] { OpenExportDialog(); });
-  export_action->setShortcut(QKeySequence(tr("Ctrl+E")));
-  auto* space = new QShortcut(QKeySequence(Qt::Key_Space), pose_view_);
-  space->setContext(Qt::WidgetShortcut);
-  connect(space, &QShortcut::activated, this, &MainWindow::ToggleSelectedPose);
-  QMenu* view = menuBar()->addMenu(tr("&View"));
-  for (QDockWidget* d : {poses, results_dock, log_dock}) view->addAction(d->toggleViewAction());
-  QToolBar* bar = addToolBar(tr("Main"));
-  bar->setObjectName("mainToolBar");
-  bar->addAction(open);
-  bar->addAction(calibrate_action_);
+  BuildMenus({poses, results_dock, parameters_dock, log_dock});
 
   progress_ = new QProgressBar;
   progress_->setRange(0, 1000);
@@ -248,7 +233,11 @@ bool MainWindow::OpenDataset(const QString& path) {
     ReportError(tr("Cannot open the dataset"), QString::fromStdString(dataset.message()));
     return false;
   }
-  auto session = pipeline::Session::FromDataset(*dataset, {}, {});
+  // The parameters carry over to the new dataset, but the camera model is the dataset's own:
+  // given with an intrinsics file, else estimated.
+  pipeline::SessionOptions options = parameters_->options();
+  if (!opening_session_) options.camera_model.reset();
+  auto session = pipeline::Session::FromDataset(*dataset, {}, options);
   session_.reset();
   last_solve_ = {};
   calibrated_once_ = false;
@@ -266,6 +255,11 @@ bool MainWindow::OpenDataset(const QString& path) {
                 QString::fromStdString(session.message()));
   } else {
     session_ = std::make_unique<pipeline::Session>(std::move(*session));
+    options.camera_model = session_->camera_model();
+    parameters_->SetOptions(options);
+    undo_->clear();
+    pending_options_.reset();
+    solve_after_detect_ = false;
     pipeline::Session* s = session_.get();
     std::vector<QImage>* thumbs = &thumbnails_;
     jobs_->Start("detect",
@@ -301,10 +295,6 @@ bool MainWindow::Calibrate() {
   return started;
 }
 
-void MainWindow::ShowView(int index) {
-  views_->setCurrentIndex(index);
-}
-
 void MainWindow::CancelJob() {
   jobs_->Cancel();
   Log(tr("cancelling..."));
@@ -336,6 +326,12 @@ void MainWindow::OnJobFinished(const QString& name, bool cancelled) {
                     QString::fromStdString(estimate.why));
     }
     emit detectionFinished();
+    if (solve_after_detect_ && !cancelled) {
+      solve_after_detect_ = false;
+      ShowPose(CurrentPose());
+      Calibrate();
+      return;
+    }
   } else if (name == "calibrate") {
     calibrated_once_ = true;
     const auto& summary = last_solve_.summary;
@@ -354,14 +350,7 @@ void MainWindow::OnJobFinished(const QString& name, bool cancelled) {
   }
   ShowPose(CurrentPose());
   ApplyPendingFlags();
-}
-
-void MainWindow::OnUseToggled(const QString& id, bool use) {
-  if (!session_) return;
-  pending_flags_.emplace_back(id.toStdString(), use);
-  SetDirty(true);
-  Log(use ? tr("pose '%1' accepted").arg(id) : tr("pose '%1' rejected").arg(id));
-  if (!jobs_->busy()) ApplyPendingFlags();  // else when the running job ends
+  ApplyPendingOptions();
 }
 
 void MainWindow::ApplyPendingFlags() {
@@ -375,34 +364,6 @@ void MainWindow::ApplyPendingFlags() {
   pending_flags_.clear();
   // Re-solve on its own from the cached detections once the user has calibrated.
   if (calibrated_once_) Calibrate();
-}
-
-void MainWindow::ShowPose(int row) {
-  // While a job runs the session is the worker's; the views update when it ends.
-  if (!session_ || jobs_->busy() || row < 0 || row >= pose_model_->rowCount()) return;
-  const Dataset& d = session_->dataset();
-  const PoseEntry& entry = d.poses[static_cast<size_t>(row)];
-  const pipeline::PoseState& pose = session_->poses()[static_cast<size_t>(row)];
-  std::optional<Rigid3> T;
-  if (last_solve_.result) T = last_solve_.result->T_camera_lidar;
-  const QImage picture = DetectionPicture(d, entry, pose, session_->intrinsics(), T);
-  if (picture.isNull()) {
-    image_view_->setPixmap({});
-    image_view_->setText(
-        tr("Pose %1: the image cannot be read").arg(QString::fromStdString(entry.id)));
-  } else {
-    image_view_->setPixmap(QPixmap::fromImage(picture));
-  }
-  if (T)
-    overlay_view_->setPixmap(
-        QPixmap::fromImage(OverlayPicture(d, entry, pose, session_->intrinsics(), *T)));
-  // The 3D view reads the pose's scans: only when it is looked at.
-  if (views_->currentIndex() == 2) {
-    lidar_view_->SetPoses(d, session_->poses(), session_->intrinsics(), row, T);
-    lidar_row_ = row;
-  } else {
-    lidar_row_ = -1;
-  }
 }
 
 void MainWindow::UpdateActions() {
@@ -423,66 +384,6 @@ void MainWindow::ReportError(const QString& title, const QString& message) {
   box->setAttribute(Qt::WA_DeleteOnClose);
   box->open();  // window-modal, without blocking the event loop
   emit errorReported(message);
-}
-
-void MainWindow::OpenDatasetDialog() {
-  const QString dir = QFileDialog::getExistingDirectory(this, tr("Open a dataset folder"));
-  if (!dir.isEmpty()) OpenDataset(dir);
-}
-
-void MainWindow::ShowResult() {
-  const auto& result = last_solve_.result;
-  pose_model_->SetResult(result);
-  if (!result) {
-    results_->setPlainText(tr("Calibration not possible: %1")
-                               .arg(QString::fromStdString(last_solve_.summary.message)));
-    chart_->SetBars({});
-    return;
-  }
-  results_->setPlainText(
-      QString::fromStdString(pipeline::FormatSummary(last_solve_.summary, *result)));
-  std::vector<ResidualBar> bars;
-  for (const PoseOutcome& o : result->poses) {
-    ResidualBar b{QString::fromStdString(o.id), 1000 * o.residual_rms, 0, o.used};
-    for (const extrinsic::PoseVerdict& v : last_solve_.summary.poses)
-      if (v.id == o.id) b.loo_mm = 1000 * v.loo_translation;
-    if (o.residual_rms > 0 || o.used) bars.push_back(b);
-  }
-  chart_->SetBars(bars);
-}
-
-int MainWindow::CurrentPose() const {
-  return pose_sort_->mapToSource(pose_view_->currentIndex()).row();
-}
-
-void MainWindow::SelectPose(int row) {
-  pose_view_->selectRow(pose_sort_->mapFromSource(pose_model_->index(row, 0)).row());
-}
-
-void MainWindow::OpenSessionDialog() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open a session"), QString(),
-                                                    tr("ringcal sessions (*.ringcal)"));
-  if (!path.isEmpty()) OpenSession(path);
-}
-
-bool MainWindow::OpenPath(const QString& path) {
-  return path.endsWith(".ringcal") ? OpenSession(path) : OpenDataset(path);
-}
-
-bool MainWindow::showing_start_page() const {
-  return pages_->currentWidget() == start_page_;
-}
-
-void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
-  const auto urls = event->mimeData()->urls();
-  if (!urls.isEmpty() && urls.front().isLocalFile()) event->acceptProposedAction();
-}
-
-void MainWindow::dropEvent(QDropEvent* event) {
-  const auto urls = event->mimeData()->urls();
-  if (urls.isEmpty() || !urls.front().isLocalFile()) return;
-  event->acceptProposedAction();
-  OpenPath(urls.front().toLocalFile());
 }
 
 }  // namespace ringcal::ui

@@ -20,6 +20,7 @@ class QTableView;
 class QSortFilterProxyModel;
 class QStackedWidget;
 class QTabWidget;
+class QUndoStack;
 class QAction;
 class QDragEnterEvent;
 class QDropEvent;
@@ -64,6 +65,14 @@ class MainWindow : public QMainWindow {
   class ExportDialog* OpenExportDialog();
   void ShowView(int index);  // 0 = image, 1 = overlay, 2 = 3D lidar
 
+  // What the undo commands apply: a pose's use flag (and the table's box), a parameter set.
+  void ApplyUse(const QString& id, bool use);
+  void ApplyOptions(const pipeline::SessionOptions& options, bool detection);
+  QUndoStack* undo_stack() const { return undo_; }
+  class ParametersPanel* parameters() const {
+    return parameters_;
+  }
+
   PoseTableModel* pose_model() const { return pose_model_; }
   QTableView* pose_view() const { return pose_view_; }
   QLabel* image_view() const { return image_view_; }
@@ -85,6 +94,7 @@ class MainWindow : public QMainWindow {
   void calibrationFinished(bool ok);
 
  private:
+  void BuildMenus(const std::vector<class QDockWidget*>& docks);
   void ShowPose(int row);
   void ShowResult();  // the results text, the chart and the table from last_solve_
   void Log(const QString& line);
@@ -96,6 +106,10 @@ class MainWindow : public QMainWindow {
   void OnJobFinished(const QString& name, bool cancelled);
   void OnUseToggled(const QString& id, bool use);
   void ApplyPendingFlags();
+  void QueueUse(const QString& id, bool use);
+  void OnParametersEdited(const pipeline::SessionOptions& before,
+                          const pipeline::SessionOptions& after, bool detection);
+  void ApplyPendingOptions();
   void UpdateActions();
   void closeEvent(QCloseEvent* event) override;
   void SetDirty(bool dirty);
@@ -124,6 +138,11 @@ class MainWindow : public QMainWindow {
   // Accept/reject flags ticked while a job ran: applied (and the solve rerun) when it ends, since
   // the session is the worker's until then.
   std::vector<std::pair<std::string, bool>> pending_flags_;
+  // Likewise a parameter edit (the options, and whether the detections depend on it).
+  std::optional<std::pair<pipeline::SessionOptions, bool>> pending_options_;
+  bool solve_after_detect_ = false;  // a detection edit after a calibration: solve again
+  class ParametersPanel* parameters_ = nullptr;
+  QUndoStack* undo_ = nullptr;
   bool dirty_ = false;
   int overlay_row_ = -1;          // the pose the overlay tab shows
   bool calibrated_once_ = false;  // flag changes re-solve only once the user has calibrated

@@ -6,6 +6,7 @@
 #include <QSettings>
 
 #include "main_window.h"
+#include "parameters_panel.h"
 #include "pipeline/session_file.h"
 #include "pipeline/summary_text.h"
 #include "pose_table_model.h"
@@ -49,7 +50,7 @@ bool MainWindow::SaveSession(const QString& path) {
   pipeline::SessionFile f;
   f.dataset = session_->dataset().root;
   f.rejected = session_->rejected();
-  f.method = session_->options().solver.method;
+  f.options = parameters_->options();
   f.result = last_solve_.result;
   const Status s = pipeline::WriteSessionFile(f, path.toStdString());
   if (!s.ok()) {
@@ -68,6 +69,7 @@ bool MainWindow::OpenSession(const QString& path) {
     ReportError(tr("Cannot open the session"), QString::fromStdString(f.message()));
     return false;
   }
+  parameters_->SetOptions(f->options);
   opening_session_ = true;
   const bool opened = OpenDataset(QString::fromStdString(f->dataset.string()));
   opening_session_ = false;

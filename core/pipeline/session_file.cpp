@@ -11,6 +11,70 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using nlohmann::ordered_json;
 
+namespace {
+
+// The "parameters" object: every key optional, each checked for its type and range.
+bool ReadParameters(const json& p, SessionOptions* o, std::string* why) {
+  auto number = [&](const char* key, double lo, double hi, double* out) {
+    if (!p.contains(key)) return true;
+    if (!p[key].is_number() || !(p[key].get<double>() >= lo && p[key].get<double>() <= hi)) {
+      *why = std::string("'") + key + "' should be a number from " + std::to_string(lo) + " to " +
+             std::to_string(hi);
+      return false;
+    }
+    *out = p[key].get<double>();
+    return true;
+  };
+  if (p.contains("camera_model")) {
+    const std::string m = p["camera_model"].is_string() ? p["camera_model"].get<std::string>() : "";
+    if (m == "auto") {
+      o->camera_model.reset();
+    } else if (auto model = CameraModelFromString(m)) {
+      o->camera_model = *model;
+    } else {
+      *why = "'camera_model' should be auto, given, one-focal or two-focal";
+      return false;
+    }
+  }
+  if (p.contains("principal_point")) {
+    bool found = false;
+    for (PrincipalPoint pp : {PrincipalPoint::kAuto, PrincipalPoint::kFree, PrincipalPoint::kCentre,
+                              PrincipalPoint::kGiven, PrincipalPoint::kValue})
+      if (p["principal_point"] == ToString(pp)) o->principal_point = pp, found = true;
+    if (!found) {
+      *why = "'principal_point' should be auto, free, centre, given or value";
+      return false;
+    }
+  }
+  if (o->principal_point == PrincipalPoint::kValue) {
+    const json& v = p.contains("principal_point_value") ? p["principal_point_value"] : json();
+    if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) {
+      *why = "'principal_point_value' should be [x, y] in pixels";
+      return false;
+    }
+    o->principal_point_value = Eigen::Vector2d(v[0].get<double>(), v[1].get<double>());
+  }
+  double layers = o->lidar.min_layers_on_hole;
+  const bool ok = number("min_edge_coverage", 0, 1, &o->camera.min_edge_coverage) &&
+                  number("max_edge_rms_px", 0, 100, &o->camera.max_edge_rms_px) &&
+                  number("min_layers_on_hole", 1, 1000, &layers) &&
+                  number("max_radius_misfit", 0, 10, &o->lidar.max_radius_misfit) &&
+                  number("max_border_rms", 0, 10, &o->lidar.max_border_rms) &&
+                  number("outlier_floor", 0, 100, &o->solver.outlier_floor);
+  if (!ok) return false;
+  o->lidar.min_layers_on_hole = static_cast<int>(layers);
+  if (p.contains("leave_one_out")) {
+    if (!p["leave_one_out"].is_boolean()) {
+      *why = "'leave_one_out' should be true or false";
+      return false;
+    }
+    o->solver.leave_one_out = p["leave_one_out"].get<bool>();
+  }
+  return true;
+}
+
+}  // namespace
+
 Status WriteSessionFile(const SessionFile& s, const fs::path& path) {
   ordered_json j;
   j["format"] = kSessionFormat;
@@ -19,7 +83,21 @@ Status WriteSessionFile(const SessionFile& s, const fs::path& path) {
   ordered_json flags = ordered_json::object();
   for (const auto& [id, reason] : s.rejected) flags[id] = reason;
   j["rejected"] = flags;
-  j["method"] = extrinsic::ToString(s.method);
+  const SessionOptions& o = s.options;
+  j["method"] = extrinsic::ToString(o.solver.method);
+  ordered_json p;
+  p["camera_model"] = o.camera_model ? ToString(*o.camera_model) : "auto";
+  p["principal_point"] = ToString(o.principal_point);
+  if (o.principal_point == PrincipalPoint::kValue)
+    p["principal_point_value"] = {o.principal_point_value.x(), o.principal_point_value.y()};
+  p["min_edge_coverage"] = o.camera.min_edge_coverage;
+  p["max_edge_rms_px"] = o.camera.max_edge_rms_px;
+  p["min_layers_on_hole"] = o.lidar.min_layers_on_hole;
+  p["max_radius_misfit"] = o.lidar.max_radius_misfit;
+  p["max_border_rms"] = o.lidar.max_border_rms;
+  p["outlier_floor"] = o.solver.outlier_floor;
+  p["leave_one_out"] = o.solver.leave_one_out;
+  j["parameters"] = p;
   if (s.result) j["result"] = ResultToTree(*s.result);
   return WriteFileAtomically(path, j.dump(2) + "\n");
 }
@@ -49,7 +127,13 @@ StatusOr<SessionFile> ReadSessionFile(const fs::path& path) {
                        ? extrinsic::MethodFromString(j["method"].get<std::string>())
                        : std::nullopt;
     if (!m) return error("'method' should be refine, arun or icp");
-    s.method = *m;
+    s.options.solver.method = *m;
+  }
+  if (j.contains("parameters")) {
+    const json& p = j["parameters"];
+    if (!p.is_object()) return error("'parameters' should be an object");
+    std::string why;
+    if (!ReadParameters(p, &s.options, &why)) return error("'parameters': " + why);
   }
   if (j.contains("result") && !j["result"].is_null()) {
     std::string why;

@@ -1,6 +1,7 @@
 // The workbench's session file (`.ringcal`, JSON, format ringcal-session/1): the dataset (path
-// relative to the session file), the operator's accept/reject flags with reasons, the solver
-// method and the last result. Written atomically.
+// relative to the session file), the operator's accept/reject flags with reasons, the
+// parameters of the workbench's Parameters panel (camera model, principal point, detection and
+// solver options) and the last result. Written atomically.
 #pragma once
 
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include "common/status.h"
 #include "extrinsic/calibrate.h"
 #include "io/result.h"
+#include "pipeline/session.h"
 
 namespace ringcal::pipeline {
 
@@ -19,7 +21,7 @@ inline constexpr const char* kSessionFormat = "ringcal-session/1";
 struct SessionFile {
   std::filesystem::path dataset;                // absolute once read
   std::map<std::string, std::string> rejected;  // pose id -> reason
-  extrinsic::Method method = extrinsic::Method::kRefine;
+  SessionOptions options;  // camera_model unset: the dataset's own (given with a file)
   std::optional<CalibrationResult> result;
 };
 

@@ -18,6 +18,7 @@ ringcal_test(ringcal_core_tests core
     rigid3_test.cpp
     rotation_test.cpp
     scan_io_test.cpp
+    session_file_test.cpp
     sim_test.cpp
     target_intrinsics_test.cpp
   LIBS ringcal_core opencv_imgcodecs opencv_imgproc nlohmann_json::nlohmann_json)

@@ -2,19 +2,23 @@
 // with a corrupt scan.
 #include <gtest/gtest.h>
 
+#include <QComboBox>
 #include <QDropEvent>
 #include <QImage>
 #include <QListWidget>
 #include <QMimeData>
 #include <QPlainTextEdit>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QTableView>
 #include <QTest>
+#include <QUndoStack>
 #include <QUrl>
 #include <filesystem>
 #include <fstream>
 
 #include "main_window.h"
+#include "parameters_panel.h"
 #include "pose_table_model.h"
 #include "residual_chart.h"
 #include "start_page.h"
@@ -136,6 +140,63 @@ TEST(Workbench, ThumbnailsChartAndSortingByResidualAfterCalibrating) {
   double top = 0;
   for (const auto& b : bars) top = std::max(top, b.residual_mm);
   EXPECT_NEAR(bars[static_cast<size_t>(worst)].residual_mm, top, 1e-9);
+}
+
+TEST(Workbench, RejectingUndoAndRedoResolveEachTime) {
+  ui::MainWindow window;
+  window.show();
+  QSignalSpy done(&window, &ui::MainWindow::calibrationFinished);
+  test::OpenAndCalibrateSample(window, done);
+  const QString residual = Cell(window, 0, ui::PoseTableModel::kResidual);
+  auto use = [&](int row) { return window.pose_model()->index(row, ui::PoseTableModel::kUse); };
+  ASSERT_TRUE(window.pose_model()->setData(use(3), Qt::Unchecked, Qt::CheckStateRole));
+  ASSERT_TRUE(done.wait(30000));
+  EXPECT_EQ(Cell(window, 3, ui::PoseTableModel::kStatus), "rejected");
+  EXPECT_NE(Cell(window, 0, ui::PoseTableModel::kResidual), residual);
+  ASSERT_TRUE(window.undo_stack()->canUndo());
+  window.undo_stack()->undo();
+  ASSERT_TRUE(done.wait(30000));
+  EXPECT_EQ(Cell(window, 3, ui::PoseTableModel::kStatus), "used");
+  EXPECT_EQ(use(3).data(Qt::CheckStateRole).toInt(), Qt::Checked);
+  EXPECT_EQ(Cell(window, 0, ui::PoseTableModel::kResidual), residual);  // the same solve again
+  window.undo_stack()->redo();
+  ASSERT_TRUE(done.wait(30000));
+  EXPECT_EQ(Cell(window, 3, ui::PoseTableModel::kStatus), "rejected");
+  EXPECT_EQ(use(3).data(Qt::CheckStateRole).toInt(), Qt::Unchecked);
+}
+
+TEST(Workbench, ParameterEditsRerunWhatDependsOnThemAndUndo) {
+  ui::MainWindow window;
+  window.show();
+  QSignalSpy done(&window, &ui::MainWindow::calibrationFinished);
+  QSignalSpy detected(&window, &ui::MainWindow::detectionFinished);
+  test::OpenAndCalibrateSample(window, done);
+  detected.clear();
+  done.clear();
+  // A solver parameter: solved again, not detected again.
+  auto* method = window.parameters()->findChild<QComboBox*>("method");
+  ASSERT_NE(method, nullptr);
+  method->setCurrentIndex(method->findData("arun"));
+  ASSERT_TRUE(done.wait(30000));
+  EXPECT_EQ(detected.count(), 0);
+  EXPECT_EQ(window.session()->options().solver.method, extrinsic::Method::kArun);
+  // A detection parameter: the sample's 4 layers no longer suffice, every lidar side fails, and
+  // the solve that follows says it is not possible.
+  auto* layers = window.parameters()->findChild<QSpinBox*>("minLayers");
+  ASSERT_NE(layers, nullptr);
+  const int before = layers->value();
+  layers->setValue(5);
+  ASSERT_TRUE(detected.wait(30000));
+  ASSERT_TRUE(done.wait(30000));
+  EXPECT_FALSE(done.last()[0].toBool());
+  EXPECT_EQ(Cell(window, 0, ui::PoseTableModel::kLidar), "failed");
+  // Undo: the old minimum again, detected and solved again.
+  window.undo_stack()->undo();
+  ASSERT_TRUE(detected.wait(30000));
+  ASSERT_TRUE(done.wait(30000));
+  EXPECT_TRUE(done.last()[0].toBool());
+  EXPECT_EQ(Cell(window, 0, ui::PoseTableModel::kLidar), "ok");
+  EXPECT_EQ(layers->value(), before);
 }
 
 }  // namespace

@@ -1,0 +1,55 @@
+// The workbench's menus, toolbar and shortcuts.
+#include <QAction>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QMenuBar>
+#include <QShortcut>
+#include <QTableView>
+#include <QToolBar>
+#include <QUndoStack>
+
+#include "main_window.h"
+
+namespace ringcal::ui {
+
+void MainWindow::BuildMenus(const std::vector<QDockWidget*>& docks) {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* open = file->addAction(tr("&Open dataset..."), this, &MainWindow::OpenDatasetDialog);
+  open->setShortcut(QKeySequence::Open);
+  file->addAction(tr("Open the &sample data"), this, &MainWindow::OpenSample);
+  file->addAction(tr("Open s&ession..."), this, &MainWindow::OpenSessionDialog);
+  QAction* save = file->addAction(tr("&Save session..."), this, [this] {
+    QString path = session_path_;
+    if (path.isEmpty())
+      path = QFileDialog::getSaveFileName(this, tr("Save the session"), "calibration.ringcal",
+                                          tr("ringcal sessions (*.ringcal)"));
+    if (!path.isEmpty()) SaveSession(path);
+  });
+  save->setShortcut(QKeySequence::Save);
+  file->addSeparator();
+  QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+  quit->setShortcut(QKeySequence::Quit);
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = undo_->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = undo_->createRedoAction(this, tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+  QMenu* calib = menuBar()->addMenu(tr("&Calibration"));
+  calibrate_action_ = calib->addAction(tr("&Calibrate"), this, &MainWindow::Calibrate);
+  calibrate_action_->setShortcut(QKeySequence(tr("Ctrl+R")));
+  QAction* export_action = calib->addAction(tr("&Export..."), this, [this] { OpenExportDialog(); });
+  export_action->setShortcut(QKeySequence(tr("Ctrl+E")));
+  auto* space = new QShortcut(QKeySequence(Qt::Key_Space), pose_view_);
+  space->setContext(Qt::WidgetShortcut);
+  connect(space, &QShortcut::activated, this, &MainWindow::ToggleSelectedPose);
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  for (QDockWidget* d : docks) view->addAction(d->toggleViewAction());
+  QToolBar* bar = addToolBar(tr("Main"));
+  bar->setObjectName("mainToolBar");
+  bar->addAction(open);
+  bar->addAction(calibrate_action_);
+}
+
+}  // namespace ringcal::ui

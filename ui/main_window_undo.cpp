@@ -1,0 +1,112 @@
+// The workbench's curation history: reject/accept and parameter edits as undoable commands, and
+// what applying one does (re-solve from the cached detections, or detect again first).
+#include <QUndoCommand>
+#include <QUndoStack>
+
+#include "job_runner.h"
+#include "main_window.h"
+#include "parameters_panel.h"
+#include "pose_table_model.h"
+
+namespace ringcal::ui {
+
+namespace {
+
+// A pose's use box, ticked or unticked. The tick itself did the first application.
+class UseCommand : public QUndoCommand {
+ public:
+  UseCommand(MainWindow* w, const QString& id, bool use)
+      : QUndoCommand(use ? QObject::tr("accept pose %1").arg(id)
+                         : QObject::tr("reject pose %1").arg(id)),
+        w_(w),
+        id_(id),
+        use_(use) {}
+  void redo() override {
+    if (first_) {
+      first_ = false;
+      return;
+    }
+    w_->ApplyUse(id_, use_);
+  }
+  void undo() override { w_->ApplyUse(id_, !use_); }
+
+ private:
+  MainWindow* w_;
+  QString id_;
+  bool use_, first_ = true;
+};
+
+class ParametersCommand : public QUndoCommand {
+ public:
+  ParametersCommand(MainWindow* w, const pipeline::SessionOptions& before,
+                    const pipeline::SessionOptions& after, bool detection)
+      : QUndoCommand(QObject::tr("change the parameters")),
+        w_(w),
+        before_(before),
+        after_(after),
+        detection_(detection) {}
+  void redo() override { w_->ApplyOptions(after_, detection_); }
+  void undo() override { w_->ApplyOptions(before_, detection_); }
+
+ private:
+  MainWindow* w_;
+  pipeline::SessionOptions before_, after_;
+  bool detection_;
+};
+
+}  // namespace
+
+void MainWindow::OnUseToggled(const QString& id, bool use) {
+  if (!session_) return;
+  undo_->push(new UseCommand(this, id, use));
+  QueueUse(id, use);
+}
+
+void MainWindow::ApplyUse(const QString& id, bool use) {
+  if (!session_) return;
+  pose_model_->SetRejected(id.toStdString(), !use);
+  QueueUse(id, use);
+}
+
+void MainWindow::QueueUse(const QString& id, bool use) {
+  pending_flags_.emplace_back(id.toStdString(), use);
+  SetDirty(true);
+  Log(use ? tr("pose '%1' accepted").arg(id) : tr("pose '%1' rejected").arg(id));
+  if (!jobs_->busy()) ApplyPendingFlags();  // else when the running job ends
+}
+
+void MainWindow::OnParametersEdited(const pipeline::SessionOptions& before,
+                                    const pipeline::SessionOptions& after, bool detection) {
+  undo_->push(new ParametersCommand(this, before, after, detection));
+}
+
+void MainWindow::ApplyOptions(const pipeline::SessionOptions& options, bool detection) {
+  parameters_->SetOptions(options);
+  if (!session_) return;
+  SetDirty(true);
+  pending_options_ =
+      std::make_pair(options, detection || (pending_options_ && pending_options_->second));
+  if (!jobs_->busy()) ApplyPendingOptions();  // else when the running job ends
+}
+
+void MainWindow::ApplyPendingOptions() {
+  if (!pending_options_ || !session_) return;
+  const auto [options, detection] = *pending_options_;
+  pending_options_.reset();
+  if (!detection) {
+    session_->SetSolverOptions(options.solver);
+    Log(tr("solver parameters changed"));
+    if (calibrated_once_) Calibrate();
+    return;
+  }
+  session_->SetOptions(options);
+  Log(tr("detection parameters changed: detecting every pose again"));
+  solve_after_detect_ = calibrated_once_;
+  pipeline::Session* s = session_.get();
+  jobs_->Start("detect", [s](const std::atomic<bool>* cancel, const pipeline::ProgressFn& p) {
+    s->Detect(cancel, p);
+  });
+  UpdateActions();
+}
+
+}  // namespace ringcal::ui

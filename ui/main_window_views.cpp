@@ -1,0 +1,119 @@
+// The workbench's views of the selected pose (image, overlay, 3D), the results panel, and how
+// a pose gets selected or a file opened (dialogs, a drop on the window).
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QLabel>
+#include <QMimeData>
+#include <QPixmap>
+#include <QPlainTextEdit>
+#include <QSortFilterProxyModel>
+#include <QStackedWidget>
+#include <QTabWidget>
+#include <QTableView>
+#include <QUrl>
+
+#include "job_runner.h"
+#include "lidar_view.h"
+#include "main_window.h"
+#include "pipeline/summary_text.h"
+#include "pose_pictures.h"
+#include "pose_table_model.h"
+#include "residual_chart.h"
+#include "start_page.h"
+
+namespace ringcal::ui {
+
+void MainWindow::ShowView(int index) {
+  views_->setCurrentIndex(index);
+}
+
+void MainWindow::ShowPose(int row) {
+  // While a job runs the session is the worker's; the views update when it ends.
+  if (!session_ || jobs_->busy() || row < 0 || row >= pose_model_->rowCount()) return;
+  const Dataset& d = session_->dataset();
+  const PoseEntry& entry = d.poses[static_cast<size_t>(row)];
+  const pipeline::PoseState& pose = session_->poses()[static_cast<size_t>(row)];
+  std::optional<Rigid3> T;
+  if (last_solve_.result) T = last_solve_.result->T_camera_lidar;
+  const QImage picture = DetectionPicture(d, entry, pose, session_->intrinsics(), T);
+  if (picture.isNull()) {
+    image_view_->setPixmap({});
+    image_view_->setText(
+        tr("Pose %1: the image cannot be read").arg(QString::fromStdString(entry.id)));
+  } else {
+    image_view_->setPixmap(QPixmap::fromImage(picture));
+  }
+  if (T)
+    overlay_view_->setPixmap(
+        QPixmap::fromImage(OverlayPicture(d, entry, pose, session_->intrinsics(), *T)));
+  // The 3D view reads the pose's scans: only when it is looked at.
+  if (views_->currentIndex() == 2) {
+    lidar_view_->SetPoses(d, session_->poses(), session_->intrinsics(), row, T);
+    lidar_row_ = row;
+  } else {
+    lidar_row_ = -1;
+  }
+}
+
+void MainWindow::OpenDatasetDialog() {
+  const QString dir = QFileDialog::getExistingDirectory(this, tr("Open a dataset folder"));
+  if (!dir.isEmpty()) OpenDataset(dir);
+}
+
+void MainWindow::ShowResult() {
+  const auto& result = last_solve_.result;
+  pose_model_->SetResult(result);
+  if (!result) {
+    results_->setPlainText(tr("Calibration not possible: %1")
+                               .arg(QString::fromStdString(last_solve_.summary.message)));
+    chart_->SetBars({});
+    return;
+  }
+  results_->setPlainText(
+      QString::fromStdString(pipeline::FormatSummary(last_solve_.summary, *result)));
+  std::vector<ResidualBar> bars;
+  for (const PoseOutcome& o : result->poses) {
+    ResidualBar b{QString::fromStdString(o.id), 1000 * o.residual_rms, 0, o.used};
+    for (const extrinsic::PoseVerdict& v : last_solve_.summary.poses)
+      if (v.id == o.id) b.loo_mm = 1000 * v.loo_translation;
+    if (o.residual_rms > 0 || o.used) bars.push_back(b);
+  }
+  chart_->SetBars(bars);
+}
+
+int MainWindow::CurrentPose() const {
+  return pose_sort_->mapToSource(pose_view_->currentIndex()).row();
+}
+
+void MainWindow::SelectPose(int row) {
+  pose_view_->selectRow(pose_sort_->mapFromSource(pose_model_->index(row, 0)).row());
+}
+
+void MainWindow::OpenSessionDialog() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open a session"), QString(),
+                                                    tr("ringcal sessions (*.ringcal)"));
+  if (!path.isEmpty()) OpenSession(path);
+}
+
+bool MainWindow::OpenPath(const QString& path) {
+  return path.endsWith(".ringcal") ? OpenSession(path) : OpenDataset(path);
+}
+
+bool MainWindow::showing_start_page() const {
+  return pages_->currentWidget() == start_page_;
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  const auto urls = event->mimeData()->urls();
+  if (!urls.isEmpty() && urls.front().isLocalFile()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  const auto urls = event->mimeData()->urls();
+  if (urls.isEmpty() || !urls.front().isLocalFile()) return;
+  event->acceptProposedAction();
+  OpenPath(urls.front().toLocalFile());
+}
+
+}  // namespace ringcal::ui

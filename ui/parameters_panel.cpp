@@ -1,0 +1,129 @@
+#include "parameters_panel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QSignalBlocker>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+namespace ringcal::ui {
+
+namespace {
+
+QDoubleSpinBox* Spin(double lo, double hi, double step, int decimals, const QString& suffix) {
+  auto* s = new QDoubleSpinBox;
+  s->setRange(lo, hi);
+  s->setSingleStep(step);
+  s->setDecimals(decimals);
+  s->setSuffix(suffix);
+  s->setKeyboardTracking(false);  // one edit when the user is done typing, not one per key
+  return s;
+}
+
+}  // namespace
+
+ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
+  setObjectName("parametersPanel");
+  model_ = new QComboBox;
+  model_->setObjectName("cameraModel");
+  model_->addItem(tr("given (intrinsics file)"), "given");
+  model_->addItem(tr("two-focal, from the target"), "two-focal");
+  model_->addItem(tr("one-focal, from the target"), "one-focal");
+  principal_point_ = new QComboBox;
+  principal_point_->addItem(tr("the file's, else free"),
+                            static_cast<int>(pipeline::PrincipalPoint::kAuto));
+  principal_point_->addItem(tr("free"), static_cast<int>(pipeline::PrincipalPoint::kFree));
+  principal_point_->addItem(tr("image centre"),
+                            static_cast<int>(pipeline::PrincipalPoint::kCentre));
+  principal_point_->addItem(tr("the file's"), static_cast<int>(pipeline::PrincipalPoint::kGiven));
+  edge_coverage_ = Spin(0.1, 1.0, 0.05, 2, "");
+  edge_rms_ = Spin(0.1, 5.0, 0.1, 2, tr(" px"));
+  min_layers_ = new QSpinBox;
+  min_layers_->setObjectName("minLayers");
+  min_layers_->setRange(2, 128);
+  min_layers_->setKeyboardTracking(false);
+  radius_misfit_ = Spin(1, 200, 1, 0, tr(" mm"));
+  border_rms_ = Spin(1, 200, 1, 0, tr(" mm"));
+  method_ = new QComboBox;
+  method_->setObjectName("method");
+  method_->addItem(tr("robust refinement"), "refine");
+  method_->addItem(tr("Arun's closed form only"), "arun");
+  method_->addItem(tr("PCL ICP (reference)"), "icp");
+  leave_one_out_ = new QCheckBox(tr("leave-one-out influence"));
+  outlier_floor_ = Spin(1, 500, 5, 0, tr(" mm"));
+
+  auto* camera = new QGroupBox(tr("Camera"));
+  auto* cf = new QFormLayout(camera);
+  cf->addRow(tr("Intrinsics"), model_);
+  cf->addRow(tr("Principal point"), principal_point_);
+  cf->addRow(tr("Min. edge coverage"), edge_coverage_);
+  cf->addRow(tr("Max. edge RMS"), edge_rms_);
+  auto* lidar = new QGroupBox(tr("Lidar"));
+  auto* lf = new QFormLayout(lidar);
+  lf->addRow(tr("Min. layers on the hole"), min_layers_);
+  lf->addRow(tr("Max. radius misfit"), radius_misfit_);
+  lf->addRow(tr("Max. border RMS"), border_rms_);
+  auto* solver = new QGroupBox(tr("Solver"));
+  auto* sf = new QFormLayout(solver);
+  sf->addRow(tr("Method"), method_);
+  sf->addRow(tr("Outlier floor"), outlier_floor_);
+  sf->addRow(leave_one_out_);
+  auto* layout = new QVBoxLayout(this);
+  for (QGroupBox* g : {camera, lidar, solver}) layout->addWidget(g);
+  layout->addStretch(1);
+
+  auto detection = [this] { Read(true); };
+  auto solve = [this] { Read(false); };
+  connect(model_, qOverload<int>(&QComboBox::currentIndexChanged), this, detection);
+  connect(principal_point_, qOverload<int>(&QComboBox::currentIndexChanged), this, detection);
+  for (QDoubleSpinBox* s : {edge_coverage_, edge_rms_, radius_misfit_, border_rms_})
+    connect(s, qOverload<double>(&QDoubleSpinBox::valueChanged), this, detection);
+  connect(min_layers_, qOverload<int>(&QSpinBox::valueChanged), this, detection);
+  connect(method_, qOverload<int>(&QComboBox::currentIndexChanged), this, solve);
+  connect(outlier_floor_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, solve);
+  connect(leave_one_out_, &QCheckBox::toggled, this, solve);
+  SetOptions({});
+}
+
+void ParametersPanel::SetOptions(const pipeline::SessionOptions& o) {
+  options_ = o;
+  showing_ = true;
+  const QString model = o.camera_model ? QString::fromStdString(ToString(*o.camera_model)) : "";
+  model_->setCurrentIndex(std::max(0, model_->findData(model.isEmpty() ? "given" : model)));
+  principal_point_->setCurrentIndex(
+      std::max(0, principal_point_->findData(static_cast<int>(o.principal_point))));
+  edge_coverage_->setValue(o.camera.min_edge_coverage);
+  edge_rms_->setValue(o.camera.max_edge_rms_px);
+  min_layers_->setValue(o.lidar.min_layers_on_hole);
+  radius_misfit_->setValue(1000 * o.lidar.max_radius_misfit);
+  border_rms_->setValue(1000 * o.lidar.max_border_rms);
+  method_->setCurrentIndex(
+      std::max(0, method_->findData(QString::fromStdString(extrinsic::ToString(o.solver.method)))));
+  outlier_floor_->setValue(1000 * o.solver.outlier_floor);
+  leave_one_out_->setChecked(o.solver.leave_one_out);
+  showing_ = false;
+}
+
+void ParametersPanel::Read(bool detection) {
+  if (showing_) return;
+  const pipeline::SessionOptions before = options_;
+  pipeline::SessionOptions& o = options_;
+  o.camera_model = CameraModelFromString(model_->currentData().toString().toStdString());
+  o.principal_point =
+      static_cast<pipeline::PrincipalPoint>(principal_point_->currentData().toInt());
+  o.camera.min_edge_coverage = edge_coverage_->value();
+  o.camera.max_edge_rms_px = edge_rms_->value();
+  o.lidar.min_layers_on_hole = min_layers_->value();
+  o.lidar.max_radius_misfit = radius_misfit_->value() / 1000;
+  o.lidar.max_border_rms = border_rms_->value() / 1000;
+  if (auto m = extrinsic::MethodFromString(method_->currentData().toString().toStdString()))
+    o.solver.method = *m;
+  o.solver.outlier_floor = outlier_floor_->value() / 1000;
+  o.solver.leave_one_out = leave_one_out_->isChecked();
+  emit edited(before, options_, detection);
+}
+
+}  // namespace ringcal::ui
