@@ -22,6 +22,8 @@ add_library(ringcal_ui STATIC
   pose_pictures.h
   pose_table_model.cpp
   pose_table_model.h
+  picture_view.cpp
+  picture_view.h
   parameters_panel.cpp
   parameters_panel.h
   residual_chart.cpp

@@ -34,6 +34,7 @@
 #include "job_runner.h"
 #include "lidar_view.h"
 #include "parameters_panel.h"
+#include "picture_view.h"
 #include "pipeline/session_file.h"
 #include "pipeline/summary_text.h"
 #include "pose_pictures.h"
@@ -44,13 +45,6 @@
 namespace ringcal::ui {
 
 namespace {
-
-QLabel* PictureLabel(const QString& name, const QString& text) {
-  auto* label = new QLabel(text);
-  label->setObjectName(name);
-  label->setAlignment(Qt::AlignCenter);
-  return label;
-}
 
 const QSize kThumbnail(48, 36);
 
@@ -67,13 +61,6 @@ std::vector<QImage> Thumbnails(const Dataset& dataset, const std::atomic<bool>* 
   return out;
 }
 
-QScrollArea* Scrolled(QWidget* w) {
-  auto* scroll = new QScrollArea;
-  scroll->setWidget(w);
-  scroll->setWidgetResizable(true);
-  return scroll;
-}
-
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
@@ -81,12 +68,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   resize(1280, 820);
   jobs_ = new JobRunner(this);
 
-  image_view_ = PictureLabel("imageView", tr("Open a dataset (File > Open dataset...)"));
-  overlay_view_ =
-      PictureLabel("overlayView", tr("Calibrate (Ctrl+R) to see the lidar over the image"));
+  image_tab_ = new PictureView("imageView", tr("Open a dataset (File > Open dataset...)"));
+  image_view_ = image_tab_->label();
+  overlay_tab_ =
+      new PictureView("overlayView", tr("Calibrate (Ctrl+R) to see the lidar over the image"));
+  overlay_view_ = overlay_tab_->label();
+  BuildPictureControls();
   views_ = new QTabWidget;
-  views_->addTab(Scrolled(image_view_), tr("Image"));
-  views_->addTab(Scrolled(overlay_view_), tr("Overlay"));
+  views_->addTab(image_tab_, tr("Image"));
+  views_->addTab(overlay_tab_, tr("Overlay"));
   lidar_view_ = new LidarView;
   lidar_view_->setObjectName("lidarView");
   views_->addTab(lidar_view_, tr("3D lidar"));
@@ -245,7 +235,7 @@ bool MainWindow::OpenDataset(const QString& path) {
   pose_view_->resizeColumnsToContents();
   results_->clear();
   chart_->SetBars({});
-  overlay_view_->setPixmap({});
+  overlay_tab_->SetPicture({});
   Log(tr("opened %1: %2 poses").arg(path).arg(dataset->poses.size()));
   pages_->setCurrentWidget(views_);
   if (!opening_session_) AddRecentPath(path);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "pipeline/session.h"
+#include "pose_pictures.h"
 
 class QLabel;
 class QPlainTextEdit;
@@ -77,6 +78,9 @@ class MainWindow : public QMainWindow {
   QTableView* pose_view() const { return pose_view_; }
   QLabel* image_view() const { return image_view_; }
   QLabel* overlay_view() const { return overlay_view_; }
+  class PictureView* image_tab() const {
+    return image_tab_;
+  }
   class LidarView* lidar_view() const {
     return lidar_view_;
   }
@@ -94,6 +98,7 @@ class MainWindow : public QMainWindow {
   void calibrationFinished(bool ok);
 
  private:
+  void BuildPictureControls();
   void BuildMenus(const std::vector<class QDockWidget*>& docks);
   void ShowPose(int row);
   void ShowResult();  // the results text, the chart and the table from last_solve_
@@ -126,6 +131,10 @@ class MainWindow : public QMainWindow {
   bool opening_session_ = false;  // the session, not its dataset, goes on the recent list
   QLabel* image_view_ = nullptr;
   QLabel* overlay_view_ = nullptr;
+  class PictureView* image_tab_ = nullptr;
+  class PictureView* overlay_tab_ = nullptr;
+  DetectionLayers layers_;
+  pipeline::OverlayOptions overlay_options_;
   class LidarView* lidar_view_ = nullptr;
   int lidar_row_ = -1;              // the pose the 3D view shows
   std::vector<QImage> thumbnails_;  // written by the detection job, read after it ends

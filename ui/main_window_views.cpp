@@ -1,13 +1,17 @@
 // The workbench's views of the selected pose (image, overlay, 3D), the results panel, and how
 // a pose gets selected or a file opened (dialogs, a drop on the window).
+#include <QCheckBox>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFileDialog>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QMimeData>
 #include <QPixmap>
 #include <QPlainTextEdit>
+#include <QSlider>
 #include <QSortFilterProxyModel>
+#include <QSpinBox>
 #include <QStackedWidget>
 #include <QTabWidget>
 #include <QTableView>
@@ -16,6 +20,7 @@
 #include "job_runner.h"
 #include "lidar_view.h"
 #include "main_window.h"
+#include "picture_view.h"
 #include "pipeline/summary_text.h"
 #include "pose_pictures.h"
 #include "pose_table_model.h"
@@ -36,17 +41,15 @@ void MainWindow::ShowPose(int row) {
   const pipeline::PoseState& pose = session_->poses()[static_cast<size_t>(row)];
   std::optional<Rigid3> T;
   if (last_solve_.result) T = last_solve_.result->T_camera_lidar;
-  const QImage picture = DetectionPicture(d, entry, pose, session_->intrinsics(), T);
-  if (picture.isNull()) {
-    image_view_->setPixmap({});
-    image_view_->setText(
+  const QImage picture = DetectionPicture(d, entry, pose, session_->intrinsics(), T, layers_);
+  if (picture.isNull())
+    image_tab_->SetPlaceholder(
         tr("Pose %1: the image cannot be read").arg(QString::fromStdString(entry.id)));
-  } else {
-    image_view_->setPixmap(QPixmap::fromImage(picture));
-  }
+  else
+    image_tab_->SetPicture(picture);
   if (T)
-    overlay_view_->setPixmap(
-        QPixmap::fromImage(OverlayPicture(d, entry, pose, session_->intrinsics(), *T)));
+    overlay_tab_->SetPicture(
+        OverlayPicture(d, entry, pose, session_->intrinsics(), *T, overlay_options_));
   // The 3D view reads the pose's scans: only when it is looked at.
   if (views_->currentIndex() == 2) {
     lidar_view_->SetPoses(d, session_->poses(), session_->intrinsics(), row, T);
@@ -80,6 +83,52 @@ void MainWindow::ShowResult() {
     if (o.residual_rms > 0 || o.used) bars.push_back(b);
   }
   chart_->SetBars(bars);
+}
+
+void MainWindow::BuildPictureControls() {
+  // Image: which detections to draw.
+  struct Toggle {
+    const char* label;
+    bool DetectionLayers::*layer;
+  };
+  const Toggle toggles[] = {{"Ellipses", &DetectionLayers::ellipses},
+                            {"Edge points", &DetectionLayers::edges},
+                            {"Centre", &DetectionLayers::centre},
+                            {"Lidar circle", &DetectionLayers::lidar_circle}};
+  int at = 0;
+  for (const Toggle& t : toggles) {
+    auto* box = new QCheckBox(tr(t.label));
+    box->setChecked(true);
+    connect(box, &QCheckBox::toggled, this, [this, layer = t.layer](bool on) {
+      layers_.*layer = on;
+      ShowPose(CurrentPose());
+    });
+    image_tab_->controls()->insertWidget(at++, box);
+  }
+  // Overlay: how the lidar impacts are drawn.
+  auto* opacity = new QSlider(Qt::Horizontal);
+  opacity->setObjectName("overlayOpacity");
+  opacity->setRange(10, 100);
+  opacity->setValue(static_cast<int>(100 * overlay_options_.opacity));
+  opacity->setMaximumWidth(140);
+  auto* size = new QSpinBox;
+  size->setObjectName("overlayPointSize");
+  size->setRange(1, 8);
+  size->setValue(overlay_options_.point_radius);
+  size->setSuffix(tr(" px"));
+  connect(opacity, &QSlider::valueChanged, this, [this](int v) {
+    overlay_options_.opacity = v / 100.0;
+    ShowPose(CurrentPose());
+  });
+  connect(size, qOverload<int>(&QSpinBox::valueChanged), this, [this](int v) {
+    overlay_options_.point_radius = v;
+    ShowPose(CurrentPose());
+  });
+  QHBoxLayout* row = overlay_tab_->controls();
+  row->insertWidget(0, new QLabel(tr("Opacity")));
+  row->insertWidget(1, opacity);
+  row->insertWidget(2, new QLabel(tr("Point size")));
+  row->insertWidget(3, size);
 }
 
 int MainWindow::CurrentPose() const {

@@ -6,7 +6,6 @@
 
 #include "io/image_io.h"
 #include "io/scan_io.h"
-#include "pipeline/overlay.h"
 
 namespace ringcal::ui {
 
@@ -29,7 +28,7 @@ QPolygonF ToPolygon(const std::vector<Eigen::Vector2d>& pts) {
 
 QImage DetectionPicture(const Dataset& dataset, const PoseEntry& entry,
                         const pipeline::PoseState& pose, const Intrinsics& k,
-                        const std::optional<Rigid3>& T) {
+                        const std::optional<Rigid3>& T, const DetectionLayers& layers) {
   auto image = ReadImage(dataset.Resolve(entry.image), ImageColor::kColor);
   if (!image) return {};
   QImage picture = ToQImage(*image);
@@ -38,20 +37,22 @@ QImage DetectionPicture(const Dataset& dataset, const PoseEntry& entry,
   const CameraDetection& c = pose.camera;
   if (pose.detected && (c.usable || c.outer.a > 0)) {
     painter.setPen(QPen(QColor(60, 220, 60), 1.2));
-    for (const Ellipse* e : {&c.outer, &c.inner})
-      painter.drawPolygon(ToPolygon(pipeline::EllipseInImage(*e, k)));
+    if (layers.ellipses)
+      for (const Ellipse* e : {&c.outer, &c.inner})
+        painter.drawPolygon(ToPolygon(pipeline::EllipseInImage(*e, k)));
     painter.setPen(QPen(QColor(255, 200, 0), 1.0));
-    for (const auto* edges : {&c.outer_edges, &c.inner_edges})
-      for (const Eigen::Vector2d& p : *edges) painter.drawPoint(QPointF(p.x(), p.y()));
+    if (layers.edges)
+      for (const auto* edges : {&c.outer_edges, &c.inner_edges})
+        for (const Eigen::Vector2d& p : *edges) painter.drawPoint(QPointF(p.x(), p.y()));
     const auto centre = pipeline::EllipseInImage(c.inner, k, 4);
-    if (!centre.empty()) {
+    if (layers.centre && !centre.empty()) {
       const QPointF m(0.5 * (centre[0].x() + centre[2].x()), 0.5 * (centre[0].y() + centre[2].y()));
       painter.setPen(QPen(QColor(60, 220, 60), 1.5));
       painter.drawLine(m + QPointF(-5, 0), m + QPointF(5, 0));
       painter.drawLine(m + QPointF(0, -5), m + QPointF(0, 5));
     }
   }
-  if (T && pose.lidar.usable) {
+  if (T && pose.lidar.usable && layers.lidar_circle) {
     painter.setPen(QPen(QColor(255, 60, 255), 1.5));
     painter.drawPolygon(
         ToPolygon(pipeline::LidarCircleInImage(pose.lidar, *T, k, dataset.target.inner_radius)));
@@ -60,7 +61,8 @@ QImage DetectionPicture(const Dataset& dataset, const PoseEntry& entry,
 }
 
 QImage OverlayPicture(const Dataset& dataset, const PoseEntry& entry,
-                      const pipeline::PoseState& pose, const Intrinsics& k, const Rigid3& T) {
+                      const pipeline::PoseState& pose, const Intrinsics& k, const Rigid3& T,
+                      const pipeline::OverlayOptions& options) {
   auto image = ReadImage(dataset.Resolve(entry.image), ImageColor::kColor);
   if (!image) return {};
   std::vector<Scan> scans;
@@ -68,7 +70,8 @@ QImage OverlayPicture(const Dataset& dataset, const PoseEntry& entry,
     auto scan = ReadScan(dataset.Resolve(s));
     if (scan) scans.push_back(std::move(*scan));
   }
-  return ToQImage(pipeline::DrawOverlay(*image, scans, T, k, &pose, dataset.target.inner_radius));
+  return ToQImage(
+      pipeline::DrawOverlay(*image, scans, T, k, &pose, dataset.target.inner_radius, options));
 }
 
 }  // namespace ringcal::ui

@@ -2,13 +2,16 @@
 // with a corrupt scan.
 #include <gtest/gtest.h>
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDropEvent>
 #include <QImage>
+#include <QLabel>
 #include <QListWidget>
 #include <QMimeData>
 #include <QPlainTextEdit>
 #include <QSignalSpy>
+#include <QSlider>
 #include <QSpinBox>
 #include <QTableView>
 #include <QTest>
@@ -19,6 +22,7 @@
 
 #include "main_window.h"
 #include "parameters_panel.h"
+#include "picture_view.h"
 #include "pose_table_model.h"
 #include "residual_chart.h"
 #include "start_page.h"
@@ -197,6 +201,53 @@ TEST(Workbench, ParameterEditsRerunWhatDependsOnThemAndUndo) {
   EXPECT_TRUE(done.last()[0].toBool());
   EXPECT_EQ(Cell(window, 0, ui::PoseTableModel::kLidar), "ok");
   EXPECT_EQ(layers->value(), before);
+}
+
+// Pixels of the picture close to the image view's ellipse green.
+int GreenPixels(const QImage& image) {
+  int n = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      const QColor c = image.pixelColor(x, y);
+      n += c.green() > 180 && c.red() < 120 && c.blue() < 120;
+    }
+  return n;
+}
+
+TEST(Workbench, ImageLayersToggleZoomAndOverlayControls) {
+  ui::MainWindow window;
+  window.show();
+  QSignalSpy done(&window, &ui::MainWindow::calibrationFinished);
+  test::OpenAndCalibrateSample(window, done);
+  auto picture = [&] { return window.image_view()->pixmap(Qt::ReturnByValue).toImage(); };
+  const int with_ellipses = GreenPixels(picture());
+  EXPECT_GT(with_ellipses, 60);  // two ellipses of some 30-40 px radius, 1.2 px wide
+  QCheckBox* ellipses = nullptr;
+  QCheckBox* centre = nullptr;
+  for (QCheckBox* box : window.image_tab()->findChildren<QCheckBox*>()) {
+    if (box->text() == "Ellipses") ellipses = box;
+    if (box->text() == "Centre") centre = box;
+  }
+  ASSERT_TRUE(ellipses && centre);
+  ellipses->setChecked(false);
+  centre->setChecked(false);
+  EXPECT_LT(GreenPixels(picture()), with_ellipses / 10);
+  ellipses->setChecked(true);
+  EXPECT_EQ(GreenPixels(picture()) > with_ellipses / 2, true);
+  // Zoom: twice the pixels.
+  window.image_tab()->SetZoom(2.0);
+  EXPECT_EQ(picture().width(), 1280);
+  window.image_tab()->SetZoom(1.0);
+  EXPECT_EQ(picture().width(), 640);
+  // Overlay: a lower opacity draws another picture.
+  window.ShowView(1);
+  const QImage before = window.overlay_view()->pixmap(Qt::ReturnByValue).toImage();
+  auto* opacity = window.findChild<QSlider*>("overlayOpacity");
+  ASSERT_NE(opacity, nullptr);
+  opacity->setValue(20);
+  const QImage after = window.overlay_view()->pixmap(Qt::ReturnByValue).toImage();
+  ASSERT_EQ(before.size(), after.size());
+  EXPECT_NE(before, after);
 }
 
 }  // namespace

@@ -1,0 +1,47 @@
+// A picture tab of the workbench: the picture in a scroll area (pan with the scroll bars or by
+// dragging), zoom (the combo box, or Ctrl + wheel), and a row of controls of the tab's own
+// (layer toggles, opacity) that ask for the picture to be drawn again.
+#pragma once
+
+#include <QImage>
+#include <QWidget>
+
+class QComboBox;
+class QHBoxLayout;
+class QLabel;
+class QScrollArea;
+
+namespace ringcal::ui {
+
+class PictureView : public QWidget {
+  Q_OBJECT
+
+ public:
+  PictureView(const QString& name, const QString& placeholder, QWidget* parent = nullptr);
+  void SetPicture(const QImage& picture);  // null: the placeholder text
+  void SetPlaceholder(const QString& text);
+  void SetZoom(double zoom);  // 1 = one image pixel per screen pixel
+  double zoom() const { return zoom_; }
+  QLabel* label() const { return label_; }
+  QHBoxLayout* controls() const { return controls_; }
+
+ signals:
+  void redrawRequested();  // a control of the row changed
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ private:
+  void Show();
+
+  QLabel* label_ = nullptr;
+  QScrollArea* scroll_ = nullptr;
+  QComboBox* zoom_box_ = nullptr;
+  QHBoxLayout* controls_ = nullptr;
+  QImage picture_;
+  double zoom_ = 1.0;
+  QPoint drag_from_;
+  bool dragging_ = false;
+};
+
+}  // namespace ringcal::ui
