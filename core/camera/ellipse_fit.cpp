@@ -3,6 +3,7 @@
 
 #include <ceres/ceres.h>
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -83,6 +84,18 @@ std::optional<Ellipse> FitEllipseGeometric(const std::vector<Eigen::Vector2d>& p
     ordering->AddElementToGroup(&phi[i], 0);
   }
   ordering->AddElementToGroup(e, 1);
+  if (o.max_axis_per_extent > 0) {
+    // On a short noisy arc the likelihood can keep falling toward ever larger ellipses; the
+    // semi-axes are held to what points covering a third of the ellipse allow.
+    Eigen::Vector2d lo = points[0], hi = points[0];
+    for (const auto& p : points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    const double L = o.max_axis_per_extent * (hi - lo).norm();
+    for (int i : {2, 3}) {
+      e[i] = std::clamp(e[i], -L, L);
+      problem.SetParameterLowerBound(e, i, -L);
+      problem.SetParameterUpperBound(e, i, L);
+    }
+  }
   const ceres::Solver::Options options = PointParameterSolverOptions(ordering, o.max_iterations);
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
