@@ -23,6 +23,7 @@ add_library(ringcal_core STATIC
   camera/ring_segmentation.cpp
   camera/target_intrinsics.cpp
   common/files.cpp
+  common/log.cpp
   extrinsic/arun.cpp
   extrinsic/calibrate.cpp
   extrinsic/icp_reference.cpp

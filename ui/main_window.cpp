@@ -30,6 +30,7 @@
 #include <QUndoStack>
 #include <QUrl>
 
+#include "common/log.h"
 #include "export_dialog.h"
 #include "job_runner.h"
 #include "lidar_view.h"
@@ -67,6 +68,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle(tr("ringcal workbench"));
   resize(1280, 820);
   jobs_ = new JobRunner(this);
+  // The engine's log (from the worker threads too) into the Log dock, on the GUI thread.
+  log_listener_ = AddLogListener([this](LogLevel level, const std::string& message) {
+    const QString text = QString::fromStdString(message).trimmed();
+    QMetaObject::invokeMethod(
+        this,
+        [this, level, text] {
+          Log(level == LogLevel::kInfo
+                  ? text
+                  : (level == LogLevel::kWarning ? tr("warning: %1") : tr("error: %1")).arg(text));
+        },
+        Qt::QueuedConnection);
+  });
 
   image_tab_ = new PictureView("imageView", tr("Open a dataset (File > Open dataset...)"));
   image_view_ = image_tab_->label();
@@ -209,6 +222,7 @@ ExportDialog* MainWindow::OpenExportDialog() {
 MainWindow::~MainWindow() {
   jobs_->Cancel();
   jobs_->Wait();
+  RemoveLogListener(log_listener_);
 }
 
 bool MainWindow::OpenDataset(const QString& path) {
@@ -302,19 +316,11 @@ void MainWindow::OnJobFinished(const QString& name, bool cancelled) {
     Log(cancelled
             ? tr("detection cancelled")
             : tr("detections: %1 of %2 poses usable").arg(usable).arg(session_->poses().size()));
-    for (const auto& p : session_->poses())
-      if (p.detected && !p.Usable())
-        Log(tr("pose '%1': %2")
-                .arg(QString::fromStdString(p.id), QString::fromStdString(p.Verdict())));
-    if (!cancelled && session_->IntrinsicsEstimated() && session_->intrinsics_estimate()) {
-      const auto& estimate = *session_->intrinsics_estimate();
-      const QString text = QString::fromStdString(
-          pipeline::FormatIntrinsicsEstimate(session_->camera_model(), estimate));
-      Log(text.trimmed());
-      if (!estimate.ok)
-        ReportError(tr("The camera intrinsics could not be estimated"),
-                    QString::fromStdString(estimate.why));
-    }
+    // Each pose's verdict and the intrinsics estimate came through the engine's log.
+    if (!cancelled && session_->IntrinsicsEstimated() && session_->intrinsics_estimate() &&
+        !session_->intrinsics_estimate()->ok)
+      ReportError(tr("The camera intrinsics could not be estimated"),
+                  QString::fromStdString(session_->intrinsics_estimate()->why));
     emit detectionFinished();
     if (solve_after_detect_ && !cancelled) {
       solve_after_detect_ = false;

@@ -156,6 +156,7 @@ class MainWindow : public QMainWindow {
   int overlay_row_ = -1;          // the pose the overlay tab shows
   bool calibrated_once_ = false;  // flag changes re-solve only once the user has calibrated
   QString session_path_;
+  int log_listener_ = -1;
 };
 
 }  // namespace ringcal::ui

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "common/files.h"
+#include "common/log.h"
 
 #include "common/version.h"
 #include "io/image_io.h"
@@ -145,6 +146,11 @@ bool Session::Detect(const std::atomic<bool>* cancel, const ProgressFn& progress
       const size_t i = todo[k];
       PoseState state = DetectPose(dataset_, dataset_.poses[i],
                                    IntrinsicsEstimated() ? nullptr : &intrinsics_, options_);
+      if (state.Usable())
+        LogInfo("pose '" + state.id + "': ok");
+      else if (!IntrinsicsEstimated() || !state.load_error.empty() || !state.lidar.usable ||
+               !state.camera.ring_measured)
+        LogWarning("pose '" + state.id + "': " + state.Verdict());
       std::lock_guard<std::mutex> lock(report);
       poses_[i] = std::move(state);
       ++done;
@@ -187,7 +193,11 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
     out.summary.outcome = extrinsic::CalibrateSummary::Outcome::kNotPossible;
     out.summary.message = std::string("internal error in the solver: ") + e.what();
   }
+  if (out.summary.outcome == extrinsic::CalibrateSummary::Outcome::kNotPossible)
+    LogWarning("calibration not possible: " + out.summary.message);
   if (out.summary.outcome != extrinsic::CalibrateSummary::Outcome::kOk) return out;
+  LogInfo("solved from " + std::to_string(pairs.size()) + " poses: residual " +
+          std::to_string(1000 * out.summary.residual_rms).substr(0, 5) + " mm");
 
   CalibrationResult r;
   r.T_camera_lidar = out.summary.T_camera_lidar;

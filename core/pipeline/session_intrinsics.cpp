@@ -2,7 +2,9 @@
 // then each pose's circle in the camera frame from them.
 #include <sstream>
 
+#include "common/log.h"
 #include "pipeline/session.h"
+#include "pipeline/summary_text.h"
 
 namespace ringcal::pipeline {
 
@@ -50,6 +52,10 @@ void Session::EstimateIntrinsics(const ProgressFn& progress) {
     intrinsics_.image_width = w;
     intrinsics_.image_height = h;
   }
+  if (estimate_->ok)
+    LogInfo(FormatIntrinsicsEstimate(model_, *estimate_));
+  else
+    LogError("camera intrinsics from the target: " + estimate_->why);
   for (PoseState& p : poses_) {
     if (!p.load_error.empty() || !p.camera.ring_measured) continue;
     if (estimate_->ok) {

@@ -14,6 +14,7 @@ ringcal_test(ringcal_core_tests core
     image_io_test.cpp
     intrinsics_io_test.cpp
     lidar_test.cpp
+    log_test.cpp
     result_io_test.cpp
     rigid3_test.cpp
     rotation_test.cpp
