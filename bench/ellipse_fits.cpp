@@ -2,6 +2,7 @@
 // cv::fitEllipseDirect on the same noisy contour points (1-3 px, full and partial arcs): mean and
 // median centre error, mean and median semi-axis error, and time per fit.
 //   ringcal_bench_ellipse [TRIALS=200]
+// Environment: TAILS=1 also prints the 90th and 99th percentile and the largest axis error.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -80,6 +81,9 @@ int main(int argc, char** argv) {
         std::printf("%-22s %-6.0f %-5.0f %12.3f %12.3f %12.3f %12.3f %10.1f\n", name, noise, arc,
                     centre, bench::Percentile(centres, 0.5), axes,
                     bench::Percentile(axes_errors, 0.5), 1e6 * seconds / trials);
+        if (std::getenv("TAILS"))
+          std::printf("   axes p90 %.2f p99 %.2f max %.2f\n", bench::Percentile(axes_errors, 0.9),
+                      bench::Percentile(axes_errors, 0.99), bench::Percentile(axes_errors, 1.0));
       }
     }
   }
