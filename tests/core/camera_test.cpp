@@ -20,8 +20,8 @@ namespace ringcal {
 namespace {
 
 // Tolerances on this small set (3 seeds x 8 poses), given intrinsics, default image noise.
-constexpr double kCentreMedianMm = 6.0;
-constexpr double kCentreP95Mm = 15.0;
+constexpr double kCentreMedianMm = 3.0;
+constexpr double kCentreP95Mm = 10.0;
 constexpr double kNormalMedianDeg = 0.3;
 
 using test::Percentile;

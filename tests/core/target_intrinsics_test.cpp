@@ -5,11 +5,14 @@
 #include <cmath>
 #include <random>
 
+#include "camera/camera_detector.h"
 #include "camera/ellipse_fit.h"
 #include "camera/projection.h"
 #include "camera/target_intrinsics.h"
 #include "geometry/rigid3.h"
 #include "geometry/rotation.h"
+#include "sim/camera_sim.h"
+#include "sim/pose_sampler.h"
 
 namespace ringcal {
 namespace {
@@ -131,6 +134,35 @@ TEST(TargetIntrinsics, OneFocalOnACameraWithTwoIsBiased) {
   EXPECT_GT(std::abs(one.intrinsics.fx - k.fx), 0.01 * k.fx);
   EXPECT_GT(std::abs(one.intrinsics.fx - k.fy), 0.01 * k.fy);
   EXPECT_GT(one.rms_px, 10 * two.rms_px + 0.05);
+}
+
+// Rendered images of the simulator's camera (fx != fy), rings measured without intrinsics: the
+// paper's two-focal model finds fx and fy (full figures: bench/intrinsics_accuracy.cpp).
+TEST(TargetIntrinsics, TwoFocalOnRenderedViewsOfTheSimulatedCamera) {
+  sim::SimulationOptions o = sim::SimulationOptions::Default();
+  const sim::CameraRenderer renderer(o.camera, o.render);
+  for (uint64_t seed : {1u, 2u}) {
+    o.seed = seed;
+    o.poses = 10;
+    std::mt19937_64 rng(seed);
+    auto poses = sim::SamplePoses(o, rng);
+    ASSERT_TRUE(poses.ok());
+    std::vector<RingView> views;
+    for (const sim::SampledPose& pose : *poses) {
+      const CameraDetection d =
+          MeasureCameraRing(renderer.Render(pose.scene, o.T_camera_lidar, rng), nullptr, {});
+      ASSERT_TRUE(d.ring_measured) << pose.id << ": " << d.verdict;
+      views.push_back({pose.id, d.outer, d.inner, d.outer_ideal, d.inner_ideal});
+    }
+    for (bool pp_fixed : {true, false}) {
+      const auto r = EstimateIntrinsicsFromRings(
+          views, Options(CameraModel::kTwoFocal, o.camera, pp_fixed, true));
+      ASSERT_TRUE(r.ok) << r.why;
+      const double tol = pp_fixed ? 0.015 : 0.03;
+      EXPECT_NEAR(r.intrinsics.fx, o.camera.fx, tol * o.camera.fx) << seed << " " << pp_fixed;
+      EXPECT_NEAR(r.intrinsics.fy, o.camera.fy, tol * o.camera.fy) << seed << " " << pp_fixed;
+    }
+  }
 }
 
 TEST(TargetIntrinsics, RefusesTooFewViewsAndTheGivenModel) {
