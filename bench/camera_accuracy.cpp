@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bench_stats.h"
+#include "render_overrides.h"
 
 #include "camera/camera_detector.h"
 #include "camera/ellipse_fit.h"
@@ -36,9 +37,7 @@ int main(int argc, char** argv) {
   double seconds = 0;
   sim::SimulationOptions o = sim::SimulationOptions::Default();
   if (k1 != 0) o.camera.distortion = {k1, 0, 0, 0, 0};
-  if (std::getenv("NOISE")) o.render.noise_levels = std::atof(std::getenv("NOISE"));
-  if (std::getenv("SS")) o.render.supersampling = std::atoi(std::getenv("SS"));
-  if (std::getenv("BLUR")) o.render.blur_sigma_px = std::atof(std::getenv("BLUR"));
+  bench::ApplyRenderOverrides(&o.render);
   const sim::CameraRenderer renderer(o.camera, o.render);
   for (int seed = 1; seed <= seeds; ++seed) {
     o.seed = static_cast<uint64_t>(seed);

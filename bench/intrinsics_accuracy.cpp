@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bench_stats.h"
+#include "render_overrides.h"
 
 #include "camera/camera_detector.h"
 #include "camera/target_intrinsics.h"
@@ -39,9 +40,7 @@ int main(int argc, char** argv) {
   const int views = argc > 2 ? std::atoi(argv[2]) : 10;
   sim::SimulationOptions o = sim::SimulationOptions::Default();
   const Intrinsics& truth = o.camera;
-  if (std::getenv("NOISE")) o.render.noise_levels = std::atof(std::getenv("NOISE"));
-  if (std::getenv("SS")) o.render.supersampling = std::atoi(std::getenv("SS"));
-  if (std::getenv("BLUR")) o.render.blur_sigma_px = std::atof(std::getenv("BLUR"));
+  bench::ApplyRenderOverrides(&o.render);
   const sim::CameraRenderer renderer(o.camera, o.render);
   const char* names[4] = {"two-focal, principal point fixed", "two-focal, principal point free",
                           "one-focal, principal point fixed", "one-focal, principal point free"};
