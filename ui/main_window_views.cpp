@@ -47,10 +47,14 @@ void MainWindow::ShowPose(int row) {
         tr("Pose %1: the image cannot be read").arg(QString::fromStdString(entry.id)));
   else
     image_tab_->SetPicture(picture);
-  if (T)
+  // The overlay and the 3D view read the pose's scans: only when they are looked at.
+  if (T && views_->currentIndex() == 1) {
     overlay_tab_->SetPicture(
         OverlayPicture(d, entry, pose, session_->intrinsics(), *T, overlay_options_));
-  // The 3D view reads the pose's scans: only when it is looked at.
+    overlay_row_ = row;
+  } else {
+    overlay_row_ = -1;
+  }
   if (views_->currentIndex() == 2) {
     lidar_view_->SetPoses(d, session_->poses(), session_->intrinsics(), row, T);
     lidar_row_ = row;
