@@ -34,9 +34,11 @@ struct CalibrateOptions {
   bool leave_one_out = true;
   // Relative 1-sigma of a depth error common to all camera poses (see ExtrinsicCovariance). The
   // default is what ringcal's ring detection shows on simulated images with exact intrinsics
-  // (median depth error 0.027 %, bench/camera_accuracy.cpp); with intrinsics of a real camera,
-  // whose focal length is rarely known better than 0.1 %, raise it to that.
-  double camera_scale_sigma = 0.0004;
+  // (median depth error 0.009 %, bench/camera_accuracy.cpp); with it the spread of the results
+  // over 20 simulated rigs is 0.8-1.4 times the reported 1-sigma on every axis
+  // (bench/extrinsic_accuracy.cpp). With intrinsics of a real camera, whose focal length is
+  // rarely known better than 0.1 %, raise it to that.
+  double camera_scale_sigma = 0.0001;
 };
 
 struct PoseVerdict {
