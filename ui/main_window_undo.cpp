@@ -100,6 +100,9 @@ void MainWindow::ApplyPendingOptions() {
     return;
   }
   session_->SetOptions(options);
+  pipeline::SessionOptions shown = options;  // the model the session could take
+  shown.camera_model = session_->camera_model();
+  parameters_->SetOptions(shown);
   Log(tr("detection parameters changed: detecting every pose again"));
   solve_after_detect_ = calibrated_once_;
   pipeline::Session* s = session_.get();

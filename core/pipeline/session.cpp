@@ -100,6 +100,11 @@ void Session::SetOptions(const SessionOptions& options) {
   options_ = options;
   if (options.camera_model && (*options.camera_model != CameraModel::kGiven || given_))
     model_ = *options.camera_model;
+  else if (options.camera_model)
+    LogWarning(
+        "camera model 'given' needs an intrinsics file, and this dataset names none: the "
+        "intrinsics stay " +
+        ToString(model_) + ", from the target");
   if (model_ == CameraModel::kGiven && given_) intrinsics_ = *given_;
   estimate_.reset();
   for (PoseState& p : poses_) p = PoseState::Named(p.id);
