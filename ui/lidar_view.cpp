@@ -152,6 +152,7 @@ void LidarView::SetPoses(const Dataset& dataset, const std::vector<pipeline::Pos
                          const Intrinsics& intrinsics, int selected,
                          const std::optional<Rigid3>& T_camera_lidar) {
   if (selected != selected_ || dataset.root != dataset_.root) reset_camera_ = true;
+  if (dataset.root != dataset_.root) scans_.clear();
   dataset_ = dataset;
   poses_ = poses;
   intrinsics_ = intrinsics;
@@ -182,20 +183,26 @@ void LidarView::Add(const std::string& kind, vtkActor* actor) {
   actors_.emplace(kind, actor);
 }
 
+const std::vector<Scan>& LidarView::ScansOf(size_t index) {
+  auto it = scans_.find(index);
+  if (it != scans_.end()) return it->second;
+  std::vector<Scan> scans;
+  for (const std::string& file : dataset_.poses[index].scans)
+    if (auto scan = ReadScan(dataset_.Resolve(file))) scans.push_back(std::move(*scan));
+  return scans_.emplace(index, std::move(scans)).first->second;
+}
+
 void LidarView::AddPose(size_t index, bool selected) {
   const pipeline::PoseState& pose = poses_[index];
-  const PoseEntry& entry = dataset_.poses[index];
   const double radius = dataset_.target.inner_radius;
   if (selected || all_->isChecked()) {
     std::vector<Eigen::Vector3d> pts;
     std::vector<Rgb> colours;
     const bool by_intensity = colour_->currentIndex() == 1;
-    for (const std::string& file : entry.scans) {
-      auto scan = ReadScan(dataset_.Resolve(file));
-      if (!scan) continue;
+    for (const Scan& scan : ScansOf(index)) {
       float top = 1;
-      for (const ScanPoint& p : scan->points) top = std::max(top, p.intensity);
-      for (const ScanPoint& p : scan->points) {
+      for (const ScanPoint& p : scan.points) top = std::max(top, p.intensity);
+      for (const ScanPoint& p : scan.points) {
         pts.emplace_back(p.x, p.y, p.z);
         if (by_intensity) {
           const auto v = static_cast<unsigned char>(60 + 195 * p.intensity / top);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "geometry/rigid3.h"
+#include "io/scan_io.h"
 #include "pipeline/session.h"
 
 class QCheckBox;
@@ -47,6 +48,9 @@ class LidarView : public QWidget {
 
  private:
   void Rebuild();
+  // A pose's scans, read once per dataset (the view is rebuilt on every selection, toggle and
+  // solve; "All poses" would otherwise read every scan each time).
+  const std::vector<Scan>& ScansOf(size_t index);
   void AddPose(size_t index, bool selected);
   void Add(const std::string& kind, vtkActor* actor);
 
@@ -56,6 +60,7 @@ class LidarView : public QWidget {
   vtkGenericOpenGLRenderWindow* window_ = nullptr;
   vtkRenderer* renderer_ = nullptr;
   std::multimap<std::string, vtkActor*> actors_;
+  std::map<size_t, std::vector<Scan>> scans_;
 
   Dataset dataset_;
   std::vector<pipeline::PoseState> poses_;

@@ -137,9 +137,9 @@ bool Refine(const std::vector<const RingView*>& views, const TargetIntrinsicsOpt
   std::vector<ViewState> states(views.size());
   ceres::Problem problem;
   auto* ordering = new ceres::ParameterBlockOrdering;
+  const Eigen::Matrix3d K = k->K();  // the linear solution every view starts from
   for (size_t v = 0; v < views.size(); ++v) {
     const RingView& view = *views[v];
-    const Eigen::Matrix3d K = k->K();
     const auto pose =
         ClosedFormRingPose(NormalisedConic(view.outer.Conic(), K),
                            NormalisedConic(view.inner.Conic(), K), o.outer_radius, o.inner_radius);

@@ -151,11 +151,6 @@ bool Session::Detect(const std::atomic<bool>* cancel, const ProgressFn& progress
       const size_t i = todo[k];
       PoseState state = DetectPose(dataset_, dataset_.poses[i],
                                    IntrinsicsEstimated() ? nullptr : &intrinsics_, options_);
-      if (state.Usable())
-        LogInfo("pose '" + state.id + "': ok");
-      else if (!IntrinsicsEstimated() || !state.load_error.empty() || !state.lidar.usable ||
-               !state.camera.ring_measured)
-        LogWarning("pose '" + state.id + "': " + state.Verdict());
       std::lock_guard<std::mutex> lock(report);
       poses_[i] = std::move(state);
       ++done;
@@ -171,9 +166,20 @@ bool Session::Detect(const std::atomic<bool>* cancel, const ProgressFn& progress
   for (size_t w = 1; w < workers; ++w) threads.emplace_back(work);
   work();
   for (std::thread& t : threads) t.join();
-  if (cancel && cancel->load()) return false;
-  if (IntrinsicsEstimated() && (!todo.empty() || !estimate_)) EstimateIntrinsics(progress);
-  return true;
+  const bool cancelled = cancel && cancel->load();
+  if (!cancelled && IntrinsicsEstimated() && (!todo.empty() || !estimate_))
+    EstimateIntrinsics(progress);
+  // Each newly detected pose's verdict, once it is final (with estimated intrinsics, only after
+  // the estimate gave the camera side its pose).
+  for (size_t i : todo) {
+    const PoseState& p = poses_[i];
+    if (!p.detected) continue;
+    if (p.Usable())
+      LogInfo("pose '" + p.id + "': ok");
+    else
+      LogWarning("pose '" + p.id + "': " + p.Verdict());
+  }
+  return !cancelled;
 }
 
 Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const ProgressFn& progress) {
