@@ -1,6 +1,7 @@
-// ringcal's geometric ellipse fit against cv::fitEllipse, cv::fitEllipseAMS and
-// cv::fitEllipseDirect on the same noisy contour points (1-3 px, full and partial arcs): mean and
-// median centre error, mean and median semi-axis error, and time per fit.
+// ringcal's geometric ellipse fit (with its bias correction, and without) against cv::fitEllipse,
+// cv::fitEllipseAMS and cv::fitEllipseDirect on the same noisy contour points (1-3 px, full and
+// partial arcs): mean and median centre error, mean and median semi-axis error, the mean signed
+// error of the semi-major axis (the bias), and time per fit.
 //   ringcal_bench_ellipse [TRIALS=200]
 // Environment: TAILS=1 also prints the 90th and 99th percentile and the largest axis error.
 #include <chrono>
@@ -42,21 +43,27 @@ int main(int argc, char** argv) {
   const std::vector<std::pair<const char*, Fit>> fits = {
       {"ringcal geometric",
        [](const auto& p) { return FitEllipseGeometric(p).value_or(Ellipse{}); }},
+      {"ringcal uncorrected",
+       [](const auto& p) {
+         EllipseFitOptions plain;
+         plain.correct_bias = false;
+         return FitEllipseGeometric(p, std::nullopt, plain).value_or(Ellipse{});
+       }},
       {"cv::fitEllipse", [&](const auto& p) { return FromRect(cv::fitEllipse(cv_points(p))); }},
       {"cv::fitEllipseAMS",
        [&](const auto& p) { return FromRect(cv::fitEllipseAMS(cv_points(p))); }},
       {"cv::fitEllipseDirect",
        [&](const auto& p) { return FromRect(cv::fitEllipseDirect(cv_points(p))); }},
   };
-  std::printf("%-22s %-6s %-5s %12s %12s %12s %12s %10s\n", "fit", "noise", "arc", "centre mean",
-              "centre med", "axes mean", "axes med", "time [us]");
+  std::printf("%-22s %-6s %-5s %12s %12s %12s %12s %8s %10s\n", "fit", "noise", "arc",
+              "centre mean", "centre med", "axes mean", "axes med", "a bias", "time [us]");
   for (double noise : {1.0, 2.0, 3.0}) {
     for (double arc : {360.0, 180.0, 120.0}) {
       for (const auto& [name, fit] : fits) {
         std::mt19937_64 rng(7);  // the same points for every fit
         std::normal_distribution<double> g(0, noise);
         std::uniform_real_distribution<double> u(0, 1);
-        double centre = 0, axes = 0, seconds = 0;
+        double centre = 0, axes = 0, a_bias = 0, seconds = 0;
         std::vector<double> centres, axes_errors;
         for (int t = 0; t < trials; ++t) {
           Ellipse truth;
@@ -77,10 +84,11 @@ int main(int argc, char** argv) {
           axes_errors.push_back(0.5 * (std::abs(e.a - truth.a) + std::abs(e.b - truth.b)));
           centre += centres.back() / trials;
           axes += axes_errors.back() / trials;
+          a_bias += (e.a - truth.a) / trials;
         }
-        std::printf("%-22s %-6.0f %-5.0f %12.3f %12.3f %12.3f %12.3f %10.1f\n", name, noise, arc,
-                    centre, bench::Percentile(centres, 0.5), axes,
-                    bench::Percentile(axes_errors, 0.5), 1e6 * seconds / trials);
+        std::printf("%-22s %-6.0f %-5.0f %12.3f %12.3f %12.3f %12.3f %8.3f %10.1f\n", name, noise,
+                    arc, centre, bench::Percentile(centres, 0.5), axes,
+                    bench::Percentile(axes_errors, 0.5), a_bias, 1e6 * seconds / trials);
         if (std::getenv("TAILS"))
           std::printf("   axes p90 %.2f p99 %.2f max %.2f\n", bench::Percentile(axes_errors, 0.9),
                       bench::Percentile(axes_errors, 0.99), bench::Percentile(axes_errors, 1.0));

@@ -1,4 +1,5 @@
 #include "camera/ellipse_fit.h"
+#include "camera/ellipse_bias.h"
 #include "camera/point_parameter_solver.h"
 
 #include <ceres/ceres.h>
@@ -101,6 +102,10 @@ std::optional<Ellipse> FitEllipseGeometric(const std::vector<Eigen::Vector2d>& p
   ceres::Solve(options, &problem, &summary);
   if (!summary.IsSolutionUsable() || !(std::abs(e[2]) > 0 && std::abs(e[3]) > 0))
     return std::nullopt;
+  if (o.correct_bias && o.huber_px <= 0) {
+    const Eigen::Matrix<double, 5, 1> bias = GeometricEllipseFitBias(e, phi, points);
+    for (int i = 0; i < 5; ++i) e[i] -= bias(i);
+  }
   Ellipse out = Canonical(e[0], e[1], e[2], e[3], e[4]);
   out.rms = Rms(out, points);
   return out;

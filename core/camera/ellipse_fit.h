@@ -21,6 +21,9 @@ struct EllipseFitOptions {
   // covering a third of an ellipse or more span a box whose diagonal is at least 1.5 times its
   // semi-major axis, so 0.75 holds for them; on shorter arcs it would bias the fit.
   double max_axis_per_extent = 0.75;
+  // Subtract the fit's second-order bias (camera/ellipse_bias.h) from the result. Squared loss
+  // only: with a Huber loss the fit is left as it is.
+  bool correct_bias = true;
 };
 
 // Geometric fit started from `start` (the algebraic fit when absent).

@@ -8,6 +8,7 @@ ringcal_test(ringcal_core_tests core
     chessboard_test.cpp
     circle_cost_test.cpp
     dataset_test.cpp
+    ellipse_bias_test.cpp
     exports_test.cpp
     extrinsic_test.cpp
     files_test.cpp
