@@ -6,11 +6,13 @@
 #include <QDir>
 #include <QTimer>
 
+#include "common/quiet_libraries.h"
 #include "common/version.h"
 #include "lidar_view.h"
 #include "main_window.h"
 
 int main(int argc, char** argv) {
+  ringcal::QuietThirdPartyLogging();  // the log dock and dialogs say what went wrong
   ringcal::ui::SetDefaultSurfaceFormat();
   QApplication app(argc, argv);
   QApplication::setApplicationName("ringcal");

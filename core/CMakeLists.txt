@@ -25,6 +25,7 @@ add_library(ringcal_core STATIC
   camera/target_intrinsics.cpp
   common/files.cpp
   common/log.cpp
+  common/quiet_libraries.cpp
   extrinsic/arun.cpp
   extrinsic/calibrate.cpp
   extrinsic/icp_reference.cpp

@@ -7,6 +7,7 @@
 #include <exception>
 #include <iostream>
 
+#include "common/quiet_libraries.h"
 #include "common/version.h"
 
 namespace ringcal::cli {
@@ -18,6 +19,7 @@ int BadInput(const std::string& message) {
 
 int Run(int argc, char** argv) {
   try {
+    QuietThirdPartyLogging();
     spdlog::set_default_logger(spdlog::stderr_color_mt("ringcal"));
     spdlog::set_pattern("ringcal: %^%l%$: %v");
 

@@ -3,10 +3,13 @@
 #include <pcl/point_types.h>
 #include <pcl/registration/icp.h>
 
+#include "common/quiet_libraries.h"
+
 namespace ringcal::extrinsic {
 
 StatusOr<Rigid3> IcpReference(const std::vector<PosePair>& poses, const Rigid3& initial,
                               int points_per_circle) {
+  QuietThirdPartyLogging();  // "not enough correspondences": the status below says it
   pcl::PointCloud<pcl::PointXYZ>::Ptr source(new pcl::PointCloud<pcl::PointXYZ>);
   pcl::PointCloud<pcl::PointXYZ>::Ptr target(new pcl::PointCloud<pcl::PointXYZ>);
   for (const PosePair& p : poses) {

@@ -1,17 +1,16 @@
 // PCD and PLY scans through PCL's readers (pcl::PCLPointCloud2, so that any field layout works).
 #include <pcl/PCLPointCloud2.h>
-#include <pcl/console/print.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <mutex>
 #include <optional>
 #include <random>
 
 #include "common/files.h"
+#include "common/quiet_libraries.h"
 #include "io/scan_io.h"
 
 namespace ringcal {
@@ -72,16 +71,6 @@ const pcl::PCLPointField* FindField(const pcl::PCLPointCloud2& cloud, const std:
     if (f.name == name) return &f;
   return nullptr;
 }
-
-// PCL prints its own reasons on stderr; ringcal gives one message naming the file instead. The
-// verbosity is global in PCL, so it is set once, not around each call (poses are read on several
-// threads at once).
-struct QuietPcl {
-  QuietPcl() {
-    static std::once_flag once;
-    std::call_once(once, [] { pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS); });
-  }
-};
 
 // Checks the header of a PCD against the file size before PCL maps the body, and that an ASCII
 // body has as many points as the header says.
@@ -191,7 +180,7 @@ StatusOr<Scan> ReadPclScan(const fs::path& path, bool ply) {
   if (!fs::exists(path, ec)) return Status::Error(FileError(path, "file does not exist"));
   if (fs::is_directory(path, ec)) return Status::Error(FileError(path, "is a folder, not a file"));
   if (fs::file_size(path, ec) == 0) return Status::Error(FileError(path, "the file is empty"));
-  QuietPcl quiet;
+  QuietThirdPartyLogging();  // PCL's reasons on stderr; ringcal names the file instead
   pcl::PCLPointCloud2 cloud;
   try {
     if (ply) {
@@ -246,7 +235,7 @@ Status WriteScanPcd(const Scan& scan, const fs::path& path, PcdEncoding encoding
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
   std::random_device rd;
   const fs::path tmp = dir / ("." + path.filename().string() + ".tmp-" + std::to_string(rd()));
-  QuietPcl quiet;
+  QuietThirdPartyLogging();
   pcl::PCDWriter writer;
   int rc = -1;
   try {
