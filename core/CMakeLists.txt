@@ -63,6 +63,9 @@ add_library(ringcal_core STATIC
   sim/scene.cpp
   sim/simulation_options.cpp
   sim/simulator.cpp
+  sim/study.cpp
+  sim/study_plot.cpp
+  sim/study_report.cpp
 )
 add_library(ringcal::core ALIAS ringcal_core)
 target_include_directories(ringcal_core PUBLIC

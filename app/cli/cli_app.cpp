@@ -44,6 +44,7 @@ int Run(int argc, char** argv) {
     AddIntrinsicsCommand(app, &exit_code);
     AddOverlayCommand(app, &exit_code);
     AddSimulateCommand(app, &exit_code);
+    AddStudyCommand(app, &exit_code);
     app.parse_complete_callback(
         [&] { spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info); });
 

@@ -30,5 +30,6 @@ void AddExportCommand(CLI::App& app, int* exit_code);
 void AddIntrinsicsCommand(CLI::App& app, int* exit_code);
 void AddOverlayCommand(CLI::App& app, int* exit_code);
 void AddSimulateCommand(CLI::App& app, int* exit_code);
+void AddStudyCommand(CLI::App& app, int* exit_code);
 
 }  // namespace ringcal::cli

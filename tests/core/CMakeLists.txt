@@ -22,5 +22,6 @@ ringcal_test(ringcal_core_tests core
     scan_io_test.cpp
     session_file_test.cpp
     sim_test.cpp
+    study_test.cpp
     target_intrinsics_test.cpp
   LIBS ringcal_core opencv_imgcodecs opencv_imgproc nlohmann_json::nlohmann_json)

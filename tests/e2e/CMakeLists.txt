@@ -1,5 +1,5 @@
 ringcal_test(ringcal_cli_tests e2e
-  SOURCES calibrate_cli_test.cpp cli_test.cpp simulate_cli_test.cpp
+  SOURCES calibrate_cli_test.cpp cli_test.cpp simulate_cli_test.cpp study_cli_test.cpp
   LIBS ringcal_core)
 add_dependencies(ringcal_cli_tests ringcal)
 target_compile_definitions(ringcal_cli_tests PRIVATE RINGCAL_CLI="$<TARGET_FILE:ringcal>")

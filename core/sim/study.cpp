@@ -1,0 +1,284 @@
+#include "sim/study.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "camera/camera_detector.h"
+#include "camera/ellipse_fit.h"
+#include "camera/target_intrinsics.h"
+#include "extrinsic/calibrate.h"
+#include "geometry/rotation.h"
+#include "lidar/lidar_detector.h"
+#include "sim/contours.h"
+#include "sim/lidar_sim.h"
+#include "sim/pose_sampler.h"
+
+namespace ringcal::sim {
+
+namespace {
+
+constexpr extrinsic::Method kMethods[] = {extrinsic::Method::kRefine, extrinsic::Method::kIcp};
+constexpr size_t kMethodCount = std::size(kMethods);
+
+// A generator of its own for each trial and purpose (and noise level), so that every test sees
+// the same poses, scans and contours of a trial: the tests differ by the camera model only.
+std::mt19937_64 Rng(uint64_t seed, int trial, int purpose) {
+  std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(seed >> 32),
+                    static_cast<uint32_t>(trial), static_cast<uint32_t>(purpose)};
+  return std::mt19937_64(seq);
+}
+
+TargetSpec Target(const BoardShape& shape) {
+  TargetSpec t;
+  t.outer_radius = shape.outer_radius;
+  t.inner_radius = shape.inner_radius;
+  t.board_width = shape.width;
+  t.board_height = shape.height;
+  return t;
+}
+
+// What a trial shares across tests and noise levels: the poses and their lidar circles.
+struct TrialScene {
+  std::vector<SampledPose> poses;
+  std::vector<lidar::LidarDetection> lidar;
+};
+
+StatusOr<TrialScene> MakeScene(const StudyOptions& o, int trial) {
+  SimulationOptions rig = o.rig;
+  rig.seed = o.seed + static_cast<uint64_t>(trial);
+  std::mt19937_64 pose_rng = Rng(o.seed, trial, 0);
+  auto poses = SamplePoses(rig, pose_rng);
+  if (!poses) return poses.status();
+  TrialScene scene;
+  scene.poses = std::move(*poses);
+  std::mt19937_64 scan_rng = Rng(o.seed, trial, 1);
+  for (const SampledPose& pose : scene.poses) {
+    std::vector<Scan> scans;
+    for (int k = 0; k < rig.scans_per_pose; ++k)
+      scans.push_back(SimulateScan(pose.scene, rig.lidar, scan_rng));
+    scene.lidar.push_back(lidar::DetectLidarTarget(scans, Target(rig.target)));
+  }
+  return scene;
+}
+
+// The two noisy contours of every pose, with their fitted ellipses.
+std::vector<RingView> ContourViews(const StudyOptions& o, const TrialScene& scene, double noise,
+                                   int trial, int noise_index) {
+  std::mt19937_64 rng = Rng(o.seed, trial, 2 + noise_index);
+  std::vector<RingView> views;
+  for (const SampledPose& pose : scene.poses) {
+    RingView v;
+    v.id = pose.id;
+    const Board& board = pose.scene.boards[0];
+    v.outer_edges = RingContour(board, o.rig.T_camera_lidar, o.rig.camera,
+                                o.rig.target.outer_radius, o.contour_points, noise, rng);
+    v.inner_edges = RingContour(board, o.rig.T_camera_lidar, o.rig.camera,
+                                o.rig.target.inner_radius, o.contour_points, noise, rng);
+    const auto outer = FitEllipseGeometric(v.outer_edges);
+    const auto inner = FitEllipseGeometric(v.inner_edges);
+    if (!outer || !inner) continue;
+    v.outer = *outer;
+    v.inner = *inner;
+    views.push_back(std::move(v));
+  }
+  return views;
+}
+
+// The intrinsics a test's trial works with (see the header).
+StatusOr<Intrinsics> StudyIntrinsicsFor(const StudyOptions& o, const std::vector<RingView>& views,
+                                        int test, int trial, int noise_index) {
+  const Intrinsics& truth = o.rig.camera;
+  if (o.intrinsics == StudyIntrinsics::kPerturbed) {
+    // The same draw for both tests: they differ by the model only.
+    std::mt19937_64 rng = Rng(o.seed, trial, 100 + noise_index);
+    Intrinsics k = PerturbIntrinsics(truth, o.focal_noise, o.centre_noise_px, rng);
+    if (test == 1) k.fx = k.fy = 0.5 * (k.fx + k.fy);
+    return k;
+  }
+  TargetIntrinsicsOptions t;
+  t.model = test == 1 ? CameraModel::kOneFocal : CameraModel::kTwoFocal;
+  t.principal_point = Eigen::Vector2d(truth.cx, truth.cy);
+  t.image_width = truth.image_width;
+  t.image_height = truth.image_height;
+  t.outer_radius = o.rig.target.outer_radius;
+  t.inner_radius = o.rig.target.inner_radius;
+  const TargetIntrinsicsResult k = EstimateIntrinsicsFromRings(views, t);
+  if (!k.ok) return Status::Error("intrinsics: " + k.why);
+  return k.intrinsics;
+}
+
+// Rows for every method of one test at one noise level.
+std::vector<StudyRow> SolveTest(const StudyOptions& o, const TrialScene& scene,
+                                const std::vector<RingView>& views, int test, double noise,
+                                int trial, int noise_index) {
+  std::vector<StudyRow> rows(kMethodCount);
+  for (size_t m = 0; m < kMethodCount; ++m) {
+    rows[m].test = test;
+    rows[m].noise_px = noise;
+    rows[m].trial = trial;
+    rows[m].method = extrinsic::ToString(kMethods[m]);
+  }
+  auto fail = [&](const std::string& why) {
+    for (StudyRow& r : rows) r.why = why;
+    return rows;
+  };
+  const Intrinsics& truth = o.rig.camera;
+  auto k = StudyIntrinsicsFor(o, views, test, trial, noise_index);
+  if (!k) return fail(k.message());
+  const TargetSpec target = Target(o.rig.target);
+  std::vector<extrinsic::PosePair> pairs;
+  for (const RingView& v : views) {
+    size_t i = 0;
+    while (i < scene.poses.size() && scene.poses[i].id != v.id) ++i;
+    if (i == scene.poses.size() || !scene.lidar[i].usable) continue;
+    CameraDetection d;
+    d.ring_measured = true;
+    d.outer = v.outer;
+    d.inner = v.inner;
+    d.outer_ideal = v.outer_edges;
+    d.inner_ideal = v.inner_edges;
+    EstimateCameraPose(*k, target, &d);
+    if (!d.usable) continue;
+    const lidar::LidarDetection& l = scene.lidar[i];
+    pairs.push_back({v.id,
+                     {l.centre, l.normal, target.inner_radius},
+                     {d.centre, d.normal, target.inner_radius}});
+  }
+  for (size_t m = 0; m < kMethodCount; ++m) {
+    StudyRow& r = rows[m];
+    r.fx_error_percent = 100 * (k->fx - truth.fx) / truth.fx;
+    r.fy_error_percent = 100 * (k->fy - truth.fy) / truth.fy;
+    extrinsic::CalibrateOptions c;
+    c.method = kMethods[m];
+    c.leave_one_out = false;
+    const extrinsic::CalibrateSummary s = extrinsic::Calibrate(pairs, c);
+    if (s.outcome != extrinsic::CalibrateSummary::Outcome::kOk) {
+      r.why = s.message;
+      continue;
+    }
+    r.ok = true;
+    r.translation_mm = 1000 * TranslationDistance(s.T_camera_lidar, o.rig.T_camera_lidar);
+    r.rotation_deg = RotationDistance(s.T_camera_lidar, o.rig.T_camera_lidar) * 180 / M_PI;
+    r.poses_used = static_cast<int>(
+        std::count_if(s.poses.begin(), s.poses.end(), [](const auto& p) { return p.used; }));
+  }
+  return rows;
+}
+
+// Every row of one trial, by test, noise and method.
+std::vector<StudyRow> RunTrial(const StudyOptions& o, int trial) {
+  std::vector<StudyRow> rows;
+  auto scene = MakeScene(o, trial);
+  for (size_t n = 0; n < o.noise_px.size(); ++n) {
+    const double noise = o.noise_px[n];
+    std::vector<RingView> views;
+    if (scene) views = ContourViews(o, *scene, noise, trial, static_cast<int>(n));
+    for (int test : o.tests) {
+      std::vector<StudyRow> solved;
+      if (scene) {
+        solved = SolveTest(o, *scene, views, test, noise, trial, static_cast<int>(n));
+      } else {
+        for (extrinsic::Method method : kMethods) {
+          StudyRow r;
+          r.test = test;
+          r.noise_px = noise;
+          r.trial = trial;
+          r.method = extrinsic::ToString(method);
+          r.why = "poses: " + scene.message();
+          solved.push_back(r);
+        }
+      }
+      rows.insert(rows.end(), solved.begin(), solved.end());
+    }
+  }
+  return rows;
+}
+
+}  // namespace
+
+std::string ToString(StudyIntrinsics intrinsics) {
+  return intrinsics == StudyIntrinsics::kPerturbed ? "perturbed" : "estimated";
+}
+
+std::string StudyCameraModel(int test) {
+  return test == 1 ? "one-focal" : "two-focal";
+}
+
+bool StudyOptions::Check(std::string* why) const {
+  auto fail = [&](const std::string& reason) {
+    if (why) *why = reason;
+    return false;
+  };
+  if (tests.empty()) return fail("no test chosen");
+  for (int t : tests)
+    if (t != 1 && t != 2) return fail("--test must be 1, 2 or all");
+  if (trials < 1 || trials > 100000) return fail("--trials must be 1 to 100000");
+  if (noise_px.empty()) return fail("no noise level");
+  for (double n : noise_px)
+    if (!(n >= 0 && n <= 50)) return fail("noise levels must be 0 to 50 px");
+  if (contour_points < 8) return fail("at least 8 contour points per circle");
+  if (threads < 0) return fail("threads must not be negative");
+  if (!(focal_noise >= 0 && focal_noise < 0.5)) return fail("--focal-noise must be 0 to 50 %");
+  if (!(centre_noise_px >= 0 && centre_noise_px < 100))
+    return fail("--centre-noise must be 0 to 100 px");
+  return rig.Check(why);
+}
+
+StatusOr<StudyResult> RunStudy(const StudyOptions& o, const StudyProgress& progress,
+                               const std::atomic<bool>* cancel) {
+  const auto start = std::chrono::steady_clock::now();
+  std::string why;
+  if (!o.Check(&why)) return Status::Error("study options: " + why);
+  {
+    // The rig must be able to hold the poses at all before the trials start.
+    SimulationOptions rig = o.rig;
+    std::mt19937_64 rng = Rng(o.seed, 0, 0);
+    auto poses = SamplePoses(rig, rng);
+    if (!poses) return Status::Error("study rig: " + poses.message());
+  }
+  std::vector<std::vector<StudyRow>> per_trial(static_cast<size_t>(o.trials));
+  std::atomic<int> next{0}, done{0};
+  std::mutex report;
+  std::vector<std::string> errors;
+  auto work = [&] {
+    for (int t = next++; t < o.trials; t = next++) {
+      if (cancel && *cancel) return;
+      try {
+        per_trial[static_cast<size_t>(t)] = RunTrial(o, t);
+      } catch (const std::exception& e) {
+        const std::lock_guard<std::mutex> lock(report);
+        errors.push_back("trial " + std::to_string(t + 1) + ": " + e.what());
+      }
+      const int finished = ++done;
+      if (progress) {
+        const std::lock_guard<std::mutex> lock(report);
+        progress("trial " + std::to_string(finished) + "/" + std::to_string(o.trials),
+                 static_cast<double>(finished) / o.trials);
+      }
+    }
+  };
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const int threads = std::min(o.trials, o.threads > 0 ? o.threads : static_cast<int>(cores));
+  std::vector<std::thread> pool;
+  for (int i = 1; i < threads; ++i) pool.emplace_back(work);
+  work();
+  for (std::thread& th : pool) th.join();
+  if (cancel && *cancel) return Status::Error("the study was cancelled");
+  if (!errors.empty()) return Status::Error("internal error in " + errors.front());
+
+  StudyResult result;
+  result.options = o;
+  for (int test : o.tests)
+    for (double noise : o.noise_px)
+      for (const auto& trial : per_trial)
+        for (const StudyRow& r : trial)
+          if (r.test == test && r.noise_px == noise) result.rows.push_back(r);
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace ringcal::sim

@@ -1,0 +1,144 @@
+// study.png: for each test, the translation and the rotation error of T_camera_lidar against the
+// image noise, one box per method (quartiles, the median as a line, whiskers from the 10th to the
+// 90th percentile), as the paper's figures 5 and 6 show them. Drawn with OpenCV's primitives: the
+// figure is simple and a plotting library would be a new dependency for one picture.
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "io/image_io.h"
+#include "sim/study_report.h"
+
+namespace ringcal::sim {
+
+namespace {
+
+constexpr int kPanelWidth = 560, kPanelHeight = 380;
+constexpr int kLeft = 70, kRight = 20, kTop = 56, kBottom = 52;
+const cv::Scalar kInk(40, 40, 40), kGrid(225, 225, 225);
+const cv::Scalar kRefine(180, 110, 30), kIcp(40, 140, 235);  // BGR: blue, orange
+
+// A tick step of 1, 2 or 5 times a power of ten giving about five ticks up to `top`.
+double TickStep(double top) {
+  const double raw = std::max(top, 1e-9) / 5;
+  const double power = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0})
+    if (m * power >= raw) return m * power;
+  return 10 * power;
+}
+
+std::string Number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
+void Text(cv::Mat& img, const std::string& s, cv::Point at, double scale = 0.45,
+          const cv::Scalar& colour = kInk) {
+  cv::putText(img, s, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, 1, cv::LINE_AA);
+}
+
+struct Box {
+  double p10, p25, median, p75, p90;
+};
+
+Box TranslationBox(const StudyCell& c) {
+  return {c.translation_mm_p10, c.translation_mm_p25, c.translation_mm_median, c.translation_mm_p75,
+          c.translation_mm_p90};
+}
+
+Box RotationBox(const StudyCell& c) {
+  return {c.rotation_deg_p10, c.rotation_deg_p25, c.rotation_deg_median, c.rotation_deg_p75,
+          c.rotation_deg_p90};
+}
+
+void DrawPanel(cv::Mat& img, cv::Point origin, const std::string& title, const std::string& unit,
+               const std::vector<double>& noise, const std::vector<const StudyCell*>& refine,
+               const std::vector<const StudyCell*>& icp, Box (*box)(const StudyCell&),
+               double largest) {
+  const int w = kPanelWidth - kLeft - kRight, h = kPanelHeight - kTop - kBottom;
+  const cv::Point o(origin.x + kLeft, origin.y + kTop);
+  const double step = TickStep(largest > 0 ? largest : 1);
+  const double top = step * std::ceil((largest > 0 ? largest : 1) / step);
+  auto y_of = [&](double v) { return o.y + h - static_cast<int>(std::lround(v / top * h)); };
+  for (double v = 0; v <= top + 1e-9; v += step) {
+    cv::line(img, {o.x, y_of(v)}, {o.x + w, y_of(v)}, kGrid, 1);
+    Text(img, Number(v), {o.x - 8 - 8 * static_cast<int>(Number(v).size()), y_of(v) + 5}, 0.42);
+  }
+  cv::rectangle(img, {o.x, o.y}, {o.x + w, o.y + h}, kInk, 1);
+  Text(img, title, {origin.x + kLeft, origin.y + kTop - 26}, 0.55);
+  Text(img, unit, {origin.x + 6, origin.y + kTop - 8}, 0.42);
+  const int n = static_cast<int>(noise.size());
+  for (int i = 0; i < n; ++i) {
+    const int cx = o.x + (2 * i + 1) * w / (2 * n);
+    Text(img, Number(noise[static_cast<size_t>(i)]) + " px", {cx - 16, o.y + h + 20}, 0.45);
+    const std::pair<const StudyCell*, cv::Scalar> drawn[] = {
+        {refine[static_cast<size_t>(i)], kRefine}, {icp[static_cast<size_t>(i)], kIcp}};
+    for (int m = 0; m < 2; ++m) {
+      const StudyCell* c = drawn[m].first;
+      if (!c || c->solved == 0) continue;
+      const Box b = box(*c);
+      const int x = cx + (m == 0 ? -22 : 22), half = 14;
+      const cv::Scalar& colour = drawn[m].second;
+      cv::line(img, {x, y_of(b.p10)}, {x, y_of(b.p90)}, colour, 1, cv::LINE_AA);
+      cv::line(img, {x - 6, y_of(b.p10)}, {x + 6, y_of(b.p10)}, colour, 1);
+      cv::line(img, {x - 6, y_of(b.p90)}, {x + 6, y_of(b.p90)}, colour, 1);
+      cv::rectangle(img, {x - half, y_of(b.p75)}, {x + half, y_of(b.p25)},
+                    cv::Scalar(255, 255, 255), cv::FILLED);
+      cv::rectangle(img, {x - half, y_of(b.p75)}, {x + half, y_of(b.p25)}, colour, 2);
+      cv::line(img, {x - half, y_of(b.median)}, {x + half, y_of(b.median)}, colour, 3);
+    }
+  }
+  Text(img, "image noise sigma_b", {o.x + w / 2 - 70, o.y + h + 42}, 0.45);
+}
+
+}  // namespace
+
+Status WriteStudyPlot(const StudyResult& result, const std::vector<StudyCell>& cells,
+                      const std::filesystem::path& png) {
+  const StudyOptions& o = result.options;
+  const int rows = static_cast<int>(o.tests.size());
+  cv::Mat img(rows * kPanelHeight + 66, 2 * kPanelWidth, CV_8UC3, cv::Scalar(255, 255, 255));
+  char heading[160];
+  std::snprintf(heading, sizeof heading,
+                "ringcal study: %d trials x %d poses, errors of T_camera_lidar", o.trials,
+                o.rig.poses);
+  Text(img, heading, {16, 26}, 0.6);
+  Text(img, "boxes: quartiles and median; whiskers: 10th to 90th percentile",
+       {16, rows * kPanelHeight + 56}, 0.45);
+  // One scale per quantity over all tests, so that the tests compare at a glance.
+  double largest_t = 0, largest_r = 0;
+  for (const StudyCell& c : cells)
+    if (c.solved > 0) {
+      largest_t = std::max(largest_t, c.translation_mm_p90);
+      largest_r = std::max(largest_r, c.rotation_deg_p90);
+    }
+  cv::rectangle(img, {2 * kPanelWidth - 330, 12}, {2 * kPanelWidth - 316, 26}, kRefine, cv::FILLED);
+  Text(img, "robust refinement", {2 * kPanelWidth - 308, 25});
+  cv::rectangle(img, {2 * kPanelWidth - 150, 12}, {2 * kPanelWidth - 136, 26}, kIcp, cv::FILLED);
+  Text(img, "ICP", {2 * kPanelWidth - 128, 25});
+  for (int r = 0; r < rows; ++r) {
+    const int test = o.tests[static_cast<size_t>(r)];
+    std::vector<const StudyCell*> refine, icp;
+    for (double noise : o.noise_px) {
+      const StudyCell* a = nullptr;
+      const StudyCell* b = nullptr;
+      for (const StudyCell& c : cells)
+        if (c.test == test && c.noise_px == noise) (c.method == "icp" ? b : a) = &c;
+      refine.push_back(a);
+      icp.push_back(b);
+    }
+    const std::string model =
+        "Test " + std::to_string(test) + " (" + StudyCameraModel(test) + "): ";
+    const cv::Point left(0, 40 + r * kPanelHeight), right(kPanelWidth, 40 + r * kPanelHeight);
+    DrawPanel(img, left, model + "translation error", "mm", o.noise_px, refine, icp,
+              &TranslationBox, largest_t);
+    DrawPanel(img, right, model + "rotation error", "deg", o.noise_px, refine, icp, &RotationBox,
+              largest_r);
+  }
+  return WriteImage(png, img);
+}
+
+}  // namespace ringcal::sim
