@@ -54,11 +54,12 @@ struct Solved {
 };
 
 // Arun's guess on every triple of poses (or 500 of them), keeping the one most poses agree with
-// (centre within 15 cm, normal within 10 deg), then Arun on those: a mismatched pair among the
-// poses can turn the plain guess upside down, and the refinement would not recover from that.
-StatusOr<Rigid3> RobustInitialGuess(const std::vector<PosePair>& poses, const ArunOptions& o) {
+// (centre within 15 cm, normal within 10 deg): the indices of those poses, or none when fewer
+// than four poses or no three agree. A RANSAC over triples: it finds the consistent poses even
+// when half of them are mismatched pairs, where any median over all poses breaks down.
+std::vector<size_t> ConsensusSet(const std::vector<PosePair>& poses, const ArunOptions& o) {
   const size_t n = poses.size();
-  if (n < 4) return ArunInitialGuess(poses, o);
+  if (n < 4) return {};
   std::vector<std::array<size_t, 3>> triples;
   for (size_t a = 0; a < n; ++a)
     for (size_t b = a + 1; b < n; ++b)
@@ -84,9 +85,17 @@ StatusOr<Rigid3> RobustInitialGuess(const std::vector<PosePair>& poses, const Ar
     if (agree.size() > best.size() || (agree.size() == best.size() && cost < best_cost))
       best = agree, best_cost = cost;
   }
-  if (best.size() < 3) return ArunInitialGuess(poses, o);
+  if (best.size() < 3) return {};
+  return best;
+}
+
+// Arun on the consensus set (on every pose when there is none): a mismatched pair among the
+// poses can turn the plain guess upside down, and the refinement would not recover from that.
+StatusOr<Rigid3> RobustInitialGuess(const std::vector<PosePair>& poses, const ArunOptions& o) {
+  const std::vector<size_t> agree = ConsensusSet(poses, o);
+  if (agree.empty()) return ArunInitialGuess(poses, o);
   std::vector<PosePair> inliers;
-  for (size_t i : best) inliers.push_back(poses[i]);
+  for (size_t i : agree) inliers.push_back(poses[i]);
   return ArunInitialGuess(inliers, o);
 }
 
@@ -142,8 +151,12 @@ CalibrateSummary Calibrate(const std::vector<PosePair>& all, const CalibrateOpti
     v.id = p.id;
     out.poses.push_back(v);
   }
-  std::vector<size_t> active(all.size());
-  for (size_t i = 0; i < all.size(); ++i) active[i] = i;
+  // The first solve starts from the poses that agree with each other; every pass then judges
+  // every pose, those left out included, against the transform of the poses in.
+  std::vector<size_t> active = ConsensusSet(all, o.arun);
+  if (static_cast<int>(active.size()) < o.min_poses) active.clear();
+  if (active.empty())
+    for (size_t i = 0; i < all.size(); ++i) active.push_back(i);
 
   Solved solved;
   for (int pass = 0; pass < 4; ++pass) {
@@ -180,28 +193,47 @@ CalibrateSummary Calibrate(const std::vector<PosePair>& all, const CalibrateOpti
       return out;
     }
     // Poses whose circles disagree with the rest: a mismatched pair or a bad detection. The test
-    // is on each pose's own residual, since two exchanged images barely move the result.
+    // is on each pose's own residual, since two exchanged images barely move the result; its
+    // scale comes from the poses in the solve.
     const double med = Median(solved.rms);
     std::vector<double> dev;
     for (double r : solved.rms) dev.push_back(std::abs(r - med));
     const double mad = 1.4826 * Median(dev);
     const double limit =
         std::max({o.outlier_factor * med, med + o.outlier_mads * mad, o.outlier_floor});
-    std::vector<size_t> keep;
+    std::vector<double> rms(all.size(), 0.0), weight(all.size(), 0.0);
+    std::vector<bool> in(all.size(), false);
     for (size_t k = 0; k < active.size(); ++k) {
-      PoseVerdict& v = out.poses[active[k]];
-      v.residual_rms = solved.rms[k];
-      v.weight = solved.weight[k];
-      if (solved.rms[k] > limit) {
-        v.used = false;
-        v.reason = "camera and lidar circles disagree by " + Cm(solved.rms[k]) + " (median pose " +
-                   Cm(med) + "): a mismatched image/scan pair or a bad detection";
-      } else {
-        keep.push_back(active[k]);
-      }
+      rms[active[k]] = solved.rms[k];
+      weight[active[k]] = solved.weight[k];
+      in[active[k]] = true;
     }
-    if (keep.size() == active.size()) break;
-    active = keep;
+    std::vector<PosePair> left_out;
+    std::vector<size_t> left_out_index;
+    for (size_t i = 0; i < all.size(); ++i)
+      if (!in[i]) left_out.push_back(all[i]), left_out_index.push_back(i);
+    const std::vector<double> outside =
+        PoseResiduals(left_out, solved.T, o.refine.points_per_circle);
+    for (size_t k = 0; k < left_out.size(); ++k) rms[left_out_index[k]] = outside[k];
+    std::vector<size_t> keep;
+    for (size_t i = 0; i < all.size(); ++i)
+      if (rms[i] <= limit) keep.push_back(i);
+    const bool settled = keep == active || pass == 3;
+    if (!settled) {
+      active = keep;
+      continue;
+    }
+    for (size_t i = 0; i < all.size(); ++i) {
+      PoseVerdict& v = out.poses[i];
+      v.residual_rms = rms[i];
+      v.weight = weight[i];
+      v.used = in[i];  // the poses of the last solve (those within the limit once settled)
+      v.reason.clear();
+      if (!in[i])
+        v.reason = "camera and lidar circles disagree by " + Cm(rms[i]) + " (median pose " +
+                   Cm(med) + "): a mismatched image/scan pair or a bad detection";
+    }
+    break;
   }
 
   std::vector<PosePair> used;

@@ -123,6 +123,31 @@ TEST(Calibrate, FlagsExchangedCameraCirclesAndStillMeetsTheBounds) {
     }
 }
 
+TEST(Calibrate, FindsTheGoodHalfWhenHalfThePosesAreExchangedPairs) {
+  // Four of eight poses wrong: a median over all poses no longer tells good from bad, the
+  // consensus of the poses that agree with each other still does.
+  std::mt19937_64 rng(11);
+  auto poses = MakePoses(kTruth, 8, 0.15, 0.003, 0.3, rng);
+  std::swap(poses[1].camera, poses[4].camera);
+  std::swap(poses[2].camera, poses[6].camera);
+  const CalibrateSummary s = Calibrate(poses);
+  ASSERT_EQ(s.outcome, CalibrateSummary::Outcome::kOk) << s.message;
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const bool faulty = i == 1 || i == 4 || i == 2 || i == 6;
+    EXPECT_EQ(s.poses[i].used, !faulty) << poses[i].id;
+    if (faulty) {
+      EXPECT_NE(s.poses[i].reason.find("disagree"), std::string::npos);
+      EXPECT_GT(s.poses[i].residual_rms, 0.1) << poses[i].id;
+    }
+  }
+  // As if the exchanged images had never been there.
+  const CalibrateSummary clean = Calibrate({poses[0], poses[3], poses[5], poses[7]});
+  ASSERT_EQ(clean.outcome, CalibrateSummary::Outcome::kOk) << clean.message;
+  EXPECT_LT(TranslationDistance(s.T_camera_lidar, clean.T_camera_lidar), 1e-4);
+  EXPECT_LT(TranslationDistance(s.T_camera_lidar, kTruth), 0.04);  // four poses only
+  EXPECT_LT(RotationDistance(s.T_camera_lidar, kTruth) / kDeg, 0.4);
+}
+
 TEST(Calibrate, DegenerateInputIsNotPossibleWithAReason) {
   std::mt19937_64 rng(4);
   auto two = MakePoses(kTruth, 2, 0.2, 0.002, 0.2, rng);
