@@ -1,7 +1,8 @@
 // Finding the black ring in an image: dark regions (at several grey levels, since what shows
 // through the hole can be anything but the printed black) whose outer and inner boundaries are
 // nested, concentric ellipses in the ratio of the ring's radii. Then sub-pixel edge points along
-// both boundaries: gradient maxima along the normals of the first ellipses.
+// both boundaries along the normals of the first ellipses: each step's position by its area
+// around the gradient maximum, the blur's curvature shrink undone.
 #pragma once
 
 #include <opencv2/core.hpp>
