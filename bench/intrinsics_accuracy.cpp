@@ -3,7 +3,8 @@
 // point fixed at its true value and free, over seeds of VIEWS simulated views each.
 //   ringcal_bench_intrinsics [SEEDS=20] [VIEWS=10]
 // Environment: NOISE, BLUR, SS as for ringcal_bench_camera; RINGCAL_BENCH_VERBOSE=1 prints each
-// estimate with its 1-sigma.
+// estimate with its 1-sigma; the RMS of error / reported 1-sigma over seeds (1 when the sigma is
+// right).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -25,6 +26,7 @@ namespace {
 
 struct Errors {
   std::vector<double> fx_pct, fy_pct, pp_px, lin_fx_pct, lin_fy_pct;
+  double z2[4] = {0, 0, 0, 0};  // sum of (error / reported 1-sigma)^2 of fx, fy, cx, cy
   int failed = 0;
   double seconds = 0;
 };
@@ -82,6 +84,10 @@ int main(int argc, char** argv) {
       errors[m].lin_fx_pct.push_back(Pct(r.linear.fx, truth.fx));
       errors[m].lin_fy_pct.push_back(Pct(r.linear.fy, truth.fy));
       errors[m].pp_px.push_back(std::hypot(r.intrinsics.cx - truth.cx, r.intrinsics.cy - truth.cy));
+      const double error[4] = {r.intrinsics.fx - truth.fx, r.intrinsics.fy - truth.fy,
+                               r.intrinsics.cx - truth.cx, r.intrinsics.cy - truth.cy};
+      for (int i = 0; i < 4; ++i)
+        if (r.sigma(i) > 0) errors[m].z2[i] += std::pow(error[i] / r.sigma(i), 2);
       if (std::getenv("RINGCAL_BENCH_VERBOSE"))
         std::fprintf(stderr, "seed %d %s: fx %.2f fy %.2f cx %.2f cy %.2f (sigma %.2f %.2f)\n",
                      seed, names[m], r.intrinsics.fx, r.intrinsics.fy, r.intrinsics.cx,
@@ -103,6 +109,11 @@ int main(int argc, char** argv) {
     std::printf("    linear   fx err %%: median %.3f p95 %.3f   fy err %%: median %.3f p95 %.3f\n",
                 Percentile(e.lin_fx_pct, 0.5), Percentile(e.lin_fx_pct, 0.95),
                 Percentile(e.lin_fy_pct, 0.5), Percentile(e.lin_fy_pct, 0.95));
+    const double n = static_cast<double>(std::max<size_t>(1, e.fx_pct.size()));
+    std::printf(
+        "    1-sigma check, RMS of error / reported sigma: fx %.2f fy %.2f cx %.2f cy %.2f\n",
+        std::sqrt(e.z2[0] / n), std::sqrt(e.z2[1] / n), std::sqrt(e.z2[2] / n),
+        std::sqrt(e.z2[3] / n));
     std::printf("    time: %.0f ms per estimate\n",
                 1000 * e.seconds / std::max<size_t>(1, e.fx_pct.size() + e.failed));
   }

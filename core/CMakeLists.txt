@@ -17,6 +17,7 @@ add_library(ringcal_core STATIC
   camera/chessboard.cpp
   camera/circle_pose.cpp
   camera/ellipse.cpp
+  camera/edge_correlation.cpp
   camera/ellipse_bias.cpp
   camera/ellipse_fit.cpp
   camera/intrinsics.cpp

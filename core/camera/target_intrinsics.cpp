@@ -1,4 +1,5 @@
 #include "camera/target_intrinsics.h"
+#include "camera/edge_correlation.h"
 
 #include <ceres/ceres.h>
 
@@ -129,9 +130,33 @@ struct ViewState {
   std::vector<double> psi;
 };
 
+// How much the edge points' correlation along each contour inflates the covariance (see
+// camera/edge_correlation.h): the residuals in the order the blocks were added (view, outer then
+// inner ring, edge by edge), signed along the direction away from the ring's centre.
+double EdgeInflation(ceres::Problem& problem, const std::vector<const RingView*>& views) {
+  ceres::Problem::EvaluateOptions options;
+  options.apply_loss_function = false;
+  std::vector<double> residuals;
+  if (!problem.Evaluate(options, nullptr, &residuals, nullptr, nullptr)) return 1.0;
+  std::vector<std::vector<double>> sequences;
+  size_t j = 0;
+  for (const RingView* view : views)
+    for (const auto* pts : {&view->outer_edges, &view->inner_edges}) {
+      std::vector<double> signed_distance;
+      for (const Eigen::Vector2d& u : *pts) {
+        if (2 * j + 1 >= residuals.size()) return 1.0;
+        const Eigen::Vector2d away = (u - view->outer.centre).normalized();
+        signed_distance.push_back(residuals[2 * j] * away.x() + residuals[2 * j + 1] * away.y());
+        ++j;
+      }
+      sequences.push_back(std::move(signed_distance));
+    }
+  return CorrelatedNoiseInflation(sequences);
+}
+
 // Refines `k` over every view; false (with why) when the solver gives up.
 bool Refine(const std::vector<const RingView*>& views, const TargetIntrinsicsOptions& o,
-            Intrinsics* k, Eigen::Vector4d* sigma, double* rms, std::string* why) {
+            Intrinsics* k, Eigen::Matrix4d* k_covariance, double* rms, std::string* why) {
   const bool one_focal = o.model == CameraModel::kOneFocal;
   double kp[4] = {k->fx, one_focal ? k->fx : k->fy, k->cx, k->cy};
   std::vector<ViewState> states(views.size());
@@ -198,8 +223,11 @@ bool Refine(const std::vector<const RingView*>& views, const TargetIntrinsicsOpt
     covariance.GetCovarianceBlock(kp, kp, cov.data());
     const int dof = std::max(1, summary.num_residuals - summary.num_effective_parameters);
     const double scale = 2.0 * summary.final_cost / dof;
-    for (int i = 0; i < 4; ++i) (*sigma)(i) = std::sqrt(std::max(0.0, scale * cov(i, i)));
-    if (one_focal) (*sigma)(1) = (*sigma)(0);
+    *k_covariance = scale * EdgeInflation(problem, views) * cov;
+    if (one_focal) {  // fy is fx
+      k_covariance->row(1) = k_covariance->row(0);
+      k_covariance->col(1) = k_covariance->col(0);
+    }
   }
   return true;
 }
@@ -274,8 +302,10 @@ TargetIntrinsicsResult EstimateIntrinsicsFromRings(const std::vector<RingView>& 
   linear->image_height = o.image_height;
   result.linear = *linear;
   result.intrinsics = *linear;
-  if (o.refine && !Refine(used, o, &result.intrinsics, &result.sigma, &result.rms_px, &result.why))
+  if (o.refine &&
+      !Refine(used, o, &result.intrinsics, &result.covariance, &result.rms_px, &result.why))
     return result;
+  for (int i = 0; i < 4; ++i) result.sigma(i) = std::sqrt(std::max(0.0, result.covariance(i, i)));
   result.ok = true;
   return result;
 }

@@ -40,6 +40,7 @@ struct TargetIntrinsicsResult {
   Intrinsics linear;                                // the closed-form (IAC) solution
   Intrinsics intrinsics;                            // refined (= linear when refinement is off)
   Eigen::Vector4d sigma = Eigen::Vector4d::Zero();  // 1-sigma of fx, fy, cx, cy (0 when held)
+  Eigen::Matrix4d covariance = Eigen::Matrix4d::Zero();  // of fx, fy, cx, cy (one-focal: fy = fx)
   double rms_px = 0;  // RMS distance of the edge points to the projected circles, refined
   std::vector<std::string> views_used;
   std::vector<std::string> warnings;  // views left out and why

@@ -1,0 +1,33 @@
+#include "camera/edge_correlation.h"
+
+#include <algorithm>
+
+namespace ringcal {
+
+double CorrelatedNoiseInflation(const std::vector<std::vector<double>>& sequences) {
+  std::vector<std::vector<double>> centred;
+  double variance = 0;
+  size_t longest = 0;
+  for (const std::vector<double>& s : sequences) {
+    if (s.size() < 3) continue;
+    double mean = 0;
+    for (double v : s) mean += v / static_cast<double>(s.size());
+    std::vector<double> c;
+    for (double v : s) c.push_back(v - mean), variance += (v - mean) * (v - mean);
+    longest = std::max(longest, c.size());
+    centred.push_back(std::move(c));
+  }
+  if (!(variance > 0)) return 1.0;
+  double inflation = 1.0;
+  for (size_t lag = 1; lag <= 50 && lag < longest; ++lag) {
+    double sum = 0;
+    for (const std::vector<double>& c : centred)
+      for (size_t i = 0; i + lag < c.size(); ++i) sum += c[i] * c[i + lag];
+    const double rho = sum / variance;
+    if (!(rho > 0)) break;
+    inflation += 2 * rho;
+  }
+  return std::max(1.0, inflation);
+}
+
+}  // namespace ringcal
