@@ -1,6 +1,8 @@
 #include "pipeline/session.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -207,6 +209,34 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
   if (out.summary.outcome == extrinsic::CalibrateSummary::Outcome::kNotPossible)
     LogWarning("calibration not possible: " + out.summary.message);
   if (out.summary.outcome != extrinsic::CalibrateSummary::Outcome::kOk) return out;
+  if (IntrinsicsEstimated() && out.summary.covariance) {
+    // The poses' residuals cannot show an error of the intrinsics every pose shares.
+    std::vector<extrinsic::PosePair> used;
+    for (size_t i = 0; i < pairs.size(); ++i)
+      if (out.summary.poses[i].used) used.push_back(pairs[i]);
+    const auto from_intrinsics = IntrinsicsCovariance(used, out.summary.T_camera_lidar);
+    if (from_intrinsics) {
+      const double poses_mm =
+          1000 * std::sqrt(out.summary.covariance->bottomRightCorner<3, 3>().trace());
+      const double intrinsics_mm =
+          1000 * std::sqrt(from_intrinsics->bottomRightCorner<3, 3>().trace());
+      *out.summary.covariance += *from_intrinsics;
+      if (intrinsics_mm > poses_mm) {
+        char text[320];
+        std::snprintf(
+            text, sizeof text,
+            "the intrinsics estimated from the target dominate the uncertainty (%.0f mm of "
+            "translation 1-sigma from them, %.0f mm from the poses): a camera file "
+            "(ringcal intrinsics --chessboard) would sharpen the result",
+            intrinsics_mm, poses_mm);
+        out.summary.warnings.push_back(text);
+      }
+    } else {
+      out.summary.warnings.push_back(
+          "the 1-sigma leaves out the estimated intrinsics' uncertainty (a pose could not be "
+          "taken again with them moved)");
+    }
+  }
   LogInfo("solved from " + std::to_string(pairs.size()) + " poses: residual " +
           std::to_string(1000 * out.summary.residual_rms).substr(0, 5) + " mm");
 

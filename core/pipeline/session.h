@@ -108,6 +108,10 @@ class Session {
   // Estimates the intrinsics from every measured ring and gives each pose its camera pose.
   void EstimateIntrinsics(const ProgressFn& progress);
   std::optional<Eigen::Vector2d> HeldPrincipalPoint() const;
+  // What the estimated intrinsics' 1-sigma does to the solved transform `T` (6x6, as
+  // CalibrateSummary::covariance), through the camera circles of the `used` pairs.
+  std::optional<Eigen::Matrix<double, 6, 6>> IntrinsicsCovariance(
+      const std::vector<extrinsic::PosePair>& used, const Rigid3& T) const;
 
   Dataset dataset_;
   Intrinsics intrinsics_;

@@ -1,8 +1,11 @@
 // Session: the camera intrinsics estimated from the rings of every pose (one-focal or two-focal),
 // then each pose's circle in the camera frame from them.
+#include <algorithm>
 #include <sstream>
 
 #include "common/log.h"
+#include "extrinsic/refine.h"
+#include "geometry/rotation.h"
 #include "pipeline/session.h"
 #include "pipeline/summary_text.h"
 
@@ -66,6 +69,56 @@ void Session::EstimateIntrinsics(const ProgressFn& progress) {
           "the camera intrinsics could not be estimated from the target: " + estimate_->why;
     }
   }
+}
+
+std::optional<Eigen::Matrix<double, 6, 6>> Session::IntrinsicsCovariance(
+    const std::vector<extrinsic::PosePair>& used, const Rigid3& T) const {
+  if (!estimate_ || !estimate_->ok) return std::nullopt;
+  // First order: each of fx, fy, cx, cy moved by its 1-sigma either way, every used pose's
+  // camera circle taken again with it and the transform refined again from T gives that
+  // parameter's column of dT/dK; then J Sigma_K J^T. One-focal moves fx and fy together, as the
+  // model has them.
+  auto solve_with = [&](int k, double step) -> std::optional<Rigid3> {
+    Intrinsics K = intrinsics_;
+    double* values[] = {&K.fx, &K.fy, &K.cx, &K.cy};
+    *values[k] += step;
+    if (k == 0 && model_ == CameraModel::kOneFocal) K.fy += step;
+    std::vector<extrinsic::PosePair> moved = used;
+    for (extrinsic::PosePair& pair : moved) {
+      auto p = std::find_if(poses_.begin(), poses_.end(),
+                            [&](const PoseState& s) { return s.id == pair.id; });
+      if (p == poses_.end()) return std::nullopt;
+      CameraDetection camera = p->camera;
+      EstimateCameraPose(K, dataset_.target, &camera);
+      if (!camera.usable) return std::nullopt;
+      pair.camera.centre = camera.centre;
+      pair.camera.normal = camera.normal;
+    }
+    const extrinsic::RefineSummary r = extrinsic::RefineExtrinsic(moved, T, options_.solver.refine);
+    if (!r.usable) return std::nullopt;
+    return r.T_camera_lidar;
+  };
+  auto delta = [&](const Rigid3& moved) {
+    Eigen::Matrix<double, 6, 1> d;
+    d.head<3>() = RotationVectorFromMatrix(T.RotationMatrix().transpose() * moved.RotationMatrix());
+    d.tail<3>() = moved.translation() - T.translation();
+    return d;
+  };
+  Eigen::Matrix<double, 6, 4> J = Eigen::Matrix<double, 6, 4>::Zero();
+  for (int k = 0; k < 4; ++k) {
+    const double sigma = estimate_->sigma(k);
+    if (!(sigma > 0) || (k == 1 && model_ == CameraModel::kOneFocal)) continue;
+    const auto plus = solve_with(k, sigma), minus = solve_with(k, -sigma);
+    if (!plus || !minus) return std::nullopt;
+    J.col(k) = (delta(*plus) - delta(*minus)) / (2 * sigma);
+  }
+  Eigen::Matrix4d K_cov = estimate_->covariance;
+  if (model_ == CameraModel::kOneFocal) {  // fy is fx: its column is in fx's
+    K_cov.row(1).setZero();
+    K_cov.col(1).setZero();
+  }
+  const Eigen::Matrix<double, 6, 6> cov = J * K_cov * J.transpose();
+  return cov;
 }
 
 }  // namespace ringcal::pipeline

@@ -21,6 +21,7 @@ ringcal_test(ringcal_core_tests core
     rotation_test.cpp
     scan_io_test.cpp
     session_file_test.cpp
+    session_uncertainty_test.cpp
     sim_test.cpp
     study_test.cpp
     target_intrinsics_test.cpp

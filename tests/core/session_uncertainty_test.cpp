@@ -1,0 +1,69 @@
+// The 1-sigma of a calibration whose intrinsics come from the target carries their uncertainty:
+// an error every pose shares, which the poses' residuals cannot show.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "camera/edge_correlation.h"
+#include "io/result.h"
+#include "pipeline/session.h"
+#include "test_util.h"
+
+namespace ringcal {
+namespace {
+
+const std::filesystem::path kSample = test::DataDir() / "../../resources/sample";
+
+Eigen::Vector3d TranslationSigma(const CalibrationResult& r) {
+  return r.covariance->diagonal().tail<3>().cwiseSqrt();
+}
+
+TEST(SessionUncertainty, EstimatedIntrinsicsWidenTheOneSigmaToCoverTheirError) {
+  auto given = pipeline::Session::Open(kSample, {}, {}, nullptr);
+  pipeline::SessionOptions o;
+  o.camera_model = CameraModel::kTwoFocal;
+  o.principal_point = pipeline::PrincipalPoint::kFree;
+  auto estimated = pipeline::Session::Open(kSample, {}, o, nullptr);
+  ASSERT_TRUE(given.ok() && estimated.ok()) << given.message() << estimated.message();
+  const auto g = given->Solve();
+  const auto e = estimated->Solve();
+  ASSERT_TRUE(g.result && e.result) << g.summary.message << e.summary.message;
+  ASSERT_TRUE(g.result->covariance && e.result->covariance);
+  const auto truth = ReadResult(kSample / "ground_truth.json");
+  ASSERT_TRUE(truth.ok()) << truth.message();
+
+  const Eigen::Vector3d sg = TranslationSigma(*g.result), se = TranslationSigma(*e.result);
+  EXPECT_GT(se.norm(), 3 * sg.norm()) << se.transpose() << " vs " << sg.transpose();
+  const Eigen::Vector3d error =
+      e.result->T_camera_lidar.translation() - truth->T_camera_lidar.translation();
+  // 56 mm off on this sample (the principal point 6 px off), against about 7 mm of 1-sigma from
+  // the poses alone.
+  EXPECT_LT(error.norm(), 3 * se.norm()) << error.transpose() << " vs " << se.transpose();
+  bool told = false;
+  for (const std::string& w : e.summary.warnings) told |= w.find("dominate") != std::string::npos;
+  EXPECT_TRUE(told);
+  for (const std::string& w : g.summary.warnings) EXPECT_EQ(w.find("dominate"), std::string::npos);
+}
+
+TEST(EdgeCorrelation, WhiteNoiseIsNotInflatedAndAnAr1SequenceIsByItsKnownFactor) {
+  std::mt19937_64 rng(4);
+  std::normal_distribution<double> g(0, 1);
+  std::vector<std::vector<double>> white(20), ar(20);
+  const double phi = 0.8;  // AR(1): the mean's variance inflation is (1 + phi) / (1 - phi) = 9
+  for (int s = 0; s < 20; ++s) {
+    double x = g(rng);
+    for (int i = 0; i < 500; ++i) {
+      white[s].push_back(g(rng));
+      x = phi * x + std::sqrt(1 - phi * phi) * g(rng);
+      ar[s].push_back(x);
+    }
+  }
+  EXPECT_LT(CorrelatedNoiseInflation(white), 1.3);
+  EXPECT_GE(CorrelatedNoiseInflation(white), 1.0);
+  EXPECT_NEAR(CorrelatedNoiseInflation(ar), 9.0, 1.8);
+  EXPECT_EQ(CorrelatedNoiseInflation({}), 1.0);
+}
+
+}  // namespace
+}  // namespace ringcal
