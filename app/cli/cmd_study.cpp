@@ -6,6 +6,7 @@
 
 #include "cli/cli_app.h"
 #include "cli/progress.h"
+#include "common/files.h"
 #include "sim/study_report.h"
 
 namespace ringcal::cli {
@@ -38,7 +39,7 @@ int RunStudyCommand(const StudyCommandOptions& c) {
   std::string why;
   if (!o.Check(&why)) return BadInput(why);
   // Before the trials, not after them: a folder that cannot take the result fails at once.
-  const Status folder = sim::CheckStudyFolder(c.out_dir);
+  const Status folder = CheckNewFolder(c.out_dir);
   if (!folder) return BadInput(folder.message());
   ProgressLine progress;
   auto result = sim::RunStudy(

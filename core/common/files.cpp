@@ -76,4 +76,16 @@ Status WriteFileAtomically(const fs::path& path, const std::string& content) {
   return Status::Ok();
 }
 
+Status CheckNewFolder(const std::filesystem::path& dir) {
+  std::error_code ec;
+  if (std::filesystem::exists(dir, ec) &&
+      !(std::filesystem::is_directory(dir, ec) && std::filesystem::is_empty(dir, ec)))
+    return Status::Error(FileError(dir, "exists and is not an empty folder; not overwritten"));
+  const std::filesystem::path parent =
+      dir.has_parent_path() ? dir.parent_path() : std::filesystem::path(".");
+  if (!std::filesystem::is_directory(parent, ec))
+    return Status::Error(FileError(dir, "its folder '" + parent.string() + "' does not exist"));
+  return Status::Ok();
+}
+
 }  // namespace ringcal

@@ -16,6 +16,10 @@ StatusOr<std::string> ReadFileBytes(const std::filesystem::path& path);
 // failure the temporary file is removed and `path` is left as it was.
 Status WriteFileAtomically(const std::filesystem::path& path, const std::string& content);
 
+// Whether `dir` can become a new output folder: it must not exist, or be an empty folder, and its
+// parent must exist. The message names the folder.
+Status CheckNewFolder(const std::filesystem::path& dir);
+
 // "'<path>': <reason>", the shape of every file error message.
 std::string FileError(const std::filesystem::path& path, const std::string& reason);
 

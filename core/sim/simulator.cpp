@@ -75,12 +75,10 @@ StatusOr<SimulationSummary> SimulateDataset(const SimulationOptions& o, const fs
   };
   std::string why;
   if (!o.Check(&why)) return Status::Error("simulation options: " + why);
+  const Status folder = CheckNewFolder(out_dir);
+  if (!folder) return folder;
   std::error_code ec;
-  if (fs::exists(out_dir, ec) && !(fs::is_directory(out_dir, ec) && fs::is_empty(out_dir, ec)))
-    return Status::Error(FileError(out_dir, "exists and is not an empty folder; not overwritten"));
   const fs::path parent = out_dir.has_parent_path() ? out_dir.parent_path() : fs::path(".");
-  if (!fs::is_directory(parent, ec))
-    return Status::Error(FileError(out_dir, "its folder '" + parent.string() + "' does not exist"));
   const fs::path gt_path = ground_truth.empty() ? out_dir / "ground_truth.json" : ground_truth;
 
   std::mt19937_64 rng(o.seed);

@@ -40,23 +40,9 @@ void Text(cv::Mat& img, const std::string& s, cv::Point at, double scale = 0.45,
   cv::putText(img, s, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, 1, cv::LINE_AA);
 }
 
-struct Box {
-  double p10, p25, median, p75, p90;
-};
-
-Box TranslationBox(const StudyCell& c) {
-  return {c.translation_mm_p10, c.translation_mm_p25, c.translation_mm_median, c.translation_mm_p75,
-          c.translation_mm_p90};
-}
-
-Box RotationBox(const StudyCell& c) {
-  return {c.rotation_deg_p10, c.rotation_deg_p25, c.rotation_deg_median, c.rotation_deg_p75,
-          c.rotation_deg_p90};
-}
-
 void DrawPanel(cv::Mat& img, cv::Point origin, const std::string& title, const std::string& unit,
                const std::vector<double>& noise, const std::vector<const StudyCell*>& refine,
-               const std::vector<const StudyCell*>& icp, Box (*box)(const StudyCell&),
+               const std::vector<const StudyCell*>& icp, Spread StudyCell::*quantity,
                double largest) {
   const int w = kPanelWidth - kLeft - kRight, h = kPanelHeight - kTop - kBottom;
   const cv::Point o(origin.x + kLeft, origin.y + kTop);
@@ -79,7 +65,7 @@ void DrawPanel(cv::Mat& img, cv::Point origin, const std::string& title, const s
     for (int m = 0; m < 2; ++m) {
       const StudyCell* c = drawn[m].first;
       if (!c || c->solved == 0) continue;
-      const Box b = box(*c);
+      const Spread& b = (*c).*quantity;
       const int x = cx + (m == 0 ? -22 : 22), half = 14;
       const cv::Scalar& colour = drawn[m].second;
       cv::line(img, {x, y_of(b.p10)}, {x, y_of(b.p90)}, colour, 1, cv::LINE_AA);
@@ -112,8 +98,8 @@ Status WriteStudyPlot(const StudyResult& result, const std::vector<StudyCell>& c
   double largest_t = 0, largest_r = 0;
   for (const StudyCell& c : cells)
     if (c.solved > 0) {
-      largest_t = std::max(largest_t, c.translation_mm_p90);
-      largest_r = std::max(largest_r, c.rotation_deg_p90);
+      largest_t = std::max(largest_t, c.translation_mm.p90);
+      largest_r = std::max(largest_r, c.rotation_deg.p90);
     }
   cv::rectangle(img, {2 * kPanelWidth - 330, 12}, {2 * kPanelWidth - 316, 26}, kRefine, cv::FILLED);
   Text(img, "robust refinement", {2 * kPanelWidth - 308, 25});
@@ -134,9 +120,9 @@ Status WriteStudyPlot(const StudyResult& result, const std::vector<StudyCell>& c
         "Test " + std::to_string(test) + " (" + StudyCameraModel(test) + "): ";
     const cv::Point left(0, 40 + r * kPanelHeight), right(kPanelWidth, 40 + r * kPanelHeight);
     DrawPanel(img, left, model + "translation error", "mm", o.noise_px, refine, icp,
-              &TranslationBox, largest_t);
-    DrawPanel(img, right, model + "rotation error", "deg", o.noise_px, refine, icp, &RotationBox,
-              largest_r);
+              &StudyCell::translation_mm, largest_t);
+    DrawPanel(img, right, model + "rotation error", "deg", o.noise_px, refine, icp,
+              &StudyCell::rotation_deg, largest_r);
   }
   return WriteImage(png, img);
 }

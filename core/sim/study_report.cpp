@@ -26,12 +26,6 @@ double Quantile(std::vector<double> v, double q) {
   return v[lo] + (at - static_cast<double>(lo)) * (v[hi] - v[lo]);
 }
 
-double Mean(const std::vector<double>& v) {
-  double sum = 0;
-  for (double x : v) sum += x;
-  return v.empty() ? 0 : sum / static_cast<double>(v.size());
-}
-
 std::string Csv(const StudyResult& result) {
   std::ostringstream out;
   out << "test,camera_model,noise_px,trial,method,ok,translation_mm,rotation_deg,"
@@ -76,14 +70,12 @@ ordered_json Json(const StudyResult& result, const std::vector<StudyCell>& cells
     e["method"] = c.method;
     e["solved"] = c.solved;
     e["failed"] = c.failed;
-    e["translation_mm"] = {{"median", c.translation_mm_median},
-                           {"mean", c.translation_mm_mean},
-                           {"p10", c.translation_mm_p10},
-                           {"p90", c.translation_mm_p90}};
-    e["rotation_deg"] = {{"median", c.rotation_deg_median},
-                         {"mean", c.rotation_deg_mean},
-                         {"p10", c.rotation_deg_p10},
-                         {"p90", c.rotation_deg_p90}};
+    for (const auto& [key, spread] : {std::pair{"translation_mm", &c.translation_mm},
+                                      std::pair{"rotation_deg", &c.rotation_deg}})
+      e[key] = {{"median", spread->median},
+                {"mean", spread->mean},
+                {"p10", spread->p10},
+                {"p90", spread->p90}};
     e["fx_error_percent_median"] = c.fx_error_percent_median;
     e["fy_error_percent_median"] = c.fy_error_percent_median;
     list.push_back(e);
@@ -93,6 +85,18 @@ ordered_json Json(const StudyResult& result, const std::vector<StudyCell>& cells
 }
 
 }  // namespace
+
+Spread SpreadOf(std::vector<double> v) {
+  Spread s;
+  if (v.empty()) return s;
+  for (double x : v) s.mean += x / static_cast<double>(v.size());
+  s.median = Quantile(v, 0.5);
+  s.p10 = Quantile(v, 0.1);
+  s.p25 = Quantile(v, 0.25);
+  s.p75 = Quantile(v, 0.75);
+  s.p90 = Quantile(v, 0.9);
+  return s;
+}
 
 std::vector<StudyCell> SummariseStudy(const StudyResult& result) {
   std::vector<StudyCell> cells;
@@ -119,18 +123,8 @@ std::vector<StudyCell> SummariseStudy(const StudyResult& result) {
         fx.push_back(r.fx_error_percent);
         fy.push_back(r.fy_error_percent);
       }
-    c.translation_mm_median = Quantile(t, 0.5);
-    c.translation_mm_mean = Mean(t);
-    c.translation_mm_p10 = Quantile(t, 0.1);
-    c.translation_mm_p25 = Quantile(t, 0.25);
-    c.translation_mm_p75 = Quantile(t, 0.75);
-    c.translation_mm_p90 = Quantile(t, 0.9);
-    c.rotation_deg_median = Quantile(rot, 0.5);
-    c.rotation_deg_mean = Mean(rot);
-    c.rotation_deg_p10 = Quantile(rot, 0.1);
-    c.rotation_deg_p25 = Quantile(rot, 0.25);
-    c.rotation_deg_p75 = Quantile(rot, 0.75);
-    c.rotation_deg_p90 = Quantile(rot, 0.9);
+    c.translation_mm = SpreadOf(t);
+    c.rotation_deg = SpreadOf(rot);
     c.fx_error_percent_median = Quantile(fx, 0.5);
     c.fy_error_percent_median = Quantile(fy, 0.5);
   }
@@ -149,25 +143,15 @@ std::string FormatStudyTable(const std::vector<StudyCell>& cells) {
     std::snprintf(line, sizeof line,
                   "%-16s %5gpx %-7s %3d/%-3d %12.1f %12.1f %12.3f %12.3f %+8.2f %+8.2f\n",
                   test.c_str(), c.noise_px, c.method.c_str(), c.solved, c.solved + c.failed,
-                  c.translation_mm_median, c.translation_mm_p90, c.rotation_deg_median,
-                  c.rotation_deg_p90, c.fx_error_percent_median, c.fy_error_percent_median);
+                  c.translation_mm.median, c.translation_mm.p90, c.rotation_deg.median,
+                  c.rotation_deg.p90, c.fx_error_percent_median, c.fy_error_percent_median);
     out << line;
   }
   return out.str();
 }
 
-Status CheckStudyFolder(const fs::path& dir) {
-  std::error_code ec;
-  if (fs::exists(dir, ec) && !(fs::is_directory(dir, ec) && fs::is_empty(dir, ec)))
-    return Status::Error(FileError(dir, "exists and is not an empty folder; not overwritten"));
-  const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
-  if (!fs::is_directory(parent, ec))
-    return Status::Error(FileError(dir, "its folder '" + parent.string() + "' does not exist"));
-  return Status::Ok();
-}
-
 Status WriteStudy(const StudyResult& result, const fs::path& dir) {
-  Status s = CheckStudyFolder(dir);
+  Status s = CheckNewFolder(dir);
   if (!s) return s;
   const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
   const fs::path tmp = parent / ("." + dir.filename().string() + ".tmp-study");
@@ -180,7 +164,7 @@ Status WriteStudy(const StudyResult& result, const fs::path& dir) {
   if (s) s = WriteFileAtomically(tmp / "summary.json", Json(result, cells).dump(2) + "\n");
   if (s) s = WriteStudyPlot(result, cells, tmp / "study.png");
   if (s) {
-    if (fs::exists(dir, ec)) fs::remove(dir, ec);  // the empty folder CheckStudyFolder allowed
+    if (fs::exists(dir, ec)) fs::remove(dir, ec);  // the empty folder CheckNewFolder allowed
     fs::rename(tmp, dir, ec);
     if (ec) s = Status::Error(FileError(dir, "cannot create the folder: " + ec.message()));
   }

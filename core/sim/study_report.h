@@ -14,17 +14,19 @@ namespace ringcal::sim {
 
 inline constexpr const char* kStudyFormat = "ringcal-study/1";
 
+// How a quantity spreads over the solved trials (0 for none).
+struct Spread {
+  double median = 0, mean = 0, p10 = 0, p25 = 0, p75 = 0, p90 = 0;
+};
+Spread SpreadOf(std::vector<double> values);
+
 // The solves of one test at one noise level by one method.
 struct StudyCell {
   int test = 0;
   double noise_px = 0;
   std::string method;
   int solved = 0, failed = 0;
-  // Over the solved trials.
-  double translation_mm_median = 0, translation_mm_mean = 0, translation_mm_p10 = 0,
-         translation_mm_p25 = 0, translation_mm_p75 = 0, translation_mm_p90 = 0;
-  double rotation_deg_median = 0, rotation_deg_mean = 0, rotation_deg_p10 = 0, rotation_deg_p25 = 0,
-         rotation_deg_p75 = 0, rotation_deg_p90 = 0;
+  Spread translation_mm, rotation_deg;                              // over the solved trials
   double fx_error_percent_median = 0, fy_error_percent_median = 0;  // signed
 };
 
@@ -33,10 +35,6 @@ std::vector<StudyCell> SummariseStudy(const StudyResult& result);
 
 // A fixed-width table of the cells, for the terminal.
 std::string FormatStudyTable(const std::vector<StudyCell>& cells);
-
-// Whether `dir` can receive the study: it must not exist, or be an empty folder, and its parent
-// must exist. The message names the folder.
-Status CheckStudyFolder(const std::filesystem::path& dir);
 
 // study.csv, summary.json and study.png into `dir`. The folder appears whole or not at all.
 Status WriteStudy(const StudyResult& result, const std::filesystem::path& dir);
