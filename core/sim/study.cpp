@@ -218,8 +218,11 @@ bool StudyOptions::Check(std::string* why) const {
     if (t != 1 && t != 2) return fail("--test must be 1, 2 or all");
   if (trials < 1 || trials > 100000) return fail("--trials must be 1 to 100000");
   if (noise_px.empty()) return fail("no noise level");
-  for (double n : noise_px)
-    if (!(n >= 0 && n <= 50)) return fail("noise levels must be 0 to 50 px");
+  for (size_t i = 0; i < noise_px.size(); ++i) {
+    if (!(noise_px[i] >= 0 && noise_px[i] <= 50)) return fail("noise levels must be 0 to 50 px");
+    for (size_t j = 0; j < i; ++j)
+      if (noise_px[j] == noise_px[i]) return fail("--noise lists a level twice");
+  }
   if (contour_points < 8) return fail("at least 8 contour points per circle");
   if (threads < 0) return fail("threads must not be negative");
   if (!(focal_noise >= 0 && focal_noise < 0.5)) return fail("--focal-noise must be 0 to 50 %");

@@ -89,6 +89,11 @@ TEST(Study, RefusesBadOptions) {
   r = sim::RunStudy(o);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.message().find("--test"), std::string::npos) << r.message();
+  o = Small(1);
+  o.noise_px = {1.0, 2.0, 1.0};
+  r = sim::RunStudy(o);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.message().find("twice"), std::string::npos) << r.message();
 }
 
 TEST(Study, WritesTheTableTheSummaryAndTheFigureAndKeepsAFolderInUse) {
