@@ -239,6 +239,7 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
   }
   LogInfo("solved from " + std::to_string(pairs.size()) + " poses: residual " +
           std::to_string(1000 * out.summary.residual_rms).substr(0, 5) + " mm");
+  for (const std::string& w : out.summary.warnings) LogWarning(w);  // the log dock shows them whole
 
   CalibrationResult r;
   r.T_camera_lidar = out.summary.T_camera_lidar;

@@ -2,10 +2,13 @@
 // an error every pose shares, which the poses' residuals cannot show.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <random>
 
 #include "camera/edge_correlation.h"
+#include "common/log.h"
 #include "io/result.h"
 #include "pipeline/session.h"
 #include "test_util.h"
@@ -27,7 +30,14 @@ TEST(SessionUncertainty, EstimatedIntrinsicsWidenTheOneSigmaToCoverTheirError) {
   auto estimated = pipeline::Session::Open(kSample, {}, o, nullptr);
   ASSERT_TRUE(given.ok() && estimated.ok()) << given.message() << estimated.message();
   const auto g = given->Solve();
+  std::vector<std::string> logged;  // the workbench's log dock shows the warning whole
+  std::mutex m;
+  const int listener = AddLogListener([&](LogLevel level, const std::string& text) {
+    const std::lock_guard<std::mutex> lock(m);
+    if (level == LogLevel::kWarning) logged.push_back(text);
+  });
   const auto e = estimated->Solve();
+  RemoveLogListener(listener);
   ASSERT_TRUE(g.result && e.result) << g.summary.message << e.summary.message;
   ASSERT_TRUE(g.result->covariance && e.result->covariance);
   const auto truth = ReadResult(kSample / "ground_truth.json");
@@ -43,6 +53,9 @@ TEST(SessionUncertainty, EstimatedIntrinsicsWidenTheOneSigmaToCoverTheirError) {
   bool told = false;
   for (const std::string& w : e.summary.warnings) told |= w.find("dominate") != std::string::npos;
   EXPECT_TRUE(told);
+  EXPECT_TRUE(std::any_of(logged.begin(), logged.end(), [](const std::string& l) {
+    return l.find("dominate") != std::string::npos;
+  }));
   for (const std::string& w : g.summary.warnings) EXPECT_EQ(w.find("dominate"), std::string::npos);
 }
 
