@@ -39,6 +39,8 @@ int main(int argc, char** argv) {
   if (k1 != 0) o.camera.distortion = {k1, 0, 0, 0, 0};
   bench::ApplyRenderOverrides(&o.render);
   const sim::CameraRenderer renderer(o.camera, o.render);
+  double z2[3] = {0, 0, 0};  // sums of (centre error / reported sigma)^2 per camera axis
+  int z_count = 0;
   for (int seed = 1; seed <= seeds; ++seed) {
     o.seed = static_cast<uint64_t>(seed);
     o.poses = poses;
@@ -58,6 +60,10 @@ int main(int argc, char** argv) {
       const Rigid3 T = o.T_camera_lidar * pose.scene.boards[0].T_lidar_board;
       const Eigen::Vector3d c = sim::BoardCentre(T), n = sim::BoardNormal(T);
       centre_mm.push_back(1000 * (det.centre - c).norm());
+      for (int i = 0; i < 3; ++i)
+        if (det.centre_covariance(i, i) > 0)
+          z2[i] += std::pow(det.centre(i) - c(i), 2) / det.centre_covariance(i, i);
+      ++z_count;
       normal_deg.push_back(Deg(det.normal, n));
       closed_mm.push_back(1000 * (det.closed_form.centre - c).norm());
       closed_deg.push_back(Deg(det.closed_form.normal, n));
@@ -98,6 +104,9 @@ int main(int argc, char** argv) {
   std::printf("  closed form mm:     median %.2f  p95 %.2f   normal deg: median %.3f  p95 %.3f\n",
               Percentile(closed_mm, 0.5), Percentile(closed_mm, 0.95), Percentile(closed_deg, 0.5),
               Percentile(closed_deg, 0.95));
+  std::printf("  1-sigma check, RMS of centre error / reported sigma: x %.2f y %.2f z %.2f\n",
+              std::sqrt(z2[0] / std::max(1, z_count)), std::sqrt(z2[1] / std::max(1, z_count)),
+              std::sqrt(z2[2] / std::max(1, z_count)));
   std::printf("  depth error %%:      median %.3f  p95 %.3f\n", Percentile(depth_pct, 0.5),
               Percentile(depth_pct, 0.95));
   std::printf("  detection time:     %.1f ms per image\n",

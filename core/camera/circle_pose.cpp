@@ -1,4 +1,5 @@
 #include "camera/circle_pose.h"
+#include "camera/edge_correlation.h"
 
 #include "camera/circle_model.h"
 #include "camera/point_parameter_solver.h"
@@ -110,6 +111,27 @@ double CircleAngleOfRay(const CirclePose& pose, const Eigen::Vector2d& x) {
   return std::atan2(d.dot(e2), d.dot(e1));
 }
 
+namespace {
+
+// How much the edge points' correlation along the contours inflates the covariance
+// (camera/edge_correlation.h); both rings' points are signed away from the outer conic's centre.
+double EdgeInflation(ceres::Problem& problem, const std::vector<Eigen::Vector2d>& outer,
+                     const std::vector<Eigen::Vector2d>& inner, const Eigen::Matrix3d& outer_conic,
+                     bool with_inner) {
+  ceres::Problem::EvaluateOptions options;
+  options.apply_loss_function = false;
+  std::vector<double> residuals;
+  if (!problem.Evaluate(options, nullptr, &residuals, nullptr, nullptr)) return 1.0;
+  const Eigen::Matrix2d A = outer_conic.topLeftCorner<2, 2>();
+  if (std::abs(A.determinant()) < 1e-300) return 1.0;
+  const Eigen::Vector2d centre = -A.inverse() * outer_conic.topRightCorner<2, 1>();
+  std::vector<EdgeContour> contours = {{&outer, centre}};
+  if (with_inner) contours.push_back({&inner, centre});
+  return ContourResidualInflation(residuals, contours);
+}
+
+}  // namespace
+
 RingPoseResult EstimateRingPose(const std::vector<Eigen::Vector2d>& outer,
                                 const std::vector<Eigen::Vector2d>& inner,
                                 const Eigen::Matrix3d& outer_conic,
@@ -169,7 +191,9 @@ RingPoseResult EstimateRingPose(const std::vector<Eigen::Vector2d>& outer,
     Eigen::Matrix<double, 2, 2, Eigen::RowMajor> ca;
     covariance.GetCovarianceBlock(c, c, cc.data());
     covariance.GetCovarianceBlock(angles, angles, ca.data());
-    const double scale = 2.0 * summary.final_cost / dof;  // the edge noise, estimated
+    // The edge noise, estimated, and the edge points' correlation along each contour.
+    const double scale = 2.0 * summary.final_cost / dof *
+                         EdgeInflation(problem, outer, inner, outer_conic, refine_with_inner);
     Eigen::Matrix<double, 3, 2> J;
     J << -std::sin(angles[0]) * std::cos(angles[1]), -std::cos(angles[0]) * std::sin(angles[1]),
         -std::sin(angles[0]) * std::sin(angles[1]), std::cos(angles[0]) * std::cos(angles[1]),

@@ -30,4 +30,22 @@ double CorrelatedNoiseInflation(const std::vector<std::vector<double>>& sequence
   return std::max(1.0, inflation);
 }
 
+double ContourResidualInflation(const std::vector<double>& residuals,
+                                const std::vector<EdgeContour>& contours) {
+  std::vector<std::vector<double>> sequences;
+  size_t j = 0;
+  for (const EdgeContour& contour : contours) {
+    std::vector<double> signed_distance;
+    for (const Eigen::Vector2d& u : *contour.points) {
+      if (2 * j + 1 >= residuals.size()) return 1.0;
+      const Eigen::Vector2d away = (u - contour.inside).normalized();
+      signed_distance.push_back(residuals[2 * j] * away.x() + residuals[2 * j + 1] * away.y());
+      ++j;
+    }
+    sequences.push_back(std::move(signed_distance));
+  }
+  if (2 * j != residuals.size()) return 1.0;
+  return CorrelatedNoiseInflation(sequences);
+}
+
 }  // namespace ringcal

@@ -4,6 +4,7 @@
 // independent measurement is then too small by the factor this measures.
 #pragma once
 
+#include <Eigen/Core>
 #include <vector>
 
 namespace ringcal {
@@ -13,5 +14,17 @@ namespace ringcal {
 // mean removed), summed while it stays positive (at most 50 lags). 1 for uncorrelated errors;
 // never below 1.
 double CorrelatedNoiseInflation(const std::vector<std::vector<double>>& sequences);
+
+// One contour of edge points (in order along it) and a point inside it: its residuals are signed
+// by the direction away from that point.
+struct EdgeContour {
+  const std::vector<Eigen::Vector2d>* points = nullptr;
+  Eigen::Vector2d inside = Eigen::Vector2d::Zero();
+};
+
+// The inflation of a fit whose residuals are 2-vectors, one per edge point, the contours' points
+// in turn (as the fit added them). 1 when the sizes do not match.
+double ContourResidualInflation(const std::vector<double>& residuals,
+                                const std::vector<EdgeContour>& contours);
 
 }  // namespace ringcal

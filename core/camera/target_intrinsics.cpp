@@ -138,20 +138,11 @@ double EdgeInflation(ceres::Problem& problem, const std::vector<const RingView*>
   options.apply_loss_function = false;
   std::vector<double> residuals;
   if (!problem.Evaluate(options, nullptr, &residuals, nullptr, nullptr)) return 1.0;
-  std::vector<std::vector<double>> sequences;
-  size_t j = 0;
+  std::vector<EdgeContour> contours;
   for (const RingView* view : views)
-    for (const auto* pts : {&view->outer_edges, &view->inner_edges}) {
-      std::vector<double> signed_distance;
-      for (const Eigen::Vector2d& u : *pts) {
-        if (2 * j + 1 >= residuals.size()) return 1.0;
-        const Eigen::Vector2d away = (u - view->outer.centre).normalized();
-        signed_distance.push_back(residuals[2 * j] * away.x() + residuals[2 * j + 1] * away.y());
-        ++j;
-      }
-      sequences.push_back(std::move(signed_distance));
-    }
-  return CorrelatedNoiseInflation(sequences);
+    for (const auto* pts : {&view->outer_edges, &view->inner_edges})
+      contours.push_back({pts, view->outer.centre});
+  return ContourResidualInflation(residuals, contours);
 }
 
 // Refines `k` over every view; false (with why) when the solver gives up.
