@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
     std::vector<double> centre_mm, normal_deg, plane_deg;
     int failed = 0;
     double seconds = 0;
+    double z2[3] = {0, 0, 0};  // sums of (centre error / reported sigma)^2 per lidar axis
     for (int seed = 1; seed <= seeds; ++seed) {
       sim::SimulationOptions o = sim::SimulationOptions::Default();
       o.seed = static_cast<uint64_t>(seed);
@@ -61,6 +62,10 @@ int main(int argc, char** argv) {
         }
         const Rigid3& T = pose.scene.boards[0].T_lidar_board;
         centre_mm.push_back(1000 * (det.centre - sim::BoardCentre(T)).norm());
+        for (int i = 0; i < 3; ++i)
+          if (det.centre_covariance(i, i) > 0)
+            z2[i] +=
+                std::pow(det.centre(i) - sim::BoardCentre(T)(i), 2) / det.centre_covariance(i, i);
         double spread = 0;  // sum of squared in-plane heights about their mean
         {
           const Eigen::Vector3d n = sim::BoardNormal(T);
@@ -94,6 +99,9 @@ int main(int argc, char** argv) {
     std::printf("  normal error deg: median %.3f  p95 %.3f  max %.3f\n",
                 Percentile(normal_deg, 0.5), Percentile(normal_deg, 0.95),
                 Percentile(normal_deg, 1.0));
+    std::printf("  1-sigma check, RMS of centre error / reported sigma: x %.2f y %.2f z %.2f\n",
+                std::sqrt(z2[0] / std::max(1, n)), std::sqrt(z2[1] / std::max(1, n)),
+                std::sqrt(z2[2] / std::max(1, n)));
     std::printf("  board plane alone: median %.3f  p95 %.3f deg\n", Percentile(plane_deg, 0.5),
                 Percentile(plane_deg, 0.95));
     std::printf("  detection time:   %.1f ms per pose (%d scans)\n",
