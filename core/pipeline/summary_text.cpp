@@ -37,10 +37,11 @@ std::string FormatSummary(const extrinsic::CalibrateSummary& s, const Calibratio
   Append(&out, "quaternion xyzw:        % .6f % .6f % .6f % .6f\n", q.x(), q.y(), q.z(), q.w());
   if (r.covariance) {
     const auto& c = *r.covariance;
-    Append(&out, "1-sigma rotation [deg]: %.4f %.4f %.4f   translation [mm]: %.2f %.2f %.2f\n",
-           std::sqrt(c(0, 0)) * 180 / M_PI, std::sqrt(c(1, 1)) * 180 / M_PI,
-           std::sqrt(c(2, 2)) * 180 / M_PI, 1000 * std::sqrt(c(3, 3)), 1000 * std::sqrt(c(4, 4)),
-           1000 * std::sqrt(c(5, 5)));
+    // Two lines, as narrow as the others: the workbench shows this text in a dock.
+    Append(&out, "1-sigma rotation [deg]:  %.4f  %.4f  %.4f\n", std::sqrt(c(0, 0)) * 180 / M_PI,
+           std::sqrt(c(1, 1)) * 180 / M_PI, std::sqrt(c(2, 2)) * 180 / M_PI);
+    Append(&out, "1-sigma transl. [mm]:    %.2f  %.2f  %.2f\n", 1000 * std::sqrt(c(3, 3)),
+           1000 * std::sqrt(c(4, 4)), 1000 * std::sqrt(c(5, 5)));
   }
   Append(&out, "residual RMS: %.2f mm over the used poses\n\n", 1000 * r.residual_rms);
   Append(&out, "%-8s %-5s %9s %9s %9s  %s\n", "pose", "used", "rms[mm]", "loo[mm]", "loo[deg]",
