@@ -65,7 +65,7 @@ void DrawPanel(cv::Mat& img, cv::Point origin, const std::string& title, const s
     for (int m = 0; m < 2; ++m) {
       const StudyCell* c = drawn[m].first;
       if (!c || c->solved == 0) continue;
-      const Spread& b = (*c).*quantity;
+      const Spread& b = c->*quantity;
       const int x = cx + (m == 0 ? -22 : 22), half = 14;
       const cv::Scalar& colour = drawn[m].second;
       cv::line(img, {x, y_of(b.p10)}, {x, y_of(b.p90)}, colour, 1, cv::LINE_AA);
@@ -89,8 +89,8 @@ Status WriteStudyPlot(const StudyResult& result, const std::vector<StudyCell>& c
   cv::Mat img(rows * kPanelHeight + 66, 2 * kPanelWidth, CV_8UC3, cv::Scalar(255, 255, 255));
   char heading[160];
   std::snprintf(heading, sizeof heading,
-                "ringcal study: %d trials x %d poses, errors of T_camera_lidar", o.trials,
-                o.rig.poses);
+                "ringcal study: %d trials x %d poses, intrinsics %s, errors of T_camera_lidar",
+                o.trials, o.rig.poses, ToString(o.intrinsics).c_str());
   Text(img, heading, {16, 26}, 0.6);
   Text(img, "boxes: quartiles and median; whiskers: 10th to 90th percentile",
        {16, rows * kPanelHeight + 56}, 0.45);

@@ -55,7 +55,7 @@ ordered_json Json(const StudyResult& result, const std::vector<StudyCell>& cells
   j["seed"] = o.seed;
   j["intrinsics"] = ToString(o.intrinsics);
   if (o.intrinsics == StudyIntrinsics::kPerturbed) {
-    j["focal_noise"] = o.focal_noise;
+    j["focal_noise_percent"] = 100 * o.focal_noise;
     j["centre_noise_px"] = o.centre_noise_px;
   } else {
     j["principal_point"] = "held at the true value";
