@@ -101,10 +101,14 @@ Status WriteStudyPlot(const StudyResult& result, const std::vector<StudyCell>& c
       largest_t = std::max(largest_t, c.translation_mm.p90);
       largest_r = std::max(largest_r, c.rotation_deg.p90);
     }
-  cv::rectangle(img, {2 * kPanelWidth - 330, 12}, {2 * kPanelWidth - 316, 26}, kRefine, cv::FILLED);
-  Text(img, "robust refinement", {2 * kPanelWidth - 308, 25});
-  cv::rectangle(img, {2 * kPanelWidth - 150, 12}, {2 * kPanelWidth - 136, 26}, kIcp, cv::FILLED);
-  Text(img, "ICP", {2 * kPanelWidth - 128, 25});
+  // The legend beside the caption, under the panels.
+  const int legend_y = rows * kPanelHeight + 44;
+  cv::rectangle(img, {2 * kPanelWidth - 330, legend_y}, {2 * kPanelWidth - 316, legend_y + 14},
+                kRefine, cv::FILLED);
+  Text(img, "robust refinement", {2 * kPanelWidth - 308, legend_y + 13});
+  cv::rectangle(img, {2 * kPanelWidth - 150, legend_y}, {2 * kPanelWidth - 136, legend_y + 14},
+                kIcp, cv::FILLED);
+  Text(img, "ICP", {2 * kPanelWidth - 128, legend_y + 13});
   for (int r = 0; r < rows; ++r) {
     const int test = o.tests[static_cast<size_t>(r)];
     std::vector<const StudyCell*> refine, icp;
