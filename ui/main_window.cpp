@@ -104,9 +104,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setCentralWidget(pages_);
   setAcceptDrops(true);
   connect(views_, &QTabWidget::currentChanged, this, [this](int index) {
-    if ((index == 1 && overlay_row_ != CurrentPose()) ||
-        (index == 2 && lidar_row_ != CurrentPose()))
-      ShowPose(CurrentPose());
+    if (index == 1 && overlay_row_ != CurrentPose()) ShowOverlay(CurrentPose());
+    if (index == 2 && lidar_row_ != CurrentPose()) ShowLidar(CurrentPose());
   });
 
   pose_model_ = new PoseTableModel(this);

@@ -100,8 +100,12 @@ class MainWindow : public QMainWindow {
  private:
   void BuildPictureControls();
   void BuildMenus(const std::vector<class QDockWidget*>& docks);
-  void ShowPose(int row);
-  void ShowResult();  // the results text, the chart and the table from last_solve_
+  void ShowPose(int row);  // every view of the pose; each part below redraws one of them
+  bool CanShowPose(int row) const;
+  void ShowImage(int row);
+  void ShowOverlay(int row);  // only while its tab is shown (it reads the pose's scans)
+  void ShowLidar(int row);    // likewise
+  void ShowResult();          // the results text, the chart and the table from last_solve_
   void Log(const QString& line);
   void ReportError(const QString& title, const QString& message);
   void OpenDatasetDialog();

@@ -34,33 +34,50 @@ void MainWindow::ShowView(int index) {
 }
 
 void MainWindow::ShowPose(int row) {
+  ShowImage(row);
+  ShowOverlay(row);
+  ShowLidar(row);
+}
+
+bool MainWindow::CanShowPose(int row) const {
   // While a job runs the session is the worker's; the views update when it ends.
-  if (!session_ || jobs_->busy() || row < 0 || row >= pose_model_->rowCount()) return;
+  return session_ && !jobs_->busy() && row >= 0 && row < pose_model_->rowCount();
+}
+
+void MainWindow::ShowImage(int row) {
+  if (!CanShowPose(row)) return;
   const Dataset& d = session_->dataset();
   const PoseEntry& entry = d.poses[static_cast<size_t>(row)];
-  const pipeline::PoseState& pose = session_->poses()[static_cast<size_t>(row)];
   std::optional<Rigid3> T;
   if (last_solve_.result) T = last_solve_.result->T_camera_lidar;
-  const QImage picture = DetectionPicture(d, entry, pose, session_->intrinsics(), T, layers_);
+  const QImage picture = DetectionPicture(d, entry, session_->poses()[static_cast<size_t>(row)],
+                                          session_->intrinsics(), T, layers_);
   if (picture.isNull())
     image_tab_->SetPlaceholder(
         tr("Pose %1: the image cannot be read").arg(QString::fromStdString(entry.id)));
   else
     image_tab_->SetPicture(picture);
-  // The overlay and the 3D view read the pose's scans: only when they are looked at.
-  if (T && views_->currentIndex() == 1) {
-    overlay_tab_->SetPicture(
-        OverlayPicture(d, entry, pose, session_->intrinsics(), *T, overlay_options_));
-    overlay_row_ = row;
-  } else {
-    overlay_row_ = -1;
-  }
-  if (views_->currentIndex() == 2) {
-    lidar_view_->SetPoses(d, session_->poses(), session_->intrinsics(), row, T);
-    lidar_row_ = row;
-  } else {
-    lidar_row_ = -1;
-  }
+}
+
+void MainWindow::ShowOverlay(int row) {
+  if (!CanShowPose(row)) return;
+  overlay_row_ = -1;
+  if (!last_solve_.result || views_->currentIndex() != 1) return;
+  const Dataset& d = session_->dataset();
+  overlay_tab_->SetPicture(OverlayPicture(
+      d, d.poses[static_cast<size_t>(row)], session_->poses()[static_cast<size_t>(row)],
+      session_->intrinsics(), last_solve_.result->T_camera_lidar, overlay_options_));
+  overlay_row_ = row;
+}
+
+void MainWindow::ShowLidar(int row) {
+  if (!CanShowPose(row)) return;
+  lidar_row_ = -1;
+  if (views_->currentIndex() != 2) return;
+  std::optional<Rigid3> T;
+  if (last_solve_.result) T = last_solve_.result->T_camera_lidar;
+  lidar_view_->SetPoses(session_->dataset(), session_->poses(), session_->intrinsics(), row, T);
+  lidar_row_ = row;
 }
 
 void MainWindow::OpenDatasetDialog() {
@@ -105,7 +122,7 @@ void MainWindow::BuildPictureControls() {
     box->setChecked(true);
     connect(box, &QCheckBox::toggled, this, [this, layer = t.layer](bool on) {
       layers_.*layer = on;
-      ShowPose(CurrentPose());
+      ShowImage(CurrentPose());
     });
     image_tab_->controls()->insertWidget(at++, box);
   }
@@ -122,11 +139,11 @@ void MainWindow::BuildPictureControls() {
   size->setSuffix(tr(" px"));
   connect(opacity, &QSlider::valueChanged, this, [this](int v) {
     overlay_options_.opacity = v / 100.0;
-    ShowPose(CurrentPose());
+    ShowOverlay(CurrentPose());
   });
   connect(size, qOverload<int>(&QSpinBox::valueChanged), this, [this](int v) {
     overlay_options_.point_radius = v;
-    ShowPose(CurrentPose());
+    ShowOverlay(CurrentPose());
   });
   QHBoxLayout* row = overlay_tab_->controls();
   row->insertWidget(0, new QLabel(tr("Opacity")));
