@@ -8,6 +8,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFontDatabase>
+#include <QGuiApplication>
 #include <QHeaderView>
 #include <QLabel>
 #include <QMenuBar>
@@ -17,6 +18,7 @@
 #include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
 #include <QShortcut>
@@ -65,8 +67,12 @@ std::vector<QImage> Thumbnails(const Dataset& dataset, const std::atomic<bool>* 
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
-  setWindowTitle(tr("ringcal workbench"));
-  resize(1280, 820);
+  setWindowTitle(tr("ringcal workbench[*]"));  // [*]: Qt shows the unsaved-changes mark
+  // Room for the pose table, a 640-pixel image and the results side by side where the screen has
+  // it (the layout the user leaves is restored over this).
+  const QScreen* screen = QGuiApplication::primaryScreen();
+  const QSize room = screen ? screen->availableGeometry().size() : QSize(1280, 820);
+  resize(std::min(1600, room.width()), std::min(960, room.height()));
   jobs_ = new JobRunner(this);
   // The engine's log (from the worker threads too) into the Log dock, on the GUI thread.
   log_listener_ = AddLogListener([this](LogLevel level, const std::string& message) {
@@ -102,6 +108,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   pages_->addWidget(start_page_);
   pages_->addWidget(views_);
   setCentralWidget(pages_);
+  // A stack is as wide as its widest page; the page not shown gives up its minimum size, so the
+  // start page's text does not keep the picture tabs (and the docks beside them) wide.
+  connect(pages_, &QStackedWidget::currentChanged, this, [this](int current) {
+    for (int i = 0; i < pages_->count(); ++i)
+      pages_->widget(i)->setSizePolicy(
+          i == current ? QSizePolicy::Preferred : QSizePolicy::Ignored,
+          i == current ? QSizePolicy::Preferred : QSizePolicy::Ignored);
+  });
+  views_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Ignored);
   setAcceptDrops(true);
   connect(views_, &QTabWidget::currentChanged, this, [this](int index) {
     if (index == 1 && overlay_row_ != CurrentPose()) ShowOverlay(CurrentPose());
@@ -126,7 +141,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   pose_view_->verticalHeader()->setDefaultSectionSize(
       std::max(kThumbnail.height() + 4, pose_view_->fontMetrics().height() + 8));
   pose_view_->setIconSize(kThumbnail);
-  auto* poses = new QDockWidget(tr("Poses"), this);
+  auto* poses = poses_dock_ = new QDockWidget(tr("Poses"), this);
   poses->setObjectName("posesDock");
   poses->setWidget(pose_view_);
   addDockWidget(Qt::LeftDockWidgetArea, poses);
@@ -149,7 +164,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   parameters_scroll->setWidgetResizable(true);
   parameters_dock->setWidget(parameters_scroll);
   undo_ = new QUndoStack(this);
-  auto* results_dock = new QDockWidget(tr("Results"), this);
+  auto* results_dock = results_dock_ = new QDockWidget(tr("Results"), this);
   results_dock->setObjectName("resultsDock");
   chart_ = new ResidualChart;
   auto* results_split = new QSplitter(Qt::Vertical);
@@ -309,7 +324,7 @@ void MainWindow::OnJobFinished(const QString& name, bool cancelled) {
   pose_model_->SetDetections(session_->poses());
   if (name == "detect") {
     pose_model_->SetThumbnails(thumbnails_);
-    pose_view_->resizeColumnsToContents();
+    FitPosesDock();
     int usable = 0;
     for (const auto& p : session_->poses()) usable += p.Usable();
     Log(cancelled

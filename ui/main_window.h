@@ -100,6 +100,12 @@ class MainWindow : public QMainWindow {
  private:
   void BuildPictureControls();
   void BuildMenus(const std::vector<class QDockWidget*>& docks);
+  // Widens `dock` to show `content` pixels of its widget's contents, up to a third of the window;
+  // never narrows what the user made wider. The results dock fits the widest line of `text` (the
+  // summary is a fixed-width table), the poses dock the table's columns (sized to their contents).
+  void FitDock(class QDockWidget* dock, class QAbstractScrollArea* area, int content);
+  void FitResultsDock(const QString& text);
+  void FitPosesDock();
   void ShowPose(int row);  // every view of the pose; each part below redraws one of them
   bool CanShowPose(int row) const;
   void ShowImage(int row);
@@ -143,6 +149,8 @@ class MainWindow : public QMainWindow {
   int lidar_row_ = -1;              // the pose the 3D view shows
   std::vector<QImage> thumbnails_;  // written by the detection job, read after it ends
   QPlainTextEdit* results_ = nullptr;
+  class QDockWidget* results_dock_ = nullptr;
+  class QDockWidget* poses_dock_ = nullptr;
   class ResidualChart* chart_ = nullptr;
   QPlainTextEdit* log_ = nullptr;
   QProgressBar* progress_ = nullptr;

@@ -42,7 +42,6 @@ void MainWindow::closeEvent(QCloseEvent* event) {
 void MainWindow::SetDirty(bool dirty) {
   dirty_ = dirty;
   setWindowModified(dirty);
-  setWindowTitle(tr("ringcal workbench") + (dirty ? " *" : ""));
 }
 
 bool MainWindow::SaveSession(const QString& path) {

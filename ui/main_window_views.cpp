@@ -1,14 +1,17 @@
 // The workbench's views of the selected pose (image, overlay, 3D), the results panel, and how
 // a pose gets selected or a file opened (dialogs, a drop on the window).
 #include <QCheckBox>
+#include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFileDialog>
 #include <QHBoxLayout>
+#include <QHeaderView>
 #include <QLabel>
 #include <QMimeData>
 #include <QPixmap>
 #include <QPlainTextEdit>
+#include <QScrollBar>
 #include <QSlider>
 #include <QSortFilterProxyModel>
 #include <QSpinBox>
@@ -94,8 +97,10 @@ void MainWindow::ShowResult() {
     chart_->SetBars({});
     return;
   }
-  results_->setPlainText(
-      QString::fromStdString(pipeline::FormatSummary(last_solve_.summary, *result)));
+  const QString summary =
+      QString::fromStdString(pipeline::FormatSummary(last_solve_.summary, *result));
+  results_->setPlainText(summary);
+  FitResultsDock(summary);
   std::vector<ResidualBar> bars;
   for (const PoseOutcome& o : result->poses) {
     ResidualBar b{QString::fromStdString(o.id), 1000 * o.residual_rms, 0, o.used};
@@ -104,6 +109,34 @@ void MainWindow::ShowResult() {
     if (o.residual_rms > 0 || o.used) bars.push_back(b);
   }
   chart_->SetBars(bars);
+}
+
+void MainWindow::FitDock(QDockWidget* dock, QAbstractScrollArea* area, int content) {
+  // What the dock needs around its widget's viewport, and a vertical scroll bar that may come.
+  int chrome = dock->width() - area->viewport()->width();
+  if (!area->verticalScrollBar()->isVisible())
+    chrome += area->verticalScrollBar()->sizeHint().width();
+  const int wanted = std::min(content + chrome, width() / 3);
+  if (dock->width() < wanted) resizeDocks({dock}, {wanted}, Qt::Horizontal);
+}
+
+void MainWindow::FitResultsDock(const QString& text) {
+  int widest = 0;
+  for (const QString& line : text.split('\n'))
+    if (!line.startsWith("warning:"))  // warnings are long sentences; the log dock shows them
+      widest = std::max(widest, results_->fontMetrics().horizontalAdvance(line));
+  FitDock(results_dock_, results_,
+          widest + 2 * static_cast<int>(results_->document()->documentMargin()) + 2);
+}
+
+void MainWindow::FitPosesDock() {
+  // The columns at their contents' width, measured without the last one's stretch.
+  QHeaderView* header = pose_view_->horizontalHeader();
+  header->setStretchLastSection(false);
+  pose_view_->resizeColumnsToContents();
+  const int columns = header->length();
+  header->setStretchLastSection(true);
+  FitDock(poses_dock_, pose_view_, columns);
 }
 
 void MainWindow::BuildPictureControls() {
@@ -116,7 +149,6 @@ void MainWindow::BuildPictureControls() {
                             {"Edge points", &DetectionLayers::edges},
                             {"Centre", &DetectionLayers::centre},
                             {"Lidar circle", &DetectionLayers::lidar_circle}};
-  int at = 0;
   for (const Toggle& t : toggles) {
     auto* box = new QCheckBox(tr(t.label));
     box->setChecked(true);
@@ -124,7 +156,7 @@ void MainWindow::BuildPictureControls() {
       layers_.*layer = on;
       ShowImage(CurrentPose());
     });
-    image_tab_->controls()->insertWidget(at++, box);
+    image_tab_->AddControl(box);
   }
   // Overlay: how the lidar impacts are drawn.
   auto* opacity = new QSlider(Qt::Horizontal);
@@ -145,11 +177,10 @@ void MainWindow::BuildPictureControls() {
     overlay_options_.point_radius = v;
     ShowOverlay(CurrentPose());
   });
-  QHBoxLayout* row = overlay_tab_->controls();
-  row->insertWidget(0, new QLabel(tr("Opacity")));
-  row->insertWidget(1, opacity);
-  row->insertWidget(2, new QLabel(tr("Point size")));
-  row->insertWidget(3, size);
+  overlay_tab_->AddControl(new QLabel(tr("Opacity") + " "));
+  overlay_tab_->AddControl(opacity);
+  overlay_tab_->AddControl(new QLabel(" " + tr("Point size") + " "));
+  overlay_tab_->AddControl(size);
 }
 
 int MainWindow::CurrentPose() const {

@@ -1,12 +1,12 @@
 #include "picture_view.h"
 
 #include <QComboBox>
-#include <QHBoxLayout>
 #include <QLabel>
 #include <QMouseEvent>
 #include <QPixmap>
 #include <QScrollArea>
 #include <QScrollBar>
+#include <QToolBar>
 #include <QVBoxLayout>
 #include <QWheelEvent>
 #include <algorithm>
@@ -27,16 +27,23 @@ PictureView::PictureView(const QString& name, const QString& placeholder, QWidge
   for (int percent : {25, 50, 100, 150, 200, 300, 400, 800})
     zoom_box_->addItem(QString("%1 %").arg(percent), percent / 100.0);
   zoom_box_->setCurrentIndex(2);
-  controls_ = new QHBoxLayout;
-  controls_->addStretch(1);
-  controls_->addWidget(new QLabel(tr("Zoom")));
+  controls_ = new QToolBar;
+  controls_->setMovable(false);
+  auto* spacer = new QWidget;
+  spacer->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
+  spacer_ = controls_->addWidget(spacer);
+  controls_->addWidget(new QLabel(tr("Zoom") + " "));
   controls_->addWidget(zoom_box_);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 2, 0, 0);
-  layout->addLayout(controls_);
+  layout->addWidget(controls_);
   layout->addWidget(scroll_, 1);
   connect(zoom_box_, qOverload<int>(&QComboBox::currentIndexChanged), this,
           [this] { SetZoom(zoom_box_->currentData().toDouble()); });
+}
+
+void PictureView::AddControl(QWidget* control) {
+  controls_->insertWidget(spacer_, control);
 }
 
 void PictureView::SetPicture(const QImage& picture) {

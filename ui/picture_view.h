@@ -1,13 +1,16 @@
 // A picture tab of the workbench: the picture in a scroll area (pan with the scroll bars or by
 // dragging), zoom (the combo box, or Ctrl + wheel), and a row of controls of the tab's own
-// (layer toggles, opacity) that ask for the picture to be drawn again.
+// (layer toggles, opacity) that ask for the picture to be drawn again. The row is a tool bar: on
+// a narrow window the controls that do not fit move into its extension menu, so the row does not
+// hold the tab (and the docks beside it) wider than the picture needs.
 #pragma once
 
 #include <QImage>
 #include <QWidget>
 
 class QComboBox;
-class QHBoxLayout;
+class QAction;
+class QToolBar;
 class QLabel;
 class QScrollArea;
 
@@ -23,7 +26,8 @@ class PictureView : public QWidget {
   void SetZoom(double zoom);  // 1 = one image pixel per screen pixel
   double zoom() const { return zoom_; }
   QLabel* label() const { return label_; }
-  QHBoxLayout* controls() const { return controls_; }
+  // Adds a control to the row, left of the zoom.
+  void AddControl(QWidget* control);
 
  signals:
   void redrawRequested();  // a control of the row changed
@@ -37,7 +41,8 @@ class PictureView : public QWidget {
   QLabel* label_ = nullptr;
   QScrollArea* scroll_ = nullptr;
   QComboBox* zoom_box_ = nullptr;
-  QHBoxLayout* controls_ = nullptr;
+  QToolBar* controls_ = nullptr;
+  QAction* spacer_ = nullptr;  // between the tab's controls and the zoom
   QImage picture_;
   double zoom_ = 1.0;
   QPoint drag_from_;

@@ -213,8 +213,10 @@ TEST(MainWindow, ASessionSavedAndReopenedHasTheSameFlagsAndResult) {
     ASSERT_TRUE(window.Calibrate());
     ASSERT_TRUE(done.wait(30000));
     EXPECT_TRUE(window.dirty());
+    EXPECT_TRUE(window.isWindowModified());  // the title's unsaved-changes mark
     ASSERT_TRUE(window.SaveSession(file));
     EXPECT_FALSE(window.dirty());
+    EXPECT_FALSE(window.isWindowModified());
     ASSERT_TRUE(window.last_result().has_value());
     saved = window.last_result();
   }

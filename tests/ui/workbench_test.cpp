@@ -2,6 +2,7 @@
 // with a corrupt scan.
 #include <gtest/gtest.h>
 
+#include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDropEvent>
@@ -10,6 +11,7 @@
 #include <QListWidget>
 #include <QMimeData>
 #include <QPlainTextEdit>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSpinBox>
@@ -248,6 +250,22 @@ TEST(Workbench, ImageLayersToggleZoomAndOverlayControls) {
   const QImage after = window.overlay_view()->pixmap(Qt::ReturnByValue).toImage();
   ASSERT_EQ(before.size(), after.size());
   EXPECT_NE(before, after);
+}
+
+TEST(Workbench, OnAWideWindowTheTableAndTheSummaryShowWhole) {
+  ui::MainWindow window;
+  window.resize(1600, 960);
+  window.show();
+  QSignalSpy done(&window, &ui::MainWindow::calibrationFinished);
+  test::OpenAndCalibrateSample(window, done);
+  QApplication::processEvents();  // the docks' new widths
+  // No column of the pose table and no line of the summary (the quaternion is the longest) is cut:
+  // nothing left to scroll to sideways.
+  EXPECT_EQ(window.pose_view()->horizontalScrollBar()->maximum(), 0);
+  EXPECT_EQ(window.results_view()->horizontalScrollBar()->maximum(), 0);
+  EXPECT_TRUE(window.results_view()->toPlainText().contains("quaternion xyzw"));
+  // The picture tab keeps a useful width between the docks.
+  EXPECT_GT(window.image_tab()->width(), 400);
 }
 
 }  // namespace
