@@ -14,4 +14,11 @@ inline double Percentile(std::vector<double> v, double q) {
   return v[static_cast<size_t>(std::floor(q * (v.size() - 1) + 0.5))];
 }
 
+// The mean of values; NaN for none.
+inline double Mean(const std::vector<double>& v) {
+  double sum = 0;
+  for (double x : v) sum += x;
+  return v.empty() ? NAN : sum / static_cast<double>(v.size());
+}
+
 }  // namespace ringcal::bench

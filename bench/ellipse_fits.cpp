@@ -2,6 +2,9 @@
 // cv::fitEllipseAMS and cv::fitEllipseDirect on the same noisy contour points (1-3 px, full and
 // partial arcs): mean and median centre error, mean and median semi-axis error, the mean signed
 // error of the semi-major axis (the bias), and time per fit.
+// After each cell, the paired difference of ringcal's mean errors from the best OpenCV fit's, with
+// its standard error (the same points for every fit, so trial by trial), to tell a real lead or
+// deficit from the trials' own scatter.
 //   ringcal_bench_ellipse [TRIALS=200]
 // Environment: TAILS=1 also prints the 90th and 99th percentile and the largest axis error.
 #include <chrono>
@@ -57,8 +60,16 @@ int main(int argc, char** argv) {
   };
   std::printf("%-22s %-6s %-5s %12s %12s %12s %12s %8s %10s\n", "fit", "noise", "arc",
               "centre mean", "centre med", "axes mean", "axes med", "a bias", "time [us]");
+  // Mean and standard error of a[i] - b[i].
+  auto paired = [](const std::vector<double>& a, const std::vector<double>& b) {
+    double sum = 0, sum2 = 0;
+    for (size_t i = 0; i < a.size(); ++i) sum += a[i] - b[i], sum2 += std::pow(a[i] - b[i], 2);
+    const double n = static_cast<double>(a.size()), mean = sum / n;
+    return std::make_pair(mean, std::sqrt(std::max(0.0, sum2 / n - mean * mean) / (n - 1)));
+  };
   for (double noise : {1.0, 2.0, 3.0}) {
     for (double arc : {360.0, 180.0, 120.0}) {
+      std::vector<std::vector<double>> cell_centres, cell_axes;  // per fit, per trial
       for (const auto& [name, fit] : fits) {
         std::mt19937_64 rng(7);  // the same points for every fit
         std::normal_distribution<double> g(0, noise);
@@ -92,7 +103,23 @@ int main(int argc, char** argv) {
         if (std::getenv("TAILS"))
           std::printf("   axes p90 %.2f p99 %.2f max %.2f\n", bench::Percentile(axes_errors, 0.9),
                       bench::Percentile(axes_errors, 0.99), bench::Percentile(axes_errors, 1.0));
+        cell_centres.push_back(centres);
+        cell_axes.push_back(axes_errors);
       }
+      // Fits 0 and 1 are ringcal's; the best OpenCV fit by mean, for centre and axes apart.
+      auto best_other = [&](const std::vector<std::vector<double>>& errors) {
+        size_t best = 2;
+        for (size_t f = 3; f < errors.size(); ++f)
+          if (bench::Mean(errors[f]) < bench::Mean(errors[best])) best = f;
+        return best;
+      };
+      const size_t bc = best_other(cell_centres), ba = best_other(cell_axes);
+      const auto [dc, sc] = paired(cell_centres[0], cell_centres[bc]);
+      const auto [da, sa] = paired(cell_axes[0], cell_axes[ba]);
+      std::printf(
+          "   ringcal geometric - best OpenCV: centre %+.4f +- %.4f (%s), axes %+.4f +- %.4f "
+          "(%s)\n",
+          dc, sc, fits[bc].first, da, sa, fits[ba].first);
     }
   }
   return 0;
