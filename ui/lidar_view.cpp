@@ -130,10 +130,11 @@ LidarView::LidarView(QWidget* parent) : QWidget(parent) {
   auto* bar = new QHBoxLayout;
   bar->addWidget(all_);
   bar->addWidget(colour_);
-  bar->addWidget(legend, 1);
+  bar->addStretch(1);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addLayout(bar);
+  layout->addWidget(legend);  // a row of its own: beside the controls it wrapped to five lines
   layout->addWidget(widget_, 1);
   connect(all_, &QCheckBox::toggled, this, [this] {
     reset_camera_ = true;

@@ -32,6 +32,7 @@ PictureView::PictureView(const QString& name, const QString& placeholder, QWidge
   auto* spacer = new QWidget;
   spacer->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
   spacer_ = controls_->addWidget(spacer);
+  controls_->addSeparator();
   controls_->addWidget(new QLabel(tr("Zoom") + " "));
   controls_->addWidget(zoom_box_);
   auto* layout = new QVBoxLayout(this);
