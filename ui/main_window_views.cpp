@@ -92,6 +92,8 @@ void MainWindow::ShowResult() {
   const auto& result = last_solve_.result;
   pose_model_->SetResult(result);
   if (!result) {
+    // A sentence, not a table: wrapped to the dock's width.
+    results_->setLineWrapMode(QPlainTextEdit::WidgetWidth);
     results_->setPlainText(tr("Calibration not possible: %1")
                                .arg(QString::fromStdString(last_solve_.summary.message)));
     chart_->SetBars({});
@@ -99,6 +101,7 @@ void MainWindow::ShowResult() {
   }
   const QString summary =
       QString::fromStdString(pipeline::FormatSummary(last_solve_.summary, *result));
+  results_->setLineWrapMode(QPlainTextEdit::NoWrap);  // the summary's columns stay aligned
   results_->setPlainText(summary);
   FitResultsDock(summary);
   std::vector<ResidualBar> bars;

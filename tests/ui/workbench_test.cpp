@@ -196,6 +196,9 @@ TEST(Workbench, ParameterEditsRerunWhatDependsOnThemAndUndo) {
   ASSERT_TRUE(done.wait(30000));
   EXPECT_FALSE(done.last()[0].toBool());
   EXPECT_EQ(Cell(window, 0, ui::PoseTableModel::kLidar), "failed");
+  // The reason is a sentence, wrapped to the dock; the summary after the undo is a table, not.
+  EXPECT_TRUE(window.results_view()->toPlainText().startsWith("Calibration not possible"));
+  EXPECT_EQ(window.results_view()->lineWrapMode(), QPlainTextEdit::WidgetWidth);
   // Undo: the old minimum again, detected and solved again.
   window.undo_stack()->undo();
   ASSERT_TRUE(detected.wait(30000));
@@ -203,6 +206,7 @@ TEST(Workbench, ParameterEditsRerunWhatDependsOnThemAndUndo) {
   EXPECT_TRUE(done.last()[0].toBool());
   EXPECT_EQ(Cell(window, 0, ui::PoseTableModel::kLidar), "ok");
   EXPECT_EQ(layers->value(), before);
+  EXPECT_EQ(window.results_view()->lineWrapMode(), QPlainTextEdit::NoWrap);
 }
 
 // Pixels of the picture close to the image view's ellipse green.
