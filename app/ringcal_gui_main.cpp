@@ -4,6 +4,7 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
+#include <QDockWidget>
 #include <QTimer>
 
 #include "common/quiet_libraries.h"
@@ -30,7 +31,8 @@ int main(int argc, char** argv) {
   parser.addOption(calibrate);
   const QCommandLineOption sample("sample", "Open the bundled sample dataset.");
   parser.addOption(sample);
-  const QCommandLineOption tab("tab", "Show this view: image, overlay or 3d.", "VIEW");
+  const QCommandLineOption tab(
+      "tab", "Show this view: image, overlay or 3d; or parameters, the parameters dock.", "VIEW");
   parser.addOption(tab);
   parser.process(app);
 
@@ -41,6 +43,8 @@ int main(int argc, char** argv) {
                      [&window] { window.Calibrate(); });
   if (parser.value(tab) == "overlay") window.ShowView(1);
   if (parser.value(tab) == "3d") window.ShowView(2);
+  if (parser.value(tab) == "parameters")
+    if (auto* dock = window.findChild<QDockWidget*>("parametersDock")) dock->raise();
   const QStringList args = parser.positionalArguments();
   if (!args.isEmpty() && args[0].endsWith(".ringcal"))
     window.OpenSession(args[0]);
