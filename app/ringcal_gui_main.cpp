@@ -6,6 +6,7 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QTimer>
+#include <cstdio>
 
 #include "common/quiet_libraries.h"
 #include "common/version.h"
@@ -35,15 +36,21 @@ int main(int argc, char** argv) {
       "tab", "Show this view: image, overlay or 3d; or parameters, the parameters dock.", "VIEW");
   parser.addOption(tab);
   parser.process(app);
+  const QString view = parser.value(tab);
+  if (parser.isSet(tab) && !QStringList{"image", "overlay", "3d", "parameters"}.contains(view)) {
+    std::fprintf(stderr, "ringcal-gui: --tab %s: no such view (image, overlay, 3d, parameters)\n",
+                 qPrintable(view));
+    return 2;
+  }
 
   ringcal::ui::MainWindow window;
   window.show();
   if (parser.isSet(calibrate))
     QObject::connect(&window, &ringcal::ui::MainWindow::detectionFinished, &window,
                      [&window] { window.Calibrate(); });
-  if (parser.value(tab) == "overlay") window.ShowView(1);
-  if (parser.value(tab) == "3d") window.ShowView(2);
-  if (parser.value(tab) == "parameters")
+  if (view == "overlay") window.ShowView(1);
+  if (view == "3d") window.ShowView(2);
+  if (view == "parameters")
     if (auto* dock = window.findChild<QDockWidget*>("parametersDock")) dock->raise();
   const QStringList args = parser.positionalArguments();
   if (!args.isEmpty() && args[0].endsWith(".ringcal"))

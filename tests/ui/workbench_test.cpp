@@ -11,6 +11,7 @@
 #include <QListWidget>
 #include <QMimeData>
 #include <QPlainTextEdit>
+#include <QProcess>
 #include <QScrollBar>
 #include <QSignalSpy>
 #include <QSlider>
@@ -270,6 +271,16 @@ TEST(Workbench, OnAWideWindowTheTableAndTheSummaryShowWhole) {
   EXPECT_TRUE(window.results_view()->toPlainText().contains("quaternion xyzw"));
   // The picture tab keeps a useful width between the docks.
   EXPECT_GT(window.image_tab()->width(), 400);
+}
+
+TEST(Workbench, TheProgramRefusesAViewItDoesNotHave) {
+  QProcess gui;
+  gui.start(RINGCAL_GUI, {"--tab", "stereo"});
+  ASSERT_TRUE(gui.waitForFinished(20000));
+  EXPECT_EQ(gui.exitStatus(), QProcess::NormalExit);
+  EXPECT_EQ(gui.exitCode(), 2);
+  const QString err = QString::fromLocal8Bit(gui.readAllStandardError());
+  EXPECT_TRUE(err.contains("--tab stereo: no such view")) << err.toStdString();
 }
 
 }  // namespace
