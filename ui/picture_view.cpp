@@ -24,27 +24,31 @@ PictureView::PictureView(const QString& name, const QString& placeholder, QWidge
   scroll_->setAlignment(Qt::AlignCenter);
   scroll_->viewport()->installEventFilter(this);
   zoom_box_ = new QComboBox;
+  zoom_box_->addItem(tr("Fit"), 0.0);  // the whole picture in the view, as the view resizes
   for (int percent : {25, 50, 100, 150, 200, 300, 400, 800})
     zoom_box_->addItem(QString("%1 %").arg(percent), percent / 100.0);
-  zoom_box_->setCurrentIndex(2);
+  zoom_box_->setCurrentIndex(0);
   controls_ = new QToolBar;
   controls_->setMovable(false);
-  auto* spacer = new QWidget;
-  spacer->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
-  spacer_ = controls_->addWidget(spacer);
-  controls_->addSeparator();
+  // The zoom first: on a narrow view the tool bar moves its last controls into the menu.
   controls_->addWidget(new QLabel(tr("Zoom") + " "));
   controls_->addWidget(zoom_box_);
+  controls_->addSeparator();
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 2, 0, 0);
   layout->addWidget(controls_);
   layout->addWidget(scroll_, 1);
-  connect(zoom_box_, qOverload<int>(&QComboBox::currentIndexChanged), this,
-          [this] { SetZoom(zoom_box_->currentData().toDouble()); });
+  connect(zoom_box_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
+    const double zoom = zoom_box_->currentData().toDouble();
+    if (zoom > 0)
+      SetZoom(zoom);
+    else
+      SetFit();
+  });
 }
 
 void PictureView::AddControl(QWidget* control) {
-  controls_->insertWidget(spacer_, control);
+  controls_->addWidget(control);
 }
 
 void PictureView::SetPicture(const QImage& picture) {
@@ -59,9 +63,16 @@ void PictureView::SetPlaceholder(const QString& text) {
 }
 
 void PictureView::SetZoom(double zoom) {
+  fit_ = false;
   zoom_ = std::clamp(zoom, 0.1, 16.0);
   const int i = zoom_box_->findData(zoom_);
   if (i >= 0 && i != zoom_box_->currentIndex()) zoom_box_->setCurrentIndex(i);
+  Show();
+}
+
+void PictureView::SetFit() {
+  fit_ = true;
+  if (zoom_box_->currentIndex() != 0) zoom_box_->setCurrentIndex(0);
   Show();
 }
 
@@ -69,6 +80,13 @@ void PictureView::Show() {
   if (picture_.isNull()) {
     label_->setPixmap({});
     return;
+  }
+  if (fit_) {
+    // The viewport as it is with no scroll bars: a fitted picture needs none.
+    const QSize room = scroll_->size() - QSize(2, 2) * scroll_->frameWidth();
+    zoom_ = std::clamp(std::min(static_cast<double>(room.width()) / picture_.width(),
+                                static_cast<double>(room.height()) / picture_.height()),
+                       0.05, 16.0);
   }
   const QSize size = picture_.size() * zoom_;
   label_->setPixmap(QPixmap::fromImage(
@@ -80,11 +98,25 @@ void PictureView::Show() {
 
 bool PictureView::eventFilter(QObject* watched, QEvent* event) {
   if (watched != scroll_->viewport()) return false;
+  if (event->type() == QEvent::Resize && fit_) {
+    Show();
+    return false;
+  }
   if (event->type() == QEvent::Wheel) {
     auto* wheel = static_cast<QWheelEvent*>(event);
     if (!(wheel->modifiers() & Qt::ControlModifier)) return false;
-    const int i = zoom_box_->currentIndex() + (wheel->angleDelta().y() > 0 ? 1 : -1);
-    zoom_box_->setCurrentIndex(std::clamp(i, 0, zoom_box_->count() - 1));
+    // To the next percentage of the box above or below the scale shown (a fitted one too).
+    const bool in = wheel->angleDelta().y() > 0;
+    int next = -1;
+    for (int i = 1; i < zoom_box_->count(); ++i) {  // item 0 is Fit
+      const double z = zoom_box_->itemData(i).toDouble();
+      if (in && z > zoom_ * 1.001) {
+        next = i;
+        break;
+      }
+      if (!in && z < zoom_ / 1.001) next = i;
+    }
+    if (next > 0) zoom_box_->setCurrentIndex(next);
     return true;
   }
   auto* mouse = static_cast<QMouseEvent*>(event);

@@ -9,7 +9,6 @@
 #include <QWidget>
 
 class QComboBox;
-class QAction;
 class QToolBar;
 class QLabel;
 class QScrollArea;
@@ -24,9 +23,10 @@ class PictureView : public QWidget {
   void SetPicture(const QImage& picture);  // null: the placeholder text
   void SetPlaceholder(const QString& text);
   void SetZoom(double zoom);  // 1 = one image pixel per screen pixel
+  void SetFit();              // the whole picture in the view, kept as the view resizes (default)
   double zoom() const { return zoom_; }
   QLabel* label() const { return label_; }
-  // Adds a control to the row, left of the zoom.
+  // Adds a control to the row, after the zoom and the controls added before.
   void AddControl(QWidget* control);
 
  signals:
@@ -42,9 +42,9 @@ class PictureView : public QWidget {
   QScrollArea* scroll_ = nullptr;
   QComboBox* zoom_box_ = nullptr;
   QToolBar* controls_ = nullptr;
-  QAction* spacer_ = nullptr;  // between the tab's controls and the zoom
   QImage picture_;
-  double zoom_ = 1.0;
+  double zoom_ = 1.0;  // the scale shown, the fitted one too
+  bool fit_ = true;
   QPoint drag_from_;
   bool dragging_ = false;
 };

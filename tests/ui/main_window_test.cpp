@@ -7,10 +7,12 @@
 #include <QLabel>
 #include <QMessageBox>
 #include <QPlainTextEdit>
+#include <QScrollArea>
 #include <QSignalSpy>
 #include <QTableView>
 #include <QTest>
 #include <QTimer>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -20,6 +22,7 @@
 #include "job_runner.h"
 #include "lidar_view.h"
 #include "main_window.h"
+#include "picture_view.h"
 #include "pose_table_model.h"
 #include "test_util.h"
 #include "ui_test_util.h"
@@ -115,7 +118,20 @@ TEST(MainWindow, TheSampleOpensWithEveryPoseDetected) {
     EXPECT_EQ(Cell(window, row, ui::PoseTableModel::kLidar), "ok") << row;
   }
   EXPECT_EQ(window.pose_view()->currentIndex().row(), 0);
-  EXPECT_EQ(window.image_view()->pixmap(Qt::ReturnByValue).width(), 640);
+  // The picture opens fitted to the view: whole, at the image's aspect, filling one side.
+  const QSize shown = window.image_view()->pixmap(Qt::ReturnByValue).size();
+  const QSize room = window.image_tab()->findChild<QScrollArea*>()->viewport()->size();
+  EXPECT_LE(shown.width(), room.width());
+  EXPECT_LE(shown.height(), room.height());
+  EXPECT_NEAR(shown.width() * 480.0 / 640.0, shown.height(), 1.0);
+  EXPECT_TRUE(std::abs(shown.width() - room.width()) <= 2 ||
+              std::abs(shown.height() - room.height()) <= 2)
+      << shown.width() << "x" << shown.height() << " in " << room.width() << "x" << room.height();
+  // It follows the view: a wider window, a wider picture.
+  window.resize(window.width() + 300, window.height());
+  QApplication::processEvents();
+  const QSize wider = window.image_view()->pixmap(Qt::ReturnByValue).size();
+  EXPECT_GT(wider.width(), shown.width());  // the view is narrower than the picture's aspect
 }
 
 TEST(MainWindow, CalibratesOnTheWorkerWhileTheWindowStaysResponsive) {

@@ -12,6 +12,7 @@
 #include <QMimeData>
 #include <QPlainTextEdit>
 #include <QProcess>
+#include <QScrollArea>
 #include <QScrollBar>
 #include <QSignalSpy>
 #include <QSlider>
@@ -20,6 +21,7 @@
 #include <QTest>
 #include <QUndoStack>
 #include <QUrl>
+#include <QWheelEvent>
 #include <filesystem>
 #include <fstream>
 
@@ -227,6 +229,7 @@ TEST(Workbench, ImageLayersToggleZoomAndOverlayControls) {
   QSignalSpy done(&window, &ui::MainWindow::calibrationFinished);
   test::OpenAndCalibrateSample(window, done);
   auto picture = [&] { return window.image_view()->pixmap(Qt::ReturnByValue).toImage(); };
+  window.image_tab()->SetZoom(1.0);  // the layers at the image's own pixels
   const int with_ellipses = GreenPixels(picture());
   EXPECT_GT(with_ellipses, 60);  // two ellipses of some 30-40 px radius, 1.2 px wide
   QCheckBox* ellipses = nullptr;
@@ -246,6 +249,11 @@ TEST(Workbench, ImageLayersToggleZoomAndOverlayControls) {
   EXPECT_EQ(picture().width(), 1280);
   window.image_tab()->SetZoom(1.0);
   EXPECT_EQ(picture().width(), 640);
+  // Ctrl + wheel steps through the box's percentages: 100 % up to 150 %.
+  QWheelEvent wheel(QPointF(10, 10), QPointF(10, 10), QPoint(), QPoint(0, 120), Qt::NoButton,
+                    Qt::ControlModifier, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(window.image_tab()->findChild<QScrollArea*>()->viewport(), &wheel);
+  EXPECT_DOUBLE_EQ(window.image_tab()->zoom(), 1.5);
   // Overlay: a lower opacity draws another picture.
   window.ShowView(1);
   const QImage before = window.overlay_view()->pixmap(Qt::ReturnByValue).toImage();
