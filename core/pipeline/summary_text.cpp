@@ -34,7 +34,9 @@ std::string FormatSummary(const extrinsic::CalibrateSummary& s, const Calibratio
   Append(&out, "translation [m]:        % .4f % .4f % .4f\n", T.translation().x(),
          T.translation().y(), T.translation().z());
   Append(&out, "roll pitch yaw [deg]:   % .4f % .4f % .4f\n", rpy.x(), rpy.y(), rpy.z());
-  Append(&out, "quaternion xyzw:        % .6f % .6f % .6f % .6f\n", q.x(), q.y(), q.z(), q.w());
+  // Not padded to the column of the lines above: with four values it would be the one line the
+  // workbench's results dock cuts at its default width.
+  Append(&out, "quaternion xyzw: % .6f % .6f % .6f % .6f\n", q.x(), q.y(), q.z(), q.w());
   if (r.covariance) {
     const auto& c = *r.covariance;
     // Two lines, as narrow as the others: the workbench shows this text in a dock.

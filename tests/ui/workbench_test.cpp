@@ -272,8 +272,7 @@ TEST(Workbench, OnAWideWindowTheTableAndTheSummaryShowWhole) {
   QSignalSpy done(&window, &ui::MainWindow::calibrationFinished);
   test::OpenAndCalibrateSample(window, done);
   QApplication::processEvents();  // the docks' new widths
-  // No column of the pose table and no line of the summary (the quaternion is the longest) is cut:
-  // nothing left to scroll to sideways.
+  // No column of the pose table and no line of the summary is cut: nothing left to scroll to.
   EXPECT_EQ(window.pose_view()->horizontalScrollBar()->maximum(), 0);
   EXPECT_EQ(window.results_view()->horizontalScrollBar()->maximum(), 0);
   EXPECT_TRUE(window.results_view()->toPlainText().contains("quaternion xyzw"));
