@@ -88,4 +88,31 @@ Status CheckNewFolder(const std::filesystem::path& dir) {
   return Status::Ok();
 }
 
+StagedFolder::StagedFolder(std::filesystem::path dir) : dir_(std::move(dir)) {
+  status_ = CheckNewFolder(dir_);
+  if (!status_) return;
+  const std::filesystem::path parent =
+      dir_.has_parent_path() ? dir_.parent_path() : std::filesystem::path(".");
+  staging_ = parent / ("." + dir_.filename().string() + ".tmp");
+  std::error_code ec;
+  std::filesystem::remove_all(staging_, ec);  // left by a run that was killed
+  std::filesystem::create_directories(staging_, ec);
+  if (ec) status_ = Status::Error(FileError(staging_, "cannot create the folder: " + ec.message()));
+}
+
+StagedFolder::~StagedFolder() {
+  std::error_code ec;
+  if (!committed_ && !staging_.empty()) std::filesystem::remove_all(staging_, ec);
+}
+
+Status StagedFolder::Commit() {
+  if (!status_) return status_;
+  std::error_code ec;
+  if (std::filesystem::exists(dir_, ec)) std::filesystem::remove(dir_, ec);  // the empty one
+  std::filesystem::rename(staging_, dir_, ec);
+  if (ec) return Status::Error(FileError(dir_, "cannot create the folder: " + ec.message()));
+  committed_ = true;
+  return Status::Ok();
+}
+
 }  // namespace ringcal

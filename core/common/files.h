@@ -20,6 +20,26 @@ Status WriteFileAtomically(const std::filesystem::path& path, const std::string&
 // parent must exist. The message names the folder.
 Status CheckNewFolder(const std::filesystem::path& dir);
 
+// A new output folder written whole or not at all: the constructor checks `dir` (CheckNewFolder)
+// and makes a hidden staging folder beside it, the caller writes into path(), and Commit() renames
+// it to `dir`. Destroyed without a successful Commit(), the staging folder is removed.
+class StagedFolder {
+ public:
+  explicit StagedFolder(std::filesystem::path dir);
+  ~StagedFolder();
+  StagedFolder(const StagedFolder&) = delete;
+  StagedFolder& operator=(const StagedFolder&) = delete;
+
+  const Status& status() const { return status_; }  // why the folder cannot be made
+  const std::filesystem::path& path() const { return staging_; }
+  Status Commit();
+
+ private:
+  std::filesystem::path dir_, staging_;
+  Status status_;
+  bool committed_ = false;
+};
+
 // "'<path>': <reason>", the shape of every file error message.
 std::string FileError(const std::filesystem::path& path, const std::string& reason);
 

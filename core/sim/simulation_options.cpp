@@ -70,4 +70,19 @@ bool SimulationOptions::Check(std::string* why) const {
   return true;
 }
 
+std::mt19937_64 SeededRng(uint64_t seed, int item, int purpose) {
+  std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(seed >> 32),
+                    static_cast<uint32_t>(item), static_cast<uint32_t>(purpose)};
+  return std::mt19937_64(seq);
+}
+
+TargetSpec DatasetTarget(const BoardShape& shape) {
+  TargetSpec t;
+  t.outer_radius = shape.outer_radius;
+  t.inner_radius = shape.inner_radius;
+  t.board_width = shape.width;
+  t.board_height = shape.height;
+  return t;
+}
+
 }  // namespace ringcal::sim

@@ -3,10 +3,12 @@
 #pragma once
 
 #include <cstdint>
+#include <random>
 #include <string>
 
 #include "camera/intrinsics.h"
 #include "geometry/rigid3.h"
+#include "io/dataset.h"
 #include "sim/camera_sim.h"
 #include "sim/lidar_sim.h"
 #include "sim/scene.h"
@@ -66,5 +68,12 @@ struct SimulationOptions {
 
   bool Check(std::string* why) const;
 };
+
+// A generator of its own for each item (a pose of `simulate`, a trial of `study`) and purpose,
+// so that the items do not depend on each other's random draws.
+std::mt19937_64 SeededRng(uint64_t seed, int item, int purpose);
+
+// The dataset's description of a simulated target.
+TargetSpec DatasetTarget(const BoardShape& shape);
 
 }  // namespace ringcal::sim

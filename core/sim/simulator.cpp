@@ -52,14 +52,6 @@ void Occlude(cv::Mat& ideal, const Board& target, const SimulationOptions& o) {
   cv::rectangle(ideal, post, cv::Scalar(70), cv::FILLED);
 }
 
-// A generator of its own for each pose and purpose, so that the poses do not depend on each
-// other's random draws.
-std::mt19937_64 Rng(uint64_t seed, int pose, int purpose) {
-  std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(seed >> 32),
-                    static_cast<uint32_t>(pose), static_cast<uint32_t>(purpose)};
-  return std::mt19937_64(seq);
-}
-
 Status WriteJson(const fs::path& path, const ordered_json& j) {
   return WriteFileAtomically(path, j.dump(2) + "\n");
 }
@@ -75,10 +67,11 @@ StatusOr<SimulationSummary> SimulateDataset(const SimulationOptions& o, const fs
   };
   std::string why;
   if (!o.Check(&why)) return Status::Error("simulation options: " + why);
-  const Status folder = CheckNewFolder(out_dir);
-  if (!folder) return folder;
+  // Written whole or not at all: any return before the Commit below leaves nothing behind.
+  StagedFolder folder(out_dir);
+  if (!folder.status()) return folder.status();
+  const fs::path& tmp = folder.path();
   std::error_code ec;
-  const fs::path parent = out_dir.has_parent_path() ? out_dir.parent_path() : fs::path(".");
   const fs::path gt_path = ground_truth.empty() ? out_dir / "ground_truth.json" : ground_truth;
 
   std::mt19937_64 rng(o.seed);
@@ -86,16 +79,6 @@ StatusOr<SimulationSummary> SimulateDataset(const SimulationOptions& o, const fs
   auto sampled = SamplePoses(o, rng);
   if (!sampled) return sampled.status();
   std::vector<SampledPose>& poses = *sampled;
-
-  const fs::path tmp =
-      parent / ("." + out_dir.filename().string() + ".tmp-" + std::to_string(o.seed));
-  fs::remove_all(tmp, ec);
-  fs::create_directories(tmp, ec);
-  if (ec) return Status::Error(FileError(tmp, "cannot create the folder: " + ec.message()));
-  auto fail = [&](const Status& s) {
-    fs::remove_all(tmp, ec);
-    return s;
-  };
 
   // Render every pose, then hand each pose the image its fault says it gets.
   const CameraRenderer renderer(o.camera, o.render);
@@ -105,23 +88,20 @@ StatusOr<SimulationSummary> SimulateDataset(const SimulationOptions& o, const fs
            0.1 + 0.5 * i / poses.size());
     cv::Mat ideal = renderer.RenderIdeal(poses[i].scene, o.T_camera_lidar);
     if (poses[i].faults.occluded) Occlude(ideal, poses[i].scene.boards[0], o);
-    std::mt19937_64 image_rng = Rng(o.seed, static_cast<int>(i), 1);
+    std::mt19937_64 image_rng = SeededRng(o.seed, static_cast<int>(i), 1);
     images.push_back(renderer.Finish(ideal, image_rng));
   }
 
   Dataset dataset;
   dataset.root = tmp;
-  dataset.target.outer_radius = o.target.outer_radius;
-  dataset.target.inner_radius = o.target.inner_radius;
-  dataset.target.board_width = o.target.width;
-  dataset.target.board_height = o.target.height;
+  dataset.target = DatasetTarget(o.target);
   dataset.camera.image_width = o.camera.image_width;
   dataset.camera.image_height = o.camera.image_height;
   dataset.lidar.layers = o.lidar.layers;
   if (o.write_intrinsics) {
     dataset.camera.intrinsics = "camera.yaml";
     const Status s = WriteIntrinsicsOpenCv(o.camera, tmp / "camera.yaml");
-    if (!s.ok()) return fail(s);
+    if (!s.ok()) return s;
   }
 
   ordered_json truth;
@@ -153,14 +133,14 @@ StatusOr<SimulationSummary> SimulateDataset(const SimulationOptions& o, const fs
     const int image_index =
         pose.faults.swapped_with >= 0 ? pose.faults.swapped_with : static_cast<int>(i);
     Status s = WriteImage(tmp / entry.image, images[static_cast<size_t>(image_index)]);
-    if (!s.ok()) return fail(s);
-    std::mt19937_64 scan_rng = Rng(o.seed, static_cast<int>(i), 2);
+    if (!s.ok()) return s;
+    std::mt19937_64 scan_rng = SeededRng(o.seed, static_cast<int>(i), 2);
     for (int k = 0; k < o.scans_per_pose; ++k) {
       char name[32];
       std::snprintf(name, sizeof(name), "/scan_%03d.pcd", k);
       entry.scans.push_back(pose.id + name);
       s = WriteScanPcd(SimulateScan(pose.scene, o.lidar, scan_rng), tmp / entry.scans.back());
-      if (!s.ok()) return fail(s);
+      if (!s.ok()) return s;
       ++scans_written;
     }
     dataset.poses.push_back(entry);
@@ -193,7 +173,7 @@ StatusOr<SimulationSummary> SimulateDataset(const SimulationOptions& o, const fs
     gt.poses.push_back(outcome);
 
     if (o.contour_noise_px > 0) {
-      std::mt19937_64 contour_rng = Rng(o.seed, static_cast<int>(i), 3);
+      std::mt19937_64 contour_rng = SeededRng(o.seed, static_cast<int>(i), 3);
       ordered_json c;
       c["id"] = pose.id;
       for (const auto& [key, radius] :
@@ -209,22 +189,20 @@ StatusOr<SimulationSummary> SimulateDataset(const SimulationOptions& o, const fs
   }
 
   Status s = WriteDatasetManifest(dataset, tmp / kManifestName);
-  if (!s.ok()) return fail(s);
+  if (!s.ok()) return s;
   s = WriteJson(tmp / "truth_poses.json", truth);
-  if (!s.ok()) return fail(s);
+  if (!s.ok()) return s;
   if (o.contour_noise_px > 0) {
     s = WriteJson(tmp / "contours.json", contours);
-    if (!s.ok()) return fail(s);
+    if (!s.ok()) return s;
   }
   const bool gt_inside = ground_truth.empty();
   if (gt_inside) {
     s = WriteResult(gt, tmp / "ground_truth.json");
-    if (!s.ok()) return fail(s);
+    if (!s.ok()) return s;
   }
-  if (fs::exists(out_dir, ec)) fs::remove(out_dir, ec);  // the empty folder checked above
-  fs::rename(tmp, out_dir, ec);
-  if (ec)
-    return fail(Status::Error(FileError(out_dir, "cannot create the folder: " + ec.message())));
+  s = folder.Commit();
+  if (!s.ok()) return s;
   if (!gt_inside) {
     s = WriteResult(gt, gt_path);
     if (!s.ok()) return s;

@@ -24,22 +24,9 @@ namespace {
 constexpr extrinsic::Method kMethods[] = {extrinsic::Method::kRefine, extrinsic::Method::kIcp};
 constexpr size_t kMethodCount = std::size(kMethods);
 
-// A generator of its own for each trial and purpose (and noise level), so that every test sees
-// the same poses, scans and contours of a trial: the tests differ by the camera model only.
-std::mt19937_64 Rng(uint64_t seed, int trial, int purpose) {
-  std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(seed >> 32),
-                    static_cast<uint32_t>(trial), static_cast<uint32_t>(purpose)};
-  return std::mt19937_64(seq);
-}
-
-TargetSpec Target(const BoardShape& shape) {
-  TargetSpec t;
-  t.outer_radius = shape.outer_radius;
-  t.inner_radius = shape.inner_radius;
-  t.board_width = shape.width;
-  t.board_height = shape.height;
-  return t;
-}
+// Each trial draws from generators of its own per purpose (and noise level), SeededRng(seed,
+// trial, purpose), so that every test sees the same poses, scans and contours of a trial: the
+// tests differ by the camera model only.
 
 // What a trial shares across tests and noise levels: the poses and their lidar circles.
 struct TrialScene {
@@ -50,17 +37,17 @@ struct TrialScene {
 StatusOr<TrialScene> MakeScene(const StudyOptions& o, int trial) {
   SimulationOptions rig = o.rig;
   rig.seed = o.seed + static_cast<uint64_t>(trial);
-  std::mt19937_64 pose_rng = Rng(o.seed, trial, 0);
+  std::mt19937_64 pose_rng = SeededRng(o.seed, trial, 0);
   auto poses = SamplePoses(rig, pose_rng);
   if (!poses) return poses.status();
   TrialScene scene;
   scene.poses = std::move(*poses);
-  std::mt19937_64 scan_rng = Rng(o.seed, trial, 1);
+  std::mt19937_64 scan_rng = SeededRng(o.seed, trial, 1);
   for (const SampledPose& pose : scene.poses) {
     std::vector<Scan> scans;
     for (int k = 0; k < rig.scans_per_pose; ++k)
       scans.push_back(SimulateScan(pose.scene, rig.lidar, scan_rng));
-    scene.lidar.push_back(lidar::DetectLidarTarget(scans, Target(rig.target)));
+    scene.lidar.push_back(lidar::DetectLidarTarget(scans, DatasetTarget(rig.target)));
   }
   return scene;
 }
@@ -68,7 +55,7 @@ StatusOr<TrialScene> MakeScene(const StudyOptions& o, int trial) {
 // The two noisy contours of every pose, with their fitted ellipses.
 std::vector<RingView> ContourViews(const StudyOptions& o, const TrialScene& scene, double noise,
                                    int trial, int noise_index) {
-  std::mt19937_64 rng = Rng(o.seed, trial, 2 + noise_index);
+  std::mt19937_64 rng = SeededRng(o.seed, trial, 2 + noise_index);
   std::vector<RingView> views;
   for (const SampledPose& pose : scene.poses) {
     RingView v;
@@ -94,7 +81,7 @@ StatusOr<Intrinsics> StudyIntrinsicsFor(const StudyOptions& o, const std::vector
   const Intrinsics& truth = o.rig.camera;
   if (o.intrinsics == StudyIntrinsics::kPerturbed) {
     // The same draw for both tests: they differ by the model only.
-    std::mt19937_64 rng = Rng(o.seed, trial, 100 + noise_index);
+    std::mt19937_64 rng = SeededRng(o.seed, trial, 100 + noise_index);
     Intrinsics k = PerturbIntrinsics(truth, o.focal_noise, o.centre_noise_px, rng);
     if (test == 1) k.fx = k.fy = 0.5 * (k.fx + k.fy);
     return k;
@@ -111,25 +98,28 @@ StatusOr<Intrinsics> StudyIntrinsicsFor(const StudyOptions& o, const std::vector
   return k.intrinsics;
 }
 
-// Rows for every method of one test at one noise level.
-std::vector<StudyRow> SolveTest(const StudyOptions& o, const TrialScene& scene,
-                                const std::vector<RingView>& views, int test, double noise,
-                                int trial, int noise_index) {
+// A row for every method of one test at one noise level, not solved (yet), with the reason.
+std::vector<StudyRow> Unsolved(int test, double noise, int trial, const std::string& why) {
   std::vector<StudyRow> rows(kMethodCount);
   for (size_t m = 0; m < kMethodCount; ++m) {
     rows[m].test = test;
     rows[m].noise_px = noise;
     rows[m].trial = trial;
     rows[m].method = extrinsic::ToString(kMethods[m]);
+    rows[m].why = why;
   }
-  auto fail = [&](const std::string& why) {
-    for (StudyRow& r : rows) r.why = why;
-    return rows;
-  };
+  return rows;
+}
+
+// Rows for every method of one test at one noise level.
+std::vector<StudyRow> SolveTest(const StudyOptions& o, const TrialScene& scene,
+                                const std::vector<RingView>& views, int test, double noise,
+                                int trial, int noise_index) {
   const Intrinsics& truth = o.rig.camera;
   auto k = StudyIntrinsicsFor(o, views, test, trial, noise_index);
-  if (!k) return fail(k.message());
-  const TargetSpec target = Target(o.rig.target);
+  if (!k) return Unsolved(test, noise, trial, k.message());
+  std::vector<StudyRow> rows = Unsolved(test, noise, trial, "");
+  const TargetSpec target = DatasetTarget(o.rig.target);
   std::vector<extrinsic::PosePair> pairs;
   for (const RingView& v : views) {
     size_t i = 0;
@@ -178,20 +168,9 @@ std::vector<StudyRow> RunTrial(const StudyOptions& o, int trial) {
     std::vector<RingView> views;
     if (scene) views = ContourViews(o, *scene, noise, trial, static_cast<int>(n));
     for (int test : o.tests) {
-      std::vector<StudyRow> solved;
-      if (scene) {
-        solved = SolveTest(o, *scene, views, test, noise, trial, static_cast<int>(n));
-      } else {
-        for (extrinsic::Method method : kMethods) {
-          StudyRow r;
-          r.test = test;
-          r.noise_px = noise;
-          r.trial = trial;
-          r.method = extrinsic::ToString(method);
-          r.why = "poses: " + scene.message();
-          solved.push_back(r);
-        }
-      }
+      const std::vector<StudyRow> solved =
+          scene ? SolveTest(o, *scene, views, test, noise, trial, static_cast<int>(n))
+                : Unsolved(test, noise, trial, "poses: " + scene.message());
       rows.insert(rows.end(), solved.begin(), solved.end());
     }
   }
@@ -238,9 +217,8 @@ StatusOr<StudyResult> RunStudy(const StudyOptions& o, const StudyProgress& progr
   if (!o.Check(&why)) return Status::Error("study options: " + why);
   {
     // The rig must be able to hold the poses at all before the trials start.
-    SimulationOptions rig = o.rig;
-    std::mt19937_64 rng = Rng(o.seed, 0, 0);
-    auto poses = SamplePoses(rig, rng);
+    std::mt19937_64 rng = SeededRng(o.seed, 0, 0);
+    auto poses = SamplePoses(o.rig, rng);
     if (!poses) return Status::Error("study rig: " + poses.message());
   }
   std::vector<std::vector<StudyRow>> per_trial(static_cast<size_t>(o.trials));

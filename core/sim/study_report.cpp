@@ -151,25 +151,14 @@ std::string FormatStudyTable(const std::vector<StudyCell>& cells) {
 }
 
 Status WriteStudy(const StudyResult& result, const fs::path& dir) {
-  Status s = CheckNewFolder(dir);
-  if (!s) return s;
-  const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
-  const fs::path tmp = parent / ("." + dir.filename().string() + ".tmp-study");
-  std::error_code ec;
-  fs::remove_all(tmp, ec);
-  fs::create_directories(tmp, ec);
-  if (ec) return Status::Error(FileError(tmp, "cannot create the folder: " + ec.message()));
+  StagedFolder folder(dir);
+  if (!folder.status()) return folder.status();
   const std::vector<StudyCell> cells = SummariseStudy(result);
-  s = WriteFileAtomically(tmp / "study.csv", Csv(result));
-  if (s) s = WriteFileAtomically(tmp / "summary.json", Json(result, cells).dump(2) + "\n");
-  if (s) s = WriteStudyPlot(result, cells, tmp / "study.png");
-  if (s) {
-    if (fs::exists(dir, ec)) fs::remove(dir, ec);  // the empty folder CheckNewFolder allowed
-    fs::rename(tmp, dir, ec);
-    if (ec) s = Status::Error(FileError(dir, "cannot create the folder: " + ec.message()));
-  }
-  if (!s) fs::remove_all(tmp, ec);
-  return s;
+  Status s = WriteFileAtomically(folder.path() / "study.csv", Csv(result));
+  if (s)
+    s = WriteFileAtomically(folder.path() / "summary.json", Json(result, cells).dump(2) + "\n");
+  if (s) s = WriteStudyPlot(result, cells, folder.path() / "study.png");
+  return s ? folder.Commit() : s;
 }
 
 }  // namespace ringcal::sim
