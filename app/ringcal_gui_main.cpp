@@ -5,6 +5,7 @@
 #include <QCommandLineParser>
 #include <QDir>
 #include <QDockWidget>
+#include <QIcon>
 #include <QTimer>
 #include <cstdio>
 
@@ -19,6 +20,10 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   QApplication::setApplicationName("ringcal");
   QApplication::setApplicationVersion(ringcal::kVersion);
+  QApplication::setDesktopFileName("ringcal");  // the launcher installed with it (Wayland's app id)
+  QIcon icon;
+  for (int size : {32, 64, 256}) icon.addFile(QString(":/icons/ringcal-%1.png").arg(size));
+  QApplication::setWindowIcon(icon);
   QCommandLineParser parser;
   parser.setApplicationDescription("ringcal workbench: lidar-camera extrinsic calibration");
   parser.addHelpOption();

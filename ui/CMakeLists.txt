@@ -39,8 +39,10 @@ target_compile_definitions(ringcal_ui PRIVATE
   RINGCAL_SAMPLE_DIR="${PROJECT_SOURCE_DIR}/resources/sample")
 ringcal_warnings(ringcal_ui)
 
-add_executable(ringcal-gui ${PROJECT_SOURCE_DIR}/app/ringcal_gui_main.cpp)
+# The window icon comes compiled in (resources/ringcal.qrc), so it shows wherever the program runs.
+add_executable(ringcal-gui ${PROJECT_SOURCE_DIR}/app/ringcal_gui_main.cpp
+  ${PROJECT_SOURCE_DIR}/resources/ringcal.qrc)
+set_target_properties(ringcal-gui PROPERTIES AUTORCC ON)
 target_link_libraries(ringcal-gui PRIVATE ringcal_ui)
 ringcal_warnings(ringcal-gui)
 install(TARGETS ringcal-gui RUNTIME DESTINATION bin)
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/sample DESTINATION share/ringcal)
