@@ -36,6 +36,8 @@ if(RINGCAL_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
+include(RingcalPackage)
+
 if(RINGCAL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

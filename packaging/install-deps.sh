@@ -7,6 +7,8 @@ set -euo pipefail
 packages=(
   # toolchain
   build-essential cmake ninja-build ccache pkg-config clang-format
+  # the Debian package (packaging/make-deb.sh): CPack's dependency scan and its check
+  dpkg-dev file desktop-file-utils shared-mime-info
   # core libraries
   libeigen3-dev libceres-dev libopencv-dev libpcl-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev

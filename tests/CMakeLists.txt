@@ -33,3 +33,14 @@ add_subdirectory(e2e)
 if(RINGCAL_BUILD_GUI)
   add_subdirectory(ui)
 endif()
+
+# The Debian package made from this build, unpacked and run (tests/package/). With the workbench
+# it runs ringcal-gui too, so it needs the display the ui/ tests need, and carries their prefix.
+if(RINGCAL_BUILD_GUI)
+  set(package_prefix ui)
+else()
+  set(package_prefix e2e)
+endif()
+add_test(NAME ${package_prefix}/Package.DebianPackageInstallsAndRuns
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/debian_package_test.sh ${CMAKE_BINARY_DIR}
+    ${RINGCAL_BUILD_GUI} ${PROJECT_SOURCE_DIR})
