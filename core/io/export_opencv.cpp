@@ -43,6 +43,8 @@ StatusOr<Rigid3> ReadMatrix4(const std::string& text, const char* key) {
     return Rigid3::FromMatrix(e);
   } catch (const cv::Exception& e) {
     return Status::Error("OpenCV cannot parse the text: " + e.msg);
+  } catch (const std::exception& e) {  // its parser can give up with a std::length_error
+    return Status::Error(std::string("OpenCV cannot parse the text: ") + e.what());
   }
 }
 

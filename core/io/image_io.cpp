@@ -1,5 +1,6 @@
 #include "io/image_io.h"
 
+#include <new>
 #include <opencv2/imgcodecs.hpp>
 
 #include "common/files.h"
@@ -17,6 +18,8 @@ StatusOr<cv::Mat> ReadImage(const std::filesystem::path& path, ImageColor color)
     image = cv::imdecode(raw, color == ImageColor::kGray ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR);
   } catch (const cv::Exception& e) {
     return Status::Error(FileError(path, "OpenCV cannot decode the image: " + e.msg));
+  } catch (const std::bad_alloc&) {  // a damaged header can claim a huge image
+    return Status::Error(FileError(path, "OpenCV cannot decode the image: too large"));
   }
   if (image.empty())
     return Status::Error(

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <exception>
 #include <opencv2/core.hpp>
 
 #include "common/files.h"
@@ -62,6 +63,8 @@ StatusOr<Intrinsics> ReadOpenCv(const std::string& text, const fs::path& path) {
     }
   } catch (const cv::Exception& e) {
     return error("OpenCV cannot parse the file: " + e.msg);
+  } catch (const std::exception& e) {  // its parser can give up with a std::length_error
+    return error(std::string("OpenCV cannot parse the file: ") + e.what());
   }
   return Finish(k, path);
 }
@@ -73,7 +76,8 @@ bool RosMatrix(const YAML::Node& node, const std::string& key, std::vector<doubl
     *err = "key '" + key + "' is missing";
     return false;
   }
-  if (!node.IsMap() || !node["data"].IsSequence()) {
+  // A key absent from a mapping is a zombie node in yaml-cpp: asking its type throws.
+  if (!node.IsMap() || !node["data"].IsDefined() || !node["data"].IsSequence()) {
     *err = "key '" + key + "' should be a mapping with rows, cols and a list 'data'";
     return false;
   }

@@ -130,7 +130,7 @@ StatusOr<CalibrationResult> ReadResult(const fs::path& path) {
   } else {
     try {
       tree = json::parse(*text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, or out_of_range for a number like 1e999
       return Status::Error(FileError(path, std::string("not valid JSON: ") + e.what()));
     }
   }

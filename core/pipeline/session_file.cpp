@@ -108,7 +108,7 @@ StatusOr<SessionFile> ReadSessionFile(const fs::path& path) {
   json j;
   try {
     j = json::parse(*text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number like 1e999
     return Status::Error(FileError(path, std::string("not valid JSON: ") + e.what()));
   }
   auto error = [&](const std::string& why) { return Status::Error(FileError(path, why)); };

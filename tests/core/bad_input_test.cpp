@@ -142,7 +142,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"intrinsics/ros_data_not_numbers.yaml", "list of numbers"},
                       BadCase{"intrinsics/ros_rows_mismatch.yaml", "does not match"},
                       BadCase{"intrinsics/ros_unknown_model.yaml", "fisheye"},
-                      BadCase{"intrinsics/ros_nan_focal.yaml", "NaN"}),
+                      BadCase{"intrinsics/ros_nan_focal.yaml", "NaN"},
+                      BadCase{"intrinsics/ros_matrix_without_data.yaml", "a list 'data'"}),
     CaseName);
 
 class BadResult : public ::testing::TestWithParam<BadCase> {};
@@ -156,6 +157,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"results/not_rotation.json", "not orthonormal"},
                       BadCase{"results/matrix_3x4.json", "4x4"},
                       BadCase{"results/nan_value.json", "not valid JSON"},
+                      BadCase{"results/number_overflow.json", "number overflow"},
                       BadCase{"results/string_in_matrix.json", "not a finite number"},
                       BadCase{"results/translation_disagrees.json", "disagrees"},
                       BadCase{"results/pose_used_not_bool.json", "true or false"},
