@@ -7,6 +7,7 @@ ringcal_test(ringcal_core_tests core
     camera_test.cpp
     chessboard_test.cpp
     circle_cost_test.cpp
+    damaged_input_test.cpp
     dataset_test.cpp
     ellipse_bias_test.cpp
     exports_test.cpp
