@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
   const int seeds = argc > 1 ? std::atoi(argv[1]) : 20;
   const int poses = argc > 2 ? std::atoi(argv[2]) : 8;
   const double k1 = argc > 3 ? std::atof(argv[3]) : 0.0;
-  std::vector<double> centre_mm, normal_deg, closed_mm, closed_deg, depth_pct;
+  std::vector<double> centre_mm, normal_deg, closed_mm, closed_deg, depth_pct, inner_pct;
   int failed = 0;
   double seconds = 0;
   sim::SimulationOptions o = sim::SimulationOptions::Default();
@@ -94,6 +94,8 @@ int main(int argc, char** argv) {
         }
       }
       depth_pct.push_back(100 * std::abs(det.centre.norm() - c.norm()) / c.norm());
+      inner_pct.push_back(100 *
+                          std::abs(det.inner_radius_measured / TargetSpec{}.inner_radius - 1));
     }
   }
   std::printf("camera side, true intrinsics%s: %zu poses measured, %d failed\n",
@@ -109,6 +111,8 @@ int main(int argc, char** argv) {
               std::sqrt(z2[2] / std::max(1, z_count)));
   std::printf("  depth error %%:      median %.3f  p95 %.3f\n", Percentile(depth_pct, 0.5),
               Percentile(depth_pct, 0.95));
+  std::printf("  inner radius off %%: median %.3f  p95 %.3f  max %.3f (measured on the plane)\n",
+              Percentile(inner_pct, 0.5), Percentile(inner_pct, 0.95), Percentile(inner_pct, 1.0));
   std::printf("  detection time:     %.1f ms per image\n",
               1000 * seconds / std::max<size_t>(1, centre_mm.size() + failed));
   return 0;

@@ -41,6 +41,12 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
   principal_point_->addItem(tr("the file's"), static_cast<int>(pipeline::PrincipalPoint::kGiven));
   edge_coverage_ = Spin(0.1, 1.0, 0.05, 2, "");
   edge_rms_ = Spin(0.1, 5.0, 0.1, 2, tr(" px"));
+  radii_misfit_ = Spin(0, 20, 0.5, 1, tr(" %"));
+  radii_misfit_->setSpecialValueText(tr("no check"));
+  radii_misfit_->setToolTip(
+      tr("How far the ring's inner edge, measured on the plane its outer edge gives, may be from "
+         "the manifest's inner radius before the pose is refused (a wrong radius in the "
+         "manifest)"));
   min_layers_ = new QSpinBox;
   min_layers_->setObjectName("minLayers");
   min_layers_->setRange(2, 128);
@@ -61,6 +67,7 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
   cf->addRow(tr("Principal point"), principal_point_);
   cf->addRow(tr("Min. edge coverage"), edge_coverage_);
   cf->addRow(tr("Max. edge RMS"), edge_rms_);
+  cf->addRow(tr("Max. radii misfit"), radii_misfit_);
   auto* lidar = new QGroupBox(tr("Lidar"));
   auto* lf = new QFormLayout(lidar);
   lf->addRow(tr("Min. layers on the hole"), min_layers_);
@@ -79,7 +86,7 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
   auto solve = [this] { Read(false); };
   connect(model_, qOverload<int>(&QComboBox::currentIndexChanged), this, detection);
   connect(principal_point_, qOverload<int>(&QComboBox::currentIndexChanged), this, detection);
-  for (QDoubleSpinBox* s : {edge_coverage_, edge_rms_, radius_misfit_, border_rms_})
+  for (QDoubleSpinBox* s : {edge_coverage_, edge_rms_, radii_misfit_, radius_misfit_, border_rms_})
     connect(s, qOverload<double>(&QDoubleSpinBox::valueChanged), this, detection);
   connect(min_layers_, qOverload<int>(&QSpinBox::valueChanged), this, detection);
   connect(method_, qOverload<int>(&QComboBox::currentIndexChanged), this, solve);
@@ -97,6 +104,7 @@ void ParametersPanel::SetOptions(const pipeline::SessionOptions& o) {
       std::max(0, principal_point_->findData(static_cast<int>(o.principal_point))));
   edge_coverage_->setValue(o.camera.min_edge_coverage);
   edge_rms_->setValue(o.camera.max_edge_rms_px);
+  radii_misfit_->setValue(100 * o.camera.max_inner_radius_misfit);
   min_layers_->setValue(o.lidar.min_layers_on_hole);
   radius_misfit_->setValue(1000 * o.lidar.max_radius_misfit);
   border_rms_->setValue(1000 * o.lidar.max_border_rms);
@@ -116,6 +124,7 @@ void ParametersPanel::Read(bool detection) {
       static_cast<pipeline::PrincipalPoint>(principal_point_->currentData().toInt());
   o.camera.min_edge_coverage = edge_coverage_->value();
   o.camera.max_edge_rms_px = edge_rms_->value();
+  o.camera.max_inner_radius_misfit = radii_misfit_->value() / 100;
   o.lidar.min_layers_on_hole = min_layers_->value();
   o.lidar.max_radius_misfit = radius_misfit_->value() / 1000;
   o.lidar.max_border_rms = border_rms_->value() / 1000;

@@ -36,6 +36,7 @@ class ParametersPanel : public QWidget {
   QComboBox* principal_point_ = nullptr;
   QDoubleSpinBox* edge_coverage_ = nullptr;
   QDoubleSpinBox* edge_rms_ = nullptr;
+  QDoubleSpinBox* radii_misfit_ = nullptr;
   QSpinBox* min_layers_ = nullptr;
   QDoubleSpinBox* radius_misfit_ = nullptr;
   QDoubleSpinBox* border_rms_ = nullptr;

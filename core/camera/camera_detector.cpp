@@ -1,6 +1,8 @@
 #include "camera/camera_detector.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include "camera/ellipse_fit.h"
@@ -46,6 +48,19 @@ std::vector<T> Pick(const std::vector<T>& v, const std::vector<size_t>& idx) {
 std::string Percent(double f) {
   std::ostringstream s;
   s << static_cast<int>(std::round(100 * f)) << " %";
+  return s.str();
+}
+
+// The ring's inner edge, on the plane its outer edge gives, is not the manifest's inner circle:
+// one of the manifest's radii is not the board's (the outer one sets the scale, so which one
+// the image cannot tell).
+std::string RadiusMisfitVerdict(double measured, const TargetSpec& target) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(3) << "radii misfit: the ring's inner edge measures "
+    << measured << " m where the manifest says inner_radius " << target.inner_radius
+    << " m (at outer_radius " << target.outer_radius << " m; radius ratio "
+    << measured / target.outer_radius << " in the image, "
+    << target.inner_radius / target.outer_radius << " in the manifest): check the target's radii";
   return s.str();
 }
 
@@ -128,7 +143,8 @@ CameraDetection MeasureCameraRing(const cv::Mat& gray, const Intrinsics* k,
   return d;
 }
 
-void EstimateCameraPose(const Intrinsics& k, const TargetSpec& target, CameraDetection* det) {
+void EstimateCameraPose(const Intrinsics& k, const TargetSpec& target, CameraDetection* det,
+                        const CameraDetectionOptions& o) {
   CameraDetection& d = *det;
   d.usable = false;
   if (!d.ring_measured) return;
@@ -152,6 +168,15 @@ void EstimateCameraPose(const Intrinsics& k, const TargetSpec& target, CameraDet
   d.centre_covariance = pose.centre_covariance;
   d.normal_covariance = pose.normal_covariance;
   d.rms_px = pose.rms_px;
+  d.inner_radius_measured = pose.inner_radius_measured;
+  d.inner_radius_sigma = pose.inner_radius_sigma;
+  const double misfit = std::abs(d.inner_radius_measured - target.inner_radius);
+  if (o.max_inner_radius_misfit > 0 &&
+      misfit >
+          std::max(o.max_inner_radius_misfit * target.inner_radius, 5 * d.inner_radius_sigma)) {
+    d.verdict = RadiusMisfitVerdict(d.inner_radius_measured, target);
+    return;
+  }
   d.usable = true;
   d.verdict = "ok";
 }
@@ -159,7 +184,7 @@ void EstimateCameraPose(const Intrinsics& k, const TargetSpec& target, CameraDet
 CameraDetection DetectCameraTarget(const cv::Mat& gray, const Intrinsics& k,
                                    const TargetSpec& target, const CameraDetectionOptions& o) {
   CameraDetection d = MeasureCameraRing(gray, &k, target, o);
-  EstimateCameraPose(k, target, &d);
+  EstimateCameraPose(k, target, &d, o);
   return d;
 }
 

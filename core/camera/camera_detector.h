@@ -18,6 +18,11 @@ struct CameraDetectionOptions {
   RingSegmentationOptions segmentation;
   double min_edge_coverage = 0.7;  // fraction of each boundary's normals with an edge on the fit
   double max_edge_rms_px = 1.0;    // edge points about the fitted ellipse
+  // The inner edge, measured on the plane the outer edge gives, may differ from the manifest's
+  // inner radius by this fraction (or by 5 of its standard errors on noisy edges) before the pose
+  // is refused: beyond it the manifest's radii are not the board's. 0: no check. Simulated poses
+  // measure within 0.13 % (1.3 % with 10 grey levels of noise and 1.5 px of blur).
+  double max_inner_radius_misfit = 0.02;
 };
 
 struct CameraDetection {
@@ -34,6 +39,7 @@ struct CameraDetection {
   Eigen::Matrix3d centre_covariance = Eigen::Matrix3d::Zero();
   Eigen::Matrix3d normal_covariance = Eigen::Matrix3d::Zero();
   double rms_px = 0;
+  double inner_radius_measured = 0, inner_radius_sigma = 0;  // m, on the plane (RingPoseResult)
   int rings_found = 0;
   int image_width = 0, image_height = 0;
 };
@@ -48,7 +54,7 @@ CameraDetection MeasureCameraRing(const cv::Mat& gray, const Intrinsics* intrins
 // The circle's pose from a measured ring and the intrinsics it was measured with (or estimated
 // from it): sets usable, the pose and its covariance, or the verdict.
 void EstimateCameraPose(const Intrinsics& intrinsics, const TargetSpec& target,
-                        CameraDetection* detection);
+                        CameraDetection* detection, const CameraDetectionOptions& options = {});
 
 // Both steps.
 CameraDetection DetectCameraTarget(const cv::Mat& gray, const Intrinsics& intrinsics,

@@ -8,6 +8,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 
 namespace ringcal {
@@ -180,6 +181,26 @@ RingPoseResult EstimateRingPose(const std::vector<Eigen::Vector2d>& outer,
   result.refined.centre = Eigen::Vector3d(c[0], c[1], c[2]);
   result.refined.normal = Eigen::Vector3d(n[0], n[1], n[2]);
   if (result.refined.normal.dot(result.refined.centre) > 0) result.refined.normal *= -1;
+  std::vector<double> rho;
+  rho.reserve(inner.size());
+  for (const Eigen::Vector2d& x : inner) {
+    const Eigen::Vector3d ray(x.x(), x.y(), 1.0);
+    const double along = ray.dot(result.refined.normal);
+    if (std::abs(along) < 1e-12) continue;
+    const double t = result.refined.normal.dot(result.refined.centre) / along;
+    rho.push_back((t * ray - result.refined.centre).norm());
+  }
+  if (!rho.empty()) {
+    auto median = [](std::vector<double> v) {
+      std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+      return v[v.size() / 2];
+    };
+    result.inner_radius_measured = median(rho);
+    for (double& r : rho) r = std::abs(r - result.inner_radius_measured);
+    // The median's standard error from the median absolute deviation (Gaussian spread).
+    result.inner_radius_sigma =
+        1.2533 * 1.4826 * median(rho) / std::sqrt(static_cast<double>(rho.size()));
+  }
   const int dof = std::max(1, summary.num_residuals - static_cast<int>(psi.size()) - 5);
   result.rms_px = std::sqrt(2.0 * summary.final_cost / std::max(1, summary.num_residuals));
 

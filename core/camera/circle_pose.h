@@ -42,6 +42,11 @@ struct RingPoseResult {
   Eigen::Matrix3d centre_covariance = Eigen::Matrix3d::Zero();
   Eigen::Matrix3d normal_covariance = Eigen::Matrix3d::Zero();
   double rms_px = 0;  // edge points to the projected circles, pixels
+  // The inner edge's radius on the refined circle's plane (median over its points, m): where the
+  // rays through them meet the plane, from the centre. The target's inner radius when the
+  // manifest's radii are those of the board; their ratio off when one of them is not.
+  double inner_radius_measured = 0;
+  double inner_radius_sigma = 0;  // its standard error, from the points' spread (m)
 };
 
 // outer/inner: undistorted edge points in normalised image coordinates; fx, fy scale residuals

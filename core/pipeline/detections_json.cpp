@@ -66,6 +66,7 @@ std::string DetectionsToJson(const Session& session) {
       c["inner_ellipse"] = EllipseJson(p.camera.inner);
       c["edge_points"] = p.camera.outer_edges.size() + p.camera.inner_edges.size();
       c["rms_px"] = p.camera.rms_px;
+      c["inner_radius_measured"] = p.camera.inner_radius_measured;
       j["camera"] = c;
     }
     doc["poses"].push_back(j);

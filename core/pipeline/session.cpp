@@ -133,7 +133,7 @@ PoseState DetectPose(const Dataset& dataset, const PoseEntry& entry, const Intri
     }
     state.lidar = lidar::DetectLidarTarget(scans, dataset.target, options.lidar);
     state.camera = MeasureCameraRing(*image, k, dataset.target, options.camera);
-    if (k) EstimateCameraPose(*k, dataset.target, &state.camera);
+    if (k) EstimateCameraPose(*k, dataset.target, &state.camera, options.camera);
   } catch (const std::exception& e) {
     state.load_error = std::string("internal error while detecting: ") + e.what();
   }

@@ -57,6 +57,7 @@ bool ReadParameters(const json& p, SessionOptions* o, std::string* why) {
   double layers = o->lidar.min_layers_on_hole;
   const bool ok = number("min_edge_coverage", 0, 1, &o->camera.min_edge_coverage) &&
                   number("max_edge_rms_px", 0, 100, &o->camera.max_edge_rms_px) &&
+                  number("max_inner_radius_misfit", 0, 1, &o->camera.max_inner_radius_misfit) &&
                   number("min_layers_on_hole", 1, 1000, &layers) &&
                   number("max_radius_misfit", 0, 10, &o->lidar.max_radius_misfit) &&
                   number("max_border_rms", 0, 10, &o->lidar.max_border_rms) &&
@@ -92,6 +93,7 @@ Status WriteSessionFile(const SessionFile& s, const fs::path& path) {
     p["principal_point_value"] = {o.principal_point_value.x(), o.principal_point_value.y()};
   p["min_edge_coverage"] = o.camera.min_edge_coverage;
   p["max_edge_rms_px"] = o.camera.max_edge_rms_px;
+  p["max_inner_radius_misfit"] = o.camera.max_inner_radius_misfit;
   p["min_layers_on_hole"] = o.lidar.min_layers_on_hole;
   p["max_radius_misfit"] = o.lidar.max_radius_misfit;
   p["max_border_rms"] = o.lidar.max_border_rms;

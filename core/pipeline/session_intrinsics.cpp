@@ -62,7 +62,7 @@ void Session::EstimateIntrinsics(const ProgressFn& progress) {
   for (PoseState& p : poses_) {
     if (!p.load_error.empty() || !p.camera.ring_measured) continue;
     if (estimate_->ok) {
-      EstimateCameraPose(intrinsics_, dataset_.target, &p.camera);
+      EstimateCameraPose(intrinsics_, dataset_.target, &p.camera, options_.camera);
     } else {
       p.camera.usable = false;
       p.camera.verdict =
@@ -89,7 +89,7 @@ std::optional<Eigen::Matrix<double, 6, 6>> Session::IntrinsicsCovariance(
                             [&](const PoseState& s) { return s.id == pair.id; });
       if (p == poses_.end()) return std::nullopt;
       CameraDetection camera = p->camera;
-      EstimateCameraPose(K, dataset_.target, &camera);
+      EstimateCameraPose(K, dataset_.target, &camera, options_.camera);
       if (!camera.usable) return std::nullopt;
       pair.camera.centre = camera.centre;
       pair.camera.normal = camera.normal;

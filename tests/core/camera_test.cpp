@@ -107,6 +107,41 @@ TEST(CameraDetection, RecoversTheRingPoseWithGivenIntrinsics) {
   EXPECT_LE(Percentile(normal_deg, 0.5), kNormalMedianDeg);
 }
 
+TEST(CameraDetection, AManifestWithAWrongRadiusIsToldByTheInnerEdge) {
+  sim::SimulationOptions o = sim::SimulationOptions::Default();
+  const sim::CameraRenderer renderer(o.camera, o.render);
+  std::mt19937_64 rng(6);
+  auto poses = sim::SamplePoses(o, rng);
+  ASSERT_TRUE(poses.ok());
+  for (size_t i = 0; i < 3; ++i) {
+    const cv::Mat image = renderer.Render((*poses)[i].scene, o.T_camera_lidar, rng);
+    const TargetSpec board;  // the simulated board's radii: 0.33 and 0.23 m
+    const CameraDetection right = DetectCameraTarget(image, o.camera, board);
+    ASSERT_TRUE(right.usable) << right.verdict;
+    EXPECT_NEAR(right.inner_radius_measured, board.inner_radius, 0.002 * board.inner_radius);
+    EXPECT_GT(right.inner_radius_sigma, 0);
+    // A manifest 1 cm off in the inner radius, or in the outer one (which sets the scale).
+    TargetSpec inner_off = board, outer_off = board;
+    inner_off.inner_radius = 0.24;
+    outer_off.outer_radius = 0.32;
+    for (const TargetSpec& wrong : {inner_off, outer_off}) {
+      const CameraDetection d = DetectCameraTarget(image, o.camera, wrong);
+      EXPECT_FALSE(d.usable);
+      EXPECT_NE(d.verdict.find("radii misfit"), std::string::npos) << d.verdict;
+      EXPECT_NE(d.verdict.find("check the target's radii"), std::string::npos) << d.verdict;
+      EXPECT_NEAR(d.inner_radius_measured / wrong.outer_radius,
+                  board.inner_radius / board.outer_radius, 0.002);
+    }
+    // Within the tolerance (1 %), and with the check off.
+    TargetSpec close = board;
+    close.inner_radius = 0.2323;
+    EXPECT_TRUE(DetectCameraTarget(image, o.camera, close).usable);
+    CameraDetectionOptions off;
+    off.max_inner_radius_misfit = 0;
+    EXPECT_TRUE(DetectCameraTarget(image, o.camera, inner_off, off).usable);
+  }
+}
+
 TEST(CameraDetection, VerdictsForNoRingTwoRingsAndAnOccludedRing) {
   sim::SimulationOptions o = sim::SimulationOptions::Default();
   const sim::CameraRenderer renderer(o.camera, o.render);

@@ -17,6 +17,7 @@ TEST(SessionFile, ParametersRoundTrip) {
   f.options.principal_point = PrincipalPoint::kValue;
   f.options.principal_point_value = Eigen::Vector2d(321.5, 240.25);
   f.options.camera.min_edge_coverage = 0.55;
+  f.options.camera.max_inner_radius_misfit = 0.045;
   f.options.lidar.min_layers_on_hole = 4;
   f.options.lidar.max_border_rms = 0.011;
   f.options.solver.method = extrinsic::Method::kArun;
@@ -30,6 +31,7 @@ TEST(SessionFile, ParametersRoundTrip) {
   EXPECT_EQ(r->options.principal_point, PrincipalPoint::kValue);
   EXPECT_EQ(r->options.principal_point_value, Eigen::Vector2d(321.5, 240.25));
   EXPECT_EQ(r->options.camera.min_edge_coverage, 0.55);
+  EXPECT_EQ(r->options.camera.max_inner_radius_misfit, 0.045);
   EXPECT_EQ(r->options.lidar.min_layers_on_hole, 4);
   EXPECT_EQ(r->options.lidar.max_border_rms, 0.011);
   EXPECT_EQ(r->options.solver.method, extrinsic::Method::kArun);

@@ -1,6 +1,8 @@
 // simulate -> calibrate -> evaluate through the binary, and the calibrations that cannot be done.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
 #include <regex>
 
@@ -109,6 +111,32 @@ TEST(CalibrateCli, DetectWritesEveryPosesDetections) {
   EXPECT_NE(json.find("ringcal-detections/1"), std::string::npos);
   EXPECT_NE(json.find("\"layers_on_hole\": 4"), std::string::npos);
   EXPECT_NE(json.find("outer_ellipse"), std::string::npos);
+}
+
+TEST(CalibrateCli, AWrongInnerRadiusInTheManifestIsToldPerPose) {
+  test::TempDir dir;
+  const auto ds = dir / "ds";
+  std::filesystem::copy(test::DataDir() / "../../resources/sample", ds,
+                        std::filesystem::copy_options::recursive);
+  std::string manifest = test::ReadText(ds / "dataset.yaml");
+  const std::string right = "inner_radius: 0.23";
+  ASSERT_NE(manifest.find(right), std::string::npos);
+  manifest.replace(manifest.find(right), right.size(), "inner_radius: 0.25");
+  test::WriteText(ds / "dataset.yaml", manifest);
+  const test::CliRun d =
+      test::Ringcal("detect " + ds.string() + " -o " + (dir / "det.json").string(), dir);
+  ASSERT_EQ(d.code, 0) << d.err;
+  const auto det = nlohmann::json::parse(test::ReadText(dir / "det.json"));
+  for (const auto& pose : det["poses"]) {
+    EXPECT_FALSE(pose["camera"]["usable"].get<bool>());
+    EXPECT_NE(pose["camera"]["verdict"].get<std::string>().find("radii misfit"), std::string::npos);
+    EXPECT_NEAR(pose["camera"]["inner_radius_measured"].get<double>(), 0.23, 0.001);
+  }
+  const test::CliRun c =
+      test::Ringcal("calibrate " + ds.string() + " -o " + (dir / "r.json").string(), dir);
+  EXPECT_EQ(c.code, 3) << c.out << c.err;
+  EXPECT_NE((c.out + c.err).find("radii misfit"), std::string::npos) << c.out << c.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "r.json"));
 }
 
 TEST(CalibrateCli, MismatchedPairsAreReportedUnused) {
