@@ -17,6 +17,7 @@ ringcal_test(ringcal_core_tests core
     intrinsics_io_test.cpp
     lidar_test.cpp
     log_test.cpp
+    odd_data_test.cpp
     result_io_test.cpp
     rigid3_test.cpp
     rotation_test.cpp
