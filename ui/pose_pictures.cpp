@@ -5,7 +5,6 @@
 #include <opencv2/imgproc.hpp>
 
 #include "io/image_io.h"
-#include "io/scan_io.h"
 
 namespace ringcal::ui {
 
@@ -63,15 +62,8 @@ QImage DetectionPicture(const Dataset& dataset, const PoseEntry& entry,
 QImage OverlayPicture(const Dataset& dataset, const PoseEntry& entry,
                       const pipeline::PoseState& pose, const Intrinsics& k, const Rigid3& T,
                       const pipeline::OverlayOptions& options) {
-  auto image = ReadImage(dataset.Resolve(entry.image), ImageColor::kColor);
-  if (!image) return {};
-  std::vector<Scan> scans;
-  for (const std::string& s : entry.scans) {
-    auto scan = ReadScan(dataset.Resolve(s));
-    if (scan) scans.push_back(std::move(*scan));
-  }
-  return ToQImage(
-      pipeline::DrawOverlay(*image, scans, T, k, &pose, dataset.target.inner_radius, options));
+  auto picture = pipeline::PoseOverlay(dataset, entry, &pose, T, k, options);
+  return picture ? ToQImage(*picture) : QImage();
 }
 
 }  // namespace ringcal::ui

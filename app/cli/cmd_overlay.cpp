@@ -10,7 +10,6 @@
 #include "cli/cli_app.h"
 #include "cli/progress.h"
 #include "io/image_io.h"
-#include "io/scan_io.h"
 #include "pipeline/overlay.h"
 
 namespace ringcal::cli {
@@ -40,18 +39,12 @@ int RunOverlay(const OverlayCommandOptions& c) {
     const PoseEntry& pose = d.poses[i];
     progress.Update("drawing pose " + std::to_string(i + 1) + "/" + std::to_string(d.poses.size()),
                     static_cast<double>(i) / d.poses.size());
-    auto image = ReadImage(d.Resolve(pose.image), ImageColor::kColor);
-    if (!image) {
-      std::cerr << "ringcal: warning: pose '" << pose.id << "': " << image.message() << "\n";
+    auto overlay = pipeline::PoseOverlay(d, pose, &session->poses()[i], result->T_camera_lidar, k);
+    if (!overlay) {
+      std::cerr << "ringcal: warning: pose '" << pose.id << "': " << overlay.message() << "\n";
       continue;
     }
-    std::vector<Scan> scans;
-    for (const std::string& s : pose.scans) {
-      auto scan = ReadScan(d.Resolve(s));
-      if (scan) scans.push_back(std::move(*scan));
-    }
-    cv::Mat picture = pipeline::DrawOverlay(*image, scans, result->T_camera_lidar, k,
-                                            &session->poses()[i], d.target.inner_radius);
+    cv::Mat& picture = *overlay;
     cv::putText(picture, pose.id, cv::Point(8, 22), cv::FONT_HERSHEY_SIMPLEX, 0.6,
                 cv::Scalar(255, 255, 255), 2, cv::LINE_AA);
     const auto path = std::filesystem::path(c.out_dir) / (pose.id + ".png");

@@ -6,6 +6,7 @@
 
 #include "camera/projection.h"
 #include "extrinsic/pose_pair.h"
+#include "io/image_io.h"
 
 namespace ringcal::pipeline {
 
@@ -85,6 +86,19 @@ cv::Mat DrawOverlay(const cv::Mat& image, const std::vector<Scan>& scans, const 
                   cv::LINE_AA);
   }
   return out;
+}
+
+StatusOr<cv::Mat> PoseOverlay(const Dataset& dataset, const PoseEntry& entry,
+                              const PoseState* detection, const Rigid3& T, const Intrinsics& k,
+                              const OverlayOptions& options) {
+  auto image = ReadImage(dataset.Resolve(entry.image), ImageColor::kColor);
+  if (!image) return image.status();
+  std::vector<Scan> scans;
+  for (const std::string& s : entry.scans) {
+    auto scan = ReadScan(dataset.Resolve(s));
+    if (scan) scans.push_back(std::move(*scan));
+  }
+  return DrawOverlay(*image, scans, T, k, detection, dataset.target.inner_radius, options);
 }
 
 }  // namespace ringcal::pipeline

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "camera/intrinsics.h"
+#include "common/status.h"
 #include "geometry/rigid3.h"
 #include "io/scan_io.h"
 #include "pipeline/session.h"
@@ -36,5 +37,11 @@ cv::Mat DrawOverlay(const cv::Mat& image, const std::vector<Scan>& scans,
                     const Rigid3& T_camera_lidar, const Intrinsics& intrinsics,
                     const PoseState* detection, double hole_radius,
                     const OverlayOptions& options = {});
+
+// The overlay of a pose from its files: its image in colour and its scans read again (a scan
+// that cannot be read is left out), drawn by DrawOverlay. An error when the image cannot be read.
+StatusOr<cv::Mat> PoseOverlay(const Dataset& dataset, const PoseEntry& entry,
+                              const PoseState* detection, const Rigid3& T_camera_lidar,
+                              const Intrinsics& intrinsics, const OverlayOptions& options = {});
 
 }  // namespace ringcal::pipeline
