@@ -53,6 +53,7 @@ add_library(ringcal_core STATIC
   lidar/lidar_detector.cpp
   pipeline/detections_json.cpp
   pipeline/overlay.cpp
+  pipeline/report_html.cpp
   pipeline/session.cpp
   pipeline/session_intrinsics.cpp
   pipeline/session_file.cpp

@@ -3,13 +3,16 @@
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
 #include "cli/cli_app.h"
 #include "cli/progress.h"
+#include "common/files.h"
 #include "io/exports.h"
+#include "pipeline/report_html.h"
 #include "pipeline/session.h"
 #include "pipeline/summary_text.h"
 
@@ -25,6 +28,7 @@ struct CalibrateCommandOptions {
   std::string principal_point;
   std::string reject;
   std::vector<std::string> exports;
+  std::string report;
   std::string method = "refine";
   bool no_leave_one_out = false;
 };
@@ -69,6 +73,16 @@ int RunCalibrate(const CalibrateCommandOptions& c) {
   if (ext != ".json" && ext != ".yaml" && ext != ".yml")
     return BadInput("-o '" + c.output + "': the result file must end in .json, .yaml or .yml");
 
+  if (!c.report.empty()) {
+    const std::filesystem::path report(c.report), folder = report.parent_path();
+    const std::string rext = report.extension().string();
+    if (rext != ".html" && rext != ".htm")
+      return BadInput("--report '" + c.report + "': the report file must end in .html");
+    if (!folder.empty() && !std::filesystem::is_directory(folder))
+      return BadInput("--report '" + c.report + "': the folder '" + folder.string() +
+                      "' does not exist");
+  }
+
   std::vector<std::string> warnings;
   auto session = pipeline::Session::Open(c.dataset, c.intrinsics, options, &warnings);
   for (const std::string& w : warnings) std::cerr << "ringcal: warning: " << w << "\n";
@@ -101,8 +115,23 @@ int RunCalibrate(const CalibrateCommandOptions& c) {
     const Status s = WriteExport(e.format, *outcome.result, e.path);
     if (!s.ok()) return BadInput(s.message());
   }
-  std::fputs(pipeline::FormatSummary(outcome.summary, *outcome.result).c_str(), stdout);
+  const std::string summary = pipeline::FormatSummary(outcome.summary, *outcome.result);
+  if (!c.report.empty()) {
+    const std::string notes = session->IntrinsicsEstimated() && session->intrinsics_estimate()
+                                  ? pipeline::FormatIntrinsicsEstimate(
+                                        session->camera_model(), *session->intrinsics_estimate())
+                                  : "";
+    ProgressLine drawing;
+    const Status s = WriteFileAtomically(
+        c.report, pipeline::CalibrationReportHtml(
+                      *session, *outcome.result, summary, notes,
+                      [&](const std::string& stage, double f) { drawing.Update(stage, f); }));
+    drawing.Done();
+    if (!s.ok()) return BadInput(s.message());
+  }
+  std::fputs(summary.c_str(), stdout);
   std::printf("\nresult written to %s\n", c.output.c_str());
+  if (!c.report.empty()) std::printf("report written to %s\n", c.report.c_str());
   for (const ExportRequest& e : exports)
     std::printf("%s export written to %s\n", ToString(e.format).c_str(), e.path.string().c_str());
   return kExitOk;
@@ -123,6 +152,9 @@ void AddCalibrateCommand(CLI::App& app, int* exit_code) {
                   "default given with a file, else free");
   cmd->add_option("--reject", o->reject, "Pose ids to leave out, comma-separated");
   cmd->add_option("--export", o->exports, "FORMAT:FILE (opencv, kitti, ros, urdf, autoware)");
+  cmd->add_option("--report", o->report,
+                  "Also write a self-contained HTML report: the transform, the poses and their "
+                  "overlays");
   cmd->add_option("--method", o->method, "refine (default), arun (initial guess only) or icp")
       ->capture_default_str();
   cmd->add_flag("--no-leave-one-out", o->no_leave_one_out, "Skip the per-pose influence check");

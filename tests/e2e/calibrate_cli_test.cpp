@@ -113,6 +113,49 @@ TEST(CalibrateCli, DetectWritesEveryPosesDetections) {
   EXPECT_NE(json.find("outer_ellipse"), std::string::npos);
 }
 
+TEST(CalibrateCli, WritesAReportWithEveryPoseAndItsOverlay) {
+  test::TempDir dir;
+  const std::string sample = (test::DataDir() / "../../resources/sample").string();
+  const test::CliRun c =
+      test::Ringcal("calibrate " + sample + " --reject p03 -o " + (dir / "r.json").string() +
+                        " --report " + (dir / "report.html").string(),
+                    dir);
+  ASSERT_EQ(c.code, 0) << c.err;
+  EXPECT_NE(c.out.find("report written to"), std::string::npos) << c.out;
+  const std::string html = test::ReadText(dir / "report.html");
+  EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
+  EXPECT_NE(html.find("</html>"), std::string::npos);
+  // The transform as the result file has it, in the summary the CLI printed.
+  const auto r = ReadResult(dir / "r.json");
+  ASSERT_TRUE(r.ok()) << r.message();
+  char t[64];
+  std::snprintf(t, sizeof t, "% .4f", r->T_camera_lidar.translation().x());
+  EXPECT_NE(html.find(t), std::string::npos) << t;
+  size_t pictures = 0;
+  for (size_t at = html.find("data:image/jpeg;base64,"); at != std::string::npos;
+       at = html.find("data:image/jpeg;base64,", at + 1))
+    ++pictures;
+  EXPECT_EQ(pictures, 8u);
+  for (const char* id : {"p01", "p02", "p04", "p08"})
+    EXPECT_NE(html.find(std::string("<b>") + id + "</b>: used"), std::string::npos) << id;
+  EXPECT_NE(html.find("<b>p03</b>: <span class=\"bad\">not used: rejected by the operator"),
+            std::string::npos);
+}
+
+TEST(CalibrateCli, AReportThatCannotBeWrittenIsRefusedBeforeTheSolve) {
+  test::TempDir dir;
+  const std::string sample = (test::DataDir() / "../../resources/sample").string();
+  for (const std::string report : {"report.txt", "missing/report.html"}) {
+    const test::CliRun c =
+        test::Ringcal("calibrate " + sample + " -o " + (dir / "r.json").string() + " --report " +
+                          (dir / report).string(),
+                      dir);
+    EXPECT_EQ(c.code, 2) << report;
+    EXPECT_NE(c.err.find("--report"), std::string::npos) << c.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "r.json")) << "a result written for " << report;
+  }
+}
+
 TEST(CalibrateCli, AWrongInnerRadiusInTheManifestIsToldPerPose) {
   test::TempDir dir;
   const auto ds = dir / "ds";
