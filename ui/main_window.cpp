@@ -357,6 +357,8 @@ void MainWindow::OnJobFinished(const QString& name, bool cancelled) {
         ReportError(tr("Calibration not possible"), why);
     }
     emit calibrationFinished(last_solve_.result.has_value());
+  } else if (name == "report") {
+    OnReportFinished();
   }
   ShowPose(CurrentPose());
   ApplyPendingFlags();

@@ -64,6 +64,9 @@ class MainWindow : public QMainWindow {
   void ToggleSelectedPose();
   // Opens the export dialog on the last result (non-modal); null without a result.
   class ExportDialog* OpenExportDialog();
+  // Writes the HTML report of the last result (pipeline/report_html.h) on the worker thread;
+  // false without a result or while a job runs. reportFinished says how it went.
+  bool SaveReport(const QString& path);
   void ShowView(int index);  // 0 = image, 1 = overlay, 2 = 3D lidar
 
   // What the undo commands apply: a pose's use flag (and the table's box), a parameter set.
@@ -96,9 +99,12 @@ class MainWindow : public QMainWindow {
   void errorReported(const QString& message);
   void detectionFinished();
   void calibrationFinished(bool ok);
+  void reportFinished(bool ok);
 
  private:
   void BuildPictureControls();
+  void SaveReportDialog();
+  void OnReportFinished();
   void BuildMenus(const std::vector<class QDockWidget*>& docks);
   // Widens `dock` to show `content` pixels of its widget's contents, up to a third of the window;
   // never narrows what the user made wider. The results dock fits the widest line of `text` (the
@@ -131,6 +137,7 @@ class MainWindow : public QMainWindow {
 
   std::unique_ptr<pipeline::Session> session_;
   pipeline::Session::SolveOutcome last_solve_;  // written by the worker, read after it ends
+  QString report_path_, report_error_;          // the report job's file, and why it failed
   JobRunner* jobs_ = nullptr;
   PoseTableModel* pose_model_ = nullptr;
   QSortFilterProxyModel* pose_sort_ = nullptr;

@@ -41,6 +41,7 @@ void MainWindow::BuildMenus(const std::vector<QDockWidget*>& docks) {
   calibrate_action_->setShortcut(QKeySequence(tr("Ctrl+R")));
   QAction* export_action = calib->addAction(tr("&Export..."), this, [this] { OpenExportDialog(); });
   export_action->setShortcut(QKeySequence(tr("Ctrl+E")));
+  calib->addAction(tr("Save &report..."), this, &MainWindow::SaveReportDialog);
   auto* space = new QShortcut(QKeySequence(Qt::Key_Space), pose_view_);
   space->setContext(Qt::WidgetShortcut);
   connect(space, &QShortcut::activated, this, &MainWindow::ToggleSelectedPose);

@@ -259,5 +259,38 @@ TEST(MainWindow, ASessionSavedAndReopenedHasTheSameFlagsAndResult) {
   EXPECT_NE(Cell(again, 0, ui::PoseTableModel::kResidual), "");
 }
 
+TEST(MainWindow, SavesTheReportOfTheLastResultOnTheWorkerAndSaysWhenItCannot) {
+  test::TempDir dir;
+  ui::MainWindow window;
+  window.show();
+  EXPECT_FALSE(window.SaveReport(QString::fromStdString((dir / "early.html").string())));
+  QSignalSpy done(&window, &ui::MainWindow::calibrationFinished);
+  OpenAndCalibrateSample(window, done);
+  ASSERT_TRUE(done[0][0].toBool());
+  QSignalSpy written(&window, &ui::MainWindow::reportFinished);
+  QSignalSpy errors(&window, &ui::MainWindow::errorReported);
+  const auto report = dir / "report.html";
+  ASSERT_TRUE(window.SaveReport(QString::fromStdString(report.string())));
+  ASSERT_TRUE(written.wait(30000));
+  EXPECT_TRUE(written[0][0].toBool());
+  EXPECT_TRUE(errors.isEmpty());
+  const std::string html = test::ReadText(report);
+  size_t pictures = 0;
+  for (size_t at = html.find("data:image/jpeg"); at != std::string::npos;
+       at = html.find("data:image/jpeg", at + 1))
+    ++pictures;
+  EXPECT_EQ(pictures, 8u);
+  EXPECT_NE(html.find("<b>p05</b>: used"), std::string::npos);
+  // Into a folder that is not there: a dialog with the file, and nothing written.
+  const auto nowhere = dir / "missing" / "report.html";
+  ASSERT_TRUE(window.SaveReport(QString::fromStdString(nowhere.string())));
+  ASSERT_TRUE(written.wait(30000));
+  EXPECT_FALSE(written[1][0].toBool());
+  ASSERT_EQ(errors.size(), 1);
+  EXPECT_TRUE(errors[0][0].toString().contains("report.html"))
+      << errors[0][0].toString().toStdString();
+  EXPECT_FALSE(std::filesystem::exists(nowhere));
+}
+
 }  // namespace
 }  // namespace ringcal

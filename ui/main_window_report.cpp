@@ -1,0 +1,58 @@
+// Calibration > Save report: the HTML report of the last result, drawn and written on the worker.
+#include <QFileDialog>
+
+#include "common/files.h"
+#include "job_runner.h"
+#include "main_window.h"
+#include "pipeline/report_html.h"
+#include "pipeline/summary_text.h"
+
+namespace ringcal::ui {
+
+bool MainWindow::SaveReport(const QString& path) {
+  if (!session_ || !last_solve_.result || jobs_->busy()) return false;
+  const pipeline::Session* s = session_.get();
+  const pipeline::Session::SolveOutcome* solve = &last_solve_;
+  report_path_ = path;
+  report_error_.clear();
+  QString* error = &report_error_;
+  const std::string file = path.toStdString();
+  const bool started = jobs_->Start(
+      "report", [s, solve, error, file](const std::atomic<bool>*, const pipeline::ProgressFn& p) {
+        const std::string notes =
+            s->IntrinsicsEstimated() && s->intrinsics_estimate()
+                ? pipeline::FormatIntrinsicsEstimate(s->camera_model(), *s->intrinsics_estimate())
+                : "";
+        const Status written = WriteFileAtomically(
+            file, pipeline::CalibrationReportHtml(
+                      *s, *solve->result, pipeline::FormatSummary(solve->summary, *solve->result),
+                      notes, p));
+        if (!written.ok()) *error = QString::fromStdString(written.message());
+      });
+  UpdateActions();
+  return started;
+}
+
+void MainWindow::SaveReportDialog() {
+  if (!last_solve_.result) {
+    ReportError(tr("No report yet"), tr("Calibrate first (Ctrl+R)."));
+    return;
+  }
+  QString path =
+      QFileDialog::getSaveFileName(this, tr("Save the calibration report"),
+                                   "calibration_report.html", tr("HTML pages (*.html *.htm)"));
+  if (path.isEmpty()) return;
+  if (!path.endsWith(".html", Qt::CaseInsensitive) && !path.endsWith(".htm", Qt::CaseInsensitive))
+    path += ".html";
+  SaveReport(path);
+}
+
+void MainWindow::OnReportFinished() {
+  if (report_error_.isEmpty())
+    Log(tr("report written to %1").arg(report_path_));
+  else
+    ReportError(tr("The report could not be written"), report_error_);
+  emit reportFinished(report_error_.isEmpty());
+}
+
+}  // namespace ringcal::ui
