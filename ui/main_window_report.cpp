@@ -19,14 +19,10 @@ bool MainWindow::SaveReport(const QString& path) {
   const std::string file = path.toStdString();
   const bool started = jobs_->Start(
       "report", [s, solve, error, file](const std::atomic<bool>*, const pipeline::ProgressFn& p) {
-        const std::string notes =
-            s->IntrinsicsEstimated() && s->intrinsics_estimate()
-                ? pipeline::FormatIntrinsicsEstimate(s->camera_model(), *s->intrinsics_estimate())
-                : "";
         const Status written = WriteFileAtomically(
-            file, pipeline::CalibrationReportHtml(
-                      *s, *solve->result, pipeline::FormatSummary(solve->summary, *solve->result),
-                      notes, p));
+            file,
+            pipeline::CalibrationReportHtml(
+                *s, *solve->result, pipeline::FormatSummary(solve->summary, *solve->result), p));
         if (!written.ok()) *error = QString::fromStdString(written.message());
       });
   UpdateActions();

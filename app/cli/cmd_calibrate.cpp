@@ -117,14 +117,10 @@ int RunCalibrate(const CalibrateCommandOptions& c) {
   }
   const std::string summary = pipeline::FormatSummary(outcome.summary, *outcome.result);
   if (!c.report.empty()) {
-    const std::string notes = session->IntrinsicsEstimated() && session->intrinsics_estimate()
-                                  ? pipeline::FormatIntrinsicsEstimate(
-                                        session->camera_model(), *session->intrinsics_estimate())
-                                  : "";
     ProgressLine drawing;
     const Status s = WriteFileAtomically(
         c.report, pipeline::CalibrationReportHtml(
-                      *session, *outcome.result, summary, notes,
+                      *session, *outcome.result, summary,
                       [&](const std::string& stage, double f) { drawing.Update(stage, f); }));
     drawing.Done();
     if (!s.ok()) return BadInput(s.message());

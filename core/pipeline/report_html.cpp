@@ -11,6 +11,7 @@
 
 #include "common/version.h"
 #include "pipeline/overlay.h"
+#include "pipeline/summary_text.h"
 
 namespace ringcal::pipeline {
 
@@ -105,8 +106,7 @@ figcaption { font-size: 0.9em; } .bad { color: #b00020; }
 }  // namespace
 
 std::string CalibrationReportHtml(const Session& session, const CalibrationResult& result,
-                                  const std::string& summary, const std::string& notes,
-                                  const ProgressFn& progress) {
+                                  const std::string& summary, const ProgressFn& progress) {
   const Dataset& d = session.dataset();
   const Intrinsics k = result.intrinsics ? *result.intrinsics : session.intrinsics();
   std::ostringstream h;
@@ -121,7 +121,10 @@ std::string CalibrationReportHtml(const Session& session, const CalibrationResul
     << "</td></tr><tr><th>target</th><td>ring radii " << Format("%.3f", d.target.outer_radius)
     << " m and " << Format("%.3f", d.target.inner_radius) << " m (hole)</td></tr></table>\n"
     << "<h2>Transform</h2>\n<pre>" << Escape(summary) << "</pre>\n";
-  if (!notes.empty()) h << "<pre>" << Escape(notes) << "</pre>\n";
+  if (session.IntrinsicsEstimated() && session.intrinsics_estimate())
+    h << "<pre>"
+      << Escape(FormatIntrinsicsEstimate(session.camera_model(), *session.intrinsics_estimate()))
+      << "</pre>\n";
   h << "<h2>Camera intrinsics</h2>\n"
     << IntrinsicsTable(result, k) << "\n"
     << "<h2>Residual per pose [mm]</h2>\n"

@@ -11,11 +11,10 @@
 
 namespace ringcal::pipeline {
 
-// `summary`: the text the CLI prints and the workbench shows (FormatSummary), `notes` what else to
-// say (the intrinsics estimate, warnings); both shown as they are. Reads each pose's image and
-// scans again for its overlay; a pose whose image cannot be read shows why instead.
+// `summary`: the text the CLI prints and the workbench shows (FormatSummary), shown as it is, with
+// the intrinsics estimate when the session estimated them. Reads each pose's image and scans
+// again for its overlay; a pose whose image cannot be read shows why instead.
 std::string CalibrationReportHtml(const Session& session, const CalibrationResult& result,
-                                  const std::string& summary, const std::string& notes = "",
-                                  const ProgressFn& progress = {});
+                                  const std::string& summary, const ProgressFn& progress = {});
 
 }  // namespace ringcal::pipeline
