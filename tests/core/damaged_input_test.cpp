@@ -180,19 +180,7 @@ TEST(DamagedInput, Image) {
 TEST(DamagedInput, IntrinsicsOpenCvAndRos) {
   test::TempDir dir;
   const std::string opencv = test::ReadText(kSample / "camera.yaml");
-  const std::string ros = R"(image_width: 640
-image_height: 480
-camera_name: cam0
-camera_matrix:
-  rows: 3
-  cols: 3
-  data: [700.5, 0, 320.25, 0, 690.75, 240.5, 0, 0, 1]
-distortion_model: plumb_bob
-distortion_coefficients:
-  rows: 1
-  cols: 5
-  data: [-0.2, 0.05, 0.001, 0.002, 0]
-)";
+  const std::string ros = test::kRosCameraInfo;
   test::WriteText(dir / "ros_good.yaml", ros);
   ASSERT_TRUE(ReadIntrinsics(kSample / "camera.yaml").ok());
   ASSERT_TRUE(ReadIntrinsics(dir / "ros_good.yaml").ok());

@@ -55,23 +55,7 @@ TEST(IntrinsicsIo, ReadsOpenCvsOwnCalibrationOutput) {
 
 TEST(IntrinsicsIo, ReadsRosCameraInfo) {
   test::TempDir dir;
-  test::WriteText(dir / "ost.yaml", R"(image_width: 640
-image_height: 480
-camera_name: narrow_stereo
-camera_matrix:
-  rows: 3
-  cols: 3
-  data: [700.5, 0, 320.25, 0, 690.75, 240.5, 0, 0, 1]
-distortion_model: plumb_bob
-distortion_coefficients:
-  rows: 1
-  cols: 5
-  data: [-0.2, 0.05, 0.001, 0.002, 0]
-rectification_matrix:
-  rows: 3
-  cols: 3
-  data: [1, 0, 0, 0, 1, 0, 0, 0, 1]
-)");
+  test::WriteText(dir / "ost.yaml", test::kRosCameraInfo);
   auto k = ReadIntrinsics(dir / "ost.yaml");
   ASSERT_TRUE(k.ok()) << k.message();
   EXPECT_EQ(k->fx, 700.5);

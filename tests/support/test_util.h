@@ -36,4 +36,8 @@ double Percentile(std::vector<double> values, double q);
 // A result with a non-trivial transform, intrinsics, covariance and poses.
 CalibrationResult SampleResult();
 
+// A ROS camera_info YAML (what camera_calibration writes as ost.yaml): fx 700.5, fy 690.75,
+// cx 320.25, cy 240.5, plumb_bob distortion [-0.2, 0.05, 0.001, 0.002, 0], 640 x 480.
+extern const char* const kRosCameraInfo;
+
 }  // namespace ringcal::test
