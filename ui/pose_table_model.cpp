@@ -31,6 +31,7 @@ void PoseTableModel::SetDetections(const std::vector<pipeline::PoseState>& poses
     } else {
       rows_[i].camera = p.camera.verdict;
       rows_[i].lidar = p.lidar.verdict;
+      rows_[i].lidar_notes = p.lidar.notes;
     }
   }
   emit dataChanged(index(0, 0), index(rowCount() - 1, kColumnCount - 1));
@@ -102,7 +103,13 @@ QVariant PoseTableModel::data(const QModelIndex& index, int role) const {
     return thumbnails_[static_cast<size_t>(index.row())];
   if (role == Qt::ToolTipRole) {
     if (index.column() == kCamera) return QString::fromStdString(r.camera);
-    if (index.column() == kLidar) return QString::fromStdString(r.lidar);
+    if (index.column() == kLidar) {
+      // When the pose is not usable, what else the detector saw helps to see why.
+      QString tip = QString::fromStdString(r.lidar);
+      if (r.lidar != "ok")
+        for (const std::string& note : r.lidar_notes) tip += "\n- " + QString::fromStdString(note);
+      return tip;
+    }
     if (index.column() == kStatus && r.outcome) return QString::fromStdString(r.outcome->reason);
   }
   if (role == Qt::ForegroundRole && (index.column() == kCamera || index.column() == kLidar)) {

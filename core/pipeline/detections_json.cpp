@@ -55,6 +55,7 @@ std::string DetectionsToJson(const Session& session) {
       l["board_points"] = p.lidar.board_points.size();
       l["border_rms"] = p.lidar.border_rms;
       l["fitted_radius"] = p.lidar.free_radius;
+      l["notes"] = p.lidar.notes;
       j["lidar"] = l;
       ordered_json c;
       c["usable"] = p.camera.usable;

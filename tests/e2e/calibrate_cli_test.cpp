@@ -111,6 +111,10 @@ TEST(CalibrateCli, DetectWritesEveryPosesDetections) {
   EXPECT_NE(json.find("ringcal-detections/1"), std::string::npos);
   EXPECT_NE(json.find("\"layers_on_hole\": 4"), std::string::npos);
   EXPECT_NE(json.find("outer_ellipse"), std::string::npos);
+  for (const auto& pose : nlohmann::json::parse(json)["poses"]) {
+    EXPECT_TRUE(pose["lidar"]["notes"].is_array());
+    EXPECT_NEAR(pose["camera"]["inner_radius_measured"].get<double>(), 0.23, 0.001);
+  }
 }
 
 TEST(CalibrateCli, WritesAReportWithEveryPoseAndItsOverlay) {
