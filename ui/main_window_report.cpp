@@ -40,7 +40,8 @@ void MainWindow::SaveReportDialog() {
   if (path.isEmpty()) return;
   if (!path.endsWith(".html", Qt::CaseInsensitive) && !path.endsWith(".htm", Qt::CaseInsensitive))
     path += ".html";
-  SaveReport(path);
+  if (!SaveReport(path))
+    ReportError(tr("Busy"), tr("Wait for the running job to end, or cancel it, first."));
 }
 
 void MainWindow::OnReportFinished() {
