@@ -38,6 +38,22 @@ std::vector<size_t> Inliers(const Ellipse& e, const std::vector<Eigen::Vector2d>
   return keep;
 }
 
+// Keeps the points within 4 robust standard deviations of the ellipse (0.25 to 1.5 px): after a
+// first pass at 1.5 px, what a straight occluder's edge left that the fit half followed.
+std::vector<size_t> TightInliers(const Ellipse& e, const std::vector<Eigen::Vector2d>& pts) {
+  std::vector<double> r(pts.size());
+  for (size_t i = 0; i < pts.size(); ++i) r[i] = e.Distance(pts[i]);
+  std::vector<double> sorted = r;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2),
+                   sorted.end());
+  const double sigma = sorted.empty() ? 0 : 1.4826 * sorted[sorted.size() / 2];
+  const double limit = std::clamp(4 * sigma, 0.25, 1.5);
+  std::vector<size_t> keep;
+  for (size_t i = 0; i < pts.size(); ++i)
+    if (r[i] < limit) keep.push_back(i);
+  return keep;
+}
+
 template <typename T>
 std::vector<T> Pick(const std::vector<T>& v, const std::vector<size_t>& idx) {
   std::vector<T> out;
@@ -120,6 +136,23 @@ CameraDetection MeasureCameraRing(const cv::Mat& gray, const Intrinsics* k,
   }
   outer_ideal = Pick(outer_ideal, keep_outer);
   inner_ideal = Pick(inner_ideal, keep_inner);
+  outer = FitEllipseGeometric(outer_ideal, outer, fit);
+  inner = FitEllipseGeometric(inner_ideal, inner, fit);
+  if (!outer || !inner) {
+    d.verdict = "the ring's edges do not fit an ellipse";
+    return d;
+  }
+  outer_ideal = Pick(outer_ideal, TightInliers(*outer, outer_ideal));
+  inner_ideal = Pick(inner_ideal, TightInliers(*inner, inner_ideal));
+  const double kept = std::min(static_cast<double>(outer_ideal.size()) / ring.outer_samples,
+                               static_cast<double>(inner_ideal.size()) / ring.inner_samples);
+  if (kept < o.min_edge_coverage) {
+    d.verdict = "the ring is partly hidden or unclear: only " + Percent(kept) +
+                " of its edge lies on one ellipse (" + Percent(o.min_edge_coverage) + " needed)";
+    d.outer = *outer;
+    d.inner = *inner;
+    return d;
+  }
   outer = FitEllipseGeometric(outer_ideal, outer, fit);
   inner = FitEllipseGeometric(inner_ideal, inner, fit);
   if (!outer || !inner) {

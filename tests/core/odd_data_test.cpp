@@ -3,11 +3,19 @@
 // or crash: these are what a wrong folder, a covered lens or a lidar that saw nothing give.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
 #include <opencv2/imgproc.hpp>
 #include <random>
 
 #include "camera/camera_detector.h"
+#include "io/dataset.h"
+#include "io/image_io.h"
+#include "io/intrinsics_io.h"
+#include "io/scan_io.h"
 #include "lidar/lidar_detector.h"
+#include "test_util.h"
 
 namespace ringcal {
 namespace {
@@ -120,6 +128,102 @@ TEST(OddData, LidarDetectorRefusesScansWithoutTheBoardAndItsHole) {
     layers.push_back(Points(plate, l));
   }
   ExpectScansRefused(layers, "a board without a hole");
+}
+
+// The sample's poses, damaged the way real captures are: blocks of the image blanked or
+// saturated, salt-and-pepper pixels, scans thinned, cut or sprinkled with stray returns. Each
+// detection must end with a verdict (usable or not), never an exception.
+TEST(OddData, DamagedSamplePosesAlwaysGetAVerdict) {
+  const std::filesystem::path sample = test::DataDir() / "../../resources/sample";
+  auto dataset = ReadDatasetManifest(sample);
+  ASSERT_TRUE(dataset.ok()) << dataset.message();
+  auto k = ReadIntrinsics(dataset->Resolve("camera.yaml"));
+  ASSERT_TRUE(k.ok()) << k.message();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  int usable = 0, trials = 0;
+  double worst = 0;  // largest centre shift of a usable damaged pose, fraction of its distance
+  for (const PoseEntry& pose : dataset->poses) {
+    auto image = ReadImage(dataset->Resolve(pose.image));
+    auto scan = ReadScan(dataset->Resolve(pose.scans[0]));
+    ASSERT_TRUE(image.ok() && scan.ok());
+    const CameraDetection clean = DetectCameraTarget(*image, *k, dataset->target);
+    ASSERT_TRUE(clean.usable) << pose.id << ": " << clean.verdict;
+    for (int t = 0; t < 6; ++t, ++trials) {
+      cv::Mat damaged = image->clone();
+      for (int b = 0; b < 3; ++b) {
+        const int w = 1 + static_cast<int>(200 * u(rng)), h = 1 + static_cast<int>(200 * u(rng));
+        const cv::Rect r(static_cast<int>(u(rng) * (damaged.cols - 1)),
+                         static_cast<int>(u(rng) * (damaged.rows - 1)), w, h);
+        damaged(r & cv::Rect(0, 0, damaged.cols, damaged.rows)) =
+            cv::Scalar(u(rng) < 0.5 ? 0 : 255);
+      }
+      for (int i = 0; i < 2000; ++i)
+        damaged.at<uint8_t>(static_cast<int>(u(rng) * damaged.rows),
+                            static_cast<int>(u(rng) * damaged.cols)) = u(rng) < 0.5 ? 0 : 255;
+      Scan thinned;
+      thinned.has_layer = scan->has_layer;
+      thinned.has_intensity = scan->has_intensity;
+      const double keep = u(rng), cut = u(rng);
+      for (const ScanPoint& p : scan->points)
+        if (u(rng) < keep && p.y < 10 * cut) thinned.points.push_back(p);
+      for (int i = 0; i < 200; ++i)
+        thinned.points.push_back(
+            {static_cast<float>(20 * u(rng)), static_cast<float>(20 * u(rng) - 10),
+             static_cast<float>(4 * u(rng) - 2), 1.0f, static_cast<int>(4 * u(rng))});
+      CameraDetection c;
+      lidar::LidarDetection l;
+      ASSERT_NO_THROW(c = DetectCameraTarget(damaged, *k, dataset->target)) << pose.id << " " << t;
+      ASSERT_NO_THROW(l = lidar::DetectLidarTarget({thinned}, dataset->target))
+          << pose.id << " " << t;
+      EXPECT_FALSE(c.verdict.empty());
+      EXPECT_FALSE(l.verdict.empty());
+      EXPECT_EQ(c.usable, c.verdict == "ok") << c.verdict;
+      EXPECT_EQ(l.usable, l.verdict == "ok") << l.verdict;
+      usable += c.usable;
+      // What is still called usable is still right: the damage left the ring's edges alone.
+      if (c.usable) {
+        worst = std::max(worst, (c.centre - clean.centre).norm() / clean.centre.norm());
+        EXPECT_LT((c.centre - clean.centre).norm(), 0.01 * clean.centre.norm())
+            << pose.id << " " << t;
+      }
+    }
+  }
+  std::printf(
+      "damaged sample poses: the camera still finds the ring in %d of %d, its centre at "
+      "most %.3f %% of the distance from the undamaged pose's\n",
+      usable, trials, 100 * worst);
+}
+
+// A bright block across the left of the sample's first ring (its outer edge hidden there, the
+// block's straight side against the black ring instead): the edge points along that side must not
+// pull the outer ellipse. Before the second, tighter inlier pass the centre moved 0.29 % of the
+// distance (16 mm at 5.7 m) with an "ok"; over 640 randomly damaged sample poses, up to 0.9 %.
+TEST(OddData, ABrightBlockAcrossTheRingDoesNotPullItsEllipse) {
+  const std::filesystem::path sample = test::DataDir() / "../../resources/sample";
+  auto dataset = ReadDatasetManifest(sample);
+  ASSERT_TRUE(dataset.ok()) << dataset.message();
+  auto k = ReadIntrinsics(dataset->Resolve("camera.yaml"));
+  auto image = ReadImage(dataset->Resolve(dataset->poses[0].image));
+  ASSERT_TRUE(k.ok() && image.ok());
+  const CameraDetection clean = DetectCameraTarget(*image, *k, dataset->target);
+  ASSERT_TRUE(clean.usable) << clean.verdict;
+  for (double reach : {0.9, 0.8, 0.7}) {  // the block's edge, in outer semi-axes left of centre
+    cv::Mat blocked = image->clone();
+    const int right = static_cast<int>(clean.outer.centre.x() - reach * clean.outer.a);
+    cv::rectangle(blocked, cv::Rect(cv::Point(0, 0), cv::Point(right, blocked.rows - 1)),
+                  cv::Scalar(255), cv::FILLED);
+    const CameraDetection d = DetectCameraTarget(blocked, *k, dataset->target);
+    if (d.usable) {
+      const double shift = (d.centre - clean.centre).norm() / clean.centre.norm();
+      std::printf("a bright block to %.1f a left of the centre: the centre moved %.3f %%\n", reach,
+                  100 * shift);
+      EXPECT_LT(shift, 0.001) << reach;
+    } else {  // at 0.7 the block reaches the hole: no ring is left to find
+      std::printf("a bright block to %.1f a left of the centre: %s\n", reach, d.verdict.c_str());
+      EXPECT_FALSE(d.verdict.empty());
+    }
+  }
 }
 
 }  // namespace
