@@ -122,42 +122,31 @@ CameraDetection MeasureCameraRing(const cv::Mat& gray, const Intrinsics* k,
     d.verdict = "the ring's edges do not fit an ellipse";
     return d;
   }
-  // Edge points off the ellipse (an occluder, a reflection) are dropped, then the fit redone.
-  const auto keep_outer = Inliers(*outer, outer_ideal, 1.5),
-             keep_inner = Inliers(*inner, inner_ideal, 1.5);
-  const double coverage = std::min(static_cast<double>(keep_outer.size()) / ring.outer_samples,
-                                   static_cast<double>(keep_inner.size()) / ring.inner_samples);
-  if (coverage < o.min_edge_coverage) {
-    d.verdict = "the ring is partly hidden or unclear: only " + Percent(coverage) +
-                " of its edge was found (" + Percent(o.min_edge_coverage) + " needed)";
-    d.outer = *outer;
-    d.inner = *inner;
-    return d;
-  }
-  outer_ideal = Pick(outer_ideal, keep_outer);
-  inner_ideal = Pick(inner_ideal, keep_inner);
-  outer = FitEllipseGeometric(outer_ideal, outer, fit);
-  inner = FitEllipseGeometric(inner_ideal, inner, fit);
-  if (!outer || !inner) {
-    d.verdict = "the ring's edges do not fit an ellipse";
-    return d;
-  }
-  outer_ideal = Pick(outer_ideal, TightInliers(*outer, outer_ideal));
-  inner_ideal = Pick(inner_ideal, TightInliers(*inner, inner_ideal));
-  const double kept = std::min(static_cast<double>(outer_ideal.size()) / ring.outer_samples,
-                               static_cast<double>(inner_ideal.size()) / ring.inner_samples);
-  if (kept < o.min_edge_coverage) {
-    d.verdict = "the ring is partly hidden or unclear: only " + Percent(kept) +
-                " of its edge lies on one ellipse (" + Percent(o.min_edge_coverage) + " needed)";
-    d.outer = *outer;
-    d.inner = *inner;
-    return d;
-  }
-  outer = FitEllipseGeometric(outer_ideal, outer, fit);
-  inner = FitEllipseGeometric(inner_ideal, inner, fit);
-  if (!outer || !inner) {
-    d.verdict = "the ring's edges do not fit an ellipse";
-    return d;
+  // Edge points off the ellipse (an occluder, a reflection) are dropped and the fit redone,
+  // twice: those beyond 1.5 px, then those beyond 4 robust sigmas of the refit (what a straight
+  // occluder's edge left that the first fit half followed). The coverage is judged each time.
+  for (int pass = 0; pass < 2; ++pass) {
+    auto inliers = [pass](const Ellipse& e, const std::vector<Eigen::Vector2d>& pts) {
+      return pass == 0 ? Inliers(e, pts, 1.5) : TightInliers(e, pts);
+    };
+    outer_ideal = Pick(outer_ideal, inliers(*outer, outer_ideal));
+    inner_ideal = Pick(inner_ideal, inliers(*inner, inner_ideal));
+    const double coverage = std::min(static_cast<double>(outer_ideal.size()) / ring.outer_samples,
+                                     static_cast<double>(inner_ideal.size()) / ring.inner_samples);
+    if (coverage < o.min_edge_coverage) {
+      d.verdict = "the ring is partly hidden or unclear: only " + Percent(coverage) +
+                  (pass == 0 ? " of its edge was found (" : " of its edge lies on one ellipse (") +
+                  Percent(o.min_edge_coverage) + " needed)";
+      d.outer = *outer;
+      d.inner = *inner;
+      return d;
+    }
+    outer = FitEllipseGeometric(outer_ideal, outer, fit);
+    inner = FitEllipseGeometric(inner_ideal, inner, fit);
+    if (!outer || !inner) {
+      d.verdict = "the ring's edges do not fit an ellipse";
+      return d;
+    }
   }
   d.outer = *outer;
   d.inner = *inner;
