@@ -108,7 +108,8 @@ CameraDetection MeasureCameraRing(const cv::Mat& gray, const Intrinsics* k,
   d.inner_edges = ring.inner;
   if (search.rings.size() > 1) {
     d.verdict = std::to_string(search.rings.size()) +
-                " rings in view: give a region of interest around the target";
+                " rings in view: give a region of interest around the target (drag one on the "
+                "workbench's Image tab, or image_roi in dataset.yaml)";
     return d;
   }
 

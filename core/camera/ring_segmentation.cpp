@@ -167,7 +167,11 @@ RingSearch FindRings(const cv::Mat& gray_in, double radius_ratio,
   if (o.roi) {
     const cv::Rect r = *o.roi & cv::Rect(0, 0, gray_in.cols, gray_in.rows);
     if (r.area() == 0) {
-      search.why_none = "the region of interest lies outside the image";
+      search.why_none = "the region of interest (" + std::to_string(o.roi->x) + ", " +
+                        std::to_string(o.roi->y) + ", " + std::to_string(o.roi->width) + " x " +
+                        std::to_string(o.roi->height) + ") lies outside the " +
+                        std::to_string(gray_in.cols) + " x " + std::to_string(gray_in.rows) +
+                        " image";
       return search;
     }
     gray = gray_in(r);
@@ -217,7 +221,8 @@ RingSearch FindRings(const cv::Mat& gray_in, double radius_ratio,
   }
   if (found.empty()) {
     search.why_none = "no ring found: no dark region with a concentric hole in the ratio " +
-                      std::to_string(radius_ratio).substr(0, 4) + " of the ring's radii";
+                      std::to_string(radius_ratio).substr(0, 4) + " of the ring's radii" +
+                      (o.roi ? " inside the region of interest" : "");
     return search;
   }
   std::sort(found.begin(), found.end(),

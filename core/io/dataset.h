@@ -32,11 +32,26 @@ struct LidarSpec {
   std::optional<int> layers;  // hint only
 };
 
+// A rectangle of a pose's image, in pixels (x, y: its top-left pixel): the camera looks for the
+// ring only inside it, for a scene with more than one ring or with clutter like one.
+struct ImageRoi {
+  int x = 0, y = 0, width = 0, height = 0;
+  bool operator==(const ImageRoi& o) const {
+    return x == o.x && y == o.y && width == o.width && height == o.height;
+  }
+  bool operator!=(const ImageRoi& o) const { return !(*this == o); }
+};
+
 struct PoseEntry {
   std::string id;
   std::string image;               // relative to the dataset folder
   std::vector<std::string> scans;  // relative to the dataset folder; one or more
+  std::optional<ImageRoi> image_roi;
 };
+
+// Reads `[x, y, width, height]` (whole pixels, x and y from 0, width and height from 1) into
+// *roi; otherwise false with the reason in *why.
+bool ParseImageRoi(const std::vector<double>& values, ImageRoi* roi, std::string* why);
 
 struct Dataset {
   std::filesystem::path root;  // folder that relative paths are resolved against

@@ -40,6 +40,22 @@ const PoseEntry* Dataset::FindPose(const std::string& id) const {
   return nullptr;
 }
 
+bool ParseImageRoi(const std::vector<double>& v, ImageRoi* roi, std::string* why) {
+  const char* shape = "should be [x, y, width, height] in whole pixels";
+  if (v.size() != 4) {
+    *why = shape;
+    return false;
+  }
+  for (size_t i = 0; i < 4; ++i)
+    if (!(v[i] >= (i < 2 ? 0 : 1)) || v[i] > 1e6 || v[i] != std::floor(v[i])) {
+      *why = std::string(shape) + ", x and y from 0, width and height from 1";
+      return false;
+    }
+  *roi = {static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2]),
+          static_cast<int>(v[3])};
+  return true;
+}
+
 namespace {
 
 // Checks that `relative` names an existing file inside `root`; returns the reason otherwise.
@@ -140,7 +156,7 @@ StatusOr<Dataset> ParseManifest(const YAML::Node& doc, const fs::path& manifest,
     const YAML::Node p = poses[i];
     const std::string at = "poses[" + std::to_string(i) + "]";
     if (!p.IsMap()) return error(at + " should be a mapping with id, image and scans");
-    WarnUnknownKeys(p, {"id", "image", "scans"}, at + ".", warnings);
+    WarnUnknownKeys(p, {"id", "image", "scans", "image_roi"}, at + ".", warnings);
     PoseEntry e;
     auto id = yaml::Get<std::string>(p["id"], at + ".id", "a string", &err);
     if (!err.empty()) return error(err);
@@ -166,6 +182,18 @@ StatusOr<Dataset> ParseManifest(const YAML::Node& doc, const fs::path& manifest,
       return error(pose + ": 'scans' should be a list of paths");
     }
     if (e.scans.empty()) return error(pose + ": the list 'scans' is empty");
+    const YAML::Node roi = p["image_roi"];
+    if (roi.IsDefined() && !roi.IsNull()) {
+      std::vector<double> v;
+      for (size_t k = 0; roi.IsSequence() && k < roi.size(); ++k) {
+        auto x = yaml::Get<double>(roi[k], at + ".image_roi", "a number", &err);
+        if (!err.empty()) return error(pose + ": " + err);
+        v.push_back(x.value_or(-1));
+      }
+      ImageRoi r;
+      if (!ParseImageRoi(v, &r, &why)) return error(pose + ": image_roi " + why);
+      e.image_roi = r;
+    }
     std::string bad = CheckInside(d.root, e.image);
     if (!bad.empty()) return error(pose + " image: " + bad);
     for (const std::string& s : e.scans) {
@@ -232,6 +260,10 @@ Status WriteDatasetManifest(const Dataset& d, const fs::path& manifest_path) {
     out << YAML::Key << "id" << YAML::Value << YAML::DoubleQuoted << p.id;
     out << YAML::Key << "image" << YAML::Value << p.image;
     out << YAML::Key << "scans" << YAML::Value << YAML::Flow << p.scans;
+    if (p.image_roi)
+      out << YAML::Key << "image_roi" << YAML::Value << YAML::Flow
+          << std::vector<int>{p.image_roi->x, p.image_roi->y, p.image_roi->width,
+                              p.image_roi->height};
     out << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::EndMap;

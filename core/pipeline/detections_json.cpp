@@ -37,7 +37,9 @@ std::string DetectionsToJson(const Session& session) {
   doc["software"] = kSoftware;
   doc["frames"] = "lidar: the scans' frame; camera: optical frame (x right, y down, z forward); m";
   doc["poses"] = ordered_json::array();
-  for (const PoseState& p : session.poses()) {
+  for (size_t i = 0; i < session.poses().size(); ++i) {
+    const PoseState& p = session.poses()[i];
+    const PoseEntry& entry = session.dataset().poses[i];
     ordered_json j;
     j["id"] = p.id;
     j["usable"] = p.Usable();
@@ -68,6 +70,10 @@ std::string DetectionsToJson(const Session& session) {
       c["edge_points"] = p.camera.outer_edges.size() + p.camera.inner_edges.size();
       c["rms_px"] = p.camera.rms_px;
       c["inner_radius_measured"] = p.camera.inner_radius_measured;
+      if (entry.image_roi) {
+        const ImageRoi& r = *entry.image_roi;
+        c["image_roi"] = {r.x, r.y, r.width, r.height};
+      }
       j["camera"] = c;
     }
     doc["poses"].push_back(j);

@@ -98,6 +98,17 @@ bool Session::Accept(const std::string& id) {
   return rejected_.erase(id) > 0;
 }
 
+bool Session::SetImageRoi(const std::string& id, const std::optional<ImageRoi>& roi) {
+  for (size_t i = 0; i < poses_.size(); ++i) {
+    if (dataset_.poses[i].id != id) continue;
+    dataset_.poses[i].image_roi = roi;
+    poses_[i] = PoseState::Named(id);  // detected again by the next Detect
+    estimate_.reset();                 // which estimates the intrinsics again, if estimated
+    return true;
+  }
+  return false;
+}
+
 void Session::SetOptions(const SessionOptions& options) {
   options_ = options;
   if (options.camera_model && (*options.camera_model != CameraModel::kGiven || given_))
@@ -132,8 +143,13 @@ PoseState DetectPose(const Dataset& dataset, const PoseEntry& entry, const Intri
       scans.push_back(std::move(*scan));
     }
     state.lidar = lidar::DetectLidarTarget(scans, dataset.target, options.lidar);
-    state.camera = MeasureCameraRing(*image, k, dataset.target, options.camera);
-    if (k) EstimateCameraPose(*k, dataset.target, &state.camera, options.camera);
+    CameraDetectionOptions camera = options.camera;
+    if (entry.image_roi) {
+      const ImageRoi& r = *entry.image_roi;
+      camera.segmentation.roi = cv::Rect(r.x, r.y, r.width, r.height);
+    }
+    state.camera = MeasureCameraRing(*image, k, dataset.target, camera);
+    if (k) EstimateCameraPose(*k, dataset.target, &state.camera, camera);
   } catch (const std::exception& e) {
     state.load_error = std::string("internal error while detecting: ") + e.what();
   }

@@ -88,6 +88,10 @@ class Session {
   bool Accept(const std::string& id);
   const std::map<std::string, std::string>& rejected() const { return rejected_; }
 
+  // A pose's region of interest in its image (nullopt: the whole image), over the dataset's own;
+  // the pose is detected again by the next Detect. False for an unknown pose id.
+  bool SetImageRoi(const std::string& id, const std::optional<ImageRoi>& roi);
+
   // Detects every pose not detected yet (cached; SetOptions with other detection options clears
   // the cache). Returns false when cancelled.
   bool Detect(const std::atomic<bool>* cancel = nullptr, const ProgressFn& progress = {});

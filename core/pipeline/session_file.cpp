@@ -84,6 +84,10 @@ Status WriteSessionFile(const SessionFile& s, const fs::path& path) {
   ordered_json flags = ordered_json::object();
   for (const auto& [id, reason] : s.rejected) flags[id] = reason;
   j["rejected"] = flags;
+  ordered_json rois = ordered_json::object();
+  for (const auto& [id, r] : s.image_rois)
+    rois[id] = r ? ordered_json{r->x, r->y, r->width, r->height} : ordered_json();
+  j["image_roi"] = rois;
   const SessionOptions& o = s.options;
   j["method"] = extrinsic::ToString(o.solver.method);
   ordered_json p;
@@ -123,6 +127,24 @@ StatusOr<SessionFile> ReadSessionFile(const fs::path& path) {
     if (!j["rejected"].is_object()) return error("'rejected' should map pose ids to reasons");
     for (auto it = j["rejected"].begin(); it != j["rejected"].end(); ++it)
       s.rejected[it.key()] = it->is_string() ? it->get<std::string>() : "rejected by the operator";
+  }
+  if (j.contains("image_roi")) {
+    if (!j["image_roi"].is_object())
+      return error("'image_roi' should map pose ids to [x, y, width, height] or null");
+    for (auto it = j["image_roi"].begin(); it != j["image_roi"].end(); ++it) {
+      if (it->is_null()) {
+        s.image_rois[it.key()] = std::nullopt;
+        continue;
+      }
+      std::vector<double> v;
+      for (const json& x : it->is_array() ? *it : json::array())
+        v.push_back(x.is_number() ? x.get<double>() : -1);
+      ImageRoi r;
+      std::string why;
+      if (!ParseImageRoi(v, &r, &why))
+        return error("'image_roi' of pose '" + it.key() + "' " + why);
+      s.image_rois[it.key()] = r;
+    }
   }
   if (j.contains("method")) {
     const auto m = j["method"].is_string()

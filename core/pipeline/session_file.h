@@ -1,5 +1,6 @@
 // The workbench's session file (`.ringcal`, JSON, format ringcal-session/1): the dataset (path
-// relative to the session file), the operator's accept/reject flags with reasons, the
+// relative to the session file), the operator's accept/reject flags with reasons, each pose's
+// region of interest in its image (over the dataset's own), the
 // parameters of the workbench's Parameters panel (camera model, principal point, detection and
 // solver options) and the last result. Written atomically.
 #pragma once
@@ -21,6 +22,9 @@ inline constexpr const char* kSessionFormat = "ringcal-session/1";
 struct SessionFile {
   std::filesystem::path dataset;                // absolute once read
   std::map<std::string, std::string> rejected;  // pose id -> reason
+  // Pose id -> its region of interest; nullopt: the whole image, whatever the dataset says. A
+  // pose not listed keeps the dataset's.
+  std::map<std::string, std::optional<ImageRoi>> image_rois;
   SessionOptions options;  // camera_model unset: the dataset's own (given with a file)
   std::optional<CalibrationResult> result;
 };

@@ -14,6 +14,7 @@ ringcal_test(ringcal_core_tests core
     extrinsic_test.cpp
     files_test.cpp
     image_io_test.cpp
+    image_roi_test.cpp
     intrinsics_io_test.cpp
     lidar_test.cpp
     log_test.cpp

@@ -8,7 +8,8 @@ namespace {
 
 TEST(PoseTable, TheLidarTooltipAddsWhatTheDetectorSawWhenThePoseIsNotUsable) {
   Dataset dataset;
-  dataset.poses = {{"p01", "p01.png", {"p01.pcd"}}, {"p02", "p02.png", {"p02.pcd"}}};
+  dataset.poses = {{"p01", "p01.png", {"p01.pcd"}, std::nullopt},
+                   {"p02", "p02.png", {"p02.pcd"}, std::nullopt}};
   ui::PoseTableModel model;
   model.SetDataset(dataset);
   std::vector<pipeline::PoseState> poses(2);

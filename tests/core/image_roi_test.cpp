@@ -1,0 +1,152 @@
+// A pose's region of interest in its image: read from and written to the manifest and the
+// session file, and what it does to the camera's search (the sample with a second ring pasted
+// beside the first).
+#include <gtest/gtest.h>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "io/dataset.h"
+#include "pipeline/overlay.h"
+#include "pipeline/session.h"
+#include "pipeline/session_file.h"
+#include "test_util.h"
+
+namespace ringcal {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The sample, copied, its first pose's image holding a copy of its ring 330 pixels to the right.
+// *first and *second: rectangles around each ring.
+void SampleWithTwoRings(const test::TempDir& dir, cv::Rect* first, cv::Rect* second) {
+  fs::copy(test::DataDir() / "../../resources/sample", dir.path(), fs::copy_options::recursive);
+  auto session = pipeline::Session::Open(dir.path(), {}, {}, nullptr);
+  ASSERT_TRUE(session.ok()) << session.message();
+  session->Detect();
+  const pipeline::PoseState& p01 = session->poses()[0];
+  ASSERT_TRUE(p01.Usable()) << p01.Verdict();
+  std::vector<cv::Point> outline;
+  for (const Eigen::Vector2d& p : pipeline::EllipseInImage(p01.camera.outer, session->intrinsics()))
+    outline.emplace_back(static_cast<int>(p.x()), static_cast<int>(p.y()));
+  *first = cv::boundingRect(outline);
+  *first = cv::Rect(first->x - 15, first->y - 15, first->width + 30, first->height + 30);
+  *second = *first + cv::Point(330, 0);
+  cv::Mat image = cv::imread((dir / "p01/image.png").string(), cv::IMREAD_GRAYSCALE);
+  ASSERT_FALSE(image.empty());
+  ASSERT_EQ((*second & cv::Rect(0, 0, image.cols, image.rows)), *second);
+  image(*first).copyTo(image(*second));
+  ASSERT_TRUE(cv::imwrite((dir / "p01/image.png").string(), image));
+}
+
+ImageRoi Roi(const cv::Rect& r) {
+  return {r.x, r.y, r.width, r.height};
+}
+
+TEST(ImageRoi, PicksOneOfTwoRingsInView) {
+  test::TempDir dir;
+  cv::Rect first, second;
+  SampleWithTwoRings(dir, &first, &second);
+  auto clean = pipeline::Session::Open(test::DataDir() / "../../resources/sample", {}, {}, nullptr);
+  ASSERT_TRUE(clean.ok());
+  clean->Detect();
+  const Eigen::Vector3d truth = clean->poses()[0].camera.centre;
+
+  auto session = pipeline::Session::Open(dir.path(), {}, {}, nullptr);
+  ASSERT_TRUE(session.ok()) << session.message();
+  session->Detect();
+  const std::string two = session->poses()[0].Verdict();
+  EXPECT_NE(two.find("2 rings in view"), std::string::npos) << two;
+  EXPECT_NE(two.find("region of interest"), std::string::npos) << two;
+
+  // Around the first ring: the pose is detected again, and as on the untouched sample.
+  ASSERT_TRUE(session->SetImageRoi("p01", Roi(first)));
+  EXPECT_FALSE(session->poses()[0].detected);
+  EXPECT_TRUE(session->poses()[1].detected);  // the other poses keep their detections
+  session->Detect();
+  const pipeline::PoseState& p01 = session->poses()[0];
+  ASSERT_TRUE(p01.Usable()) << p01.Verdict();
+  EXPECT_LT((p01.camera.centre - truth).norm(), 1e-3);
+
+  // Around the copy: that ring, whose centre projects inside the copy's rectangle.
+  ASSERT_TRUE(session->SetImageRoi("p01", Roi(second)));
+  session->Detect();
+  ASSERT_TRUE(session->poses()[0].camera.usable) << session->poses()[0].Verdict();
+  const Eigen::Vector3d c = session->poses()[0].camera.centre;
+  const double fx = session->intrinsics().fx, cx = session->intrinsics().cx;
+  const double u = fx * c.x() / c.z() + cx;
+  EXPECT_GT(u, second.x);
+  EXPECT_LT(u, second.x + second.width);
+
+  // Off the picture: a verdict that says so.
+  ASSERT_TRUE(session->SetImageRoi("p01", ImageRoi{700, 10, 50, 50}));
+  session->Detect();
+  const std::string off = session->poses()[0].Verdict();
+  EXPECT_NE(off.find("outside the 640 x 480 image"), std::string::npos) << off;
+
+  EXPECT_FALSE(session->SetImageRoi("p99", ImageRoi{0, 0, 10, 10}));
+}
+
+TEST(ImageRoi, TheManifestKeepsIt) {
+  test::TempDir dir;
+  cv::Rect first, second;
+  SampleWithTwoRings(dir, &first, &second);
+  auto dataset = ReadDatasetManifest(dir.path());
+  ASSERT_TRUE(dataset.ok()) << dataset.message();
+  EXPECT_FALSE(dataset->poses[0].image_roi.has_value());
+  dataset->poses[0].image_roi = Roi(first);
+  ASSERT_TRUE(WriteDatasetManifest(*dataset, dir / "dataset.yaml").ok());
+  EXPECT_NE(test::ReadText(dir / "dataset.yaml").find("image_roi: ["), std::string::npos);
+
+  std::vector<std::string> warnings;
+  auto session = pipeline::Session::Open(dir.path(), {}, {}, &warnings);
+  ASSERT_TRUE(session.ok()) << session.message();
+  EXPECT_TRUE(warnings.empty()) << warnings.front();  // a key of its own, not an unknown one
+  ASSERT_TRUE(session->dataset().poses[0].image_roi.has_value());
+  EXPECT_EQ(*session->dataset().poses[0].image_roi, Roi(first));
+  EXPECT_FALSE(session->dataset().poses[1].image_roi.has_value());
+  session->Detect();
+  EXPECT_TRUE(session->poses()[0].Usable()) << session->poses()[0].Verdict();
+}
+
+TEST(ImageRoi, BadRegionsInTheManifestAreRefusedNamingThePose) {
+  test::TempDir dir;
+  test::WriteText(dir / "a.png", "x");
+  test::WriteText(dir / "a.pcd", "x");
+  for (const char* bad : {"[1, 2, 3]", "[-1, 0, 10, 10]", "[0, 0, 0, 10]", "[0.5, 0, 10, 10]",
+                          "abc", "{x: 1}", "[0, 0, 10, .nan]", "[0, 0, 1e99, 10]"}) {
+    test::WriteText(dir / "dataset.yaml",
+                    std::string("format: ringcal-dataset/1\nposes:\n  - id: a\n    image: a.png\n"
+                                "    scans: [a.pcd]\n    image_roi: ") +
+                        bad + "\n");
+    auto d = ReadDatasetManifest(dir.path());
+    ASSERT_FALSE(d.ok()) << bad;
+    EXPECT_NE(d.message().find("dataset.yaml"), std::string::npos) << d.message();
+    EXPECT_NE(d.message().find("pose 'a'"), std::string::npos) << d.message();
+    EXPECT_NE(d.message().find("image_roi"), std::string::npos) << d.message();
+  }
+}
+
+TEST(ImageRoi, TheSessionFileKeepsRegionsAndClearedOnes) {
+  test::TempDir dir;
+  pipeline::SessionFile f;
+  f.dataset = dir / "ds";
+  f.image_rois["p01"] = ImageRoi{10, 20, 300, 200};
+  f.image_rois["p02"] = std::nullopt;  // the dataset's region cleared by the operator
+  ASSERT_TRUE(WriteSessionFile(f, dir / "s.ringcal").ok());
+  auto r = pipeline::ReadSessionFile(dir / "s.ringcal");
+  ASSERT_TRUE(r.ok()) << r.message();
+  ASSERT_EQ(r->image_rois.size(), 2u);
+  EXPECT_EQ(r->image_rois.at("p01"), (ImageRoi{10, 20, 300, 200}));
+  EXPECT_FALSE(r->image_rois.at("p02").has_value());
+
+  test::WriteText(dir / "bad.ringcal", R"({"format": "ringcal-session/1", "dataset": "ds",
+                                           "image_roi": {"p03": [1, 2, -3, 4]}})");
+  auto bad = pipeline::ReadSessionFile(dir / "bad.ringcal");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.message().find("bad.ringcal"), std::string::npos) << bad.message();
+  EXPECT_NE(bad.message().find("pose 'p03'"), std::string::npos) << bad.message();
+}
+
+}  // namespace
+}  // namespace ringcal
