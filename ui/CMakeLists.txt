@@ -16,6 +16,7 @@ add_library(ringcal_ui STATIC
   main_window.h
   main_window_menus.cpp
   main_window_report.cpp
+  main_window_roi.cpp
   main_window_session.cpp
   main_window_undo.cpp
   main_window_views.cpp

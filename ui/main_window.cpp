@@ -255,6 +255,7 @@ bool MainWindow::OpenDataset(const QString& path) {
   // given with an intrinsics file, else estimated.
   pipeline::SessionOptions options = parameters_->options();
   if (!opening_session_) options.camera_model.reset();
+  TakeSessionRois(&*dataset);
   auto session = pipeline::Session::FromDataset(*dataset, {}, options);
   session_.reset();
   last_solve_ = {};
@@ -361,12 +362,14 @@ void MainWindow::OnJobFinished(const QString& name, bool cancelled) {
     OnReportFinished();
   }
   ShowPose(CurrentPose());
+  // Each waits for a job the one before it starts (the session is the worker's until it ends).
   ApplyPendingFlags();
+  ApplyPendingRois();
   ApplyPendingOptions();
 }
 
 void MainWindow::ApplyPendingFlags() {
-  if (pending_flags_.empty()) return;
+  if (pending_flags_.empty() || jobs_->busy()) return;
   for (const auto& [id, use] : pending_flags_) {
     if (use)
       session_->Accept(id);

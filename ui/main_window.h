@@ -6,6 +6,7 @@
 #include <QImage>
 #include <QMainWindow>
 #include <QString>
+#include <map>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -73,6 +74,13 @@ class MainWindow : public QMainWindow {
   void ApplyUse(const QString& id, bool use);
   void ApplyOptions(const pipeline::SessionOptions& options, bool detection);
   QUndoStack* undo_stack() const { return undo_; }
+  // The camera's region of interest of the pose at `row` (nullopt: the whole image), as the
+  // Image tab's Draw region does: undoable; the pose is detected again inside it.
+  void SetImageRoi(int row, const std::optional<ImageRoi>& roi);
+  void ApplyImageRoi(const QString& id, const std::optional<ImageRoi>& roi);  // the undo steps'
+  class QToolButton* roi_button() const {
+    return roi_button_;
+  }
   class ParametersPanel* parameters() const {
     return parameters_;
   }
@@ -103,6 +111,9 @@ class MainWindow : public QMainWindow {
 
  private:
   void BuildPictureControls();
+  void BuildRegionControls();
+  void ApplyPendingRois();
+  void TakeSessionRois(Dataset* dataset);  // an opening session's regions, over the dataset's
   void SaveReportDialog();
   void OnReportFinished();
   void BuildMenus(const std::vector<class QDockWidget*>& docks);
@@ -168,6 +179,10 @@ class MainWindow : public QMainWindow {
   std::vector<std::pair<std::string, bool>> pending_flags_;
   // Likewise a parameter edit (the options, and whether the detections depend on it).
   std::optional<std::pair<pipeline::SessionOptions, bool>> pending_options_;
+  // Likewise regions of interest drawn (pose id, region), and those of a session being opened.
+  std::vector<std::pair<std::string, std::optional<ImageRoi>>> pending_rois_;
+  std::map<std::string, std::optional<ImageRoi>> session_rois_;
+  class QToolButton* roi_button_ = nullptr;
   bool solve_after_detect_ = false;  // a detection edit after a calibration: solve again
   class ParametersPanel* parameters_ = nullptr;
   QUndoStack* undo_ = nullptr;

@@ -49,6 +49,7 @@ bool MainWindow::SaveSession(const QString& path) {
   pipeline::SessionFile f;
   f.dataset = session_->dataset().root;
   f.rejected = session_->rejected();
+  for (const PoseEntry& p : session_->dataset().poses) f.image_rois[p.id] = p.image_roi;
   f.options = parameters_->options();
   f.result = last_solve_.result;
   const Status s = pipeline::WriteSessionFile(f, path.toStdString());
@@ -69,9 +70,11 @@ bool MainWindow::OpenSession(const QString& path) {
     return false;
   }
   parameters_->SetOptions(f->options);
+  session_rois_ = f->image_rois;
   opening_session_ = true;
   const bool opened = OpenDataset(QString::fromStdString(f->dataset.string()));
   opening_session_ = false;
+  session_rois_.clear();  // taken by the dataset opened, or left with the one that failed
   if (!opened) return false;
   AddRecentPath(path);
   if (session_) {

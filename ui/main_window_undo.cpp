@@ -90,7 +90,7 @@ void MainWindow::ApplyOptions(const pipeline::SessionOptions& options, bool dete
 }
 
 void MainWindow::ApplyPendingOptions() {
-  if (!pending_options_ || !session_) return;
+  if (!pending_options_ || !session_ || jobs_->busy()) return;
   const auto [options, detection] = *pending_options_;
   pending_options_.reset();
   if (!detection) {

@@ -142,7 +142,9 @@ void MainWindow::FitPosesDock() {
 }
 
 void MainWindow::BuildPictureControls() {
-  // Image: which detections to draw.
+  // Image: the region of interest first (on a narrow tab the last controls fold into a menu),
+  // then which detections to draw.
+  BuildRegionControls();
   struct Toggle {
     const char* label;
     bool DetectionLayers::*layer;

@@ -4,12 +4,14 @@
 #include <QLabel>
 #include <QMouseEvent>
 #include <QPixmap>
+#include <QRubberBand>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QToolBar>
 #include <QVBoxLayout>
 #include <QWheelEvent>
 #include <algorithm>
+#include <cmath>
 
 namespace ringcal::ui {
 
@@ -49,6 +51,27 @@ PictureView::PictureView(const QString& name, const QString& placeholder, QWidge
 
 void PictureView::AddControl(QWidget* control) {
   controls_->addWidget(control);
+}
+
+void PictureView::SetRegionMode(bool on) {
+  if (on == region_mode_) return;
+  region_mode_ = on;
+  scroll_->viewport()->setCursor(on ? Qt::CrossCursor : Qt::ArrowCursor);
+  if (!on && band_) band_->hide();
+  emit regionModeChanged(on);
+}
+
+QWidget* PictureView::viewport() const {
+  return scroll_->viewport();
+}
+
+QPointF PictureView::ToPicture(const QPoint& viewport_point) const {
+  // The label fills the viewport (or more, when zoomed in) and centres the pixmap.
+  const QPoint in_label = label_->mapFrom(scroll_->viewport(), viewport_point);
+  const QSizeF shown = QSizeF(picture_.size()) * zoom_;
+  const QPointF corner((label_->width() - shown.width()) / 2,
+                       (label_->height() - shown.height()) / 2);
+  return (QPointF(in_label) - corner) / zoom_;
 }
 
 void PictureView::SetPicture(const QImage& picture) {
@@ -120,6 +143,7 @@ bool PictureView::eventFilter(QObject* watched, QEvent* event) {
     return true;
   }
   auto* mouse = static_cast<QMouseEvent*>(event);
+  if (region_mode_ && !picture_.isNull()) return RegionEvent(event, mouse);
   if (event->type() == QEvent::MouseButtonPress && mouse->button() == Qt::LeftButton) {
     dragging_ = true;
     drag_from_ = mouse->pos();
@@ -134,6 +158,36 @@ bool PictureView::eventFilter(QObject* watched, QEvent* event) {
   }
   if (event->type() == QEvent::MouseButtonRelease) dragging_ = false;
   return false;
+}
+
+bool PictureView::RegionEvent(QEvent* event, QMouseEvent* mouse) {
+  if (event->type() == QEvent::MouseButtonPress && mouse->button() == Qt::LeftButton) {
+    dragging_ = true;
+    drag_from_ = mouse->pos();
+    if (!band_) band_ = new QRubberBand(QRubberBand::Rectangle, scroll_->viewport());
+    band_->setGeometry(QRect(drag_from_, QSize()));
+    band_->show();
+    return true;
+  }
+  if (event->type() == QEvent::MouseMove && dragging_) {
+    band_->setGeometry(QRect(drag_from_, mouse->pos()).normalized());
+    return true;
+  }
+  if (event->type() == QEvent::MouseButtonRelease && dragging_) {
+    dragging_ = false;
+    band_->hide();
+    const QPointF a = ToPicture(drag_from_), b = ToPicture(mouse->pos());
+    // Whole pixels the rectangle touches, within the picture.
+    const QRect drawn(QPoint(static_cast<int>(std::floor(std::min(a.x(), b.x()))),
+                             static_cast<int>(std::floor(std::min(a.y(), b.y())))),
+                      QPoint(static_cast<int>(std::ceil(std::max(a.x(), b.x()))) - 1,
+                             static_cast<int>(std::ceil(std::max(a.y(), b.y()))) - 1));
+    const QRect rect = drawn & picture_.rect();
+    SetRegionMode(false);
+    if (rect.width() >= 2 && rect.height() >= 2) emit regionDrawn(rect);
+    return true;
+  }
+  return event->type() == QEvent::MouseButtonPress || event->type() == QEvent::MouseMove;
 }
 
 }  // namespace ringcal::ui

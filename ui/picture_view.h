@@ -2,13 +2,15 @@
 // dragging), zoom (the combo box, or Ctrl + wheel), and a row of controls of the tab's own
 // (layer toggles, opacity) that ask for the picture to be drawn again. The row is a tool bar: on
 // a narrow window the controls that do not fit move into its extension menu, so the row does not
-// hold the tab (and the docks beside it) wider than the picture needs.
+// hold the tab (and the docks beside it) wider than the picture needs. In region mode a drag
+// draws a rectangle instead of panning, and the rectangle comes out in picture pixels.
 #pragma once
 
 #include <QImage>
 #include <QWidget>
 
 class QComboBox;
+class QRubberBand;
 class QToolBar;
 class QLabel;
 class QScrollArea;
@@ -28,15 +30,27 @@ class PictureView : public QWidget {
   QLabel* label() const { return label_; }
   // Adds a control to the row, after the zoom and the controls added before.
   void AddControl(QWidget* control);
+  // Region mode: the next drag draws a rectangle (regionDrawn), then the view pans again.
+  void SetRegionMode(bool on);
+  bool region_mode() const { return region_mode_; }
+  // A point of the scroll area's viewport in picture pixels (continuous: the top-left pixel's
+  // centre is (0.5, 0.5)); outside the picture too.
+  QPointF ToPicture(const QPoint& viewport_point) const;
+  QWidget* viewport() const;
 
  signals:
   void redrawRequested();  // a control of the row changed
+  // A rectangle dragged in region mode, in whole picture pixels, clipped to the picture; an
+  // empty one (a click, or a drag off the picture) is not sent.
+  void regionDrawn(const QRect& picture_rect);
+  void regionModeChanged(bool on);
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
   void Show();
+  bool RegionEvent(QEvent* event, class QMouseEvent* mouse);
 
   QLabel* label_ = nullptr;
   QScrollArea* scroll_ = nullptr;
@@ -47,6 +61,8 @@ class PictureView : public QWidget {
   bool fit_ = true;
   QPoint drag_from_;
   bool dragging_ = false;
+  bool region_mode_ = false;
+  QRubberBand* band_ = nullptr;
 };
 
 }  // namespace ringcal::ui

@@ -32,6 +32,18 @@ QImage DetectionPicture(const Dataset& dataset, const PoseEntry& entry,
   if (!image) return {};
   QImage picture = ToQImage(*image);
   QPainter painter(&picture);
+  if (entry.image_roi) {
+    // The part the camera looks in stays bright; the rest dims, inside a dashed frame.
+    const ImageRoi& r = *entry.image_roi;
+    const QRect roi(r.x, r.y, r.width, r.height);
+    QPainterPath outside;
+    outside.addRect(picture.rect());
+    QPainterPath inside;
+    inside.addRect(roi);
+    painter.fillPath(outside.subtracted(inside), QColor(0, 0, 0, 120));
+    painter.setPen(QPen(QColor(0, 200, 255), 2.0, Qt::DashLine));
+    painter.drawRect(QRectF(roi).adjusted(-0.5, -0.5, 0.5, 0.5));
+  }
   painter.setRenderHint(QPainter::Antialiasing);
   const CameraDetection& c = pose.camera;
   if (pose.detected && (c.usable || c.outer.a > 0)) {

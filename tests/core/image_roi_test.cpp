@@ -3,41 +3,15 @@
 // beside the first).
 #include <gtest/gtest.h>
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include "io/dataset.h"
 #include "pipeline/overlay.h"
 #include "pipeline/session.h"
 #include "pipeline/session_file.h"
+#include "sample_two_rings.h"
 #include "test_util.h"
 
 namespace ringcal {
 namespace {
-
-namespace fs = std::filesystem;
-
-// The sample, copied, its first pose's image holding a copy of its ring 330 pixels to the right.
-// *first and *second: rectangles around each ring.
-void SampleWithTwoRings(const test::TempDir& dir, cv::Rect* first, cv::Rect* second) {
-  fs::copy(test::DataDir() / "../../resources/sample", dir.path(), fs::copy_options::recursive);
-  auto session = pipeline::Session::Open(dir.path(), {}, {}, nullptr);
-  ASSERT_TRUE(session.ok()) << session.message();
-  session->Detect();
-  const pipeline::PoseState& p01 = session->poses()[0];
-  ASSERT_TRUE(p01.Usable()) << p01.Verdict();
-  std::vector<cv::Point> outline;
-  for (const Eigen::Vector2d& p : pipeline::EllipseInImage(p01.camera.outer, session->intrinsics()))
-    outline.emplace_back(static_cast<int>(p.x()), static_cast<int>(p.y()));
-  *first = cv::boundingRect(outline);
-  *first = cv::Rect(first->x - 15, first->y - 15, first->width + 30, first->height + 30);
-  *second = *first + cv::Point(330, 0);
-  cv::Mat image = cv::imread((dir / "p01/image.png").string(), cv::IMREAD_GRAYSCALE);
-  ASSERT_FALSE(image.empty());
-  ASSERT_EQ((*second & cv::Rect(0, 0, image.cols, image.rows)), *second);
-  image(*first).copyTo(image(*second));
-  ASSERT_TRUE(cv::imwrite((dir / "p01/image.png").string(), image));
-}
 
 ImageRoi Roi(const cv::Rect& r) {
   return {r.x, r.y, r.width, r.height};
@@ -46,7 +20,7 @@ ImageRoi Roi(const cv::Rect& r) {
 TEST(ImageRoi, PicksOneOfTwoRingsInView) {
   test::TempDir dir;
   cv::Rect first, second;
-  SampleWithTwoRings(dir, &first, &second);
+  test::SampleWithTwoRings(dir, &first, &second);
   auto clean = pipeline::Session::Open(test::DataDir() / "../../resources/sample", {}, {}, nullptr);
   ASSERT_TRUE(clean.ok());
   clean->Detect();
@@ -90,7 +64,7 @@ TEST(ImageRoi, PicksOneOfTwoRingsInView) {
 TEST(ImageRoi, TheManifestKeepsIt) {
   test::TempDir dir;
   cv::Rect first, second;
-  SampleWithTwoRings(dir, &first, &second);
+  test::SampleWithTwoRings(dir, &first, &second);
   auto dataset = ReadDatasetManifest(dir.path());
   ASSERT_TRUE(dataset.ok()) << dataset.message();
   EXPECT_FALSE(dataset->poses[0].image_roi.has_value());

@@ -1,0 +1,41 @@
+// The sample dataset copied into a scratch folder, its first pose's image holding a copy of its
+// ring beside the first: a scene where the camera needs a region of interest. Shared by the core
+// and the workbench tests.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "pipeline/overlay.h"
+#include "pipeline/session.h"
+#include "test_util.h"
+
+namespace ringcal::test {
+
+// The sample, copied, its first pose's image holding a copy of its ring 330 pixels to the right.
+// *first and *second: rectangles around each ring.
+inline void SampleWithTwoRings(const test::TempDir& dir, cv::Rect* first, cv::Rect* second) {
+  std::filesystem::copy(test::DataDir() / "../../resources/sample", dir.path(),
+                        std::filesystem::copy_options::recursive);
+  auto session = pipeline::Session::Open(dir.path(), {}, {}, nullptr);
+  ASSERT_TRUE(session.ok()) << session.message();
+  session->Detect();
+  const pipeline::PoseState& p01 = session->poses()[0];
+  ASSERT_TRUE(p01.Usable()) << p01.Verdict();
+  std::vector<cv::Point> outline;
+  for (const Eigen::Vector2d& p : pipeline::EllipseInImage(p01.camera.outer, session->intrinsics()))
+    outline.emplace_back(static_cast<int>(p.x()), static_cast<int>(p.y()));
+  *first = cv::boundingRect(outline);
+  *first = cv::Rect(first->x - 15, first->y - 15, first->width + 30, first->height + 30);
+  *second = *first + cv::Point(330, 0);
+  cv::Mat image = cv::imread((dir / "p01/image.png").string(), cv::IMREAD_GRAYSCALE);
+  ASSERT_FALSE(image.empty());
+  ASSERT_EQ((*second & cv::Rect(0, 0, image.cols, image.rows)), *second);
+  image(*first).copyTo(image(*second));
+  ASSERT_TRUE(cv::imwrite((dir / "p01/image.png").string(), image));
+}
+
+}  // namespace ringcal::test

@@ -1,0 +1,105 @@
+// The Image tab's Draw region: a rectangle dragged with the mouse around one of two rings in
+// view, the pose detected again inside it, undone, and kept by the session file.
+#include <gtest/gtest.h>
+
+#include <QSignalSpy>
+#include <QTableView>
+#include <QTest>
+#include <QToolButton>
+#include <QUndoStack>
+#include <cstdlib>
+
+#include "main_window.h"
+#include "picture_view.h"
+#include "pose_table_model.h"
+#include "sample_two_rings.h"
+#include "test_util.h"
+#include "ui_test_util.h"
+
+namespace ringcal {
+namespace {
+
+// The camera column's verdict, whole (its tooltip).
+std::string CameraVerdict(const ui::MainWindow& w, int row) {
+  return w.pose_model()
+      ->index(row, ui::PoseTableModel::kCamera)
+      .data(Qt::ToolTipRole)
+      .toString()
+      .toStdString();
+}
+
+// Drags a rectangle over the Image tab from picture pixel `from` to `to`, as a user does.
+void Drag(ui::PictureView* view, const QPointF& from, const QPointF& to) {
+  // ToPicture is affine in the viewport point: invert it from two points.
+  const QPointF o = view->ToPicture(QPoint(0, 0)), e = view->ToPicture(QPoint(100, 100));
+  const double scale = 100 / (e.x() - o.x());
+  auto screen = [&](const QPointF& p) { return ((p - o) * scale).toPoint(); };
+  QWidget* viewport = view->viewport();
+  QTest::mousePress(viewport, Qt::LeftButton, {}, screen(from));
+  QTest::mouseMove(viewport, screen(0.5 * (from + to)));
+  QTest::mouseMove(viewport, screen(to));
+  QTest::mouseRelease(viewport, Qt::LeftButton, {}, screen(to));
+}
+
+TEST(ImageRegion, DrawnAroundOneOfTwoRingsTheCameraUsesIt) {
+  test::TempDir dir;
+  cv::Rect first, second;
+  test::SampleWithTwoRings(dir, &first, &second);
+  const QString file = QString::fromStdString((dir / "cal.ringcal").string());
+  {
+    ui::MainWindow window;
+    window.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+    QSignalSpy detected(&window, &ui::MainWindow::detectionFinished);
+    ASSERT_TRUE(window.OpenDataset(QString::fromStdString(dir.path().string())));
+    ASSERT_TRUE(detected.wait(20000));
+    EXPECT_NE(CameraVerdict(window, 0).find("2 rings in view"), std::string::npos)
+        << CameraVerdict(window, 0);
+    window.SelectPose(0);
+    window.ShowView(0);
+    QApplication::processEvents();
+
+    // Draw region, then a drag: the rectangle, not a pan.
+    QTest::mouseClick(window.roi_button(), Qt::LeftButton);
+    EXPECT_TRUE(window.image_tab()->region_mode());
+    Drag(window.image_tab(), QPointF(first.x, first.y),
+         QPointF(first.x + first.width, first.y + first.height));
+    EXPECT_FALSE(window.image_tab()->region_mode());  // one rectangle, then panning again
+    EXPECT_FALSE(window.roi_button()->isChecked());
+    ASSERT_TRUE(detected.wait(20000));
+    const auto& roi = window.session()->dataset().poses[0].image_roi;
+    ASSERT_TRUE(roi.has_value());
+    EXPECT_NEAR(roi->x, first.x, 2);
+    EXPECT_NEAR(roi->y, first.y, 2);
+    EXPECT_NEAR(roi->width, first.width, 3);
+    EXPECT_NEAR(roi->height, first.height, 3);
+    EXPECT_EQ(CameraVerdict(window, 0), "ok");
+    EXPECT_TRUE(window.dirty());
+    // For the README's picture: RINGCAL_SCREENSHOT_DIR=docs/screenshots.
+    if (const char* shots = std::getenv("RINGCAL_SCREENSHOT_DIR"))
+      window.grab().save(QString(shots) + "/image_roi.png");
+
+    // Undone: the whole image again, and the verdict with it.
+    window.undo_stack()->undo();
+    ASSERT_TRUE(detected.wait(20000));
+    EXPECT_FALSE(window.session()->dataset().poses[0].image_roi.has_value());
+    EXPECT_NE(CameraVerdict(window, 0).find("2 rings in view"), std::string::npos);
+    window.undo_stack()->redo();
+    ASSERT_TRUE(detected.wait(20000));
+    EXPECT_EQ(CameraVerdict(window, 0), "ok");
+    ASSERT_TRUE(window.SaveSession(file));
+  }
+  // The session file brings the region back, and the dataset on disk was not touched.
+  EXPECT_EQ(test::ReadText(dir / "dataset.yaml").find("image_roi"), std::string::npos);
+  ui::MainWindow again;
+  again.show();
+  QSignalSpy detected(&again, &ui::MainWindow::detectionFinished);
+  ASSERT_TRUE(again.OpenSession(file));
+  ASSERT_TRUE(detected.wait(20000));
+  ASSERT_TRUE(again.session()->dataset().poses[0].image_roi.has_value());
+  EXPECT_EQ(CameraVerdict(again, 0), "ok");
+  EXPECT_FALSE(again.session()->dataset().poses[1].image_roi.has_value());
+}
+
+}  // namespace
+}  // namespace ringcal
