@@ -9,6 +9,7 @@
 #include "cli_run.h"
 #include "io/exports.h"
 #include "io/result.h"
+#include "sample_two_rings.h"
 #include "test_util.h"
 
 namespace ringcal {
@@ -184,6 +185,41 @@ TEST(CalibrateCli, AWrongInnerRadiusInTheManifestIsToldPerPose) {
   EXPECT_EQ(c.code, 3) << c.out << c.err;
   EXPECT_NE((c.out + c.err).find("radii misfit"), std::string::npos) << c.out << c.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "r.json"));
+}
+
+// Two rings in a pose's image: the pose is turned down until the manifest gives it a region of
+// interest around one of them, which `detect` then reports and `calibrate` uses.
+TEST(CalibrateCli, ARegionOfInterestInTheManifestPicksTheRing) {
+  test::TempDir dir, ds;
+  cv::Rect first, second;
+  test::SampleWithTwoRings(ds, &first, &second);
+  const std::string det = (dir / "det.json").string();
+  test::CliRun d = test::Ringcal("detect " + ds.path().string() + " -o " + det, dir);
+  ASSERT_EQ(d.code, 0) << d.err;
+  EXPECT_NE(d.out.find("7 of 8 poses usable"), std::string::npos) << d.out;
+  EXPECT_NE(test::ReadText(det).find("2 rings in view"), std::string::npos);
+
+  std::string manifest = test::ReadText(ds / "dataset.yaml");
+  const std::string p01 = "p01/scan_004.pcd]\n";
+  ASSERT_NE(manifest.find(p01), std::string::npos);
+  const std::string roi = "[" + std::to_string(first.x) + ", " + std::to_string(first.y) + ", " +
+                          std::to_string(first.width) + ", " + std::to_string(first.height) + "]";
+  manifest.insert(manifest.find(p01) + p01.size(), "    image_roi: " + roi + "\n");
+  test::WriteText(ds / "dataset.yaml", manifest);
+  d = test::Ringcal("detect " + ds.path().string() + " -o " + det, dir);
+  ASSERT_EQ(d.code, 0) << d.err;
+  EXPECT_NE(d.out.find("8 of 8 poses usable"), std::string::npos) << d.out << d.err;
+  const auto pose = nlohmann::json::parse(test::ReadText(det))["poses"][0];
+  EXPECT_EQ(pose["camera"]["image_roi"],
+            nlohmann::json({first.x, first.y, first.width, first.height}));
+  EXPECT_EQ(d.err.find("unknown key"), std::string::npos) << d.err;
+
+  const test::CliRun c =
+      test::Ringcal("calibrate " + ds.path().string() + " -o " + (dir / "r.json").string(), dir);
+  ASSERT_EQ(c.code, 0) << c.err;
+  auto r = ReadResult(dir / "r.json");
+  ASSERT_TRUE(r.ok()) << r.message();
+  EXPECT_TRUE(r->poses[0].used) << r->poses[0].reason;
 }
 
 TEST(CalibrateCli, MismatchedPairsAreReportedUnused) {
