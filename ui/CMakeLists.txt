@@ -6,6 +6,7 @@ find_package(VTK 9 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 RenderingCo
   CommonCore CommonDataModel FiltersSources InteractionStyle)
 
 add_library(ringcal_ui STATIC
+  compact_header.h
   export_dialog.cpp
   export_dialog.h
   job_runner.cpp

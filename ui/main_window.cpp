@@ -33,7 +33,7 @@
 #include <QUrl>
 
 #include "common/log.h"
-#include "export_dialog.h"
+#include "compact_header.h"
 #include "job_runner.h"
 #include "lidar_view.h"
 #include "parameters_panel.h"
@@ -131,9 +131,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   pose_sort_->setSortRole(PoseTableModel::kSortRole);
   pose_view_ = new QTableView;
   pose_view_->setObjectName("poseTable");
+  pose_view_->setHorizontalHeader(new CompactHeader(pose_view_));
   pose_view_->setModel(pose_sort_);
   pose_view_->horizontalHeader()->setSortIndicator(-1, Qt::AscendingOrder);
   pose_view_->setSortingEnabled(true);
+  // The sorted column takes the room for its arrow.
+  connect(pose_view_->horizontalHeader(), &QHeaderView::sortIndicatorChanged, this,
+          [this] { FitPosesDock(); });
   pose_view_->setSelectionBehavior(QAbstractItemView::SelectRows);
   pose_view_->setSelectionMode(QAbstractItemView::SingleSelection);
   pose_view_->horizontalHeader()->setStretchLastSection(true);
@@ -212,25 +216,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   QSettings settings("ringcal", "workbench");
   restoreGeometry(settings.value("geometry").toByteArray());
   restoreState(settings.value("state").toByteArray());
-}
-
-void MainWindow::ToggleSelectedPose() {
-  const int row = CurrentPose();
-  if (row < 0) return;
-  const QModelIndex use = pose_model_->index(row, PoseTableModel::kUse);
-  const bool used = use.data(Qt::CheckStateRole).toInt() == Qt::Checked;
-  pose_model_->setData(use, used ? Qt::Unchecked : Qt::Checked, Qt::CheckStateRole);
-}
-
-ExportDialog* MainWindow::OpenExportDialog() {
-  if (!last_solve_.result) {
-    ReportError(tr("Nothing to export"), tr("Calibrate first (Ctrl+R)."));
-    return nullptr;
-  }
-  auto* dialog = new ExportDialog(*last_solve_.result, this);
-  dialog->setAttribute(Qt::WA_DeleteOnClose);
-  dialog->open();
-  return dialog;
 }
 
 MainWindow::~MainWindow() {

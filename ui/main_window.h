@@ -117,7 +117,7 @@ class MainWindow : public QMainWindow {
   void SaveReportDialog();
   void OnReportFinished();
   void BuildMenus(const std::vector<class QDockWidget*>& docks);
-  // Widens `dock` to show `content` pixels of its widget's contents, up to a third of the window;
+  // Widens `dock` to show `content` pixels of its widget's contents, up to 36 % of the window;
   // never narrows what the user made wider. The results dock fits the widest line of `text` (the
   // summary is a fixed-width table), the poses dock the table's columns (sized to their contents).
   void FitDock(class QDockWidget* dock, class QAbstractScrollArea* area, int content);

@@ -1,4 +1,4 @@
-// The workbench's menus, toolbar and shortcuts.
+// The workbench's menus, toolbar and shortcuts, and the small actions behind them.
 #include <QAction>
 #include <QDockWidget>
 #include <QFileDialog>
@@ -8,7 +8,9 @@
 #include <QToolBar>
 #include <QUndoStack>
 
+#include "export_dialog.h"
 #include "main_window.h"
+#include "pose_table_model.h"
 
 namespace ringcal::ui {
 
@@ -51,6 +53,25 @@ void MainWindow::BuildMenus(const std::vector<QDockWidget*>& docks) {
   bar->setObjectName("mainToolBar");
   bar->addAction(open);
   bar->addAction(calibrate_action_);
+}
+
+void MainWindow::ToggleSelectedPose() {
+  const int row = CurrentPose();
+  if (row < 0) return;
+  const QModelIndex use = pose_model_->index(row, PoseTableModel::kUse);
+  const bool used = use.data(Qt::CheckStateRole).toInt() == Qt::Checked;
+  pose_model_->setData(use, used ? Qt::Unchecked : Qt::Checked, Qt::CheckStateRole);
+}
+
+ExportDialog* MainWindow::OpenExportDialog() {
+  if (!last_solve_.result) {
+    ReportError(tr("Nothing to export"), tr("Calibrate first (Ctrl+R)."));
+    return nullptr;
+  }
+  auto* dialog = new ExportDialog(*last_solve_.result, this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->open();
+  return dialog;
 }
 
 }  // namespace ringcal::ui

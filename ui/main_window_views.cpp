@@ -118,7 +118,7 @@ void MainWindow::FitDock(QDockWidget* dock, QAbstractScrollArea* area, int conte
   int chrome = dock->width() - area->viewport()->width();
   if (!area->verticalScrollBar()->isVisible())
     chrome += area->verticalScrollBar()->sizeHint().width();
-  const int wanted = std::min(content + chrome, width() / 3);
+  const int wanted = std::min(content + chrome, width() * 36 / 100);
   if (dock->width() < wanted) resizeDocks({dock}, {wanted}, Qt::Horizontal);
 }
 

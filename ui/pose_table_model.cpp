@@ -148,7 +148,7 @@ QVariant PoseTableModel::headerData(int section, Qt::Orientation orientation, in
     case kLidar:
       return tr("Lidar");
     case kResidual:
-      return tr("Residual [mm]");
+      return tr("Residual\n[mm]");  // two lines: the table fits a third of a 1280 px window
     case kStatus:
       return tr("Status");
     default:

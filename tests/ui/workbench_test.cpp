@@ -266,18 +266,21 @@ TEST(Workbench, ImageLayersToggleZoomAndOverlayControls) {
 }
 
 TEST(Workbench, OnAWideWindowTheTableAndTheSummaryShowWhole) {
-  ui::MainWindow window;
-  window.resize(1600, 960);
-  window.show();
-  QSignalSpy done(&window, &ui::MainWindow::calibrationFinished);
-  test::OpenAndCalibrateSample(window, done);
-  QApplication::processEvents();  // the docks' new widths
-  // No column of the pose table and no line of the summary is cut: nothing left to scroll to.
-  EXPECT_EQ(window.pose_view()->horizontalScrollBar()->maximum(), 0);
-  EXPECT_EQ(window.results_view()->horizontalScrollBar()->maximum(), 0);
-  EXPECT_TRUE(window.results_view()->toPlainText().contains("quaternion xyzw"));
-  // The picture tab keeps a useful width between the docks.
-  EXPECT_GT(window.image_tab()->width(), 400);
+  for (const int width : {1600, 1280}) {
+    SCOPED_TRACE(width);
+    ui::MainWindow window;
+    window.resize(width, 960);
+    window.show();
+    QSignalSpy done(&window, &ui::MainWindow::calibrationFinished);
+    test::OpenAndCalibrateSample(window, done);
+    QApplication::processEvents();  // the docks' new widths
+    // No column of the pose table and no line of the summary is cut: nothing left to scroll to.
+    EXPECT_EQ(window.pose_view()->horizontalScrollBar()->maximum(), 0);
+    EXPECT_EQ(window.results_view()->horizontalScrollBar()->maximum(), 0);
+    EXPECT_TRUE(window.results_view()->toPlainText().contains("quaternion xyzw"));
+    // The picture tab keeps a useful width between the docks.
+    EXPECT_GT(window.image_tab()->width(), width > 1400 ? 600 : 400);
+  }
 }
 
 TEST(Workbench, TheProgramRefusesAViewItDoesNotHave) {
