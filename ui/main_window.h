@@ -61,6 +61,10 @@ class MainWindow : public QMainWindow {
   bool SaveSession(const QString& path);
   bool OpenSession(const QString& path);
   bool dirty() const { return dirty_; }
+  // Writes the dataset as the workbench holds it (the poses' regions of interest included) to
+  // dataset.yaml in its folder, for the command line; an existing one is kept as
+  // dataset.yaml.bak first. File > Save manifest asks before replacing one.
+  bool SaveManifest();
   // Toggles the "use" flag of the selected pose (the Space key).
   void ToggleSelectedPose();
   // Opens the export dialog on the last result (non-modal); null without a result.
@@ -133,6 +137,7 @@ class MainWindow : public QMainWindow {
   void ReportError(const QString& title, const QString& message);
   void OpenDatasetDialog();
   void OpenSessionDialog();
+  void SaveManifestDialog();
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
   void OnJobFinished(const QString& name, bool cancelled);

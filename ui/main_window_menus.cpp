@@ -28,6 +28,7 @@ void MainWindow::BuildMenus(const std::vector<QDockWidget*>& docks) {
     if (!path.isEmpty()) SaveSession(path);
   });
   save->setShortcut(QKeySequence::Save);
+  file->addAction(tr("Save dataset &manifest"), this, &MainWindow::SaveManifestDialog);
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);

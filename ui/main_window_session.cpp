@@ -1,6 +1,8 @@
-// The workbench's session files (.ringcal) and the unsaved-changes guard.
+// The workbench's session files (.ringcal), the dataset's manifest written back, and the
+// unsaved-changes guard.
 #include <QCloseEvent>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QSettings>
@@ -61,6 +63,48 @@ bool MainWindow::SaveSession(const QString& path) {
   SetDirty(false);
   Log(tr("session saved to %1").arg(path));
   return true;
+}
+
+bool MainWindow::SaveManifest() {
+  if (!session_) return false;
+  const std::filesystem::path manifest = session_->dataset().root / kManifestName;
+  std::error_code ec;
+  if (std::filesystem::exists(manifest, ec)) {
+    // The manifest as it was stays beside the new one.
+    std::filesystem::copy_file(manifest, manifest.string() + ".bak",
+                               std::filesystem::copy_options::overwrite_existing, ec);
+    if (ec) {
+      ReportError(tr("Cannot save the manifest"),
+                  tr("%1: cannot keep a copy of it as %1.bak (%2); the manifest is left as it is")
+                      .arg(QString::fromStdString(manifest.string()),
+                           QString::fromStdString(ec.message())));
+      return false;
+    }
+  }
+  const Status s = WriteDatasetManifest(session_->dataset(), manifest);
+  if (!s.ok()) {
+    ReportError(tr("Cannot save the manifest"), QString::fromStdString(s.message()));
+    return false;
+  }
+  Log(tr("manifest saved to %1 (with the poses' regions)")
+          .arg(QString::fromStdString(manifest.string())));
+  return true;
+}
+
+void MainWindow::SaveManifestDialog() {
+  if (!session_) return;
+  const QString manifest =
+      QString::fromStdString((session_->dataset().root / kManifestName).string());
+  if (QFileInfo::exists(manifest)) {
+    const auto answer = QMessageBox::question(
+        this, tr("Replace the manifest?"),
+        tr("%1 exists. Replace it with the dataset as the workbench holds it, the regions drawn "
+           "included? The file as it is now is kept as dataset.yaml.bak; its comments and any "
+           "keys ringcal does not read are not carried over.")
+            .arg(manifest));
+    if (answer != QMessageBox::Yes) return;
+  }
+  SaveManifest();
 }
 
 bool MainWindow::OpenSession(const QString& path) {

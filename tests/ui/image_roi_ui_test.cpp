@@ -99,6 +99,41 @@ TEST(ImageRegion, DrawnAroundOneOfTwoRingsTheCameraUsesIt) {
   ASSERT_TRUE(again.session()->dataset().poses[0].image_roi.has_value());
   EXPECT_EQ(CameraVerdict(again, 0), "ok");
   EXPECT_FALSE(again.session()->dataset().poses[1].image_roi.has_value());
+
+  // Written back into the dataset for the command line, the manifest as it was kept beside it.
+  const std::string before = test::ReadText(dir / "dataset.yaml");
+  ASSERT_TRUE(again.SaveManifest());
+  EXPECT_EQ(test::ReadText(dir / "dataset.yaml.bak"), before);
+  auto written = ReadDatasetManifest(dir.path());
+  ASSERT_TRUE(written.ok()) << written.message();
+  EXPECT_EQ(written->poses[0].image_roi, again.session()->dataset().poses[0].image_roi);
+  EXPECT_FALSE(written->poses[1].image_roi.has_value());
+  EXPECT_EQ(written->poses.size(), 8u);
+}
+
+// A folder paired by name gets its first manifest; when the old one cannot be kept, the manifest
+// stays as it is and a dialog says why.
+TEST(ImageRegion, SaveManifestWritesOneAndKeepsTheOldOrSaysWhyNot) {
+  test::TempDir dir;
+  test::MakeDataset(dir);
+  ui::MainWindow window;
+  window.show();
+  QSignalSpy detected(&window, &ui::MainWindow::detectionFinished);
+  ASSERT_TRUE(window.OpenDataset(QString::fromStdString(dir.path().string())));
+  ASSERT_TRUE(detected.wait(20000));
+  ASSERT_TRUE(window.SaveManifest());
+  EXPECT_FALSE(std::filesystem::exists(dir / "dataset.yaml.bak"));
+  auto written = ReadDatasetManifest(dir.path());
+  ASSERT_TRUE(written.ok()) << written.message();
+  EXPECT_EQ(written->poses.size(), 2u);
+
+  const std::string first = test::ReadText(dir / "dataset.yaml");
+  std::filesystem::create_directory(dir / "dataset.yaml.bak");  // a copy cannot go there
+  QSignalSpy errors(&window, &ui::MainWindow::errorReported);
+  EXPECT_FALSE(window.SaveManifest());
+  ASSERT_EQ(errors.count(), 1);
+  EXPECT_TRUE(errors.front().front().toString().contains("dataset.yaml.bak"));
+  EXPECT_EQ(test::ReadText(dir / "dataset.yaml"), first);
 }
 
 }  // namespace
