@@ -2,6 +2,7 @@
 // docs/formats.md), or a folder of images and scans paired by file-name stem.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -28,8 +29,16 @@ struct CameraSpec {
   std::optional<int> image_height;
 };
 
+// A box in the lidar frame (the scans' frame, metres), edges along its axes: the lidar looks for
+// the board only among the points inside, for a scene with other boards or holed walls.
+struct LidarBox {
+  std::array<double, 3> min{}, max{};
+  bool operator==(const LidarBox& o) const { return min == o.min && max == o.max; }
+};
+
 struct LidarSpec {
-  std::optional<int> layers;  // hint only
+  std::optional<int> layers;    // hint only
+  std::optional<LidarBox> roi;  // every pose's, unless the pose has its own
 };
 
 // A rectangle of a pose's image, in pixels (x, y: its top-left pixel): the camera looks for the
@@ -47,6 +56,7 @@ struct PoseEntry {
   std::string image;               // relative to the dataset folder
   std::vector<std::string> scans;  // relative to the dataset folder; one or more
   std::optional<ImageRoi> image_roi;
+  std::optional<LidarBox> lidar_roi;  // over the dataset's lidar.roi
 };
 
 // Reads `[x, y, width, height]` (whole pixels, x and y from 0, width and height from 1) into

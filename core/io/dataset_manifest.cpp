@@ -58,6 +58,48 @@ bool ParseImageRoi(const std::vector<double>& v, ImageRoi* roi, std::string* why
 
 namespace {
 
+// `{min: [x, y, z], max: [x, y, z]}`, min below max on every axis; the reason in *why otherwise.
+std::optional<LidarBox> ParseLidarBox(const YAML::Node& node, const std::string& where,
+                                      std::string* why) {
+  const std::string shape = where + " should be {min: [x, y, z], max: [x, y, z]} in metres";
+  if (!node.IsMap()) {
+    *why = shape;
+    return std::nullopt;
+  }
+  LidarBox box;
+  for (const auto& [key, corner] : {std::pair{"min", &box.min}, std::pair{"max", &box.max}}) {
+    const YAML::Node v = node[key];
+    if (!v.IsDefined() || !v.IsSequence() || v.size() != 3) {  // a missing key is not defined
+      *why = shape;
+      return std::nullopt;
+    }
+    for (size_t i = 0; i < 3; ++i) {
+      std::string err;
+      const auto x = yaml::Get<double>(v[i], where + "." + key, "a number", &err);
+      if (!err.empty() || !x || !std::isfinite(*x)) {
+        *why = shape;
+        return std::nullopt;
+      }
+      (*corner)[i] = *x;
+    }
+  }
+  for (size_t i = 0; i < 3; ++i)
+    if (!(box.min[i] < box.max[i])) {
+      *why = where + ": min must be below max on every axis";
+      return std::nullopt;
+    }
+  return box;
+}
+
+void EmitLidarBox(YAML::Emitter& out, const char* key, const LidarBox& box) {
+  out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "min" << YAML::Value << YAML::Flow
+      << std::vector<double>(box.min.begin(), box.min.end());
+  out << YAML::Key << "max" << YAML::Value << YAML::Flow
+      << std::vector<double>(box.max.begin(), box.max.end());
+  out << YAML::EndMap;
+}
+
 // Checks that `relative` names an existing file inside `root`; returns the reason otherwise.
 std::string CheckInside(const fs::path& root, const std::string& relative) {
   if (relative.empty()) return "an empty path";
@@ -141,9 +183,13 @@ StatusOr<Dataset> ParseManifest(const YAML::Node& doc, const fs::path& manifest,
   const YAML::Node lidar = doc["lidar"];
   if (lidar.IsDefined() && !lidar.IsNull()) {
     if (!lidar.IsMap()) return error("key 'lidar' should be a mapping");
-    WarnUnknownKeys(lidar, {"layers"}, "lidar.", warnings);
+    WarnUnknownKeys(lidar, {"layers", "roi"}, "lidar.", warnings);
     d.lidar.layers = yaml::Get<int>(lidar["layers"], "lidar.layers", "a whole number", &err);
     if (!err.empty()) return error(err);
+    if (lidar["roi"].IsDefined() && !lidar["roi"].IsNull()) {
+      d.lidar.roi = ParseLidarBox(lidar["roi"], "lidar.roi", &err);
+      if (!d.lidar.roi) return error(err);
+    }
     if (d.lidar.layers && *d.lidar.layers <= 0) return error("lidar.layers must be positive");
   }
 
@@ -156,7 +202,7 @@ StatusOr<Dataset> ParseManifest(const YAML::Node& doc, const fs::path& manifest,
     const YAML::Node p = poses[i];
     const std::string at = "poses[" + std::to_string(i) + "]";
     if (!p.IsMap()) return error(at + " should be a mapping with id, image and scans");
-    WarnUnknownKeys(p, {"id", "image", "scans", "image_roi"}, at + ".", warnings);
+    WarnUnknownKeys(p, {"id", "image", "scans", "image_roi", "lidar_roi"}, at + ".", warnings);
     PoseEntry e;
     auto id = yaml::Get<std::string>(p["id"], at + ".id", "a string", &err);
     if (!err.empty()) return error(err);
@@ -193,6 +239,10 @@ StatusOr<Dataset> ParseManifest(const YAML::Node& doc, const fs::path& manifest,
       ImageRoi r;
       if (!ParseImageRoi(v, &r, &why)) return error(pose + ": image_roi " + why);
       e.image_roi = r;
+    }
+    if (p["lidar_roi"].IsDefined() && !p["lidar_roi"].IsNull()) {
+      e.lidar_roi = ParseLidarBox(p["lidar_roi"], "lidar_roi", &err);
+      if (!e.lidar_roi) return error(pose + ": " + err);
     }
     std::string bad = CheckInside(d.root, e.image);
     if (!bad.empty()) return error(pose + " image: " + bad);
@@ -250,9 +300,11 @@ Status WriteDatasetManifest(const Dataset& d, const fs::path& manifest_path) {
       out << YAML::Key << "image_height" << YAML::Value << *d.camera.image_height;
     out << YAML::EndMap;
   }
-  if (d.lidar.layers) {
+  if (d.lidar.layers || d.lidar.roi) {
     out << YAML::Key << "lidar" << YAML::Value << YAML::BeginMap;
-    out << YAML::Key << "layers" << YAML::Value << *d.lidar.layers << YAML::EndMap;
+    if (d.lidar.layers) out << YAML::Key << "layers" << YAML::Value << *d.lidar.layers;
+    if (d.lidar.roi) EmitLidarBox(out, "roi", *d.lidar.roi);
+    out << YAML::EndMap;
   }
   out << YAML::Key << "poses" << YAML::Value << YAML::BeginSeq;
   for (const PoseEntry& p : d.poses) {
@@ -264,6 +316,7 @@ Status WriteDatasetManifest(const Dataset& d, const fs::path& manifest_path) {
       out << YAML::Key << "image_roi" << YAML::Value << YAML::Flow
           << std::vector<int>{p.image_roi->x, p.image_roi->y, p.image_roi->width,
                               p.image_roi->height};
+    if (p.lidar_roi) EmitLidarBox(out, "lidar_roi", *p.lidar_roi);
     out << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::EndMap;

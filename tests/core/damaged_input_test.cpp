@@ -118,6 +118,14 @@ void ExpectSomeRefused(int refused, const char* what) {
 TEST(DamagedInput, DatasetManifest) {
   test::TempDir dir;
   fs::copy(kSample, dir.path(), fs::copy_options::recursive);
+  {  // the sample's manifest with regions of interest too, so that damage reaches their keys
+    auto d = ReadDatasetManifest(dir / "dataset.yaml");
+    ASSERT_TRUE(d.ok());
+    d->lidar.roi = LidarBox{{-1, -20, -3}, {40, 20, 5}};
+    d->poses[0].image_roi = ImageRoi{10, 20, 300, 200};
+    d->poses[1].lidar_roi = LidarBox{{0, -5, -2}, {20, 5, 2}};
+    ASSERT_TRUE(WriteDatasetManifest(*d, dir / "dataset.yaml").ok());
+  }
   const std::string good = test::ReadText(dir / "dataset.yaml");
   ASSERT_TRUE(ReadDatasetManifest(dir / "dataset.yaml").ok());
   ExpectSomeRefused(ReadDamagedCopies(good, true, dir / "dataset.yaml", 1,

@@ -1,0 +1,88 @@
+// The lidar's region of interest from the manifest: a box for every pose (lidar.roi) or for one
+// (lidar_roi), read and written back, refused when malformed, and what it does to the sample.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "io/dataset.h"
+#include "pipeline/detections_json.h"
+#include "pipeline/session.h"
+#include "test_util.h"
+
+namespace ringcal {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kSample = test::DataDir() / "../../resources/sample";
+
+LidarBox Around(const Eigen::Vector3d& c, double half) {
+  LidarBox box;
+  for (int i = 0; i < 3; ++i) box.min[i] = c[i] - half, box.max[i] = c[i] + half;
+  return box;
+}
+
+TEST(LidarRoi, ABoxAroundTheBoardKeepsItsCircleAndOneElsewhereSaysSo) {
+  auto clean = pipeline::Session::Open(kSample, {}, {}, nullptr);
+  ASSERT_TRUE(clean.ok()) << clean.message();
+  clean->Detect();
+  const Eigen::Vector3d centre = clean->poses()[0].lidar.centre;
+
+  test::TempDir dir;
+  fs::copy(kSample, dir.path(), fs::copy_options::recursive);
+  auto dataset = ReadDatasetManifest(dir.path());
+  ASSERT_TRUE(dataset.ok()) << dataset.message();
+  dataset->lidar.roi = Around(Eigen::Vector3d(0, 40, 0), 1);  // nothing there
+  dataset->poses[0].lidar_roi = Around(centre, 1.0);          // p01's board, and only it
+  ASSERT_TRUE(WriteDatasetManifest(*dataset, dir / "dataset.yaml").ok());
+
+  std::vector<std::string> warnings;
+  auto session = pipeline::Session::Open(dir.path(), {}, {}, &warnings);
+  ASSERT_TRUE(session.ok()) << session.message();
+  EXPECT_TRUE(warnings.empty()) << warnings.front();
+  ASSERT_TRUE(session->dataset().lidar.roi.has_value());
+  const LidarBox& read = *session->dataset().poses[0].lidar_roi;  // to the 15 digits written
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(read.min[i], centre[i] - 1.0, 1e-12);
+    EXPECT_NEAR(read.max[i], centre[i] + 1.0, 1e-12);
+  }
+  session->Detect();
+  const pipeline::PoseState& p01 = session->poses()[0];
+  ASSERT_TRUE(p01.lidar.usable) << p01.Verdict();
+  EXPECT_LT((p01.lidar.centre - centre).norm(), 0.005);
+  for (size_t i = 1; i < session->poses().size(); ++i)
+    EXPECT_EQ(session->poses()[i].lidar.verdict, "no lidar point inside the region of interest");
+
+  const auto json = nlohmann::json::parse(pipeline::DetectionsToJson(*session));
+  EXPECT_NEAR(json["poses"][0]["lidar"]["roi"]["min"][0].get<double>(), centre.x() - 1.0, 1e-12);
+  EXPECT_EQ(json["poses"][1]["lidar"]["roi"]["max"][1].get<double>(), 41.0);
+}
+
+TEST(LidarRoi, MalformedBoxesAreRefusedNamingTheKey) {
+  test::TempDir dir;
+  test::WriteText(dir / "a.png", "x");
+  test::WriteText(dir / "a.pcd", "x");
+  const char* bad[] = {"[1, 2, 3]",
+                       "{min: [0, 0, 0]}",
+                       "{min: [0, 0], max: [1, 1, 1]}",
+                       "{min: [0, 0, 0], max: [1, 1, .nan]}",
+                       "{min: [0, 0, 0], max: [1, 0, 1]}",
+                       "{min: [0, a, 0], max: [1, 1, 1]}"};
+  for (const char* box : bad) {
+    for (const bool per_pose : {false, true}) {
+      std::string manifest = "format: ringcal-dataset/1\n";
+      if (!per_pose) manifest += std::string("lidar:\n  roi: ") + box + "\n";
+      manifest += "poses:\n  - id: a\n    image: a.png\n    scans: [a.pcd]\n";
+      if (per_pose) manifest += std::string("    lidar_roi: ") + box + "\n";
+      test::WriteText(dir / "dataset.yaml", manifest);
+      auto d = ReadDatasetManifest(dir.path());
+      ASSERT_FALSE(d.ok()) << box;
+      EXPECT_NE(d.message().find("dataset.yaml"), std::string::npos) << d.message();
+      EXPECT_NE(d.message().find(per_pose ? "pose 'a': lidar_roi" : "lidar.roi"), std::string::npos)
+          << d.message();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ringcal
