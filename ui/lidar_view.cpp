@@ -125,7 +125,7 @@ LidarView::LidarView(QWidget* parent) : QWidget(parent) {
   colour_->addItems({tr("Colour by layer"), tr("Colour by intensity")});
   auto* legend = new QLabel(
       tr("border: green = full weight, red = down-weighted · white: lidar circle · cyan: "
-         "camera circle and frustum"));
+         "camera circle and frustum · violet: region of interest"));
   legend->setWordWrap(true);
   auto* bar = new QHBoxLayout;
   bar->addWidget(all_);
@@ -215,6 +215,9 @@ void LidarView::AddPose(size_t index, bool selected) {
     }
     if (!pts.empty()) Add("points", PointCloud(pts, colours, selected ? 2.0f : 1.0f));
   }
+  const auto& box =
+      dataset_.poses[index].lidar_roi ? dataset_.poses[index].lidar_roi : dataset_.lidar.roi;
+  if (box && selected) AddBox(*box);
   if (!pose.detected || !pose.load_error.empty()) return;
   const lidar::LidarDetection& d = pose.lidar;
   if (!d.border.empty()) {
@@ -251,6 +254,20 @@ void LidarView::AddPose(size_t index, bool selected) {
     const Eigen::Vector3d n = T_lidar_camera.RotationMatrix() * pose.camera.normal;
     Add("camera-circle", Polyline(CirclePoints(c, n, radius), {0, 220, 255}, 2.0f, true));
   }
+}
+
+void LidarView::AddBox(const LidarBox& box) {
+  // Its bottom and top faces, and the four edges between them (violet, as the frame in the image
+  // view).
+  const Rgb violet{170, 110, 255};
+  auto corner = [&](int i) {
+    return Eigen::Vector3d((i & 1) ? box.max[0] : box.min[0], (i & 2) ? box.max[1] : box.min[1],
+                           (i & 4) ? box.max[2] : box.min[2]);
+  };
+  for (int z : {0, 4})
+    Add("roi",
+        Polyline({corner(z), corner(z + 1), corner(z + 3), corner(z + 2)}, violet, 1.5f, true));
+  for (int i = 0; i < 4; ++i) Add("roi", Polyline({corner(i), corner(i + 4)}, violet, 1.5f, false));
 }
 
 void LidarView::Rebuild() {

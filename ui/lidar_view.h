@@ -1,7 +1,8 @@
 // The 3D lidar view (VTK): the selected pose's scan points coloured by layer or intensity, the
 // hole's border points coloured by their robust weight, the fitted circle with its normal and the
 // board plane; optionally every pose at once; after a calibration, the camera frustum and the
-// camera's circles carried into the lidar frame beside the lidar's. Drawing only.
+// camera's circles carried into the lidar frame beside the lidar's; the selected pose's region of
+// interest as a violet box. Drawing only.
 #pragma once
 
 #include <QWidget>
@@ -52,6 +53,7 @@ class LidarView : public QWidget {
   // solve; "All poses" would otherwise read every scan each time).
   const std::vector<Scan>& ScansOf(size_t index);
   void AddPose(size_t index, bool selected);
+  void AddBox(const LidarBox& box);  // the pose's region of interest, as kind "roi"
   void Add(const std::string& kind, vtkActor* actor);
 
   QVTKOpenGLNativeWidget* widget_ = nullptr;

@@ -41,7 +41,7 @@ QImage DetectionPicture(const Dataset& dataset, const PoseEntry& entry,
     QPainterPath inside;
     inside.addRect(roi);
     painter.fillPath(outside.subtracted(inside), QColor(0, 0, 0, 120));
-    painter.setPen(QPen(QColor(0, 200, 255), 2.0, Qt::DashLine));
+    painter.setPen(QPen(QColor(170, 110, 255), 2.0, Qt::DashLine));
     painter.drawRect(QRectF(roi).adjusted(-0.5, -0.5, 0.5, 0.5));
   }
   painter.setRenderHint(QPainter::Antialiasing);

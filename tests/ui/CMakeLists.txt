@@ -1,6 +1,6 @@
 find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Test)
 ringcal_test(ringcal_ui_tests ui OWN_MAIN
-  SOURCES image_roi_ui_test.cpp main_window_test.cpp pose_table_test.cpp workbench_test.cpp
+  SOURCES regions_ui_test.cpp main_window_test.cpp pose_table_test.cpp workbench_test.cpp
     ui_test_main.cpp
   LIBS ringcal_ui Qt5::Test)
 add_dependencies(ringcal_ui_tests ringcal-gui)

@@ -8,8 +8,13 @@ namespace {
 
 TEST(PoseTable, TheLidarTooltipAddsWhatTheDetectorSawWhenThePoseIsNotUsable) {
   Dataset dataset;
-  dataset.poses = {{"p01", "p01.png", {"p01.pcd"}, std::nullopt},
-                   {"p02", "p02.png", {"p02.pcd"}, std::nullopt}};
+  for (const std::string id : {"p01", "p02"}) {
+    PoseEntry pose;
+    pose.id = id;
+    pose.image = id + ".png";
+    pose.scans = {id + ".pcd"};
+    dataset.poses.push_back(pose);
+  }
   ui::PoseTableModel model;
   model.SetDataset(dataset);
   std::vector<pipeline::PoseState> poses(2);

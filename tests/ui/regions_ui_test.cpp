@@ -1,5 +1,6 @@
-// The Image tab's Draw region: a rectangle dragged with the mouse around one of two rings in
-// view, the pose detected again inside it, undone, and kept by the session file.
+// Regions of interest in the workbench: the Image tab's Draw region (a rectangle dragged with the
+// mouse around one of two rings in view, the pose detected again inside it, undone, kept by the
+// session file and written to the manifest), and the lidar's box in the 3D view.
 #include <gtest/gtest.h>
 
 #include <QSignalSpy>
@@ -9,6 +10,7 @@
 #include <QUndoStack>
 #include <cstdlib>
 
+#include "lidar_view.h"
 #include "main_window.h"
 #include "picture_view.h"
 #include "pose_table_model.h"
@@ -134,6 +136,27 @@ TEST(ImageRegion, SaveManifestWritesOneAndKeepsTheOldOrSaysWhyNot) {
   ASSERT_EQ(errors.count(), 1);
   EXPECT_TRUE(errors.front().front().toString().contains("dataset.yaml.bak"));
   EXPECT_EQ(test::ReadText(dir / "dataset.yaml"), first);
+}
+
+TEST(LidarRegion, TheSelectedPosesBoxShowsInThe3dView) {
+  test::TempDir dir;
+  std::filesystem::copy(test::DataDir() / "../../resources/sample", dir.path(),
+                        std::filesystem::copy_options::recursive);
+  auto dataset = ReadDatasetManifest(dir.path());
+  ASSERT_TRUE(dataset.ok());
+  dataset->poses[1].lidar_roi = LidarBox{{0, -10, -3}, {30, 10, 3}};
+  ASSERT_TRUE(WriteDatasetManifest(*dataset, dir / "dataset.yaml").ok());
+  ui::MainWindow window;
+  window.show();
+  QSignalSpy detected(&window, &ui::MainWindow::detectionFinished);
+  ASSERT_TRUE(window.OpenDataset(QString::fromStdString(dir.path().string())));
+  ASSERT_TRUE(detected.wait(20000));
+  window.ShowView(2);
+  window.SelectPose(0);
+  EXPECT_EQ(window.lidar_view()->ActorCount("roi"), 0);  // p01 has no box
+  window.SelectPose(1);
+  EXPECT_EQ(window.lidar_view()->ActorCount("roi"), 6);  // two faces, four edges
+  EXPECT_EQ(window.lidar_view()->ActorCount("circle"), 1);
 }
 
 }  // namespace
