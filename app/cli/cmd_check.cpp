@@ -1,5 +1,6 @@
-// `ringcal check DATASET`: reads every file of a dataset and says what is wrong with each, so a
-// user finds a bad scan before a calibration run does.
+// `ringcal check DATASET`: reads every file of a dataset and says what is wrong with each (and
+// with a region of interest that misses its image or scans), so a user finds a bad scan before a
+// calibration run does.
 #include <CLI/CLI.hpp>
 #include <iomanip>
 #include <iostream>
@@ -19,6 +20,13 @@ struct CheckOptions {
   std::string dataset;
   std::string write_manifest;
 };
+
+bool InBox(const LidarBox& box, const ScanPoint& p) {
+  const double v[3] = {p.x, p.y, p.z};
+  for (int i = 0; i < 3; ++i)
+    if (!(v[i] >= box.min[i] && v[i] <= box.max[i])) return false;
+  return true;
+}
 
 int RunCheck(const CheckOptions& o) {
   std::vector<std::string> warnings;
@@ -51,7 +59,14 @@ int RunCheck(const CheckOptions& o) {
       problem("pose '" + pose.id + "': " + image.message());
     else
       size = std::to_string(image->cols) + "x" + std::to_string(image->rows);
-    size_t points = 0;
+    if (image && pose.image_roi) {
+      const ImageRoi& r = *pose.image_roi;
+      if (r.x >= image->cols || r.y >= image->rows)
+        problem("pose '" + pose.id + "': its image_roi starts at (" + std::to_string(r.x) + ", " +
+                std::to_string(r.y) + "), outside the " + size + " image");
+    }
+    const auto& box = pose.lidar_roi ? pose.lidar_roi : dataset->lidar.roi;
+    size_t points = 0, inside = 0;
     bool layers = true;
     for (const std::string& s : pose.scans) {
       auto scan = ReadScan(dataset->Resolve(s));
@@ -61,7 +76,12 @@ int RunCheck(const CheckOptions& o) {
       }
       points += scan->points.size();
       layers = layers && scan->has_layer;
+      for (const ScanPoint& p : scan->points) inside += box && InBox(*box, p);
     }
+    if (box && points > 0 && inside == 0)
+      problem("pose '" + pose.id + "': none of its " + std::to_string(points) +
+              " scan points lies inside its lidar region of interest (" +
+              (pose.lidar_roi ? "lidar_roi" : "lidar.roi") + ")");
     std::cout << std::setw(12) << pose.id << std::setw(12) << size << std::setw(7)
               << pose.scans.size() << std::setw(10) << points
               << (layers ? "from file" : "from elevation") << "\n";

@@ -7,6 +7,7 @@
 
 #include "cli_run.h"
 #include "common/version.h"
+#include "io/dataset.h"
 #include "io/exports.h"
 #include "test_util.h"
 
@@ -62,6 +63,27 @@ TEST(Cli, CheckReportsEveryUnreadableScanOfADataset) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("a.pcd"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("b.pcd"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("2 problem(s)"), std::string::npos) << r.err;
+}
+
+// Regions of interest that miss their image or their scans: told before any calibration.
+TEST(Cli, CheckTellsARegionThatMissesItsImageOrScans) {
+  test::TempDir dir, ds;
+  fs::copy(test::DataDir() / "../../resources/sample", ds.path(), fs::copy_options::recursive);
+  auto d = ReadDatasetManifest(ds.path());
+  ASSERT_TRUE(d.ok());
+  d->poses[1].image_roi = ImageRoi{700, 10, 50, 50};
+  d->poses[2].lidar_roi = LidarBox{{0, 50, 0}, {1, 51, 1}};
+  d->poses[3].image_roi = ImageRoi{0, 0, 640, 480};              // the whole image: fine
+  d->lidar.roi = LidarBox{{-100, -100, -100}, {100, 100, 100}};  // every point: fine
+  ASSERT_TRUE(WriteDatasetManifest(*d, ds / "dataset.yaml").ok());
+  const CliRun r = Ringcal("check " + ds.path().string(), dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("pose 'p02': its image_roi starts at (700, 10), outside the 640x480 image"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("pose 'p03': none of its"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(lidar_roi)"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("2 problem(s)"), std::string::npos) << r.err;
 }
 
