@@ -33,6 +33,7 @@ add_library(ringcal_ui STATIC
   residual_chart.h
   start_page.cpp
   start_page.h
+  value_command.h
 )
 set_target_properties(ringcal_ui PROPERTIES AUTOMOC ON)
 target_include_directories(ringcal_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

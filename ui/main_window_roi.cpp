@@ -2,12 +2,12 @@
 // session file; the pose is detected again inside it (and re-solved once the user has
 // calibrated).
 #include <QToolButton>
-#include <QUndoCommand>
 #include <QUndoStack>
 
 #include "job_runner.h"
 #include "main_window.h"
 #include "picture_view.h"
+#include "value_command.h"
 
 namespace ringcal::ui {
 
@@ -21,25 +21,6 @@ QString Describe(const std::optional<ImageRoi>& roi) {
       .arg(roi->x)
       .arg(roi->y);
 }
-
-class RoiCommand : public QUndoCommand {
- public:
-  RoiCommand(MainWindow* w, const QString& id, const std::optional<ImageRoi>& before,
-             const std::optional<ImageRoi>& after)
-      : QUndoCommand(after ? QObject::tr("set the region of pose %1").arg(id)
-                           : QObject::tr("clear the region of pose %1").arg(id)),
-        w_(w),
-        id_(id),
-        before_(before),
-        after_(after) {}
-  void redo() override { w_->ApplyImageRoi(id_, after_); }
-  void undo() override { w_->ApplyImageRoi(id_, before_); }
-
- private:
-  MainWindow* w_;
-  QString id_;
-  std::optional<ImageRoi> before_, after_;
-};
 
 }  // namespace
 
@@ -76,7 +57,10 @@ void MainWindow::SetImageRoi(int row, const std::optional<ImageRoi>& roi) {
   for (const auto& [id, r] : pending_rois_)
     if (id == entry.id) before = r;
   if (before == roi) return;
-  undo_->push(new RoiCommand(this, QString::fromStdString(entry.id), before, roi));
+  const QString id = QString::fromStdString(entry.id);
+  undo_->push(new ValueCommand<std::optional<ImageRoi>>(
+      roi ? tr("set the region of pose %1").arg(id) : tr("clear the region of pose %1").arg(id),
+      before, roi, [this, id](const std::optional<ImageRoi>& r) { ApplyImageRoi(id, r); }));
 }
 
 void MainWindow::ApplyImageRoi(const QString& id, const std::optional<ImageRoi>& roi) {

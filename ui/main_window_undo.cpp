@@ -7,6 +7,7 @@
 #include "main_window.h"
 #include "parameters_panel.h"
 #include "pose_table_model.h"
+#include "value_command.h"
 
 namespace ringcal::ui {
 
@@ -36,24 +37,6 @@ class UseCommand : public QUndoCommand {
   bool use_, first_ = true;
 };
 
-class ParametersCommand : public QUndoCommand {
- public:
-  ParametersCommand(MainWindow* w, const pipeline::SessionOptions& before,
-                    const pipeline::SessionOptions& after, bool detection)
-      : QUndoCommand(QObject::tr("change the parameters")),
-        w_(w),
-        before_(before),
-        after_(after),
-        detection_(detection) {}
-  void redo() override { w_->ApplyOptions(after_, detection_); }
-  void undo() override { w_->ApplyOptions(before_, detection_); }
-
- private:
-  MainWindow* w_;
-  pipeline::SessionOptions before_, after_;
-  bool detection_;
-};
-
 }  // namespace
 
 void MainWindow::OnUseToggled(const QString& id, bool use) {
@@ -77,7 +60,9 @@ void MainWindow::QueueUse(const QString& id, bool use) {
 
 void MainWindow::OnParametersEdited(const pipeline::SessionOptions& before,
                                     const pipeline::SessionOptions& after, bool detection) {
-  undo_->push(new ParametersCommand(this, before, after, detection));
+  undo_->push(new ValueCommand<pipeline::SessionOptions>(
+      tr("change the parameters"), before, after,
+      [this, detection](const pipeline::SessionOptions& o) { ApplyOptions(o, detection); }));
 }
 
 void MainWindow::ApplyOptions(const pipeline::SessionOptions& options, bool detection) {
