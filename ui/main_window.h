@@ -63,7 +63,7 @@ class MainWindow : public QMainWindow {
   bool dirty() const { return dirty_; }
   // Writes the dataset as the workbench holds it (the poses' regions of interest included) to
   // dataset.yaml in its folder, for the command line; an existing one is kept as
-  // dataset.yaml.bak first. File > Save manifest asks before replacing one.
+  // dataset.yaml.bak first. File > Save dataset manifest asks before replacing one.
   bool SaveManifest();
   // Toggles the "use" flag of the selected pose (the Space key).
   void ToggleSelectedPose();

@@ -72,7 +72,7 @@ void MainWindow::ApplyImageRoi(const QString& id, const std::optional<ImageRoi>&
 }
 
 void MainWindow::ApplyPendingRois() {
-  if (pending_rois_.empty() || !session_) return;
+  if (pending_rois_.empty() || !session_ || jobs_->busy()) return;
   for (const auto& [id, roi] : pending_rois_) session_->SetImageRoi(id, roi);
   pending_rois_.clear();
   solve_after_detect_ = solve_after_detect_ || calibrated_once_;
