@@ -43,7 +43,7 @@ bool ParseNumbers(const std::string& text, std::vector<double>* out) {
   return !out->empty();
 }
 
-// "mismatched=2", "occluded", "second-board=1", "few-layers=1"
+// "mismatched=2", "occluded", "second-board=1", "second-target=1", "few-layers=1"
 std::string ApplyFault(const std::string& spec, sim::Faults* f) {
   const size_t eq = spec.find('=');
   const std::string name = spec.substr(0, eq);
@@ -61,10 +61,14 @@ std::string ApplyFault(const std::string& spec, sim::Faults* f) {
     f->occluded = count;
   else if (name == "second-board")
     f->second_board = count;
+  else if (name == "second-target")
+    f->second_target = count;
   else if (name == "few-layers")
     f->few_layers = count;
   else
-    return "--fault '" + spec + "': unknown fault (mismatched, occluded, second-board, few-layers)";
+    return "--fault '" + spec +
+           "': unknown fault (mismatched, occluded, second-board, second-target, "
+           "few-layers)";
   return "";
 }
 
@@ -130,7 +134,8 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--distance-max", o->distance_max, "Farthest target distance, m (default 8)");
   cmd->add_option("--distortion", o->distortion, "Lens distortion k1,k2,p1,p2[,k3] (OpenCV)");
   cmd->add_option("--fault", o->faults,
-                  "Inject a fault: mismatched=N (pairs), occluded=N, second-board=N, few-layers=N");
+                  "Inject a fault: mismatched=N (pairs), occluded=N, second-board=N, "
+                  "second-target=N, few-layers=N");
   cmd->add_option("--image-format", o->image_format, "png or jpg")
       ->check(CLI::IsMember({"png", "jpg"}))
       ->capture_default_str();

@@ -40,6 +40,7 @@ std::string PoseFaults::Describe() const {
   if (swapped_with >= 0) add("mismatched pair: image of another pose");
   if (occluded) add("ring partly occluded in the image");
   if (second_board) add("second board without a hole in view");
+  if (second_target) add("second target (ring and hole) in view of both sensors");
   if (few_layers) add("at most 2 layers cross the hole");
   return s;
 }
@@ -93,6 +94,8 @@ StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& o, std::
     faults[static_cast<size_t>(order[next++])].occluded = true;
   for (int k = 0; k < o.faults.second_board; ++k)
     faults[static_cast<size_t>(order[next++])].second_board = true;
+  for (int k = 0; k < o.faults.second_target; ++k)
+    faults[static_cast<size_t>(order[next++])].second_target = true;
   for (int k = 0; k < o.faults.few_layers; ++k)
     faults[static_cast<size_t>(order[next++])].few_layers = true;
 
@@ -125,24 +128,27 @@ StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& o, std::
       const int crossing = LayersCrossing(pose.beams_through_hole, o.min_beams_through_hole);
       if (f.few_layers ? (crossing > 2 || crossing < 1) : crossing != o.lidar.layers) continue;
       if (!RingInImage(target, o)) continue;
-      if (f.second_board) {
-        // A plain board beside the target, at a similar distance and height, facing the lidar.
-        // Placed clear of the target in azimuth, so that it never hides the hole.
+      if (f.second_board || f.second_target) {
+        // A plain board (or a second target) beside the target, at a similar distance and
+        // height, facing the lidar. Placed clear of the target in azimuth, so that it never hides
+        // the hole; a second target also in the image, where its ring is a second ring in view.
         const double side = unit(rng) < 0.5 ? -1.0 : 1.0;
         const double d2 = d + uniform(-0.5, 0.5);
         auto half_width = [](const BoardShape& b, double dist) {
           return std::atan(0.5 * std::hypot(b.width, b.height) / dist);
         };
         BoardShape plain = o.target;
-        plain.has_hole = plain.has_ring = false;
+        plain.has_hole = plain.has_ring = f.second_target;
         const double az2 = az + side * (half_width(o.target, d) + half_width(plain, d2) +
                                         uniform(1.0, 4.0) * kDeg);
         if (az2 < o.lidar.azimuth_min_deg * kDeg + 0.05 ||
             az2 > o.lidar.azimuth_max_deg * kDeg - 0.05)
           continue;
-        pose.scene.boards.push_back(
-            {PlaceBoard(Eigen::Vector3d(d2 * std::cos(az2), d2 * std::sin(az2), mid), 0, 0, 0),
-             plain});
+        const Board other{
+            PlaceBoard(Eigen::Vector3d(d2 * std::cos(az2), d2 * std::sin(az2), mid), 0, 0, 0),
+            plain};
+        if (f.second_target && !RingInImage(other, o)) continue;
+        pose.scene.boards.push_back(other);
       }
       pose.faults = f;
       char id[16];

@@ -15,6 +15,7 @@ struct PoseFaults {
   int swapped_with = -1;  // index of the pose whose image this pose got; -1 = none
   bool occluded = false;
   bool second_board = false;
+  bool second_target = false;
   bool few_layers = false;
   std::string Describe() const;  // "" when the pose is clean
 };

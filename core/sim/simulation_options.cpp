@@ -60,7 +60,7 @@ bool SimulationOptions::Check(std::string* why) const {
   if (!(wall_distance > distance_max + 1.0))
     return fail("the wall must stand at least 1 m behind the farthest target");
   if (faults.mismatched_pairs < 0 || faults.occluded < 0 || faults.second_board < 0 ||
-      faults.few_layers < 0)
+      faults.few_layers < 0 || faults.second_target < 0)
     return fail("fault counts must not be negative");
   if (faults.Total() > poses)
     return fail("more faulty poses (" + std::to_string(faults.Total()) + ") than poses");

@@ -32,7 +32,10 @@ struct Faults {
   int occluded = 0;          // poses whose ring is partly hidden (in the image)
   int second_board = 0;      // poses with a second, hole-less board in view
   int few_layers = 0;        // poses where at most 2 layers cross the hole
-  int Total() const { return 2 * mismatched_pairs + occluded + second_board + few_layers; }
+  int second_target = 0;     // poses with a second target (ring and hole) beside the first
+  int Total() const {
+    return 2 * mismatched_pairs + occluded + second_board + few_layers + second_target;
+  }
 };
 
 struct SimulationOptions {

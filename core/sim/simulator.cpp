@@ -168,7 +168,7 @@ StatusOr<SimulationSummary> SimulateDataset(const SimulationOptions& o, const fs
     PoseOutcome outcome;
     outcome.id = pose.id;
     const PoseFaults& f = pose.faults;
-    outcome.used = f.swapped_with < 0 && !f.occluded && !f.few_layers;
+    outcome.used = f.swapped_with < 0 && !f.occluded && !f.few_layers && !f.second_target;
     if (!outcome.used) outcome.reason = "simulated fault: " + f.Describe();
     gt.poses.push_back(outcome);
 
