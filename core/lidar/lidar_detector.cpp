@@ -149,9 +149,11 @@ LidarDetection DetectLidarTarget(const std::vector<Scan>& scans, const TargetSpe
     return std::abs(c.free_radius - target.inner_radius) + c.border_rms;
   };
   const size_t tried = std::min<size_t>(search.candidates.size(), 3);
+  std::vector<Eigen::Vector3d> usable;  // centres of the candidates that pass as the target
   for (size_t i = 0; i < tried; ++i) {
     LidarDetection c = FitCandidate(search.candidates[i], target, o);
     c.layers = d.layers;
+    if (c.usable) usable.push_back(c.centre);
     if (!best || (c.usable && !best->usable) ||
         (c.usable == best->usable && score(c) < score(*best))) {
       if (best)
@@ -163,6 +165,19 @@ LidarDetection DetectLidarTarget(const std::vector<Scan>& scans, const TargetSpe
     }
   }
   best->notes.insert(best->notes.begin(), d.notes.begin(), d.notes.end());
+  // Two holes of the target's radius on two boards: which one is the target, the lidar cannot
+  // tell, and a wrong guess pairs the camera's ring with the other board.
+  std::vector<Eigen::Vector3d> others;
+  for (const Eigen::Vector3d& c : usable)
+    if ((c - best->centre).norm() > 2 * target.outer_radius) others.push_back(c);
+  if (best->usable && !others.empty()) {
+    best->usable = false;
+    best->verdict = std::to_string(others.size() + 1) + " boards with a hole of the target's " +
+                    "radius in view (at " + FormatPoint(best->centre);
+    for (const Eigen::Vector3d& c : others) best->verdict += " and " + FormatPoint(c);
+    best->verdict +=
+        "): give a lidar region of interest around the target (lidar_roi in dataset.yaml)";
+  }
   return *best;
 }
 

@@ -24,6 +24,7 @@ ringcal_test(ringcal_core_tests core
     rigid3_test.cpp
     rotation_test.cpp
     scan_io_test.cpp
+    second_target_test.cpp
     session_file_test.cpp
     session_uncertainty_test.cpp
     sim_test.cpp
