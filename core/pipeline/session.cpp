@@ -98,15 +98,23 @@ bool Session::Accept(const std::string& id) {
   return rejected_.erase(id) > 0;
 }
 
-bool Session::SetImageRoi(const std::string& id, const std::optional<ImageRoi>& roi) {
+bool Session::EditPose(const std::string& id, const std::function<void(PoseEntry*)>& edit) {
   for (size_t i = 0; i < poses_.size(); ++i) {
     if (dataset_.poses[i].id != id) continue;
-    dataset_.poses[i].image_roi = roi;
+    edit(&dataset_.poses[i]);
     poses_[i] = PoseState::Named(id);  // detected again by the next Detect
     estimate_.reset();                 // which estimates the intrinsics again, if estimated
     return true;
   }
   return false;
+}
+
+bool Session::SetImageRoi(const std::string& id, const std::optional<ImageRoi>& roi) {
+  return EditPose(id, [&](PoseEntry* p) { p->image_roi = roi; });
+}
+
+bool Session::SetLidarRoi(const std::string& id, const std::optional<LidarBox>& box) {
+  return EditPose(id, [&](PoseEntry* p) { p->lidar_roi = box; });
 }
 
 void Session::SetOptions(const SessionOptions& options) {

@@ -91,6 +91,8 @@ class Session {
   // A pose's region of interest in its image (nullopt: the whole image), over the dataset's own;
   // the pose is detected again by the next Detect. False for an unknown pose id.
   bool SetImageRoi(const std::string& id, const std::optional<ImageRoi>& roi);
+  // Likewise the pose's box in the lidar frame (nullopt: the dataset's lidar.roi, if any).
+  bool SetLidarRoi(const std::string& id, const std::optional<LidarBox>& box);
 
   // Detects every pose not detected yet (cached; SetOptions with other detection options clears
   // the cache). Returns false when cancelled.
@@ -109,6 +111,8 @@ class Session {
   const std::optional<CalibrationResult>& last_result() const { return last_result_; }
 
  private:
+  // Changes a pose's entry and has it detected again; false for an unknown id.
+  bool EditPose(const std::string& id, const std::function<void(PoseEntry*)>& edit);
   // Estimates the intrinsics from every measured ring and gives each pose its camera pose.
   void EstimateIntrinsics(const ProgressFn& progress);
   std::optional<Eigen::Vector2d> HeldPrincipalPoint() const;

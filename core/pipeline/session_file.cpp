@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+
 #include "common/files.h"
 #include "io/result_json.h"
 
@@ -74,6 +76,22 @@ bool ReadParameters(const json& p, SessionOptions* o, std::string* why) {
   return true;
 }
 
+// {"min": [x, y, z], "max": [x, y, z]}, finite, min below max on every axis.
+std::optional<LidarBox> ReadBox(const json& j) {
+  LidarBox box;
+  for (const auto& [key, corner] : {std::pair{"min", &box.min}, std::pair{"max", &box.max}}) {
+    if (!j.is_object() || !j.contains(key) || !j[key].is_array() || j[key].size() != 3)
+      return std::nullopt;
+    for (size_t i = 0; i < 3; ++i) {
+      if (!j[key][i].is_number() || !std::isfinite(j[key][i].get<double>())) return std::nullopt;
+      (*corner)[i] = j[key][i].get<double>();
+    }
+  }
+  for (size_t i = 0; i < 3; ++i)
+    if (!(box.min[i] < box.max[i])) return std::nullopt;
+  return box;
+}
+
 }  // namespace
 
 Status WriteSessionFile(const SessionFile& s, const fs::path& path) {
@@ -88,6 +106,10 @@ Status WriteSessionFile(const SessionFile& s, const fs::path& path) {
   for (const auto& [id, r] : s.image_rois)
     rois[id] = r ? ordered_json{r->x, r->y, r->width, r->height} : ordered_json();
   j["image_roi"] = rois;
+  ordered_json boxes = ordered_json::object();
+  for (const auto& [id, b] : s.lidar_rois)
+    boxes[id] = b ? ordered_json{{"min", b->min}, {"max", b->max}} : ordered_json();
+  j["lidar_roi"] = boxes;
   const SessionOptions& o = s.options;
   j["method"] = extrinsic::ToString(o.solver.method);
   ordered_json p;
@@ -144,6 +166,21 @@ StatusOr<SessionFile> ReadSessionFile(const fs::path& path) {
       if (!ParseImageRoi(v, &r, &why))
         return error("'image_roi' of pose '" + it.key() + "' " + why);
       s.image_rois[it.key()] = r;
+    }
+  }
+  if (j.contains("lidar_roi")) {
+    if (!j["lidar_roi"].is_object())
+      return error("'lidar_roi' should map pose ids to {min: [x, y, z], max: [x, y, z]} or null");
+    for (auto it = j["lidar_roi"].begin(); it != j["lidar_roi"].end(); ++it) {
+      if (it->is_null()) {
+        s.lidar_rois[it.key()] = std::nullopt;
+        continue;
+      }
+      std::optional<LidarBox> box = ReadBox(*it);
+      if (!box)
+        return error("'lidar_roi' of pose '" + it.key() +
+                     "' should be {min: [x, y, z], max: [x, y, z]} in metres, min below max");
+      s.lidar_rois[it.key()] = box;
     }
   }
   if (j.contains("method")) {

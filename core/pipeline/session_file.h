@@ -1,6 +1,6 @@
 // The workbench's session file (`.ringcal`, JSON, format ringcal-session/1): the dataset (path
 // relative to the session file), the operator's accept/reject flags with reasons, each pose's
-// region of interest in its image (over the dataset's own), the
+// regions of interest in its image and its scans (over the dataset's own), the
 // parameters of the workbench's Parameters panel (camera model, principal point, detection and
 // solver options) and the last result. Written atomically.
 #pragma once
@@ -25,6 +25,8 @@ struct SessionFile {
   // Pose id -> its region of interest; nullopt: the whole image, whatever the dataset says. A
   // pose not listed keeps the dataset's.
   std::map<std::string, std::optional<ImageRoi>> image_rois;
+  // Likewise each pose's box in the lidar frame; nullopt: the dataset's lidar.roi, if any.
+  std::map<std::string, std::optional<LidarBox>> lidar_rois;
   SessionOptions options;  // camera_model unset: the dataset's own (given with a file)
   std::optional<CalibrationResult> result;
 };

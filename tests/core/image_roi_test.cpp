@@ -107,12 +107,17 @@ TEST(ImageRoi, TheSessionFileKeepsRegionsAndClearedOnes) {
   f.dataset = dir / "ds";
   f.image_rois["p01"] = ImageRoi{10, 20, 300, 200};
   f.image_rois["p02"] = std::nullopt;  // the dataset's region cleared by the operator
+  f.lidar_rois["p01"] = LidarBox{{1, -2, -0.5}, {6.25, 2, 1.5}};
+  f.lidar_rois["p03"] = std::nullopt;
   ASSERT_TRUE(WriteSessionFile(f, dir / "s.ringcal").ok());
   auto r = pipeline::ReadSessionFile(dir / "s.ringcal");
   ASSERT_TRUE(r.ok()) << r.message();
   ASSERT_EQ(r->image_rois.size(), 2u);
   EXPECT_EQ(r->image_rois.at("p01"), (ImageRoi{10, 20, 300, 200}));
   EXPECT_FALSE(r->image_rois.at("p02").has_value());
+  ASSERT_EQ(r->lidar_rois.size(), 2u);
+  EXPECT_EQ(r->lidar_rois.at("p01"), (LidarBox{{1, -2, -0.5}, {6.25, 2, 1.5}}));
+  EXPECT_FALSE(r->lidar_rois.at("p03").has_value());
 
   test::WriteText(dir / "bad.ringcal", R"({"format": "ringcal-session/1", "dataset": "ds",
                                            "image_roi": {"p03": [1, 2, -3, 4]}})");
@@ -120,6 +125,16 @@ TEST(ImageRoi, TheSessionFileKeepsRegionsAndClearedOnes) {
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.message().find("bad.ringcal"), std::string::npos) << bad.message();
   EXPECT_NE(bad.message().find("pose 'p03'"), std::string::npos) << bad.message();
+  for (const char* box : {R"({"min": [0, 0, 0]})", R"({"min": [0, 0, 0], "max": [1, 0, 1]})",
+                          R"({"min": [0, 0, 0], "max": [1, "a", 1]})", "[1, 2]"}) {
+    test::WriteText(dir / "box.ringcal",
+                    std::string(R"({"format": "ringcal-session/1", "dataset": "ds", )") +
+                        R"("lidar_roi": {"p04": )" + box + "}}");
+    auto refused = pipeline::ReadSessionFile(dir / "box.ringcal");
+    ASSERT_FALSE(refused.ok()) << box;
+    EXPECT_NE(refused.message().find("'lidar_roi' of pose 'p04'"), std::string::npos)
+        << refused.message();
+  }
 }
 
 }  // namespace

@@ -53,6 +53,17 @@ TEST(LidarRoi, ABoxAroundTheBoardKeepsItsCircleAndOneElsewhereSaysSo) {
   for (size_t i = 1; i < session->poses().size(); ++i)
     EXPECT_EQ(session->poses()[i].lidar.verdict, "no lidar point inside the region of interest");
 
+  // A pose's box changed in the session: only that pose is detected again, inside the new box.
+  ASSERT_TRUE(session->SetLidarRoi("p02", Around(clean->poses()[1].lidar.centre, 1.0)));
+  EXPECT_FALSE(session->poses()[1].detected);
+  EXPECT_TRUE(session->poses()[2].detected);
+  session->Detect();
+  EXPECT_TRUE(session->poses()[1].lidar.usable) << session->poses()[1].Verdict();
+  ASSERT_TRUE(session->SetLidarRoi("p02", std::nullopt));  // back to the dataset's lidar.roi
+  session->Detect();
+  EXPECT_FALSE(session->poses()[1].lidar.usable);
+  EXPECT_FALSE(session->SetLidarRoi("p99", std::nullopt));
+
   const auto json = nlohmann::json::parse(pipeline::DetectionsToJson(*session));
   EXPECT_NEAR(json["poses"][0]["lidar"]["roi"]["min"][0].get<double>(), centre.x() - 1.0, 1e-12);
   EXPECT_EQ(json["poses"][1]["lidar"]["roi"]["max"][1].get<double>(), 41.0);
