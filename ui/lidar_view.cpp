@@ -9,6 +9,7 @@
 #include <vtkNew.h>
 #include <vtkPlaneSource.h>
 #include <vtkPointData.h>
+#include <vtkPointPicker.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -22,7 +23,9 @@
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMouseEvent>
 #include <QSurfaceFormat>
+#include <QToolButton>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <array>
@@ -127,9 +130,24 @@ LidarView::LidarView(QWidget* parent) : QWidget(parent) {
       tr("border: green = full weight, red = down-weighted · white: lidar circle · cyan: "
          "camera circle and frustum · violet: region of interest"));
   legend->setWordWrap(true);
+  pick_ = new QToolButton;
+  pick_->setObjectName("pickTargetButton");
+  pick_->setText(tr("Pick target"));
+  pick_->setCheckable(true);
+  pick_->setToolTip(
+      tr("Then click the target's points: the lidar looks for the board only in a box around "
+         "that point (for a scene with another holed board)"));
+  auto* clear = new QToolButton;
+  clear->setObjectName("clearBoxButton");
+  clear->setText(tr("Clear box"));
+  clear->setToolTip(tr("Forget the pose's own box (the dataset's lidar.roi, if any, applies)"));
+  connect(clear, &QToolButton::clicked, this, &LidarView::clearBoxRequested);
+  widget_->installEventFilter(this);
   auto* bar = new QHBoxLayout;
   bar->addWidget(all_);
   bar->addWidget(colour_);
+  bar->addWidget(pick_);
+  bar->addWidget(clear);
   bar->addStretch(1);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -268,6 +286,42 @@ void LidarView::AddBox(const LidarBox& box) {
     Add("roi",
         Polyline({corner(z), corner(z + 1), corner(z + 3), corner(z + 2)}, violet, 1.5f, true));
   for (int i = 0; i < 4; ++i) Add("roi", Polyline({corner(i), corner(i + 4)}, violet, 1.5f, false));
+}
+
+QPoint LidarView::WidgetPointOf(const Eigen::Vector3d& lidar) const {
+  renderer_->SetWorldPoint(lidar.x(), lidar.y(), lidar.z(), 1);
+  renderer_->WorldToDisplay();
+  const double* d = renderer_->GetDisplayPoint();
+  // VTK's display origin is the bottom-left device pixel; Qt's the top-left logical one.
+  const double ratio = widget_->devicePixelRatioF();
+  return QPoint(static_cast<int>(std::lround(d[0] / ratio)),
+                static_cast<int>(std::lround((window_->GetSize()[1] - 1 - d[1]) / ratio)));
+}
+
+std::optional<Eigen::Vector3d> LidarView::PickAt(const QPoint& point) const {
+  vtkNew<vtkPointPicker> picker;
+  picker->SetTolerance(0.01);  // of the window's diagonal
+  picker->PickFromListOn();
+  for (const auto& [kind, actor] : actors_)
+    if (kind == "points") picker->AddPickList(actor);
+  const double ratio = widget_->devicePixelRatioF();
+  if (!picker->Pick(point.x() * ratio, window_->GetSize()[1] - 1 - point.y() * ratio, 0,
+                    renderer_) ||
+      picker->GetPointId() < 0)
+    return std::nullopt;
+  const double* p = picker->GetPickPosition();
+  return Eigen::Vector3d(p[0], p[1], p[2]);
+}
+
+bool LidarView::eventFilter(QObject* watched, QEvent* event) {
+  if (watched != widget_ || !pick_->isChecked() || event->type() != QEvent::MouseButtonPress)
+    return false;
+  auto* mouse = static_cast<QMouseEvent*>(event);
+  if (mouse->button() != Qt::LeftButton) return false;
+  const auto point = PickAt(mouse->pos());
+  pick_->setChecked(false);
+  if (point) emit targetPicked(*point);
+  return true;  // the click picks; it does not turn the view
 }
 
 void LidarView::Rebuild() {

@@ -2,7 +2,8 @@
 // hole's border points coloured by their robust weight, the fitted circle with its normal and the
 // board plane; optionally every pose at once; after a calibration, the camera frustum and the
 // camera's circles carried into the lidar frame beside the lidar's; the selected pose's region of
-// interest as a violet box. Drawing only.
+// interest as a violet box. Drawing only, but for Pick target: a click on the scan points gives
+// the point clicked, for a box around the target.
 #pragma once
 
 #include <QWidget>
@@ -16,6 +17,7 @@
 #include "pipeline/session.h"
 
 class QCheckBox;
+class QToolButton;
 class QComboBox;
 class QVTKOpenGLNativeWidget;
 class vtkActor;
@@ -46,6 +48,19 @@ class LidarView : public QWidget {
   // "camera-circle", "frustum".
   int ActorCount(const std::string& kind) const;
   QVTKOpenGLNativeWidget* vtk_widget() const { return widget_; }
+  // The scan point drawn at `point` of the VTK widget (Qt's coordinates), if any.
+  std::optional<Eigen::Vector3d> PickAt(const QPoint& point) const;
+  // Where `lidar` (lidar frame) is drawn in the VTK widget, in Qt's coordinates.
+  QPoint WidgetPointOf(const Eigen::Vector3d& lidar) const;
+  QToolButton* pick_button() const { return pick_; }
+
+ signals:
+  // Pick target then a click on the scan points: the point clicked, in the lidar frame.
+  void targetPicked(const Eigen::Vector3d& point);
+  void clearBoxRequested();  // the Clear box button
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
   void Rebuild();
@@ -59,6 +74,7 @@ class LidarView : public QWidget {
   QVTKOpenGLNativeWidget* widget_ = nullptr;
   QCheckBox* all_ = nullptr;
   QComboBox* colour_ = nullptr;
+  QToolButton* pick_ = nullptr;
   vtkGenericOpenGLRenderWindow* window_ = nullptr;
   vtkRenderer* renderer_ = nullptr;
   std::multimap<std::string, vtkActor*> actors_;

@@ -99,6 +99,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   lidar_view_ = new LidarView;
   lidar_view_->setObjectName("lidarView");
   views_->addTab(lidar_view_, tr("3D lidar"));
+  BuildLidarRegionControls();
   start_page_ = new StartPage;
   connect(start_page_, &StartPage::openPath, this, &MainWindow::OpenPath);
   connect(start_page_, &StartPage::browseDataset, this, &MainWindow::OpenDatasetDialog);

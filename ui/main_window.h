@@ -82,6 +82,10 @@ class MainWindow : public QMainWindow {
   // Image tab's Draw region does: undoable; the pose is detected again inside it.
   void SetImageRoi(int row, const std::optional<ImageRoi>& roi);
   void ApplyImageRoi(const QString& id, const std::optional<ImageRoi>& roi);  // the undo steps'
+  // Likewise the pose's lidar box (nullopt: the dataset's lidar.roi, if any), as the 3D view's
+  // Pick target does.
+  void SetLidarRoi(int row, const std::optional<LidarBox>& box);
+  void ApplyLidarRoi(const QString& id, const std::optional<LidarBox>& box);
   class QToolButton* roi_button() const {
     return roi_button_;
   }
@@ -116,6 +120,7 @@ class MainWindow : public QMainWindow {
  private:
   void BuildPictureControls();
   void BuildRegionControls();
+  void BuildLidarRegionControls();
   void ApplyPendingRois();
   void TakeSessionRois(Dataset* dataset);  // an opening session's regions, over the dataset's
   void SaveReportDialog();
@@ -184,9 +189,9 @@ class MainWindow : public QMainWindow {
   std::vector<std::pair<std::string, bool>> pending_flags_;
   // Likewise a parameter edit (the options, and whether the detections depend on it).
   std::optional<std::pair<pipeline::SessionOptions, bool>> pending_options_;
-  // Likewise regions of interest drawn (pose id, region), and those of a session being opened.
-  std::vector<std::pair<std::string, std::optional<ImageRoi>>> pending_rois_;
-  std::map<std::string, std::optional<ImageRoi>> session_rois_;
+  // Likewise the regions of interest set (pose id to region), and those of a session opening.
+  std::map<std::string, std::optional<ImageRoi>> pending_image_rois_, session_image_rois_;
+  std::map<std::string, std::optional<LidarBox>> pending_lidar_rois_, session_lidar_rois_;
   class QToolButton* roi_button_ = nullptr;
   bool solve_after_detect_ = false;  // a detection edit after a calibration: solve again
   class ParametersPanel* parameters_ = nullptr;

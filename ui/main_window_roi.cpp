@@ -1,10 +1,14 @@
-// The camera's region of interest, per pose: drawn on the Image tab, undoable, kept in the
-// session file; the pose is detected again inside it (and re-solved once the user has
-// calibrated).
+// A pose's regions of interest: the camera's drawn on the Image tab, the lidar's box set by
+// picking the target in the 3D view. Undoable and kept in the session file; the pose is detected
+// again inside them (and re-solved once the user has calibrated).
 #include <QToolButton>
 #include <QUndoStack>
 
+#include <cmath>
+#include <set>
+
 #include "job_runner.h"
+#include "lidar_view.h"
 #include "main_window.h"
 #include "picture_view.h"
 #include "value_command.h"
@@ -53,9 +57,9 @@ void MainWindow::SetImageRoi(int row, const std::optional<ImageRoi>& roi) {
   if (!session_ || row < 0 || row >= static_cast<int>(session_->dataset().poses.size())) return;
   const PoseEntry& entry = session_->dataset().poses[static_cast<size_t>(row)];
   // A region queued while a job runs is the one to undo back from.
-  std::optional<ImageRoi> before = entry.image_roi;
-  for (const auto& [id, r] : pending_rois_)
-    if (id == entry.id) before = r;
+  const auto queued = pending_image_rois_.find(entry.id);
+  const std::optional<ImageRoi> before =
+      queued != pending_image_rois_.end() ? queued->second : entry.image_roi;
   if (before == roi) return;
   const QString id = QString::fromStdString(entry.id);
   undo_->push(new ValueCommand<std::optional<ImageRoi>>(
@@ -63,18 +67,51 @@ void MainWindow::SetImageRoi(int row, const std::optional<ImageRoi>& roi) {
       before, roi, [this, id](const std::optional<ImageRoi>& r) { ApplyImageRoi(id, r); }));
 }
 
+void MainWindow::SetLidarRoi(int row, const std::optional<LidarBox>& box) {
+  if (!session_ || row < 0 || row >= static_cast<int>(session_->dataset().poses.size())) return;
+  const PoseEntry& entry = session_->dataset().poses[static_cast<size_t>(row)];
+  const auto queued = pending_lidar_rois_.find(entry.id);
+  const std::optional<LidarBox> before =
+      queued != pending_lidar_rois_.end() ? queued->second : entry.lidar_roi;
+  if (before == box) return;
+  const QString id = QString::fromStdString(entry.id);
+  undo_->push(new ValueCommand<std::optional<LidarBox>>(
+      box ? tr("set the lidar box of pose %1").arg(id)
+          : tr("clear the lidar box of pose %1").arg(id),
+      before, box, [this, id](const std::optional<LidarBox>& b) { ApplyLidarRoi(id, b); }));
+}
+
 void MainWindow::ApplyImageRoi(const QString& id, const std::optional<ImageRoi>& roi) {
   if (!session_) return;
-  pending_rois_.emplace_back(id.toStdString(), roi);
+  pending_image_rois_[id.toStdString()] = roi;
   SetDirty(true);
   Log(tr("pose '%1': the camera looks in %2").arg(id, Describe(roi)));
   if (!jobs_->busy()) ApplyPendingRois();  // else when the running job ends
 }
 
+void MainWindow::ApplyLidarRoi(const QString& id, const std::optional<LidarBox>& box) {
+  if (!session_) return;
+  pending_lidar_rois_[id.toStdString()] = box;
+  SetDirty(true);
+  Log(box ? tr("pose '%1': the lidar looks in the box from (%2, %3, %4) to (%5, %6, %7) m")
+                .arg(id)
+                .arg(box->min[0], 0, 'f', 2)
+                .arg(box->min[1], 0, 'f', 2)
+                .arg(box->min[2], 0, 'f', 2)
+                .arg(box->max[0], 0, 'f', 2)
+                .arg(box->max[1], 0, 'f', 2)
+                .arg(box->max[2], 0, 'f', 2)
+          : tr("pose '%1': the lidar box is cleared").arg(id));
+  if (!jobs_->busy()) ApplyPendingRois();
+}
+
 void MainWindow::ApplyPendingRois() {
-  if (pending_rois_.empty() || !session_ || jobs_->busy()) return;
-  for (const auto& [id, roi] : pending_rois_) session_->SetImageRoi(id, roi);
-  pending_rois_.clear();
+  if ((pending_image_rois_.empty() && pending_lidar_rois_.empty()) || !session_ || jobs_->busy())
+    return;
+  for (const auto& [id, roi] : pending_image_rois_) session_->SetImageRoi(id, roi);
+  for (const auto& [id, box] : pending_lidar_rois_) session_->SetLidarRoi(id, box);
+  pending_image_rois_.clear();
+  pending_lidar_rois_.clear();
   solve_after_detect_ = solve_after_detect_ || calibrated_once_;
   pipeline::Session* s = session_.get();
   jobs_->Start("detect", [s](const std::atomic<bool>* cancel, const pipeline::ProgressFn& p) {
@@ -83,17 +120,41 @@ void MainWindow::ApplyPendingRois() {
   UpdateActions();
 }
 
+void MainWindow::BuildLidarRegionControls() {
+  connect(lidar_view_, &LidarView::targetPicked, this, [this](const Eigen::Vector3d& point) {
+    if (!session_) return;
+    // A cube around the point clicked that holds the whole board when the click is near its
+    // hole, and little beside it.
+    const TargetSpec& t = session_->dataset().target;
+    const double half = 0.5 * std::hypot(t.board_width.value_or(3 * t.outer_radius),
+                                         t.board_height.value_or(3 * t.outer_radius)) +
+                        0.1;
+    LidarBox box;
+    for (int i = 0; i < 3; ++i) box.min[i] = point[i] - half, box.max[i] = point[i] + half;
+    SetLidarRoi(CurrentPose(), box);
+  });
+  connect(lidar_view_, &LidarView::clearBoxRequested, this,
+          [this] { SetLidarRoi(CurrentPose(), std::nullopt); });
+}
+
 void MainWindow::TakeSessionRois(Dataset* dataset) {
   for (PoseEntry& p : dataset->poses) {
-    const auto roi = session_rois_.find(p.id);
-    if (roi != session_rois_.end()) p.image_roi = roi->second;
+    const auto roi = session_image_rois_.find(p.id);
+    if (roi != session_image_rois_.end()) p.image_roi = roi->second;
+    const auto box = session_lidar_rois_.find(p.id);
+    if (box != session_lidar_rois_.end()) p.lidar_roi = box->second;
   }
-  for (const auto& [id, roi] : session_rois_)
-    if (!dataset->FindPose(id))
-      Log(tr("warning: the session's region of pose '%1' is left out: the dataset has no such "
-             "pose")
-              .arg(QString::fromStdString(id)));
-  session_rois_.clear();
+  std::set<std::string> missing;
+  for (const auto& [id, roi] : session_image_rois_)
+    if (!dataset->FindPose(id)) missing.insert(id);
+  for (const auto& [id, box] : session_lidar_rois_)
+    if (!dataset->FindPose(id)) missing.insert(id);
+  for (const std::string& id : missing)
+    Log(tr("warning: the session's regions of pose '%1' are left out: the dataset has no such "
+           "pose")
+            .arg(QString::fromStdString(id)));
+  session_image_rois_.clear();
+  session_lidar_rois_.clear();
 }
 
 }  // namespace ringcal::ui

@@ -51,7 +51,10 @@ bool MainWindow::SaveSession(const QString& path) {
   pipeline::SessionFile f;
   f.dataset = session_->dataset().root;
   f.rejected = session_->rejected();
-  for (const PoseEntry& p : session_->dataset().poses) f.image_rois[p.id] = p.image_roi;
+  for (const PoseEntry& p : session_->dataset().poses) {
+    f.image_rois[p.id] = p.image_roi;
+    f.lidar_rois[p.id] = p.lidar_roi;
+  }
   f.options = parameters_->options();
   f.result = last_solve_.result;
   const Status s = pipeline::WriteSessionFile(f, path.toStdString());
@@ -114,11 +117,13 @@ bool MainWindow::OpenSession(const QString& path) {
     return false;
   }
   parameters_->SetOptions(f->options);
-  session_rois_ = f->image_rois;
+  session_image_rois_ = f->image_rois;
+  session_lidar_rois_ = f->lidar_rois;
   opening_session_ = true;
   const bool opened = OpenDataset(QString::fromStdString(f->dataset.string()));
   opening_session_ = false;
-  session_rois_.clear();  // taken by the dataset opened, or left with the one that failed
+  session_image_rois_.clear();  // taken by the dataset opened, or left with the one that failed
+  session_lidar_rois_.clear();
   if (!opened) return false;
   AddRecentPath(path);
   if (session_) {

@@ -176,7 +176,8 @@ LidarDetection DetectLidarTarget(const std::vector<Scan>& scans, const TargetSpe
                     "radius in view (at " + FormatPoint(best->centre);
     for (const Eigen::Vector3d& c : others) best->verdict += " and " + FormatPoint(c);
     best->verdict +=
-        "): give a lidar region of interest around the target (lidar_roi in dataset.yaml)";
+        "): give a lidar region of interest around the target (Pick target in the workbench's 3D "
+        "view, or lidar_roi in dataset.yaml)";
   }
   return *best;
 }

@@ -3,18 +3,22 @@
 // session file and written to the manifest), and the lidar's box in the 3D view.
 #include <gtest/gtest.h>
 
+#include <QVTKOpenGLNativeWidget.h>
 #include <QSignalSpy>
 #include <QTableView>
 #include <QTest>
 #include <QToolButton>
 #include <QUndoStack>
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 
+#include "io/scan_io.h"
 #include "lidar_view.h"
 #include "main_window.h"
 #include "picture_view.h"
 #include "pose_table_model.h"
 #include "sample_two_rings.h"
+#include "sim/simulator.h"
 #include "test_util.h"
 #include "ui_test_util.h"
 
@@ -138,25 +142,70 @@ TEST(ImageRegion, SaveManifestWritesOneAndKeepsTheOldOrSaysWhyNot) {
   EXPECT_EQ(test::ReadText(dir / "dataset.yaml"), first);
 }
 
-TEST(LidarRegion, TheSelectedPosesBoxShowsInThe3dView) {
+// A simulated second target beside the first: the lidar refuses to guess; Pick target and a click
+// on the true target's points give the pose a box, shown in the view, in which the lidar finds
+// the target; undo takes it away.
+TEST(LidarRegion, PickingTheTargetInThe3dViewGivesThePoseABox) {
   test::TempDir dir;
-  std::filesystem::copy(test::DataDir() / "../../resources/sample", dir.path(),
-                        std::filesystem::copy_options::recursive);
-  auto dataset = ReadDatasetManifest(dir.path());
-  ASSERT_TRUE(dataset.ok());
-  dataset->poses[1].lidar_roi = LidarBox{{0, -10, -3}, {30, 10, 3}};
-  ASSERT_TRUE(WriteDatasetManifest(*dataset, dir / "dataset.yaml").ok());
+  sim::SimulationOptions o = sim::SimulationOptions::Default();
+  o.seed = 5;
+  o.poses = 6;
+  o.scans_per_pose = 3;
+  o.faults.second_target = 3;
+  ASSERT_TRUE(sim::SimulateDataset(o, dir / "ds").ok());
+  const auto truth = nlohmann::json::parse(test::ReadText(dir / "ds/truth_poses.json"));
   ui::MainWindow window;
+  window.resize(1600, 960);
   window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
   QSignalSpy detected(&window, &ui::MainWindow::detectionFinished);
-  ASSERT_TRUE(window.OpenDataset(QString::fromStdString(dir.path().string())));
+  ASSERT_TRUE(window.OpenDataset(QString::fromStdString((dir / "ds").string())));
   ASSERT_TRUE(detected.wait(20000));
+  int row = -1;
+  for (size_t i = 0; i < window.session()->poses().size() && row < 0; ++i)
+    if (window.session()->poses()[i].lidar.verdict.find("2 boards") != std::string::npos)
+      row = static_cast<int>(i);
+  ASSERT_GE(row, 0) << "no pose where the lidar saw both targets";
+  const auto& t = truth["poses"][row];
+  const Eigen::Vector3d target(t["centre_lidar"][0], t["centre_lidar"][1], t["centre_lidar"][2]);
+
+  window.SelectPose(row);
   window.ShowView(2);
-  window.SelectPose(0);
-  EXPECT_EQ(window.lidar_view()->ActorCount("roi"), 0);  // p01 has no box
-  window.SelectPose(1);
-  EXPECT_EQ(window.lidar_view()->ActorCount("roi"), 6);  // two faces, four edges
-  EXPECT_EQ(window.lidar_view()->ActorCount("circle"), 1);
+  QApplication::processEvents();
+  ui::LidarView* view = window.lidar_view();
+  EXPECT_EQ(view->ActorCount("roi"), 0);
+  // A scan point on the target board, beside its hole: where a user clicks.
+  auto scan = ReadScan(dir / "ds" / window.session()->dataset().poses[row].scans[0]);
+  ASSERT_TRUE(scan.ok());
+  std::optional<Eigen::Vector3d> on_board;
+  for (const ScanPoint& p : scan->points) {
+    const double d = (Eigen::Vector3d(p.x, p.y, p.z) - target).norm();
+    if (d > 0.27 && d < 0.35) on_board = Eigen::Vector3d(p.x, p.y, p.z);
+  }
+  ASSERT_TRUE(on_board.has_value());
+  const QPoint click = view->WidgetPointOf(*on_board);
+  ASSERT_TRUE(view->vtk_widget()->rect().contains(click));
+  const auto picked = view->PickAt(click);
+  ASSERT_TRUE(picked.has_value());
+  EXPECT_LT((*picked - *on_board).norm(), 0.3);
+
+  QTest::mouseClick(view->pick_button(), Qt::LeftButton);
+  QTest::mouseClick(view->vtk_widget(), Qt::LeftButton, {}, click);
+  EXPECT_FALSE(view->pick_button()->isChecked());
+  ASSERT_TRUE(detected.wait(20000));
+  const pipeline::PoseState& pose = window.session()->poses()[static_cast<size_t>(row)];
+  ASSERT_TRUE(window.session()->dataset().poses[row].lidar_roi.has_value());
+  EXPECT_TRUE(pose.lidar.usable) << pose.lidar.verdict;
+  EXPECT_LT((pose.lidar.centre - target).norm(), 0.01);
+  EXPECT_EQ(view->ActorCount("roi"), 6);  // two faces, four edges
+  if (const char* shots = std::getenv("RINGCAL_SCREENSHOT_DIR"))
+    window.grab().save(QString(shots) + "/lidar_roi.png");
+
+  window.undo_stack()->undo();
+  ASSERT_TRUE(detected.wait(20000));
+  EXPECT_FALSE(window.session()->dataset().poses[row].lidar_roi.has_value());
+  EXPECT_NE(window.session()->poses()[row].lidar.verdict.find("2 boards"), std::string::npos);
+  EXPECT_EQ(view->ActorCount("roi"), 0);
 }
 
 }  // namespace
