@@ -49,6 +49,39 @@ TEST(SimulateCli, PaperPresetAndGroundTruthElsewhere) {
   EXPECT_LT((gt->T_camera_lidar.translation() - Eigen::Vector3d(-0.2, 0.8, 1.8)).norm(), 1e-12);
 }
 
+// A second target in two poses: the ground truth marks them unused, and `calibrate` solves from
+// the rest, telling why each of them was left out.
+TEST(SimulateCli, ASecondTargetFaultIsSeenAndLeftOut) {
+  test::TempDir dir;
+  const auto ds = dir / "ds";
+  ASSERT_EQ(
+      test::Ringcal("simulate " + ds.string() + " --scans 2 --seed 5 --fault second-target=2", dir)
+          .code,
+      0);
+  auto gt = ReadResult(ds / "ground_truth.json");
+  ASSERT_TRUE(gt.ok());
+  int unused = 0;
+  for (const PoseOutcome& p : gt->poses)
+    if (!p.used) {
+      ++unused;
+      EXPECT_NE(p.reason.find("second target"), std::string::npos) << p.reason;
+    }
+  EXPECT_EQ(unused, 2);
+  const test::CliRun c =
+      test::Ringcal("calibrate " + ds.string() + " -o " + (dir / "r.json").string(), dir);
+  ASSERT_EQ(c.code, 0) << c.err;
+  auto r = ReadResult(dir / "r.json");
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r->poses.size(), gt->poses.size());
+  for (size_t i = 0; i < r->poses.size(); ++i) {
+    if (gt->poses[i].used) continue;  // a clean pose may still be turned down as an outlier
+    EXPECT_FALSE(r->poses[i].used) << r->poses[i].id;
+    EXPECT_TRUE(r->poses[i].reason.find("2 rings in view") != std::string::npos ||
+                r->poses[i].reason.find("2 boards with a hole") != std::string::npos)
+        << r->poses[i].reason;
+  }
+}
+
 TEST(SimulateCli, BadOptionsExitTwoAndWriteNothing) {
   test::TempDir dir;
   for (const char* args : {" --poses 0", " --fault mismatched=9", " --fault smoke",
