@@ -7,7 +7,7 @@
 #include "pipeline/overlay.h"
 #include "pipeline/session.h"
 #include "pipeline/session_file.h"
-#include "sample_two_rings.h"
+#include "region_scenes.h"
 #include "test_util.h"
 
 namespace ringcal {

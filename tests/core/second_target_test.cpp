@@ -9,6 +9,7 @@
 
 #include "io/dataset.h"
 #include "pipeline/session.h"
+#include "region_scenes.h"
 #include "sim/simulator.h"
 #include "test_util.h"
 
@@ -17,11 +18,7 @@ namespace {
 
 TEST(SecondTarget, NeitherSensorGuessesAndRegionsAroundTheTargetBringThePoseBack) {
   test::TempDir dir;
-  sim::SimulationOptions o = sim::SimulationOptions::Default();
-  o.seed = 5;
-  o.poses = 6;
-  o.scans_per_pose = 3;
-  o.faults.second_target = 3;
+  const sim::SimulationOptions o = test::SecondTargetOptions();
   ASSERT_TRUE(sim::SimulateDataset(o, dir / "ds").ok());
   const auto truth = nlohmann::json::parse(test::ReadText(dir / "ds/truth_poses.json"));
 

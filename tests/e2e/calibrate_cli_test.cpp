@@ -9,7 +9,7 @@
 #include "cli_run.h"
 #include "io/exports.h"
 #include "io/result.h"
-#include "sample_two_rings.h"
+#include "region_scenes.h"
 #include "test_util.h"
 
 namespace ringcal {

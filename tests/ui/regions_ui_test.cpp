@@ -17,7 +17,7 @@
 #include "main_window.h"
 #include "picture_view.h"
 #include "pose_table_model.h"
-#include "sample_two_rings.h"
+#include "region_scenes.h"
 #include "sim/simulator.h"
 #include "test_util.h"
 #include "ui_test_util.h"
@@ -147,11 +147,7 @@ TEST(ImageRegion, SaveManifestWritesOneAndKeepsTheOldOrSaysWhyNot) {
 // the target; undo takes it away.
 TEST(LidarRegion, PickingTheTargetInThe3dViewGivesThePoseABox) {
   test::TempDir dir;
-  sim::SimulationOptions o = sim::SimulationOptions::Default();
-  o.seed = 5;
-  o.poses = 6;
-  o.scans_per_pose = 3;
-  o.faults.second_target = 3;
+  const sim::SimulationOptions o = test::SecondTargetOptions();
   ASSERT_TRUE(sim::SimulateDataset(o, dir / "ds").ok());
   const auto truth = nlohmann::json::parse(test::ReadText(dir / "ds/truth_poses.json"));
   ui::MainWindow window;

@@ -1,6 +1,5 @@
-// The sample dataset copied into a scratch folder, its first pose's image holding a copy of its
-// ring beside the first: a scene where the camera needs a region of interest. Shared by the core
-// and the workbench tests.
+// Scenes that need a region of interest, shared by the core, command-line and workbench tests:
+// the sample with a second ring pasted into an image, and simulated poses with a second target.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -11,6 +10,7 @@
 
 #include "pipeline/overlay.h"
 #include "pipeline/session.h"
+#include "sim/simulator.h"
 #include "test_util.h"
 
 namespace ringcal::test {
@@ -36,6 +36,17 @@ inline void SampleWithTwoRings(const test::TempDir& dir, cv::Rect* first, cv::Re
   ASSERT_EQ((*second & cv::Rect(0, 0, image.cols, image.rows)), *second);
   image(*first).copyTo(image(*second));
   ASSERT_TRUE(cv::imwrite((dir / "p01/image.png").string(), image));
+}
+
+// Six simulated poses of 3 scans (seed 5), three of them with a second target (ring and hole)
+// beside the first in view of both sensors.
+inline sim::SimulationOptions SecondTargetOptions() {
+  sim::SimulationOptions o = sim::SimulationOptions::Default();
+  o.seed = 5;
+  o.poses = 6;
+  o.scans_per_pose = 3;
+  o.faults.second_target = 3;
+  return o;
 }
 
 }  // namespace ringcal::test
