@@ -318,9 +318,11 @@ bool LidarView::eventFilter(QObject* watched, QEvent* event) {
     return false;
   auto* mouse = static_cast<QMouseEvent*>(event);
   if (mouse->button() != Qt::LeftButton) return false;
+  // A click beside every point leaves Pick target on for another try.
   const auto point = PickAt(mouse->pos());
+  if (!point) return true;
   pick_->setChecked(false);
-  if (point) emit targetPicked(*point);
+  emit targetPicked(*point);
   return true;  // the click picks; it does not turn the view
 }
 
