@@ -190,6 +190,7 @@ void LidarView::Clear() {
     actor->Delete();
   }
   actors_.clear();
+  selected_points_ = nullptr;
 }
 
 int LidarView::ActorCount(const std::string& kind) const {
@@ -231,7 +232,11 @@ void LidarView::AddPose(size_t index, bool selected) {
         }
       }
     }
-    if (!pts.empty()) Add("points", PointCloud(pts, colours, selected ? 2.0f : 1.0f));
+    if (!pts.empty()) {
+      const vtkSmartPointer<vtkActor> cloud = PointCloud(pts, colours, selected ? 2.0f : 1.0f);
+      Add("points", cloud);
+      if (selected) selected_points_ = cloud;
+    }
   }
   const auto& box =
       dataset_.poses[index].lidar_roi ? dataset_.poses[index].lidar_roi : dataset_.lidar.roi;
@@ -302,8 +307,8 @@ std::optional<Eigen::Vector3d> LidarView::PickAt(const QPoint& point) const {
   vtkNew<vtkPointPicker> picker;
   picker->SetTolerance(0.01);  // of the window's diagonal
   picker->PickFromListOn();
-  for (const auto& [kind, actor] : actors_)
-    if (kind == "points") picker->AddPickList(actor);
+  if (!selected_points_) return std::nullopt;
+  picker->AddPickList(selected_points_);  // the selected pose's points, with All poses on too
   const double ratio = widget_->devicePixelRatioF();
   if (!picker->Pick(point.x() * ratio, window_->GetSize()[1] - 1 - point.y() * ratio, 0,
                     renderer_) ||

@@ -75,6 +75,7 @@ class LidarView : public QWidget {
   QCheckBox* all_ = nullptr;
   QComboBox* colour_ = nullptr;
   QToolButton* pick_ = nullptr;
+  vtkActor* selected_points_ = nullptr;  // the selected pose's point cloud, among actors_
   vtkGenericOpenGLRenderWindow* window_ = nullptr;
   vtkRenderer* renderer_ = nullptr;
   std::multimap<std::string, vtkActor*> actors_;

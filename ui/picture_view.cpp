@@ -1,6 +1,7 @@
 #include "picture_view.h"
 
 #include <QComboBox>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QMouseEvent>
 #include <QPixmap>
@@ -51,6 +52,16 @@ PictureView::PictureView(const QString& name, const QString& placeholder, QWidge
 
 void PictureView::AddControl(QWidget* control) {
   controls_->addWidget(control);
+}
+
+void PictureView::keyPressEvent(QKeyEvent* event) {
+  // Escape leaves region mode without a rectangle (from the tab's controls too: they pass it on).
+  if (event->key() == Qt::Key_Escape && region_mode_) {
+    SetRegionMode(false);
+    event->accept();
+    return;
+  }
+  QWidget::keyPressEvent(event);
 }
 
 void PictureView::SetRegionMode(bool on) {

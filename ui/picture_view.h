@@ -47,6 +47,7 @@ class PictureView : public QWidget {
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
+  void keyPressEvent(class QKeyEvent* event) override;
 
  private:
   void Show();

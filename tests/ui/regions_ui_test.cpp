@@ -65,7 +65,12 @@ TEST(ImageRegion, DrawnAroundOneOfTwoRingsTheCameraUsesIt) {
     window.ShowView(0);
     QApplication::processEvents();
 
-    // Draw region, then a drag: the rectangle, not a pan.
+    // Escape leaves region mode; Draw region, then a drag: the rectangle, not a pan.
+    QTest::mouseClick(window.roi_button(), Qt::LeftButton);
+    EXPECT_TRUE(window.image_tab()->region_mode());
+    QTest::keyClick(window.roi_button(), Qt::Key_Escape);
+    EXPECT_FALSE(window.image_tab()->region_mode());
+    EXPECT_FALSE(window.roi_button()->isChecked());
     QTest::mouseClick(window.roi_button(), Qt::LeftButton);
     EXPECT_TRUE(window.image_tab()->region_mode());
     Drag(window.image_tab(), QPointF(first.x, first.y),
