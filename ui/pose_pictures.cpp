@@ -2,6 +2,7 @@
 
 #include <QPainter>
 #include <QPainterPath>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 #include "io/image_io.h"
@@ -61,6 +62,21 @@ QImage DetectionPicture(const Dataset& dataset, const PoseEntry& entry,
       painter.setPen(QPen(QColor(60, 220, 60), 1.5));
       painter.drawLine(m + QPointF(-5, 0), m + QPointF(5, 0));
       painter.drawLine(m + QPointF(0, -5), m + QPointF(0, 5));
+    }
+  }
+  if (pose.detected && !c.rings_in_view.empty()) {
+    // Several rings in view: each one outlined and numbered, in orange.
+    painter.setPen(QPen(QColor(255, 150, 40), 1.5));
+    for (size_t i = 0; i < c.rings_in_view.size(); ++i) {
+      const Ellipse& e = c.rings_in_view[i];
+      QPolygonF outline;
+      for (int j = 0; j < 96; ++j) {
+        const Eigen::Vector2d p = e.PointAt(2 * M_PI * j / 96);
+        outline << QPointF(p.x(), p.y());
+      }
+      painter.drawPolygon(outline);
+      painter.drawText(QPointF(e.centre.x() - 4, e.centre.y() - e.a - 6),
+                       QString::number(static_cast<int>(i) + 1));
     }
   }
   if (T && pose.lidar.usable && layers.lidar_circle) {

@@ -107,6 +107,7 @@ CameraDetection MeasureCameraRing(const cv::Mat& gray, const Intrinsics* k,
   d.outer_edges = ring.outer;
   d.inner_edges = ring.inner;
   if (search.rings.size() > 1) {
+    for (const RingEdges& r : search.rings) d.rings_in_view.push_back(r.outer_guess);
     d.verdict = std::to_string(search.rings.size()) +
                 " rings in view: give a region of interest around the target (drag one on the "
                 "workbench's Image tab, or image_roi in dataset.yaml)";

@@ -41,6 +41,9 @@ struct CameraDetection {
   double rms_px = 0;
   double inner_radius_measured = 0, inner_radius_sigma = 0;  // m, on the plane (RingPoseResult)
   int rings_found = 0;
+  // With more than one ring in view: each one's outer edge (from its contour, image pixels), for
+  // the user to see which to draw a region of interest around.
+  std::vector<Ellipse> rings_in_view;
   int image_width = 0, image_height = 0;
 };
 

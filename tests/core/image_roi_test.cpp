@@ -3,6 +3,8 @@
 // beside the first).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "io/dataset.h"
 #include "pipeline/overlay.h"
 #include "pipeline/session.h"
@@ -32,6 +34,13 @@ TEST(ImageRoi, PicksOneOfTwoRingsInView) {
   const std::string two = session->poses()[0].Verdict();
   EXPECT_NE(two.find("2 rings in view"), std::string::npos) << two;
   EXPECT_NE(two.find("region of interest"), std::string::npos) << two;
+  // Both rings are given, for the workbench to outline.
+  const auto& rings = session->poses()[0].camera.rings_in_view;
+  ASSERT_EQ(rings.size(), 2u);
+  for (const cv::Rect& r : {first, second})
+    EXPECT_TRUE(std::any_of(rings.begin(), rings.end(), [&](const Ellipse& e) {
+      return r.contains(cv::Point(static_cast<int>(e.centre.x()), static_cast<int>(e.centre.y())));
+    }));
 
   // Around the first ring: the pose is detected again, and as on the untouched sample.
   ASSERT_TRUE(session->SetImageRoi("p01", Roi(first)));
