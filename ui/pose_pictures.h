@@ -1,6 +1,7 @@
 // The pictures of a pose the views show: its image with the ring's detections (and, after a
 // calibration, the lidar circle over them; its region of interest as a dashed frame, the image
-// dimmed outside it; every ring when there are several), and its lidar overlay. Drawing only; the geometry comes from core.
+// dimmed outside it; every ring when there are several), and its lidar overlay. Drawing only; the
+// geometry comes from core.
 #pragma once
 
 #include <QImage>
