@@ -238,8 +238,7 @@ void LidarView::AddPose(size_t index, bool selected) {
       if (selected) selected_points_ = cloud;
     }
   }
-  const auto& box =
-      dataset_.poses[index].lidar_roi ? dataset_.poses[index].lidar_roi : dataset_.lidar.roi;
+  const auto& box = dataset_.LidarRoiOf(dataset_.poses[index]);
   if (box && selected) AddBox(*box);
   if (!pose.detected || !pose.load_error.empty()) return;
   const lidar::LidarDetection& d = pose.lidar;

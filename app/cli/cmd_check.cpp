@@ -11,6 +11,7 @@
 #include "io/image_io.h"
 #include "io/intrinsics_io.h"
 #include "io/scan_io.h"
+#include "lidar/board_finder.h"
 
 namespace ringcal::cli {
 
@@ -20,13 +21,6 @@ struct CheckOptions {
   std::string dataset;
   std::string write_manifest;
 };
-
-bool InBox(const LidarBox& box, const ScanPoint& p) {
-  const double v[3] = {p.x, p.y, p.z};
-  for (int i = 0; i < 3; ++i)
-    if (!(v[i] >= box.min[i] && v[i] <= box.max[i])) return false;
-  return true;
-}
 
 int RunCheck(const CheckOptions& o) {
   std::vector<std::string> warnings;
@@ -65,7 +59,9 @@ int RunCheck(const CheckOptions& o) {
         problem("pose '" + pose.id + "': its image_roi starts at (" + std::to_string(r.x) + ", " +
                 std::to_string(r.y) + "), outside the " + size + " image");
     }
-    const auto& box = pose.lidar_roi ? pose.lidar_roi : dataset->lidar.roi;
+    const auto& box = dataset->LidarRoiOf(pose);
+    const lidar::RegionOfInterest roi =
+        box ? lidar::RegionOfInterest::Of(*box) : lidar::RegionOfInterest{};  // everywhere
     size_t points = 0, inside = 0;
     bool layers = true;
     for (const std::string& s : pose.scans) {
@@ -76,7 +72,8 @@ int RunCheck(const CheckOptions& o) {
       }
       points += scan->points.size();
       layers = layers && scan->has_layer;
-      for (const ScanPoint& p : scan->points) inside += box && InBox(*box, p);
+      for (const ScanPoint& p : scan->points)
+        inside += roi.Contains(Eigen::Vector3d(p.x, p.y, p.z));
     }
     if (box && points > 0 && inside == 0)
       problem("pose '" + pose.id + "': none of its " + std::to_string(points) +

@@ -62,6 +62,10 @@ struct PoseEntry {
 // Reads `[x, y, width, height]` (whole pixels, x and y from 0, width and height from 1) into
 // *roi; otherwise false with the reason in *why.
 bool ParseImageRoi(const std::vector<double>& values, ImageRoi* roi, std::string* why);
+// Reads a box's two corners (three finite numbers each, min below max on every axis) into *box;
+// otherwise false with the reason in *why.
+bool ParseLidarBox(const std::vector<double>& min, const std::vector<double>& max, LidarBox* box,
+                   std::string* why);
 
 struct Dataset {
   std::filesystem::path root;  // folder that relative paths are resolved against
@@ -72,6 +76,10 @@ struct Dataset {
 
   std::filesystem::path Resolve(const std::string& relative) const { return root / relative; }
   const PoseEntry* FindPose(const std::string& id) const;
+  // The box the lidar looks in for `pose`: its own, else the dataset's (nullopt: everywhere).
+  const std::optional<LidarBox>& LidarRoiOf(const PoseEntry& pose) const {
+    return pose.lidar_roi ? pose.lidar_roi : lidar.roi;
+  }
 };
 
 // Reads `dataset.yaml` (a path to the manifest, or to the folder holding it). Checks the keys'

@@ -2,6 +2,7 @@
 #include <spdlog/spdlog.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -56,38 +57,50 @@ bool ParseImageRoi(const std::vector<double>& v, ImageRoi* roi, std::string* why
   return true;
 }
 
+bool ParseLidarBox(const std::vector<double>& min, const std::vector<double>& max, LidarBox* box,
+                   std::string* why) {
+  for (const std::vector<double>* corner : {&min, &max})
+    if (corner->size() != 3 ||
+        !std::all_of(corner->begin(), corner->end(), [](double v) { return std::isfinite(v); })) {
+      *why = "should be {min: [x, y, z], max: [x, y, z]} in metres";
+      return false;
+    }
+  for (size_t i = 0; i < 3; ++i) {
+    if (!(min[i] < max[i])) {
+      *why = "should have min below max on every axis";
+      return false;
+    }
+    box->min[i] = min[i];
+    box->max[i] = max[i];
+  }
+  return true;
+}
+
 namespace {
 
-// `{min: [x, y, z], max: [x, y, z]}`, min below max on every axis; the reason in *why otherwise.
+// `{min: [x, y, z], max: [x, y, z]}`; the reason in *why otherwise.
 std::optional<LidarBox> ParseLidarBox(const YAML::Node& node, const std::string& where,
                                       std::string* why) {
   const std::string shape = where + " should be {min: [x, y, z], max: [x, y, z]} in metres";
-  if (!node.IsMap()) {
-    *why = shape;
-    return std::nullopt;
-  }
-  LidarBox box;
-  for (const auto& [key, corner] : {std::pair{"min", &box.min}, std::pair{"max", &box.max}}) {
-    const YAML::Node v = node[key];
-    if (!v.IsDefined() || !v.IsSequence() || v.size() != 3) {  // a missing key is not defined
-      *why = shape;
-      return std::nullopt;
-    }
-    for (size_t i = 0; i < 3; ++i) {
+  std::vector<double> corners[2];
+  const char* keys[2] = {"min", "max"};
+  for (int c = 0; c < 2; ++c) {
+    const YAML::Node v = node.IsMap() ? node[keys[c]] : YAML::Node();
+    for (size_t i = 0; v.IsDefined() && v.IsSequence() && i < v.size(); ++i) {
       std::string err;
-      const auto x = yaml::Get<double>(v[i], where + "." + key, "a number", &err);
-      if (!err.empty() || !x || !std::isfinite(*x)) {
+      const auto x = yaml::Get<double>(v[i], where + "." + keys[c], "a number", &err);
+      if (!err.empty() || !x) {
         *why = shape;
         return std::nullopt;
       }
-      (*corner)[i] = *x;
+      corners[c].push_back(*x);
     }
   }
-  for (size_t i = 0; i < 3; ++i)
-    if (!(box.min[i] < box.max[i])) {
-      *why = where + ": min must be below max on every axis";
-      return std::nullopt;
-    }
+  LidarBox box;
+  if (!ParseLidarBox(corners[0], corners[1], &box, why)) {
+    *why = where + " " + *why;
+    return std::nullopt;
+  }
   return box;
 }
 

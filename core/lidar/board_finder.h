@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "io/dataset.h"
 #include "lidar/beams.h"
 #include "lidar/hole_border.h"
 
@@ -16,6 +17,10 @@ namespace ringcal::lidar {
 struct RegionOfInterest {
   Eigen::Vector3d min = Eigen::Vector3d::Constant(-1e9);
   Eigen::Vector3d max = Eigen::Vector3d::Constant(1e9);
+  static RegionOfInterest Of(const LidarBox& box) {
+    return {Eigen::Vector3d(box.min[0], box.min[1], box.min[2]),
+            Eigen::Vector3d(box.max[0], box.max[1], box.max[2])};
+  }
   bool Contains(const Eigen::Vector3d& p) const {
     return (p.array() >= min.array()).all() && (p.array() <= max.array()).all();
   }

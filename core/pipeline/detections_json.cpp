@@ -58,7 +58,7 @@ std::string DetectionsToJson(const Session& session) {
       l["border_rms"] = p.lidar.border_rms;
       l["fitted_radius"] = p.lidar.free_radius;
       l["notes"] = p.lidar.notes;
-      if (const auto& box = entry.lidar_roi ? entry.lidar_roi : session.dataset().lidar.roi)
+      if (const auto& box = session.dataset().LidarRoiOf(entry))
         l["roi"] = {{"min", box->min}, {"max", box->max}};
       j["lidar"] = l;
       ordered_json c;

@@ -151,10 +151,7 @@ PoseState DetectPose(const Dataset& dataset, const PoseEntry& entry, const Intri
       scans.push_back(std::move(*scan));
     }
     lidar::LidarDetectionOptions lidar = options.lidar;
-    const auto& box = entry.lidar_roi ? entry.lidar_roi : dataset.lidar.roi;
-    if (box)
-      lidar.roi = lidar::RegionOfInterest{Eigen::Vector3d(box->min[0], box->min[1], box->min[2]),
-                                          Eigen::Vector3d(box->max[0], box->max[1], box->max[2])};
+    if (const auto& box = dataset.LidarRoiOf(entry)) lidar.roi = lidar::RegionOfInterest::Of(*box);
     state.lidar = lidar::DetectLidarTarget(scans, dataset.target, lidar);
     CameraDetectionOptions camera = options.camera;
     if (entry.image_roi) {

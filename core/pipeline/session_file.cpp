@@ -76,20 +76,12 @@ bool ReadParameters(const json& p, SessionOptions* o, std::string* why) {
   return true;
 }
 
-// {"min": [x, y, z], "max": [x, y, z]}, finite, min below max on every axis.
-std::optional<LidarBox> ReadBox(const json& j) {
-  LidarBox box;
-  for (const auto& [key, corner] : {std::pair{"min", &box.min}, std::pair{"max", &box.max}}) {
-    if (!j.is_object() || !j.contains(key) || !j[key].is_array() || j[key].size() != 3)
-      return std::nullopt;
-    for (size_t i = 0; i < 3; ++i) {
-      if (!j[key][i].is_number() || !std::isfinite(j[key][i].get<double>())) return std::nullopt;
-      (*corner)[i] = j[key][i].get<double>();
-    }
-  }
-  for (size_t i = 0; i < 3; ++i)
-    if (!(box.min[i] < box.max[i])) return std::nullopt;
-  return box;
+// {"min": [x, y, z], "max": [x, y, z]}: the numbers under each key (ParseLidarBox checks them).
+std::vector<double> Corner(const json& box, const char* key) {
+  std::vector<double> v;
+  if (box.is_object() && box.contains(key) && box[key].is_array())
+    for (const json& x : box[key]) v.push_back(x.is_number() ? x.get<double>() : NAN);
+  return v;
 }
 
 }  // namespace
@@ -176,10 +168,10 @@ StatusOr<SessionFile> ReadSessionFile(const fs::path& path) {
         s.lidar_rois[it.key()] = std::nullopt;
         continue;
       }
-      std::optional<LidarBox> box = ReadBox(*it);
-      if (!box)
-        return error("'lidar_roi' of pose '" + it.key() +
-                     "' should be {min: [x, y, z], max: [x, y, z]} in metres, min below max");
+      LidarBox box;
+      std::string why;
+      if (!ParseLidarBox(Corner(*it, "min"), Corner(*it, "max"), &box, &why))
+        return error("'lidar_roi' of pose '" + it.key() + "' " + why);
       s.lidar_rois[it.key()] = box;
     }
   }
