@@ -18,6 +18,18 @@ std::vector<cv::Point> Polyline(const std::vector<Eigen::Vector2d>& pts) {
   return out;
 }
 
+const cv::Scalar kRegionColour(255, 110, 170);  // violet (BGR), as in the workbench
+
+// A dashed segment from a to b: dashes of 8 pixels, gaps of 6.
+void DashedLine(cv::Mat& out, const cv::Point2d& a, const cv::Point2d& b) {
+  const double length = cv::norm(b - a);
+  for (double s = 0; s < length; s += 14) {
+    const double e = std::min(s + 8, length);
+    cv::line(out, a + (b - a) * (s / length), a + (b - a) * (e / length), kRegionColour, 2,
+             cv::LINE_AA);
+  }
+}
+
 }  // namespace
 
 std::vector<Eigen::Vector2d> EllipseInImage(const Ellipse& e, const Intrinsics& k, int count) {
@@ -88,6 +100,49 @@ cv::Mat DrawOverlay(const cv::Mat& image, const std::vector<Scan>& scans, const 
   return out;
 }
 
+void DrawRegions(cv::Mat& out, const std::optional<ImageRoi>& roi,
+                 const std::optional<LidarBox>& box, const Rigid3& T, const Intrinsics& k) {
+  if (roi) {
+    // Just outside the rectangle, as the workbench draws it, so its edge pixels stay visible.
+    const cv::Point2d tl(roi->x - 1, roi->y - 1), br(roi->x + roi->width, roi->y + roi->height);
+    const cv::Point2d tr(br.x, tl.y), bl(tl.x, br.y);
+    DashedLine(out, tl, tr);
+    DashedLine(out, tr, br);
+    DashedLine(out, br, bl);
+    DashedLine(out, bl, tl);
+  }
+  if (!box) return;
+  // Each edge joins two corners that differ on one axis; sampled so that the lens's distortion
+  // bends it as it bends the scene.
+  for (int corner = 0; corner < 8; ++corner)
+    for (int axis = 0; axis < 3; ++axis) {
+      if (corner & (1 << axis)) continue;
+      Eigen::Vector3d from, to;
+      for (int i = 0; i < 3; ++i) {
+        from(i) = (corner & (1 << i)) ? box->max[i] : box->min[i];
+        to(i) = i == axis ? box->max[i] : from(i);
+      }
+      std::vector<Eigen::Vector3d> run;
+      auto flush = [&] {
+        if (run.size() > 1) {
+          std::vector<cv::Point> line;
+          for (const auto& p : ProjectPoints(k, run))
+            line.emplace_back(cvRound(p.x()), cvRound(p.y()));
+          cv::polylines(out, line, false, kRegionColour, 1, cv::LINE_AA);
+        }
+        run.clear();
+      };
+      for (int s = 0; s <= 24; ++s) {
+        const Eigen::Vector3d c = T * (from + (to - from) * (s / 24.0));
+        if (c.z() < 0.3)
+          flush();
+        else
+          run.push_back(c);
+      }
+      flush();
+    }
+}
+
 StatusOr<cv::Mat> PoseOverlay(const Dataset& dataset, const PoseEntry& entry,
                               const PoseState* detection, const Rigid3& T, const Intrinsics& k,
                               const OverlayOptions& options) {
@@ -98,7 +153,9 @@ StatusOr<cv::Mat> PoseOverlay(const Dataset& dataset, const PoseEntry& entry,
     auto scan = ReadScan(dataset.Resolve(s));
     if (scan) scans.push_back(std::move(*scan));
   }
-  return DrawOverlay(*image, scans, T, k, detection, dataset.target.inner_radius, options);
+  cv::Mat out = DrawOverlay(*image, scans, T, k, detection, dataset.target.inner_radius, options);
+  DrawRegions(out, entry.image_roi, dataset.LidarRoiOf(entry), T, k);
+  return out;
 }
 
 }  // namespace ringcal::pipeline

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <opencv2/core.hpp>
+#include <optional>
 #include <vector>
 
 #include "camera/intrinsics.h"
@@ -38,8 +39,16 @@ cv::Mat DrawOverlay(const cv::Mat& image, const std::vector<Scan>& scans,
                     const PoseState* detection, double hole_radius,
                     const OverlayOptions& options = {});
 
+// The regions of interest a pose was detected in, drawn over `picture` in violet: the image
+// rectangle as a dashed frame, the lidar box (in the scans' frame) as its twelve edges taken into
+// the camera by T_camera_lidar and projected (parts behind the camera left out).
+void DrawRegions(cv::Mat& picture, const std::optional<ImageRoi>& image_roi,
+                 const std::optional<LidarBox>& lidar_box, const Rigid3& T_camera_lidar,
+                 const Intrinsics& intrinsics);
+
 // The overlay of a pose from its files: its image in colour and its scans read again (a scan
-// that cannot be read is left out), drawn by DrawOverlay. An error when the image cannot be read.
+// that cannot be read is left out), drawn by DrawOverlay, with the pose's regions of interest
+// (DrawRegions). An error when the image cannot be read.
 StatusOr<cv::Mat> PoseOverlay(const Dataset& dataset, const PoseEntry& entry,
                               const PoseState* detection, const Rigid3& T_camera_lidar,
                               const Intrinsics& intrinsics, const OverlayOptions& options = {});

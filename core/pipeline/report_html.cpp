@@ -130,7 +130,8 @@ std::string CalibrationReportHtml(const Session& session, const CalibrationResul
     << "<h2>Residual per pose [mm]</h2>\n"
     << ResidualChart(result) << "\n"
     << "<h2>Poses</h2>\n<p>Lidar impacts coloured by range over each image; the camera's ring "
-       "ellipses in green, the lidar's hole circle in magenta.</p>\n<div>\n";
+       "ellipses in green, the lidar's hole circle in magenta, a pose's regions of interest in "
+       "violet.</p>\n<div>\n";
   for (size_t i = 0; i < d.poses.size(); ++i) {
     const PoseEntry& entry = d.poses[i];
     if (progress)
@@ -157,6 +158,13 @@ std::string CalibrationReportHtml(const Session& session, const CalibrationResul
     else
       h << "<br>camera: " << Escape(state.camera.verdict)
         << "; lidar: " << Escape(state.lidar.verdict);
+    if (const auto& r = entry.image_roi)
+      h << "<br>camera region: " << r->width << " x " << r->height << " px at (" << r->x << ", "
+        << r->y << ")";
+    if (const auto& box = d.LidarRoiOf(entry))
+      h << "<br>lidar box: (" << Format("%.2f", box->min[0]) << ", " << Format("%.2f", box->min[1])
+        << ", " << Format("%.2f", box->min[2]) << ") to (" << Format("%.2f", box->max[0]) << ", "
+        << Format("%.2f", box->max[1]) << ", " << Format("%.2f", box->max[2]) << ") m";
     h << "</figcaption></figure>\n";
   }
   h << "</div>\n</body></html>\n";

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <opencv2/imgcodecs.hpp>
 #include <regex>
 
 #include "cli_run.h"
@@ -215,11 +216,27 @@ TEST(CalibrateCli, ARegionOfInterestInTheManifestPicksTheRing) {
   EXPECT_EQ(d.err.find("unknown key"), std::string::npos) << d.err;
 
   const test::CliRun c =
-      test::Ringcal("calibrate " + ds.path().string() + " -o " + (dir / "r.json").string(), dir);
+      test::Ringcal("calibrate " + ds.path().string() + " -o " + (dir / "r.json").string() +
+                        " --report " + (dir / "report.html").string(),
+                    dir);
   ASSERT_EQ(c.code, 0) << c.err;
   auto r = ReadResult(dir / "r.json");
   ASSERT_TRUE(r.ok()) << r.message();
   EXPECT_TRUE(r->poses[0].used) << r->poses[0].reason;
+  // The report tells the region, and the overlay frames it in violet, just outside its pixels.
+  const std::string told = "camera region: " + std::to_string(first.width) + " x " +
+                           std::to_string(first.height) + " px at (" + std::to_string(first.x) +
+                           ", " + std::to_string(first.y) + ")";
+  EXPECT_NE(test::ReadText(dir / "report.html").find(told), std::string::npos) << told;
+  const test::CliRun o =
+      test::Ringcal("overlay " + ds.path().string() + " " + (dir / "r.json").string() + " -o " +
+                        (dir / "overlay").string(),
+                    dir);
+  ASSERT_EQ(o.code, 0) << o.err;
+  const cv::Mat picture = cv::imread((dir / "overlay" / "p01.png").string());
+  ASSERT_FALSE(picture.empty());
+  const cv::Vec3b frame = picture.at<cv::Vec3b>(first.y - 1, first.x + 2);
+  EXPECT_TRUE(frame[0] > 150 && frame[1] < 130 && frame[2] > 100) << frame;
 }
 
 TEST(CalibrateCli, MismatchedPairsAreReportedUnused) {
