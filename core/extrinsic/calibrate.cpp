@@ -247,9 +247,15 @@ CalibrateSummary Calibrate(const std::vector<PosePair>& all, const CalibrateOpti
   double sum2 = 0;
   for (double r : solved.rms) sum2 += r * r;
   out.residual_rms = std::sqrt(sum2 / std::max<size_t>(1, solved.rms.size()));
-  if (static_cast<int>(used.size()) < o.recommended_poses)
-    out.warnings.push_back("only " + std::to_string(used.size()) +
-                           " poses used; 6 or more are recommended");
+  if (static_cast<int>(used.size()) < o.recommended_poses) {
+    std::string w = "only " + std::to_string(used.size()) +
+                    " poses used; 6 or more are recommended: with fewer, a pose that is off is "
+                    "hard to tell from the rest and the 1-sigma rests on few residuals";
+    if (o.leave_one_out && used.size() <= static_cast<size_t>(o.min_poses))
+      w += "; no pose's influence could be checked (leaving one out needs " +
+           std::to_string(o.min_poses + 1) + " poses)";
+    out.warnings.push_back(w);
+  }
 
   if (o.leave_one_out && used.size() > static_cast<size_t>(o.min_poses)) {
     CalibrateOptions loo = o;
@@ -271,6 +277,7 @@ CalibrateSummary Calibrate(const std::vector<PosePair>& all, const CalibrateOpti
       PoseVerdict& v = out.poses[active[k]];
       v.loo_translation = TranslationDistance(s.T, solved.T);
       v.loo_rotation = RotationDistance(s.T, solved.T);
+      v.loo_computed = true;
     }
   }
   out.outcome = CalibrateSummary::Outcome::kOk;

@@ -48,6 +48,7 @@ struct PoseVerdict {
   double residual_rms = 0;                       // m
   double weight = 1;                             // mean robust weight
   double loo_translation = 0, loo_rotation = 0;  // m and rad the result moves without this pose
+  bool loo_computed = false;  // false: leave-one-out off, or too few poses to leave one out
 };
 
 struct CalibrateSummary {

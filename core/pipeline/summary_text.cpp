@@ -48,12 +48,22 @@ std::string FormatSummary(const extrinsic::CalibrateSummary& s, const Calibratio
   Append(&out, "residual RMS: %.2f mm over the used poses\n\n", 1000 * r.residual_rms);
   Append(&out, "%-8s %-5s %9s %9s %9s  %s\n", "pose", "used", "rms[mm]", "loo[mm]", "loo[deg]",
          "verdict");
+  // "-" where there is no number: a pose the solve never saw (not usable, or rejected by the
+  // user) has no residual, and no pose has a leave-one-out shift when it was not computed.
+  auto number = [](bool known, const char* fmt, double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, fmt, v);
+    return known ? std::string(buf) : std::string("-");
+  };
   for (const PoseOutcome& p : r.poses) {
-    double loo_t = 0, loo_r = 0;
-    for (const auto& v : s.poses)
-      if (v.id == p.id) loo_t = v.loo_translation, loo_r = v.loo_rotation;
-    Append(&out, "%-8s %-5s %9.2f %9.2f %9.3f  %s\n", p.id.c_str(), p.used ? "yes" : "no",
-           1000 * p.residual_rms, 1000 * loo_t, loo_r * 180 / M_PI,
+    const extrinsic::PoseVerdict* v = nullptr;
+    for (const auto& candidate : s.poses)
+      if (candidate.id == p.id) v = &candidate;
+    const bool loo = v && v->loo_computed;
+    Append(&out, "%-8s %-5s %9s %9s %9s  %s\n", p.id.c_str(), p.used ? "yes" : "no",
+           number(v != nullptr, "%.2f", 1000 * p.residual_rms).c_str(),
+           number(loo, "%.2f", loo ? 1000 * v->loo_translation : 0).c_str(),
+           number(loo, "%.3f", loo ? v->loo_rotation * 180 / M_PI : 0).c_str(),
            p.used ? "ok" : p.reason.c_str());
   }
   for (const std::string& w : s.warnings) Append(&out, "warning: %s\n", w.c_str());

@@ -30,5 +30,6 @@ ringcal_test(ringcal_core_tests core
     session_uncertainty_test.cpp
     sim_test.cpp
     study_test.cpp
+    summary_text_test.cpp
     target_intrinsics_test.cpp
   LIBS ringcal_core opencv_imgcodecs opencv_imgproc nlohmann_json::nlohmann_json)

@@ -170,6 +170,30 @@ TEST(Calibrate, DegenerateInputIsNotPossibleWithAReason) {
   EXPECT_NE(few.warnings[0].find("6 or more"), std::string::npos);
 }
 
+TEST(Calibrate, FewPosesSolveWithAWarningAndLeaveOneOutOnlyFromFour) {
+  std::mt19937_64 rng(6);
+  const auto poses = MakePoses(kTruth, 4, 0.2, 0.002, 0.2, rng);
+  const CalibrateSummary three = Calibrate({poses[0], poses[1], poses[2]});
+  ASSERT_EQ(three.outcome, CalibrateSummary::Outcome::kOk) << three.message;
+  ASSERT_EQ(three.warnings.size(), 1u);
+  EXPECT_NE(three.warnings[0].find("only 3 poses used"), std::string::npos) << three.warnings[0];
+  EXPECT_NE(three.warnings[0].find("leaving one out needs 4 poses"), std::string::npos)
+      << three.warnings[0];
+  for (const PoseVerdict& v : three.poses) EXPECT_FALSE(v.loo_computed) << v.id;
+
+  const CalibrateSummary four = Calibrate(poses);
+  ASSERT_EQ(four.outcome, CalibrateSummary::Outcome::kOk) << four.message;
+  ASSERT_EQ(four.warnings.size(), 1u);
+  EXPECT_EQ(four.warnings[0].find("leaving one out"), std::string::npos) << four.warnings[0];
+  for (const PoseVerdict& v : four.poses) {
+    EXPECT_TRUE(v.loo_computed) << v.id;
+    EXPECT_GT(v.loo_translation, 0.0) << v.id;
+  }
+  CalibrateOptions off;
+  off.leave_one_out = false;
+  for (const PoseVerdict& v : Calibrate(poses, off).poses) EXPECT_FALSE(v.loo_computed) << v.id;
+}
+
 TEST(Calibrate, ACancelStopsTheSolve) {
   std::mt19937_64 rng(5);
   const auto poses = MakePoses(kTruth, 8, 0.2, 0.003, 0.3, rng);

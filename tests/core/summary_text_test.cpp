@@ -1,0 +1,56 @@
+// The text summary of a calibration (the CLI's output, the workbench's Results dock, the report):
+// numbers only where there are some.
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "pipeline/summary_text.h"
+
+namespace ringcal::pipeline {
+namespace {
+
+// The line of the pose table that starts with `id`.
+std::string PoseLine(const std::string& text, const std::string& id) {
+  std::istringstream lines(text);
+  std::string line;
+  while (std::getline(lines, line))
+    if (line.rfind(id + " ", 0) == 0) return line;
+  return {};
+}
+
+TEST(SummaryText, APoseWithoutAResidualOrALeaveOneOutShowsADash) {
+  extrinsic::CalibrateSummary s;
+  s.outcome = extrinsic::CalibrateSummary::Outcome::kOk;
+  extrinsic::PoseVerdict judged;
+  judged.id = "p01";
+  judged.residual_rms = 0.0042;
+  judged.loo_translation = 0.0013;
+  judged.loo_rotation = 0.02 * M_PI / 180;
+  judged.loo_computed = true;
+  extrinsic::PoseVerdict unchecked = judged;
+  unchecked.id = "p02";
+  unchecked.loo_computed = false;
+  s.poses = {judged, unchecked};
+  CalibrationResult r;
+  r.poses = {
+      {"p01", true, 0.0042, ""}, {"p02", true, 0.0042, ""}, {"p03", false, 0, "lidar: no board"}};
+  const std::string text = FormatSummary(s, r);
+
+  std::istringstream p01(PoseLine(text, "p01"));
+  std::string id, used, rms, loo_mm, loo_deg;
+  p01 >> id >> used >> rms >> loo_mm >> loo_deg;
+  EXPECT_EQ(used + " " + rms + " " + loo_mm + " " + loo_deg, "yes 4.20 1.30 0.020") << text;
+  std::istringstream p02(PoseLine(text, "p02"));
+  p02 >> id >> used >> rms >> loo_mm >> loo_deg;
+  EXPECT_EQ(rms + " " + loo_mm + " " + loo_deg, "4.20 - -") << text;
+  // Never in the solve: no residual either, and the reason instead of "ok".
+  std::istringstream p03(PoseLine(text, "p03"));
+  std::string verdict;
+  p03 >> id >> used >> rms >> loo_mm >> loo_deg;
+  std::getline(p03, verdict);
+  EXPECT_EQ(used + " " + rms + " " + loo_mm + " " + loo_deg, "no - - -") << text;
+  EXPECT_EQ(verdict, "  lidar: no board") << text;
+}
+
+}  // namespace
+}  // namespace ringcal::pipeline
