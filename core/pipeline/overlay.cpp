@@ -53,13 +53,14 @@ cv::Mat DrawOverlay(const cv::Mat& image, const std::vector<Scan>& scans, const 
                     const OverlayOptions& o) {
   cv::Mat out = image.channels() == 3 ? image.clone() : cv::Mat();
   if (out.empty()) cv::cvtColor(image, out, cv::COLOR_GRAY2BGR);
+  const double view = ViewRadius(k, out.cols, out.rows);
   std::vector<Eigen::Vector3d> cam;
   std::vector<double> ranges;
   for (const Scan& s : scans)
     for (const ScanPoint& p : s.points) {
       const Eigen::Vector3d l(p.x, p.y, p.z);
       const Eigen::Vector3d c = T * l;
-      if (c.z() < 0.3) continue;
+      if (!InView(c, view, 0.3)) continue;
       cam.push_back(c);
       ranges.push_back(l.norm());
     }
@@ -112,6 +113,7 @@ void DrawRegions(cv::Mat& out, const std::optional<ImageRoi>& roi,
     DashedLine(out, bl, tl);
   }
   if (!box) return;
+  const double view = ViewRadius(k, out.cols, out.rows);
   // Each edge joins two corners that differ on one axis; sampled so that the lens's distortion
   // bends it as it bends the scene.
   for (int corner = 0; corner < 8; ++corner)
@@ -132,9 +134,9 @@ void DrawRegions(cv::Mat& out, const std::optional<ImageRoi>& roi,
         }
         run.clear();
       };
-      for (int s = 0; s <= 24; ++s) {
-        const Eigen::Vector3d c = T * (from + (to - from) * (s / 24.0));
-        if (c.z() < 0.3)
+      for (int s = 0; s <= 64; ++s) {
+        const Eigen::Vector3d c = T * (from + (to - from) * (s / 64.0));
+        if (!InView(c, view, 0.3))
           flush();
         else
           run.push_back(c);

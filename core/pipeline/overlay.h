@@ -32,8 +32,8 @@ std::vector<Eigen::Vector2d> LidarCircleInImage(const lidar::LidarDetection& lid
                                                 int count = 120);
 
 // `image` in colour (BGR). The scans' points go through T_camera_lidar and the intrinsics (with
-// distortion); points behind the camera or outside the image are left out. With a detection, the
-// camera's fitted ellipses (green) and the lidar circle (magenta) are drawn too.
+// distortion); points behind the camera or out of its view (ViewRadius) are left out. With a
+// detection, the camera's fitted ellipses (green) and the lidar circle (magenta) are drawn too.
 cv::Mat DrawOverlay(const cv::Mat& image, const std::vector<Scan>& scans,
                     const Rigid3& T_camera_lidar, const Intrinsics& intrinsics,
                     const PoseState* detection, double hole_radius,
@@ -41,7 +41,7 @@ cv::Mat DrawOverlay(const cv::Mat& image, const std::vector<Scan>& scans,
 
 // The regions of interest a pose was detected in, drawn over `picture` in violet: the image
 // rectangle as a dashed frame, the lidar box (in the scans' frame) as its twelve edges taken into
-// the camera by T_camera_lidar and projected (parts behind the camera left out).
+// the camera by T_camera_lidar and projected (parts behind the camera or out of its view left out).
 void DrawRegions(cv::Mat& picture, const std::optional<ImageRoi>& image_roi,
                  const std::optional<LidarBox>& lidar_box, const Rigid3& T_camera_lidar,
                  const Intrinsics& intrinsics);

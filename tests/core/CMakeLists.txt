@@ -20,7 +20,8 @@ ringcal_test(ringcal_core_tests core
     lidar_test.cpp
     log_test.cpp
     odd_data_test.cpp
-    overlay_regions_test.cpp
+    overlay_test.cpp
+    projection_test.cpp
     result_io_test.cpp
     rigid3_test.cpp
     rotation_test.cpp

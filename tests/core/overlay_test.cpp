@@ -1,10 +1,12 @@
-// The regions of interest drawn over a pose's overlay (the overlay command, the Overlay tab and
-// the HTML report): the image rectangle as a frame just outside it, the lidar box's edges where
-// they are in front of the camera.
+// What a pose's overlay draws (the overlay command, the Overlay tab and the HTML report): the
+// regions of interest (the image rectangle as a frame just outside it, the lidar box's edges where
+// the camera sees them), and no lidar point the camera cannot see, even through a lens model that
+// folds far-off points back into the picture.
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
 
+#include "camera/projection.h"
 #include "pipeline/overlay.h"
 
 namespace ringcal {
@@ -89,6 +91,55 @@ TEST(OverlayRegions, TheLidarBoxIsDrawnWhereItIsInFrontOfTheCamera) {
   cv::Mat around = grey.clone();
   pipeline::DrawRegions(around, std::nullopt, LidarBox{{-5, -2, -1}, {5, 2, 1}}, T, k);
   EXPECT_GT(ChangedPixels(around, grey), 0);
+}
+
+// A barrel lens given by k1 alone, as `ringcal simulate --distortion=-0.25,0,0,0` makes: its model
+// r (1 + k1 r^2) stops growing at r = 1.15 (49 deg off the axis) and sends r = 2.1 (64.5 deg)
+// back inside the image, on the other side of the centre.
+Intrinsics FoldingLens() {
+  Intrinsics k = Camera();
+  k.distortion = {-0.25, 0, 0, 0, 0};
+  return k;
+}
+
+TEST(Overlay, ThePictureShowsOnlyWhatTheLensSees) {
+  const Intrinsics k = FoldingLens();
+  // The folded point would land about 107 px left of the centre.
+  ASSERT_LT(std::abs(ProjectPoint(k, {2.1, 0, 1}).x() - 212.0), 2.0);
+
+  const cv::Mat grey(480, 640, CV_8UC3, cv::Scalar(90, 90, 90));
+  Scan scan;
+  ScanPoint far_right;  // T = identity below: lidar frame = camera frame
+  far_right.x = 2.1f;
+  far_right.z = 1.0f;
+  ScanPoint ahead;
+  ahead.x = 0.1f;
+  ahead.z = 2.0f;
+  scan.points = {far_right};
+  pipeline::OverlayOptions options;
+  options.opacity = 1;
+  const cv::Mat none = pipeline::DrawOverlay(grey, {scan}, Rigid3(), k, nullptr, 0.23, options);
+  EXPECT_EQ(ChangedPixels(none, grey), 0);
+  scan.points = {far_right, ahead};
+  const cv::Mat one = pipeline::DrawOverlay(grey, {scan}, Rigid3(), k, nullptr, 0.23, options);
+  const Eigen::Vector2d px = ProjectPoint(k, {0.1, 0, 2});
+  EXPECT_NE(one.at<cv::Vec3b>(cvRound(px.y()), cvRound(px.x())), grey.at<cv::Vec3b>(0, 0));
+  EXPECT_EQ(one.at<cv::Vec3b>(240, 212), grey.at<cv::Vec3b>(0, 0));
+  EXPECT_LT(ChangedPixels(one, grey), 30);  // one dot of radius 2
+}
+
+TEST(OverlayRegions, ABoxAllAroundTheViewDrawsNothingThroughTheLens) {
+  // The camera looks out through the box's far face, 100 m ahead and 100 m to every side: no
+  // edge is in view (without the view check, this lens drew an X across the whole image).
+  const cv::Mat grey(480, 640, CV_8UC3, cv::Scalar(90, 90, 90));
+  cv::Mat picture = grey.clone();
+  pipeline::DrawRegions(picture, std::nullopt, LidarBox{{0.5, -100, -100}, {100, 100, 100}},
+                        CameraFromLidar(), FoldingLens());
+  EXPECT_EQ(ChangedPixels(picture, grey), 0);
+  // A room-sized box (lidar.roi's example in docs/formats.md): its far face is in view.
+  pipeline::DrawRegions(picture, std::nullopt, LidarBox{{0, -10, -2}, {30, 10, 3}},
+                        CameraFromLidar(), FoldingLens());
+  EXPECT_GT(ChangedPixels(picture, grey), 500);
 }
 
 }  // namespace
