@@ -45,7 +45,11 @@ std::vector<Eigen::Vector2d> LidarCircleInImage(const lidar::LidarDetection& lid
                                                 const Intrinsics& k, double hole_radius,
                                                 int count) {
   const extrinsic::Circle3 c{T * lidar.centre, T.rotation() * lidar.normal, hole_radius};
-  return ProjectPoints(k, extrinsic::SampleCircle(c, count));
+  const std::vector<Eigen::Vector3d> circle = extrinsic::SampleCircle(c, count);
+  // Part of it behind the camera (a transform far off): nothing a closed outline could show.
+  for (const Eigen::Vector3d& p : circle)
+    if (!(p.z() > 0.05)) return {};
+  return ProjectPoints(k, circle);
 }
 
 cv::Mat DrawOverlay(const cv::Mat& image, const std::vector<Scan>& scans, const Rigid3& T,
@@ -92,11 +96,9 @@ cv::Mat DrawOverlay(const cv::Mat& image, const std::vector<Scan>& scans, const 
                     cv::LINE_AA);
   }
   if (detection && detection->lidar.usable) {
-    extrinsic::Circle3 c{T * detection->lidar.centre, T.rotation() * detection->lidar.normal,
-                         hole_radius};
-    std::vector<Eigen::Vector3d> circle = extrinsic::SampleCircle(c, 120);
-    cv::polylines(out, Polyline(ProjectPoints(k, circle)), true, cv::Scalar(255, 60, 255), 1,
-                  cv::LINE_AA);
+    const auto circle = LidarCircleInImage(detection->lidar, T, k, hole_radius);
+    if (!circle.empty())
+      cv::polylines(out, Polyline(circle), true, cv::Scalar(255, 60, 255), 1, cv::LINE_AA);
   }
   return out;
 }

@@ -25,7 +25,8 @@ struct OverlayOptions {
 std::vector<Eigen::Vector2d> EllipseInImage(const Ellipse& ellipse, const Intrinsics& intrinsics,
                                             int count = 120);
 
-// The lidar's hole circle of a pose, taken into the camera by T_camera_lidar and projected.
+// The lidar's hole circle of a pose, taken into the camera by T_camera_lidar and projected; none
+// when part of it is behind the camera.
 std::vector<Eigen::Vector2d> LidarCircleInImage(const lidar::LidarDetection& lidar,
                                                 const Rigid3& T_camera_lidar,
                                                 const Intrinsics& intrinsics, double hole_radius,

@@ -1,7 +1,7 @@
 // What a pose's overlay draws (the overlay command, the Overlay tab and the HTML report): the
 // regions of interest (the image rectangle as a frame just outside it, the lidar box's edges where
-// the camera sees them), and no lidar point the camera cannot see, even through a lens model that
-// folds far-off points back into the picture.
+// the camera sees them), and no lidar point or circle the camera cannot see, even through a lens
+// model that folds far-off points back into the picture.
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
@@ -126,6 +126,23 @@ TEST(Overlay, ThePictureShowsOnlyWhatTheLensSees) {
   EXPECT_NE(one.at<cv::Vec3b>(cvRound(px.y()), cvRound(px.x())), grey.at<cv::Vec3b>(0, 0));
   EXPECT_EQ(one.at<cv::Vec3b>(240, 212), grey.at<cv::Vec3b>(0, 0));
   EXPECT_LT(ChangedPixels(one, grey), 30);  // one dot of radius 2
+}
+
+TEST(Overlay, ALidarCircleBehindTheCameraIsNotDrawn) {
+  pipeline::PoseState pose = pipeline::PoseState::Named("p01");
+  pose.lidar.usable = true;
+  pose.lidar.centre = {0, 0.2, 5};  // T = identity: lidar frame = camera frame
+  pose.lidar.normal = {0, 0, -1};
+  const auto ahead = pipeline::LidarCircleInImage(pose.lidar, Rigid3(), Camera(), 0.23);
+  ASSERT_EQ(ahead.size(), 120u);
+  EXPECT_NEAR(ahead[0].y() - 239.5, 500 * 0.2 / 5, 500 * 0.23 / 5 + 1e-9);
+
+  // The same circle 5 m behind: it would project, mirrored, over the image's middle.
+  pose.lidar.centre = {0, 0.2, -5};
+  EXPECT_TRUE(pipeline::LidarCircleInImage(pose.lidar, Rigid3(), Camera(), 0.23).empty());
+  const cv::Mat grey(480, 640, CV_8UC3, cv::Scalar(90, 90, 90));
+  const cv::Mat picture = pipeline::DrawOverlay(grey, {}, Rigid3(), Camera(), &pose, 0.23);
+  EXPECT_EQ(ChangedPixels(picture, grey), 0);
 }
 
 TEST(OverlayRegions, ABoxAllAroundTheViewDrawsNothingThroughTheLens) {
