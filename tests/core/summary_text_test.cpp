@@ -2,6 +2,7 @@
 // numbers only where there are some.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <sstream>
 
 #include "pipeline/summary_text.h"
