@@ -7,7 +7,6 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QFontDatabase>
 #include <QGuiApplication>
 #include <QHeaderView>
 #include <QLabel>
@@ -23,7 +22,6 @@
 #include <QSettings>
 #include <QShortcut>
 #include <QSortFilterProxyModel>
-#include <QSplitter>
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -154,12 +152,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
           [this](const QModelIndex& current) { ShowPose(pose_sort_->mapToSource(current).row()); });
   connect(pose_model_, &PoseTableModel::useToggled, this, &MainWindow::OnUseToggled);
 
-  results_ = new QPlainTextEdit;
-  results_->setObjectName("results");
-  results_->setReadOnly(true);
-  results_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
-  results_->setPlaceholderText(tr("No calibration yet"));
-  results_->setLineWrapMode(QPlainTextEdit::NoWrap);
   parameters_ = new ParametersPanel;
   connect(parameters_, &ParametersPanel::edited, this, &MainWindow::OnParametersEdited);
   auto* parameters_dock = new QDockWidget(tr("Parameters"), this);
@@ -171,13 +163,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   undo_ = new QUndoStack(this);
   auto* results_dock = results_dock_ = new QDockWidget(tr("Results"), this);
   results_dock->setObjectName("resultsDock");
-  chart_ = new ResidualChart;
-  auto* results_split = new QSplitter(Qt::Vertical);
-  results_split->addWidget(results_);
-  results_split->addWidget(chart_);
-  results_split->setStretchFactor(0, 3);
-  results_split->setStretchFactor(1, 2);
-  results_dock->setWidget(results_split);
+  results_dock->setWidget(BuildResultsPane());
   addDockWidget(Qt::RightDockWidgetArea, results_dock);
   addDockWidget(Qt::RightDockWidgetArea, parameters_dock);
   tabifyDockWidget(results_dock, parameters_dock);
@@ -249,6 +235,7 @@ bool MainWindow::OpenDataset(const QString& path) {
   pose_model_->SetDataset(*dataset);
   pose_view_->resizeColumnsToContents();
   results_->clear();
+  ShowWarnings({});
   chart_->SetBars({});
   overlay_tab_->SetPicture({});
   Log(tr("opened %1: %2 poses").arg(path).arg(dataset->poses.size()));

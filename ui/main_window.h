@@ -104,6 +104,9 @@ class MainWindow : public QMainWindow {
     return lidar_view_;
   }
   QPlainTextEdit* results_view() const { return results_; }
+  class QLabel* result_warnings() const {
+    return result_warnings_;
+  }
   class ResidualChart* residual_chart() const {
     return chart_;
   }
@@ -131,6 +134,8 @@ class MainWindow : public QMainWindow {
   // summary is a fixed-width table), the poses dock the table's columns (sized to their contents).
   void FitDock(class QDockWidget* dock, class QAbstractScrollArea* area, int content);
   void FitResultsDock(const QString& text);
+  QWidget* BuildResultsPane();  // the summary, its warnings and the residual chart
+  void ShowWarnings(const QStringList& warnings);
   void FitPosesDock();
   void ShowPose(int row);  // every view of the pose; each part below redraws one of them
   bool CanShowPose(int row) const;
@@ -177,6 +182,7 @@ class MainWindow : public QMainWindow {
   int lidar_row_ = -1;              // the pose the 3D view shows
   std::vector<QImage> thumbnails_;  // written by the detection job, read after it ends
   QPlainTextEdit* results_ = nullptr;
+  class QLabel* result_warnings_ = nullptr;  // wrapped, under the summary; hidden when none
   class QDockWidget* results_dock_ = nullptr;
   class QDockWidget* poses_dock_ = nullptr;
   class ResidualChart* chart_ = nullptr;

@@ -5,6 +5,7 @@
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFileDialog>
+#include <QFontDatabase>
 #include <QHeaderView>
 #include <QLabel>
 #include <QMimeData>
@@ -14,10 +15,12 @@
 #include <QSlider>
 #include <QSortFilterProxyModel>
 #include <QSpinBox>
+#include <QSplitter>
 #include <QStackedWidget>
 #include <QTabWidget>
 #include <QTableView>
 #include <QUrl>
+#include <QVBoxLayout>
 
 #include "job_runner.h"
 #include "lidar_view.h"
@@ -95,14 +98,24 @@ void MainWindow::ShowResult() {
     results_->setLineWrapMode(QPlainTextEdit::WidgetWidth);
     results_->setPlainText(tr("Calibration not possible: %1")
                                .arg(QString::fromStdString(last_solve_.summary.message)));
+    ShowWarnings({});
     chart_->SetBars({});
     return;
   }
-  const QString summary =
-      QString::fromStdString(pipeline::FormatSummary(last_solve_.summary, *result));
-  results_->setLineWrapMode(QPlainTextEdit::NoWrap);  // the summary's columns stay aligned
-  results_->setPlainText(summary);
-  FitResultsDock(summary);
+  // The table unwrapped, its columns aligned; the warnings, long sentences, wrapped below it.
+  QStringList table, warnings;
+  const QString prefix = "warning: ";
+  for (const QString& line :
+       QString::fromStdString(pipeline::FormatSummary(last_solve_.summary, *result)).split('\n')) {
+    if (line.startsWith(prefix))
+      warnings << line.mid(prefix.size());
+    else
+      table << line;
+  }
+  results_->setLineWrapMode(QPlainTextEdit::NoWrap);
+  results_->setPlainText(table.join('\n').trimmed());
+  ShowWarnings(warnings);
+  FitResultsDock(results_->toPlainText());
   std::vector<ResidualBar> bars;
   for (const PoseOutcome& o : result->poses) {
     ResidualBar b{QString::fromStdString(o.id), 1000 * o.residual_rms, 0, o.used};
@@ -122,11 +135,47 @@ void MainWindow::FitDock(QDockWidget* dock, QAbstractScrollArea* area, int conte
   if (dock->width() < wanted) resizeDocks({dock}, {wanted}, Qt::Horizontal);
 }
 
+QWidget* MainWindow::BuildResultsPane() {
+  results_ = new QPlainTextEdit;
+  results_->setObjectName("results");
+  results_->setReadOnly(true);
+  results_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+  results_->setPlaceholderText(tr("No calibration yet"));
+  results_->setLineWrapMode(QPlainTextEdit::NoWrap);
+  result_warnings_ = new QLabel;
+  result_warnings_->setObjectName("resultWarnings");
+  result_warnings_->setWordWrap(true);
+  result_warnings_->setTextFormat(Qt::PlainText);
+  result_warnings_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  result_warnings_->setStyleSheet(
+      "QLabel { background: #fff3d1; color: #5a3d00; border: 1px solid #e3b341; padding: 4px; }");
+  result_warnings_->hide();
+  auto* summary = new QWidget;
+  auto* column = new QVBoxLayout(summary);
+  column->setContentsMargins(0, 0, 0, 0);
+  column->setSpacing(2);
+  column->addWidget(results_, 1);
+  column->addWidget(result_warnings_);
+  chart_ = new ResidualChart;
+  auto* split = new QSplitter(Qt::Vertical);
+  split->addWidget(summary);
+  split->addWidget(chart_);
+  split->setStretchFactor(0, 3);
+  split->setStretchFactor(1, 2);
+  return split;
+}
+
+void MainWindow::ShowWarnings(const QStringList& warnings) {
+  QStringList lines;
+  for (const QString& w : warnings) lines << tr("Warning: %1").arg(w);
+  result_warnings_->setText(lines.join('\n'));
+  result_warnings_->setVisible(!warnings.isEmpty());
+}
+
 void MainWindow::FitResultsDock(const QString& text) {
   int widest = 0;
   for (const QString& line : text.split('\n'))
-    if (!line.startsWith("warning:"))  // warnings are long sentences; the log dock shows them
-      widest = std::max(widest, results_->fontMetrics().horizontalAdvance(line));
+    widest = std::max(widest, results_->fontMetrics().horizontalAdvance(line));
   FitDock(results_dock_, results_,
           widest + 2 * static_cast<int>(results_->document()->documentMargin()) + 2);
 }

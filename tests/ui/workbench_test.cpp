@@ -283,6 +283,38 @@ TEST(Workbench, OnAWideWindowTheTableAndTheSummaryShowWhole) {
   }
 }
 
+TEST(Workbench, TheSolversWarningsShowWrappedUnderTheSummary) {
+  ui::MainWindow window;
+  window.resize(1280, 960);
+  window.show();
+  QSignalSpy done(&window, &ui::MainWindow::calibrationFinished);
+  test::OpenAndCalibrateSample(window, done);
+  QLabel* warnings = window.result_warnings();
+  ASSERT_NE(warnings, nullptr);
+  EXPECT_FALSE(warnings->isVisible());  // 8 poses: nothing to warn of
+  // Three poses rejected: 5 left, fewer than the 6 recommended.
+  for (int row : {0, 1, 2}) {
+    ASSERT_TRUE(
+        window.pose_model()->setData(window.pose_model()->index(row, ui::PoseTableModel::kUse),
+                                     Qt::Unchecked, Qt::CheckStateRole));
+    ASSERT_TRUE(done.wait(30000));
+  }
+  QApplication::processEvents();
+  ASSERT_TRUE(warnings->isVisible());
+  EXPECT_TRUE(warnings->text().startsWith("Warning: only 5 poses used"))
+      << warnings->text().toStdString();
+  // Whole, wrapped to the dock, and no longer a line of the table.
+  EXPECT_TRUE(warnings->text().contains("rests on few residuals"));
+  EXPECT_GT(warnings->height(), 2 * warnings->fontMetrics().height());
+  EXPECT_LE(warnings->width(), window.results_view()->width());
+  EXPECT_FALSE(window.results_view()->toPlainText().contains("warning"));
+  // One pose back: 6, and the warning goes.
+  window.undo_stack()->undo();
+  ASSERT_TRUE(done.wait(30000));
+  QApplication::processEvents();
+  EXPECT_FALSE(warnings->isVisible());
+}
+
 TEST(Workbench, TheProgramRefusesAViewItDoesNotHave) {
   QProcess gui;
   gui.start(RINGCAL_GUI, {"--tab", "stereo"});
