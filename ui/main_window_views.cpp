@@ -103,19 +103,14 @@ void MainWindow::ShowResult() {
     return;
   }
   // The table unwrapped, its columns aligned; the warnings, long sentences, wrapped below it.
-  QStringList table, warnings;
-  const QString prefix = "warning: ";
-  for (const QString& line :
-       QString::fromStdString(pipeline::FormatSummary(last_solve_.summary, *result)).split('\n')) {
-    if (line.startsWith(prefix))
-      warnings << line.mid(prefix.size());
-    else
-      table << line;
-  }
+  const QString table = QString::fromStdString(
+      pipeline::FormatSummary(last_solve_.summary, *result, /*warnings=*/false));
   results_->setLineWrapMode(QPlainTextEdit::NoWrap);
-  results_->setPlainText(table.join('\n').trimmed());
+  results_->setPlainText(table.trimmed());
+  QStringList warnings;
+  for (const std::string& w : last_solve_.summary.warnings) warnings << QString::fromStdString(w);
   ShowWarnings(warnings);
-  FitResultsDock(results_->toPlainText());
+  FitResultsDock(table);
   std::vector<ResidualBar> bars;
   for (const PoseOutcome& o : result->poses) {
     ResidualBar b{QString::fromStdString(o.id), 1000 * o.residual_rms, 0, o.used};

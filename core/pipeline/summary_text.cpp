@@ -22,7 +22,8 @@ void Append(std::string* out, const char* fmt, ...) {
 
 }  // namespace
 
-std::string FormatSummary(const extrinsic::CalibrateSummary& s, const CalibrationResult& r) {
+std::string FormatSummary(const extrinsic::CalibrateSummary& s, const CalibrationResult& r,
+                          bool warnings) {
   std::string out;
   const Rigid3& T = r.T_camera_lidar;
   const Eigen::Matrix4d m = T.Matrix();
@@ -66,7 +67,8 @@ std::string FormatSummary(const extrinsic::CalibrateSummary& s, const Calibratio
            number(loo, "%.3f", loo ? v->loo_rotation * 180 / M_PI : 0).c_str(),
            p.used ? "ok" : p.reason.c_str());
   }
-  for (const std::string& w : s.warnings) Append(&out, "warning: %s\n", w.c_str());
+  if (warnings)
+    for (const std::string& w : s.warnings) Append(&out, "warning: %s\n", w.c_str());
   return out;
 }
 

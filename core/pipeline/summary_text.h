@@ -10,8 +10,10 @@
 
 namespace ringcal::pipeline {
 
+// With `warnings`, the solver's warnings follow the table, a "warning: " line each (the
+// workbench shows them apart).
 std::string FormatSummary(const extrinsic::CalibrateSummary& summary,
-                          const CalibrationResult& result);
+                          const CalibrationResult& result, bool warnings = true);
 
 // The intrinsics estimated from the target, with their 1-sigma and the views they came from.
 std::string FormatIntrinsicsEstimate(CameraModel model, const TargetIntrinsicsResult& estimate);
