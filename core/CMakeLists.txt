@@ -20,6 +20,7 @@ add_library(ringcal_core STATIC
   camera/edge_correlation.cpp
   camera/ellipse_bias.cpp
   camera/ellipse_fit.cpp
+  camera/ellipse_penalised.cpp
   camera/intrinsics.cpp
   camera/projection.cpp
   camera/ring_segmentation.cpp

@@ -1,6 +1,7 @@
 #include "camera/ellipse.h"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 
 namespace ringcal {
@@ -41,6 +42,21 @@ double Ellipse::Distance(const Eigen::Vector2d& p, double* phi_out) const {
   }
   if (phi_out) *phi_out = phi;
   return std::hypot(a * std::cos(phi) - x, b * std::sin(phi) - y);
+}
+
+double ArcCoverage(const Ellipse& e, const std::vector<Eigen::Vector2d>& points) {
+  if (points.empty()) return 0;
+  std::vector<double> phi;
+  phi.reserve(points.size());
+  for (const auto& p : points) {
+    double f = 0;
+    e.Distance(p, &f);
+    phi.push_back(std::remainder(f, 2 * M_PI));
+  }
+  std::sort(phi.begin(), phi.end());
+  double gap = phi.front() + 2 * M_PI - phi.back();
+  for (size_t i = 1; i < phi.size(); ++i) gap = std::max(gap, phi[i] - phi[i - 1]);
+  return 2 * M_PI - gap;
 }
 
 Eigen::Matrix3d NormalisedConic(const Eigen::Matrix3d& pixel_conic, const Eigen::Matrix3d& K) {

@@ -20,6 +20,10 @@ struct Ellipse {
   double Distance(const Eigen::Vector2d& p, double* phi = nullptr) const;
 };
 
+// The part of the ellipse that `points` follow: the span (rad, 0 to 2 pi) of their nearest
+// ellipse points' parameters, 2 pi less the widest gap between neighbours.
+double ArcCoverage(const Ellipse& e, const std::vector<Eigen::Vector2d>& points);
+
 // The conic of an ellipse given in pixels, expressed in normalised image coordinates
 // (x = (u - cx) / fx, y = (v - cy) / fy): K^T C K, normalised to det = -1.
 Eigen::Matrix3d NormalisedConic(const Eigen::Matrix3d& pixel_conic, const Eigen::Matrix3d& K);

@@ -24,9 +24,15 @@ struct EllipseFitOptions {
   // Subtract the fit's second-order bias (camera/ellipse_bias.h) from the result. Squared loss
   // only: with a Huber loss the fit is left as it is.
   bool correct_bias = true;
+  // With correct_bias, on points covering less than 270 deg of the ellipse (judged on the
+  // corrected fit): the result is halfway between the corrected fit and the Jeffreys-penalised
+  // one (camera/ellipse_penalised.h). On such arcs the corrected fit keeps a tail of ellipses
+  // much too large and the penalised one comes out too small; their errors partly cancel.
+  bool penalise_partial_arcs = true;
 };
 
-// Geometric fit started from `start` (the algebraic fit when absent).
+// Geometric fit started from `start` (the algebraic fit when absent), its bias removed as the
+// options say.
 std::optional<Ellipse> FitEllipseGeometric(const std::vector<Eigen::Vector2d>& points,
                                            const std::optional<Ellipse>& start = std::nullopt,
                                            const EllipseFitOptions& options = {});

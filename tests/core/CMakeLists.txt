@@ -10,6 +10,7 @@ ringcal_test(ringcal_core_tests core
     damaged_input_test.cpp
     dataset_test.cpp
     ellipse_bias_test.cpp
+    ellipse_penalised_test.cpp
     exports_test.cpp
     extrinsic_test.cpp
     files_test.cpp

@@ -53,14 +53,15 @@ TEST(EllipseFitBias, IsZeroOnExactPoints) {
 TEST(EllipseFitBias, PredictsTheMeasuredBiasOfHalfArcsAndTheCorrectionRemovesIt) {
   const Ellipse truth = Truth();
   std::mt19937_64 rng(5);
-  EllipseFitOptions plain;
+  EllipseFitOptions plain, box;
   plain.correct_bias = false;
+  box.penalise_partial_arcs = false;  // Box's correction alone
   const int trials = 400;
   double measured = 0, predicted = 0, corrected = 0;
   for (int t = 0; t < trials; ++t) {
     const auto pts = HalfArc(truth, 2.5, rng);
     const auto fit = FitEllipseGeometric(pts, std::nullopt, plain);
-    const auto fixed = FitEllipseGeometric(pts);
+    const auto fixed = FitEllipseGeometric(pts, std::nullopt, box);
     ASSERT_TRUE(fit && fixed);
     measured += (fit->a - truth.a) / trials;
     predicted += BiasOf(*fit, pts)(2) / trials;
