@@ -1,4 +1,5 @@
-// ringcal's geometric ellipse fit (with its bias correction, and without) against cv::fitEllipse,
+// ringcal's geometric ellipse fit (as it is by default; with Box's bias correction alone, which
+// the default uses on arcs over 270 deg; and uncorrected) against cv::fitEllipse,
 // cv::fitEllipseAMS and cv::fitEllipseDirect on the same noisy contour points (1-3 px, full and
 // partial arcs): mean and median centre error, mean and median semi-axis error, the mean signed
 // error of the semi-major axis (the bias), and time per fit.
@@ -46,6 +47,12 @@ int main(int argc, char** argv) {
   const std::vector<std::pair<const char*, Fit>> fits = {
       {"ringcal geometric",
        [](const auto& p) { return FitEllipseGeometric(p).value_or(Ellipse{}); }},
+      {"ringcal Box only",
+       [](const auto& p) {
+         EllipseFitOptions box;
+         box.penalise_partial_arcs = false;
+         return FitEllipseGeometric(p, std::nullopt, box).value_or(Ellipse{});
+       }},
       {"ringcal uncorrected",
        [](const auto& p) {
          EllipseFitOptions plain;
@@ -106,10 +113,10 @@ int main(int argc, char** argv) {
         cell_centres.push_back(centres);
         cell_axes.push_back(axes_errors);
       }
-      // Fits 0 and 1 are ringcal's; the best OpenCV fit by mean, for centre and axes apart.
+      // Fits 0 to 2 are ringcal's; the best OpenCV fit by mean, for centre and axes apart.
       auto best_other = [&](const std::vector<std::vector<double>>& errors) {
-        size_t best = 2;
-        for (size_t f = 3; f < errors.size(); ++f)
+        size_t best = 3;
+        for (size_t f = 4; f < errors.size(); ++f)
           if (bench::Mean(errors[f]) < bench::Mean(errors[best])) best = f;
         return best;
       };
