@@ -1,5 +1,5 @@
-// ringcal's geometric ellipse fit (as it is by default; with Box's bias correction alone, which
-// the default uses on arcs over 270 deg; and uncorrected) against cv::fitEllipse,
+// ringcal's geometric ellipse fit (as it is by default; with Box's bias correction alone, as the
+// default is on arcs of 270 deg and more; and uncorrected) against cv::fitEllipse,
 // cv::fitEllipseAMS and cv::fitEllipseDirect on the same noisy contour points (1-3 px, full and
 // partial arcs): mean and median centre error, mean and median semi-axis error, the mean signed
 // error of the semi-major axis (the bias), and time per fit.
