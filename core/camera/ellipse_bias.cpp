@@ -58,52 +58,44 @@ Matrix5d PseudoInverse(const Matrix5d& m) {
 
 }  // namespace
 
-Matrix5d GeometricEllipseFitInformation(const double* e, const std::vector<double>& phi) {
-  // J^T J = [A B; B^T D] with D diagonal (each point parameter moves one point only); the
-  // ellipse block of its inverse is the inverse of the Schur complement S = A - B D^-1 B^T.
-  Matrix5d S = Matrix5d::Zero();
-  for (const double f : phi) {
-    Matrix25d g;
-    Eigen::Vector2d h;
-    ModelJacobian(e, f, &g, &h);
-    const Vector5d b = g.transpose() * h;
-    S += g.transpose() * g - b * b.transpose() / std::max(h.squaredNorm(), 1e-12);
-  }
-  return S;
-}
-
 Vector5d GeometricEllipseFitBias(const double* e, const std::vector<double>& phi,
                                  const std::vector<Eigen::Vector2d>& points) {
   const size_t n = points.size();
   if (n <= 5 || phi.size() != n) return Vector5d::Zero();
-  const Matrix5d Si = PseudoInverse(GeometricEllipseFitInformation(e, phi));
-  const double c = std::cos(e[4]), s = std::sin(e[4]);
+  // J^T J = [A B; B^T D] with D diagonal (each point parameter moves one point only); the
+  // ellipse block of its inverse is the inverse of the Schur complement S = A - B D^-1 B^T.
+  std::vector<Matrix25d> g(n);
+  std::vector<Eigen::Vector2d> h(n);
+  std::vector<Vector5d> b(n);
+  std::vector<double> d(n);
+  Matrix5d S = Matrix5d::Zero();
   double rss = 0;
   for (size_t i = 0; i < n; ++i) {
+    ModelJacobian(e, phi[i], &g[i], &h[i]);
+    b[i] = g[i].transpose() * h[i];
+    d[i] = std::max(h[i].squaredNorm(), 1e-12);
+    S += g[i].transpose() * g[i] - b[i] * b[i].transpose() / d[i];
+    const double c = std::cos(e[4]), s = std::sin(e[4]);
     const double x = e[2] * std::cos(phi[i]), y = e[3] * std::sin(phi[i]);
     rss += (points[i] - Eigen::Vector2d(e[0] + c * x - s * y, e[1] + s * x + c * y)).squaredNorm();
   }
+  const Matrix5d Si = PseudoInverse(S);
   const double sigma2 = rss / static_cast<double>(n - 5);  // n + 5 parameters, 2n residuals
   // J^T t with t_k = tr(Sigma H_k), Sigma's block over (ellipse, phi_i) built from Si.
   Vector5d reduced = Vector5d::Zero();  // v_e - B D^-1 v_phi
   for (size_t i = 0; i < n; ++i) {
-    Matrix25d g;
-    Eigen::Vector2d h;
-    ModelJacobian(e, phi[i], &g, &h);
-    const Vector5d b = g.transpose() * h;
-    const double d = std::max(h.squaredNorm(), 1e-12);
     Matrix6d sigma;
-    const Vector5d cross = -Si * b / d;
+    const Vector5d cross = -Si * b[i] / d[i];
     sigma.topLeftCorner<5, 5>() = Si;
     sigma.topRightCorner<5, 1>() = cross;
     sigma.bottomLeftCorner<1, 5>() = cross.transpose();
-    sigma(5, 5) = 1 / d + b.dot(Si * b) / (d * d);
+    sigma(5, 5) = 1 / d[i] + b[i].dot(Si * b[i]) / (d[i] * d[i]);
     Matrix6d hx, hy;
     ModelHessians(e, phi[i], &hx, &hy);
     const Eigen::Vector2d t((sigma.array() * hx.array()).sum(), (sigma.array() * hy.array()).sum());
-    const Vector5d ve = g.transpose() * t;
-    const double vphi = h.dot(t);
-    reduced += ve - b * vphi / d;
+    const Vector5d ve = g[i].transpose() * t;
+    const double vphi = h[i].dot(t);
+    reduced += ve - b[i] * vphi / d[i];
   }
   return -0.5 * sigma2 * Si * reduced;
 }

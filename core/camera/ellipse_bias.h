@@ -15,12 +15,6 @@
 
 namespace ringcal {
 
-// What the points tell of (cx, cy, a, b, angle) per unit noise variance, their own parameters
-// `phi` profiled out: the ellipse block of J^T J's Schur complement (the Fisher information
-// times sigma^2). Singular in the angle of a circle.
-Eigen::Matrix<double, 5, 5> GeometricEllipseFitInformation(const double* e,
-                                                           const std::vector<double>& phi);
-
 // Expected error of the geometric fit `e` = (cx, cy, a, b, angle) with point parameters `phi`
 // (x_i = c + R(angle) [a cos phi_i, b sin phi_i]) on `points`, in the same five parameters.
 // Directions the points do not determine (the angle of a circle) get no correction.

@@ -6,8 +6,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "camera/ellipse_bias.h"
-
 namespace ringcal {
 
 namespace {
@@ -21,22 +19,33 @@ Ellipse FromParameters(const double* v) {
   return e;
 }
 
-// log det of the information in the regular parameters (camera/ellipse_penalised.h), with the
-// points' nearest-point parameters; `signed_distances` gets their distances, negative inside.
+// log det of the information in the regular parameters (camera/ellipse_penalised.h), from the
+// points' nearest ellipse points; `signed_distances` gets their distances, negative inside.
+// With psi = phi + angle, r the mean semi-axis and (e1, e2) the eccentricity vector, the ellipse
+// is x(psi) = c + r (cos psi, sin psi) + (e1 cos psi + e2 sin psi, e2 cos psi - e1 sin psi):
+// linear in (cx, cy, r, e1, e2), so the information stays regular at a circle.
 double LogDetInformation(const double* v, const std::vector<Eigen::Vector2d>& points,
                          double* signed_distances) {
   const Ellipse e = FromParameters(v);
   const double c = std::cos(v[4]), s = std::sin(v[4]);
-  std::vector<double> phi(points.size());
+  const double r = 0.5 * (v[2] + v[3]), m = 0.5 * (v[2] - v[3]);
+  const double e1 = m * std::cos(2 * v[4]), e2 = m * std::sin(2 * v[4]);
+  Eigen::Matrix<double, 5, 5> S = Eigen::Matrix<double, 5, 5>::Zero();
   for (size_t i = 0; i < points.size(); ++i) {
-    const double d = e.Distance(points[i], &phi[i]);
+    double phi = 0;
+    const double d = e.Distance(points[i], &phi);
     const Eigen::Vector2d q = points[i] - e.centre;
     const double x = c * q.x() + s * q.y(), y = -s * q.x() + c * q.y();
     signed_distances[i] = std::pow(x / v[2], 2) + std::pow(y / v[3], 2) > 1 ? d : -d;
+    const double cp = std::cos(phi + v[4]), sp = std::sin(phi + v[4]);
+    Eigen::Matrix<double, 2, 5> g;  // d x / d (cx, cy, r, e1, e2)
+    g << 1, 0, cp, cp, sp,          //
+        0, 1, sp, -sp, cp;
+    const Eigen::Vector2d h(-(r + e1) * sp + e2 * cp, (r - e1) * cp - e2 * sp);  // d x / d psi
+    const Eigen::Matrix<double, 5, 1> b = g.transpose() * h;
+    S += g.transpose() * g - b * b.transpose() / std::max(h.squaredNorm(), 1e-12);
   }
-  const double det = GeometricEllipseFitInformation(v, phi).determinant();
-  return std::log(std::max(det, 1e-300)) -
-         2 * std::log(std::max(std::abs(std::abs(v[2]) - std::abs(v[3])), 1e-12));
+  return std::log(std::max(S.determinant(), 1e-300));
 }
 
 // Residuals: the signed distance of each point, then sqrt(K - sigma^2 log det I), so that the
@@ -47,8 +56,8 @@ struct PenalisedCost {
   double sigma2, offset;
   bool operator()(const double* v, double* residuals) const {
     const double q = offset - sigma2 * LogDetInformation(v, *points, residuals);
-    if (!(q >= 0)) return false;
-    residuals[points->size()] = std::sqrt(q);
+    if (!std::isfinite(q)) return false;
+    residuals[points->size()] = std::sqrt(std::max(q, 0.0));  // the margin is never used up
     return true;
   }
 };

@@ -8,10 +8,10 @@
 // which removes the first-order bias and pulls in the fits the points hardly constrain. For
 // Gaussian edge noise of variance sigma^2 that is
 //   minimise  sum_i d_i^2 - sigma^2 log det I,
-// d_i the orthogonal distances and I the information of camera/ellipse_bias.h. I is taken in
-// parameters that stay regular at a circle (centre, mean semi-axis and the eccentricity vector
-// (a - b) / 2 (cos 2 angle, sin 2 angle)), so det I of (cx, cy, a, b, angle) is divided by
-// (a - b)^2; sigma^2 comes from the unpenalised fit.
+// d_i the orthogonal distances and I the information the points carry about the ellipse, their
+// own parameters profiled out (per unit variance). I is taken in parameters that stay regular at
+// a circle: centre, mean semi-axis and the eccentricity vector (a - b) / 2 (cos 2 angle,
+// sin 2 angle), in which the ellipse is linear. sigma^2 comes from the unpenalised fit.
 // On its own it comes out too small on short arcs (a third of the ellipse), where the prior
 // outweighs what the points say, and gains nothing over Box's correction on near-complete ones.
 // The geometric fit (camera/ellipse_fit.h) takes the ellipse halfway between the two on arcs
