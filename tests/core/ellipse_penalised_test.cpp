@@ -67,6 +67,21 @@ TEST(EllipsePenalised, IsExactOnExactPoints) {
   EXPECT_LT(geometric->rms, 1e-6);
 }
 
+TEST(EllipsePenalised, StaysRegularAtACircle) {
+  // The angle of a circle is undetermined; in the regular parameters its information is not.
+  Ellipse circle = Truth();
+  circle.b = circle.a;
+  std::mt19937_64 rng(3);
+  const auto pts = Arc(circle, 0.4, 180, 0, rng);
+  Ellipse start = circle;  // a circle too, as the unpenalised fit of such points is
+  start.centre += Eigen::Vector2d(0.5, -0.3);
+  const auto fit = FitEllipsePenalised(pts, start, 1e-20, 0, 50);
+  ASSERT_TRUE(fit);
+  EXPECT_LT((fit->centre - circle.centre).norm(), 1e-6);
+  EXPECT_NEAR(fit->a, 70, 1e-6);
+  EXPECT_NEAR(fit->b, 70, 1e-6);
+}
+
 TEST(EllipsePenalised, PullsInTheTooLargeFitsOfNoisyHalfArcs) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> where(0, 2 * M_PI);
