@@ -128,12 +128,8 @@ void DrawRegions(cv::Mat& out, const std::optional<ImageRoi>& roi,
       }
       std::vector<Eigen::Vector3d> run;
       auto flush = [&] {
-        if (run.size() > 1) {
-          std::vector<cv::Point> line;
-          for (const auto& p : ProjectPoints(k, run))
-            line.emplace_back(cvRound(p.x()), cvRound(p.y()));
-          cv::polylines(out, line, false, kRegionColour, 1, cv::LINE_AA);
-        }
+        if (run.size() > 1)
+          cv::polylines(out, Polyline(ProjectPoints(k, run)), false, kRegionColour, 1, cv::LINE_AA);
         run.clear();
       };
       for (int s = 0; s <= 64; ++s) {

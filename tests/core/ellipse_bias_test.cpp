@@ -7,26 +7,18 @@
 
 #include "camera/ellipse_bias.h"
 #include "camera/ellipse_fit.h"
+#include "ellipse_arcs.h"
 
 namespace ringcal {
 namespace {
 
 Ellipse Truth() {
-  Ellipse e;
-  e.centre = {320, 240};
-  e.a = 70;
-  e.b = 40;
-  e.angle = 0.3;
-  return e;
+  return test::ArcTestEllipse();
 }
 
 // 120 points on the half of the ellipse around one end of its major axis.
 std::vector<Eigen::Vector2d> HalfArc(const Ellipse& e, double noise_px, std::mt19937_64& rng) {
-  std::normal_distribution<double> g(0, noise_px);
-  std::vector<Eigen::Vector2d> pts;
-  for (int i = 0; i < 120; ++i)
-    pts.push_back(e.PointAt(-M_PI / 2 + M_PI * i / 119) + Eigen::Vector2d(g(rng), g(rng)));
-  return pts;
+  return test::ArcPoints(e, -M_PI / 2, 180, noise_px, rng);
 }
 
 Eigen::Matrix<double, 5, 1> BiasOf(const Ellipse& fit, const std::vector<Eigen::Vector2d>& pts) {

@@ -10,28 +10,15 @@
 
 #include "camera/ellipse_fit.h"
 #include "camera/ellipse_penalised.h"
+#include "ellipse_arcs.h"
 
 namespace ringcal {
 namespace {
 
-Ellipse Truth() {
-  Ellipse e;
-  e.centre = {320, 240};
-  e.a = 70;
-  e.b = 40;
-  e.angle = 0.3;
-  return e;
-}
+using test::ArcPoints;
 
-// 120 points over `degrees` of the ellipse, from the parameter `start`.
-std::vector<Eigen::Vector2d> Arc(const Ellipse& e, double start, double degrees, double noise_px,
-                                 std::mt19937_64& rng) {
-  std::normal_distribution<double> g(0, noise_px);
-  std::vector<Eigen::Vector2d> pts;
-  for (int i = 0; i < 120; ++i)
-    pts.push_back(e.PointAt(start + degrees * M_PI / 180 * i / 119) +
-                  Eigen::Vector2d(g(rng), g(rng)));
-  return pts;
+Ellipse Truth() {
+  return test::ArcTestEllipse();
 }
 
 double AxesError(const Ellipse& e) {
@@ -41,16 +28,16 @@ double AxesError(const Ellipse& e) {
 
 TEST(ArcCoverage, IsTheSpanOfTheParametersThePointsFollow) {
   std::mt19937_64 rng(1);
-  EXPECT_NEAR(ArcCoverage(Truth(), Arc(Truth(), 2.0, 180, 0, rng)), M_PI, 1e-6);
-  EXPECT_NEAR(ArcCoverage(Truth(), Arc(Truth(), -1.0, 120, 0, rng)), 2 * M_PI / 3, 1e-6);
+  EXPECT_NEAR(ArcCoverage(Truth(), ArcPoints(Truth(), 2.0, 180, 0, rng)), M_PI, 1e-6);
+  EXPECT_NEAR(ArcCoverage(Truth(), ArcPoints(Truth(), -1.0, 120, 0, rng)), 2 * M_PI / 3, 1e-6);
   // Across the parameter's wrap-around, and a whole ring less one sample's step.
-  EXPECT_NEAR(ArcCoverage(Truth(), Arc(Truth(), 3.0, 357, 0, rng)), 357 * M_PI / 180, 1e-6);
+  EXPECT_NEAR(ArcCoverage(Truth(), ArcPoints(Truth(), 3.0, 357, 0, rng)), 357 * M_PI / 180, 1e-6);
   EXPECT_EQ(ArcCoverage(Truth(), {}), 0);
 }
 
 TEST(EllipsePenalised, IsExactOnExactPoints) {
   std::mt19937_64 rng(2);
-  const auto pts = Arc(Truth(), -M_PI / 2, 180, 0, rng);
+  const auto pts = ArcPoints(Truth(), -M_PI / 2, 180, 0, rng);
   Ellipse start = Truth();
   start.centre += Eigen::Vector2d(0.5, -0.3);
   start.a += 1;
@@ -72,7 +59,7 @@ TEST(EllipsePenalised, StaysRegularAtACircle) {
   Ellipse circle = Truth();
   circle.b = circle.a;
   std::mt19937_64 rng(3);
-  const auto pts = Arc(circle, 0.4, 180, 0, rng);
+  const auto pts = ArcPoints(circle, 0.4, 180, 0, rng);
   Ellipse start = circle;  // a circle too, as the unpenalised fit of such points is
   start.centre += Eigen::Vector2d(0.5, -0.3);
   const auto fit = FitEllipsePenalised(pts, start, 1e-20, 0, 50);
@@ -91,7 +78,7 @@ TEST(EllipsePenalised, PullsInTheTooLargeFitsOfNoisyHalfArcs) {
   const int trials = 300;
   double box_a = 0, penalised_a = 0, box_axes = 0, halfway_axes = 0, opencv_axes = 0;
   for (int t = 0; t < trials; ++t) {
-    const auto pts = Arc(Truth(), where(rng), 180, 3.0, rng);
+    const auto pts = ArcPoints(Truth(), where(rng), 180, 3.0, rng);
     const auto uncorrected = FitEllipseGeometric(pts, std::nullopt, plain);
     const auto corrected = FitEllipseGeometric(pts, std::nullopt, box);
     const auto halfway = FitEllipseGeometric(pts);
