@@ -61,6 +61,7 @@ add_library(ringcal_core STATIC
   pipeline/summary_text.cpp
   sim/camera_sim.cpp
   sim/contours.cpp
+  sim/lidar_presets.cpp
   sim/lidar_sim.cpp
   sim/pose_sampler.cpp
   sim/scene.cpp

@@ -6,6 +6,7 @@
 
 #include "cli/cli_app.h"
 #include "cli/progress.h"
+#include "sim/lidar_presets.h"
 #include "sim/simulator.h"
 
 namespace ringcal::cli {
@@ -15,6 +16,10 @@ namespace {
 struct SimulateCommandOptions {
   std::string out_dir;
   std::string preset = "default";
+  std::string lidar = "paper";
+  std::optional<double> mount_height, scan_time;
+  std::optional<int> min_layers;
+  bool no_ring_field = false;
   std::optional<int> poses, scans, layers;
   uint64_t seed = 1;
   double pixel_noise = 0.0;
@@ -76,6 +81,22 @@ int RunSimulate(const SimulateCommandOptions& c) {
   sim::SimulationOptions o =
       c.preset == "paper" ? sim::SimulationOptions::Paper() : sim::SimulationOptions::Default();
   o.seed = c.seed;
+  auto lidar = sim::LidarPreset(c.lidar);
+  if (!lidar) return BadInput("--lidar: " + lidar.message());
+  o.lidar = *lidar;
+  if (c.layers && !o.lidar.elevation_table_deg.empty())
+    return BadInput("--layers sets the paper lidar's uniform fan; --lidar " + c.lidar +
+                    " has its own elevation table");
+  if (c.layers && o.lidar.pattern == sim::ScanPattern::kRosette)
+    return BadInput("--layers: --lidar " + c.lidar + " has no layers");
+  if (c.scan_time) {
+    if (o.lidar.pattern != sim::ScanPattern::kRosette)
+      return BadInput("--scan-time is the integration time of a non-repetitive lidar (livox-*)");
+    o.lidar.rosette.scan_time_s = *c.scan_time;
+  }
+  if (c.no_ring_field) o.lidar.ring_field = false;
+  if (c.min_layers) o.min_layers_crossing = *c.min_layers;
+  if (c.mount_height) o.ground_height = *c.mount_height;
   if (c.poses) o.poses = *c.poses;
   if (c.scans) o.scans_per_pose = *c.scans;
   if (c.layers) o.lidar.layers = *c.layers;
@@ -129,7 +150,22 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--lidar-noise", o->lidar_noise, "Range noise along the beam, m (default 0.02)");
   cmd->add_option("--image-noise", o->image_noise,
                   "Image intensity noise, grey levels (default 2)");
-  cmd->add_option("--layers", o->layers, "Lidar layers (default 4, 0.8 deg apart)");
+  std::string lidars;
+  for (const std::string& n : sim::LidarPresetNames()) lidars += (lidars.empty() ? "" : ", ") + n;
+  cmd->add_option("--lidar", o->lidar,
+                  "Lidar model: " + lidars +
+                      " (docs/formats.md lists their layers, columns and fields of view)")
+      ->capture_default_str();
+  cmd->add_option("--layers", o->layers, "Layers of the paper lidar (default 4, 0.8 deg apart)");
+  cmd->add_option("--min-layers", o->min_layers,
+                  "Layers that must cross each pose's hole (default: every layer of the paper "
+                  "lidar, 2 of the others)");
+  cmd->add_option("--scan-time", o->scan_time,
+                  "Integration time of one scan of a non-repetitive lidar, s (default 0.1)");
+  cmd->add_option("--mount-height", o->mount_height,
+                  "Height of the lidar over the ground, m (default 0.5)");
+  cmd->add_flag("--no-ring-field", o->no_ring_field,
+                "Write the scans without their layer (ring) field");
   cmd->add_option("--distance-min", o->distance_min, "Nearest target distance, m (default 3)");
   cmd->add_option("--distance-max", o->distance_max, "Farthest target distance, m (default 8)");
   cmd->add_option("--distortion", o->distortion, "Lens distortion k1,k2,p1,p2[,k3] (OpenCV)");

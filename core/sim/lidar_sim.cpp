@@ -1,5 +1,6 @@
 #include "sim/lidar_sim.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ringcal::sim {
@@ -29,20 +30,59 @@ Eigen::Vector3d BeamDirection(double azimuth, double elevation) {
           std::sin(elevation)};
 }
 
+// Every beam of one spinning scan whose azimuth lies in [from_deg, to_deg] (the whole field when
+// the window is wider): visit(layer, direction).
 template <typename Visit>
-void ForEachBeam(const LidarModel& lidar, double offset_deg, Visit visit) {
-  const int steps =
-      static_cast<int>(std::floor((lidar.azimuth_max_deg - lidar.azimuth_min_deg - offset_deg) /
-                                  lidar.azimuth_step_deg)) +
-      1;
+void ForEachSpinningBeam(const LidarModel& lidar, double offset_deg, double from_deg, double to_deg,
+                         Visit visit) {
+  // A whole sweep has 360 / step columns; a sector its two ends.
+  const int steps = lidar.SeesAllAround()
+                        ? static_cast<int>(std::lround(360.0 / lidar.azimuth_step_deg))
+                        : static_cast<int>(std::floor(
+                              (lidar.azimuth_max_deg - lidar.azimuth_min_deg - offset_deg) /
+                              lidar.azimuth_step_deg)) +
+                              1;
+  const double start = lidar.azimuth_min_deg + offset_deg;
+  int first = 0, last = steps - 1;
+  if (to_deg - from_deg < lidar.azimuth_max_deg - lidar.azimuth_min_deg) {
+    first = std::max(0, static_cast<int>(std::floor((from_deg - start) / lidar.azimuth_step_deg)));
+    last =
+        std::min(steps - 1, static_cast<int>(std::ceil((to_deg - start) / lidar.azimuth_step_deg)));
+  }
   for (int layer = 0; layer < lidar.layers; ++layer) {
     const double elevation = lidar.Elevation(layer);
-    for (int k = 0; k < steps; ++k) {
-      const double azimuth =
-          (lidar.azimuth_min_deg + offset_deg + k * lidar.azimuth_step_deg) * kDeg;
+    for (int k = first; k <= last; ++k) {
+      const double azimuth = (start + k * lidar.azimuth_step_deg) * kDeg;
       visit(layer, BeamDirection(azimuth, elevation));
     }
   }
+}
+
+// The rosette's beam at time t (s): the sum of the two prisms' unit deflections, halved, lies in
+// the unit disc; scaled to the field of view.
+Eigen::Vector3d RosetteDirection(const LidarModel& lidar, double t) {
+  const RosetteModel& r = lidar.rosette;
+  const double a = 2 * M_PI * r.prism_hz[0] * t, b = 2 * M_PI * r.prism_hz[1] * t;
+  const double x = 0.5 * (std::cos(a) + std::cos(b)), y = 0.5 * (std::sin(a) + std::sin(b));
+  return BeamDirection(x * 0.5 * r.fov_x_deg * kDeg,
+                       y * 0.5 * r.fov_y_deg * kDeg + lidar.elevation_offset_deg * kDeg);
+}
+
+template <typename Visit>
+void ForEachRosetteBeam(const LidarModel& lidar, double start_time, Visit visit) {
+  const auto n = static_cast<long>(lidar.rosette.points_per_second * lidar.rosette.scan_time_s);
+  for (long k = 0; k < n; ++k)
+    visit(-1, RosetteDirection(lidar, start_time + k / lidar.rosette.points_per_second));
+}
+
+// The hole's azimuth window (deg) seen from the lidar, with room for a yawed board.
+void HoleAzimuthWindow(const Board& b, double* from_deg, double* to_deg) {
+  const Eigen::Vector3d c = b.T_lidar_board.translation();
+  const double az = std::atan2(c.y(), c.x()) / kDeg;
+  const double d = std::max(c.head<2>().norm(), 1e-3);
+  const double half = std::atan((b.shape.inner_radius + 0.05) / d) / kDeg + 1.0;
+  *from_deg = az - half;
+  *to_deg = az + half;
 }
 
 }  // namespace
@@ -52,61 +92,115 @@ bool LidarModel::Check(std::string* why) const {
     if (why) *why = reason;
     return false;
   };
+  if (!(range_noise >= 0)) return fail("the range noise must not be negative");
+  if (!(dropout >= 0 && dropout < 1) || !(dark_dropout >= 0 && dark_dropout < 1))
+    return fail("the dropout must be in [0, 1)");
+  if (!(max_range > 0) || !(min_range >= 0 && min_range < max_range))
+    return fail("the range limits must satisfy 0 <= minimum < maximum");
+  if (pattern == ScanPattern::kRosette) {
+    const RosetteModel& r = rosette;
+    if (!(r.fov_x_deg > 0 && r.fov_x_deg <= 180 && r.fov_y_deg > 0 && r.fov_y_deg <= 180))
+      return fail("the rosette's field of view must be in (0, 180] deg");
+    if (!(r.points_per_second >= 1000 && r.points_per_second <= 2e6))
+      return fail("the rosette's point rate must be 1000 to 2,000,000 per second");
+    if (!(r.scan_time_s >= 0.01 && r.scan_time_s <= 10))
+      return fail("the integration time of a scan must be 0.01 to 10 s");
+    return true;
+  }
   if (layers < 1 || layers > 512) return fail("the lidar needs 1 to 512 layers");
-  if (!(layer_spacing_deg > 0)) return fail("the layer spacing must be positive");
+  if (!elevation_table_deg.empty()) {
+    if (static_cast<int>(elevation_table_deg.size()) != layers)
+      return fail("the elevation table must hold one elevation a layer");
+    if (!std::is_sorted(elevation_table_deg.begin(), elevation_table_deg.end()))
+      return fail("the elevation table must go from the lowest layer up");
+  } else if (!(layer_spacing_deg > 0)) {
+    return fail("the layer spacing must be positive");
+  }
   if (!(azimuth_step_deg > 0.001)) return fail("the azimuth step must be above 0.001 deg");
   if (!(azimuth_max_deg > azimuth_min_deg)) return fail("the azimuth field of view is empty");
-  if (!(range_noise >= 0)) return fail("the range noise must not be negative");
-  if (!(dropout >= 0 && dropout < 1)) return fail("the dropout must be in [0, 1)");
-  if (!(max_range > 0)) return fail("the maximum range must be positive");
+  if (azimuth_max_deg - azimuth_min_deg > 360.0 + 1e-9)
+    return fail("the azimuth field of view is more than 360 deg");
   return true;
 }
 
 double LidarModel::Elevation(int layer) const {
+  if (!elevation_table_deg.empty())
+    return (elevation_offset_deg + elevation_table_deg[static_cast<size_t>(layer)]) * kDeg;
   return (elevation_offset_deg + (layer - 0.5 * (layers - 1)) * layer_spacing_deg) * kDeg;
 }
 
+double LidarModel::LowestElevation() const {
+  if (pattern == ScanPattern::kRosette)
+    return (elevation_offset_deg - 0.5 * rosette.fov_y_deg) * kDeg;
+  return Elevation(0);
+}
+
+double LidarModel::HighestElevation() const {
+  if (pattern == ScanPattern::kRosette)
+    return (elevation_offset_deg + 0.5 * rosette.fov_y_deg) * kDeg;
+  return Elevation(layers - 1);
+}
+
 Scan SimulateScan(const Scene& scene, const LidarModel& lidar, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> offset(0.0, lidar.azimuth_step_deg);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::normal_distribution<double> noise(0.0, 1.0);
   const SceneInFrame world(scene, Rigid3::Identity());
   Scan scan;
-  scan.has_intensity = scan.has_layer = true;
-  ForEachBeam(lidar, offset(rng), [&](int layer, const Eigen::Vector3d& dir) {
+  scan.has_intensity = true;
+  scan.has_layer = lidar.ring_field && lidar.pattern == ScanPattern::kSpinning;
+  auto beam = [&](int layer, const Eigen::Vector3d& dir) {
     const RayHit hit = world.Cast(Eigen::Vector3d::Zero(), dir);
     const double n = noise(rng);  // drawn for every beam, so one change does not shift the rest
     const double u = unit(rng);
     if (hit.surface == Surface::kNone || hit.distance > lidar.max_range) return;
-    if (u < lidar.dropout) return;
+    if (hit.distance < lidar.min_range) return;
+    const double lost = lidar.dropout + (hit.surface == Surface::kRing ? lidar.dark_dropout : 0.0);
+    if (u < lost) return;
     const double range = hit.distance + lidar.range_noise * n;
     if (range <= 0) return;
     const Eigen::Vector3d p = range * dir;
     scan.points.push_back({static_cast<float>(p.x()), static_cast<float>(p.y()),
-                           static_cast<float>(p.z()), Reflectivity(hit.surface), layer});
-  });
+                           static_cast<float>(p.z()), Reflectivity(hit.surface),
+                           scan.has_layer ? lidar.RingIndex(layer) : -1});
+  };
+  if (lidar.pattern == ScanPattern::kRosette) {
+    // A start anywhere in the first 1000 s: no two scans share their beams.
+    ForEachRosetteBeam(lidar, 1000.0 * unit(rng), beam);
+  } else {
+    const double offset = lidar.azimuth_step_deg * unit(rng);
+    ForEachSpinningBeam(lidar, offset, -1e9, 1e9, beam);
+  }
   return scan;
 }
 
 Scan SimulateIdealScan(const Scene& scene, const LidarModel& lidar, double azimuth_offset_deg) {
   const SceneInFrame world(scene, Rigid3::Identity());
   Scan scan;
-  scan.has_intensity = scan.has_layer = true;
-  ForEachBeam(lidar, azimuth_offset_deg, [&](int layer, const Eigen::Vector3d& dir) {
+  scan.has_intensity = true;
+  scan.has_layer = lidar.ring_field && lidar.pattern == ScanPattern::kSpinning;
+  auto beam = [&](int layer, const Eigen::Vector3d& dir) {
     const RayHit hit = world.Cast(Eigen::Vector3d::Zero(), dir);
     if (hit.surface == Surface::kNone || hit.distance > lidar.max_range) return;
     const Eigen::Vector3d p = hit.distance * dir;
     scan.points.push_back({static_cast<float>(p.x()), static_cast<float>(p.y()),
-                           static_cast<float>(p.z()), Reflectivity(hit.surface), layer});
-  });
+                           static_cast<float>(p.z()), Reflectivity(hit.surface),
+                           scan.has_layer ? lidar.RingIndex(layer) : -1});
+  };
+  if (lidar.pattern == ScanPattern::kRosette)
+    ForEachRosetteBeam(lidar, 0.0, beam);
+  else
+    ForEachSpinningBeam(lidar, azimuth_offset_deg, -1e9, 1e9, beam);
   return scan;
 }
 
 std::vector<int> BeamsThroughHole(const Scene& scene, const LidarModel& lidar, int board) {
+  if (lidar.pattern == ScanPattern::kRosette) return {};
   std::vector<int> count(static_cast<size_t>(lidar.layers), 0);
   const Board& b = scene.boards.at(static_cast<size_t>(board));
   const Rigid3 T_board_lidar = b.T_lidar_board.Inverse();
-  ForEachBeam(lidar, 0.0, [&](int layer, const Eigen::Vector3d& dir) {
+  double from = -1e9, to = 1e9;
+  HoleAzimuthWindow(b, &from, &to);
+  auto visit = [&](int layer, const Eigen::Vector3d& dir) {
     const Eigen::Vector3d o = T_board_lidar.translation();
     const Eigen::Vector3d d = T_board_lidar.rotation() * dir;
     if (std::abs(d.z()) < 1e-12) return;
@@ -115,8 +209,40 @@ std::vector<int> BeamsThroughHole(const Scene& scene, const LidarModel& lidar, i
     const double x = o.x() + s * d.x(), y = o.y() + s * d.y();
     if (x * x + y * y < b.shape.inner_radius * b.shape.inner_radius)
       ++count[static_cast<size_t>(layer)];
-  });
+  };
+  // A window across the +-180 deg seam of a 360 deg sweep is visited as two windows.
+  ForEachSpinningBeam(lidar, 0.0, from, to, visit);
+  if (lidar.SeesAllAround() && from < lidar.azimuth_min_deg)
+    ForEachSpinningBeam(lidar, 0.0, from + 360, to + 360, visit);
+  if (lidar.SeesAllAround() && to > lidar.azimuth_max_deg)
+    ForEachSpinningBeam(lidar, 0.0, from - 360, to - 360, visit);
   return count;
+}
+
+bool HoleInFieldOfView(const Scene& scene, const LidarModel& lidar, double margin, int board) {
+  const Board& b = scene.boards.at(static_cast<size_t>(board));
+  for (int k = 0; k < 36; ++k) {
+    const double a = 2 * M_PI * k / 36;
+    const Eigen::Vector3d p =
+        b.T_lidar_board *
+        Eigen::Vector3d(b.shape.inner_radius * std::cos(a), b.shape.inner_radius * std::sin(a), 0);
+    const double az = std::atan2(p.y(), p.x());
+    const double el = std::atan2(p.z(), p.head<2>().norm());
+    if (lidar.pattern == ScanPattern::kRosette) {
+      // Inside the ellipse of the field of view.
+      const double ex = az / (0.5 * lidar.rosette.fov_x_deg * kDeg - margin);
+      const double ey = (el - lidar.elevation_offset_deg * kDeg) /
+                        (0.5 * lidar.rosette.fov_y_deg * kDeg - margin);
+      if (ex * ex + ey * ey > 1.0) return false;
+    } else {
+      if (el < lidar.LowestElevation() + margin || el > lidar.HighestElevation() - margin)
+        return false;
+      if (!lidar.SeesAllAround() && (az < lidar.azimuth_min_deg * kDeg + margin ||
+                                     az > lidar.azimuth_max_deg * kDeg - margin))
+        return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace ringcal::sim

@@ -13,6 +13,10 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 constexpr int kMaxTries = 20000;
+// deg: how far from the lidar's x axis a target may stand (the camera looks forward).
+constexpr double kMaxTargetAzimuthDeg = 60.0;
+// deg: the hole stays this far inside a rosette's field of view (its edge is sampled thinly).
+constexpr double kRosetteMarginDeg = 1.0;
 
 // A board at `centre` (lidar frame) facing the lidar, then turned by yaw (about the lidar's z),
 // pitch (about the board's x) and roll (about its normal).
@@ -32,6 +36,16 @@ int LayersCrossing(const std::vector<int>& beams, int min_beams) {
       std::count_if(beams.begin(), beams.end(), [&](int n) { return n >= min_beams; }));
 }
 
+// The height of the board's lowest corner in the lidar frame, m.
+double LowestCorner(const Board& b) {
+  double low = INFINITY;
+  for (double sx : {-0.5, 0.5})
+    for (double sy : {-0.5, 0.5})
+      low = std::min(
+          low, (b.T_lidar_board * Eigen::Vector3d(sx * b.shape.width, sy * b.shape.height, 0)).z());
+  return low;
+}
+
 }  // namespace
 
 std::string PoseFaults::Describe() const {
@@ -41,7 +55,7 @@ std::string PoseFaults::Describe() const {
   if (occluded) add("ring partly occluded in the image");
   if (second_board) add("second board without a hole in view");
   if (second_target) add("second target (ring and hole) in view of both sensors");
-  if (few_layers) add("at most 2 layers cross the hole");
+  if (few_layers) add("one layer crosses the hole");
   return s;
 }
 
@@ -100,21 +114,43 @@ StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& o, std::
     faults[static_cast<size_t>(order[next++])].few_layers = true;
 
   const double az_margin = 4.0;  // deg inside the lidar's field of view
+  // The camera looks forward: targets stay within 60 deg of the lidar's x axis even when the
+  // lidar sees all around.
+  const double az_min = std::max(o.lidar.azimuth_min_deg + az_margin, -kMaxTargetAzimuthDeg);
+  const double az_max = std::min(o.lidar.azimuth_max_deg - az_margin, kMaxTargetAzimuthDeg);
   const double fan = 0.5 * (o.lidar.layers - 1) * o.lidar.layer_spacing_deg * kDeg;
+  const bool rosette = o.lidar.pattern == ScanPattern::kRosette;
+  // The paper's rule (every layer crosses the hole) for a uniform fan unless told otherwise;
+  // with a real sensor's table, at least min_layers_crossing layers (2 when not told).
+  const bool every_layer =
+      !rosette && o.min_layers_crossing == 0 && o.lidar.elevation_table_deg.empty();
+  const int wanted = every_layer ? o.lidar.layers : std::max(2, o.min_layers_crossing);
   std::vector<SampledPose> poses;
   for (int i = 0; i < o.poses; ++i) {
     const PoseFaults& f = faults[static_cast<size_t>(i)];
     bool placed = false;
     for (int attempt = 0; attempt < kMaxTries && !placed; ++attempt) {
       const double d = uniform(o.distance_min, o.distance_max);
-      const double az =
-          uniform(o.lidar.azimuth_min_deg + az_margin, o.lidar.azimuth_max_deg - az_margin) * kDeg;
-      // Height of the ring centre: near the layer fan, or off it for a few-layers fault.
+      const double az = uniform(az_min, az_max) * kDeg;
+      // Height of the ring centre: near the layer fan, or off it for a few-layers fault (where
+      // only the outermost layer reaches the hole).
       const double mid = d * std::tan(o.lidar.elevation_offset_deg * kDeg);
-      const double spread = o.target.inner_radius - d * std::tan(fan);
-      double z = mid + uniform(-1.0, 1.0) * std::max(0.02, spread);
-      if (f.few_layers)
-        z = mid + (unit(rng) < 0.5 ? -1 : 1) * (o.target.inner_radius + d * std::tan(fan) * 0.3);
+      double z = 0;
+      if (every_layer) {
+        const double spread = o.target.inner_radius - d * std::tan(fan);
+        z = mid + uniform(-1.0, 1.0) * std::max(0.02, spread);
+        if (f.few_layers)
+          z = mid + (unit(rng) < 0.5 ? -1 : 1) * (o.target.inner_radius + d * std::tan(fan) * 0.3);
+      } else {
+        // Anywhere in the vertical field of view; a few-layers fault at its top or bottom edge,
+        // where only the outermost layers reach the hole.
+        const double low = o.lidar.LowestElevation(), high = o.lidar.HighestElevation();
+        z = d * std::tan(uniform(low, high));
+        if (f.few_layers)
+          z = (unit(rng) < 0.5 ? d * std::tan(low) - o.target.inner_radius
+                               : d * std::tan(high) + o.target.inner_radius) +
+              uniform(-0.5, 0.5) * o.target.inner_radius;
+      }
       const Eigen::Vector3d centre(d * std::cos(az), d * std::sin(az), z);
       Board target{PlaceBoard(centre, uniform(-1, 1) * o.yaw_max_deg * kDeg,
                               uniform(-1, 1) * o.pitch_max_deg * kDeg,
@@ -123,10 +159,21 @@ StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& o, std::
       SampledPose pose;
       pose.scene.boards.push_back(target);
       pose.scene.wall_distance = o.wall_distance;
+      pose.scene.room = o.lidar.SeesAllAround();
       if (o.ground_height > 0) pose.scene.ground_height = o.ground_height;
-      pose.beams_through_hole = BeamsThroughHole(pose.scene, o.lidar);
-      const int crossing = LayersCrossing(pose.beams_through_hole, o.min_beams_through_hole);
-      if (f.few_layers ? (crossing > 2 || crossing < 1) : crossing != o.lidar.layers) continue;
+      // A board stands on the ground, never in it (checked off the paper's path, whose old
+      // benchmarks it would change; there the ground is below the layers and out of the image).
+      if (!every_layer && pose.scene.ground_height && LowestCorner(target) < -o.ground_height)
+        continue;
+      if (rosette) {
+        if (f.few_layers) return Status::Error("a lidar without layers has no few-layers fault");
+        if (!HoleInFieldOfView(pose.scene, o.lidar, kRosetteMarginDeg * kDeg)) continue;
+      } else {
+        pose.beams_through_hole = BeamsThroughHole(pose.scene, o.lidar);
+        const int crossing = LayersCrossing(pose.beams_through_hole, o.min_beams_through_hole);
+        if (f.few_layers ? crossing != 1 : crossing < wanted) continue;
+        if (every_layer && !f.few_layers && crossing != o.lidar.layers) continue;
+      }
       if (!RingInImage(target, o)) continue;
       if (f.second_board || f.second_target) {
         // A plain board (or a second target) beside the target, at a similar distance and

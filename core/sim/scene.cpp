@@ -16,6 +16,11 @@ SceneInFrame::SceneInFrame(const Scene& scene, const Rigid3& T_frame_lidar) {
     planes_.push_back({n, d_lidar + n.dot(T_frame_lidar.translation()), surface});
   };
   add_plane(Eigen::Vector3d::UnitX(), scene.wall_distance, Surface::kWall);
+  if (scene.room) {
+    add_plane(-Eigen::Vector3d::UnitX(), scene.wall_distance, Surface::kWall);
+    add_plane(Eigen::Vector3d::UnitY(), scene.wall_distance, Surface::kWall);
+    add_plane(-Eigen::Vector3d::UnitY(), scene.wall_distance, Surface::kWall);
+  }
   if (scene.ground_height)
     add_plane(Eigen::Vector3d::UnitZ(), -*scene.ground_height, Surface::kGround);
 }

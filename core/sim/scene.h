@@ -31,8 +31,9 @@ struct Board {
 };
 
 struct Scene {
-  std::vector<Board> boards;            // boards[0] is the calibration target
-  double wall_distance = 15.0;          // m, plane x = wall_distance in the lidar frame
+  std::vector<Board> boards;    // boards[0] is the calibration target
+  double wall_distance = 15.0;  // m, plane x = wall_distance in the lidar frame
+  bool room = false;  // also walls at x = -wall_distance and y = +-wall_distance (a 360 deg view)
   std::optional<double> ground_height;  // m below the lidar origin: plane z = -ground_height
 };
 

@@ -53,6 +53,10 @@ bool SimulationOptions::Check(std::string* why) const {
     return fail("the ring does not fit on the board");
   std::string reason;
   if (!lidar.Check(&reason)) return fail(reason);
+  if (min_layers_crossing < 0 ||
+      (lidar.pattern == ScanPattern::kSpinning && min_layers_crossing > lidar.layers))
+    return fail("--min-layers must be 0 to the lidar's " + std::to_string(lidar.layers) +
+                " layers");
   if (!camera.Check(&reason)) return fail("camera: " + reason);
   if (camera.image_width < 16 || camera.image_height < 16)
     return fail("the camera image must be at least 16x16 pixels");

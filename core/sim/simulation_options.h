@@ -31,7 +31,7 @@ struct Faults {
   int mismatched_pairs = 0;  // pairs of poses whose images are exchanged
   int occluded = 0;          // poses whose ring is partly hidden (in the image)
   int second_board = 0;      // poses with a second, hole-less board in view
-  int few_layers = 0;        // poses where at most 2 layers cross the hole
+  int few_layers = 0;        // poses where one layer only crosses the hole
   int second_target = 0;     // poses with a second target (ring and hole) beside the first
   int Total() const {
     return 2 * mismatched_pairs + occluded + second_board + few_layers + second_target;
@@ -46,8 +46,11 @@ struct SimulationOptions {
   // from facing the lidar.
   double distance_min = 3.0, distance_max = 8.0;  // m
   double yaw_max_deg = 35.0, pitch_max_deg = 20.0, roll_max_deg = 10.0;
-  int min_beams_through_hole = 3;  // per layer, so that every layer crosses the hole
-  double image_margin_px = 8.0;    // the whole ring stays this far inside the image
+  int min_beams_through_hole = 3;  // per layer, for the layer to count as crossing the hole
+  // Layers that must cross the hole. 0: every layer of a uniform fan (the paper's rule, for
+  // lidars of few layers), and 2 for a lidar with an elevation table.
+  int min_layers_crossing = 0;
+  double image_margin_px = 8.0;  // the whole ring stays this far inside the image
 
   BoardShape target;
   LidarModel lidar;

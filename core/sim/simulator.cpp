@@ -97,7 +97,7 @@ StatusOr<SimulationSummary> SimulateDataset(const SimulationOptions& o, const fs
   dataset.target = DatasetTarget(o.target);
   dataset.camera.image_width = o.camera.image_width;
   dataset.camera.image_height = o.camera.image_height;
-  dataset.lidar.layers = o.lidar.layers;
+  if (o.lidar.pattern == ScanPattern::kSpinning) dataset.lidar.layers = o.lidar.layers;
   if (o.write_intrinsics) {
     dataset.camera.intrinsics = "camera.yaml";
     const Status s = WriteIntrinsicsOpenCv(o.camera, tmp / "camera.yaml");
@@ -108,6 +108,7 @@ StatusOr<SimulationSummary> SimulateDataset(const SimulationOptions& o, const fs
   truth["format"] = kTruthPosesFormat;
   truth["seed"] = o.seed;
   truth["T_camera_lidar"] = Mat4(o.T_camera_lidar.Matrix());
+  truth["lidar"] = o.lidar.name;
   truth["poses"] = ordered_json::array();
   ordered_json contours;
   contours["format"] = kContoursFormat;
