@@ -52,6 +52,7 @@ add_library(ringcal_core STATIC
   lidar/circle_fit.cpp
   lidar/hole_border.cpp
   lidar/lidar_detector.cpp
+  lidar/point_grid.cpp
   pipeline/detections_json.cpp
   pipeline/overlay.cpp
   pipeline/report_html.cpp

@@ -35,11 +35,22 @@ std::vector<Beam> ToBeams(const Scan& scan, int scan_index, const LayerOptions& 
             [&](size_t a, size_t b) { return beams[a].elevation < beams[b].elevation; });
   const double gap = options.elevation_gap_deg * M_PI / 180.0;
   int layer = 0;
+  double layer_start = beams[order[0]].elevation, widest = 0;
   for (size_t k = 0; k < order.size(); ++k) {
-    if (k > 0 && beams[order[k]].elevation - beams[order[k - 1]].elevation > gap) ++layer;
+    const double e = beams[order[k]].elevation;
+    if (k > 0 && e - beams[order[k - 1]].elevation > gap) ++layer, layer_start = e;
+    widest = std::max(widest, e - layer_start);
     beams[order[k]].layer = layer;
   }
-  if (note && layer + 1 > 128)
+  if (widest > kMaxLayerSpanDeg * M_PI / 180.0) {
+    // One "layer" spread over degrees: the elevations are continuous (a non-repetitive lidar).
+    for (Beam& b : beams) b.layer = -1;
+    if (note)
+      *note = "the elevations form no layers (one run of them spans " +
+              std::to_string(static_cast<int>(std::lround(widest * 180 / M_PI))) + " deg)";
+    return beams;
+  }
+  if (note && layer + 1 > kMaxLayers)
     *note = "found " + std::to_string(layer + 1) +
             " elevation clusters: the scan may not come from a multi-layer lidar";
   return beams;

@@ -22,6 +22,16 @@ struct Beam {
 // Unit direction of a beam at (azimuth, elevation).
 Eigen::Vector3d BeamDirection(double azimuth, double elevation);
 
+// The most layers of any spinning lidar (Ouster OS1-128, Hesai Pandar128): a scan without a
+// layer field whose elevations fall into more clusters than this has no layers (a
+// non-repetitive lidar).
+constexpr int kMaxLayers = 128;
+
+// deg: the elevations of one layer of a spinning lidar agree to a few hundredths of a degree
+// (more only close by, where the lasers' offsets from the axis show); a run of elevations without
+// a gap that spans more than this is no layer.
+constexpr double kMaxLayerSpanDeg = 1.0;
+
 struct LayerOptions {
   // Without a layer field, points whose elevations differ by more than this start a new layer.
   // Beams of one layer share one elevation; adjacent layers of a multi-layer lidar are 0.8 deg
@@ -31,7 +41,8 @@ struct LayerOptions {
 
 // Beams of one scan. When the scan has no layer field, layers are found from the elevation angle
 // (clusters of equal elevation, numbered from the lowest); *note explains a clustering that does
-// not look like a multi-layer lidar (left untouched otherwise).
+// not look like a multi-layer lidar (left untouched otherwise). Elevations that form no layers
+// (a run of them wider than kMaxLayerSpanDeg) leave every beam's layer at -1.
 std::vector<Beam> ToBeams(const Scan& scan, int scan_index, const LayerOptions& options = {},
                           std::string* note = nullptr);
 

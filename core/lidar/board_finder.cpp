@@ -2,19 +2,29 @@
 
 #include <pcl/ModelCoefficients.h>
 #include <pcl/point_types.h>
-#include <pcl/search/kdtree.h>
-#include <pcl/segmentation/extract_clusters.h>
 #include <pcl/segmentation/sac_segmentation.h>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 #include <set>
+#include <unordered_map>
+
+#include "lidar/point_grid.h"
 
 namespace ringcal::lidar {
 
 namespace {
+
+// m: the search region around a hole candidate reaches this far beyond the board's corners.
+constexpr double kRegionMargin = 0.2;
+// m: board points stay within the half diagonal of the hole's centre but for the range noise
+// (3 sigma of 2 cm) and the gaps' centre being a few cm off the ring's.
+constexpr double kBoardMargin = 0.1;
+// A plane with more of its points than this beyond the board's reach is larger than the board.
+constexpr double kBeyondBoardFraction = 0.05;
 
 struct HoleCluster {
   std::vector<Gap> gaps;
@@ -22,30 +32,58 @@ struct HoleCluster {
   int layers = 0;
 };
 
+// Single linkage: a gap joins every cluster one of whose gaps' middles is within `tolerance` of
+// its own (the chords of one hole stack up layer by layer, and their running mean would lag
+// behind on a tall stack). Clusters without a gap that sees through are lost beams, not holes.
 std::vector<HoleCluster> ClusterGaps(const std::vector<Gap>& gaps, double tolerance) {
+  const size_t n = gaps.size();
+  std::vector<size_t> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  // Neighbours through a grid of `tolerance` cells: every pair within tolerance is in one cell or
+  // two adjacent ones.
+  std::unordered_map<CellKey, std::vector<size_t>, CellKeyHash> cells;
+  std::vector<CellKey> keys(n);
+  for (size_t i = 0; i < n; ++i) {
+    keys[i] = CellOf(gaps[i].Middle(), tolerance);
+    cells[keys[i]].push_back(i);
+  }
+  for (size_t i = 0; i < n; ++i)
+    ForEachNeighbourCell(keys[i], [&](const CellKey& k) {
+      const auto it = cells.find(k);
+      if (it == cells.end()) return;
+      for (size_t j : it->second)
+        if (j > i && (gaps[i].Middle() - gaps[j].Middle()).norm() < tolerance)
+          parent[find(i)] = find(j);
+    });
+  std::unordered_map<size_t, size_t> index;  // root -> cluster
   std::vector<HoleCluster> clusters;
-  for (const Gap& g : gaps) {
-    HoleCluster* home = nullptr;
-    for (HoleCluster& c : clusters)
-      if ((c.centre - g.Middle()).norm() < tolerance) home = &c;
-    if (!home) {
-      clusters.emplace_back();
-      home = &clusters.back();
-    }
-    home->gaps.push_back(g);
-    home->centre = Eigen::Vector3d::Zero();
-    for (const Gap& h : home->gaps) home->centre += h.Middle();
-    home->centre /= static_cast<double>(home->gaps.size());
+  for (size_t i = 0; i < n; ++i) {
+    const size_t root = find(i);
+    auto [it, added] = index.emplace(root, clusters.size());
+    if (added) clusters.emplace_back();
+    clusters[it->second].gaps.push_back(gaps[i]);
   }
+  std::vector<HoleCluster> holes;
   for (HoleCluster& c : clusters) {
+    if (std::none_of(c.gaps.begin(), c.gaps.end(), [](const Gap& g) { return g.SeesThrough(); }))
+      continue;
     std::set<int> layers;
-    for (const Gap& g : c.gaps) layers.insert(g.layer);
+    for (const Gap& g : c.gaps) {
+      layers.insert(g.layer);
+      c.centre += g.Middle();
+    }
+    c.centre /= static_cast<double>(c.gaps.size());
     c.layers = static_cast<int>(layers.size());
+    holes.push_back(std::move(c));
   }
-  std::sort(clusters.begin(), clusters.end(), [](const HoleCluster& a, const HoleCluster& b) {
+  std::sort(holes.begin(), holes.end(), [](const HoleCluster& a, const HoleCluster& b) {
     return a.layers != b.layers ? a.layers > b.layers : a.gaps.size() > b.gaps.size();
   });
-  return clusters;
+  return holes;
 }
 
 }  // namespace
@@ -82,7 +120,7 @@ BoardSearch FindBoard(const std::vector<Beam>& beams, const std::vector<Gap>& ga
     // Points around the hole candidate.
     pcl::PointCloud<pcl::PointXYZ>::Ptr region(new pcl::PointCloud<pcl::PointXYZ>);
     std::vector<const Beam*> region_beams;
-    const double radius = board_half_diagonal + 0.2;
+    const double radius = board_half_diagonal + kRegionMargin;
     for (const Beam& b : beams) {
       if ((b.point - hole.centre).norm() > radius) continue;
       region->push_back(pcl::PointXYZ(static_cast<float>(b.point.x()),
@@ -109,28 +147,16 @@ BoardSearch FindBoard(const std::vector<Beam>& beams, const std::vector<Gap>& ga
       continue;
     }
     // The board is the connected part of the plane that holds the gaps.
-    pcl::PointCloud<pcl::PointXYZ>::Ptr plane_points(new pcl::PointCloud<pcl::PointXYZ>);
     std::vector<const Beam*> plane_beams;
-    for (int i : inliers->indices) {
-      plane_points->push_back((*region)[static_cast<size_t>(i)]);
-      plane_beams.push_back(region_beams[static_cast<size_t>(i)]);
-    }
-    pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
-    tree->setInputCloud(plane_points);
-    pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
-    ec.setClusterTolerance(o.cluster_tolerance);
-    ec.setMinClusterSize(5);
-    ec.setSearchMethod(tree);
-    ec.setInputCloud(plane_points);
-    std::vector<pcl::PointIndices> clusters;
-    ec.extract(clusters);
+    for (int i : inliers->indices) plane_beams.push_back(region_beams[static_cast<size_t>(i)]);
+    const std::vector<std::vector<size_t>> parts = ConnectedParts(plane_beams, o.cluster_tolerance);
     std::set<const Beam*> sides;
     for (const Gap& g : hole.gaps) sides.insert(g.left), sides.insert(g.right);
-    const pcl::PointIndices* board_cluster = nullptr;
+    const std::vector<size_t>* board_cluster = nullptr;
     size_t best_sides = 0;
-    for (const pcl::PointIndices& c : clusters) {
+    for (const std::vector<size_t>& c : parts) {
       size_t n = 0;
-      for (int i : c.indices) n += sides.count(plane_beams[static_cast<size_t>(i)]);
+      for (size_t i : c) n += sides.count(plane_beams[i]);
       if (n > best_sides) best_sides = n, board_cluster = &c;
     }
     if (!board_cluster) {
@@ -139,23 +165,22 @@ BoardSearch FindBoard(const std::vector<Beam>& beams, const std::vector<Gap>& ga
     }
     BoardCandidate candidate;
     std::vector<Eigen::Vector3d> pts;
-    for (int i : board_cluster->indices) {
-      candidate.board.push_back(plane_beams[static_cast<size_t>(i)]);
-      pts.push_back(plane_beams[static_cast<size_t>(i)]->point);
+    for (size_t i : *board_cluster) {
+      candidate.board.push_back(plane_beams[i]);
+      pts.push_back(plane_beams[i]->point);
     }
     candidate.plane = FitPlane(pts);
     if (std::abs(candidate.plane.normal.z()) > std::cos(o.max_ground_tilt_deg * M_PI / 180)) {
       search.rejected.push_back("plane " + where + ": horizontal, the ground");
       continue;
     }
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (const auto& p : pts) mean += p;
-    mean /= static_cast<double>(pts.size());
-    double extent = 0;
-    for (const auto& p : pts) extent = std::max(extent, (p - mean).norm());
-    if (extent > 1.3 * board_half_diagonal + 0.1) {
-      search.rejected.push_back("plane " + where + ": " + std::to_string(extent).substr(0, 4) +
-                                " m across, larger than the board (a wall?)");
+    // The search region reaches kRegionMargin beyond the board's corners: a plane whose part
+    // fills that margin around the gaps goes on past the board (a wall, or a corner of two).
+    size_t beyond = 0;
+    for (const auto& p : pts)
+      if ((p - hole.centre).norm() > board_half_diagonal + kBoardMargin) ++beyond;
+    if (static_cast<double>(beyond) > kBeyondBoardFraction * static_cast<double>(pts.size())) {
+      search.rejected.push_back("plane " + where + ": reaches beyond the board (a wall?)");
       continue;
     }
     std::set<int> layers;

@@ -143,6 +143,17 @@ CircleFitResult FitKnownRadiusCircle(const std::vector<BorderPoint>& border,
   ceres::Solver::Summary free_summary;
   ceres::Solve(options, &free, &free_summary);
   result.free_radius = radius;
+  ceres::Covariance free_covariance(cov_options);
+  const std::vector<std::pair<const double*, const double*>> radius_block = {{&radius, &radius}};
+  double radius_variance = 0;
+  if (free_covariance.Compute(radius_block, &free) &&
+      free_covariance.GetCovarianceBlock(&radius, &radius, &radius_variance)) {
+    const int dof = std::max(1, free_summary.num_residuals - 6);
+    radius_variance *= std::max(1.0, 2.0 * free_summary.final_cost / dof);
+    result.free_radius_sigma = std::sqrt(std::max(0.0, radius_variance));
+  } else {
+    result.free_radius_sigma = INFINITY;  // not determined by the border (one chord, say)
+  }
   return result;
 }
 

@@ -27,8 +27,9 @@ struct CircleFitResult {
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();             // toward the lidar
   Eigen::Matrix3d centre_covariance = Eigen::Matrix3d::Zero();  // m^2
   Eigen::Matrix3d normal_covariance = Eigen::Matrix3d::Zero();  // of the unit normal
-  double border_rms = 0;   // m, RMS distance of the border points to the circle
-  double free_radius = 0;  // m, the radius when it is fitted too (a check of the target size)
+  double border_rms = 0;         // m, RMS distance of the border points to the circle
+  double free_radius = 0;        // m, the radius when it is fitted too (a check of the target size)
+  double free_radius_sigma = 0;  // m, its 1-sigma (large where few layers cross the hole)
   std::vector<double> residuals, weights;  // per border point
   int iterations = 0;
 };

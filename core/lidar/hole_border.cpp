@@ -31,7 +31,7 @@ std::vector<Gap> FindGaps(const std::vector<Beam>& beams, int scans, const GapOp
         for (size_t k = i + 1; k < j; ++k)
           nearest_through = std::min(nearest_through, layer[k]->range);
         if (nearest_through < std::max(left->range, right->range) + o.depth_jump) continue;
-        Gap g{scan, static_cast<int>(l), left, right, through, step};
+        Gap g{scan, static_cast<int>(l), left, right, through, static_cast<int>(j - i - 1), step};
         if (g.Chord() > o.max_chord) continue;
         gaps.push_back(g);
         i = j - 1;

@@ -15,8 +15,12 @@ struct Gap {
   const Beam* left = nullptr;   // last board beam before the gap (smaller azimuth)
   const Beam* right = nullptr;  // first board beam after it
   int through = 0;              // beams that went through (returns behind the board or none)
+  int behind = 0;               // of those, the beams that returned from behind the board
   double step = 0;              // azimuth step of this scan, rad
   Eigen::Vector3d Middle() const { return 0.5 * (left->point + right->point); }
+  // A single beam lost on a surface looks like a gap too; a beam seen behind the board, or two
+  // lost side by side, is evidence of a real opening.
+  bool SeesThrough() const { return behind > 0 || through >= 2; }
   double Chord() const { return (left->point - right->point).norm(); }
 };
 

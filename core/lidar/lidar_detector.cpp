@@ -1,5 +1,6 @@
 #include "lidar/lidar_detector.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -25,6 +26,19 @@ bool LidarDetectionOptions::Check(std::string* why) const {
 
 namespace {
 
+// A border point's error along its layer is uniform over about one azimuth step, so it stays
+// within sqrt(3) sigma of the edge; one beyond 4 sigma is not sampling error. The floor (m) is for
+// what the border sigma leaves out: the plane's error and the range noise of the board beams.
+constexpr double kOffBorderSigmas = 4.0;
+constexpr double kOffBorderFloor = 0.01;
+constexpr int kOffBorderRounds = 2;  // fits with gaps left out; one is nearly always enough
+// The free radius is a misfit when it is off by more than the user's tolerance and by more than
+// this many of its own sigmas (two layers near the hole's top hardly tell the radius).
+constexpr double kRadiusSigmas = 3.0;
+// Board points the circle fit takes for the plane at most: with 2,000 points over a 1 m board at
+// 2 cm noise the plane's tilt is known to 0.01 deg, far below what the border allows.
+constexpr size_t kMaxPlanePointsInFit = 2000;
+
 std::string Centimetres(double m) {
   std::ostringstream s;
   s.precision(2);
@@ -37,7 +51,6 @@ LidarDetection FitCandidate(const BoardCandidate& board, const TargetSpec& targe
                             const LidarDetectionOptions& o) {
   LidarDetection d;
   for (const Beam* b : board.board) d.board_points.push_back(b->point);
-  d.layers_on_hole = board.layers_with_gaps;
 
   // Expected scatter: the border is only known to within an azimuth step (uniform, so
   // step / sqrt(12)); the board's points scatter along their beams by the range noise.
@@ -52,18 +65,46 @@ LidarDetection FitCandidate(const BoardCandidate& board, const TargetSpec& targe
   fit.plane_sigma = std::max(0.002, std::sqrt(along2 / static_cast<double>(d.board_points.size())));
   fit.robust_scale = o.robust_scale;
 
+  // The plane needs far fewer board points than a 64- to 128-layer lidar gives (a 1 m board at
+  // 3 m holds 6,000 a sweep): every k-th holds it to well under the border's own precision.
+  std::vector<Eigen::Vector3d> plane_points;
+  const size_t stride = d.board_points.size() / kMaxPlanePointsInFit + 1;
+  for (size_t i = 0; i < d.board_points.size(); i += stride)
+    plane_points.push_back(d.board_points[i]);
+
   // The corrected border points sit on the board plane, so they are recomputed once the fit has
-  // refined the plane, and the circle fitted again.
-  PlaneFit plane = board.plane;
-  d.border = BorderPoints(board.gaps, plane, o.correct_edge_bias);
-  Eigen::Vector3d start = InitialCentre(d.border, board.gaps, plane, target.inner_radius);
-  CircleFitResult r = FitKnownRadiusCircle(d.border, d.board_points, start, plane.normal, fit);
-  if (o.correct_edge_bias && r.converged) {
-    plane.normal = r.normal;
-    plane.offset = -r.normal.dot(r.centre);
-    d.border = BorderPoints(board.gaps, plane, true);
-    r = FitKnownRadiusCircle(d.border, d.board_points, r.centre, r.normal, fit);
+  // refined the plane, and the circle fitted again. Gaps whose ends lie off the fitted circle (a
+  // beam lost on the board, a stray return beside the hole) are not the hole's border: they are
+  // left out and the circle fitted again.
+  std::vector<Gap> gaps = board.gaps;
+  const double off_border = std::max(kOffBorderFloor, kOffBorderSigmas * fit.border_sigma);
+  PlaneFit plane;
+  CircleFitResult r;
+  for (int round = 0; round <= kOffBorderRounds; ++round) {
+    plane = board.plane;
+    d.border = BorderPoints(gaps, plane, o.correct_edge_bias);
+    Eigen::Vector3d start = InitialCentre(d.border, gaps, plane, target.inner_radius);
+    r = FitKnownRadiusCircle(d.border, plane_points, start, plane.normal, fit);
+    if (o.correct_edge_bias && r.converged) {
+      plane.normal = r.normal;
+      plane.offset = -r.normal.dot(r.centre);
+      d.border = BorderPoints(gaps, plane, true);
+      r = FitKnownRadiusCircle(d.border, plane_points, r.centre, r.normal, fit);
+    }
+    if (round == kOffBorderRounds || !r.converged) break;
+    std::vector<Gap> on_border;
+    for (size_t k = 0; k < gaps.size(); ++k)
+      if (std::max(r.residuals[2 * k], r.residuals[2 * k + 1]) <= off_border)
+        on_border.push_back(gaps[k]);
+    if (on_border.size() == gaps.size() || on_border.size() < 2) break;
+    d.notes.push_back(std::to_string(gaps.size() - on_border.size()) +
+                      " gap(s) off the hole's border left out (more than " +
+                      Centimetres(off_border) + " from the circle)");
+    gaps = std::move(on_border);
   }
+  std::set<int> layers;
+  for (const Gap& g : gaps) layers.insert(g.layer);
+  d.layers_on_hole = static_cast<int>(layers.size());
   d.board_plane = plane;
   d.centre = r.centre;
   d.normal = r.normal;
@@ -76,14 +117,14 @@ LidarDetection FitCandidate(const BoardCandidate& board, const TargetSpec& targe
     d.border[i].weight = r.weights[i];
   }
 
+  const double radius_misfit = std::abs(r.free_radius - target.inner_radius);
   if (d.layers_on_hole < o.min_layers_on_hole) {
     d.verdict = "only " + std::to_string(d.layers_on_hole) + " layer" +
-                (d.layers_on_hole == 1 ? "" : "s") + " cross the hole (" +
+                (d.layers_on_hole == 1 ? " crosses" : "s cross") + " the hole (" +
                 std::to_string(o.min_layers_on_hole) +
-                " needed): move the target so that every "
-                "layer passes through the hole";
-  } else if (std::abs(r.free_radius - target.inner_radius) > o.max_radius_misfit) {
-    d.verdict = "radius misfit " + Centimetres(std::abs(r.free_radius - target.inner_radius)) +
+                " needed): move or tilt the target so that more layers pass through the hole";
+  } else if (radius_misfit > std::max(o.max_radius_misfit, kRadiusSigmas * r.free_radius_sigma)) {
+    d.verdict = "radius misfit " + Centimetres(radius_misfit) +
                 " (the border fits a hole of radius " + Centimetres(r.free_radius) +
                 "): wrong target size?";
   } else if (!r.converged) {
@@ -118,6 +159,14 @@ LidarDetection DetectLidarTarget(const std::vector<Scan>& scans, const TargetSpe
   for (const Beam& b : beams) d.layers = std::max(d.layers, b.layer + 1);
   if (beams.empty()) {
     d.verdict = o.roi ? "no lidar point inside the region of interest" : "the scans hold no point";
+    return d;
+  }
+  const bool layerless =
+      std::any_of(beams.begin(), beams.end(), [](const Beam& b) { return b.layer < 0; });
+  if (layerless || d.layers > kMaxLayers) {
+    d.verdict =
+        "the scans have no layers (a non-repetitive lidar?): the hole is found along scan "
+        "layers only, so this pose cannot be used yet";
     return d;
   }
 

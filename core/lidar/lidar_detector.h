@@ -20,10 +20,12 @@ struct LidarDetectionOptions {
   BoardFinderOptions board;
   std::optional<RegionOfInterest> roi;  // only points inside are used
   bool correct_edge_bias = true;        // see BorderPoints()
-  int min_layers_on_hole = 3;           // fewer layers crossing the hole: the pose is not used
-  double max_radius_misfit = 0.02;      // m, |fitted free radius - known radius|
-  double max_border_rms = 0.03;         // m
-  double robust_scale = 2.5;            // Cauchy loss scale of the circle fit, in sigmas
+  // Fewer layers crossing the hole: the pose is not used. Two chords fix a circle of known radius;
+  // one leaves two places for it.
+  int min_layers_on_hole = 2;
+  double max_radius_misfit = 0.02;  // m, |fitted free radius - known radius|
+  double max_border_rms = 0.03;     // m
+  double robust_scale = 2.5;        // Cauchy loss scale of the circle fit, in sigmas
   bool Check(std::string* why) const;
 };
 

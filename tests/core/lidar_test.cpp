@@ -138,7 +138,7 @@ TEST(LidarDetection, VerdictsSayWhyAPoseCannotBeUsed) {
     if (pose.faults.few_layers) {
       EXPECT_FALSE(det.usable);
       EXPECT_NE(det.verdict.find("layer"), std::string::npos) << det.verdict;
-      EXPECT_NE(det.verdict.find("cross the hole"), std::string::npos) << det.verdict;
+      EXPECT_NE(det.verdict.find("crosses the hole"), std::string::npos) << det.verdict;
     } else {
       EXPECT_TRUE(det.usable) << det.verdict;
       // A wrong target size in the manifest is told apart.
