@@ -214,13 +214,17 @@ Status WriteScanPcd(const Scan& scan, const fs::path& path, PcdEncoding encoding
     f.count = 1;
     cloud.fields.push_back(f);
   }
-  pcl::PCLPointField ring;
-  ring.name = "ring";
-  ring.offset = 16;
-  ring.datatype = pcl::PCLPointField::UINT16;
-  ring.count = 1;
-  cloud.fields.push_back(ring);
-  cloud.point_step = 18;
+  // The layer field only when the scan has layers: a ring of 0 for every point would say it has
+  // one.
+  if (scan.has_layer) {
+    pcl::PCLPointField ring;
+    ring.name = "ring";
+    ring.offset = 16;
+    ring.datatype = pcl::PCLPointField::UINT16;
+    ring.count = 1;
+    cloud.fields.push_back(ring);
+  }
+  cloud.point_step = scan.has_layer ? 18 : 16;
   cloud.row_step = cloud.point_step * cloud.width;
   cloud.data.resize(static_cast<size_t>(cloud.row_step));
   for (size_t i = 0; i < scan.points.size(); ++i) {
@@ -228,6 +232,7 @@ Status WriteScanPcd(const Scan& scan, const fs::path& path, PcdEncoding encoding
     uint8_t* rec = cloud.data.data() + i * cloud.point_step;
     const float v[4] = {p.x, p.y, p.z, p.intensity};
     std::memcpy(rec, v, sizeof(v));
+    if (!scan.has_layer) continue;
     const uint16_t r = static_cast<uint16_t>(p.layer < 0 ? 0 : p.layer);
     std::memcpy(rec + 16, &r, sizeof(r));
   }

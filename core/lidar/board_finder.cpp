@@ -34,7 +34,7 @@ struct HoleCluster {
 
 // Single linkage: a gap joins every cluster one of whose gaps' middles is within `tolerance` of
 // its own (the chords of one hole stack up layer by layer, and their running mean would lag
-// behind on a tall stack). Clusters without a gap that sees through are lost beams, not holes.
+// behind on a tall stack).
 std::vector<HoleCluster> ClusterGaps(const std::vector<Gap>& gaps, double tolerance) {
   const size_t n = gaps.size();
   std::vector<size_t> parent(n);
@@ -69,8 +69,6 @@ std::vector<HoleCluster> ClusterGaps(const std::vector<Gap>& gaps, double tolera
   }
   std::vector<HoleCluster> holes;
   for (HoleCluster& c : clusters) {
-    if (std::none_of(c.gaps.begin(), c.gaps.end(), [](const Gap& g) { return g.SeesThrough(); }))
-      continue;
     std::set<int> layers;
     for (const Gap& g : c.gaps) {
       layers.insert(g.layer);

@@ -3,6 +3,7 @@
 #include <ceres/ceres.h>
 
 #include <cmath>
+#include <limits>
 
 #include "lidar/circle_cost.h"
 
@@ -17,6 +18,11 @@ bool CircleFitOptions::Check(std::string* why) const {
 
 namespace {
 
+// m: a board point counts as inside a candidate hole when this far inside its edge; a board
+// beam's position in the plane moves by its range noise times the tangent of the incidence
+// (2 cm x tan 35 deg = 1.4 cm), so nearer points prove nothing.
+constexpr double kInsideMargin = 0.03;
+
 // In-plane basis: u horizontal (along the layers), v across them.
 void PlaneBasis(const Eigen::Vector3d& n, Eigen::Vector3d* u, Eigen::Vector3d* v) {
   *u = n.cross(Eigen::Vector3d::UnitZ());
@@ -28,7 +34,8 @@ void PlaneBasis(const Eigen::Vector3d& n, Eigen::Vector3d* u, Eigen::Vector3d* v
 }  // namespace
 
 Eigen::Vector3d InitialCentre(const std::vector<BorderPoint>& border, const std::vector<Gap>& gaps,
-                              const PlaneFit& plane, double radius) {
+                              const PlaneFit& plane, double radius,
+                              const std::vector<Eigen::Vector3d>& board) {
   Eigen::Vector3d u, v;
   PlaneBasis(plane.normal, &u, &v);
   const Eigen::Vector3d origin = -plane.offset * plane.normal;  // the plane's point nearest 0
@@ -47,15 +54,39 @@ Eigen::Vector3d InitialCentre(const std::vector<BorderPoint>& border, const std:
   for (const Chord& c : chords) cu += c.mid_u, mean_v += c.v;
   cu /= static_cast<double>(chords.size());
   mean_v /= static_cast<double>(chords.size());
-  // Across: (v_i - cv)^2 + half_i^2 = r^2 for every chord; search cv on a fine grid.
-  double best_cv = mean_v, best_cost = INFINITY;
-  for (double cv = mean_v - radius; cv <= mean_v + radius; cv += radius / 400) {
-    double cost = 0;
+  // Across: (v_i - cv)^2 + half_i^2 = r^2 for every chord; search cv on a fine grid, and keep
+  // each local minimum of the cost.
+  constexpr int kSteps = 800;
+  std::vector<double> cost(kSteps + 1);
+  auto cv_at = [&](int k) { return mean_v - radius + 2.0 * radius * k / kSteps; };
+  for (int k = 0; k <= kSteps; ++k) {
+    cost[static_cast<size_t>(k)] = 0;
     for (const Chord& c : chords) {
-      const double e = (c.v - cv) * (c.v - cv) + c.half * c.half - radius * radius;
-      cost += e * e;
+      const double e = (c.v - cv_at(k)) * (c.v - cv_at(k)) + c.half * c.half - radius * radius;
+      cost[static_cast<size_t>(k)] += e * e;
     }
-    if (cost < best_cost) best_cost = cost, best_cv = cv;
+  }
+  // Of the minima, the one whose circle holds the fewest board points (kInsideMargin inside its
+  // edge, for the range noise seen in the plane), then the lowest cost.
+  auto inside = [&](double cv) {
+    const Eigen::Vector2d centre(cu, cv);
+    int n = 0;
+    for (const Eigen::Vector3d& p : board) {
+      const Eigen::Vector2d q((p - origin).dot(u), (p - origin).dot(v));
+      if ((q - centre).norm() < radius - kInsideMargin) ++n;
+    }
+    return n;
+  };
+  double best_cv = mean_v, best_cost = INFINITY;
+  int best_inside = std::numeric_limits<int>::max();
+  for (int k = 0; k <= kSteps; ++k) {
+    const double c = cost[static_cast<size_t>(k)];
+    const bool minimum = (k == 0 || c <= cost[static_cast<size_t>(k - 1)]) &&
+                         (k == kSteps || c <= cost[static_cast<size_t>(k + 1)]);
+    if (!minimum) continue;
+    const int n = inside(cv_at(k));
+    if (n < best_inside || (n == best_inside && c < best_cost))
+      best_inside = n, best_cost = c, best_cv = cv_at(k);
   }
   return origin + cu * u + best_cv * v;
 }

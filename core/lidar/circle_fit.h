@@ -35,9 +35,13 @@ struct CircleFitResult {
 };
 
 // A starting centre on the plane: across each layer the chord's middle gives the centre's
-// position along the layer; the chords' lengths at their heights give the position across.
+// position along the layer; the chords' lengths at their heights give the position across. When
+// the chords lie close together (dense layers near the hole's top or bottom) their lengths fit a
+// centre on either side of them nearly as well; the board's points decide: the true hole holds
+// none of them, the mirrored one holds the board beams of the layers beside the chords.
 Eigen::Vector3d InitialCentre(const std::vector<BorderPoint>& border, const std::vector<Gap>& gaps,
-                              const PlaneFit& plane, double radius);
+                              const PlaneFit& plane, double radius,
+                              const std::vector<Eigen::Vector3d>& board = {});
 
 CircleFitResult FitKnownRadiusCircle(const std::vector<BorderPoint>& border,
                                      const std::vector<Eigen::Vector3d>& board,

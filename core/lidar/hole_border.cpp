@@ -32,7 +32,9 @@ std::vector<Gap> FindGaps(const std::vector<Beam>& beams, int scans, const GapOp
           nearest_through = std::min(nearest_through, layer[k]->range);
         if (nearest_through < std::max(left->range, right->range) + o.depth_jump) continue;
         Gap g{scan, static_cast<int>(l), left, right, through, static_cast<int>(j - i - 1), step};
-        if (g.Chord() > o.max_chord) continue;
+        if (!g.SeesThrough() || g.Chord() > o.max_chord) continue;
+        g.left_span = g.behind > 0 ? layer[i + 1]->azimuth - left->azimuth : step;
+        g.right_span = g.behind > 0 ? right->azimuth - layer[j - 1]->azimuth : step;
         gaps.push_back(g);
         i = j - 1;
       }
@@ -54,7 +56,7 @@ std::vector<BorderPoint> BorderPoints(const std::vector<Gap>& gaps, const PlaneF
   for (const Gap& g : gaps) {
     for (int side = 0; side < 2; ++side) {
       const Beam* b = side == 0 ? g.left : g.right;
-      const double toward_hole = side == 0 ? +0.5 * g.step : -0.5 * g.step;
+      const double toward_hole = side == 0 ? +0.5 * g.left_span : -0.5 * g.right_span;
       BorderPoint p;
       p.point = correct_edge_bias ? on_plane(b, toward_hole) : b->point;
       p.layer = g.layer;

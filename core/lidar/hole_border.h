@@ -17,10 +17,14 @@ struct Gap {
   int through = 0;              // beams that went through (returns behind the board or none)
   int behind = 0;               // of those, the beams that returned from behind the board
   double step = 0;              // azimuth step of this scan, rad
+  // Azimuth from each side's board beam to the nearest beam seen behind the board, rad: one step,
+  // or more where returns were lost at the edge; one step each when nothing returned.
+  double left_span = 0, right_span = 0;
   Eigen::Vector3d Middle() const { return 0.5 * (left->point + right->point); }
-  // A single beam lost on a surface looks like a gap too; a beam seen behind the board, or two
-  // lost side by side, is evidence of a real opening.
-  bool SeesThrough() const { return behind > 0 || through >= 2; }
+  // A beam lost on a surface looks like a gap too (more often on the black ring, which returns
+  // little light); a beam seen behind the board, or kMinLostRun lost in a row, is an opening.
+  static constexpr int kMinLostRun = 3;
+  bool SeesThrough() const { return behind > 0 || through >= kMinLostRun; }
   double Chord() const { return (left->point - right->point).norm(); }
 };
 
@@ -30,7 +34,7 @@ struct GapOptions {
   double max_chord = 0.8;       // m: the widest gap taken for a hole (hole diameter + margin)
 };
 
-// Every gap of every layer of every scan.
+// Every gap of every layer of every scan that sees through (Gap::SeesThrough).
 std::vector<Gap> FindGaps(const std::vector<Beam>& beams, int scans, const GapOptions& options);
 
 struct PlaneFit {
@@ -47,9 +51,10 @@ struct BorderPoint {
 };
 
 // Border points of the gaps, two per gap. With edge-bias correction, each is where the ray half
-// an azimuth step from the board beam toward the hole meets the board plane: the true edge lies
-// anywhere between the last board beam and the first through beam, and their middle is where it
-// is expected. Without it, the board beams themselves (inside the board by up to one step).
+// way from the board beam to the nearest beam seen through the hole (half an azimuth step, unless
+// returns were lost at the edge) meets the board plane: the true edge lies anywhere between the
+// last board beam and the first through beam, and their middle is where it is expected. Without it,
+// the board beams themselves (inside the board by up to one step).
 std::vector<BorderPoint> BorderPoints(const std::vector<Gap>& gaps, const PlaneFit& plane,
                                       bool correct_edge_bias);
 

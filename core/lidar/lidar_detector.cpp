@@ -83,7 +83,7 @@ LidarDetection FitCandidate(const BoardCandidate& board, const TargetSpec& targe
   for (int round = 0; round <= kOffBorderRounds; ++round) {
     plane = board.plane;
     d.border = BorderPoints(gaps, plane, o.correct_edge_bias);
-    Eigen::Vector3d start = InitialCentre(d.border, gaps, plane, target.inner_radius);
+    Eigen::Vector3d start = InitialCentre(d.border, gaps, plane, target.inner_radius, plane_points);
     r = FitKnownRadiusCircle(d.border, plane_points, start, plane.normal, fit);
     if (o.correct_edge_bias && r.converged) {
       plane.normal = r.normal;
