@@ -18,3 +18,7 @@ ringcal_warnings(ringcal_bench_ellipse)
 add_executable(ringcal_bench_intrinsics intrinsics_accuracy.cpp)
 target_link_libraries(ringcal_bench_intrinsics PRIVATE ringcal_core)
 ringcal_warnings(ringcal_bench_intrinsics)
+
+add_executable(ringcal_bench_lidar_models lidar_models.cpp)
+target_link_libraries(ringcal_bench_lidar_models PRIVATE ringcal_core)
+ringcal_warnings(ringcal_bench_lidar_models)

@@ -17,6 +17,7 @@ ringcal_test(ringcal_core_tests core
     image_io_test.cpp
     image_roi_test.cpp
     intrinsics_io_test.cpp
+    lidar_models_test.cpp
     lidar_roi_test.cpp
     lidar_test.cpp
     log_test.cpp

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "cli_run.h"
+#include "geometry/rigid3.h"
 #include "io/result.h"
 #include "io/scan_io.h"
 #include "test_util.h"
@@ -91,6 +92,39 @@ TEST(SimulateCli, BadOptionsExitTwoAndWriteNothing) {
     EXPECT_FALSE(r.err.empty()) << args;
     EXPECT_FALSE(fs::exists(dir / "ds")) << args;
   }
+}
+
+// A 16-layer 360 deg lidar mounted 1.7 m over the ground, written without its ring field: the
+// dataset calibrates end to end, and an unknown model or an option that does not fit it is bad
+// input.
+TEST(SimulateCli, AVlp16DatasetWithoutRingFieldCalibrates) {
+  test::TempDir dir;
+  const auto ds = dir / "ds";
+  const test::CliRun sim = test::Ringcal("simulate " + ds.string() +
+                                             " --lidar vlp16 --scans 2 --seed 4 --mount-height "
+                                             "1.7 --no-ring-field",
+                                         dir);
+  ASSERT_EQ(sim.code, 0) << sim.err;
+  auto scan = ReadScan(ds / "p01/scan_000.pcd");
+  ASSERT_TRUE(scan.ok()) << scan.message();
+  EXPECT_FALSE(scan->has_layer);
+  EXPECT_GT(scan->points.size(), 16000u);  // a whole sweep, not the paper's sector
+  const test::CliRun cal =
+      test::Ringcal("calibrate " + ds.string() + " -o " + (dir / "r.json").string(), dir);
+  ASSERT_EQ(cal.code, 0) << cal.err;
+  auto result = ReadResult(dir / "r.json");
+  auto truth = ReadResult(ds / "ground_truth.json");
+  ASSERT_TRUE(result.ok() && truth.ok());
+  EXPECT_LT(1000 * TranslationDistance(result->T_camera_lidar, truth->T_camera_lidar), 20.0);
+
+  EXPECT_EQ(test::Ringcal("simulate " + (dir / "x").string() + " --lidar hdl64", dir).code, 2);
+  EXPECT_EQ(
+      test::Ringcal("simulate " + (dir / "y").string() + " --lidar os1-64 --layers 8", dir).code,
+      2);
+  EXPECT_EQ(
+      test::Ringcal("simulate " + (dir / "z").string() + " --lidar vlp16 --scan-time 0.5", dir)
+          .code,
+      2);
 }
 
 }  // namespace

@@ -1,0 +1,118 @@
+// The lidar side on every simulated lidar (sim/lidar_presets.h): for each preset, the share of
+// poses used, the clean poses refused, the hole's centre and normal errors against the
+// simulator's truth, and the detection time per pose. Poses are the simulator's own (a board
+// whose hole at least 2 layers cross, or wholly inside a rosette's field of view), with the
+// ground `MOUNT` metres below the lidar.
+//   ringcal_bench_lidar_models [SEEDS=20] [POSES=8] [SCANS=0: the preset's own] [PRESET|all]
+// Environment: RINGCAL_BENCH_MOUNT=M (default 1.7), RINGCAL_BENCH_VERBOSE=1 (each refusal).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "bench_stats.h"
+
+#include "common/quiet_libraries.h"
+#include "lidar/lidar_detector.h"
+#include "sim/lidar_presets.h"
+#include "sim/lidar_sim.h"
+#include "sim/pose_sampler.h"
+#include "sim/simulation_options.h"
+
+using namespace ringcal;
+using bench::Percentile;
+
+namespace {
+
+// Scans a pose by default: the paper's 10; 3 sweeps of a spinning lidar of many layers; 5 scans
+// of 0.1 s (0.5 s) of a rosette.
+int DefaultScans(const sim::LidarModel& m) {
+  if (m.pattern == sim::ScanPattern::kRosette) return 5;
+  return m.layers <= 8 ? 10 : 3;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QuietThirdPartyLogging();
+  const int seeds = argc > 1 ? std::atoi(argv[1]) : 20;
+  const int poses = argc > 2 ? std::atoi(argv[2]) : 8;
+  const int scans_arg = argc > 3 ? std::atoi(argv[3]) : 0;
+  const std::string only = argc > 4 ? argv[4] : "all";
+  const double mount =
+      std::getenv("RINGCAL_BENCH_MOUNT") ? std::atof(std::getenv("RINGCAL_BENCH_MOUNT")) : 1.7;
+  const bool verbose = std::getenv("RINGCAL_BENCH_VERBOSE") != nullptr;
+  std::printf("%-12s %5s %6s %8s %8s %8s %9s %9s %9s\n", "lidar", "scans", "poses", "used %",
+              "c med mm", "c p95 mm", "n med deg", "ms/pose", "points");
+  for (const std::string& name : sim::LidarPresetNames()) {
+    if (only != "all" && only != name) continue;
+    sim::SimulationOptions o = sim::SimulationOptions::Default();
+    o.lidar = *sim::LidarPreset(name);
+    o.ground_height = mount;
+    o.poses = poses;
+    const int scans = scans_arg > 0 ? scans_arg : DefaultScans(o.lidar);
+    std::vector<double> centre_mm, normal_deg;
+    int total = 0, refused = 0;
+    double seconds = 0, points = 0;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      o.seed = static_cast<uint64_t>(seed);
+      std::mt19937_64 rng(o.seed);
+      auto sampled = sim::SamplePoses(o, rng);
+      if (!sampled) {
+        std::fprintf(stderr, "%s seed %d: %s\n", name.c_str(), seed, sampled.message().c_str());
+        return 1;
+      }
+      for (const sim::SampledPose& pose : *sampled) {
+        std::vector<Scan> s;
+        for (int k = 0; k < scans; ++k) s.push_back(sim::SimulateScan(pose.scene, o.lidar, rng));
+        for (const Scan& scan : s) points += static_cast<double>(scan.points.size());
+        const auto t0 = std::chrono::steady_clock::now();
+        const lidar::LidarDetection det =
+            lidar::DetectLidarTarget(s, sim::DatasetTarget(o.target), {});
+        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        ++total;
+        if (!det.usable) {
+          ++refused;
+          if (verbose) {
+            std::fprintf(stderr, "%s seed %d %s: %s\n", name.c_str(), seed, pose.id.c_str(),
+                         det.verdict.c_str());
+            for (const std::string& note : det.notes)
+              std::fprintf(stderr, "    %s\n", note.c_str());
+          }
+          continue;
+        }
+        const Rigid3& T = pose.scene.boards[0].T_lidar_board;
+        centre_mm.push_back(1000 * (det.centre - sim::BoardCentre(T)).norm());
+        if (verbose && centre_mm.back() > 10.0)
+          std::fprintf(stderr,
+                       "%s seed %d %s: centre %.1f mm off, %d layers on the hole, %zu "
+                       "border points, rms %.1f mm, free radius %.1f mm, range %.1f m\n",
+                       name.c_str(), seed, pose.id.c_str(), centre_mm.back(), det.layers_on_hole,
+                       det.border.size(), 1000 * det.border_rms, 1000 * det.free_radius,
+                       sim::BoardCentre(T).norm());
+        if (std::getenv("RINGCAL_BENCH_DUMP") && centre_mm.back() > 10.0) {
+          const Eigen::Vector3d c = sim::BoardCentre(T);
+          std::fprintf(stderr, "  truth (%.3f %.3f %.3f) found (%.3f %.3f %.3f)\n", c.x(), c.y(),
+                       c.z(), det.centre.x(), det.centre.y(), det.centre.z());
+          for (const auto& b : det.border)
+            std::fprintf(stderr, "  border L%d S%d (%.3f %.3f %.3f) res %.1f mm\n", b.layer, b.scan,
+                         b.point.x(), b.point.y(), b.point.z(), 1000 * b.residual);
+          for (size_t l = 0; l < pose.beams_through_hole.size(); ++l)
+            if (pose.beams_through_hole[l])
+              std::fprintf(stderr, "  layer %zu: %d beams through\n", l,
+                           pose.beams_through_hole[l]);
+        }
+        normal_deg.push_back(std::acos(std::clamp(det.normal.dot(sim::BoardNormal(T)), -1.0, 1.0)) *
+                             180 / M_PI);
+      }
+    }
+    std::printf("%-12s %5d %6d %8.1f %8.2f %8.2f %9.3f %9.1f %9.0f\n", name.c_str(), scans, total,
+                100.0 * (total - refused) / std::max(1, total), Percentile(centre_mm, 0.5),
+                Percentile(centre_mm, 0.95), Percentile(normal_deg, 0.5),
+                1000 * seconds / std::max(1, total), points / std::max(1, total * scans));
+    std::fflush(stdout);
+  }
+  return 0;
+}
