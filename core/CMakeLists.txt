@@ -50,6 +50,7 @@ add_library(ringcal_core STATIC
   lidar/beams.cpp
   lidar/board_finder.cpp
   lidar/circle_fit.cpp
+  lidar/dense_hole.cpp
   lidar/hole_border.cpp
   lidar/lidar_detector.cpp
   lidar/point_grid.cpp

@@ -23,15 +23,14 @@ namespace {
 // (2 cm x tan 35 deg = 1.4 cm), so nearer points prove nothing.
 constexpr double kInsideMargin = 0.03;
 
-// In-plane basis: u horizontal (along the layers), v across them.
+}  // namespace
+
 void PlaneBasis(const Eigen::Vector3d& n, Eigen::Vector3d* u, Eigen::Vector3d* v) {
   *u = n.cross(Eigen::Vector3d::UnitZ());
   if (u->norm() < 1e-6) *u = n.cross(Eigen::Vector3d::UnitX());
   u->normalize();
   *v = n.cross(*u).normalized();
 }
-
-}  // namespace
 
 Eigen::Vector3d InitialCentre(const std::vector<BorderPoint>& border, const std::vector<Gap>& gaps,
                               const PlaneFit& plane, double radius,

@@ -34,6 +34,10 @@ struct CircleFitResult {
   int iterations = 0;
 };
 
+// An in-plane basis of the plane with normal n: u horizontal (along a spinning lidar's layers),
+// v across them.
+void PlaneBasis(const Eigen::Vector3d& n, Eigen::Vector3d* u, Eigen::Vector3d* v);
+
 // A starting centre on the plane: across each layer the chord's middle gives the centre's
 // position along the layer; the chords' lengths at their heights give the position across. When
 // the chords lie close together (dense layers near the hole's top or bottom) their lengths fit a

@@ -1,5 +1,7 @@
 #include "lidar/lidar_detector.h"
 
+#include "lidar/dense_hole.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -164,10 +166,10 @@ LidarDetection DetectLidarTarget(const std::vector<Scan>& scans, const TargetSpe
   const bool layerless =
       std::any_of(beams.begin(), beams.end(), [](const Beam& b) { return b.layer < 0; });
   if (layerless || d.layers > kMaxLayers) {
-    d.verdict =
-        "the scans have no layers (a non-repetitive lidar?): the hole is found along scan "
-        "layers only, so this pose cannot be used yet";
-    return d;
+    // A non-repetitive lidar: no layers to follow, the hole is the empty disc in the board.
+    LidarDetection dense = DetectDenseHole(beams, target, o);
+    dense.notes.insert(dense.notes.begin(), d.notes.begin(), d.notes.end());
+    return dense;
   }
 
   GapOptions gap_options = o.gaps;

@@ -161,16 +161,32 @@ TEST(LidarModels, BeamsLostOnTheRingDoNotScatterTheBorder) {
   }
 }
 
-TEST(LidarModels, ScansWithoutLayersSayWhy) {
-  sim::SimulationOptions o = OptionsFor("livox-mid40", 1);
-  o.seed = 1;
+// A non-repetitive lidar's integrated scans (no layers): the hole is the empty disc in the
+// board's points.
+TEST(LidarModels, ARosetteFindsTheHoleAsTheEmptyDiscOfTheBoard) {
+  sim::SimulationOptions o = OptionsFor("livox-mid40", 4);
+  o.seed = 6;
   std::mt19937_64 rng(o.seed);
   auto poses = sim::SamplePoses(o, rng);
   ASSERT_TRUE(poses.ok()) << poses.message();
-  const auto d =
-      lidar::DetectLidarTarget(Scans((*poses)[0], o.lidar, 2, rng), sim::DatasetTarget(o.target));
-  EXPECT_FALSE(d.usable);
-  EXPECT_NE(d.verdict.find("no layers"), std::string::npos) << d.verdict;
+  for (const sim::SampledPose& pose : *poses) {
+    // 10 scans of 0.1 s: 1 s of the rosette.
+    const auto d =
+        lidar::DetectLidarTarget(Scans(pose, o.lidar, 10, rng), sim::DatasetTarget(o.target));
+    ASSERT_TRUE(d.usable) << pose.id << ": " << d.verdict;
+    EXPECT_EQ(d.layers_on_hole, 0);
+    EXPECT_LT(CentreErrorMm(d, pose), kCentreMm) << pose.id;
+    EXPECT_LT(NormalErrorDeg(d, pose), kNormalDeg) << pose.id;
+    // The reported sigma is of the size of the error: neither zero nor centimetres.
+    const double sigma_mm = 1000 * std::sqrt(d.centre_covariance.trace());
+    EXPECT_GT(sigma_mm, 0.2) << pose.id;
+    EXPECT_LT(sigma_mm, 10.0) << pose.id;
+  }
+  // A wrong hole size in the manifest is told apart here too.
+  TargetSpec wrong = sim::DatasetTarget(o.target);
+  wrong.inner_radius = 0.17;
+  const auto misfit = lidar::DetectLidarTarget(Scans((*poses)[0], o.lidar, 10, rng), wrong);
+  EXPECT_FALSE(misfit.usable) << misfit.verdict;
 }
 
 TEST(PointGrid, ConnectedPartsJoinNearPointsAndKeepFarOnesApart) {

@@ -1,0 +1,448 @@
+#include "lidar/dense_hole.h"
+
+#include <pcl/ModelCoefficients.h>
+#include <pcl/point_types.h>
+#include <pcl/segmentation/sac_segmentation.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <optional>
+#include <sstream>
+
+#include "lidar/circle_fit.h"
+#include "lidar/point_grid.h"
+
+namespace ringcal::lidar {
+
+namespace {
+
+constexpr int kMaxPlanes = 6;  // planes peeled off the cloud: wall, ground, board...
+constexpr size_t kMaxPlaneSearchPoints = 20000;  // points the RANSAC samples (all are then tested)
+constexpr int kMinPlanePoints = 50;              // a smaller plane is no board
+// m: parts of a plane join across gaps of this much: several times a rosette's point spacing on a
+// board at 8 m (3 cm at 0.1 s), less than a board's usual distance from the ground.
+constexpr double kPartTolerance = 0.15;
+constexpr double kGridCell = 0.01;   // m, the occupancy grid in the board plane
+constexpr int kMaxGridCells = 1000;  // per side (10 m): a larger "board" is not one
+// Directions around the hole for its border points: 72 where the cloud is dense, fewer where it
+// is sparse, so that each holds kPointsPerSector points of the band beyond the edge on average.
+constexpr int kMaxSectors = 72;
+constexpr int kMinSectors = 12;
+constexpr double kPointsPerSector = 4.0;
+// The centre's posterior (PosteriorOfCentre): a grid kPosteriorHalfWidth each way around the
+// fitted centre in kPosteriorStep steps; each point's position in the plane known to
+// kInPlaneSigma (the plane's error: the range noise is along the beam, which the projection
+// follows); a point inside the hole has kStrayPointChance of being a stray return rather than
+// proof against the place; mass beyond kMaxEdgeMass at the grid's edge means the grid missed it.
+constexpr double kWideHalfWidth = 0.25;       // m, first a coarse look (more than the radius)
+constexpr double kWideStep = 0.01;            // m
+constexpr double kPosteriorHalfWidth = 0.06;  // m
+constexpr double kPosteriorStep = 0.002;      // m
+constexpr double kInPlaneSigma = 0.003;       // m
+constexpr double kStrayPointChance = 1e-3;
+constexpr double kMaxEdgeMass = 0.01;
+// m: a centre less well known than this (1-sigma, worst direction) is not used: too few points
+// were integrated around the hole's edge.
+constexpr double kMaxCentreSigma = 0.01;
+// A hole has board points within kSideBand (m) beyond its edge on every side (of kSides around
+// it; one may be missing where the field of view cuts the board).
+constexpr int kSides = 8;
+constexpr double kSideBand = 0.15;
+// The border points' scatter is refused beyond this many of their expected gaps (an exponential
+// gap less its mean has that mean as its sigma).
+constexpr double kScatterSigmas = 2.5;
+constexpr double kDensityBand = 0.08;  // m beyond the edge, inside the ring, where density is read
+constexpr double kMinEmptyFraction = 0.6;      // the empty disc found is at least this share of r
+constexpr int kBorderRounds = 2;               // border points again from the fitted centre
+constexpr size_t kMaxPlanePointsInFit = 2000;  // as in the layered fit (lidar_detector.cpp)
+
+std::string Centimetres(double m) {
+  std::ostringstream s;
+  s.precision(1);
+  s << std::fixed << m * 100 << " cm";
+  return s.str();
+}
+
+PlaneFit PlaneOf(const std::vector<const Beam*>& pts) {
+  std::vector<Eigen::Vector3d> p;
+  for (const Beam* b : pts) p.push_back(b->point);
+  return FitPlane(p);
+}
+
+// The largest plane among the points (RANSAC on at most kMaxPlaneSearchPoints of them).
+std::optional<PlaneFit> LargestPlane(const std::vector<const Beam*>& pts, double threshold) {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  const size_t stride = pts.size() / kMaxPlaneSearchPoints + 1;
+  for (size_t i = 0; i < pts.size(); i += stride)
+    cloud->push_back(pcl::PointXYZ(static_cast<float>(pts[i]->point.x()),
+                                   static_cast<float>(pts[i]->point.y()),
+                                   static_cast<float>(pts[i]->point.z())));
+  pcl::SACSegmentation<pcl::PointXYZ> sac;
+  sac.setOptimizeCoefficients(true);
+  sac.setModelType(pcl::SACMODEL_PLANE);
+  sac.setMethodType(pcl::SAC_RANSAC);
+  sac.setDistanceThreshold(threshold);
+  sac.setMaxIterations(300);
+  sac.setInputCloud(cloud);
+  pcl::PointIndices inliers;
+  pcl::ModelCoefficients c;
+  sac.segment(inliers, c);
+  if (inliers.indices.size() < 3 || c.values.size() != 4) return std::nullopt;
+  PlaneFit plane;
+  plane.normal = Eigen::Vector3d(c.values[0], c.values[1], c.values[2]);
+  const double norm = plane.normal.norm();
+  if (!(norm > 0)) return std::nullopt;
+  plane.normal /= norm;
+  plane.offset = c.values[3] / norm;
+  if (plane.offset < 0) plane.normal = -plane.normal, plane.offset = -plane.offset;
+  return plane;
+}
+
+// Board-sized, upright parts of the cloud's planes.
+std::vector<std::vector<const Beam*>> BoardParts(const std::vector<Beam>& beams,
+                                                 double half_diagonal, const BoardFinderOptions& o,
+                                                 std::vector<std::string>* rejected) {
+  std::vector<const Beam*> rest;
+  for (const Beam& b : beams) rest.push_back(&b);
+  std::vector<std::vector<const Beam*>> boards;
+  for (int k = 0; k < kMaxPlanes && static_cast<int>(rest.size()) >= kMinPlanePoints; ++k) {
+    const auto plane = LargestPlane(rest, o.plane_threshold);
+    if (!plane) break;
+    std::vector<const Beam*> on, off;
+    for (const Beam* b : rest)
+      (std::abs(plane->Distance(b->point)) < o.plane_threshold ? on : off).push_back(b);
+    rest = std::move(off);
+    if (static_cast<int>(on.size()) < kMinPlanePoints) break;
+    for (const std::vector<size_t>& part : ConnectedParts(on, kPartTolerance)) {
+      if (static_cast<int>(part.size()) < kMinPlanePoints) break;  // largest first
+      std::vector<const Beam*> pts;
+      for (size_t i : part) pts.push_back(on[i]);
+      const PlaneFit p = PlaneOf(pts);
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (const Beam* b : pts) mean += b->point / static_cast<double>(pts.size());
+      double reach = 0;
+      for (const Beam* b : pts) reach = std::max(reach, (b->point - mean).norm());
+      if (std::abs(p.normal.z()) > std::cos(o.max_ground_tilt_deg * M_PI / 180)) continue;
+      if (reach > 1.3 * half_diagonal + 0.1 || reach < 0.5 * half_diagonal) {
+        if (reach < 3 * half_diagonal)
+          rejected->push_back("plane at " + FormatPoint(mean) + ": " + Centimetres(reach) +
+                              " from its middle to its edge, not the board's size");
+        continue;
+      }
+      boards.push_back(std::move(pts));
+    }
+  }
+  return boards;
+}
+
+// The board's points in the plane's coordinates, each moved along its beam onto the plane.
+struct InPlane {
+  Eigen::Vector3d origin, u, v;
+  std::vector<Eigen::Vector2d> q;
+};
+
+InPlane Project(const std::vector<const Beam*>& pts, const PlaneFit& plane) {
+  InPlane in;
+  in.origin = -plane.offset * plane.normal;
+  PlaneBasis(plane.normal, &in.u, &in.v);
+  for (const Beam* b : pts) {
+    const double den = plane.normal.dot(b->point);
+    const Eigen::Vector3d p =
+        std::abs(den) > 1e-9 ? Eigen::Vector3d(b->point * (-plane.offset / den)) : b->point;
+    in.q.emplace_back((p - in.origin).dot(in.u), (p - in.origin).dot(in.v));
+  }
+  return in;
+}
+
+// The centre of the largest empty disc inside the points' hull, and its radius (m).
+std::optional<std::pair<Eigen::Vector2d, double>> EmptiestPlace(
+    const std::vector<Eigen::Vector2d>& q) {
+  Eigen::Vector2d lo = q.front(), hi = q.front();
+  for (const auto& p : q) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const int w = static_cast<int>(std::ceil((hi.x() - lo.x()) / kGridCell)) + 1;
+  const int h = static_cast<int>(std::ceil((hi.y() - lo.y()) / kGridCell)) + 1;
+  if (w > kMaxGridCells || h > kMaxGridCells || w < 3 || h < 3) return std::nullopt;
+  std::vector<cv::Point> cells;
+  for (const auto& p : q)
+    cells.emplace_back(static_cast<int>((p.x() - lo.x()) / kGridCell),
+                       static_cast<int>((p.y() - lo.y()) / kGridCell));
+  std::vector<cv::Point> hull;
+  cv::convexHull(cells, hull);
+  cv::Mat empty = cv::Mat::zeros(h, w, CV_8U);
+  cv::fillConvexPoly(empty, hull, cv::Scalar(255));
+  for (const cv::Point& c : cells) empty.at<uint8_t>(c) = 0;
+  cv::Mat distance;
+  cv::distanceTransform(empty, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  double best = 0;
+  cv::Point at;
+  cv::minMaxLoc(distance, nullptr, &best, nullptr, &at);
+  return std::make_pair(
+      Eigen::Vector2d(lo.x() + (at.x + 0.5) * kGridCell, lo.y() + (at.y + 0.5) * kGridCell),
+      best * kGridCell);
+}
+
+struct DenseBorder {
+  std::vector<BorderPoint> points;
+  double sigma = 0;  // m, RMS of the points' expected gaps
+  int sectors = 0, sectors_seen = 0;
+};
+
+// Border points around centre c (plane coordinates), see DetectDenseHole.
+DenseBorder BorderAround(const InPlane& in, const Eigen::Vector2d& c, double r) {
+  int in_band = 0;
+  for (const Eigen::Vector2d& p : in.q) {
+    const double rho = (p - c).norm();
+    if (rho >= r && rho <= r + kDensityBand) ++in_band;
+  }
+  const int sectors =
+      std::clamp(static_cast<int>(in_band / kPointsPerSector), kMinSectors, kMaxSectors);
+  const double sector = 2 * M_PI / sectors;
+  std::vector<int> nearest(static_cast<size_t>(sectors), -1);
+  std::vector<int> count(static_cast<size_t>(sectors), 0);
+  for (size_t i = 0; i < in.q.size(); ++i) {
+    const Eigen::Vector2d d = in.q[i] - c;
+    const double rho = d.norm();
+    if (rho < 0.5 * r || rho > r + kDensityBand) continue;
+    const int k =
+        std::min(sectors - 1, static_cast<int>((std::atan2(d.y(), d.x()) + M_PI) / sector));
+    if (rho >= r) ++count[static_cast<size_t>(k)];
+    const int n = nearest[static_cast<size_t>(k)];
+    if (n < 0 || rho < (in.q[static_cast<size_t>(n)] - c).norm())
+      nearest[static_cast<size_t>(k)] = static_cast<int>(i);
+  }
+  DenseBorder out;
+  out.sectors = sectors;
+  std::vector<double> gaps;
+  for (int k = 0; k < sectors; ++k) {
+    const int n = nearest[static_cast<size_t>(k)];
+    if (n < 0) continue;
+    ++out.sectors_seen;
+    // Points beyond the edge at density lambda: the first one lies 1 / (lambda r dtheta) out on
+    // average; lambda from the sector's count in the band beyond the edge.
+    const double band_area = 0.5 * sector * (std::pow(r + kDensityBand, 2) - r * r);
+    const double lambda = std::max(1, count[static_cast<size_t>(k)]) / band_area;
+    const double gap = 1.0 / (lambda * r * sector);
+    const Eigen::Vector2d d = in.q[static_cast<size_t>(n)] - c;
+    const Eigen::Vector2d b = c + d.normalized() * std::max(0.0, d.norm() - gap);
+    BorderPoint p;
+    p.point = in.origin + b.x() * in.u + b.y() * in.v;
+    p.layer = -1;
+    out.points.push_back(p);
+    gaps.push_back(gap);
+  }
+  // The RMS of the expected gaps: what the border points' scatter about the circle should be.
+  double sum2 = 0;
+  for (double g : gaps) sum2 += g * g;
+  if (!gaps.empty()) out.sigma = std::sqrt(sum2 / static_cast<double>(gaps.size()));
+  return out;
+}
+
+// The hole's centre given the points around it: every place whose disc of radius r holds none of
+// them is as likely as any other (the points fall at random outside the hole, and their positions
+// in the plane, taken along their beams, are off by kInPlaneSigma at most), so the posterior is
+// the product of each point's chance to lie outside the disc. Its mean and covariance, on a grid
+// around c0; `clipped` when its mass reaches the grid's edge.
+struct CentrePosterior {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();
+  bool clipped = false;
+};
+
+CentrePosterior PosteriorOfCentre(const std::vector<Eigen::Vector2d>& q, const Eigen::Vector2d& c0,
+                                  double r, double half_width, double step) {
+  std::vector<Eigen::Vector2d> near;  // the points that can fall on either side of an edge
+  for (const Eigen::Vector2d& p : q) {
+    const double rho = (p - c0).norm();
+    if (std::abs(rho - r) < half_width * std::sqrt(2.0) + 4 * kInPlaneSigma) near.push_back(p);
+  }
+  const int n = static_cast<int>(std::lround(half_width / step));
+  const int side = 2 * n + 1;
+  std::vector<double> log_post(static_cast<size_t>(side * side), 0.0);
+  double top = -INFINITY;
+  for (int iy = 0; iy < side; ++iy)
+    for (int ix = 0; ix < side; ++ix) {
+      const Eigen::Vector2d c = c0 + step * Eigen::Vector2d(ix - n, iy - n);
+      double l = 0;
+      for (const Eigen::Vector2d& p : near) {
+        const double x = ((p - c).norm() - r) / kInPlaneSigma;
+        if (x > 4) continue;  // surely outside: a factor of 1
+        const double outside = x < -4 ? 0.0 : 0.5 * std::erfc(-x / M_SQRT2);
+        l += std::log(std::max(outside, kStrayPointChance));
+      }
+      log_post[static_cast<size_t>(iy * side + ix)] = l;
+      top = std::max(top, l);
+    }
+  CentrePosterior post;
+  double mass = 0, edge_mass = 0;
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d sum2 = Eigen::Matrix2d::Zero();
+  for (int iy = 0; iy < side; ++iy)
+    for (int ix = 0; ix < side; ++ix) {
+      const double w = std::exp(log_post[static_cast<size_t>(iy * side + ix)] - top);
+      const Eigen::Vector2d c = c0 + step * Eigen::Vector2d(ix - n, iy - n);
+      mass += w;
+      sum += w * c;
+      sum2 += w * c * c.transpose();
+      if (ix == 0 || iy == 0 || ix == side - 1 || iy == side - 1) edge_mass += w;
+    }
+  post.mean = sum / mass;
+  post.covariance = sum2 / mass - post.mean * post.mean.transpose();
+  // The grid's own resolution: a uniform cell's variance.
+  post.covariance += Eigen::Matrix2d::Identity() * step * step / 12.0;
+  post.clipped = edge_mass > kMaxEdgeMass * mass;
+  return post;
+}
+
+LidarDetection FitBoard(const std::vector<const Beam*>& pts, const TargetSpec& target,
+                        const LidarDetectionOptions& o) {
+  LidarDetection d;
+  for (const Beam* b : pts) d.board_points.push_back(b->point);
+  const double r = target.inner_radius;
+  PlaneFit plane = PlaneOf(pts);
+  InPlane in = Project(pts, plane);
+  const auto empty = EmptiestPlace(in.q);
+  if (!empty || empty->second < kMinEmptyFraction * r) {
+    d.verdict = "no hole in the board's points (the widest empty place is " +
+                Centimetres(empty ? 2 * empty->second : 0.0) + " across)";
+    return d;
+  }
+  std::vector<Eigen::Vector3d> plane_points;
+  const size_t stride = pts.size() / kMaxPlanePointsInFit + 1;
+  double along2 = 0;
+  for (size_t i = 0; i < pts.size(); i += stride) {
+    plane_points.push_back(pts[i]->point);
+    along2 +=
+        std::pow(plane.Distance(pts[i]->point) / plane.normal.dot(pts[i]->point.normalized()), 2);
+  }
+  CircleFitOptions fit;
+  fit.radius = r;
+  fit.plane_sigma = std::max(0.002, std::sqrt(along2 / static_cast<double>(plane_points.size())));
+  fit.robust_scale = o.robust_scale;
+  Eigen::Vector2d c = empty->first;
+  CircleFitResult result;
+  DenseBorder border;
+  for (int round = 0; round < kBorderRounds; ++round) {
+    border = BorderAround(in, c, r);
+    if (border.points.size() < 3) break;
+    fit.border_sigma = std::max(0.002, border.sigma);
+    const Eigen::Vector3d start = in.origin + c.x() * in.u + c.y() * in.v;
+    result = FitKnownRadiusCircle(border.points, plane_points, start, plane.normal, fit);
+    if (!result.converged) break;
+    plane.normal = result.normal;
+    plane.offset = -result.normal.dot(result.centre);
+    in = Project(pts, plane);
+    c = Eigen::Vector2d((result.centre - in.origin).dot(in.u),
+                        (result.centre - in.origin).dot(in.v));
+  }
+  // The centre from the points themselves (the sectors' border points gave the plane and the
+  // radius check).
+  // First over the whole neighbourhood of the hole (an empty place that is the hole and an unswept
+  // part of the board together leaves the centre anywhere in it), then finely about its mean.
+  const CentrePosterior wide = PosteriorOfCentre(in.q, c, r, kWideHalfWidth, kWideStep);
+  const double wide_sigma = std::sqrt(wide.covariance.eigenvalues().real().maxCoeff());
+  const CentrePosterior post =
+      PosteriorOfCentre(in.q, wide.mean, r, kPosteriorHalfWidth, kPosteriorStep);
+  Eigen::Matrix<double, 3, 2> uv;
+  uv << in.u, in.v;
+  const Eigen::Vector3d centre = in.origin + uv * post.mean;
+  const Eigen::Vector3d n = result.normal;
+  const double along_normal = n.dot(result.centre_covariance * n);
+  d.border = border.points;
+  for (size_t i = 0; i < d.border.size() && i < result.residuals.size(); ++i) {
+    d.border[i].residual = result.residuals[i];
+    d.border[i].weight = result.weights[i];
+  }
+  d.board_plane = plane;
+  d.centre = centre;
+  d.normal = result.normal;
+  d.centre_covariance = uv * post.covariance * uv.transpose() + along_normal * n * n.transpose();
+  d.normal_covariance = result.normal_covariance;
+  d.border_rms = result.border_rms;
+  d.free_radius = result.free_radius;
+  const double misfit = std::abs(result.free_radius - r);
+  const double sigma = std::sqrt(post.covariance.eigenvalues().real().maxCoeff());
+  // An empty place that is no hole (a part of the board the pattern has not yet swept) has
+  // board points just beyond its edge on some sides only; a hole has them all round.
+  std::vector<bool> seen(kSides, false);
+  for (const Eigen::Vector2d& p : in.q) {
+    const Eigen::Vector2d e = p - post.mean;
+    const double rho = e.norm();
+    if (rho < r || rho > r + kSideBand) continue;
+    const int k = static_cast<int>((std::atan2(e.y(), e.x()) + M_PI) / (2 * M_PI) * kSides);
+    seen[static_cast<size_t>(std::min(k, kSides - 1))] = true;
+  }
+  const int sides = static_cast<int>(std::count(seen.begin(), seen.end(), true));
+  if (sides < kSides - 1) {
+    d.verdict = "an empty place in the board's points, but board points just beyond its edge on " +
+                std::to_string(sides) + " of its " + std::to_string(kSides) +
+                " sides only: not the hole, or too little integrated";
+  } else if (wide.clipped || post.clipped) {
+    d.verdict =
+        "the empty place in the board's points is wider than the hole, so its centre is not "
+        "pinned down: integrate longer";
+  } else if (border.points.size() < 3 || std::max(sigma, wide_sigma) > kMaxCentreSigma) {
+    d.verdict = "the hole's centre is known to " + Centimetres(sigma) +
+                " only (the edge is seen in " + std::to_string(border.sectors_seen) + " of " +
+                std::to_string(border.sectors) + " directions): integrate longer";
+  } else if (!result.converged) {
+    d.verdict = "the circle fit did not converge: " + result.message;
+  } else if (misfit > std::max(o.max_radius_misfit, 3.0 * result.free_radius_sigma)) {
+    d.verdict = "radius misfit " + Centimetres(misfit) + " (the border fits a hole of radius " +
+                Centimetres(result.free_radius) + "): wrong target size?";
+  } else if (result.border_rms > std::max(o.max_border_rms, kScatterSigmas * border.sigma)) {
+    d.verdict = "the border points scatter by " + Centimetres(result.border_rms) +
+                " about the circle: a partly hidden hole or stray points";
+  } else {
+    d.usable = true;
+    d.verdict = "ok";
+  }
+  return d;
+}
+
+}  // namespace
+
+LidarDetection DetectDenseHole(const std::vector<Beam>& beams, const TargetSpec& target,
+                               const LidarDetectionOptions& o) {
+  LidarDetection d;
+  const double half_diagonal =
+      0.5 * std::hypot(target.board_width.value_or(3 * target.outer_radius),
+                       target.board_height.value_or(3 * target.outer_radius));
+  std::vector<std::string> rejected;
+  const auto boards = BoardParts(beams, half_diagonal, o.board, &rejected);
+  d.notes.push_back(
+      "no scan layers: the hole is looked for as the empty disc in board-sized planes");
+  d.notes.insert(d.notes.end(), rejected.begin(), rejected.end());
+  std::optional<LidarDetection> best;
+  std::vector<Eigen::Vector3d> usable;
+  for (const auto& board : boards) {
+    LidarDetection c = FitBoard(board, target, o);
+    if (c.usable) usable.push_back(c.centre);
+    if (!best || (c.usable && !best->usable) ||
+        (c.usable == best->usable && c.border_rms < best->border_rms)) {
+      if (best && !best->verdict.empty()) d.notes.push_back("a board: " + best->verdict);
+      best = std::move(c);
+    } else {
+      d.notes.push_back("a board: " + c.verdict);
+    }
+  }
+  if (!best) {
+    d.verdict =
+        "no board with a hole found" + (rejected.empty() ? std::string() : ": " + rejected.front());
+    return d;
+  }
+  best->notes.insert(best->notes.begin(), d.notes.begin(), d.notes.end());
+  std::vector<Eigen::Vector3d> others;
+  for (const Eigen::Vector3d& c : usable)
+    if ((c - best->centre).norm() > 2 * target.outer_radius) others.push_back(c);
+  if (best->usable && !others.empty()) {
+    best->usable = false;
+    best->verdict = std::to_string(others.size() + 1) +
+                    " boards with a hole of the target's radius in view: give a lidar region of "
+                    "interest around the target (lidar_roi in dataset.yaml)";
+  }
+  return *best;
+}
+
+}  // namespace ringcal::lidar
