@@ -10,13 +10,14 @@ if(TARGET ringcal::pcl)
 endif()
 find_package(MPI COMPONENTS C QUIET)
 find_package(PCL 1.10 REQUIRED COMPONENTS common io kdtree search sample_consensus filters
-  segmentation registration)
+  registration)
 
 add_library(ringcal_pcl INTERFACE)
 add_library(ringcal::pcl ALIAS ringcal_pcl)
 target_include_directories(ringcal_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
-foreach(component common io io_ply kdtree search sample_consensus filters segmentation
-    registration octree features ml)
+# Not segmentation: its loading alone cost every command 0.08 s (lidar/ransac_plane.h).
+foreach(component common io io_ply kdtree search sample_consensus filters registration octree
+    features ml)
   find_library(RINGCAL_PCL_${component} NAMES pcl_${component}
     HINTS ${PCL_LIBRARY_DIRS} NO_CACHE REQUIRED)
   target_link_libraries(ringcal_pcl INTERFACE ${RINGCAL_PCL_${component}})

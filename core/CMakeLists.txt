@@ -54,6 +54,7 @@ add_library(ringcal_core STATIC
   lidar/hole_border.cpp
   lidar/lidar_detector.cpp
   lidar/point_grid.cpp
+  lidar/ransac_plane.cpp
   pipeline/detections_json.cpp
   pipeline/overlay.cpp
   pipeline/report_html.cpp

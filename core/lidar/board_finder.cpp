@@ -1,9 +1,5 @@
 #include "lidar/board_finder.h"
 
-#include <pcl/ModelCoefficients.h>
-#include <pcl/point_types.h>
-#include <pcl/segmentation/sac_segmentation.h>
-
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -13,6 +9,7 @@
 #include <unordered_map>
 
 #include "lidar/point_grid.h"
+#include "lidar/ransac_plane.h"
 
 namespace ringcal::lidar {
 
@@ -20,6 +17,7 @@ namespace {
 
 // m: the search region around a hole candidate reaches this far beyond the board's corners.
 constexpr double kRegionMargin = 0.2;
+constexpr int kPlaneIterations = 500;  // RANSAC draws for the board's plane around a candidate
 // m: board points stay within the half diagonal of the hole's centre but for the range noise
 // (3 sigma of 2 cm) and the gaps' centre being a few cm off the ring's.
 constexpr double kBoardMargin = 0.1;
@@ -116,37 +114,26 @@ BoardSearch FindBoard(const std::vector<Beam>& beams, const std::vector<Gap>& ga
     if (examined++ >= o.max_candidates) break;
     const std::string where = "at " + FormatPoint(hole.centre);
     // Points around the hole candidate.
-    pcl::PointCloud<pcl::PointXYZ>::Ptr region(new pcl::PointCloud<pcl::PointXYZ>);
+    std::vector<Eigen::Vector3d> region;
     std::vector<const Beam*> region_beams;
     const double radius = board_half_diagonal + kRegionMargin;
     for (const Beam& b : beams) {
       if ((b.point - hole.centre).norm() > radius) continue;
-      region->push_back(pcl::PointXYZ(static_cast<float>(b.point.x()),
-                                      static_cast<float>(b.point.y()),
-                                      static_cast<float>(b.point.z())));
+      region.push_back(b.point);
       region_beams.push_back(&b);
     }
-    if (region->size() < 10) {
+    if (region.size() < 10) {
       search.rejected.push_back("gaps " + where + ": too few points around them");
       continue;
     }
-    pcl::SACSegmentation<pcl::PointXYZ> sac;
-    sac.setOptimizeCoefficients(true);
-    sac.setModelType(pcl::SACMODEL_PLANE);
-    sac.setMethodType(pcl::SAC_RANSAC);
-    sac.setDistanceThreshold(o.plane_threshold);
-    sac.setMaxIterations(500);
-    sac.setInputCloud(region);
-    pcl::PointIndices::Ptr inliers(new pcl::PointIndices);
-    pcl::ModelCoefficients coefficients;
-    sac.segment(*inliers, coefficients);
-    if (inliers->indices.size() < 10) {
+    const auto plane = FindLargestPlane(region, o.plane_threshold, kPlaneIterations);
+    if (!plane || plane->inliers.size() < 10) {
       search.rejected.push_back("gaps " + where + ": no plane around them");
       continue;
     }
     // The board is the connected part of the plane that holds the gaps.
     std::vector<const Beam*> plane_beams;
-    for (int i : inliers->indices) plane_beams.push_back(region_beams[static_cast<size_t>(i)]);
+    for (size_t i : plane->inliers) plane_beams.push_back(region_beams[i]);
     const std::vector<std::vector<size_t>> parts = ConnectedParts(plane_beams, o.cluster_tolerance);
     std::set<const Beam*> sides;
     for (const Gap& g : hole.gaps) sides.insert(g.left), sides.insert(g.right);

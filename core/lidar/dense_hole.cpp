@@ -1,9 +1,5 @@
 #include "lidar/dense_hole.h"
 
-#include <pcl/ModelCoefficients.h>
-#include <pcl/point_types.h>
-#include <pcl/segmentation/sac_segmentation.h>
-
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -13,6 +9,7 @@
 
 #include "lidar/circle_fit.h"
 #include "lidar/point_grid.h"
+#include "lidar/ransac_plane.h"
 
 namespace ringcal::lidar {
 
@@ -20,6 +17,7 @@ namespace {
 
 constexpr int kMaxPlanes = 6;  // planes peeled off the cloud: wall, ground, board...
 constexpr size_t kMaxPlaneSearchPoints = 20000;  // points the RANSAC samples (all are then tested)
+constexpr int kPlaneIterations = 300;            // RANSAC draws for each plane
 constexpr int kMinPlanePoints = 50;              // a smaller plane is no board
 // m: parts of a plane join across gaps of this much: several times a rosette's point spacing on a
 // board at 8 m (3 cm at 0.1 s), less than a board's usual distance from the ground.
@@ -73,29 +71,14 @@ PlaneFit PlaneOf(const std::vector<const Beam*>& pts) {
 
 // The largest plane among the points (RANSAC on at most kMaxPlaneSearchPoints of them).
 std::optional<PlaneFit> LargestPlane(const std::vector<const Beam*>& pts, double threshold) {
-  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  std::vector<Eigen::Vector3d> sample;
   const size_t stride = pts.size() / kMaxPlaneSearchPoints + 1;
-  for (size_t i = 0; i < pts.size(); i += stride)
-    cloud->push_back(pcl::PointXYZ(static_cast<float>(pts[i]->point.x()),
-                                   static_cast<float>(pts[i]->point.y()),
-                                   static_cast<float>(pts[i]->point.z())));
-  pcl::SACSegmentation<pcl::PointXYZ> sac;
-  sac.setOptimizeCoefficients(true);
-  sac.setModelType(pcl::SACMODEL_PLANE);
-  sac.setMethodType(pcl::SAC_RANSAC);
-  sac.setDistanceThreshold(threshold);
-  sac.setMaxIterations(300);
-  sac.setInputCloud(cloud);
-  pcl::PointIndices inliers;
-  pcl::ModelCoefficients c;
-  sac.segment(inliers, c);
-  if (inliers.indices.size() < 3 || c.values.size() != 4) return std::nullopt;
+  for (size_t i = 0; i < pts.size(); i += stride) sample.push_back(pts[i]->point);
+  const auto found = FindLargestPlane(sample, threshold, kPlaneIterations);
+  if (!found) return std::nullopt;
   PlaneFit plane;
-  plane.normal = Eigen::Vector3d(c.values[0], c.values[1], c.values[2]);
-  const double norm = plane.normal.norm();
-  if (!(norm > 0)) return std::nullopt;
-  plane.normal /= norm;
-  plane.offset = c.values[3] / norm;
+  plane.normal = found->normal;
+  plane.offset = found->offset;
   if (plane.offset < 0) plane.normal = -plane.normal, plane.offset = -plane.offset;
   return plane;
 }
