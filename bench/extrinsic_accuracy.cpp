@@ -2,6 +2,8 @@
 // against the truth for the refinement, Arun alone and ICP; the reported 1-sigma against the
 // spread over seeds; the time of the refinement from cached detections.
 //   ringcal_bench_extrinsic [SEEDS=20] [POSES=8] [SCANS=10] [MISMATCHED_PAIRS=0]
+// Environment: RINGCAL_BENCH_LIDAR=NAME (a lidar of sim/lidar_presets.h, default paper),
+// RINGCAL_BENCH_MOUNT=M (the lidar's height over the ground, default the rig's 0.5 m).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -12,10 +14,12 @@
 #include "bench_stats.h"
 
 #include "camera/camera_detector.h"
+#include "common/quiet_libraries.h"
 #include "extrinsic/calibrate.h"
 #include "geometry/rotation.h"
 #include "lidar/lidar_detector.h"
 #include "sim/camera_sim.h"
+#include "sim/lidar_presets.h"
 #include "sim/lidar_sim.h"
 #include "sim/pose_sampler.h"
 
@@ -29,6 +33,7 @@ double Seconds(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  QuietThirdPartyLogging();
   const int seeds = argc > 1 ? std::atoi(argv[1]) : 20;
   const int poses = argc > 2 ? std::atoi(argv[2]) : 8;
   const int scans = argc > 3 ? std::atoi(argv[3]) : 10;
@@ -42,6 +47,12 @@ int main(int argc, char** argv) {
   int solves = 0;
   for (int seed = 1; seed <= seeds; ++seed) {
     sim::SimulationOptions o = sim::SimulationOptions::Default();
+    if (const char* lidar = std::getenv("RINGCAL_BENCH_LIDAR")) {
+      auto model = sim::LidarPreset(lidar);
+      if (!model) return std::fprintf(stderr, "%s\n", model.message().c_str()), 1;
+      o.lidar = *model;
+    }
+    if (const char* mount = std::getenv("RINGCAL_BENCH_MOUNT")) o.ground_height = std::atof(mount);
     o.seed = static_cast<uint64_t>(seed);
     o.poses = poses;
     o.faults.mismatched_pairs = mismatched;

@@ -4,7 +4,8 @@
 // whose hole at least 2 layers cross, or wholly inside a rosette's field of view), with the
 // ground `MOUNT` metres below the lidar.
 //   ringcal_bench_lidar_models [SEEDS=20] [POSES=8] [SCANS=0: the preset's own] [PRESET|all]
-// Environment: RINGCAL_BENCH_MOUNT=M (default 1.7), RINGCAL_BENCH_VERBOSE=1 (each refusal).
+// Environment: RINGCAL_BENCH_MOUNT=M (default 1.7), RINGCAL_BENCH_VERBOSE=1 (each refusal, and
+// each hole more than 10 mm off), RINGCAL_BENCH_DUMP=1 (with it, those holes' border points).
 #include <chrono>
 #include <cmath>
 #include <cstdio>

@@ -38,6 +38,12 @@ namespace ringcal::ui {
 
 namespace {
 
+// Points drawn of one pose at most, every k-th of its scans' points: a 128-layer lidar's sweep is
+// 262,144 points and a pose has several, more than VTK turns smoothly on a machine without a GPU.
+constexpr size_t kMaxDrawnPoints = 200000;
+// Of each pose other than the selected one, in "All poses".
+constexpr size_t kMaxDrawnPerOtherPose = 40000;
+
 using Rgb = std::array<unsigned char, 3>;
 
 Rgb LayerColour(int layer) {
@@ -171,7 +177,7 @@ void LidarView::SetPoses(const Dataset& dataset, const std::vector<pipeline::Pos
                          const Intrinsics& intrinsics, int selected,
                          const std::optional<Rigid3>& T_camera_lidar) {
   if (selected != selected_ || dataset.root != dataset_.root) reset_camera_ = true;
-  if (dataset.root != dataset_.root) scans_.clear();
+  if (dataset.root != dataset_.root) points_.clear();
   dataset_ = dataset;
   poses_ = poses;
   intrinsics_ = intrinsics;
@@ -203,13 +209,24 @@ void LidarView::Add(const std::string& kind, vtkActor* actor) {
   actors_.emplace(kind, actor);
 }
 
-const std::vector<Scan>& LidarView::ScansOf(size_t index) {
-  auto it = scans_.find(index);
-  if (it != scans_.end()) return it->second;
+const std::vector<ScanPoint>& LidarView::PointsOf(size_t index) {
+  auto it = points_.find(index);
+  if (it != points_.end()) return it->second;
   std::vector<Scan> scans;
+  size_t total = 0;
   for (const std::string& file : dataset_.poses[index].scans)
-    if (auto scan = ReadScan(dataset_.Resolve(file))) scans.push_back(std::move(*scan));
-  return scans_.emplace(index, std::move(scans)).first->second;
+    if (auto scan = ReadScan(dataset_.Resolve(file))) {
+      total += scan->points.size();
+      scans.push_back(std::move(*scan));
+    }
+  const size_t step = total / kMaxDrawnPoints + 1;
+  std::vector<ScanPoint> kept;
+  kept.reserve(total / step + 1);
+  size_t k = 0;
+  for (const Scan& scan : scans)
+    for (const ScanPoint& p : scan.points)
+      if (k++ % step == 0) kept.push_back(p);
+  return points_.emplace(index, std::move(kept)).first->second;
 }
 
 void LidarView::AddPose(size_t index, bool selected) {
@@ -219,17 +236,19 @@ void LidarView::AddPose(size_t index, bool selected) {
     std::vector<Eigen::Vector3d> pts;
     std::vector<Rgb> colours;
     const bool by_intensity = colour_->currentIndex() == 1;
-    for (const Scan& scan : ScansOf(index)) {
-      float top = 1;
-      for (const ScanPoint& p : scan.points) top = std::max(top, p.intensity);
-      for (const ScanPoint& p : scan.points) {
-        pts.emplace_back(p.x, p.y, p.z);
-        if (by_intensity) {
-          const auto v = static_cast<unsigned char>(60 + 195 * p.intensity / top);
-          colours.push_back({v, v, static_cast<unsigned char>(v / 2)});
-        } else {
-          colours.push_back(LayerColour(p.layer));
-        }
+    const std::vector<ScanPoint>& points = PointsOf(index);
+    // Beside the selected pose, each other pose of "All poses" more thinly still.
+    const size_t step = selected ? 1 : points.size() / kMaxDrawnPerOtherPose + 1;
+    float top = 1;
+    for (const ScanPoint& p : points) top = std::max(top, p.intensity);
+    for (size_t i = 0; i < points.size(); i += step) {
+      const ScanPoint& p = points[i];
+      pts.emplace_back(p.x, p.y, p.z);
+      if (by_intensity) {
+        const auto v = static_cast<unsigned char>(60 + 195 * p.intensity / top);
+        colours.push_back({v, v, static_cast<unsigned char>(v / 2)});
+      } else {
+        colours.push_back(LayerColour(p.layer));
       }
     }
     if (!pts.empty()) {

@@ -64,9 +64,10 @@ class LidarView : public QWidget {
 
  private:
   void Rebuild();
-  // A pose's scans, read once per dataset (the view is rebuilt on every selection, toggle and
-  // solve; "All poses" would otherwise read every scan each time).
-  const std::vector<Scan>& ScansOf(size_t index);
+  // The points of a pose's scans that are drawn, read once per dataset (the view is rebuilt on
+  // every selection, toggle and solve; "All poses" would otherwise read every scan each time).
+  // Every k-th point, at most kMaxDrawnPoints (lidar_view.cpp): the detector sees them all.
+  const std::vector<ScanPoint>& PointsOf(size_t index);
   void AddPose(size_t index, bool selected);
   void AddBox(const LidarBox& box);  // the pose's region of interest, as kind "roi"
   void Add(const std::string& kind, vtkActor* actor);
@@ -79,7 +80,7 @@ class LidarView : public QWidget {
   vtkGenericOpenGLRenderWindow* window_ = nullptr;
   vtkRenderer* renderer_ = nullptr;
   std::multimap<std::string, vtkActor*> actors_;
-  std::map<size_t, std::vector<Scan>> scans_;
+  std::map<size_t, std::vector<ScanPoint>> points_;
 
   Dataset dataset_;
   std::vector<pipeline::PoseState> poses_;
