@@ -1,5 +1,5 @@
 # ringcal_ui: the Qt5 workbench. It knows core; core never knows it.
-find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets)
+find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Concurrent)
 # Debian's VTK 9 config looks for MPI's C headers; then the modules the 3D lidar view needs.
 find_package(MPI COMPONENTS C QUIET)
 find_package(VTK 9 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 RenderingCore
@@ -37,7 +37,8 @@ add_library(ringcal_ui STATIC
 )
 set_target_properties(ringcal_ui PROPERTIES AUTOMOC ON)
 target_include_directories(ringcal_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ringcal_ui PUBLIC ringcal_core Qt5::Widgets ${VTK_LIBRARIES})
+target_link_libraries(ringcal_ui PUBLIC ringcal_core Qt5::Widgets ${VTK_LIBRARIES}
+  PRIVATE Qt5::Concurrent)
 vtk_module_autoinit(TARGETS ringcal_ui MODULES ${VTK_LIBRARIES})
 target_compile_definitions(ringcal_ui PRIVATE
   RINGCAL_SAMPLE_DIR="${PROJECT_SOURCE_DIR}/resources/sample")

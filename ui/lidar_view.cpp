@@ -21,12 +21,14 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QFutureWatcher>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMouseEvent>
 #include <QSurfaceFormat>
 #include <QToolButton>
 #include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -43,6 +45,32 @@ namespace {
 constexpr size_t kMaxDrawnPoints = 200000;
 // Of each pose other than the selected one, in "All poses".
 constexpr size_t kMaxDrawnPerOtherPose = 40000;
+
+std::vector<std::filesystem::path> ScanFiles(const Dataset& dataset, size_t index) {
+  std::vector<std::filesystem::path> files;
+  for (const std::string& file : dataset.poses[index].scans) files.push_back(dataset.Resolve(file));
+  return files;
+}
+
+// Every k-th point of the scans, at most kMaxDrawnPoints; a scan that cannot be read is left out
+// (the pose table says why).
+std::vector<ScanPoint> DrawnPoints(const std::vector<std::filesystem::path>& files) {
+  std::vector<Scan> scans;
+  size_t total = 0;
+  for (const auto& file : files)
+    if (auto scan = ReadScan(file)) {
+      total += scan->points.size();
+      scans.push_back(std::move(*scan));
+    }
+  const size_t step = total / kMaxDrawnPoints + 1;
+  std::vector<ScanPoint> kept;
+  kept.reserve(total / step + 1);
+  size_t k = 0;
+  for (const Scan& scan : scans)
+    for (const ScanPoint& p : scan.points)
+      if (k++ % step == 0) kept.push_back(p);
+  return kept;
+}
 
 using Rgb = std::array<unsigned char, 3>;
 
@@ -177,7 +205,11 @@ void LidarView::SetPoses(const Dataset& dataset, const std::vector<pipeline::Pos
                          const Intrinsics& intrinsics, int selected,
                          const std::optional<Rigid3>& T_camera_lidar) {
   if (selected != selected_ || dataset.root != dataset_.root) reset_camera_ = true;
-  if (dataset.root != dataset_.root) points_.clear();
+  if (dataset.root != dataset_.root) {
+    points_.clear();
+    loading_.clear();
+    ++generation_;
+  }
   dataset_ = dataset;
   poses_ = poses;
   intrinsics_ = intrinsics;
@@ -212,21 +244,26 @@ void LidarView::Add(const std::string& kind, vtkActor* actor) {
 const std::vector<ScanPoint>& LidarView::PointsOf(size_t index) {
   auto it = points_.find(index);
   if (it != points_.end()) return it->second;
-  std::vector<Scan> scans;
-  size_t total = 0;
-  for (const std::string& file : dataset_.poses[index].scans)
-    if (auto scan = ReadScan(dataset_.Resolve(file))) {
-      total += scan->points.size();
-      scans.push_back(std::move(*scan));
-    }
-  const size_t step = total / kMaxDrawnPoints + 1;
-  std::vector<ScanPoint> kept;
-  kept.reserve(total / step + 1);
-  size_t k = 0;
-  for (const Scan& scan : scans)
-    for (const ScanPoint& p : scan.points)
-      if (k++ % step == 0) kept.push_back(p);
-  return points_.emplace(index, std::move(kept)).first->second;
+  return points_.emplace(index, DrawnPoints(ScanFiles(dataset_, index))).first->second;
+}
+
+const std::vector<ScanPoint>* LidarView::PointsOfOther(size_t index) {
+  auto it = points_.find(index);
+  if (it != points_.end()) return &it->second;
+  if (loading_.insert(index).second) {
+    auto* watcher = new QFutureWatcher<std::vector<ScanPoint>>(this);
+    const int generation = generation_;
+    connect(watcher, &QFutureWatcher<std::vector<ScanPoint>>::finished, this,
+            [this, watcher, index, generation] {
+              watcher->deleteLater();
+              if (generation != generation_) return;  // another dataset since
+              loading_.erase(index);
+              points_.emplace(index, watcher->result());
+              Rebuild();
+            });
+    watcher->setFuture(QtConcurrent::run(DrawnPoints, ScanFiles(dataset_, index)));
+  }
+  return nullptr;
 }
 
 void LidarView::AddPose(size_t index, bool selected) {
@@ -236,7 +273,9 @@ void LidarView::AddPose(size_t index, bool selected) {
     std::vector<Eigen::Vector3d> pts;
     std::vector<Rgb> colours;
     const bool by_intensity = colour_->currentIndex() == 1;
-    const std::vector<ScanPoint>& points = PointsOf(index);
+    static const std::vector<ScanPoint> kNone;
+    const std::vector<ScanPoint>* read = selected ? &PointsOf(index) : PointsOfOther(index);
+    const std::vector<ScanPoint>& points = read ? *read : kNone;
     // Beside the selected pose, each other pose of "All poses" more thinly still.
     const size_t step = selected ? 1 : points.size() / kMaxDrawnPerOtherPose + 1;
     float top = 1;

@@ -9,6 +9,7 @@
 #include <QWidget>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,9 @@ class LidarView : public QWidget {
   // every selection, toggle and solve; "All poses" would otherwise read every scan each time).
   // Every k-th point, at most kMaxDrawnPoints (lidar_view.cpp): the detector sees them all.
   const std::vector<ScanPoint>& PointsOf(size_t index);
+  // The same for a pose other than the selected one: nullptr until a worker thread has read its
+  // scans (the view is rebuilt then), so that "All poses" never blocks the window.
+  const std::vector<ScanPoint>* PointsOfOther(size_t index);
   void AddPose(size_t index, bool selected);
   void AddBox(const LidarBox& box);  // the pose's region of interest, as kind "roi"
   void Add(const std::string& kind, vtkActor* actor);
@@ -81,6 +85,8 @@ class LidarView : public QWidget {
   vtkRenderer* renderer_ = nullptr;
   std::multimap<std::string, vtkActor*> actors_;
   std::map<size_t, std::vector<ScanPoint>> points_;
+  std::set<size_t> loading_;  // poses whose points a worker is reading
+  int generation_ = 0;        // which dataset a worker's points belong to
 
   Dataset dataset_;
   std::vector<pipeline::PoseState> poses_;

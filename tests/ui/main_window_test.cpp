@@ -77,6 +77,10 @@ TEST(MainWindow, TheLidarViewHoldsThePosesPointsAndCirclesAndTheCameraAfterCalib
   EXPECT_EQ(view->ActorCount("frustum"), 0);
   view->SetAllPoses(true);
   EXPECT_EQ(view->ActorCount("circle"), 8);
+  // The other poses' points are read on worker threads: the window does not wait for them, and
+  // draws each as it arrives.
+  EXPECT_EQ(view->ActorCount("points"), 1);
+  for (int i = 0; i < 400 && view->ActorCount("points") < 8; ++i) QTest::qWait(25);
   EXPECT_EQ(view->ActorCount("points"), 8);
   view->SetAllPoses(false);
   ASSERT_TRUE(window.Calibrate());
