@@ -5,9 +5,9 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <optional>
-#include <sstream>
 
 #include "lidar/circle_fit.h"
+#include "lidar/hole_verdicts.h"
 #include "lidar/point_grid.h"
 #include "lidar/ransac_plane.h"
 
@@ -55,13 +55,6 @@ constexpr double kDensityBand = 0.08;  // m beyond the edge, inside the ring, wh
 constexpr double kMinEmptyFraction = 0.6;      // the empty disc found is at least this share of r
 constexpr int kBorderRounds = 2;               // border points again from the fitted centre
 constexpr size_t kMaxPlanePointsInFit = 2000;  // as in the layered fit (lidar_detector.cpp)
-
-std::string Centimetres(double m) {
-  std::ostringstream s;
-  s.precision(1);
-  s << std::fixed << m * 100 << " cm";
-  return s.str();
-}
 
 PlaneFit PlaneOf(const std::vector<const Beam*>& pts) {
   std::vector<Eigen::Vector3d> p;
@@ -344,7 +337,6 @@ LidarDetection FitBoard(const std::vector<const Beam*>& pts, const TargetSpec& t
   d.normal_covariance = result.normal_covariance;
   d.border_rms = result.border_rms;
   d.free_radius = result.free_radius;
-  const double misfit = std::abs(result.free_radius - r);
   const double sigma = std::sqrt(post.covariance.eigenvalues().real().maxCoeff());
   // An empty place that is no hole (a part of the board the pattern has not yet swept) has
   // board points just beyond its edge on some sides only; a hole has them all round.
@@ -366,17 +358,13 @@ LidarDetection FitBoard(const std::vector<const Beam*>& pts, const TargetSpec& t
         "the empty place in the board's points is wider than the hole, so its centre is not "
         "pinned down: integrate longer";
   } else if (border.points.size() < 3 || std::max(sigma, wide_sigma) > kMaxCentreSigma) {
-    d.verdict = "the hole's centre is known to " + Centimetres(sigma) +
+    d.verdict = "the hole's centre is known to " + Centimetres(std::max(sigma, wide_sigma)) +
                 " only (the edge is seen in " + std::to_string(border.sectors_seen) + " of " +
                 std::to_string(border.sectors) + " directions): integrate longer";
-  } else if (!result.converged) {
-    d.verdict = "the circle fit did not converge: " + result.message;
-  } else if (misfit > std::max(o.max_radius_misfit, 3.0 * result.free_radius_sigma)) {
-    d.verdict = "radius misfit " + Centimetres(misfit) + " (the border fits a hole of radius " +
-                Centimetres(result.free_radius) + "): wrong target size?";
-  } else if (result.border_rms > std::max(o.max_border_rms, kScatterSigmas * border.sigma)) {
-    d.verdict = "the border points scatter by " + Centimetres(result.border_rms) +
-                " about the circle: a partly hidden hole or stray points";
+  } else if (const std::string why = CircleVerdict(
+                 result, target, o, std::max(o.max_border_rms, kScatterSigmas * border.sigma));
+             !why.empty()) {
+    d.verdict = why;
   } else {
     d.usable = true;
     d.verdict = "ok";
@@ -416,15 +404,7 @@ LidarDetection DetectDenseHole(const std::vector<Beam>& beams, const TargetSpec&
     return d;
   }
   best->notes.insert(best->notes.begin(), d.notes.begin(), d.notes.end());
-  std::vector<Eigen::Vector3d> others;
-  for (const Eigen::Vector3d& c : usable)
-    if ((c - best->centre).norm() > 2 * target.outer_radius) others.push_back(c);
-  if (best->usable && !others.empty()) {
-    best->usable = false;
-    best->verdict = std::to_string(others.size() + 1) +
-                    " boards with a hole of the target's radius in view: give a lidar region of "
-                    "interest around the target (lidar_roi in dataset.yaml)";
-  }
+  RefuseASecondHole(usable, target, &*best);
   return *best;
 }
 

@@ -1,13 +1,13 @@
 #include "lidar/lidar_detector.h"
 
 #include "lidar/dense_hole.h"
+#include "lidar/hole_verdicts.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
 #include <set>
-#include <sstream>
 
 namespace ringcal::lidar {
 
@@ -34,19 +34,9 @@ namespace {
 constexpr double kOffBorderSigmas = 4.0;
 constexpr double kOffBorderFloor = 0.01;
 constexpr int kOffBorderRounds = 2;  // fits with gaps left out; one is nearly always enough
-// The free radius is a misfit when it is off by more than the user's tolerance and by more than
-// this many of its own sigmas (two layers near the hole's top hardly tell the radius).
-constexpr double kRadiusSigmas = 3.0;
 // Board points the circle fit takes for the plane at most: with 2,000 points over a 1 m board at
 // 2 cm noise the plane's tilt is known to 0.01 deg, far below what the border allows.
 constexpr size_t kMaxPlanePointsInFit = 2000;
-
-std::string Centimetres(double m) {
-  std::ostringstream s;
-  s.precision(2);
-  s << std::fixed << m * 100 << " cm";
-  return s.str();
-}
 
 // The circle of one board candidate, with its verdict.
 LidarDetection FitCandidate(const BoardCandidate& board, const TargetSpec& target,
@@ -119,21 +109,13 @@ LidarDetection FitCandidate(const BoardCandidate& board, const TargetSpec& targe
     d.border[i].weight = r.weights[i];
   }
 
-  const double radius_misfit = std::abs(r.free_radius - target.inner_radius);
   if (d.layers_on_hole < o.min_layers_on_hole) {
     d.verdict = "only " + std::to_string(d.layers_on_hole) + " layer" +
                 (d.layers_on_hole == 1 ? " crosses" : "s cross") + " the hole (" +
                 std::to_string(o.min_layers_on_hole) +
                 " needed): move or tilt the target so that more layers pass through the hole";
-  } else if (radius_misfit > std::max(o.max_radius_misfit, kRadiusSigmas * r.free_radius_sigma)) {
-    d.verdict = "radius misfit " + Centimetres(radius_misfit) +
-                " (the border fits a hole of radius " + Centimetres(r.free_radius) +
-                "): wrong target size?";
-  } else if (!r.converged) {
-    d.verdict = "the circle fit did not converge: " + r.message;
-  } else if (r.border_rms > o.max_border_rms) {
-    d.verdict = "the border points scatter by " + Centimetres(r.border_rms) +
-                " about the circle: a partly hidden hole or stray points";
+  } else if (const std::string why = CircleVerdict(r, target, o, o.max_border_rms); !why.empty()) {
+    d.verdict = why;
   } else {
     d.usable = true;
     d.verdict = "ok";
@@ -216,20 +198,7 @@ LidarDetection DetectLidarTarget(const std::vector<Scan>& scans, const TargetSpe
     }
   }
   best->notes.insert(best->notes.begin(), d.notes.begin(), d.notes.end());
-  // Two holes of the target's radius on two boards: which one is the target, the lidar cannot
-  // tell, and a wrong guess pairs the camera's ring with the other board.
-  std::vector<Eigen::Vector3d> others;
-  for (const Eigen::Vector3d& c : usable)
-    if ((c - best->centre).norm() > 2 * target.outer_radius) others.push_back(c);
-  if (best->usable && !others.empty()) {
-    best->usable = false;
-    best->verdict = std::to_string(others.size() + 1) + " boards with a hole of the target's " +
-                    "radius in view (at " + FormatPoint(best->centre);
-    for (const Eigen::Vector3d& c : others) best->verdict += " and " + FormatPoint(c);
-    best->verdict +=
-        "): give a lidar region of interest around the target (Pick target in the workbench's 3D "
-        "view, or lidar_roi in dataset.yaml)";
-  }
+  RefuseASecondHole(usable, target, &*best);
   return *best;
 }
 

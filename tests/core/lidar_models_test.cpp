@@ -44,6 +44,28 @@ double NormalErrorDeg(const lidar::LidarDetection& d, const sim::SampledPose& po
   return std::acos(std::clamp(d.normal.dot(n), -1.0, 1.0)) * 180 / M_PI;
 }
 
+// Every pose the options give is found within the tolerances from `scans` scans; returns the
+// detections, pose by pose.
+std::vector<lidar::LidarDetection> ExpectEveryHoleFound(const sim::SimulationOptions& o,
+                                                        int scans) {
+  std::mt19937_64 rng(o.seed);
+  auto poses = sim::SamplePoses(o, rng);
+  EXPECT_TRUE(poses.ok()) << o.lidar.name << ": " << poses.message();
+  std::vector<lidar::LidarDetection> found;
+  if (!poses) return found;
+  for (const sim::SampledPose& pose : *poses) {
+    const auto d =
+        lidar::DetectLidarTarget(Scans(pose, o.lidar, scans, rng), sim::DatasetTarget(o.target));
+    EXPECT_TRUE(d.usable) << o.lidar.name << " " << pose.id << ": " << d.verdict;
+    if (d.usable) {
+      EXPECT_LT(CentreErrorMm(d, pose), kCentreMm) << o.lidar.name << " " << pose.id;
+      EXPECT_LT(NormalErrorDeg(d, pose), kNormalDeg) << o.lidar.name << " " << pose.id;
+    }
+    found.push_back(d);
+  }
+  return found;
+}
+
 int LayersAcross(const sim::SampledPose& pose, int min_beams) {
   return static_cast<int>(std::count_if(pose.beams_through_hole.begin(),
                                         pose.beams_through_hole.end(),
@@ -95,17 +117,7 @@ TEST(LidarModels, EverySpinningLidarFindsTheHoleWithAndWithoutARingField) {
       sim::SimulationOptions o = OptionsFor(name, 3);
       o.lidar.ring_field = ring_field;
       o.seed = 5;
-      std::mt19937_64 rng(o.seed);
-      auto poses = sim::SamplePoses(o, rng);
-      ASSERT_TRUE(poses.ok()) << name << ": " << poses.message();
-      for (const sim::SampledPose& pose : *poses) {
-        const auto d =
-            lidar::DetectLidarTarget(Scans(pose, o.lidar, 3, rng), sim::DatasetTarget(o.target));
-        ASSERT_TRUE(d.usable) << name << " " << pose.id << ": " << d.verdict;
-        EXPECT_LT(CentreErrorMm(d, pose), kCentreMm) << name << " " << pose.id;
-        EXPECT_LT(NormalErrorDeg(d, pose), kNormalDeg) << name << " " << pose.id;
-        EXPECT_GE(d.layers_on_hole, 2);
-      }
+      for (const auto& d : ExpectEveryHoleFound(o, 3)) EXPECT_GE(d.layers_on_hole, 2);
     }
   }
 }
@@ -150,15 +162,7 @@ TEST(LidarModels, BeamsLostOnTheRingDoNotScatterTheBorder) {
   o.lidar.dark_dropout = 0.3;
   o.ground_height = 0.5;
   o.seed = 3;
-  std::mt19937_64 rng(o.seed);
-  auto poses = sim::SamplePoses(o, rng);
-  ASSERT_TRUE(poses.ok()) << poses.message();
-  for (const sim::SampledPose& pose : *poses) {
-    const auto d =
-        lidar::DetectLidarTarget(Scans(pose, o.lidar, 10, rng), sim::DatasetTarget(o.target));
-    ASSERT_TRUE(d.usable) << pose.id << ": " << d.verdict;
-    EXPECT_LT(CentreErrorMm(d, pose), kCentreMm) << pose.id;
-  }
+  EXPECT_EQ(ExpectEveryHoleFound(o, 10).size(), 4u);
 }
 
 // A non-repetitive lidar's integrated scans (no layers): the hole is the empty disc in the
@@ -166,22 +170,19 @@ TEST(LidarModels, BeamsLostOnTheRingDoNotScatterTheBorder) {
 TEST(LidarModels, ARosetteFindsTheHoleAsTheEmptyDiscOfTheBoard) {
   sim::SimulationOptions o = OptionsFor("livox-mid40", 4);
   o.seed = 6;
-  std::mt19937_64 rng(o.seed);
-  auto poses = sim::SamplePoses(o, rng);
-  ASSERT_TRUE(poses.ok()) << poses.message();
-  for (const sim::SampledPose& pose : *poses) {
-    // 10 scans of 0.1 s: 1 s of the rosette.
-    const auto d =
-        lidar::DetectLidarTarget(Scans(pose, o.lidar, 10, rng), sim::DatasetTarget(o.target));
-    ASSERT_TRUE(d.usable) << pose.id << ": " << d.verdict;
+  // 10 scans of 0.1 s: 1 s of the rosette.
+  const auto found = ExpectEveryHoleFound(o, 10);
+  ASSERT_EQ(found.size(), 4u);
+  for (const auto& d : found) {
     EXPECT_EQ(d.layers_on_hole, 0);
-    EXPECT_LT(CentreErrorMm(d, pose), kCentreMm) << pose.id;
-    EXPECT_LT(NormalErrorDeg(d, pose), kNormalDeg) << pose.id;
     // The reported sigma is of the size of the error: neither zero nor centimetres.
     const double sigma_mm = 1000 * std::sqrt(d.centre_covariance.trace());
-    EXPECT_GT(sigma_mm, 0.2) << pose.id;
-    EXPECT_LT(sigma_mm, 10.0) << pose.id;
+    EXPECT_GT(sigma_mm, 0.2);
+    EXPECT_LT(sigma_mm, 10.0);
   }
+  std::mt19937_64 rng(o.seed);
+  auto poses = sim::SamplePoses(o, rng);
+  ASSERT_TRUE(poses.ok());
   // A wrong hole size in the manifest is told apart here too.
   TargetSpec wrong = sim::DatasetTarget(o.target);
   wrong.inner_radius = 0.17;
