@@ -377,9 +377,7 @@ LidarDetection FitBoard(const std::vector<const Beam*>& pts, const TargetSpec& t
 LidarDetection DetectDenseHole(const std::vector<Beam>& beams, const TargetSpec& target,
                                const LidarDetectionOptions& o) {
   LidarDetection d;
-  const double half_diagonal =
-      0.5 * std::hypot(target.board_width.value_or(3 * target.outer_radius),
-                       target.board_height.value_or(3 * target.outer_radius));
+  const double half_diagonal = BoardHalfDiagonal(target);
   std::vector<std::string> rejected;
   const auto boards = BoardParts(beams, half_diagonal, o.board, &rejected);
   d.notes.push_back(

@@ -13,6 +13,11 @@ constexpr double kRadiusSigmas = 3.0;
 
 }  // namespace
 
+double BoardHalfDiagonal(const TargetSpec& target) {
+  return 0.5 * std::hypot(target.board_width.value_or(3 * target.outer_radius),
+                          target.board_height.value_or(3 * target.outer_radius));
+}
+
 std::string Centimetres(double m) {
   std::ostringstream s;
   s.precision(2);

@@ -12,6 +12,10 @@
 
 namespace ringcal::lidar {
 
+// Half the diagonal of the target's board (m); a board of 3 outer radii square when the manifest
+// gives no size.
+double BoardHalfDiagonal(const TargetSpec& target);
+
 // "1.23 cm", for messages.
 std::string Centimetres(double m);
 

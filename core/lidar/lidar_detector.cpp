@@ -165,9 +165,7 @@ LidarDetection DetectLidarTarget(const std::vector<Scan>& scans, const TargetSpe
         "target in the lidar's view?)";
     return d;
   }
-  const double half_diagonal =
-      0.5 * std::hypot(target.board_width.value_or(3 * target.outer_radius),
-                       target.board_height.value_or(3 * target.outer_radius));
+  const double half_diagonal = BoardHalfDiagonal(target);
   BoardSearch search = FindBoard(beams, gaps, target.outer_radius, half_diagonal, o.board);
   d.notes.insert(d.notes.end(), search.rejected.begin(), search.rejected.end());
   if (search.candidates.empty()) {
