@@ -52,6 +52,7 @@ add_library(ringcal_core STATIC
   lidar/circle_fit.cpp
   lidar/dense_hole.cpp
   lidar/hole_border.cpp
+  lidar/hole_posterior.cpp
   lidar/hole_verdicts.cpp
   lidar/lidar_detector.cpp
   lidar/point_grid.cpp

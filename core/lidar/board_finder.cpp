@@ -65,7 +65,6 @@ std::vector<HoleCluster> ClusterGaps(const std::vector<Gap>& gaps, double tolera
     if (added) clusters.emplace_back();
     clusters[it->second].gaps.push_back(gaps[i]);
   }
-  std::vector<HoleCluster> holes;
   for (HoleCluster& c : clusters) {
     std::set<int> layers;
     for (const Gap& g : c.gaps) {
@@ -74,12 +73,11 @@ std::vector<HoleCluster> ClusterGaps(const std::vector<Gap>& gaps, double tolera
     }
     c.centre /= static_cast<double>(c.gaps.size());
     c.layers = static_cast<int>(layers.size());
-    holes.push_back(std::move(c));
   }
-  std::sort(holes.begin(), holes.end(), [](const HoleCluster& a, const HoleCluster& b) {
+  std::sort(clusters.begin(), clusters.end(), [](const HoleCluster& a, const HoleCluster& b) {
     return a.layers != b.layers ? a.layers > b.layers : a.gaps.size() > b.gaps.size();
   });
-  return holes;
+  return clusters;
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
-// Finding the target board in a pose's merged scans: the hole's gaps say where to look, a
-// RANSAC plane (PCL) and Euclidean clustering (PCL) around them give the board, and the checks
-// reject the background wall, the ground and boards without a hole.
+// Finding the target board in a pose's merged scans: the hole's gaps say where to look, a RANSAC
+// plane (PCL) and the connected parts of its inliers (lidar/point_grid.h) around them give the
+// board, and the checks reject the background wall, the ground and boards without a hole.
 #pragma once
 
 #include <optional>
@@ -28,7 +28,7 @@ struct RegionOfInterest {
 
 struct BoardFinderOptions {
   double plane_threshold = 0.06;    // m, RANSAC inlier distance (3 sigma of the range noise)
-  double cluster_tolerance = 0.5;   // m, Euclidean clustering of the plane's inliers
+  double cluster_tolerance = 0.5;   // m, parts of the plane's inliers closer than this are one
   double max_ground_tilt_deg = 30;  // a plane whose normal is this close to vertical is ground
   int max_candidates = 6;           // hole candidates examined, best first
 };

@@ -11,6 +11,11 @@
 
 namespace ringcal::lidar {
 
+// Board points a circle fit is given for the plane at most (every k-th of them): with 2,000
+// points over a 1 m board at 2 cm noise the plane's tilt is known to 0.01 deg, far below what the
+// border allows, and a 128-layer lidar gives 6,000 a sweep on a board at 3 m.
+constexpr size_t kMaxPlanePointsInFit = 2000;
+
 struct CircleFitOptions {
   double radius = 0.23;        // m, the hole's radius (known)
   double border_sigma = 0.01;  // m, expected scatter of the border points

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "lidar/circle_fit.h"
+#include "lidar/hole_posterior.h"
 #include "lidar/hole_verdicts.h"
 #include "lidar/point_grid.h"
 #include "lidar/ransac_plane.h"
@@ -29,18 +30,14 @@ constexpr int kMaxGridCells = 1000;  // per side (10 m): a larger "board" is not
 constexpr int kMaxSectors = 72;
 constexpr int kMinSectors = 12;
 constexpr double kPointsPerSector = 4.0;
-// The centre's posterior (PosteriorOfCentre): a grid kPosteriorHalfWidth each way around the
-// fitted centre in kPosteriorStep steps; each point's position in the plane known to
-// kInPlaneSigma (the plane's error: the range noise is along the beam, which the projection
-// follows); a point inside the hole has kStrayPointChance of being a stray return rather than
-// proof against the place; mass beyond kMaxEdgeMass at the grid's edge means the grid missed it.
-constexpr double kWideHalfWidth = 0.25;       // m, first a coarse look (more than the radius)
+// The centre's posterior (lidar/hole_posterior.h) is taken first over kWideHalfWidth each way
+// in kWideStep steps (more than the radius: an empty place that is the hole and an unswept part
+// of the board together leaves the centre anywhere in it), then kPosteriorHalfWidth each way in
+// kPosteriorStep steps about that mean.
+constexpr double kWideHalfWidth = 0.25;       // m
 constexpr double kWideStep = 0.01;            // m
 constexpr double kPosteriorHalfWidth = 0.06;  // m
 constexpr double kPosteriorStep = 0.002;      // m
-constexpr double kInPlaneSigma = 0.003;       // m
-constexpr double kStrayPointChance = 1e-3;
-constexpr double kMaxEdgeMass = 0.01;
 // m: a centre less well known than this (1-sigma, worst direction) is not used: too few points
 // were integrated around the hole's edge.
 constexpr double kMaxCentreSigma = 0.01;
@@ -52,9 +49,8 @@ constexpr double kSideBand = 0.15;
 // gap less its mean has that mean as its sigma).
 constexpr double kScatterSigmas = 2.5;
 constexpr double kDensityBand = 0.08;  // m beyond the edge, inside the ring, where density is read
-constexpr double kMinEmptyFraction = 0.6;      // the empty disc found is at least this share of r
-constexpr int kBorderRounds = 2;               // border points again from the fitted centre
-constexpr size_t kMaxPlanePointsInFit = 2000;  // as in the layered fit (lidar_detector.cpp)
+constexpr double kMinEmptyFraction = 0.6;  // the empty disc found is at least this share of r
+constexpr int kBorderRounds = 2;           // border points again from the fitted centre
 
 PlaneFit PlaneOf(const std::vector<const Beam*>& pts) {
   std::vector<Eigen::Vector3d> p;
@@ -215,62 +211,6 @@ DenseBorder BorderAround(const InPlane& in, const Eigen::Vector2d& c, double r) 
   return out;
 }
 
-// The hole's centre given the points around it: every place whose disc of radius r holds none of
-// them is as likely as any other (the points fall at random outside the hole, and their positions
-// in the plane, taken along their beams, are off by kInPlaneSigma at most), so the posterior is
-// the product of each point's chance to lie outside the disc. Its mean and covariance, on a grid
-// around c0; `clipped` when its mass reaches the grid's edge.
-struct CentrePosterior {
-  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();
-  bool clipped = false;
-};
-
-CentrePosterior PosteriorOfCentre(const std::vector<Eigen::Vector2d>& q, const Eigen::Vector2d& c0,
-                                  double r, double half_width, double step) {
-  std::vector<Eigen::Vector2d> near;  // the points that can fall on either side of an edge
-  for (const Eigen::Vector2d& p : q) {
-    const double rho = (p - c0).norm();
-    if (std::abs(rho - r) < half_width * std::sqrt(2.0) + 4 * kInPlaneSigma) near.push_back(p);
-  }
-  const int n = static_cast<int>(std::lround(half_width / step));
-  const int side = 2 * n + 1;
-  std::vector<double> log_post(static_cast<size_t>(side * side), 0.0);
-  double top = -INFINITY;
-  for (int iy = 0; iy < side; ++iy)
-    for (int ix = 0; ix < side; ++ix) {
-      const Eigen::Vector2d c = c0 + step * Eigen::Vector2d(ix - n, iy - n);
-      double l = 0;
-      for (const Eigen::Vector2d& p : near) {
-        const double x = ((p - c).norm() - r) / kInPlaneSigma;
-        if (x > 4) continue;  // surely outside: a factor of 1
-        const double outside = x < -4 ? 0.0 : 0.5 * std::erfc(-x / M_SQRT2);
-        l += std::log(std::max(outside, kStrayPointChance));
-      }
-      log_post[static_cast<size_t>(iy * side + ix)] = l;
-      top = std::max(top, l);
-    }
-  CentrePosterior post;
-  double mass = 0, edge_mass = 0;
-  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-  Eigen::Matrix2d sum2 = Eigen::Matrix2d::Zero();
-  for (int iy = 0; iy < side; ++iy)
-    for (int ix = 0; ix < side; ++ix) {
-      const double w = std::exp(log_post[static_cast<size_t>(iy * side + ix)] - top);
-      const Eigen::Vector2d c = c0 + step * Eigen::Vector2d(ix - n, iy - n);
-      mass += w;
-      sum += w * c;
-      sum2 += w * c * c.transpose();
-      if (ix == 0 || iy == 0 || ix == side - 1 || iy == side - 1) edge_mass += w;
-    }
-  post.mean = sum / mass;
-  post.covariance = sum2 / mass - post.mean * post.mean.transpose();
-  // The grid's own resolution: a uniform cell's variance.
-  post.covariance += Eigen::Matrix2d::Identity() * step * step / 12.0;
-  post.clipped = edge_mass > kMaxEdgeMass * mass;
-  return post;
-}
-
 LidarDetection FitBoard(const std::vector<const Beam*>& pts, const TargetSpec& target,
                         const LidarDetectionOptions& o) {
   LidarDetection d;
@@ -314,8 +254,6 @@ LidarDetection FitBoard(const std::vector<const Beam*>& pts, const TargetSpec& t
   }
   // The centre from the points themselves (the sectors' border points gave the plane and the
   // radius check).
-  // First over the whole neighbourhood of the hole (an empty place that is the hole and an unswept
-  // part of the board together leaves the centre anywhere in it), then finely about its mean.
   const CentrePosterior wide = PosteriorOfCentre(in.q, c, r, kWideHalfWidth, kWideStep);
   const double wide_sigma = std::sqrt(wide.covariance.eigenvalues().real().maxCoeff());
   const CentrePosterior post =

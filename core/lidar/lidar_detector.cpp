@@ -34,9 +34,6 @@ namespace {
 constexpr double kOffBorderSigmas = 4.0;
 constexpr double kOffBorderFloor = 0.01;
 constexpr int kOffBorderRounds = 2;  // fits with gaps left out; one is nearly always enough
-// Board points the circle fit takes for the plane at most: with 2,000 points over a 1 m board at
-// 2 cm noise the plane's tilt is known to 0.01 deg, far below what the border allows.
-constexpr size_t kMaxPlanePointsInFit = 2000;
 
 // The circle of one board candidate, with its verdict.
 LidarDetection FitCandidate(const BoardCandidate& board, const TargetSpec& target,
