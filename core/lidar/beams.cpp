@@ -62,9 +62,11 @@ std::vector<std::vector<const Beam*>> LayersByAzimuth(const std::vector<Beam>& b
   std::vector<std::vector<const Beam*>> out(static_cast<size_t>(layers));
   for (const Beam& b : beams)
     if (b.scan == scan && b.layer >= 0) out[static_cast<size_t>(b.layer)].push_back(&b);
+  // A spinning lidar's driver writes each layer in firing order, mostly sorted already.
+  const auto by_azimuth = [](const Beam* a, const Beam* b) { return a->azimuth < b->azimuth; };
   for (auto& layer : out)
-    std::sort(layer.begin(), layer.end(),
-              [](const Beam* a, const Beam* b) { return a->azimuth < b->azimuth; });
+    if (!std::is_sorted(layer.begin(), layer.end(), by_azimuth))
+      std::sort(layer.begin(), layer.end(), by_azimuth);
   return out;
 }
 

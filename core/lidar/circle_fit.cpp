@@ -139,6 +139,11 @@ CircleFitResult FitKnownRadiusCircle(const std::vector<BorderPoint>& border,
     sum2 += d * d;
   }
   result.border_rms = border.empty() ? 0 : std::sqrt(sum2 / static_cast<double>(border.size()));
+  if (!o.uncertainty) {
+    result.free_radius = o.radius;
+    result.free_radius_sigma = INFINITY;
+    return result;
+  }
 
   // Covariance of (centre, angles), scaled by how well the sigmas matched the residuals.
   ceres::Covariance::Options cov_options;

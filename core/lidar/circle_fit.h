@@ -22,6 +22,10 @@ struct CircleFitOptions {
   double plane_sigma = 0.02;   // m, expected scatter of the board points off their plane
   double robust_scale = 2.5;   // Cauchy loss scale, in sigmas
   int max_iterations = 100;
+  // The covariance and the free-radius check: what the last fit of a pose needs, not the fits
+  // before it. Without them the covariances stay zero, the free radius is the known one and its
+  // sigma infinite (no evidence of a misfit).
+  bool uncertainty = true;
   bool Check(std::string* why) const;
 };
 

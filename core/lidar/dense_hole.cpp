@@ -243,8 +243,13 @@ LidarDetection FitBoard(const std::vector<const Beam*>& pts, const TargetSpec& t
     border = BorderAround(in, c, r);
     if (border.points.size() < 3) break;
     fit.border_sigma = std::max(0.002, border.sigma);
+    fit.uncertainty = round == kBorderRounds - 1;  // the last fit's is the pose's
     const Eigen::Vector3d start = in.origin + c.x() * in.u + c.y() * in.v;
     result = FitKnownRadiusCircle(border.points, plane_points, start, plane.normal, fit);
+    if (!result.converged && !fit.uncertainty) {  // the last fit after all: check its radius
+      fit.uncertainty = true;
+      result = FitKnownRadiusCircle(border.points, plane_points, start, plane.normal, fit);
+    }
     if (!result.converged) break;
     plane.normal = result.normal;
     plane.offset = -result.normal.dot(result.centre);

@@ -73,7 +73,14 @@ LidarDetection FitCandidate(const BoardCandidate& board, const TargetSpec& targe
     plane = board.plane;
     d.border = BorderPoints(gaps, plane, o.correct_edge_bias);
     Eigen::Vector3d start = InitialCentre(d.border, gaps, plane, target.inner_radius, plane_points);
-    r = FitKnownRadiusCircle(d.border, plane_points, start, plane.normal, fit);
+    // With the edge-bias correction a second fit follows, and only it needs the uncertainty.
+    CircleFitOptions first = fit;
+    first.uncertainty = !o.correct_edge_bias;
+    r = FitKnownRadiusCircle(d.border, plane_points, start, plane.normal, first);
+    // A first fit that fails is the last: it needs the free-radius check after all (a wrong
+    // radius in the manifest is what keeps it from converging).
+    if (!r.converged && !first.uncertainty)
+      r = FitKnownRadiusCircle(d.border, plane_points, start, plane.normal, fit);
     if (o.correct_edge_bias && r.converged) {
       plane.normal = r.normal;
       plane.offset = -r.normal.dot(r.centre);
