@@ -25,6 +25,20 @@ constexpr double kInsideMargin = 0.03;
 
 }  // namespace
 
+std::vector<Eigen::Vector3d> PlanePointsForFit(const std::vector<Eigen::Vector3d>& board) {
+  std::vector<Eigen::Vector3d> kept;
+  const size_t stride = board.size() / kMaxPlanePointsInFit + 1;
+  for (size_t i = 0; i < board.size(); i += stride) kept.push_back(board[i]);
+  return kept;
+}
+
+double AlongBeamPlaneSigma(const std::vector<Eigen::Vector3d>& points, const PlaneFit& plane) {
+  double along2 = 0;
+  for (const Eigen::Vector3d& p : points)
+    along2 += std::pow(plane.Distance(p) / plane.normal.dot(p.normalized()), 2);
+  return std::max(kMinFitSigma, std::sqrt(along2 / static_cast<double>(points.size())));
+}
+
 void PlaneBasis(const Eigen::Vector3d& n, Eigen::Vector3d* u, Eigen::Vector3d* v) {
   *u = n.cross(Eigen::Vector3d::UnitZ());
   if (u->norm() < 1e-6) *u = n.cross(Eigen::Vector3d::UnitX());

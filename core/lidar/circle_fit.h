@@ -15,6 +15,15 @@ namespace ringcal::lidar {
 // points over a 1 m board at 2 cm noise the plane's tilt is known to 0.01 deg, far below what the
 // border allows, and a 128-layer lidar gives 6,000 a sweep on a board at 3 m.
 constexpr size_t kMaxPlanePointsInFit = 2000;
+// m: the smallest sigma a fit is given; a border or a plane that fits better than this is luck.
+constexpr double kMinFitSigma = 0.002;
+
+// Every k-th of the board's points, kMaxPlanePointsInFit at most.
+std::vector<Eigen::Vector3d> PlanePointsForFit(const std::vector<Eigen::Vector3d>& board);
+
+// The RMS distance of the points to the plane along their beams (where a lidar's noise lies),
+// kMinFitSigma at least: the plane sigma of a fit.
+double AlongBeamPlaneSigma(const std::vector<Eigen::Vector3d>& points, const PlaneFit& plane);
 
 struct CircleFitOptions {
   double radius = 0.23;        // m, the hole's radius (known)

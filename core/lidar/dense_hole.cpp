@@ -23,6 +23,14 @@ constexpr int kMinPlanePoints = 50;              // a smaller plane is no board
 // m: parts of a plane join across gaps of this much: several times a rosette's point spacing on a
 // board at 8 m (3 cm at 0.1 s), less than a board's usual distance from the ground.
 constexpr double kPartTolerance = 0.15;
+// A board part's reach (the farthest of its points from their mean) against the board's half
+// diagonal: a board seen whole reaches it, one cut by the field of view or thinly swept a part of
+// it; more than kMaxReach of it (plus kReachMargin m for the range noise) is a wall. Parts beyond
+// kReportedReach are walls and ground, too plain to list among the candidates turned down.
+constexpr double kMaxReach = 1.3;
+constexpr double kReachMargin = 0.1;
+constexpr double kMinReach = 0.5;
+constexpr double kReportedReach = 3.0;
 constexpr double kGridCell = 0.01;   // m, the occupancy grid in the board plane
 constexpr int kMaxGridCells = 1000;  // per side (10 m): a larger "board" is not one
 // Directions around the hole for its border points: 72 where the cloud is dense, fewer where it
@@ -97,8 +105,8 @@ std::vector<std::vector<const Beam*>> BoardParts(const std::vector<Beam>& beams,
       double reach = 0;
       for (const Beam* b : pts) reach = std::max(reach, (b->point - mean).norm());
       if (std::abs(p.normal.z()) > std::cos(o.max_ground_tilt_deg * M_PI / 180)) continue;
-      if (reach > 1.3 * half_diagonal + 0.1 || reach < 0.5 * half_diagonal) {
-        if (reach < 3 * half_diagonal)
+      if (reach > kMaxReach * half_diagonal + kReachMargin || reach < kMinReach * half_diagonal) {
+        if (reach < kReportedReach * half_diagonal)
           rejected->push_back("plane at " + FormatPoint(mean) + ": " + Centimetres(reach) +
                               " from its middle to its edge, not the board's size");
         continue;
@@ -224,17 +232,10 @@ LidarDetection FitBoard(const std::vector<const Beam*>& pts, const TargetSpec& t
                 Centimetres(empty ? 2 * empty->second : 0.0) + " across)";
     return d;
   }
-  std::vector<Eigen::Vector3d> plane_points;
-  const size_t stride = pts.size() / kMaxPlanePointsInFit + 1;
-  double along2 = 0;
-  for (size_t i = 0; i < pts.size(); i += stride) {
-    plane_points.push_back(pts[i]->point);
-    along2 +=
-        std::pow(plane.Distance(pts[i]->point) / plane.normal.dot(pts[i]->point.normalized()), 2);
-  }
+  const std::vector<Eigen::Vector3d> plane_points = PlanePointsForFit(d.board_points);
   CircleFitOptions fit;
   fit.radius = r;
-  fit.plane_sigma = std::max(0.002, std::sqrt(along2 / static_cast<double>(plane_points.size())));
+  fit.plane_sigma = AlongBeamPlaneSigma(plane_points, plane);
   fit.robust_scale = o.robust_scale;
   Eigen::Vector2d c = empty->first;
   CircleFitResult result;
@@ -242,7 +243,7 @@ LidarDetection FitBoard(const std::vector<const Beam*>& pts, const TargetSpec& t
   for (int round = 0; round < kBorderRounds; ++round) {
     border = BorderAround(in, c, r);
     if (border.points.size() < 3) break;
-    fit.border_sigma = std::max(0.002, border.sigma);
+    fit.border_sigma = std::max(kMinFitSigma, border.sigma);
     fit.uncertainty = round == kBorderRounds - 1;  // the last fit's is the pose's
     const Eigen::Vector3d start = in.origin + c.x() * in.u + c.y() * in.v;
     result = FitKnownRadiusCircle(border.points, plane_points, start, plane.normal, fit);

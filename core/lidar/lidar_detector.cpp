@@ -45,21 +45,12 @@ LidarDetection FitCandidate(const BoardCandidate& board, const TargetSpec& targe
   // step / sqrt(12)); the board's points scatter along their beams by the range noise.
   double range = board.centre_guess.norm(), step = 0;
   for (const Gap& g : board.gaps) step += g.step / static_cast<double>(board.gaps.size());
-  double along2 = 0;
-  for (const Eigen::Vector3d& p : d.board_points)
-    along2 += std::pow(board.plane.Distance(p) / board.plane.normal.dot(p.normalized()), 2);
   CircleFitOptions fit;
   fit.radius = target.inner_radius;
-  fit.border_sigma = std::max(0.002, range * step / std::sqrt(12.0));
-  fit.plane_sigma = std::max(0.002, std::sqrt(along2 / static_cast<double>(d.board_points.size())));
+  fit.border_sigma = std::max(kMinFitSigma, range * step / std::sqrt(12.0));
+  fit.plane_sigma = AlongBeamPlaneSigma(d.board_points, board.plane);
   fit.robust_scale = o.robust_scale;
-
-  // The plane needs far fewer board points than a 64- to 128-layer lidar gives (a 1 m board at
-  // 3 m holds 6,000 a sweep): every k-th holds it to well under the border's own precision.
-  std::vector<Eigen::Vector3d> plane_points;
-  const size_t stride = d.board_points.size() / kMaxPlanePointsInFit + 1;
-  for (size_t i = 0; i < d.board_points.size(); i += stride)
-    plane_points.push_back(d.board_points[i]);
+  const std::vector<Eigen::Vector3d> plane_points = PlanePointsForFit(d.board_points);
 
   // The corrected border points sit on the board plane, so they are recomputed once the fit has
   // refined the plane, and the circle fitted again. Gaps whose ends lie off the fitted circle (a
