@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
     }
     for (int m = 0; m < 4; ++m) {
       TargetIntrinsicsOptions t;
-      t.model = m < 2 ? CameraModel::kTwoFocal : CameraModel::kOneFocal;
+      t.model = m < 2 ? IntrinsicsSource::kTwoFocal : IntrinsicsSource::kOneFocal;
       if (m % 2 == 0) t.principal_point = Eigen::Vector2d(truth.cx, truth.cy);
       t.image_width = truth.image_width;
       t.image_height = truth.image_height;

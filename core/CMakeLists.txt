@@ -22,6 +22,7 @@ add_library(ringcal_core STATIC
   camera/ellipse_fit.cpp
   camera/ellipse_penalised.cpp
   camera/intrinsics.cpp
+  camera/pinhole_view.cpp
   camera/projection.cpp
   camera/ring_segmentation.cpp
   camera/target_intrinsics.cpp
@@ -37,6 +38,7 @@ add_library(ringcal_core STATIC
   io/dataset_manifest.cpp
   io/dataset_pairing.cpp
   io/image_io.cpp
+  io/intrinsics_forms.cpp
   io/intrinsics_io.cpp
   io/result_io.cpp
   io/result_json.cpp

@@ -395,14 +395,14 @@ void LidarView::Rebuild() {
     if (selected || all_->isChecked()) AddPose(i, selected);
   }
   if (T_camera_lidar_ && intrinsics_.fx > 0 && intrinsics_.image_width > 0) {
-    // The camera's frustum to 1 m, in the lidar frame.
+    // The camera's frustum to 1 m ahead, in the lidar frame (a fisheye's corners past 90 deg
+    // off the axis left out).
     const Rigid3 T_lidar_camera = T_camera_lidar_->Inverse();
     const Eigen::Vector3d o = T_lidar_camera * Eigen::Vector3d::Zero();
     const double w = intrinsics_.image_width - 1, h = intrinsics_.image_height - 1;
-    const auto rays = UndistortPixels(intrinsics_, {{0, 0}, {w, 0}, {w, h}, {0, h}});
     std::vector<Eigen::Vector3d> corners;
-    for (const Eigen::Vector2d& r : rays)
-      corners.push_back(T_lidar_camera * Eigen::Vector3d(r.x(), r.y(), 1));
+    for (const Eigen::Vector3d& r : PixelRays(intrinsics_, {{0, 0}, {w, 0}, {w, h}, {0, h}}))
+      if (r.z() > 0) corners.push_back(T_lidar_camera * Eigen::Vector3d(r / r.z()));
     const Rgb colour{0, 220, 255};
     Add("frustum", Polyline(corners, colour, 1.5f, true));
     for (const Eigen::Vector3d& c : corners) Add("frustum", Polyline({o, c}, colour, 1.5f, false));

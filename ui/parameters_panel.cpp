@@ -119,7 +119,7 @@ void ParametersPanel::Read(bool detection) {
   if (showing_) return;
   const pipeline::SessionOptions before = options_;
   pipeline::SessionOptions& o = options_;
-  o.camera_model = CameraModelFromString(model_->currentData().toString().toStdString());
+  o.camera_model = IntrinsicsSourceFromString(model_->currentData().toString().toStdString());
   o.principal_point =
       static_cast<pipeline::PrincipalPoint>(principal_point_->currentData().toInt());
   o.camera.min_edge_coverage = edge_coverage_->value();

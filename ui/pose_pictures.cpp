@@ -51,12 +51,12 @@ QImage DetectionPicture(const Dataset& dataset, const PoseEntry& entry,
     painter.setPen(QPen(QColor(60, 220, 60), 1.2));
     if (layers.ellipses)
       for (const Ellipse* e : {&c.outer, &c.inner})
-        painter.drawPolygon(ToPolygon(pipeline::EllipseInImage(*e, k)));
+        painter.drawPolygon(ToPolygon(pipeline::EllipseInImage(*e, k, c.view)));
     painter.setPen(QPen(QColor(255, 200, 0), 1.0));
     if (layers.edges)
       for (const auto* edges : {&c.outer_edges, &c.inner_edges})
         for (const Eigen::Vector2d& p : *edges) painter.drawPoint(QPointF(p.x(), p.y()));
-    const auto centre = pipeline::EllipseInImage(c.inner, k, 4);
+    const auto centre = pipeline::EllipseInImage(c.inner, k, c.view, 4);
     if (layers.centre && !centre.empty()) {
       const QPointF m(0.5 * (centre[0].x() + centre[2].x()), 0.5 * (centre[0].y() + centre[2].y()));
       painter.setPen(QPen(QColor(60, 220, 60), 1.5));

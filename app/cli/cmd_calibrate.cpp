@@ -36,7 +36,7 @@ struct CalibrateCommandOptions {
 int RunCalibrate(const CalibrateCommandOptions& c) {
   pipeline::SessionOptions options;
   if (!c.camera_model.empty()) {
-    const auto model = CameraModelFromString(c.camera_model);
+    const auto model = IntrinsicsSourceFromString(c.camera_model);
     if (!model) return BadInput("--camera-model must be one-focal, two-focal or given");
     options.camera_model = *model;
   }

@@ -19,6 +19,7 @@ struct IntrinsicsCommandOptions {
   std::vector<std::string> images;
   std::string output = "camera.yaml";
   bool fix_aspect = false;
+  std::string lens = "pinhole";
 };
 
 int RunIntrinsics(const IntrinsicsCommandOptions& c) {
@@ -28,6 +29,7 @@ int RunIntrinsics(const IntrinsicsCommandOptions& c) {
                     "' should be COLSxROWS inner corners, e.g. 9x6");
   o.square = c.square;
   o.fix_aspect_ratio = c.fix_aspect;
+  o.lens = c.lens == "fisheye" ? LensModel::kFisheye : LensModel::kPinhole;
   std::vector<std::filesystem::path> images(c.images.begin(), c.images.end());
   auto calib = CalibrateFromChessboards(images, o);
   if (!calib) return BadInput(calib.message());
@@ -36,8 +38,9 @@ int RunIntrinsics(const IntrinsicsCommandOptions& c) {
   if (!s.ok()) return BadInput(s.message());
   const Intrinsics& k = calib->intrinsics;
   std::printf(
-      "fx %.3f  fy %.3f  cx %.3f  cy %.3f  (%zu of %zu images, RMS %.3f px)\nwritten to %s\n", k.fx,
-      k.fy, k.cx, k.cy, calib->used.size(), images.size(), calib->rms_px, c.output.c_str());
+      "%s  fx %.3f  fy %.3f  cx %.3f  cy %.3f  (%zu of %zu images, RMS %.3f px)\nwritten to %s\n",
+      ToString(k.lens).c_str(), k.fx, k.fy, k.cx, k.cy, calib->used.size(), images.size(),
+      calib->rms_px, c.output.c_str());
   return kExitOk;
 }
 
@@ -50,7 +53,10 @@ void AddIntrinsicsCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--square", o->square, "Square size, m")->capture_default_str();
   cmd->add_option("IMAGES", o->images, "Chessboard images")->required();
   cmd->add_option("-o,--output", o->output, "Intrinsics file (OpenCV YAML)")->capture_default_str();
-  cmd->add_flag("--fix-aspect-ratio", o->fix_aspect, "Constrain fx = fy");
+  cmd->add_flag("--fix-aspect-ratio", o->fix_aspect, "Constrain fx = fy (pinhole only)");
+  cmd->add_option("--lens", o->lens, "pinhole (OpenCV's 5 coefficients) or fisheye (cv::fisheye)")
+      ->check(CLI::IsMember({"pinhole", "fisheye"}))
+      ->capture_default_str();
   cmd->callback([o, exit_code] { *exit_code = RunIntrinsics(*o); });
 }
 

@@ -26,6 +26,8 @@ struct SimulateCommandOptions {
   std::optional<double> lidar_noise, image_noise, distance_min, distance_max;
   std::string ground_truth;
   std::string distortion;
+  std::string lens = "pinhole";
+  std::optional<double> focal, field_of_view;
   std::vector<std::string> faults;
   std::string image_format = "png";
   bool no_intrinsics = false;
@@ -108,8 +110,22 @@ int RunSimulate(const SimulateCommandOptions& c) {
   o.image_format = c.image_format;
   o.write_intrinsics = !c.no_intrinsics;
   if (c.no_ground) o.ground_height = 0;
-  if (!c.distortion.empty() && !ParseNumbers(c.distortion, &o.camera.distortion))
-    return BadInput("--distortion '" + c.distortion + "' should be numbers separated by commas");
+  if (c.lens == "fisheye") o.camera = sim::SimulationOptions::FisheyeCamera();
+  if (c.field_of_view) {
+    if (c.lens != "fisheye")
+      return BadInput("--field-of-view is a fisheye lens's (--lens fisheye)");
+    o.render.field_of_view_deg = *c.field_of_view;
+  }
+  if (c.focal) {
+    if (!(*c.focal > 0)) return BadInput("--focal must be positive");
+    o.camera.fy *= *c.focal / o.camera.fx;
+    o.camera.fx = *c.focal;
+  }
+  if (!c.distortion.empty()) {
+    o.camera.distortion.clear();
+    if (!ParseNumbers(c.distortion, &o.camera.distortion))
+      return BadInput("--distortion '" + c.distortion + "' should be numbers separated by commas");
+  }
   for (const std::string& f : c.faults) {
     const std::string bad = ApplyFault(f, &o.faults);
     if (!bad.empty()) return BadInput(bad);
@@ -168,7 +184,16 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
                 "Write the scans without their layer (ring) field");
   cmd->add_option("--distance-min", o->distance_min, "Nearest target distance, m (default 3)");
   cmd->add_option("--distance-max", o->distance_max, "Farthest target distance, m (default 8)");
-  cmd->add_option("--distortion", o->distortion, "Lens distortion k1,k2,p1,p2[,k3] (OpenCV)");
+  cmd->add_option("--lens", o->lens,
+                  "pinhole (640x480) or fisheye (1280x800, fx 820, the real recording's k1..k4)")
+      ->check(CLI::IsMember({"pinhole", "fisheye"}))
+      ->capture_default_str();
+  cmd->add_option("--distortion", o->distortion,
+                  "Lens distortion: k1,k2,p1,p2[,k3] (pinhole, OpenCV) or k1,k2,k3,k4 (fisheye)");
+  cmd->add_option("--focal", o->focal, "Focal length fx, pixels (fy keeps its ratio to fx)");
+  cmd->add_option("--field-of-view", o->field_of_view,
+                  "A fisheye's field of view, deg: no light beyond half of it off the axis "
+                  "(default: as far as its polynomial grows)");
   cmd->add_option("--fault", o->faults,
                   "Inject a fault: mismatched=N (pairs), occluded=N, second-board=N, "
                   "second-target=N, few-layers=N");

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "camera/ellipse_fit.h"
+#include "camera/pinhole_view.h"
 #include "camera/projection.h"
 
 namespace ringcal {
@@ -80,49 +81,19 @@ std::string RadiusMisfitVerdict(double measured, const TargetSpec& target) {
   return s.str();
 }
 
-}  // namespace
-
-CameraDetection MeasureCameraRing(const cv::Mat& gray, const Intrinsics* k,
-                                  const TargetSpec& target, const CameraDetectionOptions& o) {
-  CameraDetection d;
-  d.image_width = gray.cols;
-  d.image_height = gray.rows;
-  std::string why;
-  if (k && !k->Check(&why)) {
-    d.verdict = "camera intrinsics: " + why;
-    return d;
-  }
-  if (gray.empty() || gray.type() != CV_8UC1) {
-    d.verdict = "the image is empty or not 8-bit grey";
-    return d;
-  }
-  const RingSearch search =
-      FindRings(gray, target.inner_radius / target.outer_radius, o.segmentation);
-  d.rings_found = static_cast<int>(search.rings.size());
-  if (search.rings.empty()) {
-    d.verdict = search.why_none;
-    return d;
-  }
-  const RingEdges& ring = search.rings.front();
-  d.outer_edges = ring.outer;
-  d.inner_edges = ring.inner;
-  if (search.rings.size() > 1) {
-    for (const RingEdges& r : search.rings) d.rings_in_view.push_back(r.outer_guess);
-    d.verdict = std::to_string(search.rings.size()) +
-                " rings in view: give a region of interest around the target (drag one on the "
-                "workbench's Image tab, or image_roi in dataset.yaml)";
-    return d;
-  }
-
-  std::vector<Eigen::Vector2d> outer_ideal = Ideal(k, ring.outer),
-                               inner_ideal = Ideal(k, ring.inner);
+// The ellipses of a ring's edge points (in ideal pixels: the pinhole's, or a fisheye's view's),
+// their outliers dropped; sets ring_measured or the verdict.
+void FitRing(const RingEdges& ring, std::vector<Eigen::Vector2d> outer_ideal,
+             std::vector<Eigen::Vector2d> inner_ideal, const CameraDetectionOptions& o,
+             CameraDetection* det) {
+  CameraDetection& d = *det;
   EllipseFitOptions fit;
   fit.huber_px = 1.0;
   auto outer = FitEllipseGeometric(outer_ideal, std::nullopt, fit);
   auto inner = FitEllipseGeometric(inner_ideal, std::nullopt, fit);
   if (!outer || !inner) {
     d.verdict = "the ring's edges do not fit an ellipse";
-    return d;
+    return;
   }
   // Edge points off the ellipse (an occluder, a reflection) are dropped and the fit redone,
   // twice: those beyond 1.5 px, then those beyond 4 robust sigmas of the refit (what a straight
@@ -141,13 +112,13 @@ CameraDetection MeasureCameraRing(const cv::Mat& gray, const Intrinsics* k,
                   Percent(o.min_edge_coverage) + " needed)";
       d.outer = *outer;
       d.inner = *inner;
-      return d;
+      return;
     }
     outer = FitEllipseGeometric(outer_ideal, outer, fit);
     inner = FitEllipseGeometric(inner_ideal, inner, fit);
     if (!outer || !inner) {
       d.verdict = "the ring's edges do not fit an ellipse";
-      return d;
+      return;
     }
   }
   d.outer = *outer;
@@ -158,12 +129,85 @@ CameraDetection MeasureCameraRing(const cv::Mat& gray, const Intrinsics* k,
     s << "the ring's edges scatter by " << std::max(outer->rms, inner->rms)
       << " px about their ellipses (blur, or not a ring)";
     d.verdict = s.str();
-    return d;
+    return;
   }
   d.outer_ideal = std::move(outer_ideal);
   d.inner_ideal = std::move(inner_ideal);
   d.ring_measured = true;
   d.verdict = "ring found, its pose waits for the camera intrinsics";
+}
+
+}  // namespace
+
+CameraDetection MeasureCameraRing(const cv::Mat& gray, const Intrinsics* k,
+                                  const TargetSpec& target, const CameraDetectionOptions& o) {
+  CameraDetection d;
+  d.image_width = gray.cols;
+  d.image_height = gray.rows;
+  std::string why;
+  if (k && !k->Check(&why)) {
+    d.verdict = "camera intrinsics: " + why;
+    return d;
+  }
+  if (gray.empty() || gray.type() != CV_8UC1) {
+    d.verdict = "the image is empty or not 8-bit grey";
+    return d;
+  }
+  const double ratio = target.inner_radius / target.outer_radius;
+  const RingSearch search = FindRings(gray, ratio, o.segmentation);
+  d.rings_found = static_cast<int>(search.rings.size());
+  if (search.rings.empty()) {
+    d.verdict = search.why_none;
+    return d;
+  }
+  const RingEdges& ring = search.rings.front();
+  d.outer_edges = ring.outer;
+  d.inner_edges = ring.inner;
+  if (search.rings.size() > 1) {
+    for (const RingEdges& r : search.rings) d.rings_in_view.push_back(r.outer_guess);
+    d.verdict = std::to_string(search.rings.size()) +
+                " rings in view: give a region of interest around the target (drag one on the "
+                "workbench's Image tab, or image_roi in dataset.yaml)";
+    return d;
+  }
+  if (!k || k->lens != LensModel::kFisheye) {
+    FitRing(ring, Ideal(k, ring.outer), Ideal(k, ring.inner), o, &d);
+    return d;
+  }
+  // Through a fisheye the ring is found again in a pinhole view turned toward it, its edges
+  // measured in the image along the view's ellipses and fitted in the view.
+  PinholeView view = ViewToward(*k, ring.outer_guess.centre, ring.outer_guess.a);
+  RingSegmentationOptions in_view = o.segmentation;
+  in_view.roi.reset();
+  const RingSearch again = FindRings(ResampleView(gray, *k, view), ratio, in_view);
+  if (again.rings.empty()) {
+    d.verdict =
+        "the ring, found in the fisheye image, is not found again in a pinhole view "
+        "turned toward it: " +
+        again.why_none;
+    return d;
+  }
+  // The ring nearest the view's axis (another one at its edge would be a ring of its own in the
+  // fisheye image, which the search above has already refused).
+  const Eigen::Vector2d middle(view.pinhole.cx, view.pinhole.cy);
+  const RingEdges* best = &again.rings.front();
+  for (const RingEdges& r : again.rings)
+    if ((r.outer_guess.centre - middle).norm() < (best->outer_guess.centre - middle).norm())
+      best = &r;
+  // The edges measured in the fisheye image, along the view's ellipses taken back into it.
+  cv::Mat grey;
+  gray.convertTo(grey, CV_32F);
+  const int samples = o.segmentation.edge_samples;
+  RingEdges edges;
+  edges.outer = FindEdgePoints(grey, GuideInImage(*k, view, best->outer_guess, samples), true,
+                               o.segmentation);
+  edges.inner = FindEdgePoints(grey, GuideInImage(*k, view, best->inner_guess, samples), false,
+                               o.segmentation);
+  edges.outer_samples = edges.inner_samples = samples;
+  d.outer_edges = edges.outer;
+  d.inner_edges = edges.inner;
+  d.view = view;
+  FitRing(edges, ImageToView(*k, view, edges.outer), ImageToView(*k, view, edges.inner), o, &d);
   return d;
 }
 
@@ -177,20 +221,28 @@ void EstimateCameraPose(const Intrinsics& k, const TargetSpec& target, CameraDet
     d.verdict = "camera intrinsics: " + why;
     return;
   }
-  const Eigen::Matrix3d K = k.K();
+  if (!d.view && k.lens == LensModel::kFisheye) {
+    d.verdict = "the ring was measured without its fisheye lens: detect it again with the lens";
+    return;
+  }
+  // The ellipses' pixels: the pinhole's ideal ones, or a fisheye's view's, whose frame is turned.
+  const Intrinsics& pinhole = d.view ? d.view->pinhole : k;
+  const Eigen::Matrix3d K = pinhole.K();
   const RingPoseResult pose =
-      EstimateRingPose(Normalised(k, d.outer_ideal), Normalised(k, d.inner_ideal),
+      EstimateRingPose(Normalised(pinhole, d.outer_ideal), Normalised(pinhole, d.inner_ideal),
                        NormalisedConic(d.outer.Conic(), K), NormalisedConic(d.inner.Conic(), K),
-                       target.outer_radius, target.inner_radius, k.fx, k.fy);
+                       target.outer_radius, target.inner_radius, pinhole.fx, pinhole.fy);
   if (!pose.ok) {
     d.verdict = pose.why;
     return;
   }
-  d.closed_form = pose.closed_form;
-  d.centre = pose.refined.centre;
-  d.normal = pose.refined.normal;
-  d.centre_covariance = pose.centre_covariance;
-  d.normal_covariance = pose.normal_covariance;
+  const Eigen::Matrix3d R =
+      d.view ? Eigen::Matrix3d(d.view->R_view_camera.transpose()) : Eigen::Matrix3d::Identity();
+  d.closed_form = {R * pose.closed_form.centre, R * pose.closed_form.normal};
+  d.centre = R * pose.refined.centre;
+  d.normal = R * pose.refined.normal;
+  d.centre_covariance = R * pose.centre_covariance * R.transpose();
+  d.normal_covariance = R * pose.normal_covariance * R.transpose();
   d.rms_px = pose.rms_px;
   d.inner_radius_measured = pose.inner_radius_measured;
   d.inner_radius_sigma = pose.inner_radius_sigma;

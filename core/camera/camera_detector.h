@@ -3,12 +3,14 @@
 #pragma once
 
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "camera/circle_pose.h"
 #include "camera/ellipse.h"
 #include "camera/intrinsics.h"
+#include "camera/pinhole_view.h"
 #include "camera/ring_segmentation.h"
 #include "io/dataset.h"
 
@@ -29,9 +31,12 @@ struct CameraDetection {
   bool usable = false;         // the pose in the camera frame is known
   bool ring_measured = false;  // one ring found and its two ellipses fitted
   std::string verdict;         // "ok", or why the pose cannot be used
-  Ellipse outer, inner;        // fitted ellipses in (undistorted, ideal) pixels
+  // Fitted ellipses in ideal pixels: the pinhole's undistorted ones, or with a fisheye lens those
+  // of `view`, a pinhole view turned toward the ring.
+  Ellipse outer, inner;
+  std::optional<PinholeView> view;
   std::vector<Eigen::Vector2d> outer_edges, inner_edges;  // sub-pixel edge points, image pixels
-  // The edge points kept for the fits (those on the ellipses), in ideal pixels.
+  // The edge points kept for the fits (those on the ellipses), in the ellipses' ideal pixels.
   std::vector<Eigen::Vector2d> outer_ideal, inner_ideal;
   CirclePose closed_form;  // eqs. 10-11 from the outer ellipse, disambiguated by the inner one
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // camera frame, m (the rings' common centre)
@@ -48,8 +53,9 @@ struct CameraDetection {
 };
 
 // The ring in the image and its ellipses, without the pose. With `intrinsics` the edge points are
-// undistorted first; without them (intrinsics still to be estimated from the target) the camera
-// is taken to have no lens distortion. Sets ring_measured, or the verdict saying why not.
+// undistorted first (through a fisheye: found again in a pinhole view turned toward the ring);
+// without them (intrinsics still to be estimated from the target) the camera is taken to have no
+// lens distortion. Sets ring_measured, or the verdict saying why not.
 CameraDetection MeasureCameraRing(const cv::Mat& gray, const Intrinsics* intrinsics,
                                   const TargetSpec& target,
                                   const CameraDetectionOptions& options = {});

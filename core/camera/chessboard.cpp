@@ -1,5 +1,7 @@
 #include "camera/chessboard.h"
 
+#include <algorithm>
+#include <cmath>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -8,7 +10,31 @@
 
 namespace ringcal {
 
+namespace {
+
+// OpenCV's half window for cornerSubPix (11 px), shrunk on small squares: the window must not
+// reach the next corner, where it pulls the corner off (2/5 of the nearest neighbour's distance).
+int SubPixelHalfWindow(const std::vector<cv::Point2f>& corners, int columns) {
+  constexpr int kLargestHalfPx = 11, kSmallestHalfPx = 2;
+  constexpr double kOfNeighbour = 0.4;
+  double nearest = INFINITY;
+  for (size_t i = 0; i < corners.size(); ++i) {
+    if ((i + 1) % static_cast<size_t>(columns) != 0 && i + 1 < corners.size())
+      nearest = std::min(nearest, static_cast<double>(cv::norm(corners[i + 1] - corners[i])));
+    if (i + static_cast<size_t>(columns) < corners.size())
+      nearest = std::min(nearest, static_cast<double>(cv::norm(corners[i + columns] - corners[i])));
+  }
+  if (!std::isfinite(nearest)) return kLargestHalfPx;
+  return std::clamp(static_cast<int>(kOfNeighbour * nearest), kSmallestHalfPx, kLargestHalfPx);
+}
+
+}  // namespace
+
 bool ChessboardOptions::Check(std::string* why) const {
+  if (lens == LensModel::kFisheye && fix_aspect_ratio) {
+    if (why) *why = "cv::fisheye's calibration cannot hold fx = fy (no --fix-aspect-ratio)";
+    return false;
+  }
   if (columns >= 2 && rows >= 2 && square > 0 &&
       (distortion_coefficients == 4 || distortion_coefficients == 5 ||
        distortion_coefficients == 8))
@@ -46,7 +72,8 @@ StatusOr<ChessboardCalibration> CalibrateFromChessboards(
                             std::to_string(o.rows) + " chessboard found");
       continue;
     }
-    cv::cornerSubPix(*image, found, cv::Size(11, 11), cv::Size(-1, -1),
+    const int half = SubPixelHalfWindow(found, o.columns);
+    cv::cornerSubPix(*image, found, cv::Size(half, half), cv::Size(-1, -1),
                      cv::TermCriteria(cv::TermCriteria::EPS | cv::TermCriteria::COUNT, 30, 0.01));
     corners.push_back(found);
     object.push_back(board);
@@ -56,22 +83,32 @@ StatusOr<ChessboardCalibration> CalibrateFromChessboards(
     return Status::Error("the chessboard was found in " + std::to_string(corners.size()) +
                          " images; 3 are needed at least (10 or more recommended)");
   cv::Mat K = cv::Mat::eye(3, 3, CV_64F), D;
-  int flags = o.fix_aspect_ratio ? cv::CALIB_FIX_ASPECT_RATIO : 0;
-  if (o.distortion_coefficients == 4) flags |= cv::CALIB_FIX_K3;
-  if (o.distortion_coefficients == 8) flags |= cv::CALIB_RATIONAL_MODEL;
   std::vector<cv::Mat> rvecs, tvecs;
+  const bool fisheye = o.lens == LensModel::kFisheye;
   try {
-    out.rms_px = cv::calibrateCamera(object, corners, size, K, D, rvecs, tvecs, flags);
+    if (fisheye) {
+      const int flags = cv::fisheye::CALIB_RECOMPUTE_EXTRINSIC | cv::fisheye::CALIB_FIX_SKEW;
+      out.rms_px = cv::fisheye::calibrate(
+          object, corners, size, K, D, rvecs, tvecs, flags,
+          cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-10));
+    } else {
+      int flags = o.fix_aspect_ratio ? cv::CALIB_FIX_ASPECT_RATIO : 0;
+      if (o.distortion_coefficients == 4) flags |= cv::CALIB_FIX_K3;
+      if (o.distortion_coefficients == 8) flags |= cv::CALIB_RATIONAL_MODEL;
+      out.rms_px = cv::calibrateCamera(object, corners, size, K, D, rvecs, tvecs, flags);
+    }
   } catch (const cv::Exception& e) {
     return Status::Error("OpenCV's calibration failed: " + e.msg);
   }
   Intrinsics& k = out.intrinsics;
+  k.lens = o.lens;
   k.fx = K.at<double>(0, 0);
   k.fy = K.at<double>(1, 1);
   k.cx = K.at<double>(0, 2);
   k.cy = K.at<double>(1, 2);
+  D.convertTo(D, CV_64F);
   k.distortion.assign(D.begin<double>(), D.end<double>());
-  k.distortion.resize(static_cast<size_t>(o.distortion_coefficients), 0.0);
+  k.distortion.resize(fisheye ? 4 : static_cast<size_t>(o.distortion_coefficients), 0.0);
   k.image_width = size.width;
   k.image_height = size.height;
   if (!k.Check(&why))

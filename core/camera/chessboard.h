@@ -1,5 +1,5 @@
-// Camera intrinsics from chessboard images (Zhang's method, through OpenCV), as the paper took the
-// principal point from it (V.B).
+// Camera intrinsics from chessboard images (Zhang's method, through OpenCV; cv::fisheye's for a
+// fisheye lens), as the paper took the principal point from it (V.B).
 #pragma once
 
 #include <filesystem>
@@ -12,10 +12,12 @@
 namespace ringcal {
 
 struct ChessboardOptions {
-  int columns = 9, rows = 6;      // inner corners
-  double square = 0.025;          // m
-  bool fix_aspect_ratio = false;  // fx = fy (OpenCV's CALIB_FIX_ASPECT_RATIO)
-  int distortion_coefficients = 5;
+  int columns = 9, rows = 6;        // inner corners
+  double square = 0.025;            // m
+  bool fix_aspect_ratio = false;    // fx = fy (OpenCV's CALIB_FIX_ASPECT_RATIO)
+  int distortion_coefficients = 5;  // a pinhole's; a fisheye always has its k1..k4
+  // kFisheye: cv::fisheye::calibrate (its equidistant model, k1..k4, no skew).
+  LensModel lens = LensModel::kPinhole;
   bool Check(std::string* why) const;
 };
 

@@ -5,20 +5,31 @@
 
 namespace ringcal {
 
-std::string ToString(CameraModel model) {
+std::string ToString(IntrinsicsSource model) {
   switch (model) {
-    case CameraModel::kGiven:
+    case IntrinsicsSource::kGiven:
       return "given";
-    case CameraModel::kOneFocal:
+    case IntrinsicsSource::kOneFocal:
       return "one-focal";
-    case CameraModel::kTwoFocal:
+    case IntrinsicsSource::kTwoFocal:
       return "two-focal";
   }
   return "given";
 }
 
-std::optional<CameraModel> CameraModelFromString(const std::string& name) {
-  for (CameraModel m : {CameraModel::kGiven, CameraModel::kOneFocal, CameraModel::kTwoFocal})
+std::optional<IntrinsicsSource> IntrinsicsSourceFromString(const std::string& name) {
+  for (IntrinsicsSource m :
+       {IntrinsicsSource::kGiven, IntrinsicsSource::kOneFocal, IntrinsicsSource::kTwoFocal})
+    if (ToString(m) == name) return m;
+  return std::nullopt;
+}
+
+std::string ToString(LensModel lens) {
+  return lens == LensModel::kFisheye ? "fisheye" : "pinhole";
+}
+
+std::optional<LensModel> LensModelFromString(const std::string& name) {
+  for (LensModel m : {LensModel::kPinhole, LensModel::kFisheye})
     if (ToString(m) == name) return m;
   return std::nullopt;
 }
@@ -30,12 +41,14 @@ Eigen::Matrix3d Intrinsics::K() const {
 }
 
 bool Intrinsics::HasDistortion() const {
+  if (lens == LensModel::kFisheye) return true;
   for (double d : distortion)
     if (d != 0.0) return true;
   return false;
 }
 
-bool IsValidDistortionLength(size_t n) {
+bool IsValidDistortionLength(LensModel lens, size_t n) {
+  if (lens == LensModel::kFisheye) return n == 0 || n == 4;
   return n == 0 || n == 4 || n == 5 || n == 8 || n == 12 || n == 14;
 }
 
@@ -53,9 +66,10 @@ bool Intrinsics::Check(std::string* why) const {
   }
   for (double d : distortion)
     if (!std::isfinite(d)) return fail("the distortion coefficients hold NaN or infinite values");
-  if (!IsValidDistortionLength(distortion.size()))
-    return fail("there are " + std::to_string(distortion.size()) +
-                " distortion coefficients; OpenCV takes 4, 5, 8, 12 or 14");
+  if (!IsValidDistortionLength(lens, distortion.size()))
+    return fail("there are " + std::to_string(distortion.size()) + " distortion coefficients; " +
+                (lens == LensModel::kFisheye ? "a fisheye lens takes 4 (k1..k4)"
+                                             : "a pinhole lens takes 4, 5, 8, 12 or 14 (OpenCV)"));
   if (image_width < 0 || image_height < 0) return fail("the image size is negative");
   return true;
 }

@@ -99,10 +99,26 @@ double Curvature(const Ellipse& e, double phi) {
   return e.a * e.b / std::pow(sa * sa + cb * cb, 1.5);
 }
 
-// Sub-pixel edge points along the normals of `guess`. `rising`: intensity grows outward (dark
-// ring inside, white board outside); otherwise it falls outward (hole inside, ring outside).
-std::vector<Eigen::Vector2d> EdgePoints(const cv::Mat& image, const Ellipse& guess, bool rising,
-                                        const RingSegmentationOptions& o) {
+}  // namespace
+
+EdgeGuide GuideOfEllipse(const Ellipse& e, int samples) {
+  EdgeGuide g;
+  for (int k = 0; k < samples; ++k) {
+    const double phi = 2 * M_PI * k / samples;
+    const Eigen::Vector2d q = e.PointAt(phi);
+    const Eigen::Vector2d t = e.PointAt(phi + 1e-4) - e.PointAt(phi - 1e-4);
+    Eigen::Vector2d normal(t.y(), -t.x());
+    normal.normalize();
+    if (normal.dot(q - e.centre) < 0) normal = -normal;  // outward
+    g.points.push_back(q);
+    g.normals.push_back(normal);
+    g.curvatures.push_back(Curvature(e, phi));
+  }
+  return g;
+}
+
+std::vector<Eigen::Vector2d> FindEdgePoints(const cv::Mat& image, const EdgeGuide& guide,
+                                            bool rising, const RingSegmentationOptions& o) {
   std::vector<Eigen::Vector2d> out;
   struct Shift {
     Eigen::Vector2d normal;
@@ -113,13 +129,9 @@ std::vector<Eigen::Vector2d> EdgePoints(const cv::Mat& image, const Ellipse& gue
   const double step = 0.25;
   const int n = static_cast<int>(std::round(2 * o.edge_search_px / step));
   std::vector<double> grad(static_cast<size_t>(n + 1));
-  for (int k = 0; k < o.edge_samples; ++k) {
-    const double phi = 2 * M_PI * k / o.edge_samples;
-    const Eigen::Vector2d q = guess.PointAt(phi);
-    const Eigen::Vector2d t = guess.PointAt(phi + 1e-4) - guess.PointAt(phi - 1e-4);
-    Eigen::Vector2d normal(t.y(), -t.x());
-    normal.normalize();
-    if (normal.dot(q - guess.centre) < 0) normal = -normal;  // outward
+  for (size_t k = 0; k < guide.points.size(); ++k) {
+    const Eigen::Vector2d& q = guide.points[k];
+    const Eigen::Vector2d& normal = guide.normals[k];
     double best = 0;
     int best_i = -1;
     for (int i = 0; i <= n; ++i) {
@@ -133,7 +145,7 @@ std::vector<Eigen::Vector2d> EdgePoints(const cv::Mat& image, const Ellipse& gue
     const double peak = -o.edge_search_px + best_i * step;
     if (const auto edge = EdgeByArea(image, q, normal, peak, rising)) {
       out.push_back(q + edge->s * normal);
-      shifts.push_back({normal, Curvature(guess, phi)});
+      shifts.push_back({normal, guide.curvatures[k]});
       variances.push_back(edge->variance);
       continue;
     }
@@ -156,8 +168,6 @@ std::vector<Eigen::Vector2d> EdgePoints(const cv::Mat& image, const Ellipse& gue
   }
   return out;
 }
-
-}  // namespace
 
 RingSearch FindRings(const cv::Mat& gray_in, double radius_ratio,
                      const RingSegmentationOptions& o) {
@@ -236,8 +246,8 @@ RingSearch FindRings(const cv::Mat& gray_in, double radius_ratio,
     RingEdges edges;
     edges.outer_guess = c.outer;
     edges.inner_guess = c.inner;
-    edges.outer = EdgePoints(grey, c.outer, true, o);
-    edges.inner = EdgePoints(grey, c.inner, false, o);
+    edges.outer = FindEdgePoints(grey, GuideOfEllipse(c.outer, o.edge_samples), true, o);
+    edges.inner = FindEdgePoints(grey, GuideOfEllipse(c.inner, o.edge_samples), false, o);
     edges.outer_samples = edges.inner_samples = o.edge_samples;
     search.rings.push_back(std::move(edges));
   }

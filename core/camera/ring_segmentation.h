@@ -34,6 +34,20 @@ struct RingSearch {
   std::string why_none;          // when none
 };
 
+// A closed curve near an edge, sampled: where to look for the edge (image pixels), outward unit
+// normals along which to look, and the curve's curvature there (1/pixels, for the blur's shrink).
+struct EdgeGuide {
+  std::vector<Eigen::Vector2d> points, normals;
+  std::vector<double> curvatures;
+};
+EdgeGuide GuideOfEllipse(const Ellipse& ellipse, int samples);
+
+// Sub-pixel edge points along the guide's normals in `image` (CV_32F), within edge_search_px of
+// it. `rising`: intensity grows outward (dark ring inside, white board outside); otherwise it
+// falls outward (hole inside, ring outside).
+std::vector<Eigen::Vector2d> FindEdgePoints(const cv::Mat& image, const EdgeGuide& guide,
+                                            bool rising, const RingSegmentationOptions& options);
+
 // radius_ratio: inner_radius / outer_radius of the target.
 RingSearch FindRings(const cv::Mat& gray, double radius_ratio,
                      const RingSegmentationOptions& options);

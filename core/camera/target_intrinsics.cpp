@@ -148,7 +148,7 @@ double EdgeInflation(ceres::Problem& problem, const std::vector<const RingView*>
 // Refines `k` over every view; false (with why) when the solver gives up.
 bool Refine(const std::vector<const RingView*>& views, const TargetIntrinsicsOptions& o,
             Intrinsics* k, Eigen::Matrix4d* k_covariance, double* rms, std::string* why) {
-  const bool one_focal = o.model == CameraModel::kOneFocal;
+  const bool one_focal = o.model == IntrinsicsSource::kOneFocal;
   double kp[4] = {k->fx, one_focal ? k->fx : k->fy, k->cx, k->cy};
   std::vector<ViewState> states(views.size());
   ceres::Problem problem;
@@ -252,7 +252,7 @@ std::vector<Eigen::Vector3cd> ImagedCircularPoints(const Eigen::Matrix3d& outer,
 TargetIntrinsicsResult EstimateIntrinsicsFromRings(const std::vector<RingView>& views,
                                                    const TargetIntrinsicsOptions& o) {
   TargetIntrinsicsResult result;
-  if (o.model != CameraModel::kOneFocal && o.model != CameraModel::kTwoFocal) {
+  if (o.model != IntrinsicsSource::kOneFocal && o.model != IntrinsicsSource::kTwoFocal) {
     result.why = "intrinsics from the target need the one-focal or two-focal model";
     return result;
   }
@@ -286,7 +286,7 @@ TargetIntrinsicsResult EstimateIntrinsicsFromRings(const std::vector<RingView>& 
                  std::to_string(used.size()) + " usable";
     return result;
   }
-  const ModelLayout layout{o.model == CameraModel::kOneFocal, o.principal_point.has_value()};
+  const ModelLayout layout{o.model == IntrinsicsSource::kOneFocal, o.principal_point.has_value()};
   auto linear = SolveLinear(points, layout, cond, &result.why);
   if (!linear) return result;
   linear->image_width = o.image_width;

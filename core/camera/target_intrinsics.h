@@ -26,7 +26,7 @@ struct RingView {
 };
 
 struct TargetIntrinsicsOptions {
-  CameraModel model = CameraModel::kTwoFocal;  // kOneFocal or kTwoFocal
+  IntrinsicsSource model = IntrinsicsSource::kTwoFocal;  // kOneFocal or kTwoFocal
   // Set: the principal point is held at this value (pixels); unset: it is estimated.
   std::optional<Eigen::Vector2d> principal_point;
   int image_width = 0, image_height = 0;  // for the numerical conditioning; 0 = from the ellipses

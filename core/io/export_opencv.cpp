@@ -4,6 +4,7 @@
 #include <opencv2/core/eigen.hpp>
 
 #include "io/exports.h"
+#include "io/intrinsics_forms.h"
 
 namespace ringcal::exports {
 
@@ -15,8 +16,10 @@ cv::Mat ToCv(const Eigen::Matrix4d& m) {
   return out;
 }
 
+// The camera matrix, the distortion and (unless model_key is null) the lens's distortion model,
+// under the format's keys.
 void WriteCamera(cv::FileStorage& fs, const CalibrationResult& r, const char* k_key,
-                 const char* d_key) {
+                 const char* d_key, const char* model_key) {
   if (!r.intrinsics) {
     fs.writeComment("No camera intrinsics in this result.");
     return;
@@ -25,8 +28,10 @@ void WriteCamera(cv::FileStorage& fs, const CalibrationResult& r, const char* k_
   const cv::Mat km = (cv::Mat_<double>(3, 3) << k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
   fs << k_key << km;
   std::vector<double> d = k.distortion;
-  if (d.empty()) d.assign(5, 0.0);
+  if (d.empty()) d.assign(k.lens == LensModel::kFisheye ? 4 : 5, 0.0);
   fs << d_key << cv::Mat(1, static_cast<int>(d.size()), CV_64F, d.data()).clone();
+  const std::string model = intrinsics_forms::DistortionModelName(k);
+  if (model_key && !model.empty()) fs << model_key << model;
 }
 
 StatusOr<Rigid3> ReadMatrix4(const std::string& text, const char* key) {
@@ -56,7 +61,7 @@ std::string OpenCvText(const CalibrationResult& r) {
       "ringcal calibration. T_camera_lidar maps lidar points into the camera optical frame "
       "(x right, y down, z forward): p_camera = R * p_lidar + t, metres.");
   fs << "T_camera_lidar" << ToCv(r.T_camera_lidar.Matrix());
-  WriteCamera(fs, r, "camera_matrix", "distortion_coefficients");
+  WriteCamera(fs, r, "camera_matrix", "distortion_coefficients", "distortion_model");
   if (r.intrinsics && r.intrinsics->image_width > 0) {
     fs << "image_width" << r.intrinsics->image_width;
     fs << "image_height" << r.intrinsics->image_height;
@@ -70,13 +75,15 @@ std::string AutowareText(const CalibrationResult& r) {
       "ringcal calibration for Autoware. CameraExtrinsicMat is T_lidar_camera: the camera pose "
       "in the lidar frame, p_lidar = R * p_camera + t (the inverse of T_camera_lidar).");
   fs << "CameraExtrinsicMat" << ToCv(r.T_camera_lidar.Inverse().Matrix());
-  WriteCamera(fs, r, "CameraMat", "DistCoeff");
+  WriteCamera(fs, r, "CameraMat", "DistCoeff", nullptr);
   const int w = r.intrinsics ? r.intrinsics->image_width : 0;
   const int h = r.intrinsics ? r.intrinsics->image_height : 0;
   fs << "ImageSize" << std::vector<int>{w, h};
   fs << "ReprojectionError" << 0;
-  fs << "DistModel"
-     << "plumb_bob";
+  // Autoware's own key, last as its calibration tool writes it; plumb_bob where no model is named.
+  const std::string model =
+      r.intrinsics ? intrinsics_forms::DistortionModelName(*r.intrinsics) : std::string();
+  fs << "DistModel" << (model.empty() ? std::string("plumb_bob") : model);
   return fs.releaseAndGetString();
 }
 

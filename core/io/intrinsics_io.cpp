@@ -4,8 +4,10 @@
 
 #include <exception>
 #include <opencv2/core.hpp>
+#include <optional>
 
 #include "common/files.h"
+#include "io/intrinsics_forms.h"
 #include "io/yaml_util.h"
 
 namespace ringcal {
@@ -52,6 +54,27 @@ StatusOr<Intrinsics> ReadOpenCv(const std::string& text, const fs::path& path) {
         k.distortion.assign(d.begin<double>(), d.end<double>());
       }
     }
+    // The lens: a distortion_model name (as ROS writes it), or OpenCV's calibration sample's
+    // fisheye_model flag (or a plain fisheye one).
+    const cv::FileNode model = fs["distortion_model"];
+    if (!model.empty()) {
+      if (!model.isString()) return error("key 'distortion_model' should be a string");
+      std::string why;
+      const auto lens = intrinsics_forms::LensOfDistortionModel(
+          static_cast<std::string>(model), k.distortion.size(), "distortion_model", &why);
+      if (!lens) return error(why);
+      k.lens = *lens;
+    }
+    for (const char* flag : {"fisheye_model", "fisheye"}) {
+      const cv::FileNode f = fs[flag];
+      if (f.empty()) continue;
+      if (!f.isInt()) return error(std::string("key '") + flag + "' should be 0 or 1");
+      if (static_cast<int>(f) != 0) {
+        if (!model.empty() && k.lens != LensModel::kFisheye)
+          return error(std::string("key '") + flag + "' says fisheye, 'distortion_model' does not");
+        k.lens = LensModel::kFisheye;
+      }
+    }
     const cv::FileNode w = fs["image_width"], h = fs["image_height"];
     if (!w.empty()) {
       if (!w.isInt()) return error("key 'image_width' should be a whole number");
@@ -69,73 +92,6 @@ StatusOr<Intrinsics> ReadOpenCv(const std::string& text, const fs::path& path) {
   return Finish(k, path);
 }
 
-// A ROS {rows, cols, data} matrix.
-bool RosMatrix(const YAML::Node& node, const std::string& key, std::vector<double>* values,
-               int* rows, int* cols, std::string* err) {
-  if (!node.IsDefined() || node.IsNull()) {
-    *err = "key '" + key + "' is missing";
-    return false;
-  }
-  // A key absent from a mapping is a zombie node in yaml-cpp: asking its type throws.
-  if (!node.IsMap() || !node["data"].IsDefined() || !node["data"].IsSequence()) {
-    *err = "key '" + key + "' should be a mapping with rows, cols and a list 'data'";
-    return false;
-  }
-  *rows = yaml::Get<int>(node["rows"], key + ".rows", "a whole number", err).value_or(-1);
-  *cols = yaml::Get<int>(node["cols"], key + ".cols", "a whole number", err).value_or(-1);
-  for (const auto& v : node["data"]) {
-    auto d = yaml::Get<double>(v, key + ".data", "a list of numbers", err);
-    if (!err->empty()) return false;
-    values->push_back(d.value_or(0.0));
-  }
-  if (*rows < 0 || *cols < 0 || static_cast<size_t>(*rows) * *cols != values->size()) {
-    if (err->empty())
-      *err = "key '" + key + "': rows x cols does not match the " + std::to_string(values->size()) +
-             " values of 'data'";
-    return false;
-  }
-  return true;
-}
-
-StatusOr<Intrinsics> ReadRos(const std::string& text, const fs::path& path) {
-  auto error = [&](const std::string& reason) { return Status::Error(FileError(path, reason)); };
-  std::string err;
-  const YAML::Node doc = yaml::Parse(text, &err);
-  if (!err.empty()) return error(err);
-  if (!doc.IsMap()) return error("not a camera_info YAML mapping");
-  Intrinsics k;
-  std::vector<double> m;
-  int rows = 0, cols = 0;
-  if (!RosMatrix(doc["camera_matrix"], "camera_matrix", &m, &rows, &cols, &err)) return error(err);
-  if (rows != 3 || cols != 3) return error("'camera_matrix' should be 3x3");
-  if (m[1] != 0 || m[3] != 0 || m[6] != 0 || m[7] != 0 || m[8] != 1)
-    return error("'camera_matrix' should be [fx 0 cx; 0 fy cy; 0 0 1] (ringcal models no skew)");
-  k.fx = m[0];
-  k.cx = m[2];
-  k.fy = m[4];
-  k.cy = m[5];
-  const auto model =
-      yaml::Get<std::string>(doc["distortion_model"], "distortion_model", "a string", &err);
-  if (!err.empty()) return error(err);
-  if (model && *model != "plumb_bob" && *model != "rational_polynomial")
-    return error("distortion_model '" + *model +
-                 "' is not supported (plumb_bob or rational_polynomial)");
-  if (doc["distortion_coefficients"].IsDefined()) {
-    std::vector<double> d;
-    if (!RosMatrix(doc["distortion_coefficients"], "distortion_coefficients", &d, &rows, &cols,
-                   &err))
-      return error(err);
-    if (rows != 1 && cols != 1) return error("'distortion_coefficients' should be 1xN or Nx1");
-    k.distortion = d;
-  }
-  k.image_width =
-      yaml::Get<int>(doc["image_width"], "image_width", "a whole number", &err).value_or(0);
-  k.image_height =
-      yaml::Get<int>(doc["image_height"], "image_height", "a whole number", &err).value_or(0);
-  if (!err.empty()) return error(err);
-  return Finish(k, path);
-}
-
 }  // namespace
 
 StatusOr<Intrinsics> ReadIntrinsics(const fs::path& path) {
@@ -144,19 +100,45 @@ StatusOr<Intrinsics> ReadIntrinsics(const fs::path& path) {
   if (text->empty()) return Status::Error(FileError(path, "the file is empty"));
   if (text->rfind("%YAML:1.0", 0) == 0 || text->rfind("%YAML 1.0", 0) == 0)
     return ReadOpenCv(*text, path);
-  return ReadRos(*text, path);
+  auto error = [&](const std::string& reason) { return Status::Error(FileError(path, reason)); };
+  std::string err;
+  const YAML::Node doc = yaml::Parse(*text, &err);
+  if (!err.empty()) return error(err);
+  if (!doc.IsMap()) return error("not an intrinsics YAML mapping");
+  std::optional<Intrinsics> k;
+  // ROS calibration files by their camera_matrix, or by their other keys when it is missing.
+  bool ros_calibration = false;
+  for (const char* key : {"camera_matrix", "distortion_coefficients", "rectification_matrix",
+                          "projection_matrix", "camera_name", "image_width"})
+    ros_calibration = ros_calibration || doc[key].IsDefined();
+  if (ros_calibration)
+    k = intrinsics_forms::FromRosCalibration(doc, &err);
+  else if (doc["K"].IsDefined() || doc["k"].IsDefined())
+    k = intrinsics_forms::FromCameraInfoMessage(doc, &err);
+  else if (doc["cam0"].IsDefined() || doc.size() == 1)
+    k = intrinsics_forms::FromKalibrCamchain(doc, &err);
+  else
+    return error(
+        "not an intrinsics file ringcal knows: no camera_matrix (OpenCV, ROS calibration), K or k "
+        "(a CameraInfo message) or cam0 (Kalibr camchain) key");
+  if (!k) return error(err);
+  return Finish(*k, path);
 }
 
 std::string IntrinsicsToOpenCvYaml(const Intrinsics& k) {
   cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
-  fs.writeComment("Camera intrinsics written by ringcal (pinhole, OpenCV distortion order).");
+  fs.writeComment(k.lens == LensModel::kFisheye
+                      ? "Camera intrinsics written by ringcal (fisheye: cv::fisheye's k1..k4)."
+                      : "Camera intrinsics written by ringcal (pinhole, OpenCV distortion order).");
   if (k.image_width > 0) fs << "image_width" << k.image_width;
   if (k.image_height > 0) fs << "image_height" << k.image_height;
   cv::Mat km = (cv::Mat_<double>(3, 3) << k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
   fs << "camera_matrix" << km;
   std::vector<double> d = k.distortion;
-  if (d.empty()) d.assign(5, 0.0);
+  if (d.empty()) d.assign(k.lens == LensModel::kFisheye ? 4 : 5, 0.0);
   fs << "distortion_coefficients" << cv::Mat(1, static_cast<int>(d.size()), CV_64F, d.data());
+  const std::string model = intrinsics_forms::DistortionModelName(k);
+  if (!model.empty()) fs << "distortion_model" << model;
   return fs.releaseAndGetString();
 }
 

@@ -30,7 +30,7 @@ struct CalibrationResult {
   Rigid3 T_camera_lidar;
   std::optional<Eigen::Matrix<double, 6, 6>> covariance;  // absent = not estimated
   std::optional<Intrinsics> intrinsics;
-  CameraModel camera_model = CameraModel::kGiven;
+  IntrinsicsSource camera_model = IntrinsicsSource::kGiven;
   std::vector<PoseOutcome> poses;
   double residual_rms = 0;  // m
   std::string created;      // ISO 8601; filled in when written if empty

@@ -77,6 +77,7 @@ ordered_json ResultToTree(const CalibrationResult& r) {
     const Intrinsics& k = *r.intrinsics;
     ordered_json in;
     in["model"] = ToString(r.camera_model);
+    in["lens"] = ToString(k.lens);
     in["fx"] = k.fx;
     in["fy"] = k.fy;
     in["cx"] = k.cx;
@@ -167,13 +168,22 @@ std::optional<CalibrationResult> ResultFromTree(const json& j, std::string* erro
       if (!ReadNumber(in, key, out, error)) return std::nullopt;
     if (in.contains("model")) {
       const auto model = in["model"].is_string()
-                             ? CameraModelFromString(in["model"].get<std::string>())
+                             ? IntrinsicsSourceFromString(in["model"].get<std::string>())
                              : std::nullopt;
       if (!model) {
         *error = "'intrinsics.model' should be one of given, one-focal, two-focal";
         return std::nullopt;
       }
       r.camera_model = *model;
+    }
+    if (in.contains("lens")) {
+      const auto lens = in["lens"].is_string() ? LensModelFromString(in["lens"].get<std::string>())
+                                               : std::nullopt;
+      if (!lens) {
+        *error = "'intrinsics.lens' should be pinhole or fisheye";
+        return std::nullopt;
+      }
+      k.lens = *lens;
     }
     if (in.contains("distortion")) {
       if (!in["distortion"].is_array()) {

@@ -32,11 +32,14 @@ void DashedLine(cv::Mat& out, const cv::Point2d& a, const cv::Point2d& b) {
 
 }  // namespace
 
-std::vector<Eigen::Vector2d> EllipseInImage(const Ellipse& e, const Intrinsics& k, int count) {
+std::vector<Eigen::Vector2d> EllipseInImage(const Ellipse& e, const Intrinsics& k,
+                                            const std::optional<PinholeView>& view, int count) {
   std::vector<Eigen::Vector3d> rays;
   for (int i = 0; i < count; ++i) {
     const Eigen::Vector2d ideal = e.PointAt(2 * M_PI * i / count);
-    rays.emplace_back((ideal.x() - k.cx) / k.fx, (ideal.y() - k.cy) / k.fy, 1.0);
+    rays.push_back(
+        view ? ViewRay(*view, ideal)
+             : Eigen::Vector3d((ideal.x() - k.cx) / k.fx, (ideal.y() - k.cy) / k.fy, 1.0));
   }
   return ProjectPoints(k, rays);
 }
@@ -57,7 +60,7 @@ cv::Mat DrawOverlay(const cv::Mat& image, const std::vector<Scan>& scans, const 
                     const OverlayOptions& o) {
   cv::Mat out = image.channels() == 3 ? image.clone() : cv::Mat();
   if (out.empty()) cv::cvtColor(image, out, cv::COLOR_GRAY2BGR);
-  const double view = ViewRadius(k, out.cols, out.rows);
+  const double view = ViewAngle(k, out.cols, out.rows);
   std::vector<Eigen::Vector3d> cam;
   std::vector<double> ranges;
   for (const Scan& s : scans)
@@ -92,8 +95,8 @@ cv::Mat DrawOverlay(const cv::Mat& image, const std::vector<Scan>& scans, const 
   cv::addWeighted(layer, o.opacity, out, 1.0 - o.opacity, 0.0, out);
   if (detection && detection->camera.usable) {
     for (const Ellipse* e : {&detection->camera.outer, &detection->camera.inner})
-      cv::polylines(out, Polyline(EllipseInImage(*e, k)), true, cv::Scalar(60, 220, 60), 1,
-                    cv::LINE_AA);
+      cv::polylines(out, Polyline(EllipseInImage(*e, k, detection->camera.view)), true,
+                    cv::Scalar(60, 220, 60), 1, cv::LINE_AA);
   }
   if (detection && detection->lidar.usable) {
     const auto circle = LidarCircleInImage(detection->lidar, T, k, hole_radius);
@@ -115,7 +118,7 @@ void DrawRegions(cv::Mat& out, const std::optional<ImageRoi>& roi,
     DashedLine(out, bl, tl);
   }
   if (!box) return;
-  const double view = ViewRadius(k, out.cols, out.rows);
+  const double view = ViewAngle(k, out.cols, out.rows);
   // Each edge joins two corners that differ on one axis; sampled so that the lens's distortion
   // bends it as it bends the scene.
   for (int corner = 0; corner < 8; ++corner)

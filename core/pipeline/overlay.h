@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "camera/intrinsics.h"
+#include "camera/pinhole_view.h"
 #include "common/status.h"
 #include "geometry/rigid3.h"
 #include "io/scan_io.h"
@@ -20,9 +21,11 @@ struct OverlayOptions {
   double opacity = 0.85;
 };
 
-// Points of an ellipse fitted in undistorted pixels, taken back into the image through the lens
-// distortion (what is drawn over the image).
+// Points of an ellipse fitted in ideal pixels (the pinhole's undistorted ones, or those of a
+// fisheye's `view`: CameraDetection::view), taken back into the image through the lens (what is
+// drawn over the image).
 std::vector<Eigen::Vector2d> EllipseInImage(const Ellipse& ellipse, const Intrinsics& intrinsics,
+                                            const std::optional<PinholeView>& view,
                                             int count = 120);
 
 // The lidar's hole circle of a pose, taken into the camera by T_camera_lidar and projected; none
@@ -33,7 +36,7 @@ std::vector<Eigen::Vector2d> LidarCircleInImage(const lidar::LidarDetection& lid
                                                 int count = 120);
 
 // `image` in colour (BGR). The scans' points go through T_camera_lidar and the intrinsics (with
-// distortion); points behind the camera or out of its view (ViewRadius) are left out. With a
+// distortion); points behind the camera or out of its view (ViewAngle) are left out. With a
 // detection, the camera's fitted ellipses (green) and the lidar circle (magenta) are drawn too.
 cv::Mat DrawOverlay(const cv::Mat& image, const std::vector<Scan>& scans,
                     const Rigid3& T_camera_lidar, const Intrinsics& intrinsics,

@@ -79,7 +79,8 @@ std::string ResidualChart(const CalibrationResult& r) {
 
 std::string IntrinsicsTable(const CalibrationResult& r, const Intrinsics& k) {
   std::ostringstream s;
-  s << "<table><tr><th>model</th><td>" << Escape(ToString(r.camera_model))
+  s << "<table><tr><th>source</th><td>" << Escape(ToString(r.camera_model))
+    << "</td></tr><tr><th>lens</th><td>" << Escape(ToString(k.lens))
     << "</td></tr><tr><th>fx, fy [px]</th><td>" << Format("%.3f", k.fx) << ", "
     << Format("%.3f", k.fy) << "</td></tr><tr><th>cx, cy [px]</th><td>" << Format("%.3f", k.cx)
     << ", " << Format("%.3f", k.cy) << "</td></tr><tr><th>distortion</th><td>";

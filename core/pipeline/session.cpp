@@ -17,6 +17,15 @@
 
 namespace ringcal::pipeline {
 
+namespace {
+// Why a fisheye's intrinsics are not estimated from the target (paper IV: the image of the
+// absolute conic needs a pinhole's projection).
+constexpr const char* kTargetIntrinsicsArePinhole =
+    "the camera has a fisheye lens, and intrinsics from the target (one-focal, two-focal) model "
+    "a pinhole only: calibrate the lens with `ringcal intrinsics --lens fisheye` and use "
+    "--camera-model given";
+}  // namespace
+
 std::string ToString(PrincipalPoint p) {
   switch (p) {
     case PrincipalPoint::kAuto:
@@ -63,8 +72,9 @@ StatusOr<Session> Session::FromDataset(Dataset dataset,
     if (!k) return k.status();
     s.given_ = *k;
   }
-  s.model_ = options.camera_model.value_or(s.given_ ? CameraModel::kGiven : CameraModel::kTwoFocal);
-  if (s.model_ == CameraModel::kGiven) {
+  s.model_ = options.camera_model.value_or(s.given_ ? IntrinsicsSource::kGiven
+                                                    : IntrinsicsSource::kTwoFocal);
+  if (s.model_ == IntrinsicsSource::kGiven) {
     if (!s.given_)
       return Status::Error(FileError(s.dataset_.root,
                                      "no camera intrinsics: the dataset names none "
@@ -73,6 +83,8 @@ StatusOr<Session> Session::FromDataset(Dataset dataset,
                                      "target"));
     s.intrinsics_ = *s.given_;
   } else {
+    if (s.given_ && s.given_->lens == LensModel::kFisheye)
+      return Status::Error(FileError(k_file, kTargetIntrinsicsArePinhole));
     if ((options.principal_point == PrincipalPoint::kGiven) && !s.given_)
       return Status::Error(FileError(s.dataset_.root,
                                      "--principal-point given: no intrinsics file to take it "
@@ -119,14 +131,17 @@ bool Session::SetLidarRoi(const std::string& id, const std::optional<LidarBox>& 
 
 void Session::SetOptions(const SessionOptions& options) {
   options_ = options;
-  if (options.camera_model && (*options.camera_model != CameraModel::kGiven || given_))
+  if (options.camera_model && *options.camera_model != IntrinsicsSource::kGiven && given_ &&
+      given_->lens == LensModel::kFisheye)
+    LogWarning(std::string("the intrinsics stay given: ") + kTargetIntrinsicsArePinhole);
+  else if (options.camera_model && (*options.camera_model != IntrinsicsSource::kGiven || given_))
     model_ = *options.camera_model;
   else if (options.camera_model)
     LogWarning(
         "camera model 'given' needs an intrinsics file, and this dataset names none: the "
         "intrinsics stay " +
         ToString(model_) + ", from the target");
-  if (model_ == CameraModel::kGiven && given_) intrinsics_ = *given_;
+  if (model_ == IntrinsicsSource::kGiven && given_) intrinsics_ = *given_;
   estimate_.reset();
   for (PoseState& p : poses_) p = PoseState::Named(p.id);
 }

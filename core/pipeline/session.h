@@ -52,7 +52,7 @@ std::string ToString(PrincipalPoint p);
 
 struct SessionOptions {
   // nullopt: `given` when the dataset or --intrinsics names an intrinsics file, else two-focal.
-  std::optional<CameraModel> camera_model;
+  std::optional<IntrinsicsSource> camera_model;
   PrincipalPoint principal_point = PrincipalPoint::kAuto;
   Eigen::Vector2d principal_point_value = Eigen::Vector2d::Zero();
   lidar::LidarDetectionOptions lidar;
@@ -76,8 +76,8 @@ class Session {
   const Dataset& dataset() const { return dataset_; }
   // The camera's intrinsics: given, or estimated from the target once every pose is detected.
   const Intrinsics& intrinsics() const { return intrinsics_; }
-  CameraModel camera_model() const { return model_; }
-  bool IntrinsicsEstimated() const { return model_ != CameraModel::kGiven; }
+  IntrinsicsSource camera_model() const { return model_; }
+  bool IntrinsicsEstimated() const { return model_ != IntrinsicsSource::kGiven; }
   // With an estimated model: the estimate's details (views used, 1-sigma, why it failed).
   const std::optional<TargetIntrinsicsResult>& intrinsics_estimate() const { return estimate_; }
   const SessionOptions& options() const { return options_; }
@@ -124,7 +124,7 @@ class Session {
   Dataset dataset_;
   Intrinsics intrinsics_;
   std::optional<Intrinsics> given_;  // the intrinsics file's, when one was named
-  CameraModel model_ = CameraModel::kGiven;
+  IntrinsicsSource model_ = IntrinsicsSource::kGiven;
   std::optional<TargetIntrinsicsResult> estimate_;
   SessionOptions options_;
   std::vector<PoseState> poses_;

@@ -31,7 +31,7 @@ bool ReadParameters(const json& p, SessionOptions* o, std::string* why) {
     const std::string m = p["camera_model"].is_string() ? p["camera_model"].get<std::string>() : "";
     if (m == "auto") {
       o->camera_model.reset();
-    } else if (auto model = CameraModelFromString(m)) {
+    } else if (auto model = IntrinsicsSourceFromString(m)) {
       o->camera_model = *model;
     } else {
       *why = "'camera_model' should be auto, given, one-focal or two-focal";

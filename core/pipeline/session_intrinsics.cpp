@@ -82,7 +82,7 @@ std::optional<Eigen::Matrix<double, 6, 6>> Session::IntrinsicsCovariance(
     Intrinsics K = intrinsics_;
     double* values[] = {&K.fx, &K.fy, &K.cx, &K.cy};
     *values[k] += step;
-    if (k == 0 && model_ == CameraModel::kOneFocal) K.fy += step;
+    if (k == 0 && model_ == IntrinsicsSource::kOneFocal) K.fy += step;
     std::vector<extrinsic::PosePair> moved = used;
     for (extrinsic::PosePair& pair : moved) {
       auto p = std::find_if(poses_.begin(), poses_.end(),
@@ -107,13 +107,13 @@ std::optional<Eigen::Matrix<double, 6, 6>> Session::IntrinsicsCovariance(
   Eigen::Matrix<double, 6, 4> J = Eigen::Matrix<double, 6, 4>::Zero();
   for (int k = 0; k < 4; ++k) {
     const double sigma = estimate_->sigma(k);
-    if (!(sigma > 0) || (k == 1 && model_ == CameraModel::kOneFocal)) continue;
+    if (!(sigma > 0) || (k == 1 && model_ == IntrinsicsSource::kOneFocal)) continue;
     const auto plus = solve_with(k, sigma), minus = solve_with(k, -sigma);
     if (!plus || !minus) return std::nullopt;
     J.col(k) = (delta(*plus) - delta(*minus)) / (2 * sigma);
   }
   Eigen::Matrix4d K_cov = estimate_->covariance;
-  if (model_ == CameraModel::kOneFocal) {  // fy is fx: its column is in fx's
+  if (model_ == IntrinsicsSource::kOneFocal) {  // fy is fx: its column is in fx's
     K_cov.row(1).setZero();
     K_cov.col(1).setZero();
   }

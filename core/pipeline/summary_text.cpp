@@ -72,7 +72,7 @@ std::string FormatSummary(const extrinsic::CalibrateSummary& s, const Calibratio
   return out;
 }
 
-std::string FormatIntrinsicsEstimate(CameraModel model, const TargetIntrinsicsResult& e) {
+std::string FormatIntrinsicsEstimate(IntrinsicsSource model, const TargetIntrinsicsResult& e) {
   std::ostringstream s;
   s.setf(std::ios::fixed);
   s.precision(2);
@@ -92,7 +92,7 @@ std::string FormatIntrinsicsEstimate(CameraModel model, const TargetIntrinsicsRe
   s << "camera intrinsics estimated from the target (" << ToString(model) << ", "
     << e.views_used.size() << " views, edge RMS " << e.rms_px << " px):\n";
   value("fx", k.fx, e.sigma(0));
-  if (model == CameraModel::kOneFocal)
+  if (model == IntrinsicsSource::kOneFocal)
     s << "  fy = fx (one-focal)\n";
   else
     value("fy", k.fy, e.sigma(1));

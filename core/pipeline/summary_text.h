@@ -16,6 +16,7 @@ std::string FormatSummary(const extrinsic::CalibrateSummary& summary,
                           const CalibrationResult& result, bool warnings = true);
 
 // The intrinsics estimated from the target, with their 1-sigma and the views they came from.
-std::string FormatIntrinsicsEstimate(CameraModel model, const TargetIntrinsicsResult& estimate);
+std::string FormatIntrinsicsEstimate(IntrinsicsSource model,
+                                     const TargetIntrinsicsResult& estimate);
 
 }  // namespace ringcal::pipeline

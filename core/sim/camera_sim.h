@@ -1,5 +1,6 @@
 // A camera for the simulator: the scene rendered by supersampled ray casting (anti-aliased
-// edges), with lens distortion, optical blur and intensity noise.
+// edges), through the lens model (a pinhole's distortion, a fisheye), optical blur and intensity
+// noise.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -19,6 +20,9 @@ struct CameraRenderOptions {
   int edge_supersampling = 16;
   double blur_sigma_px = 0.6;  // optical blur, Gaussian sigma in pixels (0 = none)
   double noise_levels = 2.0;   // intensity noise, 1-sigma in grey levels
+  // A fisheye's field of view, deg: no light beyond half of it off the axis (the dark border
+  // around its image circle). 0: as far as the lens model reaches.
+  double field_of_view_deg = 0;
   // Grey levels of the surfaces.
   double board = 225, ring = 25, wall = 115, ground = 90, sky = 160;
   bool Check(std::string* why) const;
@@ -41,9 +45,15 @@ class CameraRenderer {
   template <typename Shade>
   double EdgePixel(const SceneInFrame& world, int u, int v, const Shade& shade) const;
 
+  // Rays of sub-pixel samples (unit for a fisheye, on z = 1 for a pinhole); zero where no light
+  // comes (outside the field of view).
+  std::vector<Eigen::Vector3d> Rays(const std::vector<Eigen::Vector2d>& pixels) const;
+  // Those of image row v's supersampling x width x supersampling samples, row-major.
+  std::vector<Eigen::Vector3f> RowRays(int v) const;
+
   Intrinsics k_;
   CameraRenderOptions options_;
-  std::vector<Eigen::Vector3f> rays_;  // only with distortion: per sub-sample, row-major
+  std::vector<Eigen::Vector3f> rays_;  // a distorting pinhole's: per sub-sample, row-major
 };
 
 }  // namespace ringcal::sim

@@ -13,23 +13,11 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 constexpr int kMaxTries = 20000;
-// deg: how far from the lidar's x axis a target may stand (the camera looks forward).
-constexpr double kMaxTargetAzimuthDeg = 60.0;
 // deg: the hole stays this far inside a rosette's field of view (its edge is sampled thinly).
 constexpr double kRosetteMarginDeg = 1.0;
 
 // A board at `centre` (lidar frame) facing the lidar, then turned by yaw (about the lidar's z),
 // pitch (about the board's x) and roll (about its normal).
-Rigid3 PlaceBoard(const Eigen::Vector3d& centre, double yaw, double pitch, double roll) {
-  Eigen::Vector3d z0(-centre.x(), -centre.y(), 0.0);
-  z0.normalize();
-  const Eigen::Vector3d y0 = Eigen::Vector3d::UnitZ();
-  Eigen::Matrix3d face;
-  face.col(0) = y0.cross(z0);
-  face.col(1) = y0;
-  face.col(2) = z0;
-  return Rigid3(RotationZ(yaw) * face * RotationX(pitch) * RotationZ(roll), centre);
-}
 
 int LayersCrossing(const std::vector<int>& beams, int min_beams) {
   return static_cast<int>(
@@ -47,6 +35,17 @@ double LowestCorner(const Board& b) {
 }
 
 }  // namespace
+
+Rigid3 PlaceBoard(const Eigen::Vector3d& centre, double yaw, double pitch, double roll) {
+  Eigen::Vector3d z0(-centre.x(), -centre.y(), 0.0);
+  z0.normalize();
+  const Eigen::Vector3d y0 = Eigen::Vector3d::UnitZ();
+  Eigen::Matrix3d face;
+  face.col(0) = y0.cross(z0);
+  face.col(1) = y0;
+  face.col(2) = z0;
+  return Rigid3(RotationZ(yaw) * face * RotationX(pitch) * RotationZ(roll), centre);
+}
 
 std::string PoseFaults::Describe() const {
   std::string s;
@@ -78,8 +77,15 @@ bool RingInImage(const Board& target, const SimulationOptions& o) {
     const Eigen::Vector3d p =
         T_camera_board * Eigen::Vector3d(target.shape.outer_radius * std::cos(a),
                                          target.shape.outer_radius * std::sin(a), 0);
-    if (p.z() < 0.2) return false;
+    if (p.z() < 0.2) return false;  // ahead of the camera, a fisheye's too
     ring.push_back(p);
+  }
+  // Inside a fisheye's field of view, by as much as the image margin.
+  if (o.render.field_of_view_deg > 0) {
+    const double half = 0.5 * o.render.field_of_view_deg * kDeg -
+                        o.image_margin_px / std::sqrt(o.camera.fx * o.camera.fy);
+    for (const Eigen::Vector3d& p : ring)
+      if (p.z() < p.norm() * std::cos(half)) return false;
   }
   const double m = o.image_margin_px;
   for (const Eigen::Vector2d& q : ProjectPoints(o.camera, ring))
@@ -114,10 +120,10 @@ StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& o, std::
     faults[static_cast<size_t>(order[next++])].few_layers = true;
 
   const double az_margin = 4.0;  // deg inside the lidar's field of view
-  // The camera looks forward: targets stay within 60 deg of the lidar's x axis even when the
-  // lidar sees all around.
-  const double az_min = std::max(o.lidar.azimuth_min_deg + az_margin, -kMaxTargetAzimuthDeg);
-  const double az_max = std::min(o.lidar.azimuth_max_deg - az_margin, kMaxTargetAzimuthDeg);
+  // The camera looks forward: targets stay within target_azimuth_max_deg of the lidar's x axis
+  // even when the lidar sees all around.
+  const double az_min = std::max(o.lidar.azimuth_min_deg + az_margin, -o.target_azimuth_max_deg);
+  const double az_max = std::min(o.lidar.azimuth_max_deg - az_margin, o.target_azimuth_max_deg);
   const double fan = 0.5 * (o.lidar.layers - 1) * o.lidar.layer_spacing_deg * kDeg;
   const bool rosette = o.lidar.pattern == ScanPattern::kRosette;
   // The paper's rule (every layer crosses the hole) for a uniform fan unless told otherwise;

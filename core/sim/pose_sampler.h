@@ -40,4 +40,8 @@ StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& options,
 // the camera sees the board's front at less than 75 deg from its normal.
 bool RingInImage(const Board& target, const SimulationOptions& options);
 
+// A board centred at `centre` (lidar frame) facing the lidar's vertical axis, then turned by yaw
+// (about the vertical), pitch and roll (about its own axes), rad.
+Rigid3 PlaceBoard(const Eigen::Vector3d& centre, double yaw, double pitch, double roll);
+
 }  // namespace ringcal::sim

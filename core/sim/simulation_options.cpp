@@ -28,6 +28,21 @@ SimulationOptions SimulationOptions::Default() {
   return o;
 }
 
+Intrinsics SimulationOptions::FisheyeCamera() {
+  Intrinsics k;
+  k.lens = LensModel::kFisheye;
+  k.fx = 820.0;
+  k.fy = 819.3;
+  k.cx = 643.1;
+  k.cy = 397.6;
+  // k1..k4 of the real fisheye in ../shared/realdata/acfr-vlp16 (camera_info.yaml): its
+  // polynomial grows to 69 deg off the axis; this image's corners are 60 deg off it.
+  k.distortion = {-0.0540096, -0.0784275, 0.0959641, -0.0515253};
+  k.image_width = 1280;
+  k.image_height = 800;
+  return k;
+}
+
 SimulationOptions SimulationOptions::Paper() {
   SimulationOptions o = Default();
   o.poses = 7;
@@ -47,6 +62,8 @@ bool SimulationOptions::Check(std::string* why) const {
     return fail("the target distances must satisfy 0.5 m < min <= max");
   if (!(yaw_max_deg >= 0 && yaw_max_deg < 80 && pitch_max_deg >= 0 && pitch_max_deg < 80))
     return fail("yaw and pitch limits must be in [0, 80) deg");
+  if (!(target_azimuth_max_deg > 0 && target_azimuth_max_deg <= 180))
+    return fail("the targets' azimuth limit must be in (0, 180] deg");
   if (!(target.inner_radius > 0 && target.outer_radius > target.inner_radius))
     return fail("the target radii must satisfy 0 < inner < outer");
   if (2 * target.outer_radius > std::min(target.width, target.height))

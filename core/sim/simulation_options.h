@@ -46,6 +46,9 @@ struct SimulationOptions {
   // from facing the lidar.
   double distance_min = 3.0, distance_max = 8.0;  // m
   double yaw_max_deg = 35.0, pitch_max_deg = 20.0, roll_max_deg = 10.0;
+  // How far from the lidar's x axis a target may stand, deg: the camera looks forward (a wide
+  // fisheye sees farther to the sides).
+  double target_azimuth_max_deg = 60.0;
   int min_beams_through_hole = 3;  // per layer, for the layer to count as crossing the hole
   // Layers that must cross the hole. 0: every layer of a uniform fan (the paper's rule, for
   // lidars of few layers), and 2 for a lidar with an elevation table.
@@ -68,6 +71,8 @@ struct SimulationOptions {
   // A realistic rig: lidar in the bumper, camera behind the windshield 1 m higher and 1.6 m
   // further back, pitched 6 deg down; 640x480 camera with fx != fy.
   static SimulationOptions Default();
+  // A 1280x800 fisheye (fx 820) with the distortion of the real recording's lens.
+  static Intrinsics FisheyeCamera();
   // The paper's section V.A: delta = [-0.2, 0.8, 1.8] m, angles 11, -1, 0.5 deg, 7 poses,
   // 20 scans per pose, 640x480.
   static SimulationOptions Paper();

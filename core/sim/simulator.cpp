@@ -118,7 +118,7 @@ StatusOr<SimulationSummary> SimulateDataset(const SimulationOptions& o, const fs
   CalibrationResult gt;
   gt.T_camera_lidar = o.T_camera_lidar;
   gt.intrinsics = o.camera;
-  gt.camera_model = CameraModel::kGiven;
+  gt.camera_model = IntrinsicsSource::kGiven;
   gt.created = kSimulatedTime;
   gt.software = std::string(kSoftware) + " simulate (seed " + std::to_string(o.seed) + ")";
 

@@ -87,7 +87,7 @@ StatusOr<Intrinsics> StudyIntrinsicsFor(const StudyOptions& o, const std::vector
     return k;
   }
   TargetIntrinsicsOptions t;
-  t.model = test == 1 ? CameraModel::kOneFocal : CameraModel::kTwoFocal;
+  t.model = test == 1 ? IntrinsicsSource::kOneFocal : IntrinsicsSource::kTwoFocal;
   t.principal_point = Eigen::Vector2d(truth.cx, truth.cy);
   t.image_width = truth.image_width;
   t.image_height = truth.image_height;

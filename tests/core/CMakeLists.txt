@@ -4,6 +4,7 @@ ringcal_test(ringcal_core_tests core
   SOURCES
     bad_input_test.cpp
     calibration_test.cpp
+    camera_fisheye_test.cpp
     camera_test.cpp
     chessboard_test.cpp
     circle_cost_test.cpp
@@ -16,6 +17,7 @@ ringcal_test(ringcal_core_tests core
     files_test.cpp
     image_io_test.cpp
     image_roi_test.cpp
+    intrinsics_forms_test.cpp
     intrinsics_io_test.cpp
     lidar_models_test.cpp
     lidar_roi_test.cpp

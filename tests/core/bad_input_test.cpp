@@ -141,7 +141,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"intrinsics/ros_missing_matrix.yaml", "'camera_matrix' is missing"},
                       BadCase{"intrinsics/ros_data_not_numbers.yaml", "list of numbers"},
                       BadCase{"intrinsics/ros_rows_mismatch.yaml", "does not match"},
-                      BadCase{"intrinsics/ros_unknown_model.yaml", "fisheye"},
+                      BadCase{"intrinsics/ros_unknown_model.yaml", "omni_radtan' is not supported"},
                       BadCase{"intrinsics/ros_nan_focal.yaml", "NaN"},
                       BadCase{"intrinsics/ros_matrix_without_data.yaml", "a list 'data'"}),
     CaseName);

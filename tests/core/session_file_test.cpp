@@ -13,7 +13,7 @@ TEST(SessionFile, ParametersRoundTrip) {
   SessionFile f;
   f.dataset = dir / "ds";
   f.rejected["p02"] = "blurred";
-  f.options.camera_model = CameraModel::kOneFocal;
+  f.options.camera_model = IntrinsicsSource::kOneFocal;
   f.options.principal_point = PrincipalPoint::kValue;
   f.options.principal_point_value = Eigen::Vector2d(321.5, 240.25);
   f.options.camera.min_edge_coverage = 0.55;
@@ -27,7 +27,7 @@ TEST(SessionFile, ParametersRoundTrip) {
   auto r = ReadSessionFile(dir / "s.ringcal");
   ASSERT_TRUE(r.ok()) << r.message();
   EXPECT_EQ(r->rejected.at("p02"), "blurred");
-  EXPECT_EQ(r->options.camera_model, CameraModel::kOneFocal);
+  EXPECT_EQ(r->options.camera_model, IntrinsicsSource::kOneFocal);
   EXPECT_EQ(r->options.principal_point, PrincipalPoint::kValue);
   EXPECT_EQ(r->options.principal_point_value, Eigen::Vector2d(321.5, 240.25));
   EXPECT_EQ(r->options.camera.min_edge_coverage, 0.55);

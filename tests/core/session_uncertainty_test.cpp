@@ -25,7 +25,7 @@ Eigen::Vector3d TranslationSigma(const CalibrationResult& r) {
 TEST(SessionUncertainty, EstimatedIntrinsicsWidenTheOneSigmaToCoverTheirError) {
   auto given = pipeline::Session::Open(kSample, {}, {}, nullptr);
   pipeline::SessionOptions o;
-  o.camera_model = CameraModel::kTwoFocal;
+  o.camera_model = IntrinsicsSource::kTwoFocal;
   o.principal_point = pipeline::PrincipalPoint::kFree;
   auto estimated = pipeline::Session::Open(kSample, {}, o, nullptr);
   ASSERT_TRUE(given.ok() && estimated.ok()) << given.message() << estimated.message();

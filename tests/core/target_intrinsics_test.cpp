@@ -56,7 +56,7 @@ std::vector<RingView> Views(const Intrinsics& k, int n, double noise_px = 0, uin
   return views;
 }
 
-TargetIntrinsicsOptions Options(CameraModel model, const Intrinsics& k, bool pp_fixed,
+TargetIntrinsicsOptions Options(IntrinsicsSource model, const Intrinsics& k, bool pp_fixed,
                                 bool refine) {
   TargetIntrinsicsOptions o;
   o.model = model;
@@ -94,12 +94,12 @@ TEST(TargetIntrinsics, LinearSolutionIsExactOnNoiseFreeViewsForEveryModelThatHol
   const auto views_two = Views(two, 6), views_one = Views(one, 6);
   for (bool pp_fixed : {true, false}) {
     SCOPED_TRACE(pp_fixed ? "principal point fixed" : "principal point free");
-    auto r = EstimateIntrinsicsFromRings(views_two,
-                                         Options(CameraModel::kTwoFocal, two, pp_fixed, false));
+    auto r = EstimateIntrinsicsFromRings(
+        views_two, Options(IntrinsicsSource::kTwoFocal, two, pp_fixed, false));
     ASSERT_TRUE(r.ok) << r.why;
     ExpectIntrinsics(r.linear, two, 1e-3);
     r = EstimateIntrinsicsFromRings(views_one,
-                                    Options(CameraModel::kOneFocal, one, pp_fixed, false));
+                                    Options(IntrinsicsSource::kOneFocal, one, pp_fixed, false));
     ASSERT_TRUE(r.ok) << r.why;
     ExpectIntrinsics(r.linear, one, 1e-3);
   }
@@ -109,7 +109,7 @@ TEST(TargetIntrinsics, RefinementRecoversTheCameraFromNoisyEdges) {
   const Intrinsics k = Camera(820, 805);
   const auto views = Views(k, 10, 0.3);
   const auto r =
-      EstimateIntrinsicsFromRings(views, Options(CameraModel::kTwoFocal, k, false, true));
+      EstimateIntrinsicsFromRings(views, Options(IntrinsicsSource::kTwoFocal, k, false, true));
   ASSERT_TRUE(r.ok) << r.why;
   EXPECT_NEAR(r.intrinsics.fx, k.fx, 0.01 * k.fx);
   EXPECT_NEAR(r.intrinsics.fy, k.fy, 0.01 * k.fy);
@@ -124,9 +124,9 @@ TEST(TargetIntrinsics, OneFocalOnACameraWithTwoIsBiased) {
   const Intrinsics k = Camera(820, 780);  // 5 % apart
   const auto views = Views(k, 8);
   const auto two =
-      EstimateIntrinsicsFromRings(views, Options(CameraModel::kTwoFocal, k, true, true));
+      EstimateIntrinsicsFromRings(views, Options(IntrinsicsSource::kTwoFocal, k, true, true));
   const auto one =
-      EstimateIntrinsicsFromRings(views, Options(CameraModel::kOneFocal, k, true, true));
+      EstimateIntrinsicsFromRings(views, Options(IntrinsicsSource::kOneFocal, k, true, true));
   ASSERT_TRUE(two.ok && one.ok) << two.why << one.why;
   EXPECT_NEAR(two.intrinsics.fx, k.fx, 0.5);
   EXPECT_EQ(one.intrinsics.fx, one.intrinsics.fy);
@@ -156,7 +156,7 @@ TEST(TargetIntrinsics, TwoFocalOnRenderedViewsOfTheSimulatedCamera) {
     }
     for (bool pp_fixed : {true, false}) {
       const auto r = EstimateIntrinsicsFromRings(
-          views, Options(CameraModel::kTwoFocal, o.camera, pp_fixed, true));
+          views, Options(IntrinsicsSource::kTwoFocal, o.camera, pp_fixed, true));
       ASSERT_TRUE(r.ok) << r.why;
       const double tol = pp_fixed ? 0.015 : 0.03;
       EXPECT_NEAR(r.intrinsics.fx, o.camera.fx, tol * o.camera.fx) << seed << " " << pp_fixed;
@@ -167,11 +167,11 @@ TEST(TargetIntrinsics, TwoFocalOnRenderedViewsOfTheSimulatedCamera) {
 
 TEST(TargetIntrinsics, RefusesTooFewViewsAndTheGivenModel) {
   const Intrinsics k = Camera(820, 805);
-  auto r =
-      EstimateIntrinsicsFromRings(Views(k, 2), Options(CameraModel::kTwoFocal, k, false, true));
+  auto r = EstimateIntrinsicsFromRings(Views(k, 2),
+                                       Options(IntrinsicsSource::kTwoFocal, k, false, true));
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.why.find("3 views"), std::string::npos) << r.why;
-  r = EstimateIntrinsicsFromRings(Views(k, 4), Options(CameraModel::kGiven, k, false, true));
+  r = EstimateIntrinsicsFromRings(Views(k, 4), Options(IntrinsicsSource::kGiven, k, false, true));
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.why.find("one-focal or two-focal"), std::string::npos) << r.why;
 }

@@ -76,7 +76,7 @@ TEST(CalibrateCli, IntrinsicsFromTheTargetWhenNoneAreGiven) {
       << c.out;
   auto r = ReadResult(result);
   ASSERT_TRUE(r.ok() && r->intrinsics) << r.message();
-  EXPECT_EQ(r->camera_model, CameraModel::kTwoFocal);
+  EXPECT_EQ(r->camera_model, IntrinsicsSource::kTwoFocal);
   EXPECT_NEAR(r->intrinsics->fx, truth->intrinsics->fx, 0.02 * truth->intrinsics->fx);
   EXPECT_NEAR(r->intrinsics->fy, truth->intrinsics->fy, 0.02 * truth->intrinsics->fy);
   EXPECT_LT(TranslationDistance(r->T_camera_lidar, truth->T_camera_lidar), 0.1);
@@ -88,7 +88,7 @@ TEST(CalibrateCli, IntrinsicsFromTheTargetWhenNoneAreGiven) {
   ASSERT_EQ(c.code, 0) << c.err;
   r = ReadResult(result);
   ASSERT_TRUE(r.ok() && r->intrinsics) << r.message();
-  EXPECT_EQ(r->camera_model, CameraModel::kOneFocal);
+  EXPECT_EQ(r->camera_model, IntrinsicsSource::kOneFocal);
   EXPECT_EQ(r->intrinsics->fx, r->intrinsics->fy);
   EXPECT_DOUBLE_EQ(r->intrinsics->cx, 319.5);
 

@@ -26,7 +26,8 @@ inline void SampleWithTwoRings(const test::TempDir& dir, cv::Rect* first, cv::Re
   const pipeline::PoseState& p01 = session->poses()[0];
   ASSERT_TRUE(p01.Usable()) << p01.Verdict();
   std::vector<cv::Point> outline;
-  for (const Eigen::Vector2d& p : pipeline::EllipseInImage(p01.camera.outer, session->intrinsics()))
+  for (const Eigen::Vector2d& p :
+       pipeline::EllipseInImage(p01.camera.outer, session->intrinsics(), p01.camera.view))
     outline.emplace_back(static_cast<int>(p.x()), static_cast<int>(p.y()));
   *first = cv::boundingRect(outline);
   *first = cv::Rect(first->x - 15, first->y - 15, first->width + 30, first->height + 30);

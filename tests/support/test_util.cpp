@@ -69,7 +69,7 @@ CalibrationResult SampleResult() {
   k.image_width = 640;
   k.image_height = 480;
   r.intrinsics = k;
-  r.camera_model = CameraModel::kTwoFocal;
+  r.camera_model = IntrinsicsSource::kTwoFocal;
   r.poses = {{"p01", true, 0.0042, ""}, {"p02", false, 0.21, "mismatched pair: residual 21 cm"}};
   r.residual_rms = 0.0051;
   r.created = "2026-12-13T11:00:00Z";
