@@ -2,7 +2,8 @@
 // circle in the camera frame against the simulator's truth, closed form and refined, and the time.
 //   ringcal_bench_camera [SEEDS=20] [POSES=8] [K1=0]
 // Environment: NOISE, BLUR, SS override the renderer's noise (grey levels), blur (px) and
-// supersampling; RINGCAL_BENCH_VERBOSE=1 prints each pose's edge offsets from the true ellipses.
+// supersampling; RINGCAL_BENCH_LIDAR, _MOUNT and _LENS the rig (bench/rig_overrides.h);
+// RINGCAL_BENCH_VERBOSE=1 prints each pose's edge offsets from the true ellipses.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -12,6 +13,7 @@
 
 #include "bench_stats.h"
 #include "render_overrides.h"
+#include "rig_overrides.h"
 
 #include "camera/camera_detector.h"
 #include "camera/ellipse_fit.h"
@@ -36,8 +38,10 @@ int main(int argc, char** argv) {
   int failed = 0;
   double seconds = 0;
   sim::SimulationOptions o = sim::SimulationOptions::Default();
+  if (!bench::ApplyRigOverrides(&o)) return 1;
   if (k1 != 0) o.camera.distortion = {k1, 0, 0, 0, 0};
   bench::ApplyRenderOverrides(&o.render);
+  std::vector<double> off_axis_deg;  // of the measured rings' centres
   const sim::CameraRenderer renderer(o.camera, o.render);
   double z2[3] = {0, 0, 0};  // sums of (centre error / reported sigma)^2 per camera axis
   int z_count = 0;
@@ -60,6 +64,7 @@ int main(int argc, char** argv) {
       const Rigid3 T = o.T_camera_lidar * pose.scene.boards[0].T_lidar_board;
       const Eigen::Vector3d c = sim::BoardCentre(T), n = sim::BoardNormal(T);
       centre_mm.push_back(1000 * (det.centre - c).norm());
+      off_axis_deg.push_back(Deg(c.normalized(), Eigen::Vector3d::UnitZ()));
       for (int i = 0; i < 3; ++i)
         if (det.centre_covariance(i, i) > 0)
           z2[i] += std::pow(det.centre(i) - c(i), 2) / det.centre_covariance(i, i);
@@ -100,6 +105,9 @@ int main(int argc, char** argv) {
   }
   std::printf("camera side, true intrinsics%s: %zu poses measured, %d failed\n",
               k1 != 0 ? " (k1 given)" : "", centre_mm.size(), failed);
+  std::printf("  off the axis deg:   median %.1f  p95 %.1f  max %.1f\n",
+              Percentile(off_axis_deg, 0.5), Percentile(off_axis_deg, 0.95),
+              Percentile(off_axis_deg, 1.0));
   std::printf("  refined centre mm:  median %.2f  p95 %.2f   normal deg: median %.3f  p95 %.3f\n",
               Percentile(centre_mm, 0.5), Percentile(centre_mm, 0.95), Percentile(normal_deg, 0.5),
               Percentile(normal_deg, 0.95));

@@ -2,8 +2,8 @@
 // against the truth for the refinement, Arun alone and ICP; the reported 1-sigma against the
 // spread over seeds; the time of the refinement from cached detections.
 //   ringcal_bench_extrinsic [SEEDS=20] [POSES=8] [SCANS=10] [MISMATCHED_PAIRS=0]
-// Environment: RINGCAL_BENCH_LIDAR=NAME (a lidar of sim/lidar_presets.h, default paper),
-// RINGCAL_BENCH_MOUNT=M (the lidar's height over the ground, default the rig's 0.5 m).
+// Environment: RINGCAL_BENCH_LIDAR, RINGCAL_BENCH_MOUNT, RINGCAL_BENCH_LENS
+// (bench/rig_overrides.h).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bench_stats.h"
+#include "rig_overrides.h"
 
 #include "camera/camera_detector.h"
 #include "common/quiet_libraries.h"
@@ -47,12 +48,7 @@ int main(int argc, char** argv) {
   int solves = 0;
   for (int seed = 1; seed <= seeds; ++seed) {
     sim::SimulationOptions o = sim::SimulationOptions::Default();
-    if (const char* lidar = std::getenv("RINGCAL_BENCH_LIDAR")) {
-      auto model = sim::LidarPreset(lidar);
-      if (!model) return std::fprintf(stderr, "%s\n", model.message().c_str()), 1;
-      o.lidar = *model;
-    }
-    if (const char* mount = std::getenv("RINGCAL_BENCH_MOUNT")) o.ground_height = std::atof(mount);
+    if (!bench::ApplyRigOverrides(&o)) return 1;
     o.seed = static_cast<uint64_t>(seed);
     o.poses = poses;
     o.faults.mismatched_pairs = mismatched;
