@@ -1,11 +1,12 @@
-// Projection through OpenCV's lens model, its inverse, and how far from the axis it can be trusted.
+// Projection through the lens models (a pinhole with OpenCV's distortion, a fisheye), its inverse,
+// and how far from the axis it can be trusted.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <opencv2/calib3d.hpp>
 
 #include "camera/projection.h"
-
-#include <opencv2/calib3d.hpp>
+#include "sim/simulation_options.h"
 
 namespace ringcal {
 namespace {
@@ -67,17 +68,9 @@ TEST(Projection, TheViewEndsBeyondTheCornersOrWhereTheLensModelTurns) {
   EXPECT_FALSE(InView({0, 0, -5}, view, 0.3));     // behind
 }
 
+// The simulator's fisheye: 1280 x 800, fx 820, the real recording's k1..k4.
 Intrinsics Fisheye() {
-  Intrinsics k;
-  k.lens = LensModel::kFisheye;
-  k.fx = 820;
-  k.fy = 819.3;
-  k.cx = 643.1;
-  k.cy = 397.6;
-  k.distortion = {-0.0540096, -0.0784275, 0.0959641, -0.0515253};
-  k.image_width = 1280;
-  k.image_height = 800;
-  return k;
+  return sim::SimulationOptions::FisheyeCamera();
 }
 
 TEST(FisheyeProjection, AgreesWithCvFisheyeAndComesBackAsTheSameRays) {
