@@ -15,7 +15,7 @@ namespace {
 // the segmentation's own size checks, not by a memory bomb here).
 constexpr double kHalfSideInRadii = 1.8;
 constexpr int kMarginPx = 16;
-constexpr int kMaxSidePx = 4096;
+constexpr int kMaxSidePx = 2048;
 // Step for the lens's local scale by finite differences, rad.
 constexpr double kScaleStep = 1e-4;
 }  // namespace
@@ -86,6 +86,7 @@ std::vector<Eigen::Vector2d> ImageToView(const Intrinsics& lens, const PinholeVi
   const Intrinsics& p = v.pinhole;
   for (const Eigen::Vector3d& ray : PixelRays(lens, image_px)) {
     const Eigen::Vector3d r = v.R_view_camera * ray;
+    if (!(r.z() > 0)) continue;  // no ray, or none the view sees
     out.emplace_back(p.fx * r.x() / r.z() + p.cx, p.fy * r.y() / r.z() + p.cy);
   }
   return out;

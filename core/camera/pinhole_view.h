@@ -27,8 +27,8 @@ PinholeView ViewToward(const Intrinsics& lens, const Eigen::Vector2d& centre_px,
 // The view's image, resampled from `gray` through the lens (bilinear; outside it, its border).
 cv::Mat ResampleView(const cv::Mat& gray, const Intrinsics& lens, const PinholeView& view);
 
-// Pixels of the view taken into the camera's image through the lens, and back; the camera-frame
-// rays of the view's pixels.
+// Pixels of the view taken into the camera's image through the lens, and back (image pixels
+// without a ray in front of the view are left out); the camera-frame rays of the view's pixels.
 std::vector<Eigen::Vector2d> ViewToImage(const Intrinsics& lens, const PinholeView& view,
                                          const std::vector<Eigen::Vector2d>& view_px);
 std::vector<Eigen::Vector2d> ImageToView(const Intrinsics& lens, const PinholeView& view,

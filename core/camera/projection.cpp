@@ -57,8 +57,9 @@ double Invert(const Map& map, double value, double turn) {
   return 0.5 * (lo + hi);
 }
 
-// Newton's method on theta_d(theta) = value from a bracketing start, bisection's result refined:
-// converges in a few steps on the growing part.
+// theta with theta_d(theta) = value: Newton's method from theta = value (the equidistant answer),
+// held on the growing part [0, turn]; bisection there if Newton does not settle. -1 when the
+// polynomial never reaches the value.
 double FisheyeTheta(const Intrinsics& k, double theta_d, double turn) {
   if (!(theta_d < FisheyeRadius(k, turn))) return -1;  // never reached
   double theta = std::min(theta_d, turn);
