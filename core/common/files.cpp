@@ -26,10 +26,19 @@ std::string LowerExtension(const fs::path& path) {
   return ext;
 }
 
-StatusOr<std::string> ReadFileBytes(const fs::path& path) {
+Status CheckRegularFile(const fs::path& path) {
   std::error_code ec;
-  if (!fs::exists(path, ec)) return Status::Error(FileError(path, "file does not exist"));
-  if (fs::is_directory(path, ec)) return Status::Error(FileError(path, "is a folder, not a file"));
+  const fs::file_status status = fs::status(path, ec);
+  if (!fs::exists(status)) return Status::Error(FileError(path, "file does not exist"));
+  if (fs::is_directory(status)) return Status::Error(FileError(path, "is a folder, not a file"));
+  if (!fs::is_regular_file(status))
+    return Status::Error(FileError(
+        path, "is not a regular file (a pipe, a device or a socket): ringcal reads only files"));
+  return Status::Ok();
+}
+
+StatusOr<std::string> ReadFileBytes(const fs::path& path) {
+  if (Status regular = CheckRegularFile(path); !regular.ok()) return regular;
   std::ifstream in(path, std::ios::binary);
   if (!in) return Status::Error(FileError(path, "cannot be opened for reading"));
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -8,7 +8,13 @@
 
 namespace ringcal {
 
-// The whole file as bytes, or an error naming the file ("does not exist", "is a folder", ...).
+// Whether `path` is a file ringcal may read: it exists and is a regular file (after symbolic
+// links). A pipe, a device or a socket would block a reader forever or never end: refused, the
+// message naming the file.
+Status CheckRegularFile(const std::filesystem::path& path);
+
+// The whole file as bytes (a regular file: CheckRegularFile), or an error naming the file ("does
+// not exist", "is a folder", ...).
 StatusOr<std::string> ReadFileBytes(const std::filesystem::path& path);
 
 // Writes `content` to `path` so that a reader sees either the old file or the whole new one: the

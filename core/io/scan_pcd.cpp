@@ -8,6 +8,8 @@
 #include <fstream>
 #include <optional>
 #include <random>
+#include <sstream>
+#include <vector>
 
 #include "common/files.h"
 #include "common/quiet_libraries.h"
@@ -72,9 +74,94 @@ const pcl::PCLPointField* FindField(const pcl::PCLPointCloud2& cloud, const std:
   return nullptr;
 }
 
+// The header read here, before PCL's reader sees the file: PCL allocates the body the header
+// claims (WIDTH x HEIGHT x the point's bytes) before any check, so a few hundred bytes claiming
+// 300 million points cost it 10 GB. What the body can hold bounds the claim: an ASCII value takes
+// two bytes at least (a digit and a separator), a binary point its bytes, and LZF (binary_
+// compressed) expands a 3-byte back-reference to 264 bytes at most.
+constexpr size_t kMaxHeaderBytes = 1 << 20;  // header lines, comments included
+constexpr size_t kMaxLzfExpansion = 88;      // 264 / 3
+
+std::string CheckPcdClaim(const fs::path& path) {
+  // The first megabyte at most: a header line as long as the file must not be read whole.
+  std::string head(kMaxHeaderBytes, '\0');
+  {
+    std::ifstream file(path, std::ios::binary);
+    file.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<size_t>(file.gcount()));
+  }
+  std::istringstream in(head);
+  std::string line;
+  size_t read = 0, width = 0, height = 1;
+  std::vector<size_t> sizes, counts;
+  std::string data;
+  while (std::getline(in, line) && !in.eof()) {  // a whole line (the last one may be cut short)
+    read += line.size() + 1;
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key == "SIZE" || key == "COUNT") {
+      std::vector<size_t>& numbers = key == "SIZE" ? sizes : counts;
+      numbers.clear();
+      for (long long v; words >> v;) {
+        if (v <= 0 || v > (1 << 20))
+          return "not a readable PCD file (bad " + key + " in the header)";
+        numbers.push_back(static_cast<size_t>(v));
+      }
+    } else if (key == "WIDTH" || key == "HEIGHT") {
+      long long v = -1;
+      words >> v;
+      if (v < 0 || v > (1LL << 40))
+        return "not a readable PCD file (bad " + key + " in the header)";
+      (key == "WIDTH" ? width : height) = static_cast<size_t>(v);
+    } else if (key == "DATA") {
+      words >> data;
+      break;
+    }
+  }
+  if (data.empty()) return "not a readable PCD file (no DATA line in its first megabyte)";
+  size_t values = 0, point_bytes = 0;  // per point; COUNT is 1 a field where absent
+  for (size_t i = 0; i < sizes.size(); ++i) {
+    const size_t count = i < counts.size() ? counts[i] : 1;
+    values += count;
+    point_bytes += sizes[i] * count;
+  }
+  std::error_code ec;
+  const size_t size = static_cast<size_t>(fs::file_size(path, ec));
+  const size_t body = size > read ? size - read : 0;
+  const double points = static_cast<double>(width) * static_cast<double>(height);
+  double room = 0;  // the most points the body can hold
+  if (data == "ascii") {
+    room = (static_cast<double>(body) + 1) / (2.0 * std::max<size_t>(1, values));
+  } else if (data == "binary") {
+    room = static_cast<double>(body) / std::max<size_t>(1, point_bytes);
+  } else if (data == "binary_compressed") {
+    room = static_cast<double>(body) * kMaxLzfExpansion / std::max<size_t>(1, point_bytes);
+    // The body opens with its compressed and uncompressed sizes; PCL allocates the second.
+    uint32_t sizes_of_body[2] = {0, 0};
+    if (read + sizeof(sizes_of_body) > head.size())
+      return "truncated: no compressed body after the header";
+    std::memcpy(sizes_of_body, head.data() + read, sizeof(sizes_of_body));
+    if (sizes_of_body[0] > body - sizeof(sizes_of_body) ||
+        static_cast<double>(sizes_of_body[1]) != static_cast<double>(width) * height * point_bytes)
+      return "the compressed body's sizes (" + std::to_string(sizes_of_body[0]) + " bytes, " +
+             std::to_string(sizes_of_body[1]) + " uncompressed) do not match the file and its " +
+             "header (a damaged or hostile file)";
+  } else {
+    return "not a readable PCD file (DATA '" + data +
+           "' is not ascii, binary or binary_compressed)";
+  }
+  if (points > room)
+    return "the header says " + std::to_string(static_cast<long long>(points)) +
+           " points, more than its " + std::to_string(body) + " bytes of " + data +
+           " data can hold (a damaged or hostile file)";
+  return "";
+}
+
 // Checks the header of a PCD against the file size before PCL maps the body, and that an ASCII
 // body has as many points as the header says.
 std::string CheckPcdBody(const fs::path& path) {
+  if (std::string claim = CheckPcdClaim(path); !claim.empty()) return claim;
   pcl::PCLPointCloud2 header;
   Eigen::Vector4f origin;
   Eigen::Quaternionf orientation;
@@ -84,14 +171,6 @@ std::string CheckPcdBody(const fs::path& path) {
   if (reader.readHeader(path.string(), header, origin, orientation, version, type, data_idx) < 0)
     return "not a readable PCD file (bad or missing header)";
   if (header.fields.empty()) return "not a readable PCD file (no FIELDS in the header)";
-  {
-    std::ifstream in(path, std::ios::binary);
-    std::string head(4096, '\0');
-    in.read(head.data(), static_cast<std::streamsize>(head.size()));
-    head.resize(static_cast<size_t>(in.gcount()));
-    if (head.find("\nDATA ") == std::string::npos)
-      return "not a readable PCD file (no DATA line in the header)";
-  }
   const size_t points = static_cast<size_t>(header.width) * header.height;
   if (points == 0) return "the scan is empty (0 points)";
   std::error_code ec;
@@ -176,9 +255,8 @@ StatusOr<Scan> Extract(const pcl::PCLPointCloud2& cloud, const fs::path& path) {
 }  // namespace
 
 StatusOr<Scan> ReadPclScan(const fs::path& path, bool ply) {
+  if (Status regular = CheckRegularFile(path); !regular.ok()) return regular;
   std::error_code ec;
-  if (!fs::exists(path, ec)) return Status::Error(FileError(path, "file does not exist"));
-  if (fs::is_directory(path, ec)) return Status::Error(FileError(path, "is a folder, not a file"));
   if (fs::file_size(path, ec) == 0) return Status::Error(FileError(path, "the file is empty"));
   QuietThirdPartyLogging();  // PCL's reasons on stderr; ringcal names the file instead
   pcl::PCLPointCloud2 cloud;

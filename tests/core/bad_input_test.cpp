@@ -103,7 +103,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"scans/inf.pcd", "infinite coordinate"}, BadCase{"scans/all_nan.pcd", "all NaN"},
         BadCase{"scans/garbage.pcd", "not a readable PCD"},
         BadCase{"scans/binary_truncated.pcd", "truncated"},
-        BadCase{"scans/compressed_corrupt.pcd", "corrupt PCD body"},
+        BadCase{"scans/compressed_corrupt.pcd", "do not match the file and its header"},
         BadCase{"scans/compressed_truncated.pcd", "truncated"},
         BadCase{"scans/negative_layer.pcd", "layer index"},
         BadCase{"scans/header_only.pcd", "not a readable PCD"},
