@@ -27,6 +27,7 @@ add_library(ringcal_core STATIC
   camera/ring_segmentation.cpp
   camera/target_intrinsics.cpp
   common/files.cpp
+  common/text_limits.cpp
   common/log.cpp
   common/quiet_libraries.cpp
   extrinsic/arun.cpp

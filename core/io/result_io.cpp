@@ -6,6 +6,7 @@
 #include <ctime>
 
 #include "common/files.h"
+#include "common/text_limits.h"
 #include "io/result_json.h"
 #include "io/yaml_util.h"
 
@@ -18,17 +19,36 @@ using nlohmann::ordered_json;
 namespace {
 
 // YAML scalars carry no type; plain ones are read as bool, null, integer or number when they
-// spell one, quoted ones stay strings.
-json YamlToJson(const YAML::Node& node) {
+// spell one, quoted ones stay strings. Aliases share nodes: a recursive one (&x [*x]) is a cycle,
+// and a few hundred bytes of nested ones ("billion laughs") expand to billions of nodes, so the
+// walk stops kMaxTextNesting levels deep and after kMaxYamlNodes nodes (a result has about 100).
+constexpr long kMaxYamlNodes = 100000;
+
+struct YamlWalk {
+  long budget = kMaxYamlNodes;
+  std::string error;
+};
+
+json YamlToJson(const YAML::Node& node, YamlWalk* walk, size_t depth = 0) {
+  if (!walk->error.empty()) return nullptr;
+  if (depth > kMaxTextNesting || --walk->budget < 0) {
+    walk->error =
+        depth > kMaxTextNesting
+            ? "nested deeper than " + std::to_string(kMaxTextNesting) +
+                  " levels (a recursive alias?)"
+            : "more than " + std::to_string(kMaxYamlNodes) + " values (aliases expanding?)";
+    return nullptr;
+  }
   switch (node.Type()) {
     case YAML::NodeType::Sequence: {
       json a = json::array();
-      for (const auto& item : node) a.push_back(YamlToJson(item));
+      for (const auto& item : node) a.push_back(YamlToJson(item, walk, depth + 1));
       return a;
     }
     case YAML::NodeType::Map: {
       json o = json::object();
-      for (const auto& kv : node) o[kv.first.Scalar()] = YamlToJson(kv.second);
+      for (const auto& kv : node)
+        o[kv.first.IsScalar() ? kv.first.Scalar() : "?"] = YamlToJson(kv.second, walk, depth + 1);
       return o;
     }
     case YAML::NodeType::Scalar: {
@@ -126,8 +146,12 @@ StatusOr<CalibrationResult> ReadResult(const fs::path& path) {
     std::string err;
     const YAML::Node doc = yaml::Parse(*text, &err);
     if (!err.empty()) return Status::Error(FileError(path, err));
-    tree = YamlToJson(doc);
+    YamlWalk walk;
+    tree = YamlToJson(doc, &walk);
+    if (!walk.error.empty()) return Status::Error(FileError(path, "not read: " + walk.error));
   } else {
+    if (const std::string deep = CheckTextNesting(*text); !deep.empty())
+      return Status::Error(FileError(path, "not read: " + deep));
     try {
       tree = json::parse(*text);
     } catch (const json::exception& e) {  // parse_error, or out_of_range for a number like 1e999

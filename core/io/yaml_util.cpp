@@ -1,8 +1,14 @@
 #include "io/yaml_util.h"
 
+#include "common/text_limits.h"
+
 namespace ringcal::yaml {
 
 YAML::Node Parse(const std::string& text, std::string* error) {
+  if (const std::string deep = CheckTextNesting(text); !deep.empty()) {
+    *error = "not read: " + deep;
+    return YAML::Node();
+  }
   try {
     return YAML::Load(text);
   } catch (const YAML::ParserException& e) {

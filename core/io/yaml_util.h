@@ -34,8 +34,8 @@ inline std::string Where(const YAML::Node& node) {
   return " (line " + std::to_string(m.line + 1) + ")";
 }
 
-// Parses a whole YAML document from text; on a syntax error returns a null node and sets
-// *error to the parser's reason with its line.
+// Parses a whole YAML document from text; on a syntax error, or brackets nested deeper than
+// kMaxTextNesting (common/text_limits.h), returns a null node and sets *error to the reason.
 YAML::Node Parse(const std::string& text, std::string* error);
 
 }  // namespace ringcal::yaml

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "common/files.h"
+#include "common/text_limits.h"
 #include "io/result_json.h"
 
 namespace ringcal::pipeline {
@@ -125,6 +126,8 @@ Status WriteSessionFile(const SessionFile& s, const fs::path& path) {
 StatusOr<SessionFile> ReadSessionFile(const fs::path& path) {
   auto text = ReadFileBytes(path);
   if (!text) return text.status();
+  if (const std::string deep = CheckTextNesting(*text); !deep.empty())
+    return Status::Error(FileError(path, "not read: " + deep));
   json j;
   try {
     j = json::parse(*text);
