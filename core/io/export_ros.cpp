@@ -5,7 +5,6 @@
 // T_camera_lidar itself; with ExportOptions::inverse, T_lidar_camera.
 #include <cmath>
 #include <map>
-#include <regex>
 #include <sstream>
 
 #include "geometry/rotation.h"
@@ -119,16 +118,32 @@ StatusOr<Rigid3> ParseRos(const std::string& text, const ExportOptions& o) {
   return Status::Error("no 'ros2 run tf2_ros static_transform_publisher' line");
 }
 
+namespace {
+// The value of the first `prefix"VALUE"` in text after `from` (std::string::npos: none); scanned
+// by hand, since std::regex recurses once per character and a long value overflows the stack.
+std::string QuotedAfter(const std::string& text, const std::string& prefix, size_t from = 0,
+                        size_t* end = nullptr) {
+  const size_t start = text.find(prefix, from);
+  if (start == std::string::npos) return "";
+  const size_t open = start + prefix.size();
+  const size_t close = text.find('"', open);
+  if (close == std::string::npos) return "";
+  if (end) *end = close + 1;
+  return text.substr(open, close - open);
+}
+}  // namespace
+
 StatusOr<Rigid3> ParseUrdf(const std::string& text, const ExportOptions& o) {
-  std::smatch m;
-  const std::regex parent("<parent link=\"([^\"]+)\""), child("<child link=\"([^\"]+)\"");
-  const std::regex origin("<origin xyz=\"([^\"]+)\" rpy=\"([^\"]+)\"");
-  std::string p, c;
-  if (std::regex_search(text, m, parent)) p = m[1];
-  if (std::regex_search(text, m, child)) c = m[1];
+  const std::string p = QuotedAfter(text, "<parent link=\""),
+                    c = QuotedAfter(text, "<child link=\"");
   if (p.empty() || c.empty()) return Status::Error("no <parent link> or <child link>");
-  if (!std::regex_search(text, m, origin)) return Status::Error("no <origin xyz=... rpy=...>");
-  std::istringstream xyz(m[1].str()), rpy(m[2].str());
+  size_t after_xyz = 0;
+  const std::string xyz_text = QuotedAfter(text, "<origin xyz=\"", 0, &after_xyz);
+  const std::string rpy_text = xyz_text.empty() || text.compare(after_xyz, 6, " rpy=\"") != 0
+                                   ? std::string()
+                                   : QuotedAfter(text, " rpy=\"", after_xyz);
+  if (xyz_text.empty() || rpy_text.empty()) return Status::Error("no <origin xyz=... rpy=...>");
+  std::istringstream xyz(xyz_text), rpy(rpy_text);
   Eigen::Vector3d t, a;
   if (!(xyz >> t.x() >> t.y() >> t.z()) || !(rpy >> a.x() >> a.y() >> a.z()))
     return Status::Error("<origin> xyz and rpy should hold three numbers each");

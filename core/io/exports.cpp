@@ -1,8 +1,8 @@
 #include "io/exports.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <regex>
 
 #include "common/files.h"
 
@@ -75,10 +75,23 @@ std::string DefaultExportFileName(ExportFormat format) {
 }
 
 bool ExportOptions::Check(std::string* why) const {
-  static const std::regex kFrame("[A-Za-z_][A-Za-z0-9_/]*");
+  // A ROS frame name: a letter or '_', then letters, digits, '_' or '/'; checked by hand (a
+  // std::regex recurses once per character: a 50,000-character name overflowed the stack).
+  constexpr size_t kMaxFrameName = 256;  // characters; ROS's own names are far shorter
+  auto is_frame = [](const std::string& f) {
+    if (f.empty() || f.size() > kMaxFrameName) return false;
+    auto letter = [](char ch) { return std::isalpha(static_cast<unsigned char>(ch)) || ch == '_'; };
+    if (!letter(f[0])) return false;
+    for (char ch : f)
+      if (!letter(ch) && !std::isdigit(static_cast<unsigned char>(ch)) && ch != '/') return false;
+    return true;
+  };
   for (const std::string* f : {&camera_frame, &lidar_frame}) {
-    if (!std::regex_match(*f, kFrame)) {
-      if (why) *why = "frame name '" + *f + "' must be letters, digits, '_' or '/'";
+    if (!is_frame(*f)) {
+      const std::string shown = f->size() > 40 ? f->substr(0, 40) + "..." : *f;
+      if (why)
+        *why = "frame name '" + shown + "' must be letters, digits, '_' or '/' (up to " +
+               std::to_string(kMaxFrameName) + " characters)";
       return false;
     }
   }
