@@ -51,6 +51,10 @@ struct ImageRoi {
   bool operator!=(const ImageRoi& o) const { return !(*this == o); }
 };
 
+// The one rule for pose ids, which name output files (`overlay` writes DIR/<id>.png): 1 to 64
+// characters of A-Z a-z 0-9 . _ -, not starting with '.'. Sets *why when not.
+bool IsValidPoseId(const std::string& id, std::string* why);
+
 struct PoseEntry {
   std::string id;
   std::string image;               // relative to the dataset folder

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -39,6 +40,21 @@ const PoseEntry* Dataset::FindPose(const std::string& id) const {
   for (const PoseEntry& p : poses)
     if (p.id == id) return &p;
   return nullptr;
+}
+
+bool IsValidPoseId(const std::string& id, std::string* why) {
+  constexpr size_t kMaxPoseId = 64;  // characters
+  bool ok = !id.empty() && id.size() <= kMaxPoseId && id[0] != '.';
+  for (char c : id)
+    ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-');
+  if (!ok && why) {
+    std::string shown;  // printable ASCII only, cut short
+    for (char c : id.substr(0, 40)) shown += c >= 32 && c < 127 ? c : '?';
+    *why = "pose id '" + shown + (id.size() > 40 ? "...'" : "'") +
+           " must be 1 to 64 characters of A-Z, a-z, 0-9, '.', '_' and '-', not starting with "
+           "'.' (ids name output files)";
+  }
+  return ok;
 }
 
 bool ParseImageRoi(const std::vector<double>& v, ImageRoi* roi, std::string* why) {
@@ -220,6 +236,7 @@ StatusOr<Dataset> ParseManifest(const YAML::Node& doc, const fs::path& manifest,
     auto id = yaml::Get<std::string>(p["id"], at + ".id", "a string", &err);
     if (!err.empty()) return error(err);
     if (!id || id->empty()) return error(at + " has no 'id'");
+    if (!IsValidPoseId(*id, &why)) return error(at + ".id: " + why);
     e.id = *id;
     const std::string pose = "pose '" + e.id + "'";
     if (!ids.insert(e.id).second) return error(pose + ": the id is used twice");

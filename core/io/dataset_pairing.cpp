@@ -47,6 +47,11 @@ StatusOr<Dataset> PairDatasetByStem(const fs::path& folder, std::vector<std::str
                                             "0.33 m and 0.23 m"));
   std::set<std::string> used_scans;
   for (const auto& [stem, image] : images) {
+    std::string why;
+    if (!IsValidPoseId(stem, &why)) {
+      warnings->push_back(FileError(folder / image, "left out: " + why));
+      continue;
+    }
     PoseEntry pose;
     pose.id = stem;
     pose.image = image;

@@ -17,6 +17,7 @@ ringcal_test(ringcal_core_tests core
     files_test.cpp
     image_io_test.cpp
     image_roi_test.cpp
+    hostile_input_test.cpp
     intrinsics_forms_test.cpp
     intrinsics_io_test.cpp
     lidar_models_test.cpp
