@@ -12,6 +12,7 @@
 #include <Eigen/SVD>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <opencv2/calib3d.hpp>
 
 #include "camera/projection.h"
@@ -206,6 +207,8 @@ int main(int argc, char** argv) {
     ids.push_back(pose.id);
   }
   const std::vector<int> chosen = ChooseBoards(cam, candidates);
+  const std::vector<Plane> all_cam = cam;
+  const std::vector<std::string> all_ids = ids;
   {
     std::vector<Plane> c2;
     std::vector<std::string> i2;
@@ -240,6 +243,19 @@ int main(int argc, char** argv) {
   }
   const Eigen::Vector3d t = T.translation();
   std::printf("T_camera_lidar translation %.4f %.4f %.4f m\n", t.x(), t.y(), t.z());
+  // RINGCAL_BENCH_VERBOSE: where each pose's camera board falls in the scan, by the transform,
+  // beside the scan's candidates.
+  if (std::getenv("RINGCAL_BENCH_VERBOSE")) {
+    const Rigid3 T_lidar_camera = T.Inverse();
+    for (size_t i = 0; i < all_cam.size(); ++i) {
+      const Eigen::Vector3d c = T_lidar_camera * all_cam[i].centre;
+      std::printf("%-8s camera board at (%.2f %.2f %.2f) in the lidar frame; candidates:",
+                  all_ids[i].c_str(), c.x(), c.y(), c.z());
+      for (const Plane& p : candidates[i])
+        std::printf(" %.2f m off", (p.centre - c).norm());
+      std::printf("\n");
+    }
+  }
   CalibrationResult r;
   r.T_camera_lidar = T;
   r.intrinsics = *k;
