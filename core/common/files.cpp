@@ -51,6 +51,12 @@ Status WriteFileAtomically(const fs::path& path, const std::string& content) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
     return Status::Error(FileError(path, "its folder '" + dir.string() + "' does not exist"));
+  // Only a regular file is replaced: renamed over, a device node (as root, /dev/null), a pipe or
+  // a folder would be replaced by the file.
+  const fs::file_status existing = fs::status(path, ec);
+  if (fs::exists(existing) && !fs::is_regular_file(existing))
+    return Status::Error(FileError(
+        path, "is not a regular file (a folder, a device, a pipe or a socket): not replaced"));
 
   std::random_device rd;
   const fs::path tmp =
@@ -79,8 +85,29 @@ Status WriteFileAtomically(const fs::path& path, const std::string& content) {
   }
   fs::rename(tmp, path, ec);
   if (ec) {
+    const std::string reason = ec.message();  // before remove() overwrites ec
     fs::remove(tmp, ec);
-    return Status::Error(FileError(path, "cannot replace the file: " + ec.message()));
+    return Status::Error(FileError(path, "cannot replace the file: " + reason));
+  }
+  return Status::Ok();
+}
+
+Status CheckOutputs(const std::vector<fs::path>& outputs, const std::vector<fs::path>& inputs) {
+  auto key = [](const fs::path& p) {
+    std::error_code ec;
+    const fs::path canonical = fs::weakly_canonical(fs::absolute(p, ec), ec);
+    return ec ? fs::absolute(p, ec).lexically_normal() : canonical;
+  };
+  std::vector<fs::path> input_keys;
+  for (const fs::path& p : inputs) input_keys.push_back(key(p));
+  std::vector<fs::path> seen;
+  for (const fs::path& out : outputs) {
+    const fs::path k = key(out);
+    for (const fs::path& in : input_keys)
+      if (k == in) return Status::Error(FileError(out, "is an input of this run; not overwritten"));
+    for (const fs::path& other : seen)
+      if (k == other) return Status::Error(FileError(out, "is named for two outputs of this run"));
+    seen.push_back(k);
   }
   return Status::Ok();
 }

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "common/status.h"
 
@@ -19,8 +20,14 @@ StatusOr<std::string> ReadFileBytes(const std::filesystem::path& path);
 
 // Writes `content` to `path` so that a reader sees either the old file or the whole new one: the
 // bytes go to a temporary file in the same folder, are flushed, then renamed over `path`. On any
-// failure the temporary file is removed and `path` is left as it was.
+// failure the temporary file is removed and `path` is left as it was. Only a regular file (or no
+// file) at `path` is replaced.
 Status WriteFileAtomically(const std::filesystem::path& path, const std::string& content);
+
+// Whether a run may write `outputs`: none of them may be one of its `inputs` or another output
+// (compared as absolute, normalised paths, through symbolic links). The message names the file.
+Status CheckOutputs(const std::vector<std::filesystem::path>& outputs,
+                    const std::vector<std::filesystem::path>& inputs);
 
 // Whether `dir` can become a new output folder: it must not exist, or be an empty folder, and its
 // parent must exist. The message names the folder.
