@@ -87,6 +87,11 @@ int RunCalibrate(const CalibrateCommandOptions& c) {
   auto session = pipeline::Session::Open(c.dataset, c.intrinsics, options, &warnings);
   for (const std::string& w : warnings) std::cerr << "ringcal: warning: " << w << "\n";
   if (!session) return BadInput(session.message());
+  std::vector<std::filesystem::path> outputs{c.output};
+  for (const ExportRequest& e : exports) outputs.push_back(e.path);
+  if (!c.report.empty()) outputs.push_back(c.report);
+  if (const Status clash = CheckOutputs(outputs, session->InputFiles()); !clash.ok())
+    return BadInput(clash.message());
   std::stringstream ids(c.reject);
   std::string id;
   while (std::getline(ids, id, ','))

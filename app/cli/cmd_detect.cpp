@@ -23,6 +23,8 @@ int RunDetect(const DetectCommandOptions& c) {
   auto session = pipeline::Session::Open(c.dataset, c.intrinsics, {}, &warnings);
   for (const std::string& w : warnings) std::cerr << "ringcal: warning: " << w << "\n";
   if (!session) return BadInput(session.message());
+  if (const Status clash = CheckOutputs({c.output}, session->InputFiles()); !clash.ok())
+    return BadInput(clash.message());
   ProgressLine progress;
   session->Detect(nullptr, [&](const std::string& stage, double f) { progress.Update(stage, f); });
   progress.Done();

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/cli_app.h"
+#include "common/files.h"
 #include "io/exports.h"
 
 namespace ringcal::cli {
@@ -35,6 +36,10 @@ int RunExport(const ExportCommandOptions& o) {
   }
   auto result = ReadResult(o.result);
   if (!result) return BadInput(result.message());
+  std::vector<std::filesystem::path> outputs;
+  for (const ExportRequest& r : requests) outputs.push_back(r.path);
+  if (const Status clash = CheckOutputs(outputs, {o.result}); !clash.ok())
+    return BadInput(clash.message());
   for (const ExportRequest& r : requests) {
     const Status written = WriteExport(r.format, *result, r.path, o.frames);
     if (!written.ok()) return BadInput(written.message());

@@ -71,6 +71,7 @@ StatusOr<Session> Session::FromDataset(Dataset dataset,
     auto k = ReadIntrinsics(k_file);
     if (!k) return k.status();
     s.given_ = *k;
+    s.intrinsics_file_ = k_file;
   }
   s.model_ = options.camera_model.value_or(s.given_ ? IntrinsicsSource::kGiven
                                                     : IntrinsicsSource::kTwoFocal);
@@ -98,6 +99,19 @@ StatusOr<Session> Session::FromDataset(Dataset dataset,
   }
   for (const PoseEntry& p : s.dataset_.poses) s.poses_.push_back(PoseState::Named(p.id));
   return s;
+}
+
+std::vector<std::filesystem::path> Session::InputFiles() const {
+  std::vector<std::filesystem::path> files;
+  const std::filesystem::path manifest = dataset_.root / kManifestName;
+  std::error_code ec;
+  if (std::filesystem::exists(manifest, ec)) files.push_back(manifest);
+  for (const PoseEntry& p : dataset_.poses) {
+    files.push_back(dataset_.Resolve(p.image));
+    for (const std::string& scan : p.scans) files.push_back(dataset_.Resolve(scan));
+  }
+  if (!intrinsics_file_.empty()) files.push_back(intrinsics_file_);
+  return files;
 }
 
 bool Session::Reject(const std::string& id, const std::string& reason) {

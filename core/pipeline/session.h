@@ -74,6 +74,9 @@ class Session {
                                        const SessionOptions& options);
 
   const Dataset& dataset() const { return dataset_; }
+  // Every file the session reads: the manifest (when there is one), each pose's image and scans,
+  // the intrinsics file. What a run writes may be none of them (CheckOutputs).
+  std::vector<std::filesystem::path> InputFiles() const;
   // The camera's intrinsics: given, or estimated from the target once every pose is detected.
   const Intrinsics& intrinsics() const { return intrinsics_; }
   IntrinsicsSource camera_model() const { return model_; }
@@ -123,7 +126,8 @@ class Session {
 
   Dataset dataset_;
   Intrinsics intrinsics_;
-  std::optional<Intrinsics> given_;  // the intrinsics file's, when one was named
+  std::optional<Intrinsics> given_;        // the intrinsics file's, when one was named
+  std::filesystem::path intrinsics_file_;  // that file
   IntrinsicsSource model_ = IntrinsicsSource::kGiven;
   std::optional<TargetIntrinsicsResult> estimate_;
   SessionOptions options_;

@@ -14,6 +14,7 @@
 #include "io/intrinsics_io.h"
 #include "io/result.h"
 #include "io/scan_io.h"
+#include "pipeline/session.h"
 #include "test_util.h"
 
 namespace ringcal {
@@ -135,6 +136,42 @@ TEST(HostileInput, PoseIdsThatWouldNameFilesElsewhereAreRefusedNamingTheManifest
   }
   std::string why;
   EXPECT_TRUE(IsValidPoseId("pose-17_b.2", &why)) << why;
+}
+
+TEST(HostileInput, OnlyARegularFileIsReplacedByAWrite) {
+  test::TempDir dir;
+  ASSERT_EQ(::mkfifo((dir / "pipe").c_str(), 0600), 0);
+  std::filesystem::create_directory(dir / "folder");
+  for (const char* name : {"pipe", "folder"}) {
+    const Status s = WriteFileAtomically(dir / name, "text");
+    ASSERT_FALSE(s.ok()) << name;
+    EXPECT_NE(s.message().find("not replaced"), std::string::npos) << s.message();
+  }
+  EXPECT_TRUE(std::filesystem::is_fifo(dir / "pipe"));
+  EXPECT_TRUE(std::filesystem::is_directory(dir / "folder"));
+  ASSERT_TRUE(WriteFileAtomically(dir / "file.txt", "old").ok());
+  ASSERT_TRUE(WriteFileAtomically(dir / "file.txt", "new").ok());
+  EXPECT_EQ(test::ReadText(dir / "file.txt"), "new");
+}
+
+TEST(HostileInput, AnOutputThatIsAnInputOrAnotherOutputIsRefused) {
+  const auto sample = test::DataDir() / "../../resources/sample";
+  auto session = pipeline::Session::Open(sample, {}, {}, nullptr);
+  ASSERT_TRUE(session.ok()) << session.message();
+  const auto inputs = session->InputFiles();
+  // The manifest, 7 images, their scans and camera.yaml.
+  ASSERT_GE(inputs.size(), 1u + 7 * 2 + 1);
+  // The dataset's own files, reached another way, are inputs.
+  for (const std::string name :
+       {"dataset.yaml", "p01/image.png", "p03/../p02/scan_000.pcd", "camera.yaml"}) {
+    const Status s = CheckOutputs({"/tmp/ringcal-out.json", sample / name}, inputs);
+    ASSERT_FALSE(s.ok()) << name;
+    EXPECT_NE(s.message().find("is an input of this run"), std::string::npos) << s.message();
+  }
+  const Status twice = CheckOutputs({"out/same.json", "out/./same.json"}, inputs);
+  ASSERT_FALSE(twice.ok());
+  EXPECT_NE(twice.message().find("two outputs"), std::string::npos) << twice.message();
+  EXPECT_TRUE(CheckOutputs({"out/result.json", "out/calib.txt"}, inputs).ok());
 }
 
 TEST(HostileInput, AHugeFrameNameIsRefusedNotMatchedByARecursiveRegex) {
