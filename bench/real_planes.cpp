@@ -251,8 +251,7 @@ int main(int argc, char** argv) {
       const Eigen::Vector3d c = T_lidar_camera * all_cam[i].centre;
       std::printf("%-8s camera board at (%.2f %.2f %.2f) in the lidar frame; candidates:",
                   all_ids[i].c_str(), c.x(), c.y(), c.z());
-      for (const Plane& p : candidates[i])
-        std::printf(" %.2f m off", (p.centre - c).norm());
+      for (const Plane& p : candidates[i]) std::printf(" %.2f m off", (p.centre - c).norm());
       std::printf("\n");
     }
   }
