@@ -129,6 +129,13 @@ std::optional<CalibrationResult> ResultFromTree(const json& j, std::string* erro
     *error = "'T_camera_lidar': " + T.message();
     return std::nullopt;
   }
+  // A rig's sensors are metres apart; a translation beyond this makes the inverse overflow.
+  constexpr double kMaxRigTranslationM = 1e4;
+  if (T->translation().cwiseAbs().maxCoeff() > kMaxRigTranslationM) {
+    *error = "'T_camera_lidar': a translation of more than " +
+             std::to_string(static_cast<int>(kMaxRigTranslationM)) + " m is not a sensor rig's";
+    return std::nullopt;
+  }
   r.T_camera_lidar = *T;
 
   // translation and quaternion_xyzw are redundant copies; when present they must agree.

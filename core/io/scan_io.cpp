@@ -41,6 +41,11 @@ StatusOr<Scan> ReadKittiBin(const std::filesystem::path& path) {
     if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
       return Status::Error(
           FileError(path, "point " + std::to_string(i) + " has an infinite coordinate"));
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(v[k]) > kMaxScanCoordinateM)
+        return Status::Error(FileError(path, "point " + std::to_string(i) +
+                                                 " has a coordinate of " + std::to_string(v[k]) +
+                                                 " m, beyond any lidar's range"));
     ScanPoint p;
     p.x = v[0];
     p.y = v[1];

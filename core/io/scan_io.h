@@ -11,6 +11,10 @@
 
 namespace ringcal {
 
+// The largest coordinate a scan point may have, m: no lidar measures 100 km, and a float64 of
+// 1e300 would become an infinite float.
+inline constexpr double kMaxScanCoordinateM = 1e5;
+
 struct ScanPoint {
   float x = 0, y = 0, z = 0;  // metres, lidar frame
   float intensity = 0;

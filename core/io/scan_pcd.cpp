@@ -231,6 +231,10 @@ StatusOr<Scan> Extract(const pcl::PCLPointCloud2& cloud, const fs::path& path) {
     }
     if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
       return error("point " + std::to_string(i) + " has an infinite coordinate");
+    for (double c : v)
+      if (std::abs(c) > kMaxScanCoordinateM)
+        return error("point " + std::to_string(i) + " has a coordinate of " + std::to_string(c) +
+                     " m, beyond any lidar's range");
     ScanPoint p;
     p.x = static_cast<float>(v[0]);
     p.y = static_cast<float>(v[1]);

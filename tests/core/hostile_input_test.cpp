@@ -62,6 +62,25 @@ TEST(HostileInput, APcdClaimingMorePointsThanItsBodyHoldsIsRefusedBeforePclReads
   EXPECT_NE(lzf.message().find("4000000000 uncompressed"), std::string::npos) << lzf.message();
 }
 
+TEST(HostileInput, ValuesBeyondAnyRigAreRefusedNotTurnedInfinite) {
+  test::TempDir dir;
+  // A float64 coordinate of 1e300 would become an infinite float.
+  test::WriteText(dir / "far.pcd",
+                  "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 8 8 8\nTYPE F F F\n"
+                  "COUNT 1 1 1\nWIDTH 2\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\n"
+                  "POINTS 2\nDATA ascii\n1 2 3\n1e300 0 0\n");
+  auto far = ReadScan(dir / "far.pcd");
+  ASSERT_FALSE(far.ok());
+  EXPECT_NE(far.message().find("beyond any lidar's range"), std::string::npos) << far.message();
+  // A result whose translation would make its inverse overflow (export --inverse wrote -inf).
+  test::WriteText(dir / "huge.json",
+                  R"({"format": "ringcal-result/1", "T_camera_lidar": [[1, 0, 0, 1e308],)"
+                  R"( [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]})");
+  auto huge = ReadResult(dir / "huge.json");
+  ASSERT_FALSE(huge.ok());
+  EXPECT_NE(huge.message().find("not a sensor rig's"), std::string::npos) << huge.message();
+}
+
 TEST(HostileInput, AValidPcdWithALongCommentedHeaderIsRead) {
   test::TempDir dir;
   std::string text = "# .PCD v0.7\n";
