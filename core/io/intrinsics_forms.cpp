@@ -158,27 +158,28 @@ std::optional<Intrinsics> FromCameraInfoMessage(const YAML::Node& doc, std::stri
 }
 
 std::optional<Intrinsics> FromKalibrCamchain(const YAML::Node& doc, std::string* error) {
-  // cam0, or the one camera of a chain with another name.
+  // cam0, or the one camera of a chain with another name. (A node of yaml-cpp assigned to
+  // another shares it, and an absent key's node cannot be assigned to: copies only, here.)
   std::string name = "cam0";
-  YAML::Node cam = doc[name];
-  if (!cam.IsDefined()) {
-    for (const auto& entry : doc)
-      if (entry.second.IsMap() && entry.second["intrinsics"].IsDefined()) {
-        if (cam.IsDefined()) {
-          *error = "a Kalibr camchain of several cameras without cam0: which one is not clear";
-          return {};
-        }
-        name = entry.first.IsScalar() ? entry.first.Scalar() : "?";
-        cam = entry.second;
-      }
+  std::optional<YAML::Node> cam;
+  if (doc[name].IsDefined()) cam.emplace(doc[name]);
+  for (const auto& entry : doc) {
+    if (name == "cam0" && cam) break;  // cam0 named: the others are not looked at
+    if (!entry.second.IsMap() || !entry.second["intrinsics"].IsDefined()) continue;
+    if (cam) {
+      *error = "a Kalibr camchain of several cameras without cam0: which one is not clear";
+      return {};
+    }
+    name = entry.first.IsScalar() ? entry.first.Scalar() : "?";
+    cam.emplace(entry.second);
   }
-  if (!cam.IsDefined() || !cam.IsMap()) {
+  if (!cam || !cam->IsMap()) {
     *error = "key 'cam0' should be a camera's mapping";
     return {};
   }
   const std::string at = name + ".";
   const auto camera_model =
-      yaml::Get<std::string>(cam["camera_model"], at + "camera_model", "a string", error);
+      yaml::Get<std::string>((*cam)["camera_model"], at + "camera_model", "a string", error);
   if (!error->empty()) return {};
   if (camera_model && *camera_model != "pinhole") {
     *error = "key '" + at + "camera_model': '" + *camera_model +
@@ -186,7 +187,7 @@ std::optional<Intrinsics> FromKalibrCamchain(const YAML::Node& doc, std::string*
     return {};
   }
   std::vector<double> in;
-  if (!Numbers(cam["intrinsics"], at + "intrinsics", &in, error)) return {};
+  if (!Numbers((*cam)["intrinsics"], at + "intrinsics", &in, error)) return {};
   if (in.size() != 4) {
     *error = "key '" + at + "intrinsics' should be [fu, fv, pu, pv]";
     return {};
@@ -196,13 +197,13 @@ std::optional<Intrinsics> FromKalibrCamchain(const YAML::Node& doc, std::string*
   k.fy = in[1];
   k.cx = in[2];
   k.cy = in[3];
-  if (cam["distortion_coeffs"].IsDefined() &&
-      !Numbers(cam["distortion_coeffs"], at + "distortion_coeffs", &k.distortion, error))
+  if ((*cam)["distortion_coeffs"].IsDefined() &&
+      !Numbers((*cam)["distortion_coeffs"], at + "distortion_coeffs", &k.distortion, error))
     return {};
-  if (!SetLens(cam["distortion_model"], at + "distortion_model", &k, error)) return {};
-  if (cam["resolution"].IsDefined()) {
+  if (!SetLens((*cam)["distortion_model"], at + "distortion_model", &k, error)) return {};
+  if ((*cam)["resolution"].IsDefined()) {
     std::vector<double> size;
-    if (!Numbers(cam["resolution"], at + "resolution", &size, error)) return {};
+    if (!Numbers((*cam)["resolution"], at + "resolution", &size, error)) return {};
     auto whole = [](double v) { return v >= 0 && v <= 1e6 && v == static_cast<int>(v); };
     if (size.size() != 2 || !whole(size[0]) || !whole(size[1])) {
       *error = "key '" + at + "resolution' should be [width, height] in whole pixels";

@@ -92,6 +92,14 @@ StatusOr<Intrinsics> ReadOpenCv(const std::string& text, const fs::path& path) {
   return Finish(k, path);
 }
 
+// A Kalibr camchain: cam0, or a camera (a mapping with intrinsics) under another name.
+bool IsKalibrCamchain(const YAML::Node& doc) {
+  if (doc["cam0"].IsDefined()) return true;
+  for (const auto& entry : doc)
+    if (entry.second.IsMap() && entry.second["intrinsics"].IsDefined()) return true;
+  return false;
+}
+
 }  // namespace
 
 StatusOr<Intrinsics> ReadIntrinsics(const fs::path& path) {
@@ -115,7 +123,7 @@ StatusOr<Intrinsics> ReadIntrinsics(const fs::path& path) {
     k = intrinsics_forms::FromRosCalibration(doc, &err);
   else if (doc["K"].IsDefined() || doc["k"].IsDefined())
     k = intrinsics_forms::FromCameraInfoMessage(doc, &err);
-  else if (doc["cam0"].IsDefined() || doc.size() == 1)
+  else if (IsKalibrCamchain(doc))
     k = intrinsics_forms::FromKalibrCamchain(doc, &err);
   else
     return error(

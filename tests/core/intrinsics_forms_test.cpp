@@ -88,6 +88,11 @@ StatusOr<Intrinsics> Read(const test::TempDir& dir, const std::string& name,
   return ReadIntrinsics(dir / name);
 }
 
+std::string Replaced(std::string text, const std::string& from, const std::string& to) {
+  text.replace(text.find(from), from.size(), to);
+  return text;
+}
+
 void ExpectSameLens(const Intrinsics& a, const Intrinsics& b) {
   EXPECT_EQ(a.lens, b.lens);
   for (auto [x, y] : {std::pair{a.fx, b.fx}, {a.fy, b.fy}, {a.cx, b.cx}, {a.cy, b.cy}})
@@ -139,6 +144,22 @@ TEST(IntrinsicsForms, WrittenAndReadAgainKeepsTheLens) {
   EXPECT_EQ(sample->lens, LensModel::kFisheye);
 }
 
+TEST(IntrinsicsForms, AKalibrChainsOnlyCameraIsReadWhateverItsName) {
+  test::TempDir dir;
+  auto cam1 = Read(dir, "cam1.yaml", Replaced(kKalibr, "cam0:", "cam1:"));
+  ASSERT_TRUE(cam1.ok()) << cam1.message();
+  EXPECT_EQ(cam1->fx, 1176.93);
+  std::string two = Replaced(kKalibr, "cam0:", "cam1:");
+  two += Replaced(Replaced(kKalibr, "cam0:", "cam2:"), "1176.93, 1177.72", "900, 900");
+  auto unclear = Read(dir, "two.yaml", two);
+  ASSERT_FALSE(unclear.ok());
+  EXPECT_NE(unclear.message().find("several cameras without cam0"), std::string::npos)
+      << unclear.message();
+  auto with_cam0 = Read(dir, "with_cam0.yaml", two + kKalibr);
+  ASSERT_TRUE(with_cam0.ok()) << with_cam0.message();
+  EXPECT_EQ(with_cam0->fx, 1176.93);
+}
+
 TEST(IntrinsicsForms, PinholeModelsKeepTheirCoefficients) {
   test::TempDir dir;
   std::string rational = kRosCalibration;
@@ -166,11 +187,6 @@ void ExpectRefused(const std::string& text, const std::string& key) {
   ASSERT_FALSE(k.ok()) << text;
   EXPECT_NE(k.message().find("bad.yaml"), std::string::npos) << k.message();
   EXPECT_NE(k.message().find(key), std::string::npos) << k.message();
-}
-
-std::string Replaced(std::string text, const std::string& from, const std::string& to) {
-  text.replace(text.find(from), from.size(), to);
-  return text;
 }
 
 TEST(IntrinsicsForms, UnknownModelsAndWrongCountsAreRefusedNamingTheKey) {
