@@ -71,7 +71,8 @@ int main(int argc, char** argv) {
           pose.faults.swapped_with >= 0 ? pose.faults.swapped_with : static_cast<int>(i);
       const auto c = DetectCameraTarget(images[static_cast<size_t>(image)], o.camera, TargetSpec{});
       if (!l.usable || !c.usable) continue;
-      pairs.push_back({pose.id, {l.centre, l.normal, 0.23}, {c.centre, c.normal, 0.23}});
+      pairs.push_back(
+          extrinsic::CirclePair(pose.id, {l.centre, l.normal, 0.23}, {c.centre, c.normal, 0.23}));
       faulty.push_back(pose.faults.swapped_with >= 0);
     }
     detect_seconds += Seconds(t0);

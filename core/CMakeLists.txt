@@ -15,6 +15,7 @@ configure_file(common/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/common/
 add_library(ringcal_core STATIC
   camera/camera_detector.cpp
   camera/chessboard.cpp
+  camera/chessboard_pose.cpp
   camera/circle_pose.cpp
   camera/ellipse.cpp
   camera/edge_correlation.cpp
@@ -30,9 +31,13 @@ add_library(ringcal_core STATIC
   common/text_limits.cpp
   common/log.cpp
   common/quiet_libraries.cpp
+  domain/target.cpp
   extrinsic/arun.cpp
   extrinsic/calibrate.cpp
+  extrinsic/covariance.cpp
   extrinsic/icp_reference.cpp
+  extrinsic/matches.cpp
+  extrinsic/pose_pair.cpp
   extrinsic/refine.cpp
   geometry/rigid3.cpp
   geometry/rotation.cpp
@@ -45,6 +50,7 @@ add_library(ringcal_core STATIC
   io/result_json.cpp
   io/scan_io.cpp
   io/scan_pcd.cpp
+  io/target_yaml.cpp
   io/export_kitti.cpp
   io/export_opencv.cpp
   io/export_ros.cpp
@@ -52,14 +58,17 @@ add_library(ringcal_core STATIC
   io/yaml_util.cpp
   lidar/beams.cpp
   lidar/board_finder.cpp
+  lidar/board_rectangle.cpp
   lidar/circle_fit.cpp
   lidar/dense_hole.cpp
   lidar/hole_border.cpp
   lidar/hole_posterior.cpp
   lidar/hole_verdicts.cpp
   lidar/lidar_detector.cpp
+  lidar/plain_board.cpp
   lidar/point_grid.cpp
   lidar/ransac_plane.cpp
+  pipeline/board_pose.cpp
   pipeline/detections_json.cpp
   pipeline/overlay.cpp
   pipeline/report_html.cpp

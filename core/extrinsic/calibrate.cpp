@@ -77,10 +77,17 @@ std::vector<size_t> ConsensusSet(const std::vector<PosePair>& poses, const ArunO
     std::vector<size_t> agree;
     double cost = 0;
     for (size_t i = 0; i < n; ++i) {
-      const double dc = (poses[i].camera.centre - *T * poses[i].lidar.centre).norm();
-      const double dn = std::acos(
-          std::clamp(poses[i].camera.normal.dot(T->rotation() * poses[i].lidar.normal), -1.0, 1.0));
-      if (dc < 0.15 && dn < 10 * M_PI / 180) agree.push_back(i), cost += dc;
+      // A pose agrees when every one of its features does.
+      bool agrees = true;
+      double dc_sum = 0;
+      for (const FeaturePair& f : poses[i].features) {
+        const double dc = (f.camera.centre - *T * f.lidar.centre).norm();
+        const double dn =
+            std::acos(std::clamp(f.camera.normal.dot(T->rotation() * f.lidar.normal), -1.0, 1.0));
+        agrees = agrees && dc < 0.15 && dn < 10 * M_PI / 180;
+        dc_sum += dc;
+      }
+      if (agrees) agree.push_back(i), cost += dc_sum;
     }
     if (agree.size() > best.size() || (agree.size() == best.size() && cost < best_cost))
       best = agree, best_cost = cost;
@@ -169,11 +176,14 @@ CalibrateSummary Calibrate(const std::vector<PosePair>& all, const CalibrateOpti
     std::vector<PosePair> poses;
     for (size_t i : active) poses.push_back(all[i]);
     // Degenerate spreads: centres (nearly) on one line leave a rotation about it free.
+    std::vector<Eigen::Vector3d> centres;
+    for (const PosePair& p : poses)
+      for (const FeaturePair& f : p.features) centres.push_back(f.lidar.centre);
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (const PosePair& p : poses) mean += p.lidar.centre / static_cast<double>(poses.size());
-    Eigen::MatrixXd centred(3, poses.size());
-    for (size_t k = 0; k < poses.size(); ++k)
-      centred.col(static_cast<Eigen::Index>(k)) = poses[k].lidar.centre - mean;
+    for (const Eigen::Vector3d& c : centres) mean += c / static_cast<double>(centres.size());
+    Eigen::MatrixXd centred(3, centres.size());
+    for (size_t k = 0; k < centres.size(); ++k)
+      centred.col(static_cast<Eigen::Index>(k)) = centres[k] - mean;
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(centred);
     const Eigen::VectorXd sv = svd.singularValues();
     if (sv(0) < 1e-6 || sv(1) < o.min_spread_ratio * sv(0)) {
@@ -230,7 +240,7 @@ CalibrateSummary Calibrate(const std::vector<PosePair>& all, const CalibrateOpti
       v.used = in[i];  // the poses of the last solve (those within the limit once settled)
       v.reason.clear();
       if (!in[i])
-        v.reason = "camera and lidar circles disagree by " + Cm(rms[i]) + " (median pose " +
+        v.reason = "camera and lidar targets disagree by " + Cm(rms[i]) + " (median pose " +
                    Cm(med) + "): a mismatched image/scan pair or a bad detection";
     }
     break;
@@ -242,7 +252,7 @@ CalibrateSummary Calibrate(const std::vector<PosePair>& all, const CalibrateOpti
   out.initial_guess = solved.initial;
   out.rounds = solved.rounds;
   Eigen::Matrix<double, 6, 6> cov;
-  if (ExtrinsicCovariance(used, solved.T, solved.weight, o.camera_scale_sigma, &cov))
+  if (ExtrinsicCovariance(used, solved.T, solved.weight, o.camera_scale_sigma, &cov, o.refine))
     out.covariance = cov;
   double sum2 = 0;
   for (double r : solved.rms) sum2 += r * r;

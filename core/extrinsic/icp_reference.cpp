@@ -12,14 +12,17 @@ StatusOr<Rigid3> IcpReference(const std::vector<PosePair>& poses, const Rigid3& 
   QuietThirdPartyLogging();  // "not enough correspondences": the status below says it
   pcl::PointCloud<pcl::PointXYZ>::Ptr source(new pcl::PointCloud<pcl::PointXYZ>);
   pcl::PointCloud<pcl::PointXYZ>::Ptr target(new pcl::PointCloud<pcl::PointXYZ>);
-  for (const PosePair& p : poses) {
-    for (const Eigen::Vector3d& q : SampleCircle(p.lidar, points_per_circle))
-      source->push_back(
-          pcl::PointXYZ(q.cast<float>().x(), q.cast<float>().y(), q.cast<float>().z()));
-    for (const Eigen::Vector3d& q : SampleCircle(p.camera, points_per_circle))
-      target->push_back(
-          pcl::PointXYZ(q.cast<float>().x(), q.cast<float>().y(), q.cast<float>().z()));
-  }
+  for (const PosePair& pose : poses)
+    for (const FeaturePair& p : pose.features) {
+      if (!p.lidar.IsCircle() || !p.camera.IsCircle())
+        return Status::Error("the ICP reference matches circles only; this target has none");
+      for (const Eigen::Vector3d& q : SampleCircle(p.lidar, points_per_circle))
+        source->push_back(
+            pcl::PointXYZ(q.cast<float>().x(), q.cast<float>().y(), q.cast<float>().z()));
+      for (const Eigen::Vector3d& q : SampleCircle(p.camera, points_per_circle))
+        target->push_back(
+            pcl::PointXYZ(q.cast<float>().x(), q.cast<float>().y(), q.cast<float>().z()));
+    }
   pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ, double> icp;
   icp.setInputSource(source);
   icp.setInputTarget(target);

@@ -1,5 +1,5 @@
-// The refinement's cost (paper eq. 20): a matched pair of circle points, the camera one against
-// the lidar one under T, times the square root of its robust weight. Pose block:
+// The refinement's cost (paper eq. 20, and its kin for planes and edges): a match's residual
+// P (c - T l) (extrinsic/matches.h) times the square root of its robust weight. Pose block:
 // [qx qy qz qw tx ty tz] (an Eigen quaternion and a translation, on the SE(3) manifold).
 #pragma once
 
@@ -11,25 +11,30 @@
 namespace ringcal::extrinsic {
 
 struct MatchedPointCost {
-  MatchedPointCost(const Eigen::Vector3d& lidar, const Eigen::Vector3d& camera, double sqrt_weight)
-      : l_(lidar), c_(camera), s_(sqrt_weight) {}
+  MatchedPointCost(const Eigen::Vector3d& lidar, const Eigen::Vector3d& camera,
+                   const Eigen::Matrix3d& projector, double sqrt_weight)
+      : l_(lidar), c_(camera), p_(projector), s_(sqrt_weight) {}
 
   template <typename T>
   bool operator()(const T* pose, T* r) const {
     const Eigen::Quaternion<T> q(pose[3], pose[0], pose[1], pose[2]);
     const Eigen::Matrix<T, 3, 1> p = q * l_.cast<T>();
-    for (int i = 0; i < 3; ++i) r[i] = T(s_) * (T(c_(i)) - (p(i) + pose[4 + i]));
+    Eigen::Matrix<T, 3, 1> e;
+    for (int i = 0; i < 3; ++i) e(i) = T(c_(i)) - (p(i) + pose[4 + i]);
+    const Eigen::Matrix<T, 3, 1> kept = p_.cast<T>() * e;
+    for (int i = 0; i < 3; ++i) r[i] = T(s_) * kept(i);
     return true;
   }
 
   static ceres::CostFunction* Create(const Eigen::Vector3d& lidar, const Eigen::Vector3d& camera,
-                                     double sqrt_weight) {
+                                     const Eigen::Matrix3d& projector, double sqrt_weight) {
     return new ceres::AutoDiffCostFunction<MatchedPointCost, 3, 7>(
-        new MatchedPointCost(lidar, camera, sqrt_weight));
+        new MatchedPointCost(lidar, camera, projector, sqrt_weight));
   }
 
  private:
   Eigen::Vector3d l_, c_;
+  Eigen::Matrix3d p_;
   double s_;
 };
 

@@ -53,8 +53,10 @@ std::vector<double> PoseResiduals(const std::vector<PosePair>& poses, const Rigi
 // relative error of the camera's depths (camera_scale_sigma: the focal length's uncertainty and
 // the edge localisation's bias, the same sign in every pose) does to t; averaging over poses does
 // not remove it, so the residuals cannot show it.
+// Poses with boards (planes and edges, no circle) take the sandwich covariance over the
+// refinement's matches under T, clustered by pose (extrinsic/covariance.cpp).
 bool ExtrinsicCovariance(const std::vector<PosePair>& poses, const Rigid3& T,
                          const std::vector<double>& weights, double camera_scale_sigma,
-                         Eigen::Matrix<double, 6, 6>* covariance);
+                         Eigen::Matrix<double, 6, 6>* covariance, const RefineOptions& refine = {});
 
 }  // namespace ringcal::extrinsic

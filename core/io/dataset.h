@@ -9,19 +9,12 @@
 #include <vector>
 
 #include "common/status.h"
+#include "domain/target.h"
 
 namespace ringcal {
 
 inline constexpr const char* kDatasetFormat = "ringcal-dataset/1";
 inline constexpr const char* kManifestName = "dataset.yaml";
-
-struct TargetSpec {
-  double outer_radius = 0.33;          // m, outer edge of the printed black ring
-  double inner_radius = 0.23;          // m, inner edge of the ring = border of the hole
-  std::optional<double> board_width;   // m
-  std::optional<double> board_height;  // m
-  bool Check(std::string* why) const;
-};
 
 struct CameraSpec {
   std::string intrinsics;  // path relative to the dataset folder; empty = estimate from the target

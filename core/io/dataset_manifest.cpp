@@ -10,31 +10,12 @@
 
 #include "common/files.h"
 #include "io/dataset.h"
+#include "io/target_yaml.h"
 #include "io/yaml_util.h"
 
 namespace ringcal {
 
 namespace fs = std::filesystem;
-
-bool TargetSpec::Check(std::string* why) const {
-  auto fail = [&](const std::string& reason) {
-    if (why) *why = reason;
-    return false;
-  };
-  if (!std::isfinite(outer_radius) || !std::isfinite(inner_radius) || inner_radius <= 0)
-    return fail("target radii must be positive numbers");
-  if (inner_radius >= outer_radius) {
-    std::ostringstream s;
-    s << "target inner_radius (" << inner_radius << " m) must be smaller than outer_radius ("
-      << outer_radius << " m)";
-    return fail(s.str());
-  }
-  for (const auto& side : {board_width, board_height})
-    if (side && (!std::isfinite(*side) || *side < 2 * outer_radius))
-      return fail("the board must be larger than the ring (board_width and board_height >= " +
-                  std::to_string(2 * outer_radius) + " m)");
-  return true;
-}
 
 const PoseEntry* Dataset::FindPose(const std::string& id) const {
   for (const PoseEntry& p : poses)
@@ -172,19 +153,8 @@ StatusOr<Dataset> ParseManifest(const YAML::Node& doc, const fs::path& manifest,
 
   const YAML::Node target = doc["target"];
   if (target.IsDefined() && !target.IsNull()) {
-    if (!target.IsMap()) return error("key 'target' should be a mapping");
-    WarnUnknownKeys(target, {"outer_radius", "inner_radius", "board_width", "board_height"},
-                    "target.", warnings);
-    const char* num = "a number in metres";
-    if (auto v = yaml::Get<double>(target["outer_radius"], "target.outer_radius", num, &err))
-      d.target.outer_radius = *v;
-    if (auto v = yaml::Get<double>(target["inner_radius"], "target.inner_radius", num, &err))
-      d.target.inner_radius = *v;
-    d.target.board_width =
-        yaml::Get<double>(target["board_width"], "target.board_width", num, &err);
-    d.target.board_height =
-        yaml::Get<double>(target["board_height"], "target.board_height", num, &err);
-    if (!err.empty()) return error(err);
+    std::string why;
+    if (!ParseTarget(target, &d.target, warnings, &why)) return error(why);
   } else {
     warnings->push_back("no 'target' given; assuming the ring radii 0.33 m and 0.23 m");
   }
@@ -312,14 +282,8 @@ Status WriteDatasetManifest(const Dataset& d, const fs::path& manifest_path) {
   out.SetDoublePrecision(15);
   out << YAML::BeginMap;
   out << YAML::Key << "format" << YAML::Value << kDatasetFormat;
-  out << YAML::Key << "target" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "outer_radius" << YAML::Value << d.target.outer_radius;
-  out << YAML::Key << "inner_radius" << YAML::Value << d.target.inner_radius;
-  if (d.target.board_width)
-    out << YAML::Key << "board_width" << YAML::Value << *d.target.board_width;
-  if (d.target.board_height)
-    out << YAML::Key << "board_height" << YAML::Value << *d.target.board_height;
-  out << YAML::EndMap;
+  out << YAML::Key << "target" << YAML::Value;
+  EmitTarget(out, d.target);
   if (!d.camera.intrinsics.empty() || d.camera.image_width || d.camera.image_height) {
     out << YAML::Key << "camera" << YAML::Value << YAML::BeginMap;
     if (!d.camera.intrinsics.empty())

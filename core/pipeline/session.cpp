@@ -14,6 +14,7 @@
 #include "io/image_io.h"
 #include "io/intrinsics_io.h"
 #include "io/scan_io.h"
+#include "pipeline/board_pose.h"
 
 namespace ringcal::pipeline {
 
@@ -84,6 +85,12 @@ StatusOr<Session> Session::FromDataset(Dataset dataset,
                                      "target"));
     s.intrinsics_ = *s.given_;
   } else {
+    if (!s.dataset_.target.IsRing())
+      return Status::Error(FileError(
+          s.given_ ? k_file : s.dataset_.root,
+          "intrinsics from the target (one-focal, two-focal) come from the ring's conics; a "
+          "chessboard target needs the camera's intrinsics file (camera.intrinsics, or "
+          "--intrinsics FILE; `ringcal intrinsics --chessboard` makes one)"));
     if (s.given_ && s.given_->lens == LensModel::kFisheye)
       return Status::Error(FileError(k_file, kTargetIntrinsicsArePinhole));
     if ((options.principal_point == PrincipalPoint::kGiven) && !s.given_)
@@ -179,6 +186,11 @@ PoseState DetectPose(const Dataset& dataset, const PoseEntry& entry, const Intri
       }
       scans.push_back(std::move(*scan));
     }
+    if (!dataset.target.IsRing()) {
+      // Session::FromDataset has made sure the intrinsics are given.
+      if (k) DetectBoardPose(*image, scans, dataset, entry, *k, options, &state);
+      return state;
+    }
     lidar::LidarDetectionOptions lidar = options.lidar;
     if (const auto& box = dataset.LidarRoiOf(entry)) lidar.roi = lidar::RegionOfInterest::Of(*box);
     state.lidar = lidar::DetectLidarTarget(scans, dataset.target, lidar);
@@ -226,6 +238,7 @@ bool Session::Detect(const std::atomic<bool>* cancel, const ProgressFn& progress
   const bool cancelled = cancel && cancel->load();
   if (!cancelled && IntrinsicsEstimated() && (!todo.empty() || !estimate_))
     EstimateIntrinsics(progress);
+  if (!cancelled && !dataset_.target.IsRing() && !todo.empty()) ChooseBoards(&poses_);
   // Each newly detected pose's verdict, once it is final (with estimated intrinsics, only after
   // the estimate gave the camera side its pose).
   for (size_t i : todo) {
@@ -249,11 +262,12 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
   std::vector<extrinsic::PosePair> pairs;
   for (const PoseState& p : poses_) {
     if (!p.Usable() || rejected_.count(p.id)) continue;
-    extrinsic::PosePair pair;
-    pair.id = p.id;
-    pair.lidar = {p.lidar.centre, p.lidar.normal, dataset_.target.inner_radius};
-    pair.camera = {p.camera.centre, p.camera.normal, dataset_.target.inner_radius};
-    pairs.push_back(pair);
+    if (dataset_.target.IsRing())
+      pairs.push_back(extrinsic::CirclePair(
+          p.id, {p.lidar.centre, p.lidar.normal, dataset_.target.inner_radius},
+          {p.camera.centre, p.camera.normal, dataset_.target.inner_radius}));
+    else
+      pairs.push_back(BoardPair(p));
   }
   try {
     out.summary = extrinsic::Calibrate(pairs, options_.solver, cancel, progress);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "camera/camera_detector.h"
+#include "camera/chessboard_pose.h"
 #include "camera/intrinsics.h"
 #include "camera/target_intrinsics.h"
 #include "common/status.h"
@@ -20,6 +21,7 @@
 #include "io/dataset.h"
 #include "io/result.h"
 #include "lidar/lidar_detector.h"
+#include "lidar/plain_board.h"
 
 namespace ringcal::pipeline {
 
@@ -34,8 +36,13 @@ struct PoseState {
   std::string id;
   bool detected = false;
   std::string load_error;  // an unreadable image or scan: the pose is failed, the rest goes on
+  // What each sensor found: for the ring its hole's circle; for a chessboard the board's centre,
+  // normal and points (lidar: the chosen candidate's), with the details below.
   lidar::LidarDetection lidar;
   CameraDetection camera;
+  ChessboardCameraDetection board_camera;                    // a chessboard target's
+  std::vector<lidar::PlainBoardDetection> board_candidates;  // likeliest first
+  int board_choice = -1;  // which candidate is the board (ChooseBoards), -1: none
   bool Usable() const { return detected && load_error.empty() && lidar.usable && camera.usable; }
   std::string Verdict() const;  // "ok", or the first reason the pose cannot be used
 };
@@ -57,6 +64,8 @@ struct SessionOptions {
   Eigen::Vector2d principal_point_value = Eigen::Vector2d::Zero();
   lidar::LidarDetectionOptions lidar;
   CameraDetectionOptions camera;
+  ChessboardPoseOptions chessboard;
+  lidar::PlainBoardOptions plain_board;
   extrinsic::CalibrateOptions solver;
 };
 

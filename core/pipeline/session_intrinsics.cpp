@@ -91,8 +91,8 @@ std::optional<Eigen::Matrix<double, 6, 6>> Session::IntrinsicsCovariance(
       CameraDetection camera = p->camera;
       EstimateCameraPose(K, dataset_.target, &camera, options_.camera);
       if (!camera.usable) return std::nullopt;
-      pair.camera.centre = camera.centre;
-      pair.camera.normal = camera.normal;
+      pair.features[0].camera.centre = camera.centre;  // the ring's one feature, its hole
+      pair.features[0].camera.normal = camera.normal;
     }
     const extrinsic::RefineSummary r = extrinsic::RefineExtrinsic(moved, T, options_.solver.refine);
     if (!r.usable) return std::nullopt;

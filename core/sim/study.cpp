@@ -134,9 +134,8 @@ std::vector<StudyRow> SolveTest(const StudyOptions& o, const TrialScene& scene,
     EstimateCameraPose(*k, target, &d);
     if (!d.usable) continue;
     const lidar::LidarDetection& l = scene.lidar[i];
-    pairs.push_back({v.id,
-                     {l.centre, l.normal, target.inner_radius},
-                     {d.centre, d.normal, target.inner_radius}});
+    pairs.push_back(extrinsic::CirclePair(v.id, {l.centre, l.normal, target.inner_radius},
+                                          {d.centre, d.normal, target.inner_radius}));
   }
   for (size_t m = 0; m < kMethodCount; ++m) {
     StudyRow& r = rows[m];

@@ -6,6 +6,7 @@ ringcal_test(ringcal_core_tests core
     calibration_test.cpp
     camera_fisheye_test.cpp
     camera_test.cpp
+    chessboard_target_test.cpp
     chessboard_test.cpp
     circle_cost_test.cpp
     damaged_input_test.cpp
@@ -27,6 +28,7 @@ ringcal_test(ringcal_core_tests core
     odd_data_test.cpp
     overlay_test.cpp
     projection_test.cpp
+    real_chessboard_test.cpp
     result_io_test.cpp
     rigid3_test.cpp
     rotation_test.cpp
@@ -39,3 +41,8 @@ ringcal_test(ringcal_core_tests core
     summary_text_test.cpp
     target_intrinsics_test.cpp
   LIBS ringcal_core opencv_imgcodecs opencv_imgproc nlohmann_json::nlohmann_json)
+# The workplace's real recordings (../shared/realdata beside the checkout); tests that need one
+# skip where it is absent. RINGCAL_REAL_DATA in the environment overrides.
+set(RINGCAL_REAL_DATA "${PROJECT_SOURCE_DIR}/../shared/realdata" CACHE PATH
+    "Folder of real recordings (acfr-vlp16/...)")
+target_compile_definitions(ringcal_core_tests PRIVATE RINGCAL_REAL_DATA="${RINGCAL_REAL_DATA}")

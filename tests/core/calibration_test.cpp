@@ -47,7 +47,8 @@ class SimulatedRigs : public ::testing::Test {
         const auto c = DetectCameraTarget(renderer.Render(pose.scene, o.T_camera_lidar, rng),
                                           o.camera, TargetSpec{});
         ASSERT_TRUE(l.usable && c.usable) << l.verdict << " / " << c.verdict;
-        rig.pairs.push_back({pose.id, {l.centre, l.normal, 0.23}, {c.centre, c.normal, 0.23}});
+        rig.pairs.push_back(
+            extrinsic::CirclePair(pose.id, {l.centre, l.normal, 0.23}, {c.centre, c.normal, 0.23}));
       }
       rigs->push_back(rig);
     }

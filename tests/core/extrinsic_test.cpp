@@ -35,12 +35,11 @@ std::vector<PosePair> MakePoses(const Rigid3& T, int n, double height, double ce
     const Eigen::Vector3d normal =
         (RotationZ(30 * kDeg * u(rng)) * RotationY(15 * kDeg * u(rng)) * -c.normalized())
             .normalized();
-    PosePair p;
-    p.id = "p" + std::to_string(i + 1);
-    p.lidar = {jitter(c, centre_noise), jitter(normal, normal_noise_deg * kDeg).normalized(), 0.23};
-    p.camera = {jitter(T * c, centre_noise),
-                jitter(T.rotation() * normal, normal_noise_deg * kDeg).normalized(), 0.23};
-    poses.push_back(p);
+    const Circle3 lidar{jitter(c, centre_noise),
+                        jitter(normal, normal_noise_deg * kDeg).normalized(), 0.23};
+    const Circle3 camera{jitter(T * c, centre_noise),
+                         jitter(T.rotation() * normal, normal_noise_deg * kDeg).normalized(), 0.23};
+    poses.push_back(CirclePair("p" + std::to_string(i + 1), lidar, camera));
   }
   return poses;
 }
@@ -76,14 +75,11 @@ TEST(Refine, CentresAlongOneRayLeaveARotationFreeThatTheCirclesPin) {
     const Eigen::Vector3d n = (RotationZ((-30 + 10 * i) * kDeg) *
                                RotationY((i % 3 - 1) * 10 * kDeg) * Eigen::Vector3d(-1, 0, 0))
                                   .normalized();
-    PosePair p;
-    p.id = std::to_string(i);
-    p.lidar = {c, n, 0.23};
-    p.camera = {
+    const Circle3 camera{
         kTruth * c + 0.002 * Eigen::Vector3d(g(rng), g(rng), g(rng)),
         (kTruth.rotation() * n + 0.003 * Eigen::Vector3d(g(rng), g(rng), g(rng))).normalized(),
         0.23};
-    poses.push_back(p);
+    poses.push_back(CirclePair(std::to_string(i), {c, n, 0.23}, camera));
   }
   ArunOptions centres_only;
   centres_only.normal_weight = 0;
@@ -101,7 +97,7 @@ TEST(Refine, CentresAlongOneRayLeaveARotationFreeThatTheCirclesPin) {
 TEST(Calibrate, FlagsExchangedCameraCirclesAndStillMeetsTheBounds) {
   std::mt19937_64 rng(3);
   auto poses = MakePoses(kTruth, 10, 0.15, 0.003, 0.3, rng);
-  std::swap(poses[2].camera, poses[7].camera);  // two exchanged images
+  std::swap(poses[2].features[0].camera, poses[7].features[0].camera);  // two exchanged images
   const CalibrateSummary s = Calibrate(poses);
   ASSERT_EQ(s.outcome, CalibrateSummary::Outcome::kOk) << s.message;
   for (size_t i = 0; i < poses.size(); ++i) {
@@ -128,8 +124,8 @@ TEST(Calibrate, FindsTheGoodHalfWhenHalfThePosesAreExchangedPairs) {
   // consensus of the poses that agree with each other still does.
   std::mt19937_64 rng(11);
   auto poses = MakePoses(kTruth, 8, 0.15, 0.003, 0.3, rng);
-  std::swap(poses[1].camera, poses[4].camera);
-  std::swap(poses[2].camera, poses[6].camera);
+  std::swap(poses[1].features[0].camera, poses[4].features[0].camera);
+  std::swap(poses[2].features[0].camera, poses[6].features[0].camera);
   const CalibrateSummary s = Calibrate(poses);
   ASSERT_EQ(s.outcome, CalibrateSummary::Outcome::kOk) << s.message;
   for (size_t i = 0; i < poses.size(); ++i) {
@@ -157,8 +153,9 @@ TEST(Calibrate, DegenerateInputIsNotPossibleWithAReason) {
 
   auto line = MakePoses(kTruth, 6, 0.0, 0, 0, rng);
   for (size_t i = 0; i < line.size(); ++i) {  // centres along one ray from the lidar
-    line[i].lidar.centre = Eigen::Vector3d(3.0 + i, 0, 0);
-    line[i].camera.centre = kTruth * line[i].lidar.centre;
+    FeaturePair& f = line[i].features[0];
+    f.lidar.centre = Eigen::Vector3d(3.0 + static_cast<double>(i), 0, 0);
+    f.camera.centre = kTruth * f.lidar.centre;
   }
   const auto sl = Calibrate(line);
   EXPECT_EQ(sl.outcome, CalibrateSummary::Outcome::kNotPossible);
@@ -205,13 +202,14 @@ TEST(Calibrate, ACancelStopsTheSolve) {
 TEST(PointCost, ResidualAndGradientsAreRight) {
   const double pose[7] = {0.1, -0.2, 0.05, std::sqrt(1 - 0.01 - 0.04 - 0.0025), 0.3, -0.1, 2.0};
   const Eigen::Vector3d l(5, 1, -0.2), c(1, 2, 3);
-  MatchedPointCost cost(l, c, 0.5);
+  MatchedPointCost cost(l, c, Eigen::Matrix3d::Identity(), 0.5);
   double r[3];
   ASSERT_TRUE(cost(pose, r));
   const Eigen::Quaterniond q(pose[3], pose[0], pose[1], pose[2]);
   const Eigen::Vector3d expected = 0.5 * (c - (q * l + Eigen::Vector3d(0.3, -0.1, 2.0)));
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(r[i], expected(i), 1e-12);
-  std::unique_ptr<ceres::CostFunction> f(MatchedPointCost::Create(l, c, 0.5));
+  std::unique_ptr<ceres::CostFunction> f(
+      MatchedPointCost::Create(l, c, Eigen::Matrix3d::Identity(), 0.5));
   ceres::NumericDiffOptions numeric;
   const std::vector<const ceres::Manifold*>* no_manifolds = nullptr;
   ceres::GradientChecker checker(f.get(), no_manifolds, numeric);

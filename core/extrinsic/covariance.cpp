@@ -1,0 +1,128 @@
+#include <Eigen/LU>
+#include <array>
+#include <cmath>
+
+#include "extrinsic/matches.h"
+#include "extrinsic/refine.h"
+#include "geometry/rotation.h"
+
+namespace ringcal::extrinsic {
+
+namespace {
+
+bool CircleCovariance(const std::vector<PosePair>& poses, const Rigid3& T,
+                      const std::vector<double>& weights, double camera_scale_sigma,
+                      Eigen::Matrix<double, 6, 6>* cov) {
+  // Per pose: the centre residual e_c = c_cam - (R c_lid + t) and the normal residual
+  // e_n = n_cam - R n_lid scaled by r / sqrt(2) (what a tilt moves the circle's points by, RMS).
+  // With R = R0 exp([w]x): d(R x)/dw = -R0 [x]x, d/dt = I.
+  const Eigen::Matrix3d R = T.RotationMatrix();
+  Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
+  double sum2 = 0, wsum = 0;
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const double w = weights.empty() ? 1.0 : weights[i];
+    if (w <= 0) continue;
+    for (const FeaturePair& p : poses[i].features) {
+      const double k = p.lidar.radius / std::sqrt(2.0);
+      Eigen::Matrix<double, 6, 6> J = Eigen::Matrix<double, 6, 6>::Zero();  // d(prediction)/d(w, t)
+      J.block<3, 3>(0, 0) = -R * Skew(p.lidar.centre);
+      J.block<3, 3>(0, 3) = Eigen::Matrix3d::Identity();
+      J.block<3, 3>(3, 0) = -k * R * Skew(p.lidar.normal);
+      Eigen::Matrix<double, 6, 1> e;
+      e.head<3>() = p.camera.centre - T * p.lidar.centre;
+      e.tail<3>() = k * (p.camera.normal - R * p.lidar.normal);
+      H += w * J.transpose() * J;
+      sum2 += w * e.squaredNorm();
+      wsum += w;
+    }
+  }
+  // Degrees of freedom: 3 per centre and 2 per normal, less the 6 of the transform.
+  const double dof = 5.0 * wsum - 6.0;
+  if (dof <= 0) return false;
+  const Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(H);
+  if (!lu.isInvertible()) return false;
+  *cov = (sum2 / dof) * lu.inverse();
+  // Camera centres all scaled by (1 + b): t moves by b times the weighted mean camera centre.
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const double w = weights.empty() ? 1.0 : weights[i];
+    if (w > 0)
+      for (const FeaturePair& p : poses[i].features) mean += w * p.camera.centre / wsum;
+  }
+  cov->block<3, 3>(3, 3) += camera_scale_sigma * camera_scale_sigma * mean * mean.transpose();
+  return cov->allFinite();
+}
+
+// With planes and edges: the sandwich (cluster-robust) covariance of the weighted least squares,
+// the poses its clusters. A pose's residuals share its camera board's error and its lidar
+// plane's, so they are not independent and the plain inverse of the information would be
+// too small; the sandwich takes the spread of the poses' own score contributions instead, with
+// no noise model. H = sum J'WJ, B = sum over poses of g g' (g = sum of a pose's J'Wr), and
+// cov = G/(G-1) H^-1 B H^-1 over G poses.
+bool SandwichCovariance(const std::vector<PosePair>& poses, const Rigid3& T,
+                        const std::vector<double>& weights, int m, double min_scale, double tukey_c,
+                        double camera_scale_sigma, Eigen::Matrix<double, 6, 6>* cov) {
+  const std::vector<Match> matches = MatchFeatures(poses, T, m);
+  std::array<std::vector<double>, kMatchKinds> norms;
+  for (const Match& mt : matches) norms[static_cast<int>(mt.kind)].push_back(mt.Residual(T).norm());
+  std::array<double, kMatchKinds> scale{};
+  for (int k = 0; k < kMatchKinds; ++k) {
+    std::vector<double>& v = norms[k];
+    if (v.empty()) continue;
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    scale[k] = std::max(min_scale, v[v.size() / 2] / MedianNormPerSigma(MatchKind(k)));
+  }
+  const Eigen::Matrix3d R = T.RotationMatrix();
+  Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
+  std::vector<Eigen::Matrix<double, 6, 1>> g(poses.size(), Eigen::Matrix<double, 6, 1>::Zero());
+  std::vector<bool> seen(poses.size(), false);
+  for (const Match& mt : matches) {
+    if (!weights.empty() && weights[mt.pose] <= 0) continue;  // a pose the solve set aside
+    const double s = scale[static_cast<int>(mt.kind)];
+    const Eigen::Vector3d r = mt.Residual(T);
+    const double u = r.norm() / (tukey_c * s);
+    if (u >= 1) continue;
+    const double w = (1 - u * u) * (1 - u * u) / (s * s);
+    // r = P (c - R exp([w]x) l - t): dr/dw = P R [l]x, dr/dt = -P.
+    Eigen::Matrix<double, 3, 6> J;
+    J.leftCols<3>() = mt.projector * R * Skew(mt.lidar);
+    J.rightCols<3>() = -mt.projector;
+    H += w * J.transpose() * J;
+    g[mt.pose] += w * J.transpose() * r;
+    seen[mt.pose] = true;
+  }
+  Eigen::Matrix<double, 6, 6> B = Eigen::Matrix<double, 6, 6>::Zero();
+  double clusters = 0;
+  for (size_t i = 0; i < poses.size(); ++i)
+    if (seen[i]) B += g[i] * g[i].transpose(), clusters += 1;
+  // The poses' scores sum to about zero at the optimum, so B has rank G - 1 at most: fewer than
+  // seven poses leave it singular along some direction of the six.
+  if (clusters < 7) return false;
+  const Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(H);
+  if (!lu.isInvertible()) return false;
+  const Eigen::Matrix<double, 6, 6> Hi = lu.inverse();
+  *cov = clusters / (clusters - 1) * Hi * B * Hi.transpose();
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  double count = 0;
+  for (const PosePair& p : poses)
+    for (const FeaturePair& f : p.features) mean += f.camera.centre, count += 1;
+  mean /= std::max(1.0, count);
+  cov->block<3, 3>(3, 3) += camera_scale_sigma * camera_scale_sigma * mean * mean.transpose();
+  return cov->allFinite();
+}
+
+}  // namespace
+
+bool ExtrinsicCovariance(const std::vector<PosePair>& poses, const Rigid3& T,
+                         const std::vector<double>& weights, double camera_scale_sigma,
+                         Eigen::Matrix<double, 6, 6>* cov, const RefineOptions& refine) {
+  bool circles = true;
+  for (const PosePair& p : poses)
+    for (const FeaturePair& f : p.features)
+      circles = circles && f.lidar.IsCircle() && f.camera.IsCircle();
+  if (circles) return CircleCovariance(poses, T, weights, camera_scale_sigma, cov);
+  return SandwichCovariance(poses, T, weights, refine.points_per_circle, refine.min_scale,
+                            refine.tukey_c, camera_scale_sigma, cov);
+}
+
+}  // namespace ringcal::extrinsic

@@ -1,0 +1,39 @@
+// The correspondences of the refinement under the current transform: every lidar measurement
+// of a feature matched to where the camera's same feature is nearest. Each is one residual
+// r = P (c - T l): the camera point c, the lidar point l and a projector P that keeps what the
+// correspondence constrains (all of it for circle points, the normal's part for a point on a
+// plane, the part across the edge for a point on a board edge).
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "extrinsic/pose_pair.h"
+#include "geometry/rigid3.h"
+
+namespace ringcal::extrinsic {
+
+enum class MatchKind { kCircle = 0, kPlane = 1, kEdge = 2 };
+constexpr int kMatchKinds = 3;
+
+struct Match {
+  size_t pose = 0;
+  MatchKind kind = MatchKind::kCircle;
+  Eigen::Vector3d lidar = Eigen::Vector3d::Zero();   // lidar frame
+  Eigen::Vector3d camera = Eigen::Vector3d::Zero();  // camera frame
+  Eigen::Matrix3d projector = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d Residual(const Rigid3& T) const { return projector * (camera - T * lidar); }
+};
+
+// A board's lidar points taken into the refinement, evenly, per pose: its plane has three
+// degrees of freedom, and a few hundred points fix them to well under the range noise.
+constexpr size_t kMaxSurfacePoints = 200;
+
+// Matches of every feature pair of every pose under T; m points sampled on each lidar circle.
+std::vector<Match> MatchFeatures(const std::vector<PosePair>& poses, const Rigid3& T, int m);
+
+// The median norm of a kind's residuals over its noise sigma, for Gaussian noise in the
+// dimensions it keeps (3 for circle points, 1 for a plane, 2 across an edge).
+double MedianNormPerSigma(MatchKind kind);
+
+}  // namespace ringcal::extrinsic

@@ -1,0 +1,246 @@
+#include "lidar/plain_board.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <sstream>
+
+#include "lidar/board_finder.h"
+#include "lidar/point_grid.h"
+#include "lidar/ransac_plane.h"
+
+namespace ringcal::lidar {
+
+bool PlainBoardOptions::Check(std::string* why) const {
+  if (range_jump > 0 && range_jump_fraction >= 0 && plane_threshold > 0 && size_tolerance >= 0 &&
+      size_tolerance < 1 && min_points >= 3 && min_layers >= 2 && max_edge_rms > 0)
+    return true;
+  if (why) *why = "plain-board options out of range";
+  return false;
+}
+
+namespace {
+
+// Runs of a layer between range jumps: the beams of one object along one scan line.
+struct Run {
+  int scan = 0, layer = 0;
+  size_t first = 0, last = 0;  // indices into the layer's beams, inclusive
+};
+
+struct Union {
+  std::vector<size_t> parent;
+  explicit Union(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  size_t Find(size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  }
+  void Join(size_t a, size_t b) { parent[Find(a)] = Find(b); }
+};
+
+// RANSAC iterations on a cluster: a board holding a third of its cluster's points is drawn with
+// chance 1 - (1 - 1/27)^200 > 0.999.
+constexpr int kRansacIterations = 200;
+// Board points given to the rectangle fit as "inside" (evenly taken): enough to hold it.
+constexpr size_t kInsidePoints = 300;
+
+std::string Cm(double m) {
+  std::ostringstream s;
+  s.precision(1);
+  s << std::fixed << 100 * m << " cm";
+  return s.str();
+}
+
+}  // namespace
+
+std::vector<PlainBoardDetection> FindPlainBoards(const std::vector<Beam>& beams, int scans,
+                                                 const TargetSpec& target,
+                                                 const PlainBoardOptions& o) {
+  std::vector<PlainBoardDetection> out;
+  const double width = target.board_width.value_or(0), height = target.board_height.value_or(0);
+  const double diagonal = std::hypot(width, height), shorter = std::min(width, height);
+  auto jump = [&](double range) { return o.range_jump + o.range_jump_fraction * range; };
+
+  // Layers of every scan in azimuth order, and the runs along them.
+  std::vector<std::vector<std::vector<const Beam*>>> layers(static_cast<size_t>(scans));
+  std::vector<Run> runs;
+  double step = 0;
+  int layer_count = 0;
+  for (int s = 0; s < scans; ++s) {
+    layers[s] = LayersByAzimuth(beams, s);
+    layer_count = std::max(layer_count, static_cast<int>(layers[s].size()));
+    if (step == 0) step = EstimateAzimuthStep(layers[s]);
+  }
+  if (step <= 0) step = 0.2 * M_PI / 180;
+  for (const Beam& b : beams) layer_count = std::max(layer_count, b.layer + 1);
+  for (int s = 0; s < scans; ++s)
+    for (size_t l = 0; l < layers[s].size(); ++l) {
+      const auto& line = layers[s][l];
+      for (size_t i = 0; i < line.size(); ++i) {
+        const bool split = i == 0 ||
+                           std::abs(line[i]->range - line[i - 1]->range) > jump(line[i]->range) ||
+                           line[i]->azimuth - line[i - 1]->azimuth > 4 * step;
+        if (split) runs.push_back({s, static_cast<int>(l), i, i});
+        runs.back().last = i;
+      }
+    }
+  // The layers in elevation order (a layer field need not count from the lowest).
+  std::vector<double> elevation(static_cast<size_t>(layer_count), 0.0);
+  std::vector<int> count(static_cast<size_t>(layer_count), 0);
+  for (const Beam& b : beams)
+    if (b.layer >= 0) elevation[b.layer] += b.elevation, ++count[b.layer];
+  std::vector<int> order(static_cast<size_t>(layer_count));
+  std::iota(order.begin(), order.end(), 0);
+  for (int l = 0; l < layer_count; ++l) elevation[l] /= std::max(1, count[l]);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return elevation[a] < elevation[b]; });
+  std::vector<int> rank(static_cast<size_t>(layer_count));
+  for (int r = 0; r < layer_count; ++r) rank[order[r]] = r;
+
+  // Runs that overlap in azimuth on the same or a neighbouring layer, at ranges that agree where
+  // they overlap, are one object.
+  std::map<int, std::vector<size_t>> by_rank;
+  for (size_t i = 0; i < runs.size(); ++i) by_rank[rank[runs[i].layer]].push_back(i);
+  auto beam = [&](const Run& r, size_t i) { return layers[r.scan][r.layer][i]; };
+  auto range_at = [&](const Run& r, double azimuth) {
+    const auto& line = layers[r.scan][r.layer];
+    const auto it = std::lower_bound(line.begin() + static_cast<long>(r.first),
+                                     line.begin() + static_cast<long>(r.last) + 1, azimuth,
+                                     [](const Beam* b, double a) { return b->azimuth < a; });
+    const size_t i = std::min(static_cast<size_t>(it - line.begin()), r.last);
+    return line[i]->range;
+  };
+  Union join(runs.size());
+  for (const auto& [r, here] : by_rank) {
+    for (int dr = 0; dr <= 1; ++dr) {
+      const auto there = by_rank.find(r + dr);
+      if (there == by_rank.end()) continue;
+      for (size_t a : here)
+        for (size_t b : there->second) {
+          if (a == b || (dr == 0 && runs[a].scan == runs[b].scan)) continue;
+          const Run &ra = runs[a], &rb = runs[b];
+          const double lo = std::max(beam(ra, ra.first)->azimuth, beam(rb, rb.first)->azimuth);
+          const double hi = std::min(beam(ra, ra.last)->azimuth, beam(rb, rb.last)->azimuth);
+          if (hi < lo - 2 * step) continue;
+          const double mid = (lo + hi) / 2, ref = range_at(ra, mid);
+          if (std::abs(ref - range_at(rb, mid)) < 2 * jump(ref)) join.Join(a, b);
+        }
+    }
+  }
+  std::map<size_t, std::vector<size_t>> clusters;
+  for (size_t i = 0; i < runs.size(); ++i) clusters[join.Find(i)].push_back(i);
+
+  for (const auto& [root, members] : clusters) {
+    std::vector<const Beam*> points;
+    std::vector<int> ranks;
+    for (size_t m : members) {
+      for (size_t i = runs[m].first; i <= runs[m].last; ++i) points.push_back(beam(runs[m], i));
+      ranks.push_back(rank[runs[m].layer]);
+    }
+    std::sort(ranks.begin(), ranks.end());
+    ranks.erase(std::unique(ranks.begin(), ranks.end()), ranks.end());
+    if (static_cast<int>(points.size()) < o.min_points ||
+        static_cast<int>(ranks.size()) < o.min_layers)
+      continue;
+    std::vector<Eigen::Vector3d> xyz;
+    for (const Beam* b : points) xyz.push_back(b->point);
+    const auto ransac = FindLargestPlane(xyz, o.plane_threshold, kRansacIterations);
+    if (!ransac || static_cast<int>(ransac->inliers.size()) < o.min_points) continue;
+    std::vector<const Beam*> flat;
+    for (size_t i : ransac->inliers) flat.push_back(points[i]);
+    // A VLP-16's layers are 2 deg apart: at 5 m, 17 cm; parts of the flat points within 1.5 times
+    // that are one flat thing (boards beyond some 7 m may fall apart; TODO: the spacing from the
+    // layers' measured elevations).
+    const double tolerance = std::max(0.1, 1.5 * 5.0 * 2 * M_PI / 180);
+    for (const std::vector<size_t>& part : ConnectedParts(flat, tolerance)) {
+      if (static_cast<int>(part.size()) < o.min_points) continue;
+      PlainBoardDetection d;
+      for (size_t i : part) d.board_points.push_back(flat[i]->point);
+      d.plane = FitPlane(d.board_points);
+      const double tilt = std::acos(std::min(1.0, std::abs(d.plane.normal.z())));
+      if (tilt < o.max_ground_tilt_deg * M_PI / 180) continue;  // floor, table top, ceiling
+      // Extents along the flat part's principal axes in its plane.
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (const Eigen::Vector3d& p : d.board_points)
+        mean += p / static_cast<double>(d.board_points.size());
+      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+      for (const Eigen::Vector3d& p : d.board_points) cov += (p - mean) * (p - mean).transpose();
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+      double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+      for (const Eigen::Vector3d& p : d.board_points)
+        for (int a = 0; a < 2; ++a) {
+          const double s = eig.eigenvectors().col(2 - a).dot(p - mean);
+          lo[a] = std::min(lo[a], s), hi[a] = std::max(hi[a], s);
+        }
+      const double major = hi[0] - lo[0], minor = hi[1] - lo[1];
+      // Layers sample the board: up to one layer spacing (2 deg of its range) is not seen at its
+      // top and bottom.
+      const double spacing = mean.norm() * 2.2 * M_PI / 180;
+      if (major > (1 + o.size_tolerance) * diagonal + spacing ||
+          minor < (1 - o.size_tolerance) * shorter - 2 * spacing || major < 0.5 * shorter)
+        continue;
+
+      // Edge points: each layer's first and last beam on the board, when what lies beyond is
+      // farther (or nothing returned), moved out by half the way to the next beam.
+      std::map<std::pair<int, int>, std::vector<const Beam*>> lines;
+      for (size_t i : part) lines[{flat[i]->scan, flat[i]->layer}].push_back(flat[i]);
+      std::vector<int> on_board;
+      for (auto& [key, line] : lines) {
+        std::sort(line.begin(), line.end(),
+                  [](const Beam* a, const Beam* b) { return a->azimuth < b->azimuth; });
+        on_board.push_back(rank[key.second]);
+        const auto& all = layers[key.first][key.second];
+        for (int side = 0; side < 2; ++side) {
+          const Beam* end = side == 0 ? line.front() : line.back();
+          const auto it = std::lower_bound(all.begin(), all.end(), end->azimuth,
+                                           [](const Beam* b, double a) { return b->azimuth < a; });
+          const long at = it - all.begin();
+          const long next = side == 0 ? at - 1 : at + 1;
+          double azimuth = end->azimuth + (side == 0 ? -step : step) / 2;
+          if (next >= 0 && next < static_cast<long>(all.size())) {
+            const Beam* beyond = all[static_cast<size_t>(next)];
+            const bool lost = std::abs(beyond->azimuth - end->azimuth) > 1.5 * step;
+            if (!lost && beyond->range < end->range + jump(end->range)) continue;  // hidden
+            if (!lost) azimuth = (beyond->azimuth + end->azimuth) / 2;
+          }
+          if (!o.correct_edge_bias) azimuth = end->azimuth;
+          const Eigen::Vector3d dir = BeamDirection(azimuth, end->elevation);
+          const double along = d.plane.normal.dot(dir);
+          if (std::abs(along) < 1e-6) continue;
+          d.edge_points.push_back(-d.plane.offset / along * dir);
+          d.edge_layers.push_back(end->layer);
+        }
+      }
+      std::sort(on_board.begin(), on_board.end());
+      on_board.erase(std::unique(on_board.begin(), on_board.end()), on_board.end());
+      d.layers_on_board = static_cast<int>(on_board.size());
+      std::vector<Eigen::Vector3d> inside;
+      const size_t every = (d.board_points.size() + kInsidePoints - 1) / kInsidePoints;
+      for (size_t i = 0; i < d.board_points.size(); i += every)
+        inside.push_back(d.board_points[i] - d.plane.Distance(d.board_points[i]) * d.plane.normal);
+      d.rectangle = FitBoardRectangle(d.plane, d.edge_points, inside, width, height);
+      d.score = d.rectangle.ok ? d.rectangle.edge_rms : INFINITY;
+      if (d.layers_on_board < o.min_layers) {
+        d.verdict = "only " + std::to_string(d.layers_on_board) + " layers cross the board (" +
+                    std::to_string(o.min_layers) + " needed)";
+      } else if (!d.rectangle.ok) {
+        d.verdict = "too few edge points to place the board's rectangle";
+      } else if (d.rectangle.edge_rms > o.max_edge_rms) {
+        d.verdict = "its edges lie " + Cm(d.rectangle.edge_rms) + " RMS off a " + Cm(width) +
+                    " x " + Cm(height) + " rectangle (at most " + Cm(o.max_edge_rms) + ")";
+      } else {
+        d.usable = true;
+        d.verdict = "ok";
+      }
+      out.push_back(std::move(d));
+    }
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const PlainBoardDetection& a, const PlainBoardDetection& b) {
+                     if (a.usable != b.usable) return a.usable;
+                     return a.score < b.score;
+                   });
+  return out;
+}
+
+}  // namespace ringcal::lidar
