@@ -10,10 +10,6 @@
 
 namespace ringcal {
 
-namespace {
-
-// OpenCV's half window for cornerSubPix (11 px), shrunk on small squares: the window must not
-// reach the next corner, where it pulls the corner off (2/5 of the nearest neighbour's distance).
 int SubPixelHalfWindow(const std::vector<cv::Point2f>& corners, int columns) {
   constexpr int kLargestHalfPx = 11, kSmallestHalfPx = 2;
   constexpr double kOfNeighbour = 0.4;
@@ -27,8 +23,6 @@ int SubPixelHalfWindow(const std::vector<cv::Point2f>& corners, int columns) {
   if (!std::isfinite(nearest)) return kLargestHalfPx;
   return std::clamp(static_cast<int>(kOfNeighbour * nearest), kSmallestHalfPx, kLargestHalfPx);
 }
-
-}  // namespace
 
 bool ChessboardOptions::Check(std::string* why) const {
   if (lens == LensModel::kFisheye && fix_aspect_ratio) {

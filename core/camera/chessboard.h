@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,11 @@ struct ChessboardCalibration {
   double rms_px = 0;                       // reprojection error
   std::vector<std::string> used, skipped;  // image files, skipped with the reason
 };
+
+// OpenCV's half window for cornerSubPix (11 px), shrunk on small squares: the window must not
+// reach the next corner, where it pulls the corner off (2/5 of the nearest neighbour's distance,
+// along a row or a column of `columns` corners).
+int SubPixelHalfWindow(const std::vector<cv::Point2f>& corners, int columns);
 
 StatusOr<ChessboardCalibration> CalibrateFromChessboards(
     const std::vector<std::filesystem::path>& images, const ChessboardOptions& options);

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "camera/chessboard.h"
 #include "camera/projection.h"
 #include "geometry/rotation.h"
 
@@ -39,7 +40,7 @@ constexpr int kHalfSizeAbove = 1200;  // px, image width
 
 // The corners of `pattern` in the image: found (at half size on large images, with the image's
 // contrast normalised and the exhaustive search), then refined at full size by cornerSubPix, its
-// window 0.4 of the corners' spacing so that it never reaches the next corner.
+// window SubPixelHalfWindow's.
 bool FindCorners(const cv::Mat& gray, const cv::Size& pattern, std::vector<cv::Point2f>* corners) {
   const int flags = cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_EXHAUSTIVE;
   bool found = false;
@@ -54,14 +55,7 @@ bool FindCorners(const cv::Mat& gray, const cv::Size& pattern, std::vector<cv::P
   // At full size without flags (found 20 of 20 real boards, where normalising lost one).
   if (!found) found = cv::findChessboardCornersSB(gray, pattern, *corners, 0);
   if (!found) return false;
-  double spacing = INFINITY;
-  for (int row = 0; row < pattern.height; ++row)
-    for (int col = 0; col + 1 < pattern.width; ++col) {
-      const cv::Point2f d =
-          (*corners)[row * pattern.width + col + 1] - (*corners)[row * pattern.width + col];
-      spacing = std::min(spacing, std::hypot(double(d.x), double(d.y)));
-    }
-  const int half_window = std::clamp(static_cast<int>(0.4 * spacing), 2, 11);
+  const int half_window = SubPixelHalfWindow(*corners, pattern.width);
   cv::cornerSubPix(gray, *corners, cv::Size(half_window, half_window), cv::Size(-1, -1),
                    cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 40, 0.001));
   return true;

@@ -63,15 +63,7 @@ bool SandwichCovariance(const std::vector<PosePair>& poses, const Rigid3& T,
                         const std::vector<double>& weights, int m, double min_scale, double tukey_c,
                         double camera_scale_sigma, Eigen::Matrix<double, 6, 6>* cov) {
   const std::vector<Match> matches = MatchFeatures(poses, T, m);
-  std::array<std::vector<double>, kMatchKinds> norms;
-  for (const Match& mt : matches) norms[static_cast<int>(mt.kind)].push_back(mt.Residual(T).norm());
-  std::array<double, kMatchKinds> scale{};
-  for (int k = 0; k < kMatchKinds; ++k) {
-    std::vector<double>& v = norms[k];
-    if (v.empty()) continue;
-    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-    scale[k] = std::max(min_scale, v[v.size() / 2] / MedianNormPerSigma(MatchKind(k)));
-  }
+  const std::array<double, kMatchKinds> scale = NoiseScales(matches, T, min_scale);
   const Eigen::Matrix3d R = T.RotationMatrix();
   Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
   std::vector<Eigen::Matrix<double, 6, 1>> g(poses.size(), Eigen::Matrix<double, 6, 1>::Zero());
@@ -80,9 +72,8 @@ bool SandwichCovariance(const std::vector<PosePair>& poses, const Rigid3& T,
     if (!weights.empty() && weights[mt.pose] <= 0) continue;  // a pose the solve set aside
     const double s = scale[static_cast<int>(mt.kind)];
     const Eigen::Vector3d r = mt.Residual(T);
-    const double u = r.norm() / (tukey_c * s);
-    if (u >= 1) continue;
-    const double w = (1 - u * u) * (1 - u * u) / (s * s);
+    const double w = TukeyWeight(r.norm(), s, tukey_c) / (s * s);
+    if (w <= 0) continue;
     // r = P (c - R exp([w]x) l - t): dr/dw = P R [l]x, dr/dt = -P.
     Eigen::Matrix<double, 3, 6> J;
     J.leftCols<3>() = mt.projector * R * Skew(mt.lidar);

@@ -59,6 +59,26 @@ double MedianNormPerSigma(MatchKind kind) {
   return 1.0;
 }
 
+std::array<double, kMatchKinds> NoiseScales(const std::vector<Match>& matches, const Rigid3& T,
+                                            double min_scale) {
+  std::array<std::vector<double>, kMatchKinds> norms;
+  for (const Match& m : matches) norms[static_cast<int>(m.kind)].push_back(m.Residual(T).norm());
+  std::array<double, kMatchKinds> scale{};
+  for (int k = 0; k < kMatchKinds; ++k) {
+    std::vector<double>& v = norms[k];
+    if (v.empty()) continue;
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    scale[k] = std::max(min_scale, v[v.size() / 2] / MedianNormPerSigma(MatchKind(k)));
+  }
+  return scale;
+}
+
+double ReferenceScale(const std::array<double, kMatchKinds>& scales) {
+  for (double s : scales)
+    if (s > 0) return s;
+  return 0;
+}
+
 std::vector<Match> MatchFeatures(const std::vector<PosePair>& poses, const Rigid3& T, int m) {
   std::vector<Match> matches;
   for (size_t i = 0; i < poses.size(); ++i)

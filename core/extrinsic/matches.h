@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "extrinsic/pose_pair.h"
@@ -35,5 +36,19 @@ std::vector<Match> MatchFeatures(const std::vector<PosePair>& poses, const Rigid
 // The median norm of a kind's residuals over its noise sigma, for Gaussian noise in the
 // dimensions it keeps (3 for circle points, 1 for a plane, 2 across an edge).
 double MedianNormPerSigma(MatchKind kind);
+
+// Each kind's robust noise scale under T: its residuals' median norm over MedianNormPerSigma, never
+// below min_scale (m); 0 for a kind without matches.
+std::array<double, kMatchKinds> NoiseScales(const std::vector<Match>& matches, const Rigid3& T,
+                                            double min_scale);
+// The first kind's scale that is not 0 (circle points, else plane points): the unit the kinds'
+// residuals are counted in.
+double ReferenceScale(const std::array<double, kMatchKinds>& scales);
+
+// Tukey's biweight of a residual of norm r at noise scale `scale`, c in units of it: 0..1.
+inline double TukeyWeight(double r, double scale, double c) {
+  const double u = r / (c * scale);
+  return u < 1 ? (1 - u * u) * (1 - u * u) : 0.0;
+}
 
 }  // namespace ringcal::extrinsic

@@ -2,14 +2,12 @@
 
 #include <ceres/ceres.h>
 
-#include <Eigen/LU>
 #include <algorithm>
 #include <array>
 #include <cmath>
 
 #include "extrinsic/matches.h"
 #include "extrinsic/point_cost.h"
-#include "geometry/rotation.h"
 
 namespace ringcal::extrinsic {
 
@@ -35,12 +33,6 @@ class CancelCallback : public ceres::IterationCallback {
   const std::atomic<bool>* cancel_;
 };
 
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-
 }  // namespace
 
 std::vector<double> PoseResiduals(const std::vector<PosePair>& poses, const Rigid3& T, int m) {
@@ -56,31 +48,17 @@ std::vector<double> PoseResiduals(const std::vector<PosePair>& poses, const Rigi
 
 namespace {
 
-std::array<double, kMatchKinds> NoiseScales(const std::vector<Match>& matches, const Rigid3& T,
-                                            double min_scale) {
-  std::array<std::vector<double>, kMatchKinds> norms;
-  for (const Match& m : matches) norms[static_cast<int>(m.kind)].push_back(m.Residual(T).norm());
-  std::array<double, kMatchKinds> scale{};
-  for (int k = 0; k < kMatchKinds; ++k)
-    scale[k] = norms[k].empty()
-                   ? 0.0
-                   : std::max(min_scale, Median(norms[k]) / MedianNormPerSigma(MatchKind(k)));
-  return scale;
-}
-
 std::vector<double> RobustWeights(const std::vector<Match>& matches, const Rigid3& T,
                                   const std::array<double, kMatchKinds>& scale, double tukey_c) {
   // Each kind's residuals in units of the first kind's noise (circle points, else plane points):
   // Tukey's weight on its own scale, times the ratio of the variances, so that every residual
   // counts as its noise says. With one kind (the ring) the ratio is 1.
-  double reference = 0;
-  for (double s : scale)
-    if (reference == 0 && s > 0) reference = s;
+  const double reference = ReferenceScale(scale);
   std::vector<double> w(matches.size(), 0.0);
   for (size_t k = 0; k < matches.size(); ++k) {
     const double s = scale[static_cast<int>(matches[k].kind)];
-    const double u = matches[k].Residual(T).norm() / (tukey_c * s);
-    w[k] = u < 1 ? (1 - u * u) * (1 - u * u) * (reference * reference) / (s * s) : 0.0;
+    w[k] =
+        TukeyWeight(matches[k].Residual(T).norm(), s, tukey_c) * (reference * reference) / (s * s);
   }
   return w;
 }
@@ -119,9 +97,7 @@ RefineSummary RefineExtrinsic(const std::vector<PosePair>& poses, const Rigid3& 
     // weights.
     const std::array<double, kMatchKinds> scales = NoiseScales(matches, T, o.min_scale);
     weights = RobustWeights(matches, T, scales, o.tukey_c);
-    scale = 0;
-    for (double sk : scales)
-      if (scale == 0) scale = sk;
+    scale = ReferenceScale(scales);
     double pose[7] = {T.rotation().x(),   T.rotation().y(),    T.rotation().z(),
                       T.rotation().w(),   T.translation().x(), T.translation().y(),
                       T.translation().z()};
@@ -172,8 +148,8 @@ RefineSummary RefineExtrinsic(const std::vector<PosePair>& poses, const Rigid3& 
   const std::vector<Match> final_matches = MatchFeatures(poses, T, o.points_per_circle);
   const std::array<double, kMatchKinds> scales = NoiseScales(final_matches, T, o.min_scale);
   for (const Match& m : final_matches) {
-    const double u = m.Residual(T).norm() / (o.tukey_c * scales[static_cast<int>(m.kind)]);
-    s.pose_weight[m.pose] += u < 1 ? (1 - u * u) * (1 - u * u) : 0.0;
+    s.pose_weight[m.pose] +=
+        TukeyWeight(m.Residual(T).norm(), scales[static_cast<int>(m.kind)], o.tukey_c);
     ++count[m.pose];
   }
   for (size_t i = 0; i < poses.size(); ++i) s.pose_weight[i] /= std::max(1, count[i]);

@@ -125,15 +125,6 @@ std::string CheckInside(const fs::path& root, const std::string& relative) {
   return "";
 }
 
-void WarnUnknownKeys(const YAML::Node& map, const std::set<std::string>& known,
-                     const std::string& prefix, std::vector<std::string>* warnings) {
-  if (!map.IsMap()) return;
-  for (const auto& kv : map) {
-    const std::string key = kv.first.Scalar();
-    if (!known.count(key)) warnings->push_back("unknown key '" + prefix + key + "' ignored");
-  }
-}
-
 StatusOr<Dataset> ParseManifest(const YAML::Node& doc, const fs::path& manifest,
                                 std::vector<std::string>* warnings) {
   auto error = [&](const std::string& reason) {
@@ -146,7 +137,7 @@ StatusOr<Dataset> ParseManifest(const YAML::Node& doc, const fs::path& manifest,
     return error("key 'format' is missing (expected '" + std::string(kDatasetFormat) + "')");
   if (*format != kDatasetFormat)
     return error("format is '" + *format + "', this ringcal reads '" + kDatasetFormat + "'");
-  WarnUnknownKeys(doc, {"format", "target", "camera", "lidar", "poses"}, "", warnings);
+  yaml::WarnUnknownKeys(doc, {"format", "target", "camera", "lidar", "poses"}, "", warnings);
 
   Dataset d;
   d.root = manifest.parent_path().empty() ? fs::path(".") : manifest.parent_path();
@@ -164,7 +155,8 @@ StatusOr<Dataset> ParseManifest(const YAML::Node& doc, const fs::path& manifest,
   const YAML::Node camera = doc["camera"];
   if (camera.IsDefined() && !camera.IsNull()) {
     if (!camera.IsMap()) return error("key 'camera' should be a mapping");
-    WarnUnknownKeys(camera, {"intrinsics", "image_width", "image_height"}, "camera.", warnings);
+    yaml::WarnUnknownKeys(camera, {"intrinsics", "image_width", "image_height"}, "camera.",
+                          warnings);
     if (auto v = yaml::Get<std::string>(camera["intrinsics"], "camera.intrinsics", "a path", &err))
       d.camera.intrinsics = *v;
     const char* px = "a whole number of pixels";
@@ -182,7 +174,7 @@ StatusOr<Dataset> ParseManifest(const YAML::Node& doc, const fs::path& manifest,
   const YAML::Node lidar = doc["lidar"];
   if (lidar.IsDefined() && !lidar.IsNull()) {
     if (!lidar.IsMap()) return error("key 'lidar' should be a mapping");
-    WarnUnknownKeys(lidar, {"layers", "roi"}, "lidar.", warnings);
+    yaml::WarnUnknownKeys(lidar, {"layers", "roi"}, "lidar.", warnings);
     d.lidar.layers = yaml::Get<int>(lidar["layers"], "lidar.layers", "a whole number", &err);
     if (!err.empty()) return error(err);
     if (lidar["roi"].IsDefined() && !lidar["roi"].IsNull()) {
@@ -201,7 +193,8 @@ StatusOr<Dataset> ParseManifest(const YAML::Node& doc, const fs::path& manifest,
     const YAML::Node p = poses[i];
     const std::string at = "poses[" + std::to_string(i) + "]";
     if (!p.IsMap()) return error(at + " should be a mapping with id, image and scans");
-    WarnUnknownKeys(p, {"id", "image", "scans", "image_roi", "lidar_roi"}, at + ".", warnings);
+    yaml::WarnUnknownKeys(p, {"id", "image", "scans", "image_roi", "lidar_roi"}, at + ".",
+                          warnings);
     PoseEntry e;
     auto id = yaml::Get<std::string>(p["id"], at + ".id", "a string", &err);
     if (!err.empty()) return error(err);

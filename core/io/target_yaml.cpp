@@ -1,20 +1,12 @@
 #include "io/target_yaml.h"
 
 #include <cmath>
-#include <set>
 
 #include "io/yaml_util.h"
 
 namespace ringcal {
 
 namespace {
-
-void WarnUnknown(const YAML::Node& map, const std::set<std::string>& known,
-                 std::vector<std::string>* warnings) {
-  for (const auto& kv : map)
-    if (!known.count(kv.first.Scalar()))
-      warnings->push_back("unknown key 'target." + kv.first.Scalar() + "' ignored");
-}
 
 // A list of exactly two numbers (whole ones when `whole`) at target.<key>.
 bool GetPair(const YAML::Node& node, const std::string& key, bool whole, double out[2],
@@ -58,16 +50,17 @@ bool ParseTarget(const YAML::Node& node, TargetSpec* t, std::vector<std::string>
   t->board_width = yaml::Get<double>(node["board_width"], "target.board_width", num, &err);
   t->board_height = yaml::Get<double>(node["board_height"], "target.board_height", num, &err);
   if (t->IsRing()) {
-    WarnUnknown(node, {"type", "outer_radius", "inner_radius", "board_width", "board_height"},
-                warnings);
+    yaml::WarnUnknownKeys(node,
+                          {"type", "outer_radius", "inner_radius", "board_width", "board_height"},
+                          "target.", warnings);
     if (auto v = yaml::Get<double>(node["outer_radius"], "target.outer_radius", num, &err))
       t->outer_radius = *v;
     if (auto v = yaml::Get<double>(node["inner_radius"], "target.inner_radius", num, &err))
       t->inner_radius = *v;
   } else {
-    WarnUnknown(
+    yaml::WarnUnknownKeys(
         node, {"type", "inner_corners", "square", "board_width", "board_height", "pattern_offset"},
-        warnings);
+        "target.", warnings);
     ChessboardSpec& c = t->chessboard;
     double pair[2];
     if (!node["inner_corners"].IsDefined()) {

@@ -19,4 +19,13 @@ YAML::Node Parse(const std::string& text, std::string* error) {
   return YAML::Node();
 }
 
+void WarnUnknownKeys(const YAML::Node& map, const std::set<std::string>& known,
+                     const std::string& prefix, std::vector<std::string>* warnings) {
+  if (!map.IsMap()) return;
+  for (const auto& kv : map) {
+    const std::string key = kv.first.Scalar();
+    if (!known.count(key)) warnings->push_back("unknown key '" + prefix + key + "' ignored");
+  }
+}
+
 }  // namespace ringcal::yaml

@@ -4,7 +4,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <optional>
+#include <set>
 #include <string>
+#include <vector>
 
 namespace ringcal::yaml {
 
@@ -26,6 +28,11 @@ std::optional<T> Get(const YAML::Node& node, const std::string& where, const cha
     return std::nullopt;
   }
 }
+
+// Appends "unknown key '<prefix><key>' ignored" to *warnings for each key of the mapping `map`
+// not in `known` (nothing for a node that is not a mapping).
+void WarnUnknownKeys(const YAML::Node& map, const std::set<std::string>& known,
+                     const std::string& prefix, std::vector<std::string>* warnings);
 
 // "line L, column C" of a node, for messages.
 inline std::string Where(const YAML::Node& node) {

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numeric>
 #include <set>
 #include <unordered_map>
 
@@ -35,12 +34,7 @@ struct HoleCluster {
 // behind on a tall stack).
 std::vector<HoleCluster> ClusterGaps(const std::vector<Gap>& gaps, double tolerance) {
   const size_t n = gaps.size();
-  std::vector<size_t> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](size_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
+  DisjointSets sets(n);
   // Neighbours through a grid of `tolerance` cells: every pair within tolerance is in one cell or
   // two adjacent ones.
   std::unordered_map<CellKey, std::vector<size_t>, CellKeyHash> cells;
@@ -54,13 +48,12 @@ std::vector<HoleCluster> ClusterGaps(const std::vector<Gap>& gaps, double tolera
       const auto it = cells.find(k);
       if (it == cells.end()) return;
       for (size_t j : it->second)
-        if (j > i && (gaps[i].Middle() - gaps[j].Middle()).norm() < tolerance)
-          parent[find(i)] = find(j);
+        if (j > i && (gaps[i].Middle() - gaps[j].Middle()).norm() < tolerance) sets.Join(i, j);
     });
   std::unordered_map<size_t, size_t> index;  // root -> cluster
   std::vector<HoleCluster> clusters;
   for (size_t i = 0; i < n; ++i) {
-    const size_t root = find(i);
+    const size_t root = sets.Find(i);
     auto [it, added] = index.emplace(root, clusters.size());
     if (added) clusters.emplace_back();
     clusters[it->second].gaps.push_back(gaps[i]);

@@ -3,24 +3,31 @@
 #include <ceres/ceres.h>
 
 #include <Eigen/Eigenvalues>
-#include <Eigen/LU>
 #include <cmath>
 
 namespace ringcal::lidar {
 
 namespace {
 
-// Distance of the plane point (u, v) to the sides of a w x h rectangle centred at (p[0], p[1])
-// and turned by p[2]: inside, to the nearest side; outside, to the rectangle.
+// How far the plane point (u, v) lies beyond the half sides of a w x h rectangle centred at
+// (p[0], p[1]) and turned by p[2], along its width (*x) and its height (*y): negative inside.
 template <typename T>
-T RectangleDistance(const T* p, double u, double v, double w, double h) {
+void Excess(const T* p, double u, double v, double w, double h, T* x, T* y) {
   using std::abs;
   using std::cos;
   using std::sin;
-  using std::sqrt;
   const T du = T(u) - p[0], dv = T(v) - p[1];
-  const T x = abs(cos(p[2]) * du + sin(p[2]) * dv) - T(w / 2);
-  const T y = abs(-sin(p[2]) * du + cos(p[2]) * dv) - T(h / 2);
+  *x = abs(cos(p[2]) * du + sin(p[2]) * dv) - T(w / 2);
+  *y = abs(-sin(p[2]) * du + cos(p[2]) * dv) - T(h / 2);
+}
+
+// Distance of the plane point (u, v) to the rectangle's sides: inside, to the nearest side;
+// outside, to the rectangle.
+template <typename T>
+T RectangleDistance(const T* p, double u, double v, double w, double h) {
+  using std::sqrt;
+  T x, y;
+  Excess(p, u, v, w, h, &x, &y);
   if (x <= T(0) && y <= T(0)) return x > y ? -x : -y;
   if (x <= T(0)) return y;
   if (y <= T(0)) return x;
@@ -41,12 +48,8 @@ struct InsideCost {
   double u, v, w, h, weight;
   template <typename T>
   bool operator()(const T* p, T* r) const {
-    using std::abs;
-    using std::cos;
-    using std::sin;
-    const T du = T(u) - p[0], dv = T(v) - p[1];
-    const T x = abs(cos(p[2]) * du + sin(p[2]) * dv) - T(w / 2);
-    const T y = abs(-sin(p[2]) * du + cos(p[2]) * dv) - T(h / 2);
+    T x, y;
+    Excess(p, u, v, w, h, &x, &y);
     const T ox = x > T(0) ? x : T(0), oy = y > T(0) ? y : T(0);
     r[0] = T(weight) * (ox + oy);
     return true;
@@ -127,28 +130,12 @@ RectangleFit FitBoardRectangle(const PlaneFit& plane, const std::vector<Eigen::V
                f.centre + hw * f.axis_width + hh * f.axis_height,
                f.centre - hw * f.axis_width + hh * f.axis_height};
   double sum2 = 0;
-  Eigen::Matrix2d H = Eigen::Matrix2d::Zero();
   for (const Eigen::Vector2d& q : e) {
     const double r = RectangleDistance(best, q.x(), q.y(), width, height);
     f.residuals.push_back(r);
     sum2 += r * r;
-    // The nearest side's normal: what the centre's move along it does to this residual.
-    const double du = q.x() - best[0], dv = q.y() - best[1];
-    const double x = std::abs(c * du + s * dv) - hw, y = std::abs(-s * du + c * dv) - hh;
-    const Eigen::Vector2d side = x > y ? Eigen::Vector2d(c, s) : Eigen::Vector2d(-s, c);
-    H += side * side.transpose();
   }
   f.edge_rms = std::sqrt(sum2 / static_cast<double>(e.size()));
-  const double sigma2 = sum2 / std::max<double>(1.0, static_cast<double>(e.size()) - 3);
-  const Eigen::FullPivLU<Eigen::Matrix2d> lu(H);
-  if (lu.isInvertible()) {
-    const Eigen::Matrix2d C = sigma2 * lu.inverse();
-    const Eigen::Vector2d w(c, s), h(-s, c);
-    f.centre_sigma_width = std::sqrt(std::max(0.0, w.dot(C * w)));
-    f.centre_sigma_height = std::sqrt(std::max(0.0, h.dot(C * h)));
-  } else {
-    f.centre_sigma_width = f.centre_sigma_height = INFINITY;
-  }
   f.ok = true;
   return f;
 }

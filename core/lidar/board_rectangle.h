@@ -21,12 +21,10 @@ struct RectangleFit {
   std::array<Eigen::Vector3d, 4> corners{};               // in turn around the board
   std::vector<double> residuals;  // each edge point's distance to the rectangle's sides, m
   double edge_rms = 0;            // m, of the residuals
-  // 1-sigma of the centre along the two axes (m), from the residuals; large when the edges seen
-  // do not fix the rectangle (only its left and right sides crossed).
-  double centre_sigma_width = 0, centre_sigma_height = 0;
 };
 
-// edge_points: on the plane, `inside` (the board's points, a few hundred at most) too.
+// edges: the board's edge points, on the plane; inside: its points moved onto the plane (a few
+// hundred at most).
 RectangleFit FitBoardRectangle(const PlaneFit& plane, const std::vector<Eigen::Vector3d>& edges,
                                const std::vector<Eigen::Vector3d>& inside, double width,
                                double height);

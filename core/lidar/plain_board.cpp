@@ -5,9 +5,9 @@
 #include <cmath>
 #include <map>
 #include <numeric>
-#include <sstream>
 
 #include "lidar/board_finder.h"
+#include "lidar/hole_verdicts.h"
 #include "lidar/point_grid.h"
 #include "lidar/ransac_plane.h"
 
@@ -29,28 +29,14 @@ struct Run {
   size_t first = 0, last = 0;  // indices into the layer's beams, inclusive
 };
 
-struct Union {
-  std::vector<size_t> parent;
-  explicit Union(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  size_t Find(size_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  }
-  void Join(size_t a, size_t b) { parent[Find(a)] = Find(b); }
-};
-
 // RANSAC iterations on a cluster: a board holding a third of its cluster's points is drawn with
 // chance 1 - (1 - 1/27)^200 > 0.999.
 constexpr int kRansacIterations = 200;
 // Board points given to the rectangle fit as "inside" (evenly taken): enough to hold it.
 constexpr size_t kInsidePoints = 300;
-
-std::string Cm(double m) {
-  std::ostringstream s;
-  s.precision(1);
-  s << std::fixed << 100 * m << " cm";
-  return s.str();
-}
+// m: parts of a cluster's flat points this close are one flat thing: 1.5 times a VLP-16's layer
+// spacing (2 deg) at 5 m. Boards beyond some 7 m, or lidars with wider spacing, may fall apart.
+constexpr double kPartTolerance = 1.5 * 5.0 * 2 * M_PI / 180;
 
 }  // namespace
 
@@ -66,13 +52,12 @@ std::vector<PlainBoardDetection> FindPlainBoards(const std::vector<Beam>& beams,
   std::vector<std::vector<std::vector<const Beam*>>> layers(static_cast<size_t>(scans));
   std::vector<Run> runs;
   double step = 0;
-  int layer_count = 0;
   for (int s = 0; s < scans; ++s) {
     layers[s] = LayersByAzimuth(beams, s);
-    layer_count = std::max(layer_count, static_cast<int>(layers[s].size()));
     if (step == 0) step = EstimateAzimuthStep(layers[s]);
   }
   if (step <= 0) step = 0.2 * M_PI / 180;
+  int layer_count = 0;
   for (const Beam& b : beams) layer_count = std::max(layer_count, b.layer + 1);
   for (int s = 0; s < scans; ++s)
     for (size_t l = 0; l < layers[s].size(); ++l) {
@@ -110,7 +95,7 @@ std::vector<PlainBoardDetection> FindPlainBoards(const std::vector<Beam>& beams,
     const size_t i = std::min(static_cast<size_t>(it - line.begin()), r.last);
     return line[i]->range;
   };
-  Union join(runs.size());
+  DisjointSets join(runs.size());
   for (const auto& [r, here] : by_rank) {
     for (int dr = 0; dr <= 1; ++dr) {
       const auto there = by_rank.find(r + dr);
@@ -148,11 +133,7 @@ std::vector<PlainBoardDetection> FindPlainBoards(const std::vector<Beam>& beams,
     if (!ransac || static_cast<int>(ransac->inliers.size()) < o.min_points) continue;
     std::vector<const Beam*> flat;
     for (size_t i : ransac->inliers) flat.push_back(points[i]);
-    // A VLP-16's layers are 2 deg apart: at 5 m, 17 cm; parts of the flat points within 1.5 times
-    // that are one flat thing (boards beyond some 7 m may fall apart; TODO: the spacing from the
-    // layers' measured elevations).
-    const double tolerance = std::max(0.1, 1.5 * 5.0 * 2 * M_PI / 180);
-    for (const std::vector<size_t>& part : ConnectedParts(flat, tolerance)) {
+    for (const std::vector<size_t>& part : ConnectedParts(flat, kPartTolerance)) {
       if (static_cast<int>(part.size()) < o.min_points) continue;
       PlainBoardDetection d;
       for (size_t i : part) d.board_points.push_back(flat[i]->point);
@@ -226,8 +207,9 @@ std::vector<PlainBoardDetection> FindPlainBoards(const std::vector<Beam>& beams,
       } else if (!d.rectangle.ok) {
         d.verdict = "too few edge points to place the board's rectangle";
       } else if (d.rectangle.edge_rms > o.max_edge_rms) {
-        d.verdict = "its edges lie " + Cm(d.rectangle.edge_rms) + " RMS off a " + Cm(width) +
-                    " x " + Cm(height) + " rectangle (at most " + Cm(o.max_edge_rms) + ")";
+        d.verdict = "its edges lie " + Centimetres(d.rectangle.edge_rms) + " RMS off a " +
+                    Centimetres(width) + " x " + Centimetres(height) + " rectangle (at most " +
+                    Centimetres(o.max_edge_rms) + ")";
       } else {
         d.usable = true;
         d.verdict = "ok";

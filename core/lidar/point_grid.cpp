@@ -1,7 +1,6 @@
 #include "lidar/point_grid.h"
 
 #include <algorithm>
-#include <numeric>
 #include <unordered_map>
 
 namespace ringcal::lidar {
@@ -19,21 +18,16 @@ std::vector<std::vector<size_t>> ConnectedParts(const std::vector<const Beam*>& 
     cell_of[i] = it->second;
   }
   // Union-find over the occupied cells.
-  std::vector<size_t> parent(keys.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](size_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
+  DisjointSets sets(keys.size());
   for (size_t c = 0; c < keys.size(); ++c)
     ForEachNeighbourCell(keys[c], [&](const CellKey& k) {
       const auto it = cells.find(k);
-      if (it != cells.end()) parent[find(c)] = find(it->second);
+      if (it != cells.end()) sets.Join(c, it->second);
     });
   std::unordered_map<size_t, size_t> part_of_root;
   std::vector<std::vector<size_t>> parts;
   for (size_t i = 0; i < points.size(); ++i) {
-    auto [it, added] = part_of_root.emplace(find(cell_of[i]), parts.size());
+    auto [it, added] = part_of_root.emplace(sets.Find(cell_of[i]), parts.size());
     if (added) parts.emplace_back();
     parts[it->second].push_back(i);
   }

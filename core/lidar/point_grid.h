@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <numeric>
 #include <vector>
 
 #include "lidar/beams.h"
@@ -28,6 +29,21 @@ inline CellKey CellOf(const Eigen::Vector3d& p, double cell) {
           static_cast<int64_t>(std::floor(p.y() / cell)),
           static_cast<int64_t>(std::floor(p.z() / cell))};
 }
+
+// Union-find with path halving: which of n items are joined, for the connected parts here and
+// the clusterings of gaps and scan-line runs.
+class DisjointSets {
+ public:
+  explicit DisjointSets(size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
+  size_t Find(size_t i) {
+    while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
+    return i;
+  }
+  void Join(size_t a, size_t b) { parent_[Find(a)] = Find(b); }
+
+ private:
+  std::vector<size_t> parent_;
+};
 
 // The cell and its 26 neighbours.
 template <typename Visit>

@@ -1,9 +1,9 @@
 #include "pipeline/board_pose.h"
 
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/rotation.h"
 #include "lidar/board_finder.h"
 
 namespace ringcal::pipeline {
@@ -35,17 +35,6 @@ void TakeCandidate(PoseState* s, int choice) {
 
 double AngleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180 / M_PI;
-}
-
-// The rotation taking the lidar directions onto the camera's (Kabsch).
-Eigen::Matrix3d Kabsch(const std::vector<Eigen::Vector3d>& from,
-                       const std::vector<Eigen::Vector3d>& to) {
-  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
-  for (size_t i = 0; i < from.size(); ++i) H += from[i] * to[i].transpose();
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-  D(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1 : 1;
-  return svd.matrixV() * D * svd.matrixU().transpose();
 }
 
 // Two camera boards closer than this in direction fix no rotation between them (deg).
@@ -122,8 +111,11 @@ void ChooseBoards(std::vector<PoseState>* poses) {
           const Eigen::Vector3d& li = seen[i]->board_candidates[a].plane.normal;
           const Eigen::Vector3d& lj = seen[j]->board_candidates[b].plane.normal;
           if (std::abs(AngleDeg(li, lj) - AngleDeg(ci, cj)) > kBoardNormalAgreementDeg) continue;
+          // The rotation taking the two lidar normals (and their cross product) onto the
+          // camera's: the rotation nearest to the sum of the camera-lidar outer products.
           const Eigen::Matrix3d R =
-              Kabsch({li, lj, li.cross(lj).normalized()}, {ci, cj, ci.cross(cj).normalized()});
+              NearestRotation(ci * li.transpose() + cj * lj.transpose() +
+                              ci.cross(cj).normalized() * li.cross(lj).normalized().transpose());
           std::vector<int> pick(seen.size(), -1);
           size_t count = 0;
           double spread = 0;
