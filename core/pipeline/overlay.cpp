@@ -55,6 +55,19 @@ std::vector<Eigen::Vector2d> LidarCircleInImage(const lidar::LidarDetection& lid
   return ProjectPoints(k, circle);
 }
 
+std::vector<Eigen::Vector2d> OutlineInImage(const std::array<Eigen::Vector3d, 4>& corners,
+                                            const Intrinsics& k, int per_side) {
+  std::vector<Eigen::Vector3d> outline;
+  for (size_t i = 0; i < corners.size(); ++i)
+    for (int s = 0; s < per_side; ++s) {
+      const Eigen::Vector3d p =
+          corners[i] + (corners[(i + 1) % corners.size()] - corners[i]) * (s / double(per_side));
+      if (!(p.z() > 0.05)) return {};
+      outline.push_back(p);
+    }
+  return ProjectPoints(k, outline);
+}
+
 cv::Mat DrawOverlay(const cv::Mat& image, const std::vector<Scan>& scans, const Rigid3& T,
                     const Intrinsics& k, const PoseState* detection, double hole_radius,
                     const OverlayOptions& o) {
@@ -93,15 +106,30 @@ cv::Mat DrawOverlay(const cv::Mat& image, const std::vector<Scan>& scans, const 
                cv::Scalar(c[0], c[1], c[2]), cv::FILLED, cv::LINE_AA);
   }
   cv::addWeighted(layer, o.opacity, out, 1.0 - o.opacity, 0.0, out);
-  if (detection && detection->camera.usable) {
+  const cv::Scalar camera_colour(60, 220, 60), lidar_colour(255, 60, 255);
+  if (detection && detection->board_camera.usable) {
+    cv::polylines(out, Polyline(OutlineInImage(detection->board_camera.outline, k)), true,
+                  camera_colour, 1, cv::LINE_AA);
+    for (const Eigen::Vector2d& c : detection->board_camera.corners)
+      cv::circle(out, cv::Point(cvRound(c.x()), cvRound(c.y())), 3, camera_colour, 1, cv::LINE_AA);
+  } else if (detection && detection->camera.usable) {
     for (const Ellipse* e : {&detection->camera.outer, &detection->camera.inner})
       cv::polylines(out, Polyline(EllipseInImage(*e, k, detection->camera.view)), true,
-                    cv::Scalar(60, 220, 60), 1, cv::LINE_AA);
+                    camera_colour, 1, cv::LINE_AA);
   }
-  if (detection && detection->lidar.usable) {
+  const lidar::RectangleFit* rectangle =
+      detection && detection->board_choice >= 0
+          ? &detection->board_candidates[static_cast<size_t>(detection->board_choice)].rectangle
+          : nullptr;
+  if (detection && detection->lidar.usable && rectangle) {
+    const lidar::RectangleFit& r = *rectangle;
+    std::array<Eigen::Vector3d, 4> corners;
+    for (size_t i = 0; i < corners.size(); ++i) corners[i] = T * r.corners[i];
+    const auto outline = r.ok ? OutlineInImage(corners, k) : std::vector<Eigen::Vector2d>();
+    if (!outline.empty()) cv::polylines(out, Polyline(outline), true, lidar_colour, 1, cv::LINE_AA);
+  } else if (detection && detection->lidar.usable) {
     const auto circle = LidarCircleInImage(detection->lidar, T, k, hole_radius);
-    if (!circle.empty())
-      cv::polylines(out, Polyline(circle), true, cv::Scalar(255, 60, 255), 1, cv::LINE_AA);
+    if (!circle.empty()) cv::polylines(out, Polyline(circle), true, lidar_colour, 1, cv::LINE_AA);
   }
   return out;
 }

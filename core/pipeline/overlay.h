@@ -2,6 +2,7 @@
 // coloured by range, and the lidar's hole circle projected over the camera's detected ring.
 #pragma once
 
+#include <array>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <vector>
@@ -35,9 +36,16 @@ std::vector<Eigen::Vector2d> LidarCircleInImage(const lidar::LidarDetection& lid
                                                 const Intrinsics& intrinsics, double hole_radius,
                                                 int count = 120);
 
+// A board's outline (its four corners in the camera frame, in turn) projected, each side cut into
+// pieces so that a lens bends it as it bends the board; none when part of it is behind the camera.
+std::vector<Eigen::Vector2d> OutlineInImage(const std::array<Eigen::Vector3d, 4>& corners,
+                                            const Intrinsics& intrinsics, int per_side = 32);
+
 // `image` in colour (BGR). The scans' points go through T_camera_lidar and the intrinsics (with
 // distortion); points behind the camera or out of its view (ViewAngle) are left out. With a
-// detection, the camera's fitted ellipses (green) and the lidar circle (magenta) are drawn too.
+// detection, what the camera found is drawn in green (the ring's fitted ellipses; a chessboard's
+// corners and board outline) and what the lidar found in magenta, taken into the camera by
+// T_camera_lidar (the hole's circle; the board's fitted rectangle).
 cv::Mat DrawOverlay(const cv::Mat& image, const std::vector<Scan>& scans,
                     const Rigid3& T_camera_lidar, const Intrinsics& intrinsics,
                     const PoseState* detection, double hole_radius,

@@ -161,3 +161,25 @@ TEST(OverlayRegions, ABoxAllAroundTheViewDrawsNothingThroughTheLens) {
 
 }  // namespace
 }  // namespace ringcal
+
+namespace ringcal {
+namespace {
+
+TEST(Overlay, ABoardOutlineIsDrawnWhereItsCornersProjectAndNotFromBehind) {
+  const Intrinsics k = Camera();
+  // A 0.6 x 0.8 m board 2 m ahead: its corners at (319.5 -+ 75, 239.5 -+ 100) px.
+  const std::array<Eigen::Vector3d, 4> board = {
+      Eigen::Vector3d(-0.3, -0.4, 2), Eigen::Vector3d(0.3, -0.4, 2), Eigen::Vector3d(0.3, 0.4, 2),
+      Eigen::Vector3d(-0.3, 0.4, 2)};
+  const std::vector<Eigen::Vector2d> outline = pipeline::OutlineInImage(board, k, 8);
+  ASSERT_EQ(outline.size(), 32u);
+  EXPECT_LT((outline[0] - Eigen::Vector2d(244.5, 139.5)).norm(), 1e-9);
+  EXPECT_LT((outline[8] - Eigen::Vector2d(394.5, 139.5)).norm(), 1e-9);
+  EXPECT_LT((outline[4] - Eigen::Vector2d(319.5, 139.5)).norm(), 1e-9);  // halfway along a side
+  std::array<Eigen::Vector3d, 4> behind = board;
+  behind[2].z() = -1;  // a corner behind the camera: no outline a closed line could show
+  EXPECT_TRUE(pipeline::OutlineInImage(behind, k).empty());
+}
+
+}  // namespace
+}  // namespace ringcal
