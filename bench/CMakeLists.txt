@@ -23,10 +23,6 @@ add_executable(ringcal_bench_lidar_models lidar_models.cpp)
 target_link_libraries(ringcal_bench_lidar_models PRIVATE ringcal_core)
 ringcal_warnings(ringcal_bench_lidar_models)
 
-add_executable(ringcal_bench_real_planes real_planes.cpp)
-target_link_libraries(ringcal_bench_real_planes PRIVATE ringcal_core opencv_calib3d)
-ringcal_warnings(ringcal_bench_real_planes)
-
 
 add_executable(ringcal_bench_real_chessboard real_chessboard.cpp)
 target_link_libraries(ringcal_bench_real_chessboard PRIVATE ringcal_core)
