@@ -31,6 +31,12 @@ void TakeCandidate(PoseState* s, int choice) {
   }
   d.border_rms = c.rectangle.edge_rms;
   d.layers_on_hole = c.layers_on_board;
+  d.notes.clear();  // the other candidates, what they were judged
+  for (size_t i = 0; i < s->board_candidates.size(); ++i)
+    if (static_cast<int>(i) != choice)
+      d.notes.push_back("a board-sized flat object at " +
+                        lidar::FormatPoint(s->board_candidates[i].rectangle.centre) + ": " +
+                        s->board_candidates[i].verdict);
 }
 
 double AngleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
@@ -85,10 +91,6 @@ void DetectBoardPose(const cv::Mat& gray, const std::vector<Scan>& scans, const 
     return;
   }
   TakeCandidate(s, 0);
-  for (size_t i = 1; i < s->board_candidates.size(); ++i)
-    d.notes.push_back("a board-sized flat object at " +
-                      lidar::FormatPoint(s->board_candidates[i].rectangle.centre) + ": " +
-                      s->board_candidates[i].verdict);
 }
 
 void ChooseBoards(std::vector<PoseState>* poses) {
