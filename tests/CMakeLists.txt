@@ -2,6 +2,10 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 set(RINGCAL_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+# The workplace's real recordings (../shared/realdata beside the checkout); tests that need one
+# skip where it is absent. RINGCAL_REAL_DATA in the environment overrides.
+set(RINGCAL_REAL_DATA "${PROJECT_SOURCE_DIR}/../shared/realdata" CACHE PATH
+    "Folder of real recordings (acfr-vlp16/...)")
 
 # Scratch folders, test data paths and sample objects shared by every test binary.
 add_library(ringcal_test_support STATIC support/test_util.cpp)

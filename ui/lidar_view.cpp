@@ -144,7 +144,33 @@ std::vector<Eigen::Vector3d> CirclePoints(const Eigen::Vector3d& c, const Eigen:
   return pts;
 }
 
+// A translucent grey pane of a board's plane: the parallelogram of origin, p1 and p2.
+vtkSmartPointer<vtkActor> Pane(const Eigen::Vector3d& origin, const Eigen::Vector3d& p1,
+                               const Eigen::Vector3d& p2) {
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOrigin(origin.x(), origin.y(), origin.z());
+  plane->SetPoint1(p1.x(), p1.y(), p1.z());
+  plane->SetPoint2(p2.x(), p2.y(), p2.z());
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(plane->GetOutputPort());
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(0.55, 0.6, 0.7);
+  actor->GetProperty()->SetOpacity(0.18);
+  return actor;
+}
+
 }  // namespace
+
+QString LidarView::Legend(TargetType target) {
+  if (target == TargetType::kChessboard)
+    return tr(
+        "edges: green = full weight · pale green: board points · white: rectangle fitted "
+        "to the board · cyan: camera board and frustum · violet: region of interest");
+  return tr(
+      "border: green = full weight, red = down-weighted · white: lidar circle · cyan: "
+      "camera circle and frustum · violet: region of interest");
+}
 
 void SetDefaultSurfaceFormat() {
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
@@ -160,10 +186,8 @@ LidarView::LidarView(QWidget* parent) : QWidget(parent) {
   all_ = new QCheckBox(tr("All poses"));
   colour_ = new QComboBox;
   colour_->addItems({tr("Colour by layer"), tr("Colour by intensity")});
-  auto* legend = new QLabel(
-      tr("border: green = full weight, red = down-weighted · white: lidar circle · cyan: "
-         "camera circle and frustum · violet: region of interest"));
-  legend->setWordWrap(true);
+  legend_ = new QLabel(Legend(TargetType::kRing));
+  legend_->setWordWrap(true);
   pick_ = new QToolButton;
   pick_->setObjectName("pickTargetButton");
   pick_->setText(tr("Pick target"));
@@ -186,7 +210,7 @@ LidarView::LidarView(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addLayout(bar);
-  layout->addWidget(legend);  // a row of its own: beside the controls it wrapped to five lines
+  layout->addWidget(legend_);  // a row of its own: beside the controls it wrapped to five lines
   layout->addWidget(widget_, 1);
   connect(all_, &QCheckBox::toggled, this, [this] {
     reset_camera_ = true;
@@ -211,6 +235,7 @@ void LidarView::SetPoses(const Dataset& dataset, const std::vector<pipeline::Pos
     ++generation_;
   }
   dataset_ = dataset;
+  legend_->setText(Legend(dataset.target.type));
   poses_ = poses;
   intrinsics_ = intrinsics;
   selected_ = selected;
@@ -311,28 +336,47 @@ void LidarView::AddPose(size_t index, bool selected) {
   }
   if (d.normal.norm() < 0.5) return;
   const Rgb white{240, 240, 240};
+  if (pose.board_choice >= 0) {
+    AddBoard(pose, selected);
+    return;
+  }
   Add("circle",
       Polyline(CirclePoints(d.centre, d.normal, radius), white, selected ? 3.0f : 2.0f, true));
   Add("normal", Polyline({d.centre, d.centre + 0.3 * d.normal}, {255, 200, 0}, 2.0f, false));
-  vtkNew<vtkPlaneSource> plane;
   const double half = dataset_.target.board_width.value_or(2.4 * dataset_.target.outer_radius) / 2;
   const Eigen::Vector3d e1 = d.normal.unitOrthogonal() * half, e2 = d.normal.cross(e1);
-  Eigen::Vector3d origin = d.centre - e1 - e2, p1 = d.centre + e1 - e2, p2 = d.centre - e1 + e2;
-  plane->SetOrigin(origin.data());
-  plane->SetPoint1(p1.data());
-  plane->SetPoint2(p2.data());
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(plane->GetOutputPort());
-  auto actor = vtkSmartPointer<vtkActor>::New();
-  actor->SetMapper(mapper);
-  actor->GetProperty()->SetColor(0.55, 0.6, 0.7);
-  actor->GetProperty()->SetOpacity(0.18);
-  Add("plane", actor);
+  Add("plane", Pane(d.centre - e1 - e2, d.centre + e1 - e2, d.centre - e1 + e2));
   if (T_camera_lidar_ && pose.camera.usable) {
     const Rigid3 T_lidar_camera = T_camera_lidar_->Inverse();
     const Eigen::Vector3d c = T_lidar_camera * pose.camera.centre;
     const Eigen::Vector3d n = T_lidar_camera.RotationMatrix() * pose.camera.normal;
     Add("camera-circle", Polyline(CirclePoints(c, n, radius), {0, 220, 255}, 2.0f, true));
+  }
+}
+
+void LidarView::AddBoard(const pipeline::PoseState& pose, bool selected) {
+  // A chessboard's board: its points (pale green), its rectangle fitted in the scan (white) on a
+  // pane of its plane, and after a calibration the camera's board outline taken into the lidar
+  // frame (cyan).
+  const lidar::LidarDetection& d = pose.lidar;
+  const lidar::RectangleFit& r =
+      pose.board_candidates[static_cast<size_t>(pose.board_choice)].rectangle;
+  if (selected && !d.board_points.empty())
+    Add("board-points",
+        PointCloud(d.board_points, std::vector<Rgb>(d.board_points.size(), Rgb{150, 255, 150}),
+                   3.0f));
+  Add("normal", Polyline({d.centre, d.centre + 0.3 * d.normal}, {255, 200, 0}, 2.0f, false));
+  if (r.ok) {
+    Add("rectangle", Polyline({r.corners.begin(), r.corners.end()}, {240, 240, 240},
+                              selected ? 3.0f : 2.0f, true));
+    Add("plane", Pane(r.corners[0], r.corners[1], r.corners[3]));
+  }
+  if (T_camera_lidar_ && pose.board_camera.usable) {
+    const Rigid3 T_lidar_camera = T_camera_lidar_->Inverse();
+    std::vector<Eigen::Vector3d> outline;
+    for (const Eigen::Vector3d& c : pose.board_camera.outline)
+      outline.push_back(T_lidar_camera * c);
+    Add("camera-board", Polyline(outline, {0, 220, 255}, 2.0f, true));
   }
 }
 

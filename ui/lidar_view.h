@@ -18,6 +18,7 @@
 #include "pipeline/session.h"
 
 class QCheckBox;
+class QLabel;
 class QToolButton;
 class QComboBox;
 class QVTKOpenGLNativeWidget;
@@ -46,7 +47,7 @@ class LidarView : public QWidget {
   void Clear();
 
   // Actors on the stage by kind: "points", "border", "circle", "normal", "plane",
-  // "camera-circle", "frustum".
+  // "camera-circle", "frustum"; for a chessboard "board-points", "rectangle", "camera-board".
   int ActorCount(const std::string& kind) const;
   QVTKOpenGLNativeWidget* vtk_widget() const { return widget_; }
   // The scan point drawn at `point` of the VTK widget (Qt's coordinates), if any.
@@ -73,11 +74,16 @@ class LidarView : public QWidget {
   // scans (the view is rebuilt then), so that "All poses" never blocks the window.
   const std::vector<ScanPoint>* PointsOfOther(size_t index);
   void AddPose(size_t index, bool selected);
+  // A chessboard pose's board: its points, fitted rectangle and plane, the camera's outline.
+  void AddBoard(const pipeline::PoseState& pose, bool selected);
+  // What the colours mean, for the target's type.
+  static QString Legend(TargetType target);
   void AddBox(const LidarBox& box);  // the pose's region of interest, as kind "roi"
   void Add(const std::string& kind, vtkActor* actor);
 
   QVTKOpenGLNativeWidget* widget_ = nullptr;
   QCheckBox* all_ = nullptr;
+  QLabel* legend_ = nullptr;
   QComboBox* colour_ = nullptr;
   QToolButton* pick_ = nullptr;
   vtkActor* selected_points_ = nullptr;  // the selected pose's point cloud, among actors_

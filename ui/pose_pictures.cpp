@@ -5,6 +5,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "camera/projection.h"
 #include "io/image_io.h"
 
 namespace ringcal::ui {
@@ -47,7 +48,27 @@ QImage DetectionPicture(const Dataset& dataset, const PoseEntry& entry,
   }
   painter.setRenderHint(QPainter::Antialiasing);
   const CameraDetection& c = pose.camera;
-  if (pose.detected && (c.usable || c.outer.a > 0)) {
+  const ChessboardCameraDetection& board = pose.board_camera;
+  if (pose.detected && !board.corners.empty()) {
+    // A chessboard: its corners (the ring's edge points' yellow), the board's outline and centre
+    // from its pose (green).
+    painter.setPen(QPen(QColor(255, 200, 0), 1.5));
+    if (layers.edges)
+      for (const Eigen::Vector2d& p : board.corners)
+        painter.drawEllipse(QPointF(p.x(), p.y()), 3.0, 3.0);
+    if (board.usable) {
+      painter.setPen(QPen(QColor(60, 220, 60), 1.2));
+      if (layers.ellipses)
+        painter.drawPolygon(ToPolygon(pipeline::OutlineInImage(board.outline, k)));
+      const auto centre = ProjectPoints(k, {board.centre});
+      if (layers.centre && board.centre.z() > 0) {
+        const QPointF m(centre[0].x(), centre[0].y());
+        painter.setPen(QPen(QColor(60, 220, 60), 1.5));
+        painter.drawLine(m + QPointF(-5, 0), m + QPointF(5, 0));
+        painter.drawLine(m + QPointF(0, -5), m + QPointF(0, 5));
+      }
+    }
+  } else if (pose.detected && (c.usable || c.outer.a > 0)) {
     painter.setPen(QPen(QColor(60, 220, 60), 1.2));
     if (layers.ellipses)
       for (const Ellipse* e : {&c.outer, &c.inner})
@@ -81,8 +102,16 @@ QImage DetectionPicture(const Dataset& dataset, const PoseEntry& entry,
   }
   if (T && pose.lidar.usable && layers.lidar_circle) {
     painter.setPen(QPen(QColor(255, 60, 255), 1.5));
-    painter.drawPolygon(
-        ToPolygon(pipeline::LidarCircleInImage(pose.lidar, *T, k, dataset.target.inner_radius)));
+    if (pose.board_choice >= 0) {  // a chessboard: the rectangle fitted in the scan
+      const lidar::RectangleFit& r =
+          pose.board_candidates[static_cast<size_t>(pose.board_choice)].rectangle;
+      std::array<Eigen::Vector3d, 4> corners;
+      for (size_t i = 0; i < corners.size(); ++i) corners[i] = *T * r.corners[i];
+      if (r.ok) painter.drawPolygon(ToPolygon(pipeline::OutlineInImage(corners, k)));
+    } else {
+      painter.drawPolygon(
+          ToPolygon(pipeline::LidarCircleInImage(pose.lidar, *T, k, dataset.target.inner_radius)));
+    }
   }
   return picture;
 }

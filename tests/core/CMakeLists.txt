@@ -41,8 +41,4 @@ ringcal_test(ringcal_core_tests core
     summary_text_test.cpp
     target_intrinsics_test.cpp
   LIBS ringcal_core opencv_imgcodecs opencv_imgproc nlohmann_json::nlohmann_json)
-# The workplace's real recordings (../shared/realdata beside the checkout); tests that need one
-# skip where it is absent. RINGCAL_REAL_DATA in the environment overrides.
-set(RINGCAL_REAL_DATA "${PROJECT_SOURCE_DIR}/../shared/realdata" CACHE PATH
-    "Folder of real recordings (acfr-vlp16/...)")
 target_compile_definitions(ringcal_core_tests PRIVATE RINGCAL_REAL_DATA="${RINGCAL_REAL_DATA}")
