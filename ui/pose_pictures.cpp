@@ -103,11 +103,7 @@ QImage DetectionPicture(const Dataset& dataset, const PoseEntry& entry,
   if (T && pose.lidar.usable && layers.lidar_circle) {
     painter.setPen(QPen(QColor(255, 60, 255), 1.5));
     if (pose.board_choice >= 0) {  // a chessboard: the rectangle fitted in the scan
-      const lidar::RectangleFit& r =
-          pose.board_candidates[static_cast<size_t>(pose.board_choice)].rectangle;
-      std::array<Eigen::Vector3d, 4> corners;
-      for (size_t i = 0; i < corners.size(); ++i) corners[i] = *T * r.corners[i];
-      if (r.ok) painter.drawPolygon(ToPolygon(pipeline::OutlineInImage(corners, k)));
+      painter.drawPolygon(ToPolygon(pipeline::LidarRectangleInImage(pose, *T, k)));
     } else {
       painter.drawPolygon(
           ToPolygon(pipeline::LidarCircleInImage(pose.lidar, *T, k, dataset.target.inner_radius)));

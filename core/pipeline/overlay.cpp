@@ -68,6 +68,17 @@ std::vector<Eigen::Vector2d> OutlineInImage(const std::array<Eigen::Vector3d, 4>
   return ProjectPoints(k, outline);
 }
 
+std::vector<Eigen::Vector2d> LidarRectangleInImage(const PoseState& pose, const Rigid3& T,
+                                                   const Intrinsics& k) {
+  if (pose.board_choice < 0) return {};
+  const lidar::RectangleFit& r =
+      pose.board_candidates[static_cast<size_t>(pose.board_choice)].rectangle;
+  if (!r.ok) return {};
+  std::array<Eigen::Vector3d, 4> corners;
+  for (size_t i = 0; i < corners.size(); ++i) corners[i] = T * r.corners[i];
+  return OutlineInImage(corners, k);
+}
+
 cv::Mat DrawOverlay(const cv::Mat& image, const std::vector<Scan>& scans, const Rigid3& T,
                     const Intrinsics& k, const PoseState* detection, double hole_radius,
                     const OverlayOptions& o) {
@@ -117,15 +128,8 @@ cv::Mat DrawOverlay(const cv::Mat& image, const std::vector<Scan>& scans, const 
       cv::polylines(out, Polyline(EllipseInImage(*e, k, detection->camera.view)), true,
                     camera_colour, 1, cv::LINE_AA);
   }
-  const lidar::RectangleFit* rectangle =
-      detection && detection->board_choice >= 0
-          ? &detection->board_candidates[static_cast<size_t>(detection->board_choice)].rectangle
-          : nullptr;
-  if (detection && detection->lidar.usable && rectangle) {
-    const lidar::RectangleFit& r = *rectangle;
-    std::array<Eigen::Vector3d, 4> corners;
-    for (size_t i = 0; i < corners.size(); ++i) corners[i] = T * r.corners[i];
-    const auto outline = r.ok ? OutlineInImage(corners, k) : std::vector<Eigen::Vector2d>();
+  if (detection && detection->lidar.usable && detection->board_choice >= 0) {
+    const auto outline = LidarRectangleInImage(*detection, T, k);
     if (!outline.empty()) cv::polylines(out, Polyline(outline), true, lidar_colour, 1, cv::LINE_AA);
   } else if (detection && detection->lidar.usable) {
     const auto circle = LidarCircleInImage(detection->lidar, T, k, hole_radius);

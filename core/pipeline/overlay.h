@@ -41,6 +41,12 @@ std::vector<Eigen::Vector2d> LidarCircleInImage(const lidar::LidarDetection& lid
 std::vector<Eigen::Vector2d> OutlineInImage(const std::array<Eigen::Vector3d, 4>& corners,
                                             const Intrinsics& intrinsics, int per_side = 32);
 
+// A chessboard pose's rectangle fitted in the scan, taken into the camera by T_camera_lidar and
+// projected (OutlineInImage); none for a ring's pose, or when part of it is behind the camera.
+std::vector<Eigen::Vector2d> LidarRectangleInImage(const PoseState& pose,
+                                                   const Rigid3& T_camera_lidar,
+                                                   const Intrinsics& intrinsics);
+
 // `image` in colour (BGR). The scans' points go through T_camera_lidar and the intrinsics (with
 // distortion); points behind the camera or out of its view (ViewAngle) are left out. With a
 // detection, what the camera found is drawn in green (the ring's fitted ellipses; a chessboard's
