@@ -24,6 +24,7 @@ std::vector<Beam> ToBeams(const Scan& scan, int scan_index, const LayerOptions& 
     b.elevation = std::asin(std::clamp(b.point.z() / b.range, -1.0, 1.0));
     b.layer = scan.has_layer ? q.layer : -1;
     b.scan = scan_index;
+    if (scan.has_intensity) b.intensity = q.intensity;
     beams.push_back(b);
   }
   if (scan.has_layer || beams.empty()) return beams;

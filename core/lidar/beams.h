@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,8 @@ struct Beam {
   double elevation = 0;   // rad
   int layer = -1;
   int scan = 0;  // index of the scan among the pose's scans
+  // The return's intensity as the scan has it; NaN when the scan has none.
+  float intensity = std::numeric_limits<float>::quiet_NaN();
 };
 
 // Unit direction of a beam at (azimuth, elevation).

@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "lidar/board_finder.h"
+#include "lidar/dark_returns.h"
 #include "lidar/hole_verdicts.h"
 #include "lidar/point_grid.h"
 #include "lidar/ransac_plane.h"
@@ -32,6 +33,9 @@ struct Run {
 // RANSAC iterations on a cluster: a board holding a third of its cluster's points is drawn with
 // chance 1 - (1 - 1/27)^200 > 0.999.
 constexpr int kRansacIterations = 200;
+// Flat things looked for in one cluster, largest first: the board, and the floor or the wall it
+// touches, and one more.
+constexpr int kPlanesPerCluster = 3;
 // Board points given to the rectangle fit as "inside" (evenly taken): enough to hold it.
 constexpr size_t kInsidePoints = 300;
 // m: parts of a cluster's flat points this close are one flat thing: 1.5 times a VLP-16's layer
@@ -81,6 +85,11 @@ std::vector<PlainBoardDetection> FindPlainBoards(const std::vector<Beam>& beams,
   std::sort(order.begin(), order.end(), [&](int a, int b) { return elevation[a] < elevation[b]; });
   std::vector<int> rank(static_cast<size_t>(layer_count));
   for (int r = 0; r < layer_count; ++r) rank[order[r]] = r;
+  // The fan of layers: its height and its widest step between neighbouring layers, rad.
+  double widest_gap = 0;
+  for (int r = 1; r < layer_count; ++r)
+    widest_gap = std::max(widest_gap, elevation[order[r]] - elevation[order[r - 1]]);
+  const double fan = layer_count > 0 ? elevation[order.back()] - elevation[order.front()] : 0.0;
 
   // Runs that overlap in azimuth on the same or a neighbouring layer, at ranges that agree where
   // they overlap, are one object.
@@ -127,95 +136,120 @@ std::vector<PlainBoardDetection> FindPlainBoards(const std::vector<Beam>& beams,
     if (static_cast<int>(points.size()) < o.min_points ||
         static_cast<int>(ranks.size()) < o.min_layers)
       continue;
-    std::vector<Eigen::Vector3d> xyz;
-    for (const Beam* b : points) xyz.push_back(b->point);
-    const auto ransac = FindLargestPlane(xyz, o.plane_threshold, kRansacIterations);
-    if (!ransac || static_cast<int>(ransac->inliers.size()) < o.min_points) continue;
-    std::vector<const Beam*> flat;
-    for (size_t i : ransac->inliers) flat.push_back(points[i]);
-    for (const std::vector<size_t>& part : ConnectedParts(flat, kPartTolerance)) {
-      if (static_cast<int>(part.size()) < o.min_points) continue;
-      PlainBoardDetection d;
-      for (size_t i : part) d.board_points.push_back(flat[i]->point);
-      d.plane = FitPlane(d.board_points);
-      const double tilt = std::acos(std::min(1.0, std::abs(d.plane.normal.z())));
-      if (tilt < o.max_ground_tilt_deg * M_PI / 180) continue;  // floor, table top, ceiling
-      // Extents along the flat part's principal axes in its plane.
-      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-      for (const Eigen::Vector3d& p : d.board_points)
-        mean += p / static_cast<double>(d.board_points.size());
-      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-      for (const Eigen::Vector3d& p : d.board_points) cov += (p - mean) * (p - mean).transpose();
-      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-      double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
-      for (const Eigen::Vector3d& p : d.board_points)
-        for (int a = 0; a < 2; ++a) {
-          const double s = eig.eigenvectors().col(2 - a).dot(p - mean);
-          lo[a] = std::min(lo[a], s), hi[a] = std::max(hi[a], s);
-        }
-      const double major = hi[0] - lo[0], minor = hi[1] - lo[1];
-      // Layers sample the board: up to one layer spacing (2 deg of its range) is not seen at its
-      // top and bottom.
-      const double spacing = mean.norm() * 2.2 * M_PI / 180;
-      if (major > (1 + o.size_tolerance) * diagonal + spacing ||
-          minor < (1 - o.size_tolerance) * shorter - 2 * spacing || major < 0.5 * shorter)
-        continue;
-
-      // Edge points: each layer's first and last beam on the board, when what lies beyond is
-      // farther (or nothing returned), moved out by half the way to the next beam.
-      std::map<std::pair<int, int>, std::vector<const Beam*>> lines;
-      for (size_t i : part) lines[{flat[i]->scan, flat[i]->layer}].push_back(flat[i]);
-      std::vector<int> on_board;
-      for (auto& [key, line] : lines) {
-        std::sort(line.begin(), line.end(),
-                  [](const Beam* a, const Beam* b) { return a->azimuth < b->azimuth; });
-        on_board.push_back(rank[key.second]);
-        const auto& all = layers[key.first][key.second];
-        for (int side = 0; side < 2; ++side) {
-          const Beam* end = side == 0 ? line.front() : line.back();
-          const auto it = std::lower_bound(all.begin(), all.end(), end->azimuth,
-                                           [](const Beam* b, double a) { return b->azimuth < a; });
-          const long at = it - all.begin();
-          const long next = side == 0 ? at - 1 : at + 1;
-          double azimuth = end->azimuth + (side == 0 ? -step : step) / 2;
-          if (next >= 0 && next < static_cast<long>(all.size())) {
-            const Beam* beyond = all[static_cast<size_t>(next)];
-            const bool lost = std::abs(beyond->azimuth - end->azimuth) > 1.5 * step;
-            if (!lost && beyond->range < end->range + jump(end->range)) continue;  // hidden
-            if (!lost) azimuth = (beyond->azimuth + end->azimuth) / 2;
-          }
-          if (!o.correct_edge_bias) azimuth = end->azimuth;
-          const Eigen::Vector3d dir = BeamDirection(azimuth, end->elevation);
-          const double along = d.plane.normal.dot(dir);
-          if (std::abs(along) < 1e-6) continue;
-          d.edge_points.push_back(-d.plane.offset / along * dir);
-          d.edge_layers.push_back(end->layer);
-        }
-      }
-      std::sort(on_board.begin(), on_board.end());
-      on_board.erase(std::unique(on_board.begin(), on_board.end()), on_board.end());
-      d.layers_on_board = static_cast<int>(on_board.size());
-      std::vector<Eigen::Vector3d> inside;
-      const size_t every = (d.board_points.size() + kInsidePoints - 1) / kInsidePoints;
-      for (size_t i = 0; i < d.board_points.size(); i += every)
-        inside.push_back(d.board_points[i] - d.plane.Distance(d.board_points[i]) * d.plane.normal);
-      d.rectangle = FitBoardRectangle(d.plane, d.edge_points, inside, width, height);
-      d.score = d.rectangle.ok ? d.rectangle.edge_rms : INFINITY;
-      if (d.layers_on_board < o.min_layers) {
-        d.verdict = "only " + std::to_string(d.layers_on_board) + " layers cross the board (" +
-                    std::to_string(o.min_layers) + " needed)";
-      } else if (!d.rectangle.ok) {
-        d.verdict = "too few edge points to place the board's rectangle";
-      } else if (d.rectangle.edge_rms > o.max_edge_rms) {
-        d.verdict = "its edges lie " + Centimetres(d.rectangle.edge_rms) + " RMS off a " +
-                    Centimetres(width) + " x " + Centimetres(height) + " rectangle (at most " +
-                    Centimetres(o.max_edge_rms) + ")";
-      } else {
-        d.usable = true;
-        d.verdict = "ok";
-      }
-      out.push_back(std::move(d));
+    // The cluster's flat things, largest first: a board touching the floor or a wall is one
+    // cluster with them.
+    std::vector<std::vector<const Beam*>> flats;
+    for (int k = 0; k < kPlanesPerCluster; ++k) {
+      std::vector<Eigen::Vector3d> xyz;
+      for (const Beam* b : points) xyz.push_back(b->point);
+      const auto ransac = FindLargestPlane(xyz, o.plane_threshold, kRansacIterations);
+      if (!ransac || static_cast<int>(ransac->inliers.size()) < o.min_points) break;
+      std::vector<bool> taken(points.size(), false);
+      std::vector<const Beam*>& flat = flats.emplace_back();
+      for (size_t i : ransac->inliers) flat.push_back(points[i]), taken[i] = true;
+      std::vector<const Beam*> rest;
+      for (size_t i = 0; i < points.size(); ++i)
+        if (!taken[i]) rest.push_back(points[i]);
+      points = std::move(rest);
+      if (static_cast<int>(points.size()) < o.min_points) break;
     }
+    for (const std::vector<const Beam*>& flat : flats)
+      for (const std::vector<size_t>& part : ConnectedParts(flat, kPartTolerance)) {
+        if (static_cast<int>(part.size()) < o.min_points) continue;
+        PlainBoardDetection d;
+        // The plane from the bright returns: the dark print's read long.
+        std::vector<float> intensities;
+        for (size_t i : part) intensities.push_back(flat[i]->intensity);
+        const std::vector<size_t> bright = BrightReturns(intensities);
+        for (size_t k : bright) d.board_points.push_back(flat[part[k]]->point);
+        d.dark_returns = static_cast<int>(part.size() - bright.size());
+        d.plane = FitPlane(d.board_points);
+        const double tilt = std::acos(std::min(1.0, std::abs(d.plane.normal.z())));
+        if (tilt < o.max_ground_tilt_deg * M_PI / 180) continue;  // floor, table top, ceiling
+        // Extents along the flat part's principal axes in its plane.
+        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+        for (const Eigen::Vector3d& p : d.board_points)
+          mean += p / static_cast<double>(d.board_points.size());
+        Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+        for (const Eigen::Vector3d& p : d.board_points) cov += (p - mean) * (p - mean).transpose();
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+        double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+        for (const Eigen::Vector3d& p : d.board_points)
+          for (int a = 0; a < 2; ++a) {
+            const double s = eig.eigenvectors().col(2 - a).dot(p - mean);
+            lo[a] = std::min(lo[a], s), hi[a] = std::max(hi[a], s);
+          }
+        const double major = hi[0] - lo[0], minor = hi[1] - lo[1];
+        double scatter = 0;
+        for (const Eigen::Vector3d& p : d.board_points) scatter += std::pow(d.plane.Distance(p), 2);
+        const double n = static_cast<double>(d.board_points.size());
+        d.normal_sigma =
+            std::sqrt(scatter / std::max(1.0, n - 3) / std::max(eig.eigenvalues()(1), 1e-12));
+        // Layers sample the board: up to one layer step (and a tenth for noise) is not seen at its
+        // top and bottom, and a fan lower than the board sees a band of it only.
+        const double spacing = mean.norm() * 1.1 * widest_gap;
+        const double seen = std::min(shorter, mean.norm() * fan);
+        if (major > (1 + o.size_tolerance) * diagonal + spacing ||
+            minor < (1 - o.size_tolerance) * seen - 2 * spacing || major < 0.5 * shorter)
+          continue;
+
+        // Edge points: each layer's first and last beam on the board, when what lies beyond is
+        // farther (or nothing returned), moved out by half the way to the next beam.
+        std::map<std::pair<int, int>, std::vector<const Beam*>> lines;
+        for (size_t i : part) lines[{flat[i]->scan, flat[i]->layer}].push_back(flat[i]);
+        std::vector<int> on_board;
+        for (auto& [key, line] : lines) {
+          std::sort(line.begin(), line.end(),
+                    [](const Beam* a, const Beam* b) { return a->azimuth < b->azimuth; });
+          on_board.push_back(rank[key.second]);
+          const auto& all = layers[key.first][key.second];
+          for (int side = 0; side < 2; ++side) {
+            const Beam* end = side == 0 ? line.front() : line.back();
+            const auto it =
+                std::lower_bound(all.begin(), all.end(), end->azimuth,
+                                 [](const Beam* b, double a) { return b->azimuth < a; });
+            const long at = it - all.begin();
+            const long next = side == 0 ? at - 1 : at + 1;
+            double azimuth = end->azimuth + (side == 0 ? -step : step) / 2;
+            if (next >= 0 && next < static_cast<long>(all.size())) {
+              const Beam* beyond = all[static_cast<size_t>(next)];
+              const bool lost = std::abs(beyond->azimuth - end->azimuth) > 1.5 * step;
+              if (!lost && beyond->range < end->range + jump(end->range)) continue;  // hidden
+              if (!lost) azimuth = (beyond->azimuth + end->azimuth) / 2;
+            }
+            if (!o.correct_edge_bias) azimuth = end->azimuth;
+            const Eigen::Vector3d dir = BeamDirection(azimuth, end->elevation);
+            const double along = d.plane.normal.dot(dir);
+            if (std::abs(along) < 1e-6) continue;
+            d.edge_points.push_back(-d.plane.offset / along * dir);
+            d.edge_layers.push_back(end->layer);
+          }
+        }
+        std::sort(on_board.begin(), on_board.end());
+        on_board.erase(std::unique(on_board.begin(), on_board.end()), on_board.end());
+        d.layers_on_board = static_cast<int>(on_board.size());
+        std::vector<Eigen::Vector3d> inside;
+        const size_t every = (d.board_points.size() + kInsidePoints - 1) / kInsidePoints;
+        for (size_t i = 0; i < d.board_points.size(); i += every)
+          inside.push_back(d.board_points[i] -
+                           d.plane.Distance(d.board_points[i]) * d.plane.normal);
+        d.rectangle = FitBoardRectangle(d.plane, d.edge_points, inside, width, height);
+        d.score = d.rectangle.ok ? d.rectangle.edge_rms : INFINITY;
+        if (d.layers_on_board < o.min_layers) {
+          d.verdict = "only " + std::to_string(d.layers_on_board) + " layers cross the board (" +
+                      std::to_string(o.min_layers) + " needed)";
+        } else if (!d.rectangle.ok) {
+          d.verdict = "too few edge points to place the board's rectangle";
+        } else if (d.rectangle.edge_rms > o.max_edge_rms) {
+          d.verdict = "its edges lie " + Centimetres(d.rectangle.edge_rms) + " RMS off a " +
+                      Centimetres(width) + " x " + Centimetres(height) + " rectangle (at most " +
+                      Centimetres(o.max_edge_rms) + ")";
+        } else {
+          d.usable = true;
+          d.verdict = "ok";
+        }
+        out.push_back(std::move(d));
+      }
   }
   std::stable_sort(out.begin(), out.end(),
                    [](const PlainBoardDetection& a, const PlainBoardDetection& b) {

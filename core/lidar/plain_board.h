@@ -36,7 +36,11 @@ struct PlainBoardDetection {
   bool usable = false;
   std::string verdict;  // "ok", or why this candidate is not the board
   PlaneFit plane;
-  std::vector<Eigen::Vector3d> board_points;
+  // rad: 1-sigma of the plane's normal about its worst-determined axis, from the points' scatter
+  // about the plane and their spread in it. A few layers see a thin band, whose tilt is loose.
+  double normal_sigma = 0;
+  std::vector<Eigen::Vector3d> board_points;  // its bright returns (lidar/dark_returns.h)
+  int dark_returns = 0;  // returns on its dark print, left out of board_points and the plane
   // Where each layer of each scan leaves the board (two at most; an end hidden behind something
   // nearer is not an edge), moved onto the plane, corrected for the edge bias.
   std::vector<Eigen::Vector3d> edge_points;

@@ -43,6 +43,11 @@ double AngleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180 / M_PI;
 }
 
+// How far (deg) a lidar candidate's normal may lie from the camera board's.
+double Tolerance(const lidar::PlainBoardDetection& c) {
+  return std::max(kBoardNormalAgreementDeg, kBoardNormalSigmas * c.normal_sigma * 180 / M_PI);
+}
+
 // Two camera boards closer than this in direction fix no rotation between them (deg).
 constexpr double kMinNormalSpreadDeg = 10.0;
 
@@ -57,6 +62,8 @@ void DetectBoardPose(const cv::Mat& gray, const std::vector<Scan>& scans, const 
   c.usable = s->board_camera.usable;
   c.verdict = s->board_camera.verdict;
   c.centre = s->board_camera.centre;
+  // The pose's translation is the board centre's, perturbed in the camera frame.
+  c.centre_covariance = s->board_camera.covariance.block<3, 3>(3, 3);
   c.normal = s->board_camera.normal;
   c.rms_px = s->board_camera.rms_px;
   c.image_width = gray.cols;
@@ -112,7 +119,9 @@ void ChooseBoards(std::vector<PoseState>* poses) {
           if (!usable(seen[i], a) || !usable(seen[j], b)) continue;
           const Eigen::Vector3d& li = seen[i]->board_candidates[a].plane.normal;
           const Eigen::Vector3d& lj = seen[j]->board_candidates[b].plane.normal;
-          if (std::abs(AngleDeg(li, lj) - AngleDeg(ci, cj)) > kBoardNormalAgreementDeg) continue;
+          const double pair_tolerance = std::max(Tolerance(seen[i]->board_candidates[a]),
+                                                 Tolerance(seen[j]->board_candidates[b]));
+          if (std::abs(AngleDeg(li, lj) - AngleDeg(ci, cj)) > pair_tolerance) continue;
           // The rotation taking the two lidar normals (and their cross product) onto the
           // camera's: the rotation nearest to the sum of the camera-lidar outer products.
           const Eigen::Matrix3d R =
@@ -122,12 +131,13 @@ void ChooseBoards(std::vector<PoseState>* poses) {
           size_t count = 0;
           double spread = 0;
           for (size_t p = 0; p < seen.size(); ++p) {
-            double closest = kBoardNormalAgreementDeg;
+            double closest = INFINITY;  // in tolerances
             for (size_t c = 0; c < seen[p]->board_candidates.size(); ++c) {
               if (!usable(seen[p], c)) continue;
-              const double angle =
-                  AngleDeg(R * seen[p]->board_candidates[c].plane.normal, seen[p]->camera.normal);
-              if (angle < closest) closest = angle, pick[p] = static_cast<int>(c);
+              const lidar::PlainBoardDetection& candidate = seen[p]->board_candidates[c];
+              const double angle = AngleDeg(R * candidate.plane.normal, seen[p]->camera.normal) /
+                                   Tolerance(candidate);
+              if (angle < std::min(1.0, closest)) closest = angle, pick[p] = static_cast<int>(c);
             }
             if (pick[p] >= 0) ++count, spread += closest;
           }
@@ -147,8 +157,9 @@ void ChooseBoards(std::vector<PoseState>* poses) {
         "none of the " + std::to_string(seen[p]->board_candidates.size()) +
         " board-sized flat objects in the scan turns with the camera's board (their normals "
         "disagree by more than " +
-        std::to_string(static_cast<int>(kBoardNormalAgreementDeg)) +
-        " deg with the rotation the other poses agree on)";
+        std::to_string(static_cast<int>(kBoardNormalAgreementDeg)) + " deg, or " +
+        std::to_string(static_cast<int>(kBoardNormalSigmas)) +
+        " times their 1-sigma, with the rotation the other poses agree on)";
   }
 }
 

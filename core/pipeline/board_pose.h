@@ -24,12 +24,15 @@ void DetectBoardPose(const cv::Mat& gray, const std::vector<Scan>& scans, const 
 // this close on the real recording (0.3 to 1.8 deg, docs/real-data); the static clutter's planes
 // do not turn with the board.
 constexpr double kBoardNormalAgreementDeg = 3.0;
+// A lidar board whose normal is looser than that (few layers on it) is given this many of its
+// 1-sigma instead: 3 sigma keeps 99.7 % of true boards.
+constexpr double kBoardNormalSigmas = 3.0;
 
 // Which lidar candidate is each pose's board: the one whose normal, under the rotation that the
 // most poses' candidates agree on (from every two poses' normals), lies within
-// kBoardNormalAgreementDeg of the camera board's. A pose whose candidates none agree is not
-// usable, and says so. Needs three poses with a camera board; with fewer the likeliest candidate
-// stays.
+// kBoardNormalAgreementDeg (or kBoardNormalSigmas of its normal's 1-sigma) of the camera board's. A
+// pose whose candidates none agree is not usable, and says so. Needs three poses with a camera
+// board; with fewer the likeliest candidate stays.
 void ChooseBoards(std::vector<PoseState>* poses);
 
 // The board feature both sensors measured of a detected pose.
