@@ -148,10 +148,9 @@ Solved Solve(const std::vector<PosePair>& poses, const CalibrateOptions& o,
   return s;
 }
 
-}  // namespace
-
-CalibrateSummary Calibrate(const std::vector<PosePair>& all, const CalibrateOptions& o,
-                           const std::atomic<bool>* cancel, const ProgressFn& progress) {
+// Calibrate on poses that each hold a feature both sensors measured.
+CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const CalibrateOptions& o,
+                                   const std::atomic<bool>* cancel, const ProgressFn& progress) {
   CalibrateSummary out;
   for (const PosePair& p : all) {
     PoseVerdict v;
@@ -291,6 +290,34 @@ CalibrateSummary Calibrate(const std::vector<PosePair>& all, const CalibrateOpti
     }
   }
   out.outcome = CalibrateSummary::Outcome::kOk;
+  return out;
+}
+
+}  // namespace
+
+CalibrateSummary Calibrate(const std::vector<PosePair>& all, const CalibrateOptions& o,
+                           const std::atomic<bool>* cancel, const ProgressFn& progress) {
+  // A pose whose sensors share no feature of the target (their ids differ) constrains nothing:
+  // it is set aside by name, and the rest solved.
+  std::vector<PosePair> measured;
+  for (const PosePair& p : all)
+    if (!p.features.empty()) measured.push_back(p);
+  if (measured.size() == all.size()) return CalibrateMeasured(all, o, cancel, progress);
+  CalibrateSummary out = CalibrateMeasured(measured, o, cancel, progress);
+  std::vector<PoseVerdict> verdicts;
+  size_t next = 0;
+  for (const PosePair& p : all) {
+    if (!p.features.empty()) {
+      verdicts.push_back(out.poses[next++]);
+      continue;
+    }
+    PoseVerdict v;
+    v.id = p.id;
+    v.used = false;
+    v.reason = "the lidar and the camera measured no feature of the target in common";
+    verdicts.push_back(v);
+  }
+  out.poses = std::move(verdicts);
   return out;
 }
 

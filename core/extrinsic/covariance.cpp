@@ -53,12 +53,15 @@ bool CircleCovariance(const std::vector<PosePair>& poses, const Rigid3& T,
   return cov->allFinite();
 }
 
-// With planes and edges: the sandwich (cluster-robust) covariance of the weighted least squares,
-// the poses its clusters. A pose's residuals share its camera board's error and its lidar
-// plane's, so they are not independent and the plain inverse of the information would be
-// too small; the sandwich takes the spread of the poses' own score contributions instead, with
-// no noise model. H = sum J'WJ, B = sum over poses of g g' (g = sum of a pose's J'Wr), and
-// cov = G/(G-1) H^-1 B H^-1 over G poses.
+// With planes and edges: the leave-one-pose-out jackknife of the weighted least squares,
+// linearised at the solution (the cluster-robust covariance known as CR3, the poses its
+// clusters). A pose's residuals share its camera board's error and its lidar plane's, so they are
+// not independent and the plain inverse of the information would be too small. The sandwich
+// H^-1 (sum g g') H^-1 (g = a pose's J'Wr) takes the poses' own spread instead, with no noise
+// model, but a pose's score pulls the solution toward itself, and with ten poses and six unknowns
+// the sandwich came out 1.4 times too small over 20 simulated seeds (bench/sim_chessboard.cpp).
+// Without pose g the solution moves by d_g = (H - H_g)^-1 g_g to first order; the jackknife
+// covariance is (G-1)/G sum (d_g - mean d)(d_g - mean d)' over G poses.
 bool SandwichCovariance(const std::vector<PosePair>& poses, const Rigid3& T,
                         const std::vector<double>& weights, int m, double min_scale, double tukey_c,
                         double camera_scale_sigma, Eigen::Matrix<double, 6, 6>* cov) {
@@ -66,6 +69,7 @@ bool SandwichCovariance(const std::vector<PosePair>& poses, const Rigid3& T,
   const std::array<double, kMatchKinds> scale = NoiseScales(matches, T, min_scale);
   const Eigen::Matrix3d R = T.RotationMatrix();
   Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
+  std::vector<Eigen::Matrix<double, 6, 6>> Hg(poses.size(), Eigen::Matrix<double, 6, 6>::Zero());
   std::vector<Eigen::Matrix<double, 6, 1>> g(poses.size(), Eigen::Matrix<double, 6, 1>::Zero());
   std::vector<bool> seen(poses.size(), false);
   for (const Match& mt : matches) {
@@ -78,21 +82,27 @@ bool SandwichCovariance(const std::vector<PosePair>& poses, const Rigid3& T,
     Eigen::Matrix<double, 3, 6> J;
     J.leftCols<3>() = mt.projector * R * Skew(mt.lidar);
     J.rightCols<3>() = -mt.projector;
-    H += w * J.transpose() * J;
+    Hg[mt.pose] += w * J.transpose() * J;
     g[mt.pose] += w * J.transpose() * r;
     seen[mt.pose] = true;
   }
-  Eigen::Matrix<double, 6, 6> B = Eigen::Matrix<double, 6, 6>::Zero();
-  double clusters = 0;
-  for (size_t i = 0; i < poses.size(); ++i)
-    if (seen[i]) B += g[i] * g[i].transpose(), clusters += 1;
-  // The poses' scores sum to about zero at the optimum, so B has rank G - 1 at most: fewer than
-  // seven poses leave it singular along some direction of the six.
+  for (const Eigen::Matrix<double, 6, 6>& h : Hg) H += h;
+  // The poses' moves sum to about zero, so their spread has rank G - 1 at most: fewer than seven
+  // poses leave it singular along some direction of the six.
+  std::vector<Eigen::Matrix<double, 6, 1>> moves;
+  for (size_t i = 0; i < poses.size(); ++i) {
+    if (!seen[i]) continue;
+    const Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> without(H - Hg[i]);
+    if (!without.isInvertible()) return false;  // one pose alone holds a direction
+    moves.push_back(without.solve(g[i]));
+  }
+  const double clusters = static_cast<double>(moves.size());
   if (clusters < 7) return false;
-  const Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(H);
-  if (!lu.isInvertible()) return false;
-  const Eigen::Matrix<double, 6, 6> Hi = lu.inverse();
-  *cov = clusters / (clusters - 1) * Hi * B * Hi.transpose();
+  Eigen::Matrix<double, 6, 1> mean_move = Eigen::Matrix<double, 6, 1>::Zero();
+  for (const auto& d : moves) mean_move += d / clusters;
+  cov->setZero();
+  for (const auto& d : moves) *cov += (d - mean_move) * (d - mean_move).transpose();
+  *cov *= (clusters - 1) / clusters;
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   double count = 0;
   for (const PosePair& p : poses)

@@ -18,10 +18,13 @@ Eigen::Vector3d NearestOnCircle(const Circle3& c, const Eigen::Vector3d& x) {
   return c.centre + c.radius * in_plane.normalized();
 }
 
-// A lidar edge point under T against the nearest of the camera outline's edges: across the edge
-// where its foot falls inside it, the whole offset to the corner beyond its ends.
+// A lidar edge point under T against the nearest of the camera outline's edges, in the camera
+// board's plane (normal n): across the edge where its foot falls inside it, the whole in-plane
+// offset to the corner beyond its ends. Not out of the plane: the lidar put its edge points on
+// its own board plane, whose error the board's points already carry, once.
 Match MatchEdge(size_t pose, const Eigen::Vector3d& lidar, const Eigen::Vector3d& x,
-                const std::vector<Segment3>& outline) {
+                const std::vector<Segment3>& outline, const Eigen::Vector3d& n,
+                const Eigen::Vector3d& centre) {
   Match best;
   best.pose = pose;
   best.kind = MatchKind::kEdge;
@@ -37,12 +40,25 @@ Match MatchEdge(size_t pose, const Eigen::Vector3d& lidar, const Eigen::Vector3d
     if (distance >= nearest) continue;
     nearest = distance;
     best.camera = foot;
-    const Eigen::Vector3d unit = d / std::sqrt(length2);
-    best.projector = u > 0 && u < 1
-                         ? Eigen::Matrix3d(Eigen::Matrix3d::Identity() - unit * unit.transpose())
-                         : Eigen::Matrix3d::Identity();
+    Eigen::Vector3d across = n.cross(d).normalized();
+    if (across.dot(foot - centre) < 0) across = -across;
+    const bool inside = u > 0 && u < 1;
+    best.projector = inside ? Eigen::Matrix3d(across * across.transpose())
+                            : Eigen::Matrix3d(Eigen::Matrix3d::Identity() - n * n.transpose());
+    best.outward = inside ? across : Eigen::Vector3d::Zero();
   }
   return best;
+}
+
+// The median signed offset out of the camera's outline of the edge matches.
+double EdgeOffset(const std::vector<Match>& matches, const Rigid3& T) {
+  std::vector<double> out;
+  for (const Match& mt : matches)
+    if (mt.kind == MatchKind::kEdge && mt.outward.squaredNorm() > 0)
+      out.push_back(mt.outward.dot(T * mt.lidar - mt.camera));
+  if (out.empty()) return 0.0;
+  std::nth_element(out.begin(), out.begin() + out.size() / 2, out.end());
+  return out[out.size() / 2];
 }
 
 }  // namespace
@@ -54,7 +70,7 @@ double MedianNormPerSigma(MatchKind kind) {
     case MatchKind::kPlane:
       return 0.6745;  // |N(0, 1)|
     case MatchKind::kEdge:
-      return 1.1774;  // chi with 2
+      return 0.6745;  // |N(0, 1)|: across the edge, in the board's plane
   }
   return 1.0;
 }
@@ -79,7 +95,10 @@ double ReferenceScale(const std::array<double, kMatchKinds>& scales) {
   return 0;
 }
 
-std::vector<Match> MatchFeatures(const std::vector<PosePair>& poses, const Rigid3& T, int m) {
+namespace {
+
+// The matches with the camera's edges where the camera measured them.
+std::vector<Match> UnshiftedMatches(const std::vector<PosePair>& poses, const Rigid3& T, int m) {
   std::vector<Match> matches;
   for (size_t i = 0; i < poses.size(); ++i)
     for (const FeaturePair& f : poses[i].features) {
@@ -94,13 +113,27 @@ std::vector<Match> MatchFeatures(const std::vector<PosePair>& poses, const Rigid
           matches.push_back(
               {i, MatchKind::kPlane, f.lidar.surface[k], f.camera.centre, n * n.transpose()});
       }
-      if (!f.lidar.edges.empty() && !f.camera.outline.empty())
+      if (!f.lidar.edges.empty() && !f.camera.outline.empty() && f.camera.normal.squaredNorm() > 0)
         for (const Eigen::Vector3d& l : f.lidar.edges) {
-          const Match edge = MatchEdge(i, l, T * l, f.camera.outline);
+          const Match edge = MatchEdge(i, l, T * l, f.camera.outline, f.camera.normal.normalized(),
+                                       f.camera.centre);
           if (edge.camera.allFinite() && edge.camera.squaredNorm() > 0) matches.push_back(edge);
         }
     }
   return matches;
+}
+
+}  // namespace
+
+std::vector<Match> MatchFeatures(const std::vector<PosePair>& poses, const Rigid3& T, int m) {
+  std::vector<Match> matches = UnshiftedMatches(poses, T, m);
+  const double offset = EdgeOffset(matches, T);
+  for (Match& mt : matches) mt.camera += offset * mt.outward;
+  return matches;
+}
+
+double EdgeOffset(const std::vector<PosePair>& poses, const Rigid3& T) {
+  return EdgeOffset(UnshiftedMatches(poses, T, 8), T);
 }
 
 }  // namespace ringcal::extrinsic

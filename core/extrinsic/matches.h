@@ -2,7 +2,7 @@
 // of a feature matched to where the camera's same feature is nearest. Each is one residual
 // r = P (c - T l): the camera point c, the lidar point l and a projector P that keeps what the
 // correspondence constrains (all of it for circle points, the normal's part for a point on a
-// plane, the part across the edge for a point on a board edge).
+// plane, the part across the edge in the camera board's plane for a point on a board edge).
 #pragma once
 
 #include <Eigen/Core>
@@ -23,6 +23,9 @@ struct Match {
   Eigen::Vector3d lidar = Eigen::Vector3d::Zero();   // lidar frame
   Eigen::Vector3d camera = Eigen::Vector3d::Zero();  // camera frame
   Eigen::Matrix3d projector = Eigen::Matrix3d::Identity();
+  // An edge point's: the unit direction out of the board across its edge (camera frame); zero
+  // for the others and for an edge point matched to a corner.
+  Eigen::Vector3d outward = Eigen::Vector3d::Zero();
   Eigen::Vector3d Residual(const Rigid3& T) const { return projector * (camera - T * lidar); }
 };
 
@@ -31,10 +34,19 @@ struct Match {
 constexpr size_t kMaxSurfacePoints = 200;
 
 // Matches of every feature pair of every pose under T; m points sampled on each lidar circle.
+// The camera board's edges are moved out by EdgeOffset: a lidar beam is no ray but a spot, and a
+// spot that touches the board returns from it (its strongest return, the wall behind being far),
+// so the lidar sees the board larger by some of the spot's width (5 mm on the real recording,
+// docs/real-data); or the board is a little larger than its given size. Either way, one offset
+// for every edge.
 std::vector<Match> MatchFeatures(const std::vector<PosePair>& poses, const Rigid3& T, int m);
 
+// How far out of the camera's board outline the lidar's edge points lie under T, m: the median
+// of their signed offsets across the edges (0 without edges).
+double EdgeOffset(const std::vector<PosePair>& poses, const Rigid3& T);
+
 // The median norm of a kind's residuals over its noise sigma, for Gaussian noise in the
-// dimensions it keeps (3 for circle points, 1 for a plane, 2 across an edge).
+// dimensions it keeps (3 for circle points, 1 for a plane, 1 across an edge).
 double MedianNormPerSigma(MatchKind kind);
 
 // Each kind's robust noise scale under T: its residuals' median norm over MedianNormPerSigma, never

@@ -8,6 +8,7 @@
 #include "camera/chessboard_pose.h"
 #include "camera/projection.h"
 #include "extrinsic/calibrate.h"
+#include "extrinsic/matches.h"
 #include "geometry/rotation.h"
 #include "io/dataset.h"
 #include "test_util.h"
@@ -170,8 +171,10 @@ TEST(ChessboardTarget, NoBoardInTheImageIsAVerdict) {
 }
 
 // Board features of poses around a lidar, seen through T: the lidar's points on the board and its
-// layers' edge points (noisy), the camera's plane and outline (exact).
-std::vector<extrinsic::PosePair> BoardPoses(const Rigid3& T, int n, std::mt19937_64& rng) {
+// layers' edge points (noisy; `grow` m outside the board, as a beam's footprint puts them), the
+// camera's plane and outline (exact).
+std::vector<extrinsic::PosePair> BoardPoses(const Rigid3& T, int n, std::mt19937_64& rng,
+                                            double grow = 0) {
   std::uniform_real_distribution<double> u(-1, 1);
   std::normal_distribution<double> g(0, 1);
   std::vector<extrinsic::PosePair> poses;
@@ -189,13 +192,14 @@ std::vector<extrinsic::PosePair> BoardPoses(const Rigid3& T, int n, std::mt19937
         lidar.surface.push_back(T_lidar_board * Eigen::Vector3d(x, y, 0.01 * g(rng)));
     for (double y = -0.38; y <= 0.38; y += 0.07) {  // a layer every 7 cm: its two ends
       for (double side : {-1.0, 1.0})
-        lidar.edges.push_back(T_lidar_board *
-                              Eigen::Vector3d(side * hw + 0.003 * g(rng), y, 0.003 * g(rng)));
+        lidar.edges.push_back(T_lidar_board * Eigen::Vector3d(side * (hw + grow) + 0.003 * g(rng),
+                                                              y, 0.003 * g(rng)));
     }
     for (double x = -0.28; x <= 0.28; x += 0.07)  // and some across the top and bottom
       for (double side : {-1.0, 1.0})
-        lidar.edges.push_back(T_lidar_board *
-                              Eigen::Vector3d(x, side * hh + 0.003 * g(rng), 0.003 * g(rng)));
+        lidar.edges.push_back(T_lidar_board * Eigen::Vector3d(x,
+                                                              side * (hh + grow) + 0.003 * g(rng),
+                                                              0.003 * g(rng)));
     lidar.centre = T_lidar_board.translation();
     lidar.normal = -turn.col(2);
     const Rigid3 T_camera_board = T * T_lidar_board;
@@ -223,6 +227,21 @@ TEST(ChessboardTarget, SolverRecoversTheTransformFromPlanesAndEdges) {
   const double sigma_t = std::sqrt(s.covariance->bottomRightCorner<3, 3>().trace());
   EXPECT_GT(sigma_t, 1e-5);
   EXPECT_LT(sigma_t, 0.01);
+}
+
+// The lidar sees the board 6 mm larger all round (its beam's footprint): the solver takes one
+// offset for every edge, says what it is, and the transform stays as good.
+TEST(ChessboardTarget, EdgesSeenLargerByTheBeamsFootprintDoNotBiasTheSolve) {
+  std::mt19937_64 rng(7);
+  const Rigid3 truth(Eigen::Matrix3d(RotationX(-90 * kDeg) * RotationY(88 * kDeg)),
+                     Eigen::Vector3d(0.02, -0.15, -0.09));
+  const auto poses = BoardPoses(truth, 10, rng, 0.006);
+  const extrinsic::CalibrateSummary s = extrinsic::Calibrate(poses);
+  ASSERT_EQ(s.outcome, extrinsic::CalibrateSummary::Outcome::kOk) << s.message;
+  EXPECT_LT(TranslationDistance(s.T_camera_lidar, truth), 0.003);
+  EXPECT_LT(RotationDistance(s.T_camera_lidar, truth), 0.1 * kDeg);
+  EXPECT_NEAR(extrinsic::EdgeOffset(poses, s.T_camera_lidar), 0.006, 0.0015);
+  EXPECT_NEAR(extrinsic::EdgeOffset(BoardPoses(truth, 10, rng), truth), 0.0, 0.0015);
 }
 
 }  // namespace

@@ -119,6 +119,26 @@ TEST(Calibrate, FlagsExchangedCameraCirclesAndStillMeetsTheBounds) {
     }
 }
 
+// A pose whose sensors report features of different ids (a lidar hole against a camera board,
+// say) pairs nothing: it is set aside by name, and the others solve as before.
+TEST(Calibrate, APoseWithNoSharedFeatureIsSetAsideByName) {
+  std::mt19937_64 rng(8);
+  auto poses = MakePoses(kTruth, 8, 0.15, 0.003, 0.3, rng);
+  const CalibrateSummary before = Calibrate(poses);
+  ASSERT_EQ(before.outcome, CalibrateSummary::Outcome::kOk) << before.message;
+  PosePair empty;
+  empty.id = "unpaired";
+  poses.insert(poses.begin() + 3, empty);
+  const CalibrateSummary s = Calibrate(poses);
+  ASSERT_EQ(s.outcome, CalibrateSummary::Outcome::kOk) << s.message;
+  ASSERT_EQ(s.poses.size(), poses.size());
+  EXPECT_EQ(s.poses[3].id, "unpaired");
+  EXPECT_FALSE(s.poses[3].used);
+  EXPECT_NE(s.poses[3].reason.find("no feature of the target in common"), std::string::npos);
+  EXPECT_EQ(s.poses[4].id, poses[4].id);  // the verdicts stay in the input's order
+  EXPECT_LT(TranslationDistance(s.T_camera_lidar, before.T_camera_lidar), 1e-9);
+}
+
 TEST(Calibrate, FindsTheGoodHalfWhenHalfThePosesAreExchangedPairs) {
   // Four of eight poses wrong: a median over all poses no longer tells good from bad, the
   // consensus of the poses that agree with each other still does.
