@@ -27,3 +27,7 @@ ringcal_warnings(ringcal_bench_lidar_models)
 add_executable(ringcal_bench_real_chessboard real_chessboard.cpp)
 target_link_libraries(ringcal_bench_real_chessboard PRIVATE ringcal_core)
 ringcal_warnings(ringcal_bench_real_chessboard)
+
+add_executable(ringcal_bench_sim_chessboard sim_chessboard.cpp)
+target_link_libraries(ringcal_bench_sim_chessboard PRIVATE ringcal_core)
+ringcal_warnings(ringcal_bench_sim_chessboard)

@@ -24,8 +24,8 @@ int Run(int argc, char** argv) {
     spdlog::set_pattern("ringcal: %^%l%$: %v");
 
     CLI::App app{
-        "ringcal: extrinsic calibration between a multi-layer lidar and a camera, from a board "
-        "with a printed black ring around a circular hole.",
+        "ringcal: extrinsic calibration between a multi-layer lidar and a camera, from a few poses "
+        "of a target board: a printed black ring around a circular hole, or a chessboard.",
         "ringcal"};
     app.set_version_flag("--version", std::string(kSoftware));
     app.require_subcommand(1);

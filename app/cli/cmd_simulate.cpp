@@ -1,5 +1,6 @@
 // `ringcal simulate OUTDIR`: a synthetic dataset with known ground truth (paper section V.A).
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -32,6 +33,9 @@ struct SimulateCommandOptions {
   std::string image_format = "png";
   bool no_intrinsics = false;
   bool no_ground = false;
+  std::string target = "ring";
+  std::string inner_corners;
+  std::optional<double> square, board_width, board_height;
 };
 
 // "k1,k2,p1,p2[,k3...]"
@@ -79,10 +83,33 @@ std::string ApplyFault(const std::string& spec, sim::Faults* f) {
   return "";
 }
 
+// The chessboard keys onto the recording's board; "" or the message naming the bad key.
+std::string ApplyChessboard(const SimulateCommandOptions& c, sim::SimulationOptions* o) {
+  const bool keys = !c.inner_corners.empty() || c.square || c.board_width || c.board_height;
+  if (c.target != "chessboard")
+    return keys ? "--inner-corners, --square, --board-width and --board-height describe a "
+                  "chessboard (--target chessboard)"
+                : "";
+  sim::BoardShape board = sim::SimulationOptions::RecordedChessboard();
+  if (!c.inner_corners.empty()) {
+    std::vector<double> n;
+    if (!ParseNumbers(c.inner_corners, &n) || n.size() != 2 || n[0] != std::floor(n[0]) ||
+        n[1] != std::floor(n[1]) || std::abs(n[0]) > 1000 || std::abs(n[1]) > 1000)
+      return "--inner-corners '" + c.inner_corners + "' should be two whole numbers, as 5,7";
+    board.chessboard->inner_corners = {static_cast<int>(n[0]), static_cast<int>(n[1])};
+  }
+  if (c.square) board.chessboard->square = *c.square;
+  if (c.board_width) board.width = *c.board_width;
+  if (c.board_height) board.height = *c.board_height;
+  o->UseChessboard(board);
+  return "";
+}
+
 int RunSimulate(const SimulateCommandOptions& c) {
   sim::SimulationOptions o =
       c.preset == "paper" ? sim::SimulationOptions::Paper() : sim::SimulationOptions::Default();
   o.seed = c.seed;
+  if (const std::string bad = ApplyChessboard(c, &o); !bad.empty()) return BadInput(bad);
   auto lidar = sim::LidarPreset(c.lidar);
   if (!lidar) return BadInput("--lidar: " + lidar.message());
   o.lidar = *lidar;
@@ -203,6 +230,16 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
   cmd->add_flag("--no-intrinsics", o->no_intrinsics,
                 "Leave camera.yaml out of the dataset (intrinsics to be estimated)");
   cmd->add_flag("--no-ground", o->no_ground, "No ground plane");
+  cmd->add_option("--target", o->target,
+                  "ring (the paper's) or chessboard (the real recording's board: 5,7 inner "
+                  "corners of 0.095 m on 0.61 x 0.85 m, 1.5 to 4 m away, turned up to 45 deg)")
+      ->check(CLI::IsMember({"ring", "chessboard"}))
+      ->capture_default_str();
+  cmd->add_option("--inner-corners", o->inner_corners,
+                  "Chessboard inner corners along the board's width, along its height (5,7)");
+  cmd->add_option("--square", o->square, "Chessboard square side, m (0.095)");
+  cmd->add_option("--board-width", o->board_width, "Chessboard board width, m (0.61)");
+  cmd->add_option("--board-height", o->board_height, "Chessboard board height, m (0.85)");
   cmd->add_option("--ground-truth", o->ground_truth,
                   "Where to write the ground truth (default OUTDIR/ground_truth.json)");
   cmd->callback([o, exit_code] { *exit_code = RunSimulate(*o); });

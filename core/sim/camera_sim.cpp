@@ -89,6 +89,7 @@ cv::Mat CameraRenderer::RenderIdeal(const Scene& scene, const Rigid3& T_camera_l
       case Surface::kBoard:
         return options_.board;
       case Surface::kRing:
+      case Surface::kSquare:
         return options_.ring;
       case Surface::kWall:
         return options_.wall;

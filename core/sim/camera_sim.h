@@ -23,7 +23,7 @@ struct CameraRenderOptions {
   // A fisheye's field of view, deg: no light beyond half of it off the axis (the dark border
   // around its image circle). 0: as far as the lens model reaches.
   double field_of_view_deg = 0;
-  // Grey levels of the surfaces.
+  // Grey levels of the surfaces (a chessboard's black squares are the ring's).
   double board = 225, ring = 25, wall = 115, ground = 90, sky = 160;
   bool Check(std::string* why) const;
 };

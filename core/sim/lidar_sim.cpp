@@ -14,6 +14,7 @@ float Reflectivity(Surface s) {
     case Surface::kBoard:
       return 80.0f;
     case Surface::kRing:
+    case Surface::kSquare:
       return 10.0f;
     case Surface::kWall:
       return 40.0f;
@@ -75,14 +76,43 @@ void ForEachRosetteBeam(const LidarModel& lidar, double start_time, Visit visit)
     visit(-1, RosetteDirection(lidar, start_time + k / lidar.rosette.points_per_second));
 }
 
-// The hole's azimuth window (deg) seen from the lidar, with room for a yawed board.
-void HoleAzimuthWindow(const Board& b, double* from_deg, double* to_deg) {
+// The azimuth window (deg) seen from the lidar in which a board's beams within `reach` (m) of its
+// centre lie, with room for a yawed board.
+void AzimuthWindow(const Board& b, double reach, double* from_deg, double* to_deg) {
   const Eigen::Vector3d c = b.T_lidar_board.translation();
   const double az = std::atan2(c.y(), c.x()) / kDeg;
   const double d = std::max(c.head<2>().norm(), 1e-3);
-  const double half = std::atan((b.shape.inner_radius + 0.05) / d) / kDeg + 1.0;
+  const double half = std::atan((reach + 0.05) / d) / kDeg + 1.0;
   *from_deg = az - half;
   *to_deg = az + half;
+}
+
+// Per layer, the beams whose ray crosses the plane of scene.boards[board] within `reach` of its
+// centre at a point (x, y) of the board frame where inside(x, y).
+template <typename Inside>
+std::vector<int> CountBeams(const Scene& scene, const LidarModel& lidar, int board, double reach,
+                            const Inside& inside) {
+  if (lidar.pattern == ScanPattern::kRosette) return {};
+  std::vector<int> count(static_cast<size_t>(lidar.layers), 0);
+  const Board& b = scene.boards.at(static_cast<size_t>(board));
+  const Rigid3 T_board_lidar = b.T_lidar_board.Inverse();
+  double from = -1e9, to = 1e9;
+  AzimuthWindow(b, reach, &from, &to);
+  auto visit = [&](int layer, const Eigen::Vector3d& dir) {
+    const Eigen::Vector3d o = T_board_lidar.translation();
+    const Eigen::Vector3d d = T_board_lidar.rotation() * dir;
+    if (std::abs(d.z()) < 1e-12) return;
+    const double s = -o.z() / d.z();
+    if (s <= 0) return;
+    if (inside(o.x() + s * d.x(), o.y() + s * d.y())) ++count[static_cast<size_t>(layer)];
+  };
+  // A window across the +-180 deg seam of a 360 deg sweep is visited as two windows.
+  ForEachSpinningBeam(lidar, 0.0, from, to, visit);
+  if (lidar.SeesAllAround() && from < lidar.azimuth_min_deg)
+    ForEachSpinningBeam(lidar, 0.0, from + 360, to + 360, visit);
+  if (lidar.SeesAllAround() && to > lidar.azimuth_max_deg)
+    ForEachSpinningBeam(lidar, 0.0, from - 360, to - 360, visit);
+  return count;
 }
 
 }  // namespace
@@ -154,7 +184,8 @@ Scan SimulateScan(const Scene& scene, const LidarModel& lidar, std::mt19937_64& 
     const double u = unit(rng);
     if (hit.surface == Surface::kNone || hit.distance > lidar.max_range) return;
     if (hit.distance < lidar.min_range) return;
-    const double lost = lidar.dropout + (hit.surface == Surface::kRing ? lidar.dark_dropout : 0.0);
+    const bool dark = hit.surface == Surface::kRing || hit.surface == Surface::kSquare;
+    const double lost = lidar.dropout + (dark ? lidar.dark_dropout : 0.0);
     if (u < lost) return;
     const double range = hit.distance + lidar.range_noise * n;
     if (range <= 0) return;
@@ -194,29 +225,18 @@ Scan SimulateIdealScan(const Scene& scene, const LidarModel& lidar, double azimu
 }
 
 std::vector<int> BeamsThroughHole(const Scene& scene, const LidarModel& lidar, int board) {
-  if (lidar.pattern == ScanPattern::kRosette) return {};
-  std::vector<int> count(static_cast<size_t>(lidar.layers), 0);
-  const Board& b = scene.boards.at(static_cast<size_t>(board));
-  const Rigid3 T_board_lidar = b.T_lidar_board.Inverse();
-  double from = -1e9, to = 1e9;
-  HoleAzimuthWindow(b, &from, &to);
-  auto visit = [&](int layer, const Eigen::Vector3d& dir) {
-    const Eigen::Vector3d o = T_board_lidar.translation();
-    const Eigen::Vector3d d = T_board_lidar.rotation() * dir;
-    if (std::abs(d.z()) < 1e-12) return;
-    const double s = -o.z() / d.z();
-    if (s <= 0) return;
-    const double x = o.x() + s * d.x(), y = o.y() + s * d.y();
-    if (x * x + y * y < b.shape.inner_radius * b.shape.inner_radius)
-      ++count[static_cast<size_t>(layer)];
-  };
-  // A window across the +-180 deg seam of a 360 deg sweep is visited as two windows.
-  ForEachSpinningBeam(lidar, 0.0, from, to, visit);
-  if (lidar.SeesAllAround() && from < lidar.azimuth_min_deg)
-    ForEachSpinningBeam(lidar, 0.0, from + 360, to + 360, visit);
-  if (lidar.SeesAllAround() && to > lidar.azimuth_max_deg)
-    ForEachSpinningBeam(lidar, 0.0, from - 360, to - 360, visit);
-  return count;
+  const BoardShape& shape = scene.boards.at(static_cast<size_t>(board)).shape;
+  const double r2 = shape.inner_radius * shape.inner_radius;
+  return CountBeams(scene, lidar, board, shape.inner_radius,
+                    [&](double x, double y) { return x * x + y * y < r2; });
+}
+
+std::vector<int> BeamsOnBoard(const Scene& scene, const LidarModel& lidar, int board) {
+  const BoardShape& shape = scene.boards.at(static_cast<size_t>(board)).shape;
+  return CountBeams(scene, lidar, board, 0.5 * std::hypot(shape.width, shape.height),
+                    [&](double x, double y) {
+                      return std::abs(x) <= 0.5 * shape.width && std::abs(y) <= 0.5 * shape.height;
+                    });
 }
 
 bool HoleInFieldOfView(const Scene& scene, const LidarModel& lidar, double margin, int board) {

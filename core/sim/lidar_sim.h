@@ -42,7 +42,7 @@ struct LidarModel {
   double azimuth_max_deg = 50.0;
   double range_noise = 0.02;   // m, 1-sigma along the beam
   double dropout = 0.0;        // probability that a return is lost
-  double dark_dropout = 0.0;   // further probability on the black ring (low reflectivity)
+  double dark_dropout = 0.0;   // further probability on the black print (low reflectivity)
   double min_range = 0.0;      // m, nearer returns are lost (the sensor's blind zone)
   double max_range = 80.0;     // m
   bool ring_field = true;      // the scans carry the layer index (PCD field "ring")
@@ -70,6 +70,10 @@ Scan SimulateIdealScan(const Scene& scene, const LidarModel& lidar, double azimu
 // For each layer, the number of beams that pass through the hole of scene.boards[board], that is
 // beams whose ray crosses the board plane inside the hole radius. Empty for a rosette.
 std::vector<int> BeamsThroughHole(const Scene& scene, const LidarModel& lidar, int board = 0);
+
+// For each layer, the number of beams that land on the board of scene.boards[board] (its plane
+// inside its rectangle), whatever stands in front of it. Empty for a rosette.
+std::vector<int> BeamsOnBoard(const Scene& scene, const LidarModel& lidar, int board = 0);
 
 // Whether the whole hole of scene.boards[board] lies inside the lidar's field of view, `margin`
 // inside its edges (rad).

@@ -24,14 +24,43 @@ int LayersCrossing(const std::vector<int>& beams, int min_beams) {
       std::count_if(beams.begin(), beams.end(), [&](int n) { return n >= min_beams; }));
 }
 
+// The board's four corners in the lidar frame.
+std::vector<Eigen::Vector3d> BoardCorners(const Board& b) {
+  std::vector<Eigen::Vector3d> corners;
+  for (double sx : {-0.5, 0.5})
+    for (double sy : {-0.5, 0.5})
+      corners.push_back(b.T_lidar_board *
+                        Eigen::Vector3d(sx * b.shape.width, sy * b.shape.height, 0));
+  return corners;
+}
+
 // The height of the board's lowest corner in the lidar frame, m.
 double LowestCorner(const Board& b) {
   double low = INFINITY;
-  for (double sx : {-0.5, 0.5})
-    for (double sy : {-0.5, 0.5})
-      low = std::min(
-          low, (b.T_lidar_board * Eigen::Vector3d(sx * b.shape.width, sy * b.shape.height, 0)).z());
+  for (const Eigen::Vector3d& c : BoardCorners(b)) low = std::min(low, c.z());
   return low;
+}
+
+// Points of what the camera must see whole: the ring's outer circle, a chessboard's board outline.
+std::vector<Eigen::Vector3d> TargetOutline(const BoardShape& shape) {
+  std::vector<Eigen::Vector3d> out;
+  if (shape.IsChessboard()) {
+    constexpr int kPerSide = 18;
+    const double w = 0.5 * shape.width, h = 0.5 * shape.height;
+    for (int k = 0; k < kPerSide; ++k) {
+      const double f = -1.0 + 2.0 * k / kPerSide;
+      out.emplace_back(f * w, -h, 0);
+      out.emplace_back(w, f * h, 0);
+      out.emplace_back(-f * w, h, 0);
+      out.emplace_back(-w, -f * h, 0);
+    }
+    return out;
+  }
+  for (int k = 0; k < 72; ++k) {
+    const double a = 2 * M_PI * k / 72;
+    out.emplace_back(shape.outer_radius * std::cos(a), shape.outer_radius * std::sin(a), 0);
+  }
+  return out;
 }
 
 }  // namespace
@@ -65,18 +94,15 @@ Eigen::Vector3d BoardNormal(const Rigid3& T_frame_board) {
   return T_frame_board.rotation() * Eigen::Vector3d::UnitZ();
 }
 
-bool RingInImage(const Board& target, const SimulationOptions& o) {
+bool TargetInImage(const Board& target, const SimulationOptions& o) {
   const Rigid3 T_camera_board = o.T_camera_lidar * target.T_lidar_board;
   const Eigen::Vector3d c = BoardCentre(T_camera_board);
   const Eigen::Vector3d n = BoardNormal(T_camera_board);
   if (c.z() < 0.5) return false;
   if (n.dot(-c.normalized()) < std::cos(75.0 * kDeg)) return false;  // front face, not grazing
   std::vector<Eigen::Vector3d> ring;
-  for (int k = 0; k < 72; ++k) {
-    const double a = 2 * M_PI * k / 72;
-    const Eigen::Vector3d p =
-        T_camera_board * Eigen::Vector3d(target.shape.outer_radius * std::cos(a),
-                                         target.shape.outer_radius * std::sin(a), 0);
+  for (const Eigen::Vector3d& q : TargetOutline(target.shape)) {
+    const Eigen::Vector3d p = T_camera_board * q;
     if (p.z() < 0.2) return false;  // ahead of the camera, a fisheye's too
     ring.push_back(p);
   }
@@ -131,6 +157,14 @@ StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& o, std::
   const bool every_layer =
       !rosette && o.min_layers_crossing == 0 && o.lidar.elevation_table_deg.empty();
   const int wanted = every_layer ? o.lidar.layers : std::max(2, o.min_layers_crossing);
+  // How far from the target's centre the layers may cross it, m: the hole's radius. A few
+  // layers anywhere across a chessboard's board (half its shorter side; the check on the beams
+  // below keeps every layer on it); a fan of many layers holds its middle (a quarter of it).
+  const bool chessboard = o.target.IsChessboard();
+  const double shorter = std::min(o.target.width, o.target.height);
+  const double reach = !chessboard   ? o.target.inner_radius
+                       : every_layer ? 0.5 * shorter
+                                     : 0.25 * shorter;
   std::vector<SampledPose> poses;
   for (int i = 0; i < o.poses; ++i) {
     const PoseFaults& f = faults[static_cast<size_t>(i)];
@@ -143,14 +177,17 @@ StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& o, std::
       const double mid = d * std::tan(o.lidar.elevation_offset_deg * kDeg);
       double z = 0;
       if (every_layer) {
-        const double spread = o.target.inner_radius - d * std::tan(fan);
+        const double spread = reach - d * std::tan(fan);
         z = mid + uniform(-1.0, 1.0) * std::max(0.02, spread);
         if (f.few_layers)
           z = mid + (unit(rng) < 0.5 ? -1 : 1) * (o.target.inner_radius + d * std::tan(fan) * 0.3);
       } else {
         // Anywhere in the vertical field of view; a few-layers fault at its top or bottom edge,
         // where only the outermost layers reach the hole.
-        const double low = o.lidar.LowestElevation(), high = o.lidar.HighestElevation();
+        double low = o.lidar.LowestElevation(), high = o.lidar.HighestElevation();
+        // A chessboard is held with its middle in the layers' fan, as its users do.
+        const double middle = chessboard ? std::atan(reach / d) : 0.0;
+        if (high - low > 2 * middle) low += middle, high -= middle;
         z = d * std::tan(uniform(low, high));
         if (f.few_layers)
           z = (unit(rng) < 0.5 ? d * std::tan(low) - o.target.inner_radius
@@ -175,12 +212,13 @@ StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& o, std::
         if (f.few_layers) return Status::Error("a lidar without layers has no few-layers fault");
         if (!HoleInFieldOfView(pose.scene, o.lidar, kRosetteMarginDeg * kDeg)) continue;
       } else {
-        pose.beams_through_hole = BeamsThroughHole(pose.scene, o.lidar);
+        pose.beams_through_hole =
+            chessboard ? BeamsOnBoard(pose.scene, o.lidar) : BeamsThroughHole(pose.scene, o.lidar);
         const int crossing = LayersCrossing(pose.beams_through_hole, o.min_beams_through_hole);
         if (f.few_layers ? crossing != 1 : crossing < wanted) continue;
         if (every_layer && !f.few_layers && crossing != o.lidar.layers) continue;
       }
-      if (!RingInImage(target, o)) continue;
+      if (!TargetInImage(target, o)) continue;
       if (f.second_board || f.second_target) {
         // A plain board (or a second target) beside the target, at a similar distance and
         // height, facing the lidar. Placed clear of the target in azimuth, so that it never hides
@@ -192,6 +230,7 @@ StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& o, std::
         };
         BoardShape plain = o.target;
         plain.has_hole = plain.has_ring = f.second_target;
+        if (!f.second_target) plain.chessboard.reset();
         const double az2 = az + side * (half_width(o.target, d) + half_width(plain, d2) +
                                         uniform(1.0, 4.0) * kDeg);
         if (az2 < o.lidar.azimuth_min_deg * kDeg + 0.05 ||
@@ -200,7 +239,7 @@ StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& o, std::
         const Board other{
             PlaceBoard(Eigen::Vector3d(d2 * std::cos(az2), d2 * std::sin(az2), mid), 0, 0, 0),
             plain};
-        if (f.second_target && !RingInImage(other, o)) continue;
+        if (f.second_target && !TargetInImage(other, o)) continue;
         pose.scene.boards.push_back(other);
       }
       pose.faults = f;
@@ -211,9 +250,12 @@ StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& o, std::
       placed = true;
     }
     if (!placed)
-      return Status::Error("cannot place pose " + std::to_string(i + 1) +
-                           " so that every layer crosses the hole and the ring is inside the "
-                           "image; check the extrinsic, the fields of view and the distances");
+      return Status::Error(
+          "cannot place pose " + std::to_string(i + 1) +
+          (chessboard ? " so that the lidar's layers cross the board and the board is inside the "
+                        "image"
+                      : " so that every layer crosses the hole and the ring is inside the image") +
+          "; check the extrinsic, the fields of view and the distances");
   }
   return poses;
 }

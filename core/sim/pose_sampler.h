@@ -1,5 +1,7 @@
 // Random target poses in the common field of view of the lidar and the camera, constrained as
-// the paper says: every lidar layer crosses the hole, and the whole ring is inside the image.
+// the paper says: every lidar layer crosses the hole, and the whole ring is inside the image. A
+// chessboard board: every layer of a few-layer fan crosses the board, or a lidar with an elevation
+// table sees the whole board; the whole board is inside the image.
 #pragma once
 
 #include <random>
@@ -23,7 +25,7 @@ struct PoseFaults {
 struct SampledPose {
   std::string id;
   Scene scene;                          // scene.boards[0] is the target
-  std::vector<int> beams_through_hole;  // per layer
+  std::vector<int> beams_through_hole;  // per layer; a chessboard's: the beams on its board
   PoseFaults faults;
 };
 
@@ -36,9 +38,10 @@ Eigen::Vector3d BoardNormal(const Rigid3& T_frame_board);
 StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& options,
                                                std::mt19937_64& rng);
 
-// Whether every point of the ring's outer circle projects inside the image with the margin, and
-// the camera sees the board's front at less than 75 deg from its normal.
-bool RingInImage(const Board& target, const SimulationOptions& options);
+// Whether every point of the ring's outer circle (a chessboard's: of the board's outline)
+// projects inside the image with the margin, and the camera sees the board's front at less than
+// 75 deg from its normal.
+bool TargetInImage(const Board& target, const SimulationOptions& options);
 
 // A board centred at `centre` (lidar frame) facing the lidar's vertical axis, then turned by yaw
 // (about the vertical), pitch and roll (about its own axes), rad.

@@ -4,6 +4,16 @@
 
 namespace ringcal::sim {
 
+bool BoardShape::DarkSquareAt(double x, double y) const {
+  if (!chessboard) return false;
+  const double u = x + 0.5 * chessboard->PatternSize(0), v = y + 0.5 * chessboard->PatternSize(1);
+  if (u < 0 || v < 0 || u >= chessboard->PatternSize(0) || v >= chessboard->PatternSize(1))
+    return false;
+  const auto i = static_cast<long>(std::floor(u / chessboard->square));
+  const auto j = static_cast<long>(std::floor(v / chessboard->square));
+  return (i + j) % 2 == 0;
+}
+
 SceneInFrame::SceneInFrame(const Scene& scene, const Rigid3& T_frame_lidar) {
   const Rigid3 T_lidar_frame = T_frame_lidar.Inverse();
   for (const Board& b : scene.boards) {
@@ -42,7 +52,10 @@ RayHit SceneInFrame::Cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& 
     if (b.shape.has_hole && rho2 < inner2) continue;  // through the hole
     const bool ring =
         b.shape.has_ring && rho2 >= inner2 && rho2 <= b.shape.outer_radius * b.shape.outer_radius;
-    best = {ring ? Surface::kRing : Surface::kBoard, s, static_cast<int>(i)};
+    const Surface surface = ring                         ? Surface::kRing
+                            : b.shape.DarkSquareAt(x, y) ? Surface::kSquare
+                                                         : Surface::kBoard;
+    best = {surface, s, static_cast<int>(i)};
   }
   for (const Plane& p : planes_) {
     const double den = p.normal.dot(direction);

@@ -1,21 +1,25 @@
-// The simulated world (paper section V.A): target boards with a printed black ring and a hole,
-// a background wall behind them and an optional ground plane, all placed in the lidar frame.
+// The simulated world (paper section V.A): target boards with a printed black ring and a hole, or
+// a printed chessboard, a background wall behind them and an optional ground plane, all placed in
+// the lidar frame.
 //
-// Board frame (T_lidar_board maps it into the lidar frame): origin at the ring centre, x to the
-// board's right and y to its top as seen from the sensors, z the board normal pointing toward the
-// sensors. The board is the rectangle |x| <= width/2, |y| <= height/2 of the plane z = 0.
+// Board frame (T_lidar_board maps it into the lidar frame): origin at the ring centre (the
+// chessboard's centre), x to the board's right and y to its top as seen from the sensors, z the
+// board normal pointing toward the sensors. The board is the rectangle |x| <= width/2,
+// |y| <= height/2 of the plane z = 0.
 #pragma once
 
 #include <Eigen/Core>
 #include <optional>
 #include <vector>
 
+#include "domain/target.h"
 #include "geometry/rigid3.h"
 
 namespace ringcal::sim {
 
 // What a ray hits.
-enum class Surface { kNone, kBoard, kRing, kWall, kGround };
+// kRing is the black ring, kSquare a chessboard's black square: both dark to camera and lidar.
+enum class Surface { kNone, kBoard, kRing, kSquare, kWall, kGround };
 
 struct BoardShape {
   double outer_radius = 0.33;  // m, outer edge of the printed ring
@@ -23,6 +27,13 @@ struct BoardShape {
   double width = 1.0, height = 1.0;
   bool has_hole = true;  // false: a plain board (a distractor for the lidar)
   bool has_ring = true;
+  // A chessboard printed on the board instead of the ring (has_hole and has_ring false): its
+  // squares centred on the board, inner_corners[0] along the width. The square at the pattern's
+  // lower left corner is black.
+  std::optional<ChessboardSpec> chessboard;
+  bool IsChessboard() const { return chessboard.has_value(); }
+  // Whether the printed pattern is dark at (x, y) of the board frame.
+  bool DarkSquareAt(double x, double y) const;
 };
 
 struct Board {

@@ -43,6 +43,26 @@ Intrinsics SimulationOptions::FisheyeCamera() {
   return k;
 }
 
+BoardShape SimulationOptions::RecordedChessboard() {
+  BoardShape b;
+  b.has_hole = b.has_ring = false;
+  b.width = 0.61;
+  b.height = 0.85;
+  ChessboardSpec c;
+  c.inner_corners = {5, 7};
+  c.square = 0.095;
+  b.chessboard = c;
+  return b;
+}
+
+void SimulationOptions::UseChessboard(const BoardShape& board) {
+  target = board;
+  // As the recording holds it: 1.5 to 2.5 m away, turned up to a diamond in its plane.
+  distance_min = 1.5;
+  distance_max = 4.0;
+  roll_max_deg = 45.0;
+}
+
 SimulationOptions SimulationOptions::Paper() {
   SimulationOptions o = Default();
   o.poses = 7;
@@ -64,11 +84,22 @@ bool SimulationOptions::Check(std::string* why) const {
     return fail("yaw and pitch limits must be in [0, 80) deg");
   if (!(target_azimuth_max_deg > 0 && target_azimuth_max_deg <= 180))
     return fail("the targets' azimuth limit must be in (0, 180] deg");
-  if (!(target.inner_radius > 0 && target.outer_radius > target.inner_radius))
-    return fail("the target radii must satisfy 0 < inner < outer");
-  if (2 * target.outer_radius > std::min(target.width, target.height))
-    return fail("the ring does not fit on the board");
   std::string reason;
+  if (target.IsChessboard()) {
+    if (!DatasetTarget(target).Check(&reason)) return fail(reason);
+    if (target.has_hole || target.has_ring)
+      return fail("a chessboard board has neither the ring nor its hole");
+    if (faults.occluded || faults.few_layers || faults.second_target)
+      return fail("a chessboard takes the faults mismatched and second-board only");
+    if (contour_noise_px > 0) return fail("--pixel-noise writes ring contours: not a chessboard's");
+    if (!write_intrinsics)
+      return fail("a chessboard needs its intrinsics (ringcal estimates them from the ring)");
+  } else {
+    if (!(target.inner_radius > 0 && target.outer_radius > target.inner_radius))
+      return fail("the target radii must satisfy 0 < inner < outer");
+    if (2 * target.outer_radius > std::min(target.width, target.height))
+      return fail("the ring does not fit on the board");
+  }
   if (!lidar.Check(&reason)) return fail(reason);
   if (min_layers_crossing < 0 ||
       (lidar.pattern == ScanPattern::kSpinning && min_layers_crossing > lidar.layers))
@@ -99,6 +130,13 @@ std::mt19937_64 SeededRng(uint64_t seed, int item, int purpose) {
 
 TargetSpec DatasetTarget(const BoardShape& shape) {
   TargetSpec t;
+  if (shape.chessboard) {
+    t.type = TargetType::kChessboard;
+    t.chessboard = *shape.chessboard;
+    t.board_width = shape.width;
+    t.board_height = shape.height;
+    return t;
+  }
   t.outer_radius = shape.outer_radius;
   t.inner_radius = shape.inner_radius;
   t.board_width = shape.width;

@@ -73,6 +73,12 @@ struct SimulationOptions {
   static SimulationOptions Default();
   // A 1280x800 fisheye (fx 820) with the distortion of the real recording's lens.
   static Intrinsics FisheyeCamera();
+  // The board of the real recording ../shared/realdata/acfr-vlp16: 5 x 7 inner corners of
+  // 95 mm squares on a 0.61 x 0.85 m board.
+  static BoardShape RecordedChessboard();
+  // A chessboard board for the target, held as the recording holds it: nearer (1.5 to 4 m) and
+  // turned up to 45 deg in its plane, a diamond.
+  void UseChessboard(const BoardShape& board);
   // The paper's section V.A: delta = [-0.2, 0.8, 1.8] m, angles 11, -1, 0.5 deg, 7 poses,
   // 20 scans per pose, 640x480.
   static SimulationOptions Paper();

@@ -155,7 +155,7 @@ StatusOr<SimulationSummary> SimulateDataset(const SimulationOptions& o, const fs
     p["normal_lidar"] = Vec(BoardNormal(target.T_lidar_board));
     p["centre_camera"] = Vec(BoardCentre(T_camera_board));
     p["normal_camera"] = Vec(BoardNormal(T_camera_board));
-    p["beams_through_hole"] = pose.beams_through_hole;
+    p[o.target.IsChessboard() ? "beams_on_board" : "beams_through_hole"] = pose.beams_through_hole;
     p["image_of"] = poses[static_cast<size_t>(image_index)].id;
     p["fault"] = pose.faults.Describe();
     if (pose.scene.boards.size() > 1) {

@@ -36,6 +36,7 @@ ringcal_test(ringcal_core_tests core
     second_target_test.cpp
     session_file_test.cpp
     session_uncertainty_test.cpp
+    sim_chessboard_test.cpp
     sim_test.cpp
     study_test.cpp
     summary_text_test.cpp

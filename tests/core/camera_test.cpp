@@ -164,7 +164,7 @@ TEST(CameraDetection, VerdictsForNoRingTwoRingsAndAnOccludedRing) {
     const Eigen::Vector3d side = copy.T_lidar_board.rotation() * Eigen::Vector3d::UnitX();
     copy.T_lidar_board =
         Rigid3(copy.T_lidar_board.rotation(), copy.T_lidar_board.translation() + shift * side);
-    if (!sim::RingInImage(copy, o)) continue;
+    if (!sim::TargetInImage(copy, o)) continue;
     two.boards.push_back(copy);
     const CameraDetection d =
         DetectCameraTarget(renderer.Render(two, o.T_camera_lidar, rng), o.camera, TargetSpec{});
