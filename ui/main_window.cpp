@@ -233,6 +233,7 @@ bool MainWindow::OpenDataset(const QString& path) {
   last_solve_ = {};
   calibrated_once_ = false;
   pose_model_->SetDataset(*dataset);
+  NamePictureControls(dataset->target.type);
   pose_view_->resizeColumnsToContents();
   results_->clear();
   ShowWarnings({});

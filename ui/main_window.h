@@ -122,6 +122,8 @@ class MainWindow : public QMainWindow {
 
  private:
   void BuildPictureControls();
+  // The Image tab's toggles named for what the target draws (the ring's or a chessboard's).
+  void NamePictureControls(TargetType type);
   void BuildRegionControls();
   void BuildLidarRegionControls();
   void ApplyPendingRois();
@@ -177,6 +179,7 @@ class MainWindow : public QMainWindow {
   class PictureView* image_tab_ = nullptr;
   class PictureView* overlay_tab_ = nullptr;
   DetectionLayers layers_;
+  std::vector<class QCheckBox*> layer_boxes_;  // the Image tab's toggles, as DetectionLayers
   pipeline::OverlayOptions overlay_options_;
   class LidarView* lidar_view_ = nullptr;
   int lidar_row_ = -1;              // the pose the 3D view shows

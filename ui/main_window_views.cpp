@@ -21,6 +21,7 @@
 #include <QTableView>
 #include <QUrl>
 #include <QVBoxLayout>
+#include <iterator>
 
 #include "job_runner.h"
 #include "lidar_view.h"
@@ -185,6 +186,16 @@ void MainWindow::FitPosesDock() {
   FitDock(poses_dock_, pose_view_, columns);
 }
 
+void MainWindow::NamePictureControls(TargetType type) {
+  // In DetectionLayers' order: what pose_pictures.cpp draws for each.
+  const bool ring = type == TargetType::kRing;
+  const QString names[] = {ring ? tr("Ellipses") : tr("Board outline"),
+                           ring ? tr("Edge points") : tr("Corners"), tr("Centre"),
+                           ring ? tr("Lidar circle") : tr("Lidar rectangle")};
+  for (size_t i = 0; i < layer_boxes_.size() && i < std::size(names); ++i)
+    layer_boxes_[i]->setText(names[i]);
+}
+
 void MainWindow::BuildPictureControls() {
   // Image: the region of interest first (on a narrow tab the last controls fold into a menu),
   // then which detections to draw.
@@ -199,6 +210,7 @@ void MainWindow::BuildPictureControls() {
                             {"Lidar circle", &DetectionLayers::lidar_circle}};
   for (const Toggle& t : toggles) {
     auto* box = new QCheckBox(tr(t.label));
+    layer_boxes_.push_back(box);
     box->setChecked(true);
     connect(box, &QCheckBox::toggled, this, [this, layer = t.layer](bool on) {
       layers_.*layer = on;

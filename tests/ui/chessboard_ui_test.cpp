@@ -1,9 +1,10 @@
 // A chessboard dataset in the workbench, on the real ACFR recording (tests/data/acfr-vlp16; the
 // data in RINGCAL_REAL_DATA, skipped where absent): the 3D view holds the board's points, its
 // fitted rectangle and, once calibrated, the camera's board; the detection picture draws the
-// camera's board outline.
+// camera's board outline, and the Image tab's toggles are named for it.
 #include <gtest/gtest.h>
 
+#include <QCheckBox>
 #include <QSignalSpy>
 #include <QTableView>
 #include <QTest>
@@ -36,6 +37,12 @@ TEST(ChessboardWorkbench, TheRealRecordingShowsItsBoardsInBothViews) {
   QSignalSpy detected(&window, &ui::MainWindow::detectionFinished);
   ASSERT_TRUE(window.OpenDataset(QString::fromStdString(dir.path().string())));
   ASSERT_TRUE(detected.wait(60000));
+  // The Image tab's toggles say what a chessboard's picture draws.
+  QStringList toggles;
+  for (const QCheckBox* box : window.findChildren<QCheckBox*>()) toggles << box->text();
+  EXPECT_TRUE(toggles.contains("Board outline")) << toggles.join(", ").toStdString();
+  EXPECT_TRUE(toggles.contains("Lidar rectangle")) << toggles.join(", ").toStdString();
+  EXPECT_FALSE(toggles.contains("Ellipses")) << toggles.join(", ").toStdString();
   window.pose_view()->selectRow(16);  // pose17
   window.ShowView(2);
   ui::LidarView* view = window.lidar_view();
