@@ -50,12 +50,13 @@ Match MatchEdge(size_t pose, const Eigen::Vector3d& lidar, const Eigen::Vector3d
   return best;
 }
 
-// The median signed offset out of the camera's outline of the edge matches.
+// The median signed offset out of the camera's outline of the edge matches, per metre of their
+// range (rad).
 double EdgeOffset(const std::vector<Match>& matches, const Rigid3& T) {
   std::vector<double> out;
   for (const Match& mt : matches)
-    if (mt.kind == MatchKind::kEdge && mt.outward.squaredNorm() > 0)
-      out.push_back(mt.outward.dot(T * mt.lidar - mt.camera));
+    if (mt.kind == MatchKind::kEdge && mt.outward.squaredNorm() > 0 && mt.lidar.norm() > 0)
+      out.push_back(mt.outward.dot(T * mt.lidar - mt.camera) / mt.lidar.norm());
   if (out.empty()) return 0.0;
   std::nth_element(out.begin(), out.begin() + out.size() / 2, out.end());
   return out[out.size() / 2];
@@ -128,7 +129,7 @@ std::vector<Match> UnshiftedMatches(const std::vector<PosePair>& poses, const Ri
 std::vector<Match> MatchFeatures(const std::vector<PosePair>& poses, const Rigid3& T, int m) {
   std::vector<Match> matches = UnshiftedMatches(poses, T, m);
   const double offset = EdgeOffset(matches, T);
-  for (Match& mt : matches) mt.camera += offset * mt.outward;
+  for (Match& mt : matches) mt.camera += offset * mt.lidar.norm() * mt.outward;
   return matches;
 }
 

@@ -34,15 +34,15 @@ struct Match {
 constexpr size_t kMaxSurfacePoints = 200;
 
 // Matches of every feature pair of every pose under T; m points sampled on each lidar circle.
-// The camera board's edges are moved out by EdgeOffset: a lidar beam is no ray but a spot, and a
-// spot that touches the board returns from it (its strongest return, the wall behind being far),
-// so the lidar sees the board larger by some of the spot's width (5 mm on the real recording,
-// docs/real-data); or the board is a little larger than its given size. Either way, one offset
-// for every edge.
+// The camera board's edges are moved out by EdgeOffset times each edge point's range: a lidar
+// beam is no ray but a spot, and a spot that touches the board returns from it (its strongest
+// return, the wall behind being far), so the lidar sees the board larger by the spot's radius,
+// an angle times the range (5 mm at 2 m on the real recording, docs/real-data).
 std::vector<Match> MatchFeatures(const std::vector<PosePair>& poses, const Rigid3& T, int m);
 
-// How far out of the camera's board outline the lidar's edge points lie under T, m: the median
-// of their signed offsets across the edges (0 without edges).
+// How far out of the camera's board outline the lidar's edge points lie under T, per metre of
+// their range (rad, the spot's half-angle): the median of their signed offsets across the edges
+// over their ranges (0 without edges).
 double EdgeOffset(const std::vector<PosePair>& poses, const Rigid3& T);
 
 // The median norm of a kind's residuals over its noise sigma, for Gaussian noise in the

@@ -171,10 +171,10 @@ TEST(ChessboardTarget, NoBoardInTheImageIsAVerdict) {
 }
 
 // Board features of poses around a lidar, seen through T: the lidar's points on the board and its
-// layers' edge points (noisy; `grow` m outside the board, as a beam's footprint puts them), the
-// camera's plane and outline (exact).
+// layers' edge points (noisy; `spread` rad times the board's range outside it, as a beam's spot
+// puts them), the camera's plane and outline (exact).
 std::vector<extrinsic::PosePair> BoardPoses(const Rigid3& T, int n, std::mt19937_64& rng,
-                                            double grow = 0) {
+                                            double spread = 0) {
   std::uniform_real_distribution<double> u(-1, 1);
   std::normal_distribution<double> g(0, 1);
   std::vector<extrinsic::PosePair> poses;
@@ -185,6 +185,7 @@ std::vector<extrinsic::PosePair> BoardPoses(const Rigid3& T, int n, std::mt19937
                                  RotationY(M_PI / 2 + 20 * kDeg * u(rng)) *
                                  RotationZ(45 * kDeg + 10 * kDeg * u(rng));
     const Rigid3 T_lidar_board(turn, c);
+    const double grow = spread * c.norm();
     extrinsic::Feature lidar, camera;
     lidar.id = camera.id = "board";
     for (double x = -hw; x <= hw; x += 0.05)
@@ -229,19 +230,20 @@ TEST(ChessboardTarget, SolverRecoversTheTransformFromPlanesAndEdges) {
   EXPECT_LT(sigma_t, 0.01);
 }
 
-// The lidar sees the board 6 mm larger all round (its beam's footprint): the solver takes one
-// offset for every edge, says what it is, and the transform stays as good.
-TEST(ChessboardTarget, EdgesSeenLargerByTheBeamsFootprintDoNotBiasTheSolve) {
+// The lidar sees the board larger all round by 2.5 mrad of its range (its beam's spot, 6 mm at
+// 2.5 m): the solver takes one such angle for every edge, says what it is, and the transform
+// stays as good.
+TEST(ChessboardTarget, EdgesSeenLargerByTheBeamsSpotDoNotBiasTheSolve) {
   std::mt19937_64 rng(7);
   const Rigid3 truth(Eigen::Matrix3d(RotationX(-90 * kDeg) * RotationY(88 * kDeg)),
                      Eigen::Vector3d(0.02, -0.15, -0.09));
-  const auto poses = BoardPoses(truth, 10, rng, 0.006);
+  const auto poses = BoardPoses(truth, 10, rng, 0.0025);
   const extrinsic::CalibrateSummary s = extrinsic::Calibrate(poses);
   ASSERT_EQ(s.outcome, extrinsic::CalibrateSummary::Outcome::kOk) << s.message;
   EXPECT_LT(TranslationDistance(s.T_camera_lidar, truth), 0.003);
   EXPECT_LT(RotationDistance(s.T_camera_lidar, truth), 0.1 * kDeg);
-  EXPECT_NEAR(extrinsic::EdgeOffset(poses, s.T_camera_lidar), 0.006, 0.0015);
-  EXPECT_NEAR(extrinsic::EdgeOffset(BoardPoses(truth, 10, rng), truth), 0.0, 0.0015);
+  EXPECT_NEAR(extrinsic::EdgeOffset(poses, s.T_camera_lidar), 0.0025, 0.0006);
+  EXPECT_NEAR(extrinsic::EdgeOffset(BoardPoses(truth, 10, rng), truth), 0.0, 0.0006);
 }
 
 }  // namespace
