@@ -65,8 +65,14 @@ const std::vector<std::string>& LidarPresetNames() {
 StatusOr<LidarModel> LidarPreset(const std::string& name) {
   if (name == "paper") return LidarModel();  // 4 layers 0.8 deg apart, +-50 deg, 0.25 deg step
   // Velodyne VLP-16: 16 layers 2 deg apart over -15..+15 deg, 0.2 deg at 10 Hz (1800 columns),
-  // +-3 cm accuracy.
-  if (name == "vlp16") return Spinning(name, Uniform(16, -15.0, 15.0), 1800, 0.015, 100.0);
+  // +-3 cm accuracy. Its spot and its weak returns' long reading as the real recording shows
+  // them (docs/real-data): 5 mrad, 12 mm.
+  if (name == "vlp16") {
+    LidarModel m = Spinning(name, Uniform(16, -15.0, 15.0), 1800, 0.015, 100.0);
+    m.beam_divergence_mrad = 5.0;
+    m.dark_range_bias = 0.012;
+    return m;
+  }
   // Velodyne HDL-32E: the elevations of its calibration table (-30.67 to +10.67 deg in steps of
   // 1.33 deg), 0.16 deg at 10 Hz.
   if (name == "hdl32e") return Spinning(name, Uniform(32, -30.67, 10.67), 2250, 0.02, 100.0);

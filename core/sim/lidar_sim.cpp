@@ -115,6 +115,39 @@ std::vector<int> CountBeams(const Scene& scene, const LidarModel& lidar, int boa
   return count;
 }
 
+// Rays across a beam's spot: its axis and kSpotRays around it at half the cone's angle.
+constexpr int kSpotRays = 6;
+
+// What a beam of the given divergence returns: the strongest of the surfaces its spot covers,
+// each scored by its share of the spot's rays times its reflectivity over its range squared, at
+// the mean range of its rays. A ray beam (0 divergence) returns what its axis hits.
+RayHit StrongestReturn(const SceneInFrame& world, const Eigen::Vector3d& dir,
+                       double divergence_rad) {
+  const RayHit axis = world.Cast(Eigen::Vector3d::Zero(), dir);
+  if (divergence_rad <= 0) return axis;
+  std::vector<RayHit> hits{axis};
+  const Eigen::Vector3d u = dir.unitOrthogonal(), v = dir.cross(u);
+  const double t = std::tan(divergence_rad / 2);
+  for (int k = 0; k < kSpotRays; ++k) {
+    const double a = 2 * M_PI * k / kSpotRays;
+    hits.push_back(world.Cast(Eigen::Vector3d::Zero(),
+                              (dir + t * (std::cos(a) * u + std::sin(a) * v)).normalized()));
+  }
+  RayHit best;
+  double best_score = 0;
+  for (const RayHit& h : hits) {
+    if (h.surface == Surface::kNone) continue;
+    int count = 0;
+    double range = 0;
+    for (const RayHit& o : hits)
+      if (o.surface == h.surface && o.board == h.board) ++count, range += o.distance;
+    range /= count;
+    const double score = count * Reflectivity(h.surface) / (range * range);
+    if (score > best_score) best_score = score, best = {h.surface, range, h.board};
+  }
+  return best;
+}
+
 }  // namespace
 
 bool LidarModel::Check(std::string* why) const {
@@ -127,6 +160,9 @@ bool LidarModel::Check(std::string* why) const {
     return fail("the dropout must be in [0, 1)");
   if (!(max_range > 0) || !(min_range >= 0 && min_range < max_range))
     return fail("the range limits must satisfy 0 <= minimum < maximum");
+  if (!(std::abs(dark_range_bias) <= 1.0)) return fail("the dark range bias must be within 1 m");
+  if (!(beam_divergence_mrad >= 0 && beam_divergence_mrad <= 100))
+    return fail("the beam divergence must be 0 to 100 mrad");
   if (pattern == ScanPattern::kRosette) {
     const RosetteModel& r = rosette;
     if (!(r.fov_x_deg > 0 && r.fov_x_deg <= 180 && r.fov_y_deg > 0 && r.fov_y_deg <= 180))
@@ -178,8 +214,9 @@ Scan SimulateScan(const Scene& scene, const LidarModel& lidar, std::mt19937_64& 
   Scan scan;
   scan.has_intensity = true;
   scan.has_layer = lidar.ring_field && lidar.pattern == ScanPattern::kSpinning;
+  const double divergence = lidar.beam_divergence_mrad * 1e-3;
   auto beam = [&](int layer, const Eigen::Vector3d& dir) {
-    const RayHit hit = world.Cast(Eigen::Vector3d::Zero(), dir);
+    const RayHit hit = StrongestReturn(world, dir, divergence);
     const double n = noise(rng);  // drawn for every beam, so one change does not shift the rest
     const double u = unit(rng);
     if (hit.surface == Surface::kNone || hit.distance > lidar.max_range) return;
@@ -187,7 +224,7 @@ Scan SimulateScan(const Scene& scene, const LidarModel& lidar, std::mt19937_64& 
     const bool dark = hit.surface == Surface::kRing || hit.surface == Surface::kSquare;
     const double lost = lidar.dropout + (dark ? lidar.dark_dropout : 0.0);
     if (u < lost) return;
-    const double range = hit.distance + lidar.range_noise * n;
+    const double range = hit.distance + lidar.range_noise * n + (dark ? lidar.dark_range_bias : 0);
     if (range <= 0) return;
     const Eigen::Vector3d p = range * dir;
     scan.points.push_back({static_cast<float>(p.x()), static_cast<float>(p.y()),

@@ -40,10 +40,19 @@ struct LidarModel {
   double azimuth_step_deg = 0.25;
   double azimuth_min_deg = -50.0;  // field of view around the lidar's x axis (left = +)
   double azimuth_max_deg = 50.0;
-  double range_noise = 0.02;   // m, 1-sigma along the beam
-  double dropout = 0.0;        // probability that a return is lost
-  double dark_dropout = 0.0;   // further probability on the black print (low reflectivity)
-  double min_range = 0.0;      // m, nearer returns are lost (the sensor's blind zone)
+  double range_noise = 0.02;  // m, 1-sigma along the beam
+  double dropout = 0.0;       // probability that a return is lost
+  double dark_dropout = 0.0;  // further probability on the black print (low reflectivity)
+  double min_range = 0.0;     // m, nearer returns are lost (the sensor's blind zone)
+  // A weak return reads long: the black print (ring, squares) this much farther, m. The real
+  // recording's VLP-16 read its board's black squares 8 to 19 mm behind the white, 12 mm median
+  // (docs/real-data).
+  double dark_range_bias = 0.0;
+  // A beam is a spot: full angle of its cone, mrad (0: a ray). The return is the strongest of
+  // what the spot covers (its share of the spot times reflectivity over range squared), so a
+  // spot that touches a near board returns from it and the board looks larger by the spot's
+  // radius. The recording's board edges lay 5 mm out at 1.5 to 2.5 m: 5 mrad.
+  double beam_divergence_mrad = 0.0;
   double max_range = 80.0;     // m
   bool ring_field = true;      // the scans carry the layer index (PCD field "ring")
   bool ring_from_top = false;  // ring 0 is the highest layer (Ouster), else the lowest (Velodyne)

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <nlohmann/json.hpp>
 
 #include "geometry/rotation.h"
 #include "lidar/beams.h"
@@ -211,6 +210,36 @@ TEST(DarkReturns, BrightReturnsAreTheUpperOfTwoClassesOfIntensity) {
   std::vector<float> mostly_dark(300, 2.f);
   for (int i = 0; i < 20; ++i) mostly_dark[static_cast<size_t>(i)] = 80.f;  // 93 % dark: no print
   EXPECT_EQ(lidar::BrightReturns(mostly_dark).size(), mostly_dark.size());
+}
+
+// The VLP-16 as the real recording shows it: its black-square returns read 12 mm long, and its
+// 5 mrad spot returns from the board up to its radius (5 mm at 2 m) beyond the board's edge.
+TEST(SimulatedChessboard, TheVlp16ReadsDarkSquaresLongAndSeesTheBoardLarger) {
+  sim::LidarModel vlp16 = *sim::LidarPreset("vlp16");
+  vlp16.range_noise = 0;
+  vlp16.dropout = vlp16.dark_dropout = 0;
+  sim::Scene scene;
+  const sim::BoardShape b = sim::SimulationOptions::RecordedChessboard();
+  scene.boards.push_back({sim::PlaceBoard(Eigen::Vector3d(2.0, 0, 0), 0, 0, 0), b});
+  std::mt19937_64 rng(2);
+  const Scan scan = sim::SimulateScan(scene, vlp16, rng);
+  const Rigid3 T_board_lidar = scene.boards[0].T_lidar_board.Inverse();
+  double dark_depth = 0, bright_depth = 0, widest = 0;
+  int dark = 0, bright = 0;
+  for (const ScanPoint& p : scan.points) {
+    const Eigen::Vector3d q = T_board_lidar * Eigen::Vector3d(p.x, p.y, p.z);
+    if (std::abs(q.z()) > 0.1) continue;  // not the board
+    widest = std::max(widest, std::abs(q.x()));
+    (p.intensity < 20 ? dark_depth : bright_depth) += -q.z();
+    ++(p.intensity < 20 ? dark : bright);
+  }
+  ASSERT_GT(dark, 50);
+  ASSERT_GT(bright, 50);
+  // Behind the board's plane along the beams, which here nearly face it.
+  EXPECT_NEAR(dark_depth / dark - bright_depth / bright, 0.012, 0.002);
+  // The board's side edges at x = +-0.305 m: returns up to the spot's radius beyond them.
+  EXPECT_GT(widest, 0.305 + 0.002);
+  EXPECT_LT(widest, 0.305 + 0.0055);
 }
 
 }  // namespace
