@@ -21,4 +21,15 @@ inline double Mean(const std::vector<double>& v) {
   return v.empty() ? NAN : sum / static_cast<double>(v.size());
 }
 
+// Per axis k, the spread of errors over the trials (RMS) over the mean reported 1-sigma: 1 when
+// the 1-sigma says what the trials show.
+template <typename Vector>
+double SpreadOverSigma(const std::vector<Vector>& errors, const std::vector<Vector>& sigmas,
+                       int k) {
+  double spread = 0, sigma = 0;
+  for (size_t i = 0; i < errors.size(); ++i)
+    spread += errors[i](k) * errors[i](k), sigma += sigmas[i](k);
+  return std::sqrt(spread / errors.size()) / (sigma / errors.size());
+}
+
 }  // namespace ringcal::bench

@@ -126,14 +126,7 @@ int main(int argc, char** argv) {
     std::printf(
         "  1-sigma check per axis (wx wy wz tx ty tz): spread over seeds / mean reported sigma\n  "
         " ");
-    for (int k = 0; k < 6; ++k) {
-      double spread = 0, sigma = 0;
-      for (size_t i = 0; i < errors.size(); ++i)
-        spread += errors[i](k) * errors[i](k), sigma += sigmas[i](k);
-      spread = std::sqrt(spread / errors.size());
-      sigma /= errors.size();
-      std::printf(" %.2f", spread / sigma);
-    }
+    for (int k = 0; k < 6; ++k) std::printf(" %.2f", bench::SpreadOverSigma(errors, sigmas, k));
     std::printf("\n");
   }
   std::printf("  detection %.0f ms per pose set; refinement from cached detections %.1f ms\n",

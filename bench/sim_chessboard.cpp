@@ -7,7 +7,8 @@
 //   ringcal_bench_sim_chessboard [SEEDS=20] [POSES=10] [SCANS=0] [FIRST_SEED=1]
 // SCANS 0: 10 scans a pose on the paper's lidar (as the ring's benchmarks: its 4 layers see
 // little of a board in one sweep), 1 on the others (as the real recording).
-// Environment: RINGCAL_BENCH_RIGS=vlp16/pinhole,paper/fisheye,... (default all four).
+// Environment: RINGCAL_BENCH_RIGS=vlp16/pinhole,paper/fisheye,... (default all four);
+// RINGCAL_BENCH_KEEP=SEED keeps that seed's datasets to look at; RINGCAL_BENCH_VERBOSE=1.
 #include <unistd.h>
 #include <chrono>
 #include <cmath>
@@ -92,12 +93,18 @@ int main(int argc, char** argv) {
       o.seed = static_cast<uint64_t>(seed);
       o.poses = poses;
       o.scans_per_pose = scans_asked > 0 ? scans_asked : rig.lidar == "paper" ? 10 : 1;
-      std::filesystem::remove_all(scratch);
-      auto sim = sim::SimulateDataset(o, scratch, {}, {});
+      // RINGCAL_BENCH_KEEP=SEED keeps that seed's datasets, in /tmp/sim-chessboard-LIDAR-LENS.
+      const char* keep = std::getenv("RINGCAL_BENCH_KEEP");
+      const std::filesystem::path folder =
+          keep && std::atoi(keep) == seed
+              ? std::filesystem::path("/tmp") / ("sim-chessboard-" + rig.lidar + "-" + rig.lens)
+              : scratch;
+      std::filesystem::remove_all(folder);
+      auto sim = sim::SimulateDataset(o, folder, {}, {});
       if (!sim) return std::fprintf(stderr, "seed %d: %s\n", seed, sim.message().c_str()), 1;
       const auto t0 = std::chrono::steady_clock::now();
       std::vector<std::string> warnings;
-      auto session = pipeline::Session::Open(scratch / "dataset.yaml", {}, {}, &warnings);
+      auto session = pipeline::Session::Open(folder / "dataset.yaml", {}, {}, &warnings);
       if (!session) return std::fprintf(stderr, "%s\n", session.message().c_str()), 1;
       session->Detect();
       const auto out = session->Solve();
@@ -140,14 +147,7 @@ int main(int argc, char** argv) {
                 Percentile(r_deg, 0.9));
     if (!errors.empty()) {
       std::printf("  spread over seeds / mean reported 1-sigma (wx wy wz tx ty tz):");
-      for (int k = 0; k < 6; ++k) {
-        double spread = 0, sigma = 0;
-        for (size_t i = 0; i < errors.size(); ++i)
-          spread += errors[i](k) * errors[i](k), sigma += sigmas[i](k);
-        spread = std::sqrt(spread / errors.size());
-        sigma /= errors.size();
-        std::printf(" %.2f", spread / sigma);
-      }
+      for (int k = 0; k < 6; ++k) std::printf(" %.2f", bench::SpreadOverSigma(errors, sigmas, k));
       std::printf("\n");
     }
     std::printf("  detection and solve %.2f s a seed\n", seconds / seeds);

@@ -204,9 +204,10 @@ StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& o, std::
       pose.scene.wall_distance = o.wall_distance;
       pose.scene.room = o.lidar.SeesAllAround();
       if (o.ground_height > 0) pose.scene.ground_height = o.ground_height;
-      // A board stands on the ground, never in it (checked off the paper's path, whose old
+      // A board stands on the ground, never in it (checked off the ring's paper path, whose old
       // benchmarks it would change; there the ground is below the layers and out of the image).
-      if (!every_layer && pose.scene.ground_height && LowestCorner(target) < -o.ground_height)
+      if ((!every_layer || chessboard) && pose.scene.ground_height &&
+          LowestCorner(target) < -o.ground_height)
         continue;
       if (rosette) {
         if (f.few_layers) return Status::Error("a lidar without layers has no few-layers fault");
