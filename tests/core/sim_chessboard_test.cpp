@@ -67,7 +67,8 @@ TEST(SimulatedChessboard, OptionsDescribeAChessboardDatasetAndRefuseTheRingsFaul
   EXPECT_NE(why.find("board_width"), std::string::npos) << why;
 }
 
-// Every pose: the whole board in the image, and every layer of the paper's 4-layer fan on it.
+// Every pose: the whole board in the image and above the floor, and every layer of the paper's
+// 4-layer fan on it.
 TEST(SimulatedChessboard, PosesPutTheBoardInTheImageAndUnderEveryLayer) {
   sim::SimulationOptions o = sim::SimulationOptions::Default();
   o.UseChessboard(sim::SimulationOptions::RecordedChessboard());
@@ -84,6 +85,12 @@ TEST(SimulatedChessboard, PosesPutTheBoardInTheImageAndUnderEveryLayer) {
     // The board's x axis against the horizontal: how far it is turned in its plane.
     const Eigen::Vector3d x = b.T_lidar_board.rotation() * Eigen::Vector3d::UnitX();
     max_roll = std::max(max_roll, std::abs(std::asin(x.z())) / kDeg);
+    for (double sx : {-0.5, 0.5})  // standing on the floor, not in it
+      for (double sy : {-0.5, 0.5})
+        EXPECT_GE(
+            (b.T_lidar_board * Eigen::Vector3d(sx * b.shape.width, sy * b.shape.height, 0)).z(),
+            -o.ground_height)
+            << p.id;
     const double d = b.T_lidar_board.translation().norm();
     EXPECT_GT(d, o.distance_min - 0.01);
     EXPECT_LT(d, o.distance_max + 0.7);  // the distance is the horizontal one, plus the height
