@@ -11,7 +11,9 @@
 #include <cstdio>
 
 #include "common/quiet_libraries.h"
+#include "extrinsic/matches.h"
 #include "geometry/rotation.h"
+#include "pipeline/board_pose.h"
 #include "pipeline/session.h"
 
 using namespace ringcal;
@@ -82,6 +84,11 @@ int main(int argc, char** argv) {
   std::printf("used %d of %zu poses; translation %.4f %.4f %.4f m, residual %.2f mm\n", used,
               session->poses().size(), t.x(), t.y(), t.z(), 1000 * all.result->residual_rms);
   PrintSigma("", *all.result);
+  std::vector<extrinsic::PosePair> pairs;
+  for (const pipeline::PoseState& p : session->poses())
+    if (p.Usable()) pairs.push_back(pipeline::BoardPair(p));
+  std::printf("edges: the lidar's lie %.2f mrad of their range outside the camera's outline\n",
+              1000 * extrinsic::EdgeOffset(pairs, all.result->T_camera_lidar));
   // Where each pose's lidar board lies against the camera's under the result: the mean signed
   // distance of its points from the camera's plane (+: toward the sensors), and of its edge
   // points from the camera board's outline (+: outside it).
