@@ -59,9 +59,9 @@ bool CircleCovariance(const std::vector<PosePair>& poses, const Rigid3& T,
 // not independent and the plain inverse of the information would be too small. The sandwich
 // H^-1 (sum g g') H^-1 (g = a pose's J'Wr) takes the poses' own spread instead, with no noise
 // model, but a pose's score pulls the solution toward itself, and with ten poses and six unknowns
-// the sandwich came out 1.4 times too small over 20 simulated seeds (bench/sim_chessboard.cpp).
-// Without pose g the solution moves by d_g = (H - H_g)^-1 g_g to first order; the jackknife
-// covariance is (G-1)/G sum (d_g - mean d)(d_g - mean d)' over G poses.
+// the sandwich came out 1.2 to 1.8 times too small over 20 simulated seeds
+// (bench/sim_chessboard.cpp). Without pose g the solution moves by d_g = (H - H_g)^-1 g_g to
+// first order; the jackknife covariance is (G-1)/G sum (d_g - mean d)(d_g - mean d)' over G poses.
 bool SandwichCovariance(const std::vector<PosePair>& poses, const Rigid3& T,
                         const std::vector<double>& weights, int m, double min_scale, double tukey_c,
                         double camera_scale_sigma, Eigen::Matrix<double, 6, 6>* cov) {
