@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "extrinsic/icp_reference.h"
+#include "extrinsic/matches.h"
 
 namespace ringcal::extrinsic {
 
@@ -253,6 +254,10 @@ CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const Calib
   Eigen::Matrix<double, 6, 6> cov;
   if (ExtrinsicCovariance(used, solved.T, solved.weight, o.camera_scale_sigma, &cov, o.refine))
     out.covariance = cov;
+  bool edges = false;
+  for (const PosePair& p : used)
+    for (const FeaturePair& f : p.features) edges = edges || !f.lidar.edges.empty();
+  if (edges) out.edge_offset = EdgeOffset(used, solved.T);
   double sum2 = 0;
   for (double r : solved.rms) sum2 += r * r;
   out.residual_rms = std::sqrt(sum2 / std::max<size_t>(1, solved.rms.size()));

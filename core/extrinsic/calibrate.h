@@ -62,6 +62,9 @@ struct CalibrateSummary {
   std::vector<std::string> warnings;
   double residual_rms = 0;  // m, over the used poses
   int rounds = 0;
+  // With board edges: how far out of the camera's board outline the lidar's edge points lie,
+  // rad of their range (EdgeOffset, matches.h: the lidar beam's spot).
+  std::optional<double> edge_offset;
 };
 
 CalibrateSummary Calibrate(const std::vector<PosePair>& poses, const CalibrateOptions& options = {},

@@ -11,6 +11,7 @@
 #include "extrinsic/matches.h"
 #include "geometry/rotation.h"
 #include "io/dataset.h"
+#include "pipeline/summary_text.h"
 #include "test_util.h"
 
 namespace ringcal {
@@ -243,6 +244,12 @@ TEST(ChessboardTarget, EdgesSeenLargerByTheBeamsSpotDoNotBiasTheSolve) {
   EXPECT_LT(TranslationDistance(s.T_camera_lidar, truth), 0.003);
   EXPECT_LT(RotationDistance(s.T_camera_lidar, truth), 0.1 * kDeg);
   EXPECT_NEAR(extrinsic::EdgeOffset(poses, s.T_camera_lidar), 0.0025, 0.0006);
+  ASSERT_TRUE(s.edge_offset.has_value());  // and the summary says so
+  EXPECT_NEAR(*s.edge_offset, 0.0025, 0.0006);
+  CalibrationResult r;
+  r.T_camera_lidar = s.T_camera_lidar;
+  EXPECT_NE(pipeline::FormatSummary(s, r).find("board edges: lidar 2."), std::string::npos)
+      << pipeline::FormatSummary(s, r);
   EXPECT_NEAR(extrinsic::EdgeOffset(BoardPoses(truth, 10, rng), truth), 0.0, 0.0006);
 }
 

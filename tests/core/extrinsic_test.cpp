@@ -137,6 +137,7 @@ TEST(Calibrate, APoseWithNoSharedFeatureIsSetAsideByName) {
   EXPECT_NE(s.poses[3].reason.find("no feature of the target in common"), std::string::npos);
   EXPECT_EQ(s.poses[4].id, poses[4].id);  // the verdicts stay in the input's order
   EXPECT_LT(TranslationDistance(s.T_camera_lidar, before.T_camera_lidar), 1e-9);
+  EXPECT_FALSE(s.edge_offset.has_value());  // circles have no board edges
 }
 
 TEST(Calibrate, FindsTheGoodHalfWhenHalfThePosesAreExchangedPairs) {
