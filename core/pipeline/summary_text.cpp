@@ -49,7 +49,7 @@ std::string FormatSummary(const extrinsic::CalibrateSummary& s, const Calibratio
   Append(&out, "residual RMS: %.2f mm over the used poses\n", 1000 * r.residual_rms);
   // The lidar sees a board larger by its beam's spot: as an angle, and at a board's range.
   if (s.edge_offset)
-    Append(&out, "board edges: lidar %.2f mrad out (%.1f mm at 2 m)\n", 1000 * *s.edge_offset,
+    Append(&out, "edges: lidar %.2f mrad out, %.1f mm at 2 m\n", 1000 * *s.edge_offset,
            2000 * *s.edge_offset);
   out += "\n";
   Append(&out, "%-8s %-5s %9s %9s %9s  %s\n", "pose", "used", "rms[mm]", "loo[mm]", "loo[deg]",

@@ -248,7 +248,7 @@ TEST(ChessboardTarget, EdgesSeenLargerByTheBeamsSpotDoNotBiasTheSolve) {
   EXPECT_NEAR(*s.edge_offset, 0.0025, 0.0006);
   CalibrationResult r;
   r.T_camera_lidar = s.T_camera_lidar;
-  EXPECT_NE(pipeline::FormatSummary(s, r).find("board edges: lidar 2."), std::string::npos)
+  EXPECT_NE(pipeline::FormatSummary(s, r).find("edges: lidar 2."), std::string::npos)
       << pipeline::FormatSummary(s, r);
   EXPECT_NEAR(extrinsic::EdgeOffset(BoardPoses(truth, 10, rng), truth), 0.0, 0.0006);
 }
