@@ -18,6 +18,13 @@
 
 namespace ringcal::bench {
 
+// The roof rig the fisheye is benchmarked on: the camera 0.3 m under the lidar, so that targets
+// up to 60 deg to the side are as far off the camera's axis.
+inline void UseFisheyeRoofRig(sim::SimulationOptions* o) {
+  o->camera = sim::SimulationOptions::FisheyeCamera();
+  o->T_camera_lidar = sim::ExtrinsicFromAngles(2.0, 0.4, -0.3, Eigen::Vector3d(0.05, -0.3, 0.1));
+}
+
 // False (with a message) on an unknown name.
 inline bool ApplyRigOverrides(sim::SimulationOptions* o) {
   if (const char* lidar = std::getenv("RINGCAL_BENCH_LIDAR")) {
@@ -31,14 +38,13 @@ inline bool ApplyRigOverrides(sim::SimulationOptions* o) {
     if (name == "pinhole") return true;
     if (name != "fisheye" && name != "fisheye-wide")
       return std::fprintf(stderr, "RINGCAL_BENCH_LENS: pinhole, fisheye or fisheye-wide\n"), false;
-    o->camera = sim::SimulationOptions::FisheyeCamera();
+    UseFisheyeRoofRig(o);
     if (name == "fisheye-wide") {
       o->camera.fx = o->camera.fy = 400;
       o->camera.distortion = {0, 0, 0, 0};
       o->render.field_of_view_deg = 190;
       o->target_azimuth_max_deg = 80;
     }
-    o->T_camera_lidar = sim::ExtrinsicFromAngles(2.0, 0.4, -0.3, Eigen::Vector3d(0.05, -0.3, 0.1));
   }
   return true;
 }

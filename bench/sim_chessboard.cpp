@@ -23,6 +23,7 @@
 #include "common/quiet_libraries.h"
 #include "geometry/rotation.h"
 #include "pipeline/session.h"
+#include "rig_overrides.h"
 #include "sim/lidar_presets.h"
 #include "sim/simulator.h"
 
@@ -43,8 +44,7 @@ bool MakeRig(const Rig& rig, sim::SimulationOptions* o) {
   if (!lidar) return std::fprintf(stderr, "%s\n", lidar.message().c_str()), false;
   o->lidar = *lidar;
   if (rig.lens == "fisheye") {
-    o->camera = sim::SimulationOptions::FisheyeCamera();
-    o->T_camera_lidar = sim::ExtrinsicFromAngles(2.0, 0.4, -0.3, Eigen::Vector3d(0.05, -0.3, 0.1));
+    bench::UseFisheyeRoofRig(o);
   } else if (rig.lens != "pinhole") {
     return std::fprintf(stderr, "lens %s: pinhole or fisheye\n", rig.lens.c_str()), false;
   }
@@ -83,6 +83,7 @@ int main(int argc, char** argv) {
   std::printf("%d seeds from %d x %d poses; chessboard 5x7 x 95 mm on 0.61 x 0.85 m\n", seeds,
               first_seed, poses);
   for (const Rig& rig : Rigs()) {
+    const int scans = scans_asked > 0 ? scans_asked : rig.lidar == "paper" ? 10 : 1;
     std::vector<double> t_mm, r_deg;
     std::vector<Eigen::Matrix<double, 6, 1>> errors, sigmas;
     int used = 0, offered = 0, failed = 0;
@@ -92,7 +93,7 @@ int main(int argc, char** argv) {
       if (!MakeRig(rig, &o)) return 1;
       o.seed = static_cast<uint64_t>(seed);
       o.poses = poses;
-      o.scans_per_pose = scans_asked > 0 ? scans_asked : rig.lidar == "paper" ? 10 : 1;
+      o.scans_per_pose = scans;
       // RINGCAL_BENCH_KEEP=SEED keeps that seed's datasets, in /tmp/sim-chessboard-LIDAR-LENS.
       const char* keep = std::getenv("RINGCAL_BENCH_KEEP");
       const std::filesystem::path folder =
@@ -137,11 +138,7 @@ int main(int argc, char** argv) {
       sigmas.push_back(sg);
     }
     std::printf("%s + %s, %d scans a pose: %d of %d poses used, %d seeds not solved\n",
-                rig.lidar.c_str(), rig.lens.c_str(),
-                scans_asked > 0        ? scans_asked
-                : rig.lidar == "paper" ? 10
-                                       : 1,
-                used, offered, failed);
+                rig.lidar.c_str(), rig.lens.c_str(), scans, used, offered, failed);
     std::printf("  translation mm: median %6.2f  p90 %6.2f   rotation deg: median %.3f  p90 %.3f\n",
                 Percentile(t_mm, 0.5), Percentile(t_mm, 0.9), Percentile(r_deg, 0.5),
                 Percentile(r_deg, 0.9));
