@@ -65,6 +65,7 @@ add_library(ringcal_core STATIC
   lidar/hole_posterior.cpp
   lidar/hole_verdicts.cpp
   lidar/lidar_detector.cpp
+  lidar/lidar_spot.cpp
   lidar/dark_returns.cpp
   lidar/plain_board.cpp
   lidar/point_grid.cpp

@@ -81,23 +81,52 @@ struct FreeRadiusBorderCost {
 // the orthogonal distance would tilt the plane (a board pitched by 20 deg seen by 4 layers comes
 // out 2-3 deg off with 2 cm of range noise). The board's points, hundreds of them, pin the
 // circle's plane, and so its normal, far better than the border alone.
+template <typename T>
+T AlongBeamToPlane(const Eigen::Vector3d& p, const Eigen::Vector3d& d, const T* centre,
+                   const T* angles) {
+  T n[3];
+  CircleAxis(angles, n);
+  const T along = n[0] * T(d.x()) + n[1] * T(d.y()) + n[2] * T(d.z());
+  return (n[0] * (T(p.x()) - centre[0]) + n[1] * (T(p.y()) - centre[1]) +
+          n[2] * (T(p.z()) - centre[2])) /
+         along;
+}
+
 struct BoardPlaneCost {
   BoardPlaneCost(const Eigen::Vector3d& p, double sigma)
       : p_(p), d_(p.normalized()), sigma_(sigma) {}
 
   template <typename T>
   bool operator()(const T* centre, const T* angles, T* residual) const {
-    T n[3];
-    CircleAxis(angles, n);
-    const T along = n[0] * T(d_.x()) + n[1] * T(d_.y()) + n[2] * T(d_.z());
-    residual[0] = (n[0] * (T(p_.x()) - centre[0]) + n[1] * (T(p_.y()) - centre[1]) +
-                   n[2] * (T(p_.z()) - centre[2])) /
-                  (along * T(sigma_));
+    residual[0] = AlongBeamToPlane(p_, d_, centre, angles) / T(sigma_);
     return true;
   }
 
   static ceres::CostFunction* Create(const Eigen::Vector3d& p, double sigma) {
     return new ceres::AutoDiffCostFunction<BoardPlaneCost, 1, 3, 2>(new BoardPlaneCost(p, sigma));
+  }
+
+ private:
+  Eigen::Vector3d p_, d_;
+  double sigma_;
+};
+
+// A dark board point (the black ring, lidar/dark_returns.h): the same, less the dark returns'
+// range bias (a third parameter block, m, + when they are read long), so that they still tell
+// the plane's tilt without pulling it back.
+struct DarkBoardPlaneCost {
+  DarkBoardPlaneCost(const Eigen::Vector3d& p, double sigma)
+      : p_(p), d_(p.normalized()), sigma_(sigma) {}
+
+  template <typename T>
+  bool operator()(const T* centre, const T* angles, const T* bias, T* residual) const {
+    residual[0] = (AlongBeamToPlane(p_, d_, centre, angles) - bias[0]) / T(sigma_);
+    return true;
+  }
+
+  static ceres::CostFunction* Create(const Eigen::Vector3d& p, double sigma) {
+    return new ceres::AutoDiffCostFunction<DarkBoardPlaneCost, 1, 3, 2, 1>(
+        new DarkBoardPlaneCost(p, sigma));
   }
 
  private:

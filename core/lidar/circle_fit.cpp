@@ -10,9 +10,13 @@
 namespace ringcal::lidar {
 
 bool CircleFitOptions::Check(std::string* why) const {
-  if (radius > 0 && border_sigma > 0 && plane_sigma > 0 && robust_scale > 0 && max_iterations > 0)
+  if (radius > 0 && border_sigma > 0 && plane_sigma > 0 && robust_scale > 0 && max_iterations > 0 &&
+      max_spot_shrink >= 0 && max_spot_shrink < radius)
     return true;
-  if (why) *why = "the circle fit needs a positive radius, sigmas, robust scale and iterations";
+  if (why)
+    *why =
+        "the circle fit needs a positive radius, sigmas, robust scale and iterations, and a spot's "
+        "shrink of 0 up to less than the radius";
   return false;
 }
 
@@ -108,21 +112,34 @@ CircleFitResult FitKnownRadiusCircle(const std::vector<BorderPoint>& border,
                                      const std::vector<Eigen::Vector3d>& board,
                                      const Eigen::Vector3d& initial_centre,
                                      const Eigen::Vector3d& initial_normal,
-                                     const CircleFitOptions& o) {
+                                     const CircleFitOptions& o,
+                                     const std::vector<Eigen::Vector3d>& dark_board) {
   CircleFitResult result;
   double centre[3] = {initial_centre.x(), initial_centre.y(), initial_centre.z()};
   const Eigen::Vector3d n0 = initial_normal.normalized();
   double angles[2] = {std::asin(std::clamp(n0.z(), -1.0, 1.0)), std::atan2(n0.y(), n0.x())};
 
   ceres::Problem problem;
-  std::vector<ceres::ResidualBlockId> border_blocks;
-  for (const BorderPoint& p : border)
-    border_blocks.push_back(
-        problem.AddResidualBlock(CircleBorderCost::Create(p.point, o.radius, o.border_sigma),
-                                 new ceres::CauchyLoss(o.robust_scale), centre, angles));
+  double apparent = o.radius;
+  for (const BorderPoint& p : border) {
+    if (o.max_spot_shrink > 0)
+      problem.AddResidualBlock(FreeRadiusBorderCost::Create(p.point, o.border_sigma),
+                               new ceres::CauchyLoss(o.robust_scale), centre, angles, &apparent);
+    else
+      problem.AddResidualBlock(CircleBorderCost::Create(p.point, o.radius, o.border_sigma),
+                               new ceres::CauchyLoss(o.robust_scale), centre, angles);
+  }
+  if (o.max_spot_shrink > 0) {
+    problem.SetParameterLowerBound(&apparent, 0, o.radius - o.max_spot_shrink);
+    problem.SetParameterUpperBound(&apparent, 0, o.radius);
+  }
   for (const Eigen::Vector3d& p : board)
     problem.AddResidualBlock(BoardPlaneCost::Create(p, o.plane_sigma),
                              new ceres::CauchyLoss(o.robust_scale), centre, angles);
+  double dark_bias = 0;
+  for (const Eigen::Vector3d& p : dark_board)
+    problem.AddResidualBlock(DarkBoardPlaneCost::Create(p, o.plane_sigma),
+                             new ceres::CauchyLoss(o.robust_scale), centre, angles, &dark_bias);
 
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
@@ -145,13 +162,15 @@ CircleFitResult FitKnownRadiusCircle(const std::vector<BorderPoint>& border,
   double sum2 = 0;
   for (const BorderPoint& p : border) {
     double r[2];
-    BorderResidual(p.point, centre, angles, o.radius, 1.0, r);
+    BorderResidual(p.point, centre, angles, apparent, 1.0, r);
     const double d = std::hypot(r[0], r[1]);
     const double s = d / (o.border_sigma * o.robust_scale);
     result.residuals.push_back(d);
     result.weights.push_back(1.0 / (1.0 + s * s));
     sum2 += d * d;
   }
+  result.apparent_radius = apparent;
+  result.dark_bias = dark_bias;
   result.border_rms = border.empty() ? 0 : std::sqrt(sum2 / static_cast<double>(border.size()));
   if (!o.uncertainty) {
     result.free_radius = o.radius;
@@ -189,6 +208,10 @@ CircleFitResult FitKnownRadiusCircle(const std::vector<BorderPoint>& border,
   for (const Eigen::Vector3d& p : board)
     free.AddResidualBlock(BoardPlaneCost::Create(p, o.plane_sigma),
                           new ceres::CauchyLoss(o.robust_scale), c2, a2);
+  double free_dark_bias = dark_bias;
+  for (const Eigen::Vector3d& p : dark_board)
+    free.AddResidualBlock(DarkBoardPlaneCost::Create(p, o.plane_sigma),
+                          new ceres::CauchyLoss(o.robust_scale), c2, a2, &free_dark_bias);
   ceres::Solver::Summary free_summary;
   ceres::Solve(options, &free, &free_summary);
   result.free_radius = radius;

@@ -1,6 +1,7 @@
 // The known-radius 3D circle fit of the hole (paper III-A, eqs. 7-8): Levenberg-Marquardt in
 // Ceres over the centre and the axis angles, a robust loss against stray border points, and the
-// board's points holding the circle's plane.
+// board's points holding the circle's plane. The radius is the target's, less what a lidar's spot
+// may take off it (kMaxSpotHalfAngle), fitted within those bounds.
 #pragma once
 
 #include <Eigen/Core>
@@ -25,11 +26,22 @@ std::vector<Eigen::Vector3d> PlanePointsForFit(const std::vector<Eigen::Vector3d
 // kMinFitSigma at least: the plane sigma of a fit.
 double AlongBeamPlaneSigma(const std::vector<Eigen::Vector3d>& points, const PlaneFit& plane);
 
+// rad: the widest half-angle of a lidar's spot the hole fit allows for. A beam is a cone, not a
+// ray: while any of its spot lies on the board it returns from the board (the nearer, brighter
+// surface), so the hole looks smaller by the spot's radius, its half-angle times the range; for
+// a round spot the region where it lies wholly inside the hole is the concentric disc of that
+// smaller radius. The real recording's VLP-16 showed 2.6 mrad on its board's edges
+// (docs/real-data); 3 leaves room without letting two chords fit any radius they like.
+constexpr double kMaxSpotHalfAngle = 0.003;
+
 struct CircleFitOptions {
   double radius = 0.23;        // m, the hole's radius (known)
   double border_sigma = 0.01;  // m, expected scatter of the border points
   double plane_sigma = 0.02;   // m, expected scatter of the board points off their plane
   double robust_scale = 2.5;   // Cauchy loss scale, in sigmas
+  // m: how much smaller than `radius` the hole may look (kMaxSpotHalfAngle times the range); the
+  // border then fits the apparent radius in [radius - max_spot_shrink, radius]. 0 holds it.
+  double max_spot_shrink = 0;
   int max_iterations = 100;
   // The covariance and the free-radius check: what the last fit of a pose needs, not the fits
   // before it. Without them the covariances stay zero, the free radius is the known one and its
@@ -45,6 +57,8 @@ struct CircleFitResult {
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();             // toward the lidar
   Eigen::Matrix3d centre_covariance = Eigen::Matrix3d::Zero();  // m^2
   Eigen::Matrix3d normal_covariance = Eigen::Matrix3d::Zero();  // of the unit normal
+  double apparent_radius = 0;    // m, the radius the border was fitted with (the spot's shrink off)
+  double dark_bias = 0;          // m, how much longer the dark board points read than the bright
   double border_rms = 0;         // m, RMS distance of the border points to the circle
   double free_radius = 0;        // m, the radius when it is fitted too (a check of the target size)
   double free_radius_sigma = 0;  // m, its 1-sigma (large where few layers cross the hole)
@@ -65,10 +79,13 @@ Eigen::Vector3d InitialCentre(const std::vector<BorderPoint>& border, const std:
                               const PlaneFit& plane, double radius,
                               const std::vector<Eigen::Vector3d>& board = {});
 
+// `board` holds the board's bright points, `dark_board` its dark ones (the black ring), which hold
+// the plane too but with a range bias of their own, fitted (lidar/dark_returns.h).
 CircleFitResult FitKnownRadiusCircle(const std::vector<BorderPoint>& border,
                                      const std::vector<Eigen::Vector3d>& board,
                                      const Eigen::Vector3d& initial_centre,
                                      const Eigen::Vector3d& initial_normal,
-                                     const CircleFitOptions& options);
+                                     const CircleFitOptions& options,
+                                     const std::vector<Eigen::Vector3d>& dark_board = {});
 
 }  // namespace ringcal::lidar

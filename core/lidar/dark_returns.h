@@ -1,7 +1,8 @@
 // A printed board's dark returns. A chessboard's black squares return little light, and a lidar
 // measures a weak return long: on the real recording (docs/real-data) a VLP-16 put the black
 // squares 8 to 19 mm behind the white ones on every pose, more the farther the board (weaker
-// returns). The board's plane is then taken from its bright returns alone.
+// returns). A chessboard's plane is then taken from its bright returns alone; the ring's black
+// band gets a range bias of its own in the circle fit (lidar/circle_fit.h).
 #pragma once
 
 #include <cstddef>

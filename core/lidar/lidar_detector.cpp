@@ -1,5 +1,6 @@
 #include "lidar/lidar_detector.h"
 
+#include "lidar/dark_returns.h"
 #include "lidar/dense_hole.h"
 #include "lidar/hole_verdicts.h"
 
@@ -40,6 +41,15 @@ LidarDetection FitCandidate(const BoardCandidate& board, const TargetSpec& targe
                             const LidarDetectionOptions& o) {
   LidarDetection d;
   for (const Beam* b : board.board) d.board_points.push_back(b->point);
+  // The black ring's returns are read long, as a chessboard's black squares are
+  // (lidar/dark_returns.h): the fit gives them a range bias of their own.
+  std::vector<float> intensities;
+  for (const Beam* b : board.board) intensities.push_back(b->intensity);
+  std::vector<bool> is_bright(d.board_points.size(), false);
+  for (size_t k : BrightReturns(intensities)) is_bright[k] = true;
+  std::vector<Eigen::Vector3d> bright, dark;
+  for (size_t k = 0; k < d.board_points.size(); ++k)
+    (is_bright[k] ? bright : dark).push_back(d.board_points[k]);
 
   // Expected scatter: the border is only known to within an azimuth step (uniform, so
   // step / sqrt(12)); the board's points scatter along their beams by the range noise.
@@ -48,9 +58,14 @@ LidarDetection FitCandidate(const BoardCandidate& board, const TargetSpec& targe
   CircleFitOptions fit;
   fit.radius = target.inner_radius;
   fit.border_sigma = std::max(kMinFitSigma, range * step / std::sqrt(12.0));
-  fit.plane_sigma = AlongBeamPlaneSigma(d.board_points, board.plane);
+  fit.plane_sigma = AlongBeamPlaneSigma(bright, board.plane);
   fit.robust_scale = o.robust_scale;
-  const std::vector<Eigen::Vector3d> plane_points = PlanePointsForFit(d.board_points);
+  // The lidar's spot shrinks the hole it sees (kMaxSpotHalfAngle), never by half the radius at any
+  // range a hole can be seen from. The radius is held at the target's here; lidar/lidar_spot.h
+  // frees it down to this limit when the poses together show a spot.
+  const double spot_limit = std::min(kMaxSpotHalfAngle * range, 0.5 * target.inner_radius);
+  const std::vector<Eigen::Vector3d> plane_points = PlanePointsForFit(bright);
+  const std::vector<Eigen::Vector3d> dark_points = PlanePointsForFit(dark);
 
   // The corrected border points sit on the board plane, so they are recomputed once the fit has
   // refined the plane, and the circle fitted again. Gaps whose ends lie off the fitted circle (a
@@ -67,16 +82,16 @@ LidarDetection FitCandidate(const BoardCandidate& board, const TargetSpec& targe
     // With the edge-bias correction a second fit follows, and only it needs the uncertainty.
     CircleFitOptions first = fit;
     first.uncertainty = !o.correct_edge_bias;
-    r = FitKnownRadiusCircle(d.border, plane_points, start, plane.normal, first);
+    r = FitKnownRadiusCircle(d.border, plane_points, start, plane.normal, first, dark_points);
     // A first fit that fails is the last: it needs the free-radius check after all (a wrong
     // radius in the manifest is what keeps it from converging).
     if (!r.converged && !first.uncertainty)
-      r = FitKnownRadiusCircle(d.border, plane_points, start, plane.normal, fit);
+      r = FitKnownRadiusCircle(d.border, plane_points, start, plane.normal, fit, dark_points);
     if (o.correct_edge_bias && r.converged) {
       plane.normal = r.normal;
       plane.offset = -r.normal.dot(r.centre);
       d.border = BorderPoints(gaps, plane, true);
-      r = FitKnownRadiusCircle(d.border, plane_points, r.centre, r.normal, fit);
+      r = FitKnownRadiusCircle(d.border, plane_points, r.centre, r.normal, fit, dark_points);
     }
     if (round == kOffBorderRounds || !r.converged) break;
     std::vector<Gap> on_border;
@@ -99,10 +114,16 @@ LidarDetection FitCandidate(const BoardCandidate& board, const TargetSpec& targe
   d.normal_covariance = r.normal_covariance;
   d.border_rms = r.border_rms;
   d.free_radius = r.free_radius;
+  d.free_radius_sigma = r.free_radius_sigma;
+  d.apparent_radius = r.apparent_radius;
   for (size_t i = 0; i < d.border.size(); ++i) {
     d.border[i].residual = r.residuals[i];
     d.border[i].weight = r.weights[i];
   }
+  d.circle_fit = fit;
+  d.circle_fit.max_spot_shrink = spot_limit;
+  d.board_dark.assign(is_bright.size(), false);
+  for (size_t k = 0; k < is_bright.size(); ++k) d.board_dark[k] = !is_bright[k];
 
   if (d.layers_on_hole < o.min_layers_on_hole) {
     d.verdict = "only " + std::to_string(d.layers_on_hole) + " layer" +
@@ -119,6 +140,31 @@ LidarDetection FitCandidate(const BoardCandidate& board, const TargetSpec& targe
 }
 
 }  // namespace
+
+bool RefitLidarCircle(LidarDetection* d, bool spot) {
+  if (d->circle_fit.max_spot_shrink <= 0 || d->border.empty()) return false;
+  if (!spot && !d->spot_fitted) return true;  // the detector's own fit is that one
+  std::vector<Eigen::Vector3d> bright, dark;
+  for (size_t k = 0; k < d->board_points.size(); ++k)
+    (k < d->board_dark.size() && d->board_dark[k] ? dark : bright).push_back(d->board_points[k]);
+  CircleFitOptions fit = d->circle_fit;
+  if (!spot) fit.max_spot_shrink = 0;
+  const CircleFitResult r = FitKnownRadiusCircle(d->border, PlanePointsForFit(bright), d->centre,
+                                                 d->normal, fit, PlanePointsForFit(dark));
+  if (!r.converged) return false;
+  d->centre = r.centre;
+  d->normal = r.normal;
+  d->centre_covariance = r.centre_covariance;
+  d->normal_covariance = r.normal_covariance;
+  d->border_rms = r.border_rms;
+  d->apparent_radius = r.apparent_radius;
+  d->spot_fitted = spot;
+  for (size_t i = 0; i < d->border.size(); ++i) {
+    d->border[i].residual = r.residuals[i];
+    d->border[i].weight = r.weights[i];
+  }
+  return true;
+}
 
 LidarDetection DetectLidarTarget(const std::vector<Scan>& scans, const TargetSpec& target,
                                  const LidarDetectionOptions& o) {

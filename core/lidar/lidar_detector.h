@@ -2,6 +2,7 @@
 // verdict that says, in words, whether the pose can be used and why not.
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,12 +43,25 @@ struct LidarDetection {
   int layers_on_hole = 0;
   int layers = 0;  // layers in the scans
   double border_rms = 0, free_radius = 0;
+  double free_radius_sigma = INFINITY;  // m
+  double apparent_radius = 0;           // m, the radius the circle was fitted with
   std::vector<std::string> notes;  // what else was seen (rejected candidates, layer clustering)
+  // What fitting the circle again takes (RefitLidarCircle): the fit's options, the largest
+  // shrink a lidar's spot may give the hole at this range (0: no refit, the dense extractor's),
+  // and which board points are dark returns.
+  CircleFitOptions circle_fit{};
+  std::vector<bool> board_dark;
+  bool spot_fitted = false;  // the circle's radius was freed for the lidar's spot
 };
 
 // Merges the pose's scans (their azimuths differ, so the border is sampled finely), finds the
 // board with the hole and fits the circle of the target's inner radius.
 LidarDetection DetectLidarTarget(const std::vector<Scan>& scans, const TargetSpec& target,
                                  const LidarDetectionOptions& options = {});
+
+// The circle fitted again from the detection's border and board: its radius held at the target's,
+// or, with `spot`, free down to the spot's largest shrink (lidar/lidar_spot.h). False, and *d as
+// it was, when the detection has nothing to fit again or the fit does not converge.
+bool RefitLidarCircle(LidarDetection* d, bool spot);
 
 }  // namespace ringcal::lidar

@@ -22,6 +22,7 @@ ringcal_test(ringcal_core_tests core
     intrinsics_forms_test.cpp
     intrinsics_io_test.cpp
     lidar_models_test.cpp
+    lidar_spot_test.cpp
     lidar_roi_test.cpp
     lidar_test.cpp
     log_test.cpp
