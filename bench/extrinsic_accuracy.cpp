@@ -19,6 +19,7 @@
 #include "extrinsic/calibrate.h"
 #include "geometry/rotation.h"
 #include "lidar/lidar_detector.h"
+#include "lidar/lidar_spot.h"
 #include "sim/camera_sim.h"
 #include "sim/lidar_presets.h"
 #include "sim/lidar_sim.h"
@@ -62,11 +63,19 @@ int main(int argc, char** argv) {
     std::vector<extrinsic::PosePair> pairs;
     std::vector<bool> faulty;
     const auto t0 = std::chrono::steady_clock::now();
-    for (size_t i = 0; i < sampled->size(); ++i) {
-      const auto& pose = (*sampled)[i];
+    // The lidar side of every pose, then the lidar's spot over them all, as a session does.
+    std::vector<lidar::LidarDetection> lidars;
+    for (const auto& pose : *sampled) {
       std::vector<Scan> s;
       for (int k = 0; k < scans; ++k) s.push_back(sim::SimulateScan(pose.scene, o.lidar, rng));
-      const auto l = lidar::DetectLidarTarget(s, TargetSpec{});
+      lidars.push_back(lidar::DetectLidarTarget(s, TargetSpec{}));
+    }
+    std::vector<lidar::LidarDetection*> all;
+    for (lidar::LidarDetection& l : lidars) all.push_back(&l);
+    lidar::FitForLidarSpot(all, TargetSpec{}.inner_radius);
+    for (size_t i = 0; i < sampled->size(); ++i) {
+      const auto& pose = (*sampled)[i];
+      const lidar::LidarDetection& l = lidars[i];
       const int image =
           pose.faults.swapped_with >= 0 ? pose.faults.swapped_with : static_cast<int>(i);
       const auto c = DetectCameraTarget(images[static_cast<size_t>(image)], o.camera, TargetSpec{});

@@ -17,6 +17,7 @@
 
 #include "common/quiet_libraries.h"
 #include "lidar/lidar_detector.h"
+#include "lidar/lidar_spot.h"
 #include "sim/lidar_presets.h"
 #include "sim/lidar_sim.h"
 #include "sim/pose_sampler.h"
@@ -65,14 +66,30 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "%s seed %d: %s\n", name.c_str(), seed, sampled.message().c_str());
         return 1;
       }
+      // Every pose detected, then the lidar's spot measured over them all and their circles
+      // fitted for it, as a session does (pipeline/session.cpp).
+      const TargetSpec target = sim::DatasetTarget(o.target);
+      std::vector<lidar::LidarDetection> detections;
       for (const sim::SampledPose& pose : *sampled) {
         std::vector<Scan> s;
         for (int k = 0; k < scans; ++k) s.push_back(sim::SimulateScan(pose.scene, o.lidar, rng));
         for (const Scan& scan : s) points += static_cast<double>(scan.points.size());
         const auto t0 = std::chrono::steady_clock::now();
-        const lidar::LidarDetection det =
-            lidar::DetectLidarTarget(s, sim::DatasetTarget(o.target), {});
+        detections.push_back(lidar::DetectLidarTarget(s, target, {}));
         seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      }
+      const auto t0 = std::chrono::steady_clock::now();
+      std::vector<lidar::LidarDetection*> all;
+      for (lidar::LidarDetection& d : detections) all.push_back(&d);
+      const lidar::SpotEvidence spot = lidar::FitForLidarSpot(all, target.inner_radius);
+      seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (verbose)
+        std::fprintf(stderr, "%s seed %d: spot %.2f +- %.2f mrad over %d poses%s\n", name.c_str(),
+                     seed, 1000 * spot.half_angle, 1000 * spot.sigma, spot.poses,
+                     spot.Shows() ? ", fitted for" : "");
+      for (size_t i = 0; i < sampled->size(); ++i) {
+        const sim::SampledPose& pose = (*sampled)[i];
+        const lidar::LidarDetection& det = detections[i];
         ++total;
         if (!det.usable) {
           ++refused;

@@ -65,6 +65,9 @@ struct CalibrateSummary {
   // With board edges: how far out of the camera's board outline the lidar's edge points lie,
   // rad of their range (EdgeOffset, matches.h: the lidar beam's spot).
   std::optional<double> edge_offset;
+  // With the ring, when its poses show one: how much smaller the lidar sees the hole, rad of the
+  // range (the spot's half-angle as the hole shows it; lidar/lidar_spot.h, set by the session).
+  std::optional<double> hole_shrink;
 };
 
 CalibrateSummary Calibrate(const std::vector<PosePair>& poses, const CalibrateOptions& options = {},

@@ -14,6 +14,7 @@
 #include "io/image_io.h"
 #include "io/intrinsics_io.h"
 #include "io/scan_io.h"
+#include "lidar/lidar_spot.h"
 #include "pipeline/board_pose.h"
 
 namespace ringcal::pipeline {
@@ -239,6 +240,7 @@ bool Session::Detect(const std::atomic<bool>* cancel, const ProgressFn& progress
   if (!cancelled && IntrinsicsEstimated() && (!todo.empty() || !estimate_))
     EstimateIntrinsics(progress);
   if (!cancelled && !dataset_.target.IsRing() && !todo.empty()) ChooseBoards(&poses_);
+  if (!cancelled && dataset_.target.IsRing() && !todo.empty()) FitForSpot();
   // Each newly detected pose's verdict, once it is final (with estimated intrinsics, only after
   // the estimate gave the camera side its pose).
   for (size_t i : todo) {
@@ -250,6 +252,22 @@ bool Session::Detect(const std::atomic<bool>* cancel, const ProgressFn& progress
       LogWarning("pose '" + p.id + "': " + p.Verdict());
   }
   return !cancelled;
+}
+
+void Session::FitForSpot() {
+  std::vector<lidar::LidarDetection*> detections;
+  for (PoseState& p : poses_)
+    if (p.detected) detections.push_back(&p.lidar);
+  const lidar::SpotEvidence spot = lidar::FitForLidarSpot(detections, dataset_.target.inner_radius);
+  hole_shrink_.reset();
+  if (!spot.Shows()) return;
+  hole_shrink_ = spot.half_angle;
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "the lidar's spot: the hole looks %.1f +- %.1f mrad of its range smaller over %d "
+                "poses; the circles are fitted with the radius they show",
+                1000 * spot.half_angle, 1000 * spot.sigma, spot.poses);
+  LogInfo(text);
 }
 
 Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const ProgressFn& progress) {
@@ -275,6 +293,7 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
     out.summary.outcome = extrinsic::CalibrateSummary::Outcome::kNotPossible;
     out.summary.message = std::string("internal error in the solver: ") + e.what();
   }
+  out.summary.hole_shrink = hole_shrink_;
   if (out.summary.outcome == extrinsic::CalibrateSummary::Outcome::kNotPossible)
     LogWarning("calibration not possible: " + out.summary.message);
   if (out.summary.outcome != extrinsic::CalibrateSummary::Outcome::kOk) return out;

@@ -127,6 +127,9 @@ class Session {
   bool EditPose(const std::string& id, const std::function<void(PoseEntry*)>& edit);
   // Estimates the intrinsics from every measured ring and gives each pose its camera pose.
   void EstimateIntrinsics(const ProgressFn& progress);
+  // The lidar's spot measured over every detected ring pose, and their circles fitted for it
+  // (lidar/lidar_spot.h).
+  void FitForSpot();
   std::optional<Eigen::Vector2d> HeldPrincipalPoint() const;
   // What the estimated intrinsics' 1-sigma does to the solved transform `T` (6x6, as
   // CalibrateSummary::covariance), through the camera circles of the `used` pairs.
@@ -143,6 +146,7 @@ class Session {
   std::vector<PoseState> poses_;
   std::map<std::string, std::string> rejected_;
   std::optional<CalibrationResult> last_result_;
+  std::optional<double> hole_shrink_;  // rad, when the ring poses show the lidar's spot
 };
 
 // Detects one pose: reads its image and scans and runs both detectors. Without intrinsics

@@ -51,6 +51,10 @@ std::string FormatSummary(const extrinsic::CalibrateSummary& s, const Calibratio
   if (s.edge_offset)
     Append(&out, "edges: lidar %.2f mrad out, %.1f mm at 2 m\n", 1000 * *s.edge_offset,
            2000 * *s.edge_offset);
+  // The hole looks smaller by the same spot (lidar/lidar_spot.h).
+  if (s.hole_shrink)
+    Append(&out, "hole: lidar %.2f mrad in, %.1f mm at 5 m\n", 1000 * *s.hole_shrink,
+           5000 * *s.hole_shrink);
   out += "\n";
   Append(&out, "%-8s %-5s %9s %9s %9s  %s\n", "pose", "used", "rms[mm]", "loo[mm]", "loo[deg]",
          "verdict");
