@@ -16,6 +16,7 @@
 #include "io/scan_io.h"
 #include "lidar/lidar_spot.h"
 #include "pipeline/board_pose.h"
+#include "pipeline/summary_text.h"
 
 namespace ringcal::pipeline {
 
@@ -325,8 +326,7 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
           "taken again with them moved)");
     }
   }
-  LogInfo("solved from " + std::to_string(pairs.size()) + " poses: residual " +
-          std::to_string(1000 * out.summary.residual_rms).substr(0, 5) + " mm");
+  LogInfo(SolvedLine(out.summary));
   for (const std::string& w : out.summary.warnings) LogWarning(w);  // the log dock shows them whole
 
   CalibrationResult r;

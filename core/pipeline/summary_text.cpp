@@ -22,6 +22,23 @@ void Append(std::string* out, const char* fmt, ...) {
 
 }  // namespace
 
+std::string SolvedLine(const extrinsic::CalibrateSummary& s) {
+  std::string left_out;
+  size_t used = 0;
+  for (const extrinsic::PoseVerdict& v : s.poses) {
+    if (v.used) {
+      ++used;
+      continue;
+    }
+    left_out += (left_out.empty() ? "" : ", ") + v.id;
+  }
+  std::string out;
+  Append(&out, "solved from %zu of %zu poses", used, s.poses.size());
+  if (!left_out.empty()) out += " (" + left_out + " left out)";
+  Append(&out, ": residual %.2f mm", 1000 * s.residual_rms);
+  return out;
+}
+
 std::string FormatSummary(const extrinsic::CalibrateSummary& s, const CalibrationResult& r,
                           bool warnings) {
   std::string out;

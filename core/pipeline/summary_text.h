@@ -15,6 +15,10 @@ namespace ringcal::pipeline {
 std::string FormatSummary(const extrinsic::CalibrateSummary& summary,
                           const CalibrationResult& result, bool warnings = true);
 
+// The log's line for a solve: "solved from 6 of 8 poses (p03, p07 left out): residual 2.31 mm"
+// (the poses the solver was given, those it used, and the residual over the used ones).
+std::string SolvedLine(const extrinsic::CalibrateSummary& summary);
+
 // The intrinsics estimated from the target, with their 1-sigma and the views they came from.
 std::string FormatIntrinsicsEstimate(IntrinsicsSource model,
                                      const TargetIntrinsicsResult& estimate);

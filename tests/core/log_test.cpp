@@ -55,7 +55,7 @@ TEST(Log, TheSessionLogsEachPoseAndTheSolve) {
     EXPECT_TRUE(c.Has(LogLevel::kInfo, std::string("pose '") + pose + "': ok")) << pose;
   std::lock_guard<std::mutex> lock(c.m);
   EXPECT_TRUE(std::any_of(c.lines.begin(), c.lines.end(), [](const auto& l) {
-    return l.second.rfind("solved from 8 poses: residual ", 0) == 0;
+    return l.second.rfind("solved from 8 of 8 poses: residual ", 0) == 0;
   }));
 }
 

@@ -19,6 +19,21 @@ std::string PoseLine(const std::string& text, const std::string& id) {
   return {};
 }
 
+TEST(SummaryText, TheSolvedLineCountsTheUsedPosesAndNamesThoseLeftOut) {
+  extrinsic::CalibrateSummary s;
+  for (const char* id : {"p01", "p02", "p03", "p04"}) {
+    extrinsic::PoseVerdict v;
+    v.id = id;
+    v.used = std::string(id) != "p02" && std::string(id) != "p04";
+    s.poses.push_back(v);
+  }
+  s.residual_rms = 1.0754321;  // m: a residual of metres, written whole
+  EXPECT_EQ(SolvedLine(s), "solved from 2 of 4 poses (p02, p04 left out): residual 1075.43 mm");
+  for (auto& v : s.poses) v.used = true;
+  s.residual_rms = 0.00253;
+  EXPECT_EQ(SolvedLine(s), "solved from 4 of 4 poses: residual 2.53 mm");
+}
+
 TEST(SummaryText, APoseWithoutAResidualOrALeaveOneOutShowsADash) {
   extrinsic::CalibrateSummary s;
   s.outcome = extrinsic::CalibrateSummary::Outcome::kOk;
