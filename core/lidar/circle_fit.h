@@ -26,12 +26,9 @@ std::vector<Eigen::Vector3d> PlanePointsForFit(const std::vector<Eigen::Vector3d
 // kMinFitSigma at least: the plane sigma of a fit.
 double AlongBeamPlaneSigma(const std::vector<Eigen::Vector3d>& points, const PlaneFit& plane);
 
-// rad: the widest half-angle of a lidar's spot the hole fit allows for. A beam is a cone, not a
-// ray: while any of its spot lies on the board it returns from the board (the nearer, brighter
-// surface), so the hole looks smaller by the spot's radius, its half-angle times the range; for
-// a round spot the region where it lies wholly inside the hole is the concentric disc of that
-// smaller radius. The real recording's VLP-16 showed 2.6 mrad on its board's edges
-// (docs/real-data); 3 leaves room without letting two chords fit any radius they like.
+// rad: the widest half-angle of a lidar's spot the hole fit allows for (the hole looks smaller by
+// the spot's radius, lidar/lidar_spot.h). The real recording's VLP-16 showed 2.6 mrad on its
+// board's edges (docs/real-data); 3 leaves room without letting two chords fit any radius.
 constexpr double kMaxSpotHalfAngle = 0.003;
 
 struct CircleFitOptions {

@@ -36,6 +36,27 @@ constexpr double kOffBorderSigmas = 4.0;
 constexpr double kOffBorderFloor = 0.01;
 constexpr int kOffBorderRounds = 2;  // fits with gaps left out; one is nearly always enough
 
+// The detection's board points, bright and dark (LidarDetection::board_dark).
+void SplitByDark(const LidarDetection& d, std::vector<Eigen::Vector3d>* bright,
+                 std::vector<Eigen::Vector3d>* dark) {
+  for (size_t k = 0; k < d.board_points.size(); ++k)
+    (k < d.board_dark.size() && d.board_dark[k] ? dark : bright)->push_back(d.board_points[k]);
+}
+
+// A circle fit's circle, its uncertainty and its border points' residuals and weights into *d.
+void TakeCircle(const CircleFitResult& r, LidarDetection* d) {
+  d->centre = r.centre;
+  d->normal = r.normal;
+  d->centre_covariance = r.centre_covariance;
+  d->normal_covariance = r.normal_covariance;
+  d->border_rms = r.border_rms;
+  d->apparent_radius = r.apparent_radius;
+  for (size_t i = 0; i < d->border.size(); ++i) {
+    d->border[i].residual = r.residuals[i];
+    d->border[i].weight = r.weights[i];
+  }
+}
+
 // The circle of one board candidate, with its verdict.
 LidarDetection FitCandidate(const BoardCandidate& board, const TargetSpec& target,
                             const LidarDetectionOptions& o) {
@@ -45,11 +66,10 @@ LidarDetection FitCandidate(const BoardCandidate& board, const TargetSpec& targe
   // (lidar/dark_returns.h): the fit gives them a range bias of their own.
   std::vector<float> intensities;
   for (const Beam* b : board.board) intensities.push_back(b->intensity);
-  std::vector<bool> is_bright(d.board_points.size(), false);
-  for (size_t k : BrightReturns(intensities)) is_bright[k] = true;
+  d.board_dark.assign(d.board_points.size(), true);
+  for (size_t k : BrightReturns(intensities)) d.board_dark[k] = false;
   std::vector<Eigen::Vector3d> bright, dark;
-  for (size_t k = 0; k < d.board_points.size(); ++k)
-    (is_bright[k] ? bright : dark).push_back(d.board_points[k]);
+  SplitByDark(d, &bright, &dark);
 
   // Expected scatter: the border is only known to within an azimuth step (uniform, so
   // step / sqrt(12)); the board's points scatter along their beams by the range noise.
@@ -108,22 +128,11 @@ LidarDetection FitCandidate(const BoardCandidate& board, const TargetSpec& targe
   for (const Gap& g : gaps) layers.insert(g.layer);
   d.layers_on_hole = static_cast<int>(layers.size());
   d.board_plane = plane;
-  d.centre = r.centre;
-  d.normal = r.normal;
-  d.centre_covariance = r.centre_covariance;
-  d.normal_covariance = r.normal_covariance;
-  d.border_rms = r.border_rms;
+  TakeCircle(r, &d);
   d.free_radius = r.free_radius;
   d.free_radius_sigma = r.free_radius_sigma;
-  d.apparent_radius = r.apparent_radius;
-  for (size_t i = 0; i < d.border.size(); ++i) {
-    d.border[i].residual = r.residuals[i];
-    d.border[i].weight = r.weights[i];
-  }
   d.circle_fit = fit;
   d.circle_fit.max_spot_shrink = spot_limit;
-  d.board_dark.assign(is_bright.size(), false);
-  for (size_t k = 0; k < is_bright.size(); ++k) d.board_dark[k] = !is_bright[k];
 
   if (d.layers_on_hole < o.min_layers_on_hole) {
     d.verdict = "only " + std::to_string(d.layers_on_hole) + " layer" +
@@ -145,24 +154,14 @@ bool RefitLidarCircle(LidarDetection* d, bool spot) {
   if (d->circle_fit.max_spot_shrink <= 0 || d->border.empty()) return false;
   if (!spot && !d->spot_fitted) return true;  // the detector's own fit is that one
   std::vector<Eigen::Vector3d> bright, dark;
-  for (size_t k = 0; k < d->board_points.size(); ++k)
-    (k < d->board_dark.size() && d->board_dark[k] ? dark : bright).push_back(d->board_points[k]);
+  SplitByDark(*d, &bright, &dark);
   CircleFitOptions fit = d->circle_fit;
   if (!spot) fit.max_spot_shrink = 0;
   const CircleFitResult r = FitKnownRadiusCircle(d->border, PlanePointsForFit(bright), d->centre,
                                                  d->normal, fit, PlanePointsForFit(dark));
   if (!r.converged) return false;
-  d->centre = r.centre;
-  d->normal = r.normal;
-  d->centre_covariance = r.centre_covariance;
-  d->normal_covariance = r.normal_covariance;
-  d->border_rms = r.border_rms;
-  d->apparent_radius = r.apparent_radius;
+  TakeCircle(r, d);
   d->spot_fitted = spot;
-  for (size_t i = 0; i < d->border.size(); ++i) {
-    d->border[i].residual = r.residuals[i];
-    d->border[i].weight = r.weights[i];
-  }
   return true;
 }
 
