@@ -31,3 +31,7 @@ ringcal_warnings(ringcal_bench_real_chessboard)
 add_executable(ringcal_bench_sim_chessboard sim_chessboard.cpp)
 target_link_libraries(ringcal_bench_sim_chessboard PRIVATE ringcal_core)
 ringcal_warnings(ringcal_bench_sim_chessboard)
+
+add_executable(ringcal_bench_joint joint_intrinsics.cpp)
+target_link_libraries(ringcal_bench_joint PRIVATE ringcal_core)
+ringcal_warnings(ringcal_bench_joint)

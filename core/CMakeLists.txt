@@ -36,6 +36,7 @@ add_library(ringcal_core STATIC
   extrinsic/calibrate.cpp
   extrinsic/covariance.cpp
   extrinsic/icp_reference.cpp
+  extrinsic/joint_refine.cpp
   extrinsic/matches.cpp
   extrinsic/pose_pair.cpp
   extrinsic/refine.cpp
@@ -76,6 +77,7 @@ add_library(ringcal_core STATIC
   pipeline/report_html.cpp
   pipeline/session.cpp
   pipeline/session_intrinsics.cpp
+  pipeline/session_joint.cpp
   pipeline/session_file.cpp
   pipeline/summary_text.cpp
   sim/camera_sim.cpp

@@ -30,6 +30,7 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
   model_ = new QComboBox;
   model_->setObjectName("cameraModel");
   model_->addItem(tr("given (intrinsics file)"), "given");
+  model_->addItem(tr("joint, target and lidar"), "joint");
   model_->addItem(tr("two-focal, from the target"), "two-focal");
   model_->addItem(tr("one-focal, from the target"), "one-focal");
   principal_point_ = new QComboBox;

@@ -37,7 +37,7 @@ int RunCalibrate(const CalibrateCommandOptions& c) {
   pipeline::SessionOptions options;
   if (!c.camera_model.empty()) {
     const auto model = IntrinsicsSourceFromString(c.camera_model);
-    if (!model) return BadInput("--camera-model must be one-focal, two-focal or given");
+    if (!model) return BadInput("--camera-model must be joint, two-focal, one-focal or given");
     options.camera_model = *model;
   }
   if (!c.principal_point.empty()) {
@@ -146,11 +146,13 @@ void AddCalibrateCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("DATASET", o->dataset, "Dataset folder or its dataset.yaml")->required();
   cmd->add_option("-o,--output", o->output, "Result file (.json or .yaml)")->capture_default_str();
   cmd->add_option("--camera-model", o->camera_model,
-                  "given (default with intrinsics), one-focal or two-focal");
+                  "given (default with intrinsics), joint (default without: two-focal refined "
+                  "with the lidar's circles), two-focal or one-focal");
   cmd->add_option("--intrinsics", o->intrinsics, "Camera intrinsics file (OpenCV or ROS YAML)");
-  cmd->add_option("--principal-point", o->principal_point,
-                  "With one-focal/two-focal: free, centre, given (the intrinsics file's) or X,Y; "
-                  "default given with a file, else free");
+  cmd->add_option(
+      "--principal-point", o->principal_point,
+      "With joint/two-focal/one-focal: free, centre, given (the intrinsics file's) or X,Y; "
+      "default given with a file, else free");
   cmd->add_option("--reject", o->reject, "Pose ids to leave out, comma-separated");
   cmd->add_option("--export", o->exports, "FORMAT:FILE (opencv, kitti, ros, urdf, autoware)");
   cmd->add_option("--report", o->report,

@@ -5,6 +5,8 @@
 
 #include <ceres/jet.h>
 
+#include <Eigen/Core>
+
 #include <cmath>
 
 namespace ringcal::circle_model {
@@ -36,5 +38,25 @@ void Point(const T* c, const T* angles, double radius, const T& psi, T* X) {
   const T cp = cos(psi) * T(radius), sp = sin(psi) * T(radius);
   for (int i = 0; i < 3; ++i) X[i] = c[i] + cp * e1[i] + sp * e2[i];
 }
+
+// An edge point (pixels) against the projected circle, with the intrinsics free: k = fx, fy, cx,
+// cy (one-focal: fy unused, fx for both). Shared by the intrinsics refinement (camera alone) and
+// the joint refinement with the lidar (extrinsic/joint_refine.h).
+struct EdgeWithIntrinsicsCost {
+  EdgeWithIntrinsicsCost(const Eigen::Vector2d& u, double radius, bool one_focal)
+      : u_(u), r_(radius), one_focal_(one_focal) {}
+  template <typename T>
+  bool operator()(const T* k, const T* c, const T* angles, const T* psi, T* res) const {
+    T X[3];
+    circle_model::Point(c, angles, r_, psi[0], X);
+    const T& fy = one_focal_ ? k[0] : k[1];
+    res[0] = k[0] * X[0] / X[2] + k[2] - T(u_.x());
+    res[1] = fy * X[1] / X[2] + k[3] - T(u_.y());
+    return true;
+  }
+  Eigen::Vector2d u_;
+  double r_;
+  bool one_focal_;
+};
 
 }  // namespace ringcal::circle_model

@@ -13,13 +13,16 @@ std::string ToString(IntrinsicsSource model) {
       return "one-focal";
     case IntrinsicsSource::kTwoFocal:
       return "two-focal";
+    case IntrinsicsSource::kJoint:
+      return "joint";
   }
   return "given";
 }
 
 std::optional<IntrinsicsSource> IntrinsicsSourceFromString(const std::string& name) {
   for (IntrinsicsSource m :
-       {IntrinsicsSource::kGiven, IntrinsicsSource::kOneFocal, IntrinsicsSource::kTwoFocal})
+       {IntrinsicsSource::kGiven, IntrinsicsSource::kOneFocal, IntrinsicsSource::kTwoFocal,
+        IntrinsicsSource::kJoint})
     if (ToString(m) == name) return m;
   return std::nullopt;
 }

@@ -15,6 +15,9 @@ enum class IntrinsicsSource {
   kGiven,     // "given": read from a file and used as is
   kOneFocal,  // "one-focal": estimated from the target, fx = fy (unit aspect ratio)
   kTwoFocal,  // "two-focal": estimated from the target, fx and fy free
+  // "joint": two-focal, then refined together with the transform on the lidar's circles, which
+  // say in metres how far away each ring is (extrinsic/joint_refine.h)
+  kJoint,
 };
 std::string ToString(IntrinsicsSource model);
 std::optional<IntrinsicsSource> IntrinsicsSourceFromString(const std::string& name);

@@ -106,24 +106,6 @@ std::optional<Intrinsics> SolveLinear(const std::vector<Eigen::Vector3cd>& point
   return k;
 }
 
-// An edge point (pixels) against the projected circle, with the intrinsics free.
-struct EdgeWithIntrinsicsCost {
-  EdgeWithIntrinsicsCost(const Eigen::Vector2d& u, double radius, bool one_focal)
-      : u_(u), r_(radius), one_focal_(one_focal) {}
-  template <typename T>
-  bool operator()(const T* k, const T* c, const T* angles, const T* psi, T* res) const {
-    T X[3];
-    circle_model::Point(c, angles, r_, psi[0], X);
-    const T& fy = one_focal_ ? k[0] : k[1];
-    res[0] = k[0] * X[0] / X[2] + k[2] - T(u_.x());
-    res[1] = fy * X[1] / X[2] + k[3] - T(u_.y());
-    return true;
-  }
-  Eigen::Vector2d u_;
-  double r_;
-  bool one_focal_;
-};
-
 struct ViewState {
   double c[3];
   double angles[2];
@@ -176,8 +158,8 @@ bool Refine(const std::vector<const RingView*>& views, const TargetIntrinsicsOpt
         const Eigen::Vector2d x((u.x() - k->cx) / k->fx, (u.y() - k->cy) / k->fy);
         s.psi[j] = CircleAngleOfRay(*pose, x);
         problem.AddResidualBlock(
-            new ceres::AutoDiffCostFunction<EdgeWithIntrinsicsCost, 2, 4, 3, 2, 1>(
-                new EdgeWithIntrinsicsCost(u, r, one_focal)),
+            new ceres::AutoDiffCostFunction<circle_model::EdgeWithIntrinsicsCost, 2, 4, 3, 2, 1>(
+                new circle_model::EdgeWithIntrinsicsCost(u, r, one_focal)),
             new ceres::HuberLoss(1.5), kp, s.c, s.angles, &s.psi[j]);
         ordering->AddElementToGroup(&s.psi[j], 0);
         ++j;

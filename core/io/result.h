@@ -31,6 +31,9 @@ struct CalibrationResult {
   std::optional<Eigen::Matrix<double, 6, 6>> covariance;  // absent = not estimated
   std::optional<Intrinsics> intrinsics;
   IntrinsicsSource camera_model = IntrinsicsSource::kGiven;
+  // With intrinsics estimated (camera_model not given): the 1-sigma of fx, fy, cx, cy in pixels,
+  // 0 for a value held.
+  std::optional<Eigen::Vector4d> intrinsics_sigma;
   std::vector<PoseOutcome> poses;
   double residual_rms = 0;  // m
   std::string created;      // ISO 8601; filled in when written if empty

@@ -85,6 +85,10 @@ ordered_json ResultToTree(const CalibrationResult& r) {
     in["distortion"] = k.distortion;
     if (k.image_width > 0) in["image_width"] = k.image_width;
     if (k.image_height > 0) in["image_height"] = k.image_height;
+    if (r.intrinsics_sigma) {
+      const Eigen::Vector4d& sg = *r.intrinsics_sigma;
+      in["sigma"] = {{"fx", sg(0)}, {"fy", sg(1)}, {"cx", sg(2)}, {"cy", sg(3)}};
+    }
     j["intrinsics"] = in;
   }
   ordered_json poses = ordered_json::array();
@@ -178,7 +182,7 @@ std::optional<CalibrationResult> ResultFromTree(const json& j, std::string* erro
                              ? IntrinsicsSourceFromString(in["model"].get<std::string>())
                              : std::nullopt;
       if (!model) {
-        *error = "'intrinsics.model' should be one of given, one-focal, two-focal";
+        *error = "'intrinsics.model' should be one of given, one-focal, two-focal, joint";
         return std::nullopt;
       }
       r.camera_model = *model;
@@ -213,6 +217,21 @@ std::optional<CalibrationResult> ResultFromTree(const json& j, std::string* erro
         return std::nullopt;
       }
       *out = in[key].get<int>();
+    }
+    if (in.contains("sigma")) {
+      const json& sg = in["sigma"];
+      if (!sg.is_object()) {
+        *error = "'intrinsics.sigma' should be a mapping of fx, fy, cx, cy";
+        return std::nullopt;
+      }
+      Eigen::Vector4d v = Eigen::Vector4d::Zero();
+      for (auto [key, out] : {std::pair{"fx", &v(0)}, {"fy", &v(1)}, {"cx", &v(2)}, {"cy", &v(3)}})
+        if (!ReadNumber(sg, key, out, error)) return std::nullopt;
+      if (!(v.minCoeff() >= 0)) {
+        *error = "'intrinsics.sigma' values should be 0 or more";
+        return std::nullopt;
+      }
+      r.intrinsics_sigma = v;
     }
     std::string why;
     if (!k.Check(&why)) {

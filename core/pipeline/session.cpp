@@ -27,6 +27,10 @@ constexpr const char* kTargetIntrinsicsArePinhole =
     "the camera has a fisheye lens, and intrinsics from the target (one-focal, two-focal) model "
     "a pinhole only: calibrate the lens with `ringcal intrinsics --lens fisheye` and use "
     "--camera-model given";
+// Why a file's intrinsics with distortion are not refined with the lidar.
+constexpr const char* kJointNeedsPinhole =
+    "the joint refinement with the lidar (--camera-model joint) takes a pinhole camera without "
+    "distortion, and this intrinsics file has distortion: use --camera-model given";
 }  // namespace
 
 std::string ToString(PrincipalPoint p) {
@@ -76,9 +80,15 @@ StatusOr<Session> Session::FromDataset(Dataset dataset,
     s.given_ = *k;
     s.intrinsics_file_ = k_file;
   }
-  s.model_ = options.camera_model.value_or(s.given_ ? IntrinsicsSource::kGiven
-                                                    : IntrinsicsSource::kTwoFocal);
-  if (s.model_ == IntrinsicsSource::kGiven) {
+  s.model_ =
+      options.camera_model.value_or(s.given_ ? IntrinsicsSource::kGiven : IntrinsicsSource::kJoint);
+  s.joint_asked_ = options.camera_model == IntrinsicsSource::kJoint;
+  if (s.model_ == IntrinsicsSource::kJoint && s.given_) {
+    // The file's intrinsics are the joint refinement's start; it refines a pinhole without
+    // distortion (the edge points' ideal pixels are then the image's).
+    if (s.given_->HasDistortion()) return Status::Error(FileError(k_file, kJointNeedsPinhole));
+    s.intrinsics_ = *s.given_;
+  } else if (s.model_ == IntrinsicsSource::kGiven) {
     if (!s.given_)
       return Status::Error(FileError(s.dataset_.root,
                                      "no camera intrinsics: the dataset names none "
@@ -154,8 +164,11 @@ bool Session::SetLidarRoi(const std::string& id, const std::optional<LidarBox>& 
 
 void Session::SetOptions(const SessionOptions& options) {
   options_ = options;
-  if (options.camera_model && *options.camera_model != IntrinsicsSource::kGiven && given_ &&
-      given_->lens == LensModel::kFisheye)
+  joint_asked_ = options.camera_model == IntrinsicsSource::kJoint;
+  if (options.camera_model == IntrinsicsSource::kJoint && given_ && given_->HasDistortion())
+    LogWarning(std::string("the intrinsics stay given: ") + kJointNeedsPinhole);
+  else if (options.camera_model && *options.camera_model != IntrinsicsSource::kGiven && given_ &&
+           given_->lens == LensModel::kFisheye)
     LogWarning(std::string("the intrinsics stay given: ") + kTargetIntrinsicsArePinhole);
   else if (options.camera_model && (*options.camera_model != IntrinsicsSource::kGiven || given_))
     model_ = *options.camera_model;
@@ -164,8 +177,10 @@ void Session::SetOptions(const SessionOptions& options) {
         "camera model 'given' needs an intrinsics file, and this dataset names none: the "
         "intrinsics stay " +
         ToString(model_) + ", from the target");
-  if (model_ == IntrinsicsSource::kGiven && given_) intrinsics_ = *given_;
+  if ((model_ == IntrinsicsSource::kGiven || model_ == IntrinsicsSource::kJoint) && given_)
+    intrinsics_ = *given_;
   estimate_.reset();
+  joint_.reset();
   for (PoseState& p : poses_) p = PoseState::Named(p.id);
 }
 
@@ -271,13 +286,7 @@ void Session::FitForSpot() {
   LogInfo(text);
 }
 
-Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const ProgressFn& progress) {
-  SolveOutcome out;
-  if (!Detect(cancel, progress)) {
-    out.summary.outcome = extrinsic::CalibrateSummary::Outcome::kCancelled;
-    out.summary.message = "cancelled";
-    return out;
-  }
+std::vector<extrinsic::PosePair> Session::UsablePairs() const {
   std::vector<extrinsic::PosePair> pairs;
   for (const PoseState& p : poses_) {
     if (!p.Usable() || rejected_.count(p.id)) continue;
@@ -288,8 +297,29 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
     else
       pairs.push_back(BoardPair(p));
   }
+  return pairs;
+}
+
+Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const ProgressFn& progress) {
+  SolveOutcome out;
+  if (!Detect(cancel, progress)) {
+    out.summary.outcome = extrinsic::CalibrateSummary::Outcome::kCancelled;
+    out.summary.message = "cancelled";
+    return out;
+  }
+  if (joint_) {  // every solve starts from the same intrinsics: the rings' (or the file's)
+    joint_.reset();
+    if (estimate_ && estimate_->ok)
+      UseIntrinsics(estimate_->intrinsics);
+    else if (given_)
+      UseIntrinsics(*given_);
+  }
+  std::vector<extrinsic::PosePair> pairs = UsablePairs();
   try {
     out.summary = extrinsic::Calibrate(pairs, options_.solver, cancel, progress);
+    if (model_ == IntrinsicsSource::kJoint && dataset_.target.IsRing() &&
+        out.summary.outcome == extrinsic::CalibrateSummary::Outcome::kOk)
+      RefineWithLidar(&out, cancel, progress);
   } catch (const std::exception& e) {
     out.summary.outcome = extrinsic::CalibrateSummary::Outcome::kNotPossible;
     out.summary.message = std::string("internal error in the solver: ") + e.what();
@@ -298,12 +328,19 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
   if (out.summary.outcome == extrinsic::CalibrateSummary::Outcome::kNotPossible)
     LogWarning("calibration not possible: " + out.summary.message);
   if (out.summary.outcome != extrinsic::CalibrateSummary::Outcome::kOk) return out;
-  if (IntrinsicsEstimated() && out.summary.covariance) {
+  std::optional<Eigen::Matrix4d> k_covariance;
+  if (joint_)
+    k_covariance = joint_->intrinsics_covariance;
+  else if (IntrinsicsEstimated() && estimate_ && estimate_->ok)
+    k_covariance = estimate_->covariance;
+  if (k_covariance && out.summary.covariance) {
     // The poses' residuals cannot show an error of the intrinsics every pose shares.
+    pairs = UsablePairs();
     std::vector<extrinsic::PosePair> used;
     for (size_t i = 0; i < pairs.size(); ++i)
       if (out.summary.poses[i].used) used.push_back(pairs[i]);
-    const auto from_intrinsics = IntrinsicsCovariance(used, out.summary.T_camera_lidar);
+    const auto from_intrinsics =
+        IntrinsicsCovariance(used, out.summary.T_camera_lidar, *k_covariance);
     if (from_intrinsics) {
       const double poses_mm =
           1000 * std::sqrt(out.summary.covariance->bottomRightCorner<3, 3>().trace());
@@ -333,7 +370,8 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
   r.T_camera_lidar = out.summary.T_camera_lidar;
   r.covariance = out.summary.covariance;
   r.intrinsics = intrinsics_;
-  r.camera_model = model_;
+  r.camera_model = UsedModel();
+  if (k_covariance) r.intrinsics_sigma = k_covariance->diagonal().cwiseMax(0.0).cwiseSqrt().eval();
   r.residual_rms = out.summary.residual_rms;
   r.created = NowIso8601();
   r.software = kSoftware;

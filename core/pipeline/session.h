@@ -18,6 +18,7 @@
 #include "camera/target_intrinsics.h"
 #include "common/status.h"
 #include "extrinsic/calibrate.h"
+#include "extrinsic/joint_refine.h"
 #include "io/dataset.h"
 #include "io/result.h"
 #include "lidar/lidar_detector.h"
@@ -58,7 +59,8 @@ enum class PrincipalPoint {
 std::string ToString(PrincipalPoint p);
 
 struct SessionOptions {
-  // nullopt: `given` when the dataset or --intrinsics names an intrinsics file, else two-focal.
+  // nullopt: `given` when the dataset or --intrinsics names an intrinsics file, else joint (which
+  // keeps two-focal when the lidar's evidence does not support it: Session::Solve).
   std::optional<IntrinsicsSource> camera_model;
   PrincipalPoint principal_point = PrincipalPoint::kAuto;
   Eigen::Vector2d principal_point_value = Eigen::Vector2d::Zero();
@@ -88,10 +90,21 @@ class Session {
   std::vector<std::filesystem::path> InputFiles() const;
   // The camera's intrinsics: given, or estimated from the target once every pose is detected.
   const Intrinsics& intrinsics() const { return intrinsics_; }
+  // The model asked for (`joint` included, whether or not the last solve could use it).
   IntrinsicsSource camera_model() const { return model_; }
-  bool IntrinsicsEstimated() const { return model_ != IntrinsicsSource::kGiven; }
-  // With an estimated model: the estimate's details (views used, 1-sigma, why it failed).
+  // Whether the intrinsics are estimated from the rings once every pose is detected (one-focal,
+  // two-focal, joint without an intrinsics file).
+  bool IntrinsicsEstimated() const {
+    return model_ == IntrinsicsSource::kOneFocal || model_ == IntrinsicsSource::kTwoFocal ||
+           (model_ == IntrinsicsSource::kJoint && !given_);
+  }
+  // With an estimated model: the rings-only estimate's details (views used, 1-sigma, why it
+  // failed).
   const std::optional<TargetIntrinsicsResult>& intrinsics_estimate() const { return estimate_; }
+  // With `joint`, when the last solve refined the intrinsics with the lidar's circles.
+  const std::optional<extrinsic::JointResult>& joint_estimate() const { return joint_; }
+  // Where the last solve's intrinsics came from: `joint` only when the joint refinement was used.
+  IntrinsicsSource UsedModel() const;
   const SessionOptions& options() const { return options_; }
   const std::vector<PoseState>& poses() const { return poses_; }
 
@@ -131,10 +144,20 @@ class Session {
   // (lidar/lidar_spot.h).
   void FitForSpot();
   std::optional<Eigen::Vector2d> HeldPrincipalPoint() const;
-  // What the estimated intrinsics' 1-sigma does to the solved transform `T` (6x6, as
-  // CalibrateSummary::covariance), through the camera circles of the `used` pairs.
+  // The camera intrinsics every pose's circle is taken with, and those circles taken again.
+  void UseIntrinsics(const Intrinsics& k);
+  // Each usable, accepted pose's pair of features under the current intrinsics.
+  std::vector<extrinsic::PosePair> UsablePairs() const;
+  // With `joint`: the intrinsics refined with the lidar's circles of the poses `out` used, and
+  // the transform solved again with them, when the evidence supports it (otherwise `out` stays,
+  // and a note says why).
+  void RefineWithLidar(SolveOutcome* out, const std::atomic<bool>* cancel,
+                       const ProgressFn& progress);
+  // What the intrinsics' covariance `k_covariance` (fx, fy, cx, cy) does to the solved transform
+  // `T` (6x6, as CalibrateSummary::covariance), through the camera circles of the `used` pairs.
   std::optional<Eigen::Matrix<double, 6, 6>> IntrinsicsCovariance(
-      const std::vector<extrinsic::PosePair>& used, const Rigid3& T) const;
+      const std::vector<extrinsic::PosePair>& used, const Rigid3& T,
+      const Eigen::Matrix4d& k_covariance) const;
 
   Dataset dataset_;
   Intrinsics intrinsics_;
@@ -142,6 +165,8 @@ class Session {
   std::filesystem::path intrinsics_file_;  // that file
   IntrinsicsSource model_ = IntrinsicsSource::kGiven;
   std::optional<TargetIntrinsicsResult> estimate_;
+  std::optional<extrinsic::JointResult> joint_;
+  bool joint_asked_ = false;  // `joint` named by the user, not taken by default
   SessionOptions options_;
   std::vector<PoseState> poses_;
   std::map<std::string, std::string> rejected_;

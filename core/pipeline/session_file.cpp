@@ -35,7 +35,7 @@ bool ReadParameters(const json& p, SessionOptions* o, std::string* why) {
     } else if (auto model = IntrinsicsSourceFromString(m)) {
       o->camera_model = *model;
     } else {
-      *why = "'camera_model' should be auto, given, one-focal or two-focal";
+      *why = "'camera_model' should be auto, given, joint, two-focal or one-focal";
       return false;
     }
   }

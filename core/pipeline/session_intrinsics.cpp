@@ -42,38 +42,41 @@ void Session::EstimateIntrinsics(const ProgressFn& progress) {
     progress("estimating the camera intrinsics from " + std::to_string(views.size()) + " views",
              1.0);
   TargetIntrinsicsOptions o;
-  o.model = model_;
+  o.model = model_ == IntrinsicsSource::kJoint ? IntrinsicsSource::kTwoFocal : model_;
   o.principal_point = HeldPrincipalPoint();
   o.image_width = intrinsics_.image_width;
   o.image_height = intrinsics_.image_height;
   o.outer_radius = dataset_.target.outer_radius;
   o.inner_radius = dataset_.target.inner_radius;
   estimate_ = EstimateIntrinsicsFromRings(views, o);
+  joint_.reset();
   if (estimate_->ok) {
-    const int w = intrinsics_.image_width, h = intrinsics_.image_height;
-    intrinsics_ = estimate_->intrinsics;
-    intrinsics_.image_width = w;
-    intrinsics_.image_height = h;
+    LogInfo(FormatIntrinsicsEstimate(o.model, *estimate_));
+    UseIntrinsics(estimate_->intrinsics);
+    return;
   }
-  if (estimate_->ok)
-    LogInfo(FormatIntrinsicsEstimate(model_, *estimate_));
-  else
-    LogError("camera intrinsics from the target: " + estimate_->why);
+  LogError("camera intrinsics from the target: " + estimate_->why);
   for (PoseState& p : poses_) {
     if (!p.load_error.empty() || !p.camera.ring_measured) continue;
-    if (estimate_->ok) {
-      EstimateCameraPose(intrinsics_, dataset_.target, &p.camera, options_.camera);
-    } else {
-      p.camera.usable = false;
-      p.camera.verdict =
-          "the camera intrinsics could not be estimated from the target: " + estimate_->why;
-    }
+    p.camera.usable = false;
+    p.camera.verdict =
+        "the camera intrinsics could not be estimated from the target: " + estimate_->why;
   }
 }
 
+void Session::UseIntrinsics(const Intrinsics& k) {
+  const int w = intrinsics_.image_width, h = intrinsics_.image_height;
+  intrinsics_ = k;
+  if (w > 0) intrinsics_.image_width = w;
+  if (h > 0) intrinsics_.image_height = h;
+  for (PoseState& p : poses_)
+    if (p.load_error.empty() && p.camera.ring_measured)
+      EstimateCameraPose(intrinsics_, dataset_.target, &p.camera, options_.camera);
+}
+
 std::optional<Eigen::Matrix<double, 6, 6>> Session::IntrinsicsCovariance(
-    const std::vector<extrinsic::PosePair>& used, const Rigid3& T) const {
-  if (!estimate_ || !estimate_->ok) return std::nullopt;
+    const std::vector<extrinsic::PosePair>& used, const Rigid3& T,
+    const Eigen::Matrix4d& k_covariance) const {
   // First order: each of fx, fy, cx, cy moved by its 1-sigma either way, every used pose's
   // camera circle taken again with it and the transform refined again from T gives that
   // parameter's column of dT/dK; then J Sigma_K J^T. One-focal moves fx and fy together, as the
@@ -106,13 +109,13 @@ std::optional<Eigen::Matrix<double, 6, 6>> Session::IntrinsicsCovariance(
   };
   Eigen::Matrix<double, 6, 4> J = Eigen::Matrix<double, 6, 4>::Zero();
   for (int k = 0; k < 4; ++k) {
-    const double sigma = estimate_->sigma(k);
+    const double sigma = std::sqrt(std::max(0.0, k_covariance(k, k)));
     if (!(sigma > 0) || (k == 1 && model_ == IntrinsicsSource::kOneFocal)) continue;
     const auto plus = solve_with(k, sigma), minus = solve_with(k, -sigma);
     if (!plus || !minus) return std::nullopt;
     J.col(k) = (delta(*plus) - delta(*minus)) / (2 * sigma);
   }
-  Eigen::Matrix4d K_cov = estimate_->covariance;
+  Eigen::Matrix4d K_cov = k_covariance;
   if (model_ == IntrinsicsSource::kOneFocal) {  // fy is fx: its column is in fx's
     K_cov.row(1).setZero();
     K_cov.col(1).setZero();

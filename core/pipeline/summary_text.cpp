@@ -63,6 +63,26 @@ std::string FormatSummary(const extrinsic::CalibrateSummary& s, const Calibratio
     Append(&out, "1-sigma transl. [mm]:    %.2f  %.2f  %.2f\n", 1000 * std::sqrt(c(3, 3)),
            1000 * std::sqrt(c(4, 4)), 1000 * std::sqrt(c(5, 5)));
   }
+  if (r.intrinsics && r.intrinsics_sigma && r.camera_model != IntrinsicsSource::kGiven) {
+    // Estimated intrinsics: two values a line, as narrow as the lines above.
+    const Intrinsics& k = *r.intrinsics;
+    const Eigen::Vector4d& sg = *r.intrinsics_sigma;
+    auto value = [&](const char* name, double v, double sigma) {
+      char buf[64];
+      if (sigma > 0)
+        std::snprintf(buf, sizeof buf, "%s %.2f +- %.2f", name, v, sigma);
+      else
+        std::snprintf(buf, sizeof buf, "%s %.2f (held)", name, v);
+      return std::string(buf);
+    };
+    Append(&out, "intrinsics [px] (%s):\n", ToString(r.camera_model).c_str());
+    if (r.camera_model == IntrinsicsSource::kOneFocal)
+      Append(&out, "  %s  fy = fx\n", value("fx", k.fx, sg(0)).c_str());
+    else
+      Append(&out, "  %s  %s\n", value("fx", k.fx, sg(0)).c_str(),
+             value("fy", k.fy, sg(1)).c_str());
+    Append(&out, "  %s  %s\n", value("cx", k.cx, sg(2)).c_str(), value("cy", k.cy, sg(3)).c_str());
+  }
   Append(&out, "residual RMS: %.2f mm over the used poses\n", 1000 * r.residual_rms);
   // The lidar sees a board larger by its beam's spot: as an angle, and at a board's range.
   if (s.edge_offset)
@@ -115,8 +135,11 @@ std::string FormatIntrinsicsEstimate(IntrinsicsSource model, const TargetIntrins
       s << " (held)";
     s << "\n";
   };
-  s << "camera intrinsics estimated from the target (" << ToString(model) << ", "
-    << e.views_used.size() << " views, edge RMS " << e.rms_px << " px):\n";
+  // With `joint` this is its start: the two-focal estimate from the rings alone.
+  s << "camera intrinsics estimated from the target ("
+    << (model == IntrinsicsSource::kJoint ? std::string("two-focal, the rings alone")
+                                          : ToString(model))
+    << ", " << e.views_used.size() << " views, edge RMS " << e.rms_px << " px):\n";
   value("fx", k.fx, e.sigma(0));
   if (model == IntrinsicsSource::kOneFocal)
     s << "  fy = fx (one-focal)\n";

@@ -21,6 +21,7 @@ ringcal_test(ringcal_core_tests core
     hostile_input_test.cpp
     intrinsics_forms_test.cpp
     intrinsics_io_test.cpp
+    joint_refine_test.cpp
     lidar_models_test.cpp
     lidar_spot_test.cpp
     lidar_roi_test.cpp
@@ -36,6 +37,7 @@ ringcal_test(ringcal_core_tests core
     scan_io_test.cpp
     second_target_test.cpp
     session_file_test.cpp
+    session_joint_test.cpp
     session_uncertainty_test.cpp
     sim_chessboard_test.cpp
     sim_test.cpp

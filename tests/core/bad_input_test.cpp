@@ -162,6 +162,7 @@ INSTANTIATE_TEST_SUITE_P(
                       BadCase{"results/translation_disagrees.json", "disagrees"},
                       BadCase{"results/pose_used_not_bool.json", "true or false"},
                       BadCase{"results/covariance_5x5.json", "6x6"},
+                      BadCase{"results/intrinsics_sigma_negative.json", "0 or more"},
                       BadCase{"results/yaml_syntax.yaml", "not valid YAML"},
                       BadCase{"results/yaml_nan.yaml", "not a finite number"}),
     CaseName);

@@ -71,10 +71,34 @@ TEST(CalibrateCli, IntrinsicsFromTheTargetWhenNoneAreGiven) {
   const auto result = dir / "result.json";
   test::CliRun c = test::Ringcal("calibrate " + ds.string() + " -o " + result.string(), dir);
   ASSERT_EQ(c.code, 0) << c.err;
-  EXPECT_NE(c.out.find("camera intrinsics estimated from the target (two-focal, 10 views"),
+  // The default: the rings' two-focal estimate, then refined with the lidar's circles (joint).
+  EXPECT_NE(c.out.find("camera intrinsics estimated from the target (two-focal, the rings alone, "
+                       "10 views"),
             std::string::npos)
       << c.out;
+  EXPECT_NE(c.out.find("intrinsics [px] (joint):"), std::string::npos) << c.out;
   auto r = ReadResult(result);
+  ASSERT_TRUE(r.ok() && r->intrinsics && r->intrinsics_sigma) << r.message();
+  EXPECT_EQ(r->camera_model, IntrinsicsSource::kJoint);
+  // This set: the rings alone are 0.7 % and 4 px off and the transform 51 mm; with the lidar
+  // 0.1 % and 0.5 px, 5 mm.
+  EXPECT_NEAR(r->intrinsics->fx, truth->intrinsics->fx, 0.003 * truth->intrinsics->fx);
+  EXPECT_NEAR(r->intrinsics->fy, truth->intrinsics->fy, 0.003 * truth->intrinsics->fy);
+  EXPECT_LT(std::hypot(r->intrinsics->cx - truth->intrinsics->cx,
+                       r->intrinsics->cy - truth->intrinsics->cy),
+            2.0);
+  for (int i = 0; i < 4; ++i) {  // a 1-sigma of each, small but not nothing
+    EXPECT_GT((*r->intrinsics_sigma)(i), 0.01) << i;
+    EXPECT_LT((*r->intrinsics_sigma)(i), 3.0) << i;
+  }
+  EXPECT_LT(TranslationDistance(r->T_camera_lidar, truth->T_camera_lidar), 0.02);
+
+  // The rings alone, asked for.
+  c = test::Ringcal(
+      "calibrate " + ds.string() + " -o " + result.string() + " --camera-model two-focal", dir);
+  ASSERT_EQ(c.code, 0) << c.err;
+  EXPECT_NE(c.out.find("intrinsics [px] (two-focal):"), std::string::npos) << c.out;
+  r = ReadResult(result);
   ASSERT_TRUE(r.ok() && r->intrinsics) << r.message();
   EXPECT_EQ(r->camera_model, IntrinsicsSource::kTwoFocal);
   EXPECT_NEAR(r->intrinsics->fx, truth->intrinsics->fx, 0.02 * truth->intrinsics->fx);

@@ -1,0 +1,137 @@
+// Session, `--camera-model joint`: after the first solve, the camera intrinsics refined together
+// with the transform on the lidar's circles (extrinsic/joint_refine.h), and the transform solved
+// again with them, when the evidence supports it.
+#include <boost/math/distributions/chi_squared.hpp>
+#include <cstdio>
+
+#include "common/log.h"
+#include "pipeline/session.h"
+
+namespace ringcal::pipeline {
+
+namespace {
+
+// The level of Hausman's test below which the lidar's circles are taken to disagree with the
+// rings' intrinsics (a lidar range bias, pose pairs that do not belong together, a board whose
+// radii are not the manifest's): one set in a thousand of consistent data is refused by it.
+constexpr double kJointTestLevel = 0.001;
+
+std::string Sigmas(const Intrinsics& k, const Eigen::Vector4d& sigma) {
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "fx %.2f +- %.2f, fy %.2f +- %.2f, cx %.2f +- %.2f, cy %.2f +- %.2f", k.fx,
+                sigma(0), k.fy, sigma(1), k.cx, sigma(2), k.cy, sigma(3));
+  return text;
+}
+
+}  // namespace
+
+IntrinsicsSource Session::UsedModel() const {
+  if (model_ != IntrinsicsSource::kJoint) return model_;
+  if (joint_) return IntrinsicsSource::kJoint;
+  return given_ ? IntrinsicsSource::kGiven : IntrinsicsSource::kTwoFocal;
+}
+
+void Session::RefineWithLidar(SolveOutcome* out, const std::atomic<bool>* cancel,
+                              const ProgressFn& progress) {
+  // Not used: the rings-only (or the file's) intrinsics stay; the user hears why, as a warning
+  // when they asked for `joint`, in the log when it was the default's choice.
+  auto keep = [&](const std::string& why) {
+    const std::string text = "the intrinsics were not refined with the lidar's circles: " + why;
+    if (joint_asked_)
+      out->summary.warnings.push_back(text);
+    else
+      LogInfo(text);
+  };
+  const std::vector<extrinsic::PosePair> pairs = UsablePairs();
+  std::vector<extrinsic::JointPose> joint_poses;
+  for (size_t i = 0; i < pairs.size() && i < out->summary.poses.size(); ++i) {
+    if (!out->summary.poses[i].used) continue;
+    for (const PoseState& p : poses_) {
+      if (p.id != pairs[i].id) continue;
+      extrinsic::JointPose j;
+      j.view = {p.id, p.camera.outer, p.camera.inner, p.camera.outer_ideal, p.camera.inner_ideal};
+      j.lidar_centre = p.lidar.centre;
+      j.lidar_normal = p.lidar.normal;
+      j.lidar_centre_covariance = p.lidar.centre_covariance;
+      j.lidar_normal_covariance = p.lidar.normal_covariance;
+      joint_poses.push_back(j);
+    }
+  }
+  if (static_cast<int>(joint_poses.size()) < extrinsic::kMinJointPoses) {
+    keep("it needs " + std::to_string(extrinsic::kMinJointPoses) + " used poses or more, " +
+         std::to_string(joint_poses.size()) + " used");
+    return;
+  }
+  if (progress) progress("refining the intrinsics with the lidar's circles", 0.95);
+  extrinsic::JointOptions o;
+  o.principal_point_held = IntrinsicsEstimated() ? HeldPrincipalPoint().has_value() : false;
+  o.outer_radius = dataset_.target.outer_radius;
+  o.inner_radius = dataset_.target.inner_radius;
+  const Intrinsics start = intrinsics_;
+  const extrinsic::JointResult j =
+      extrinsic::RefineIntrinsicsWithLidar(joint_poses, start, out->summary.T_camera_lidar, o);
+  if (!j.ok) return keep(j.why);
+  if (cancel && cancel->load()) return;
+  auto limit = [](int dof) {
+    return boost::math::quantile(
+        boost::math::complement(boost::math::chi_squared(dof), kJointTestLevel));
+  };
+  char text[480];
+  std::string refuted;  // the file's intrinsics, when the lidar's circles refute them
+  if (IntrinsicsEstimated()) {
+    // Does the lidar agree with the rings' estimate? Hausman's test.
+    if (!estimate_ || !estimate_->ok) return keep("no estimate from the rings to start from");
+    int dof = 0;
+    const double h = extrinsic::HausmanStatistic(estimate_->intrinsics, estimate_->covariance,
+                                                 j.intrinsics, j.intrinsics_covariance, &dof);
+    if (dof > 0 && h > limit(dof)) {
+      std::snprintf(text, sizeof text,
+                    "the lidar's circles disagree with the rings' intrinsics (Hausman's "
+                    "statistic %.1f over %d intrinsics, above %.1f): a lidar range bias, pose "
+                    "pairs that do not belong together, or ring radii not the board's; the "
+                    "intrinsics from the rings alone are kept (refined: %s)",
+                    h, dof, limit(dof), Sigmas(j.intrinsics, j.intrinsics_sigma).c_str());
+      return keep(text);
+    }
+  } else {
+    // The file's intrinsics stay unless the lidar's circles refute them: taken as exact, their
+    // difference from the joint estimate has the joint's covariance.
+    const Eigen::Vector4d d(j.intrinsics.fx - start.fx, j.intrinsics.fy - start.fy,
+                            j.intrinsics.cx - start.cx, j.intrinsics.cy - start.cy);
+    int dof = 0;
+    const double s = extrinsic::DifferenceStatistic(d, j.intrinsics_covariance, &dof);
+    if (dof == 0 || s <= limit(dof)) {
+      std::snprintf(text, sizeof text,
+                    "the lidar's circles agree with the intrinsics file (statistic %.1f over %d "
+                    "intrinsics, at most %.1f): its intrinsics are kept (refined: %s)",
+                    s, dof, dof > 0 ? limit(dof) : 0.0,
+                    Sigmas(j.intrinsics, j.intrinsics_sigma).c_str());
+      LogInfo(text);
+      return;
+    }
+    std::snprintf(text, sizeof text,
+                  "the intrinsics file disagrees with the lidar's circles (statistic %.1f over "
+                  "%d intrinsics, above %.1f): the intrinsics refined with them are used, %s",
+                  s, dof, limit(dof), Sigmas(j.intrinsics, j.intrinsics_sigma).c_str());
+    refuted = text;
+  }
+  UseIntrinsics(j.intrinsics);
+  const std::vector<extrinsic::PosePair> again = UsablePairs();
+  extrinsic::CalibrateSummary solved = extrinsic::Calibrate(again, options_.solver, cancel, {});
+  if (solved.outcome != extrinsic::CalibrateSummary::Outcome::kOk) {
+    UseIntrinsics(start);
+    return keep("the transform could not be solved again with them: " + solved.message);
+  }
+  joint_ = j;
+  out->summary = std::move(solved);
+  if (!refuted.empty()) out->summary.warnings.insert(out->summary.warnings.begin(), refuted);
+  std::snprintf(text, sizeof text,
+                "camera intrinsics refined with the lidar's circles of %d poses: %s (edge RMS "
+                "%.2f px, the lidar's residuals %.2f times its fit's 1-sigma)",
+                j.poses, Sigmas(j.intrinsics, j.intrinsics_sigma).c_str(), j.edge_rms_px,
+                j.lidar_scale);
+  LogInfo(text);
+}
+
+}  // namespace ringcal::pipeline
