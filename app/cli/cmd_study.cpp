@@ -32,8 +32,9 @@ int RunStudyCommand(const StudyCommandOptions& c) {
   o.trials = c.trials;
   o.noise_px = c.noise;
   o.seed = c.seed;
-  o.intrinsics = c.intrinsics == "estimated" ? sim::StudyIntrinsics::kEstimated
-                                             : sim::StudyIntrinsics::kPerturbed;
+  for (sim::StudyIntrinsics i : {sim::StudyIntrinsics::kPerturbed, sim::StudyIntrinsics::kEstimated,
+                                 sim::StudyIntrinsics::kJoint})
+    if (sim::ToString(i) == c.intrinsics) o.intrinsics = i;  // one of them: CLI11 checks it
   o.focal_noise = c.focal_noise_percent / 100;
   o.centre_noise_px = c.centre_noise_px;
   std::string why;
@@ -81,9 +82,10 @@ void AddStudyCommand(CLI::App& app, int* exit_code) {
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--intrinsics", o->intrinsics,
-                  "perturbed (the paper: true intrinsics with noise) or estimated (from the noisy "
-                  "contours, under the test's model)")
-      ->check(CLI::IsMember({"perturbed", "estimated"}))
+                  "perturbed (the paper: true intrinsics with noise), estimated (from the noisy "
+                  "contours, under the test's model) or joint (estimated, and beside the "
+                  "refinement a 'joint' row: the intrinsics refined with the lidar's circles)")
+      ->check(CLI::IsMember({"perturbed", "estimated", "joint"}))
       ->capture_default_str();
   cmd->add_option("--focal-noise", o->focal_noise_percent,
                   "perturbed: 1-sigma of fx and fy, percent")

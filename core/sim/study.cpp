@@ -11,6 +11,7 @@
 #include "camera/ellipse_fit.h"
 #include "camera/target_intrinsics.h"
 #include "extrinsic/calibrate.h"
+#include "extrinsic/joint_refine.h"
 #include "geometry/rotation.h"
 #include "lidar/lidar_detector.h"
 #include "sim/contours.h"
@@ -111,6 +112,75 @@ std::vector<StudyRow> Unsolved(int test, double noise, int trial, const std::str
   return rows;
 }
 
+// The "joint" row: from the refinement `solved` with the rings' intrinsics `k`, the intrinsics
+// refined with the lidar circles of the poses it used, and the refinement again with them.
+StudyRow SolveJoint(const StudyOptions& o, const TrialScene& scene,
+                    const std::vector<RingView>& views,
+                    const std::vector<extrinsic::PosePair>& pairs,
+                    const extrinsic::CalibrateSummary& solved, const Intrinsics& k, int test,
+                    double noise, int trial) {
+  StudyRow r = Unsolved(test, noise, trial, "").front();
+  r.method = "joint";
+  const TargetSpec target = DatasetTarget(o.rig.target);
+  std::vector<extrinsic::JointPose> joint;
+  for (size_t p = 0; p < pairs.size(); ++p) {
+    if (!solved.poses[p].used) continue;
+    for (size_t i = 0; i < scene.poses.size(); ++i) {
+      if (scene.poses[i].id != pairs[p].id) continue;
+      extrinsic::JointPose j;
+      for (const RingView& v : views)
+        if (v.id == pairs[p].id) j.view = v;
+      const lidar::LidarDetection& l = scene.lidar[i];
+      j.lidar_centre = l.centre;
+      j.lidar_normal = l.normal;
+      j.lidar_centre_covariance = l.centre_covariance;
+      j.lidar_normal_covariance = l.normal_covariance;
+      joint.push_back(j);
+    }
+  }
+  extrinsic::JointOptions jo;
+  jo.one_focal = test == 1;
+  jo.principal_point_held = true;  // as the rings' estimate holds it (see the header)
+  jo.outer_radius = target.outer_radius;
+  jo.inner_radius = target.inner_radius;
+  const extrinsic::JointResult j =
+      extrinsic::RefineIntrinsicsWithLidar(joint, k, solved.T_camera_lidar, jo);
+  if (!j.ok) {
+    r.why = j.why;
+    return r;
+  }
+  std::vector<extrinsic::PosePair> again;
+  for (const extrinsic::JointPose& p : joint) {
+    CameraDetection d;
+    d.ring_measured = true;
+    d.outer = p.view.outer;
+    d.inner = p.view.inner;
+    d.outer_ideal = p.view.outer_edges;
+    d.inner_ideal = p.view.inner_edges;
+    EstimateCameraPose(j.intrinsics, target, &d);
+    if (!d.usable) continue;
+    again.push_back(extrinsic::CirclePair(p.view.id,
+                                          {p.lidar_centre, p.lidar_normal, target.inner_radius},
+                                          {d.centre, d.normal, target.inner_radius}));
+  }
+  extrinsic::CalibrateOptions c;
+  c.leave_one_out = false;
+  const extrinsic::CalibrateSummary s = extrinsic::Calibrate(again, c);
+  if (s.outcome != extrinsic::CalibrateSummary::Outcome::kOk) {
+    r.why = s.message;
+    return r;
+  }
+  const Intrinsics& truth = o.rig.camera;
+  r.ok = true;
+  r.fx_error_percent = 100 * (j.intrinsics.fx - truth.fx) / truth.fx;
+  r.fy_error_percent = 100 * (j.intrinsics.fy - truth.fy) / truth.fy;
+  r.translation_mm = 1000 * TranslationDistance(s.T_camera_lidar, o.rig.T_camera_lidar);
+  r.rotation_deg = RotationDistance(s.T_camera_lidar, o.rig.T_camera_lidar) * 180 / M_PI;
+  r.poses_used = static_cast<int>(
+      std::count_if(s.poses.begin(), s.poses.end(), [](const auto& p) { return p.used; }));
+  return r;
+}
+
 // Rows for every method of one test at one noise level.
 std::vector<StudyRow> SolveTest(const StudyOptions& o, const TrialScene& scene,
                                 const std::vector<RingView>& views, int test, double noise,
@@ -154,6 +224,8 @@ std::vector<StudyRow> SolveTest(const StudyOptions& o, const TrialScene& scene,
     r.rotation_deg = RotationDistance(s.T_camera_lidar, o.rig.T_camera_lidar) * 180 / M_PI;
     r.poses_used = static_cast<int>(
         std::count_if(s.poses.begin(), s.poses.end(), [](const auto& p) { return p.used; }));
+    if (kMethods[m] == extrinsic::Method::kRefine && o.intrinsics == StudyIntrinsics::kJoint)
+      rows.push_back(SolveJoint(o, scene, views, pairs, s, *k, test, noise, trial));
   }
   return rows;
 }
@@ -179,7 +251,15 @@ std::vector<StudyRow> RunTrial(const StudyOptions& o, int trial) {
 }  // namespace
 
 std::string ToString(StudyIntrinsics intrinsics) {
-  return intrinsics == StudyIntrinsics::kPerturbed ? "perturbed" : "estimated";
+  switch (intrinsics) {
+    case StudyIntrinsics::kPerturbed:
+      return "perturbed";
+    case StudyIntrinsics::kEstimated:
+      return "estimated";
+    case StudyIntrinsics::kJoint:
+      return "joint";
+  }
+  return "perturbed";
 }
 
 std::string StudyCameraModel(int test) {

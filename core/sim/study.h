@@ -23,7 +23,10 @@
 
 namespace ringcal::sim {
 
-enum class StudyIntrinsics { kPerturbed, kEstimated };  // "perturbed", "estimated"
+// "perturbed", "estimated", "joint": estimated, and besides each test's refinement a "joint" row,
+// the intrinsics refined with the lidar's circles and the transform solved again with them
+// (extrinsic/joint_refine.h, as `ringcal calibrate --camera-model joint` does).
+enum class StudyIntrinsics { kPerturbed, kEstimated, kJoint };
 std::string ToString(StudyIntrinsics intrinsics);
 
 struct StudyOptions {
@@ -45,7 +48,7 @@ struct StudyRow {
   int test = 0;
   double noise_px = 0;
   int trial = 0;
-  std::string method;  // "refine" or "icp"
+  std::string method;  // "refine", "icp" or "joint"
   bool ok = false;
   std::string why;  // when not ok
   double translation_mm = 0, rotation_deg = 0;

@@ -1,7 +1,9 @@
 // study.png: for each test, the translation and the rotation error of T_camera_lidar against the
-// image noise, one box per method (quartiles, the median as a line, whiskers from the 10th to the
-// 90th percentile), as the paper's figures 5 and 6 show them. Drawn with OpenCV's primitives: the
-// figure is simple and a plotting library would be a new dependency for one picture.
+// image noise, one box per method (refine, ICP and, with --intrinsics joint, the refinement
+// with the intrinsics refined on the lidar's circles; quartiles, the median as a line, whiskers
+// from the 10th to the 90th percentile), as the paper's figures 5 and 6 show them. Drawn with
+// OpenCV's primitives: the figure is simple and a plotting library would be a new dependency for
+// one picture.
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -18,7 +20,17 @@ namespace {
 constexpr int kPanelWidth = 560, kPanelHeight = 380;
 constexpr int kLeft = 70, kRight = 20, kTop = 56, kBottom = 52;
 const cv::Scalar kInk(40, 40, 40), kGrid(225, 225, 225);
-const cv::Scalar kRefine(180, 110, 30), kIcp(40, 140, 235);  // BGR: blue, orange
+// The methods a study has rows for, in the order drawn, with their colour (BGR) and legend.
+struct Series {
+  const char* method;
+  cv::Scalar colour;
+  const char* legend;
+};
+const Series kSeries[] = {
+    {"refine", cv::Scalar(180, 110, 30), "robust refinement"},  // blue
+    {"icp", cv::Scalar(40, 140, 235), "ICP"},                   // orange
+    {"joint", cv::Scalar(60, 160, 60), "refinement, intrinsics with the lidar"}};
+constexpr int kSeriesCount = static_cast<int>(std::size(kSeries));
 
 // A tick step of 1, 2 or 5 times a power of ten giving about five ticks up to `top`.
 double TickStep(double top) {
@@ -40,10 +52,11 @@ void Text(cv::Mat& img, const std::string& s, cv::Point at, double scale = 0.45,
   cv::putText(img, s, at, cv::FONT_HERSHEY_SIMPLEX, scale, colour, 1, cv::LINE_AA);
 }
 
+// cells[series][noise]: the cell drawn for each series present at each noise level (or null).
 void DrawPanel(cv::Mat& img, cv::Point origin, const std::string& title, const std::string& unit,
-               const std::vector<double>& noise, const std::vector<const StudyCell*>& refine,
-               const std::vector<const StudyCell*>& icp, Spread StudyCell::*quantity,
-               double largest) {
+               const std::vector<double>& noise,
+               const std::vector<std::vector<const StudyCell*>>& cells,
+               const std::vector<int>& series, Spread StudyCell::*quantity, double largest) {
   const int w = kPanelWidth - kLeft - kRight, h = kPanelHeight - kTop - kBottom;
   const cv::Point o(origin.x + kLeft, origin.y + kTop);
   const double step = TickStep(largest > 0 ? largest : 1);
@@ -57,17 +70,16 @@ void DrawPanel(cv::Mat& img, cv::Point origin, const std::string& title, const s
   Text(img, title, {origin.x + kLeft, origin.y + kTop - 26}, 0.55);
   Text(img, unit, {origin.x + 6, origin.y + kTop - 8}, 0.42);
   const int n = static_cast<int>(noise.size());
+  const int count = static_cast<int>(series.size()), gap = 44, half = count > 2 ? 12 : 14;
   for (int i = 0; i < n; ++i) {
     const int cx = o.x + (2 * i + 1) * w / (2 * n);
     Text(img, Number(noise[static_cast<size_t>(i)]) + " px", {cx - 16, o.y + h + 20}, 0.45);
-    const std::pair<const StudyCell*, cv::Scalar> drawn[] = {
-        {refine[static_cast<size_t>(i)], kRefine}, {icp[static_cast<size_t>(i)], kIcp}};
-    for (int m = 0; m < 2; ++m) {
-      const StudyCell* c = drawn[m].first;
+    for (int m = 0; m < count; ++m) {
+      const StudyCell* c = cells[static_cast<size_t>(m)][static_cast<size_t>(i)];
       if (!c || c->solved == 0) continue;
       const Spread& b = c->*quantity;
-      const int x = cx + (m == 0 ? -22 : 22), half = 14;
-      const cv::Scalar& colour = drawn[m].second;
+      const int x = cx + (2 * m - (count - 1)) * gap / 2;
+      const cv::Scalar& colour = kSeries[series[static_cast<size_t>(m)]].colour;
       cv::line(img, {x, y_of(b.p10)}, {x, y_of(b.p90)}, colour, 1, cv::LINE_AA);
       cv::line(img, {x - 6, y_of(b.p10)}, {x + 6, y_of(b.p10)}, colour, 1);
       cv::line(img, {x - 6, y_of(b.p90)}, {x + 6, y_of(b.p90)}, colour, 1);
@@ -101,31 +113,40 @@ Status WriteStudyPlot(const StudyResult& result, const std::vector<StudyCell>& c
       largest_t = std::max(largest_t, c.translation_mm.p90);
       largest_r = std::max(largest_r, c.rotation_deg.p90);
     }
-  // The legend beside the caption, under the panels.
+  // The series with rows, and the legend beside the caption, under the panels, right-aligned.
+  std::vector<int> series;
+  for (int m = 0; m < kSeriesCount; ++m)
+    if (std::any_of(cells.begin(), cells.end(),
+                    [&](const StudyCell& c) { return c.method == kSeries[m].method; }))
+      series.push_back(m);
   const int legend_y = rows * kPanelHeight + 44;
-  cv::rectangle(img, {2 * kPanelWidth - 330, legend_y}, {2 * kPanelWidth - 316, legend_y + 14},
-                kRefine, cv::FILLED);
-  Text(img, "robust refinement", {2 * kPanelWidth - 308, legend_y + 13});
-  cv::rectangle(img, {2 * kPanelWidth - 150, legend_y}, {2 * kPanelWidth - 136, legend_y + 14},
-                kIcp, cv::FILLED);
-  Text(img, "ICP", {2 * kPanelWidth - 128, legend_y + 13});
+  int legend_x = 2 * kPanelWidth - 16;
+  for (auto m = series.rbegin(); m != series.rend(); ++m) {
+    int baseline = 0;
+    const int width =
+        cv::getTextSize(kSeries[*m].legend, cv::FONT_HERSHEY_SIMPLEX, 0.45, 1, &baseline).width;
+    legend_x -= width + 8 + 14 + 20;
+    cv::rectangle(img, {legend_x, legend_y}, {legend_x + 14, legend_y + 14}, kSeries[*m].colour,
+                  cv::FILLED);
+    Text(img, kSeries[*m].legend, {legend_x + 22, legend_y + 13});
+  }
   for (int r = 0; r < rows; ++r) {
     const int test = o.tests[static_cast<size_t>(r)];
-    std::vector<const StudyCell*> refine, icp;
-    for (double noise : o.noise_px) {
-      const StudyCell* a = nullptr;
-      const StudyCell* b = nullptr;
-      for (const StudyCell& c : cells)
-        if (c.test == test && c.noise_px == noise) (c.method == "icp" ? b : a) = &c;
-      refine.push_back(a);
-      icp.push_back(b);
-    }
+    std::vector<std::vector<const StudyCell*>> drawn(series.size());
+    for (size_t m = 0; m < series.size(); ++m)
+      for (double noise : o.noise_px) {
+        const StudyCell* found = nullptr;
+        for (const StudyCell& c : cells)
+          if (c.test == test && c.noise_px == noise && c.method == kSeries[series[m]].method)
+            found = &c;
+        drawn[m].push_back(found);
+      }
     const std::string model =
         "Test " + std::to_string(test) + " (" + StudyCameraModel(test) + "): ";
     const cv::Point left(0, 40 + r * kPanelHeight), right(kPanelWidth, 40 + r * kPanelHeight);
-    DrawPanel(img, left, model + "translation error", "mm", o.noise_px, refine, icp,
+    DrawPanel(img, left, model + "translation error", "mm", o.noise_px, drawn, series,
               &StudyCell::translation_mm, largest_t);
-    DrawPanel(img, right, model + "rotation error", "deg", o.noise_px, refine, icp,
+    DrawPanel(img, right, model + "rotation error", "deg", o.noise_px, drawn, series,
               &StudyCell::rotation_deg, largest_r);
   }
   return WriteImage(png, img);

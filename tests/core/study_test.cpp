@@ -79,6 +79,28 @@ TEST(Study, EstimatedIntrinsicsComeFromTheContours) {
   EXPECT_LT(std::abs(r->rows[0].fx_error_percent), 10.0);
 }
 
+TEST(Study, JointRowsShowWhatTheLidarAddsToEstimatedIntrinsics) {
+  sim::StudyOptions o = Small(4);
+  o.tests = {2};
+  o.noise_px = {0.5};
+  o.intrinsics = sim::StudyIntrinsics::kJoint;
+  const auto r = sim::RunStudy(o);
+  ASSERT_TRUE(r.ok()) << r.message();
+  ASSERT_EQ(r->rows.size(), 4u * 3u);  // trials x (refine, joint, icp)
+  std::vector<double> refine, joint;
+  for (const sim::StudyRow& row : r->rows) {
+    if (!row.ok) continue;
+    if (row.method == "refine") refine.push_back(row.translation_mm);
+    if (row.method == "joint") {
+      joint.push_back(row.translation_mm);
+      EXPECT_LT(std::abs(row.fx_error_percent), 0.5) << row.trial;
+    }
+  }
+  ASSERT_EQ(joint.size(), 4u);
+  // The rings alone at 0.5 px of contour noise: tens of mm; with the lidar's circles a few.
+  EXPECT_LT(3 * test::Percentile(joint, 0.5), test::Percentile(refine, 0.5));
+}
+
 TEST(Study, RefusesBadOptions) {
   sim::StudyOptions o = Small(0);
   auto r = sim::RunStudy(o);
