@@ -1,10 +1,13 @@
 // Session, `--camera-model joint`: after the first solve, the camera intrinsics refined together
 // with the transform on the lidar's circles (extrinsic/joint_refine.h), and the transform solved
 // again with them, when the evidence supports it.
+#include <algorithm>
 #include <boost/math/distributions/chi_squared.hpp>
+#include <cmath>
 #include <cstdio>
 
 #include "common/log.h"
+#include "extrinsic/refine.h"
 #include "pipeline/session.h"
 
 namespace ringcal::pipeline {
@@ -123,6 +126,20 @@ void Session::RefineWithLidar(SolveOutcome* out, const std::atomic<bool>* cancel
     UseIntrinsics(start);
     return keep("the transform could not be solved again with them: " + solved.message);
   }
+  // The transform is the joint problem's own: it weighs each pose by its circles' noise (a far
+  // ring's camera depth is the least certain), which the point-matching refinement does not; the
+  // solve with the refined intrinsics gives the verdicts, the outlier flags, the leave-one-out
+  // shifts and the poses' part of the covariance. Its residuals are taken at the joint transform.
+  solved.T_camera_lidar = j.T_camera_lidar;
+  const std::vector<double> rms =
+      extrinsic::PoseResiduals(again, j.T_camera_lidar, options_.solver.refine.points_per_circle);
+  double sum2 = 0;
+  int used = 0;
+  for (size_t i = 0; i < rms.size() && i < solved.poses.size(); ++i) {
+    solved.poses[i].residual_rms = rms[i];
+    if (solved.poses[i].used) sum2 += rms[i] * rms[i], ++used;
+  }
+  solved.residual_rms = std::sqrt(sum2 / std::max(1, used));
   joint_ = j;
   out->summary = std::move(solved);
   if (!refuted.empty()) out->summary.warnings.insert(out->summary.warnings.begin(), refuted);
