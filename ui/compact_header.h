@@ -11,7 +11,11 @@ namespace ringcal::ui {
 
 class CompactHeader : public QHeaderView {
  public:
-  explicit CompactHeader(QWidget* parent = nullptr) : QHeaderView(Qt::Horizontal, parent) {}
+  // Clickable, as a table view's own header is (a header set on a view is not made so): a click
+  // sorts by that column.
+  explicit CompactHeader(QWidget* parent = nullptr) : QHeaderView(Qt::Horizontal, parent) {
+    setSectionsClickable(true);
+  }
 
  protected:
   QSize sectionSizeFromContents(int section) const override {

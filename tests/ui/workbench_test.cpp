@@ -6,6 +6,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDropEvent>
+#include <QHeaderView>
 #include <QImage>
 #include <QLabel>
 #include <QListWidget>
@@ -134,16 +135,26 @@ TEST(Workbench, ThumbnailsChartAndSortingByResidualAfterCalibrating) {
                 Cell(window, row, ui::PoseTableModel::kResidual).toDouble(), 0.051);
     EXPECT_GT(bars[static_cast<size_t>(row)].loo_mm, 0.0);
   }
-  // Sorting by residual puts the table in increasing residual; the selection still names the
-  // dataset's pose.
-  window.pose_view()->sortByColumn(ui::PoseTableModel::kResidual, Qt::AscendingOrder);
+  // A click on the Residual header sorts by it (issue 22, defect 1: the compact header took no
+  // clicks), a second click the other way; the selection still names the dataset's pose.
+  QHeaderView* header = window.pose_view()->horizontalHeader();
+  auto click_residual = [&] {
+    const int x = header->sectionViewportPosition(ui::PoseTableModel::kResidual) +
+                  header->sectionSize(ui::PoseTableModel::kResidual) / 2;
+    QTest::mouseClick(header->viewport(), Qt::LeftButton, {}, QPoint(x, header->height() / 2));
+  };
   QAbstractItemModel* shown = window.pose_view()->model();
-  double previous = -1;
-  for (int row = 0; row < 8; ++row) {
-    const double r = shown->index(row, ui::PoseTableModel::kResidual).data().toDouble();
-    EXPECT_GE(r, previous) << row;
-    previous = r;
-  }
+  auto residual_at = [&](int row) {
+    return shown->index(row, ui::PoseTableModel::kResidual).data().toDouble();
+  };
+  click_residual();
+  ASSERT_EQ(header->sortIndicatorSection(), ui::PoseTableModel::kResidual);
+  ASSERT_EQ(header->sortIndicatorOrder(), Qt::AscendingOrder);
+  for (int row = 1; row < 8; ++row) EXPECT_GE(residual_at(row), residual_at(row - 1)) << row;
+  click_residual();
+  ASSERT_EQ(header->sortIndicatorOrder(), Qt::DescendingOrder);
+  for (int row = 1; row < 8; ++row) EXPECT_LE(residual_at(row), residual_at(row - 1)) << row;
+  click_residual();
   window.pose_view()->selectRow(7);  // the worst
   const int worst = window.CurrentPose();
   double top = 0;
