@@ -43,12 +43,18 @@ void ResidualChart::paintEvent(QPaintEvent*) {
     p.drawText(rect(), Qt::AlignCenter, tr("Per-pose residuals appear after a calibration"));
     return;
   }
+  // The scale is the used poses' (all poses' when none is used): a pose left out with a residual
+  // of metres would otherwise shrink the used ones' millimetres to nothing. Bars past the scale
+  // run to its end and carry their value.
+  const bool any_used =
+      std::any_of(bars_.begin(), bars_.end(), [](const ResidualBar& b) { return b.used; });
   double top = 1e-3;
-  for (const ResidualBar& b : bars_) top = std::max({top, b.residual_mm, b.loo_mm});
+  for (const ResidualBar& b : bars_)
+    if (b.used || !any_used) top = std::max({top, b.residual_mm, b.loo_mm});
   const double step = NiceStep(top);
   top = step * std::ceil(top / step);
   const int width = std::max(40, this->width() - kLabel - kRight);
-  auto x = [&](double mm) { return kLabel + static_cast<int>(width * mm / top); };
+  auto x = [&](double mm) { return kLabel + static_cast<int>(width * std::min(mm, top) / top); };
   p.setPen(palette().color(QPalette::Text));
   p.drawText(QRect(kLabel, 2, width, kTop - 4), Qt::AlignLeft | Qt::AlignVCenter,
              tr("residual, mm (bar) · leave-one-out shift, mm (orange)"));
@@ -57,7 +63,12 @@ void ResidualChart::paintEvent(QPaintEvent*) {
     p.setPen(QPen(palette().color(QPalette::Mid), 1, Qt::DotLine));
     p.drawLine(x(t), kTop, x(t), bottom);
     p.setPen(palette().color(QPalette::Text));
-    p.drawText(QRect(x(t) - 30, bottom + 2, 60, 16), Qt::AlignCenter, QString::number(t, 'g', 3));
+    // The last label ends at the widget's edge rather than centred past it.
+    const bool last = t + step > top + 1e-9;
+    const QRect label =
+        last ? QRect(this->width() - 62, bottom + 2, 60, 16) : QRect(x(t) - 30, bottom + 2, 60, 16);
+    p.drawText(label, last ? Qt::AlignRight | Qt::AlignVCenter : Qt::AlignCenter,
+               QString::number(t, 'g', 3));
   }
   for (size_t i = 0; i < bars_.size(); ++i) {
     const ResidualBar& b = bars_[i];
@@ -66,6 +77,11 @@ void ResidualChart::paintEvent(QPaintEvent*) {
     p.drawText(QRect(2, y, kLabel - 6, kRow), Qt::AlignRight | Qt::AlignVCenter, b.id);
     const QColor fill = b.used ? QColor(49, 130, 189) : QColor(170, 170, 170);
     p.fillRect(QRect(kLabel, y + 3, x(b.residual_mm) - kLabel, kRow - 6), fill);
+    if (b.residual_mm > top) {  // off the scale: its value at the bar's end
+      p.setPen(palette().color(QPalette::Base));
+      p.drawText(QRect(kLabel, y, x(top) - kLabel - 4, kRow), Qt::AlignRight | Qt::AlignVCenter,
+                 tr("%1 mm ▸").arg(b.residual_mm, 0, 'f', 0));
+    }
     if (b.loo_mm > 0) {
       const int lx = x(b.loo_mm), cy = y + kRow / 2;
       p.setPen(Qt::NoPen);

@@ -1,6 +1,7 @@
 // The results panel's bar chart: each pose's residual after calibration (a bar; grey when the
 // pose was not used) and how far the result moves without it (leave-one-out, an orange mark), on
-// one millimetre scale, so the poses that pull the result stand out.
+// one millimetre scale, the used poses', so the poses that pull the result stand out (a pose left
+// out past it runs to the end with its value written).
 #pragma once
 
 #include <QString>
