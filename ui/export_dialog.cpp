@@ -13,6 +13,8 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include "common/log.h"
+
 namespace ringcal::ui {
 
 ExportDialog::ExportDialog(const CalibrationResult& result, QWidget* parent)
@@ -93,6 +95,7 @@ bool ExportDialog::SaveTo(const QString& path) {
     QMessageBox::warning(this, tr("Export failed"), QString::fromStdString(s.message()));
     return false;
   }
+  LogInfo("exported " + ToString(Format()) + " to " + path.toStdString());
   return true;
 }
 

@@ -33,9 +33,28 @@ void MainWindow::BuildMenus(const std::vector<QDockWidget*>& docks) {
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  QAction* undo = undo_->createUndoAction(this, tr("&Undo"));
+  // Undo and redo as QUndoStack's own actions behave (enabled when possible, the command's text
+  // in the label), and each says in the log what it undid or redid.
+  auto step_action = [this](const QString& verb, const QString& done, bool forward) {
+    auto* a = new QAction(verb, this);
+    a->setObjectName(forward ? "redoAction" : "undoAction");
+    a->setEnabled(forward ? undo_->canRedo() : undo_->canUndo());
+    connect(undo_, forward ? &QUndoStack::canRedoChanged : &QUndoStack::canUndoChanged, a,
+            &QAction::setEnabled);
+    connect(
+        undo_, forward ? &QUndoStack::redoTextChanged : &QUndoStack::undoTextChanged, a,
+        [a, verb](const QString& text) { a->setText(text.isEmpty() ? verb : verb + " " + text); });
+    connect(a, &QAction::triggered, this, [this, done, forward] {
+      const QString text = forward ? undo_->redoText() : undo_->undoText();
+      if (forward ? !undo_->canRedo() : !undo_->canUndo()) return;
+      forward ? undo_->redo() : undo_->undo();
+      Log(done.arg(text));
+    });
+    return a;
+  };
+  QAction* undo = step_action(tr("&Undo"), tr("undone: %1"), false);
   undo->setShortcut(QKeySequence::Undo);
-  QAction* redo = undo_->createRedoAction(this, tr("&Redo"));
+  QAction* redo = step_action(tr("&Redo"), tr("redone: %1"), true);
   redo->setShortcut(QKeySequence::Redo);
   edit->addAction(undo);
   edit->addAction(redo);

@@ -221,6 +221,12 @@ TEST(MainWindow, ExportDialogWritesEveryFormatThatReadsBack) {
     auto back = TransformFromExport(f, test::ReadText(path));
     ASSERT_TRUE(back.ok()) << ToString(f) << ": " << back.message();
     EXPECT_LT(TranslationDistance(*back, T), 1e-9);
+    // The log says what was written where (issue 22, defect 12).
+    QCoreApplication::processEvents();
+    const QString log = window.findChild<QPlainTextEdit*>("log")->toPlainText();
+    EXPECT_TRUE(
+        log.contains(QString::fromStdString("exported " + ToString(f) + " to " + path.string())))
+        << log.toStdString();
   }
 }
 

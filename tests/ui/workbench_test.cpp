@@ -2,6 +2,7 @@
 // with a corrupt scan.
 #include <gtest/gtest.h>
 
+#include <QAction>
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
@@ -173,16 +174,29 @@ TEST(Workbench, RejectingUndoAndRedoResolveEachTime) {
   ASSERT_TRUE(done.wait(30000));
   EXPECT_EQ(Cell(window, 3, ui::PoseTableModel::kStatus), "rejected");
   EXPECT_NE(Cell(window, 0, ui::PoseTableModel::kResidual), residual);
-  ASSERT_TRUE(window.undo_stack()->canUndo());
-  window.undo_stack()->undo();
+  // Through the Edit menu's actions, as a user does; each is logged (issue 22, defect 12).
+  auto* undo = window.findChild<QAction*>("undoAction");
+  auto* redo = window.findChild<QAction*>("redoAction");
+  ASSERT_TRUE(undo && redo);
+  ASSERT_TRUE(undo->isEnabled());
+  EXPECT_FALSE(redo->isEnabled());
+  const QString undo_label = undo->text();
+  EXPECT_TRUE(undo_label.startsWith("&Undo ") && undo_label.size() > 6) << undo_label.toStdString();
+  undo->trigger();
   ASSERT_TRUE(done.wait(30000));
   EXPECT_EQ(Cell(window, 3, ui::PoseTableModel::kStatus), "used");
   EXPECT_EQ(use(3).data(Qt::CheckStateRole).toInt(), Qt::Checked);
   EXPECT_EQ(Cell(window, 0, ui::PoseTableModel::kResidual), residual);  // the same solve again
-  window.undo_stack()->redo();
+  const auto* log = window.findChild<QPlainTextEdit*>("log");
+  EXPECT_TRUE(log->toPlainText().contains("undone: " + undo_label.mid(6)))
+      << log->toPlainText().toStdString();
+  ASSERT_TRUE(redo->isEnabled());
+  redo->trigger();
   ASSERT_TRUE(done.wait(30000));
   EXPECT_EQ(Cell(window, 3, ui::PoseTableModel::kStatus), "rejected");
   EXPECT_EQ(use(3).data(Qt::CheckStateRole).toInt(), Qt::Unchecked);
+  EXPECT_TRUE(log->toPlainText().contains("redone: " + undo_label.mid(6)))
+      << log->toPlainText().toStdString();
 }
 
 TEST(Workbench, ParameterEditsRerunWhatDependsOnThemAndUndo) {
