@@ -182,9 +182,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   BuildMenus({poses, results_dock, parameters_dock, log_dock});
 
   progress_ = new QProgressBar;
+  progress_->setObjectName("progressBar");
   progress_->setRange(0, 1000);
   progress_->setMaximumWidth(260);
-  progress_->setFormat("%v");
   progress_->hide();
   cancel_ = new QPushButton(tr("Cancel"));
   cancel_->setObjectName("cancelButton");
@@ -192,10 +192,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   statusBar()->addPermanentWidget(progress_);
   statusBar()->addPermanentWidget(cancel_);
   connect(cancel_, &QPushButton::clicked, this, &MainWindow::CancelJob);
-  connect(jobs_, &JobRunner::progress, this, [this](const QString& stage, double fraction) {
-    progress_->setValue(static_cast<int>(1000 * fraction));
-    progress_->setFormat(stage);
-  });
+  connect(jobs_, &JobRunner::progress, this, &MainWindow::ShowStage);
   connect(jobs_, &JobRunner::finished, this, &MainWindow::OnJobFinished);
   statusBar()->showMessage(tr("No dataset open"));
   UpdateActions();
@@ -358,9 +355,20 @@ void MainWindow::ApplyPendingFlags() {
 void MainWindow::UpdateActions() {
   const bool busy = jobs_->busy();
   calibrate_action_->setEnabled(session_ && !busy);
+  const bool starting = busy && progress_->isHidden();  // a job began since the last call
   progress_->setVisible(busy);
   cancel_->setVisible(busy);
-  if (busy) progress_->setValue(0);
+  if (starting) ShowStage(tr("starting"), 0);  // not the bar's bare "0"
+}
+
+void MainWindow::ShowStage(const QString& stage, double fraction) {
+  progress_->setValue(static_cast<int>(1000 * fraction));
+  // One line, cut with an ellipsis to the bar (a long stage wrapped onto two clipped lines); the
+  // whole of it in the tooltip. '%' is the bar's placeholder character.
+  const int room = progress_->contentsRect().width() - 8;
+  const QString shown = progress_->fontMetrics().elidedText(stage, Qt::ElideRight, room);
+  progress_->setFormat(QString(shown).replace('%', "%%"));
+  progress_->setToolTip(stage);
 }
 
 void MainWindow::Log(const QString& line) {

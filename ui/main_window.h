@@ -160,6 +160,8 @@ class MainWindow : public QMainWindow {
                           const pipeline::SessionOptions& after, bool detection);
   void ApplyPendingOptions();
   void UpdateActions();
+  // The running job's stage and fraction done, in the status bar's progress bar.
+  void ShowStage(const QString& stage, double fraction);
   void closeEvent(QCloseEvent* event) override;
   void SetDirty(bool dirty);
 

@@ -1,12 +1,15 @@
 // The real main window under a real X server (the test command runs ctest inside xvfb-run).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <QVTKOpenGLNativeWidget.h>
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QMessageBox>
 #include <QPlainTextEdit>
+#include <QProgressBar>
 #include <QScrollArea>
 #include <QSignalSpy>
 #include <QTableView>
@@ -201,6 +204,35 @@ TEST(MainWindow, RejectingAPoseResolvesAndUpdatesTheTable) {
   const QString after = window.results_view()->toPlainText();
   EXPECT_NE(before, after);
   EXPECT_TRUE(after.contains("rejected by the operator"));
+}
+
+TEST(MainWindow, TheProgressBarNamesItsStageOnOneLineFromTheStart) {
+  // Issue 22, defect 13: a bare "0" before the first pose, and a long stage wrapped onto two
+  // clipped lines.
+  ui::MainWindow window;
+  window.show();
+  auto* bar = window.findChild<QProgressBar*>("progressBar");
+  ASSERT_NE(bar, nullptr);
+  QSignalSpy detected(&window, &ui::MainWindow::detectionFinished);
+  ASSERT_TRUE(window.OpenSample());
+  EXPECT_TRUE(bar->isVisible());
+  EXPECT_EQ(bar->text(), "starting");
+  std::vector<QString> seen;
+  QTimer poll;
+  QObject::connect(&poll, &QTimer::timeout, [&] {
+    if (bar->isVisible()) seen.push_back(bar->text());
+  });
+  poll.start(5);
+  ASSERT_TRUE(detected.wait(20000));
+  poll.stop();
+  ASSERT_FALSE(seen.empty());
+  for (const QString& text : seen) {
+    EXPECT_NE(text, "0");
+    EXPECT_LE(bar->fontMetrics().horizontalAdvance(text), bar->contentsRect().width())
+        << text.toStdString();
+  }
+  EXPECT_TRUE(std::any_of(seen.begin(), seen.end(),
+                          [](const QString& t) { return t.startsWith("detecting pose"); }));
 }
 
 TEST(MainWindow, ExportDialogWritesEveryFormatThatReadsBack) {
