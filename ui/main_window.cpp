@@ -240,6 +240,7 @@ bool MainWindow::OpenDataset(const QString& path) {
   pages_->setCurrentWidget(views_);
   if (!opening_session_) AddRecentPath(path);
   statusBar()->showMessage(tr("%1 — %2 poses").arg(path).arg(dataset->poses.size()));
+  SetTitle(QString::fromStdString(dataset->root.filename().string()));
   if (!session) {
     ReportError(tr("The dataset cannot be calibrated yet"),
                 QString::fromStdString(session.message()));
@@ -359,6 +360,11 @@ void MainWindow::UpdateActions() {
   progress_->setVisible(busy);
   cancel_->setVisible(busy);
   if (starting) ShowStage(tr("starting"), 0);  // not the bar's bare "0"
+}
+
+void MainWindow::SetTitle(const QString& name) {
+  setWindowTitle(name.isEmpty() ? tr("ringcal workbench[*]")
+                                : tr("%1[*] — ringcal workbench").arg(name));
 }
 
 void MainWindow::ShowStage(const QString& stage, double fraction) {

@@ -160,6 +160,8 @@ class MainWindow : public QMainWindow {
                           const pipeline::SessionOptions& after, bool detection);
   void ApplyPendingOptions();
   void UpdateActions();
+  // "NAME[*] — ringcal workbench": the dataset's folder or the session file's name.
+  void SetTitle(const QString& name);
   // The running job's stage and fraction done, in the status bar's progress bar.
   void ShowStage(const QString& stage, double fraction);
   void closeEvent(QCloseEvent* event) override;

@@ -126,6 +126,7 @@ bool MainWindow::OpenSession(const QString& path) {
   session_lidar_rois_.clear();
   if (!opened) return false;
   AddRecentPath(path);
+  SetTitle(QFileInfo(path).fileName());
   if (session_) {
     for (const auto& [id, reason] : f->rejected) {
       session_->Reject(id, reason);  // only rejected_, which the detection worker never touches

@@ -235,6 +235,21 @@ TEST(MainWindow, TheProgressBarNamesItsStageOnOneLineFromTheStart) {
                           [](const QString& t) { return t.startsWith("detecting pose"); }));
 }
 
+TEST(MainWindow, TheWindowTitleNamesTheDatasetOrTheSession) {
+  ui::MainWindow window;
+  window.show();
+  EXPECT_EQ(window.windowTitle(), "ringcal workbench[*]");
+  OpenSample(window);
+  EXPECT_EQ(window.windowTitle(), "sample[*] — ringcal workbench");
+  test::TempDir dir;
+  const QString file = QString::fromStdString((dir / "rig 7.ringcal").string());
+  ASSERT_TRUE(window.SaveSession(file));
+  ui::MainWindow other;
+  other.show();
+  ASSERT_TRUE(other.OpenSession(file));
+  EXPECT_EQ(other.windowTitle(), "rig 7.ringcal[*] — ringcal workbench");
+}
+
 TEST(MainWindow, ExportDialogWritesEveryFormatThatReadsBack) {
   ui::MainWindow window;
   window.show();
