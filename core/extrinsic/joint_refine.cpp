@@ -12,11 +12,17 @@
 #include "camera/circle_pose.h"
 #include "camera/edge_correlation.h"
 #include "camera/point_parameter_solver.h"
+#include "extrinsic/joint_costs.h"
 #include "geometry/rotation.h"
 
 namespace ringcal::extrinsic {
 
 namespace {
+
+using joint::GatherCovariance;
+using joint::LidarCentreCost;
+using joint::LidarNormalCost;
+using joint::Whitening;
 
 // Huber thresholds: the edge points' is the intrinsics refinement's, in pixels; the lidar's in
 // its whitened units (sigmas), past which a circle counts as disagreeing rather than noisy.
@@ -41,59 +47,6 @@ Eigen::Vector4d Vector(const Intrinsics& k) {
   return Eigen::Vector4d(k.fx, k.fy, k.cx, k.cy);
 }
 
-// A symmetric matrix's inverse square root, eigenvalues floored at `floor`; directions with
-// eigenvalue below `null` x the largest are left out (a unit normal's covariance has rank 2).
-Eigen::Matrix3d Whitening(const Eigen::Matrix3d& cov, double floor, bool drop_null) {
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(0.5 * (cov + cov.transpose()));
-  const Eigen::Vector3d v = eig.eigenvalues();
-  Eigen::Matrix3d w = Eigen::Matrix3d::Zero();
-  for (int i = 0; i < 3; ++i) {
-    if (drop_null && v(i) < 1e-6 * v.maxCoeff()) continue;
-    const Eigen::Vector3d e = eig.eigenvectors().col(i);
-    w += e * e.transpose() / std::sqrt(std::max(v(i), floor));
-  }
-  return w;
-}
-
-// R^T x with R = R0 exp([w]x): exp(-[w]x) R0^T x.
-template <typename T>
-void IntoLidar(const Eigen::Matrix3d& R0, const T* w, const T* x, T* out) {
-  T e[3];
-  for (int i = 0; i < 3; ++i) e[i] = R0(0, i) * x[0] + R0(1, i) * x[1] + R0(2, i) * x[2];
-  const T minus_w[3] = {-w[0], -w[1], -w[2]};
-  ceres::AngleAxisRotatePoint(minus_w, e, out);
-}
-
-// The camera circle's centre carried into the lidar frame against the lidar's, whitened.
-struct LidarCentreCost {
-  Eigen::Matrix3d R0, W;
-  Eigen::Vector3d l;
-  template <typename T>
-  bool operator()(const T* w, const T* t, const T* c, T* r) const {
-    const T d[3] = {c[0] - t[0], c[1] - t[1], c[2] - t[2]};
-    T f[3];
-    IntoLidar(R0, w, d, f);
-    for (int i = 0; i < 3; ++i) f[i] -= T(l(i));
-    for (int i = 0; i < 3; ++i) r[i] = T(W(i, 0)) * f[0] + T(W(i, 1)) * f[1] + T(W(i, 2)) * f[2];
-    return true;
-  }
-};
-
-// The camera circle's normal carried into the lidar frame against the lidar's, whitened.
-struct LidarNormalCost {
-  Eigen::Matrix3d R0, W;
-  Eigen::Vector3d n;
-  template <typename T>
-  bool operator()(const T* w, const T* angles, T* r) const {
-    T axis[3], f[3];
-    circle_model::Axis(angles, axis);
-    IntoLidar(R0, w, axis, f);
-    for (int i = 0; i < 3; ++i) f[i] -= T(n(i));
-    for (int i = 0; i < 3; ++i) r[i] = T(W(i, 0)) * f[0] + T(W(i, 1)) * f[1] + T(W(i, 2)) * f[2];
-    return true;
-  }
-};
-
 struct PoseState {
   double c[3];
   double angles[2];
@@ -102,7 +55,7 @@ struct PoseState {
   Eigen::Matrix3d centre_whitening, normal_whitening;
 };
 
-// The problem's unknowns and noise weights; a copy solves again with a pose left out.
+// The problem's unknowns and noise weights, solved in passes.
 class JointProblem {
  public:
   JointProblem(const std::vector<JointPose>& poses, const JointOptions& o) : poses_(poses), o_(o) {}
@@ -167,18 +120,16 @@ class JointProblem {
     return true;
   }
 
-  // One weighted solve over every pose but `left_out` (-1: none). With `reweight`, the noise
-  // weights are then taken again from the residuals and the rotation re-centred; with
-  // `covariance`, that of (K, w, t) is computed. False (with why) when the solver gives up.
-  bool Solve(int left_out, int max_iterations, bool reweight, bool covariance, std::string* why) {
+  // One weighted solve. With `reweight`, the noise weights are then taken again from the
+  // residuals; with `covariance`, that of (K, w, t) is computed. False (with why) when the
+  // solver gives up.
+  bool Solve(int max_iterations, bool reweight, bool covariance, std::string* why) {
     ceres::Problem problem;
     auto* ordering = new ceres::ParameterBlockOrdering;
     const double edge_weight = 1.0 / (edge_variance_ * edge_inflation_);
     const double lidar_scale = std::sqrt(lidar_scale2_);
-    std::vector<const std::vector<Eigen::Vector2d>*> solved_contours;
     size_t n_camera = 0;
     for (size_t v = 0; v < poses_.size(); ++v) {
-      if (static_cast<int>(v) == left_out) continue;
       PoseState& s = states_[v];
       size_t j = 0;
       for (int ring = 0; ring < 2; ++ring) {
@@ -198,7 +149,6 @@ class JointProblem {
       ordering->AddElementToGroup(s.angles, 1);
     }
     for (size_t v = 0; v < poses_.size(); ++v) {
-      if (static_cast<int>(v) == left_out) continue;
       PoseState& s = states_[v];
       problem.AddResidualBlock(
           new ceres::AutoDiffCostFunction<LidarCentreCost, 3, 3, 3, 3>(
@@ -233,7 +183,7 @@ class JointProblem {
       double sum = 0;
       for (double r : camera) sum += r * r;
       edge_variance_ = std::max(kMinEdgeVariance, sum / std::max<size_t>(1, n_camera));
-      if (left_out < 0) edge_inflation_ = ContourResidualInflation(camera, contours_);
+      edge_inflation_ = ContourResidualInflation(camera, contours_);
       // The lidar fit's covariance scaled by its residuals' chi-square over their degrees of
       // freedom: 5 a pose (centre 3, normal 2) less what the fit absorbs of them, the leverage.
       // The camera circles take a good part (their depth and tilt are the edges' weakest), so
@@ -242,7 +192,7 @@ class JointProblem {
       double chi2 = 0;
       for (size_t i = n_camera; i < residuals.size(); ++i)
         chi2 += residuals[i] * residuals[i] * lidar_scale2_;
-      const double dof = LidarDegreesOfFreedom(problem, left_out);
+      const double dof = LidarDegreesOfFreedom(problem);
       if (dof > 0) {
         lidar_ratio_ = std::sqrt(chi2 / dof);
         lidar_scale2_ = std::max(1.0, chi2 / dof);
@@ -261,15 +211,7 @@ class JointProblem {
             "the intrinsics and the transform together)";
         return false;
       }
-      const int offset[] = {0, 4, 7}, size[] = {4, 3, 3};
-      for (int a = 0; a < 3; ++a)
-        for (int b = a; b < 3; ++b) {
-          Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> block(size[a],
-                                                                                       size[b]);
-          cov.GetCovarianceBlock(blocks[a], blocks[b], block.data());
-          covariance_.block(offset[a], offset[b], size[a], size[b]) = block;
-          covariance_.block(offset[b], offset[a], size[b], size[a]) = block.transpose();
-        }
+      GatherCovariance(cov, {kp_, w_, t_}, {4, 3, 3}, &covariance_);
     }
     return true;
   }
@@ -277,12 +219,11 @@ class JointProblem {
   // Sum over the poses of their lidar residuals' count less their leverage tr(J Sigma J^T), J
   // the whitened residuals' Jacobian in (w, t, the pose's circle), Sigma those unknowns'
   // covariance under the current weights. 0 when the covariance cannot be computed.
-  double LidarDegreesOfFreedom(ceres::Problem& problem, int left_out) {
+  double LidarDegreesOfFreedom(ceres::Problem& problem) {
     ceres::Covariance::Options cov_options;
     ceres::Covariance cov(cov_options);
     std::vector<std::pair<const double*, const double*>> pairs = {{w_, w_}, {w_, t_}, {t_, t_}};
     for (size_t v = 0; v < poses_.size(); ++v) {
-      if (static_cast<int>(v) == left_out) continue;
       const PoseState& s = states_[v];
       for (const double* b : {s.c, s.angles}) {
         pairs.emplace_back(w_, b);
@@ -296,20 +237,10 @@ class JointProblem {
     const double lidar_scale = std::sqrt(lidar_scale2_);
     double dof = 0;
     for (size_t v = 0; v < poses_.size(); ++v) {
-      if (static_cast<int>(v) == left_out) continue;
       PoseState& s = states_[v];
       // Unknowns in the order w (3), t (3), c (3), angles (2).
-      const double* blocks[] = {w_, t_, s.c, s.angles};
-      const int offset[] = {0, 3, 6, 9}, size[] = {3, 3, 3, 2};
-      Eigen::Matrix<double, 11, 11> sigma = Eigen::Matrix<double, 11, 11>::Zero();
-      for (int a = 0; a < 4; ++a)
-        for (int b = a; b < 4; ++b) {
-          Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> block(size[a],
-                                                                                       size[b]);
-          cov.GetCovarianceBlock(blocks[a], blocks[b], block.data());
-          sigma.block(offset[a], offset[b], size[a], size[b]) = block;
-          sigma.block(offset[b], offset[a], size[b], size[a]) = block.transpose();
-        }
+      Eigen::Matrix<double, 11, 11> sigma;
+      GatherCovariance(cov, {w_, t_, s.c, s.angles}, {3, 3, 3, 2}, &sigma);
       Eigen::Matrix<double, 6, 11> J = Eigen::Matrix<double, 6, 11>::Zero();
       double r[3];
       {
@@ -401,7 +332,7 @@ JointResult RefineIntrinsicsWithLidar(const std::vector<JointPose>& poses,
   if (!problem.Start(initial, T0, &result.why)) return result;
   for (int pass = 0; pass < kWeightPasses; ++pass) {
     const bool last = pass + 1 == kWeightPasses;
-    if (!problem.Solve(-1, o.max_iterations, !last, last, &result.why)) return result;
+    if (!problem.Solve(o.max_iterations, !last, last, &result.why)) return result;
     if (!last) problem.Recentre();
   }
   const Eigen::Vector4d k = problem.K();
