@@ -50,7 +50,7 @@ TEST(SessionJoint, TheDefaultWithoutAFileSharpensTheRingsIntrinsicsWithTheLidar)
   const Intrinsics& k = *joint.result->intrinsics;
   const Intrinsics& t = *truth.intrinsics;
   // The rings alone put this sample (8 poses of 5 scans) 56 mm off, the principal point 6 px
-  // off; with the lidar's circles the intrinsics come 0.24 % and 1.3 px off, the transform 17 mm
+  // off; with the lidar's circles the intrinsics come 0.24 % and 1.3 px off, the transform 16 mm
   // (2 of its 1-sigma).
   EXPECT_GT(TranslationDistance(rings.result->T_camera_lidar, truth.T_camera_lidar), 0.03);
   EXPECT_NEAR(k.fx, t.fx, 0.003 * t.fx);

@@ -80,8 +80,8 @@ TEST(CalibrateCli, IntrinsicsFromTheTargetWhenNoneAreGiven) {
   auto r = ReadResult(result);
   ASSERT_TRUE(r.ok() && r->intrinsics && r->intrinsics_sigma) << r.message();
   EXPECT_EQ(r->camera_model, IntrinsicsSource::kJoint);
-  // This set: the rings alone are 0.7 % and 4 px off and the transform 51 mm; with the lidar
-  // 0.1 % and 0.5 px, 5 mm.
+  // This set: the rings alone are 0.7 % and 4 px off and the transform 48 mm; with the lidar
+  // 0.07 % and 0.8 px, 8 mm.
   EXPECT_NEAR(r->intrinsics->fx, truth->intrinsics->fx, 0.003 * truth->intrinsics->fx);
   EXPECT_NEAR(r->intrinsics->fy, truth->intrinsics->fy, 0.003 * truth->intrinsics->fy);
   EXPECT_LT(std::hypot(r->intrinsics->cx - truth->intrinsics->cx,
