@@ -6,3 +6,11 @@ function(ringcal_warnings target)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
 endfunction()
+
+# Sources that use std::regex: GCC's -Wmaybe-uninitialized misfires inside libstdc++'s <regex>
+# when the sanitizers instrument it (packaging/sanitize.sh), so only there it is off for them.
+function(ringcal_regex_sources)
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+  endif()
+endfunction()

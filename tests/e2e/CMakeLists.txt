@@ -5,3 +5,4 @@ ringcal_test(ringcal_cli_tests e2e
   LIBS ringcal_core nlohmann_json::nlohmann_json opencv_imgcodecs opencv_imgproc)
 add_dependencies(ringcal_cli_tests ringcal)
 target_compile_definitions(ringcal_cli_tests PRIVATE RINGCAL_CLI="$<TARGET_FILE:ringcal>")
+ringcal_regex_sources(calibrate_cli_test.cpp)
