@@ -137,7 +137,10 @@ TEST(CalibrateCli, DetectWritesEveryPosesDetections) {
   EXPECT_NE(json.find("ringcal-detections/1"), std::string::npos);
   EXPECT_NE(json.find("\"layers_on_hole\": 4"), std::string::npos);
   EXPECT_NE(json.find("outer_ellipse"), std::string::npos);
-  for (const auto& pose : nlohmann::json::parse(json)["poses"]) {
+  // The parsed document held by name: a range-for over a member of a temporary outlives it
+  // (AddressSanitizer's heap-use-after-free, packaging/sanitize.sh).
+  const nlohmann::json doc = nlohmann::json::parse(json);
+  for (const auto& pose : doc["poses"]) {
     EXPECT_TRUE(pose["lidar"]["notes"].is_array());
     EXPECT_NEAR(pose["camera"]["inner_radius_measured"].get<double>(), 0.23, 0.001);
   }
