@@ -20,9 +20,8 @@ std::string ToString(IntrinsicsSource model) {
 }
 
 std::optional<IntrinsicsSource> IntrinsicsSourceFromString(const std::string& name) {
-  for (IntrinsicsSource m :
-       {IntrinsicsSource::kGiven, IntrinsicsSource::kOneFocal, IntrinsicsSource::kTwoFocal,
-        IntrinsicsSource::kJoint})
+  for (IntrinsicsSource m : {IntrinsicsSource::kGiven, IntrinsicsSource::kOneFocal,
+                             IntrinsicsSource::kTwoFocal, IntrinsicsSource::kJoint})
     if (ToString(m) == name) return m;
   return std::nullopt;
 }
