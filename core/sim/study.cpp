@@ -112,6 +112,18 @@ std::vector<StudyRow> Unsolved(int test, double noise, int trial, const std::str
   return rows;
 }
 
+// A contour view's circle in the camera frame under `k`, as the session's camera side takes it.
+CameraDetection ViewPose(const RingView& v, const Intrinsics& k, const TargetSpec& target) {
+  CameraDetection d;
+  d.ring_measured = true;
+  d.outer = v.outer;
+  d.inner = v.inner;
+  d.outer_ideal = v.outer_edges;
+  d.inner_ideal = v.inner_edges;
+  EstimateCameraPose(k, target, &d);
+  return d;
+}
+
 // The "joint" row: from the refinement `solved` with the rings' intrinsics `k`, the intrinsics
 // refined with the lidar circles of the poses it used, and the refinement again with them.
 StudyRow SolveJoint(const StudyOptions& o, const TrialScene& scene,
@@ -151,13 +163,7 @@ StudyRow SolveJoint(const StudyOptions& o, const TrialScene& scene,
   }
   std::vector<extrinsic::PosePair> again;
   for (const extrinsic::JointPose& p : joint) {
-    CameraDetection d;
-    d.ring_measured = true;
-    d.outer = p.view.outer;
-    d.inner = p.view.inner;
-    d.outer_ideal = p.view.outer_edges;
-    d.inner_ideal = p.view.inner_edges;
-    EstimateCameraPose(j.intrinsics, target, &d);
+    const CameraDetection d = ViewPose(p.view, j.intrinsics, target);
     if (!d.usable) continue;
     again.push_back(extrinsic::CirclePair(p.view.id,
                                           {p.lidar_centre, p.lidar_normal, target.inner_radius},
@@ -195,13 +201,7 @@ std::vector<StudyRow> SolveTest(const StudyOptions& o, const TrialScene& scene,
     size_t i = 0;
     while (i < scene.poses.size() && scene.poses[i].id != v.id) ++i;
     if (i == scene.poses.size() || !scene.lidar[i].usable) continue;
-    CameraDetection d;
-    d.ring_measured = true;
-    d.outer = v.outer;
-    d.inner = v.inner;
-    d.outer_ideal = v.outer_edges;
-    d.inner_ideal = v.inner_edges;
-    EstimateCameraPose(*k, target, &d);
+    const CameraDetection d = ViewPose(v, *k, target);
     if (!d.usable) continue;
     const lidar::LidarDetection& l = scene.lidar[i];
     pairs.push_back(extrinsic::CirclePair(v.id, {l.centre, l.normal, target.inner_radius},
