@@ -33,6 +33,7 @@ void PoseTableModel::SetDetections(const std::vector<pipeline::PoseState>& poses
       rows_[i].lidar = p.lidar.verdict;
       rows_[i].lidar_notes = p.lidar.notes;
     }
+    rows_[i].unread_scans = p.unread_scans;
   }
   emit dataChanged(index(0, 0), index(rowCount() - 1, kColumnCount - 1));
 }
@@ -108,6 +109,8 @@ QVariant PoseTableModel::data(const QModelIndex& index, int role) const {
       QString tip = QString::fromStdString(r.lidar);
       if (r.lidar != "ok")
         for (const std::string& note : r.lidar_notes) tip += "\n- " + QString::fromStdString(note);
+      for (const std::string& why : r.unread_scans)
+        tip += "\n- " + tr("left out: %1").arg(QString::fromStdString(why));
       return tip;
     }
     if (index.column() == kStatus && r.outcome) return QString::fromStdString(r.outcome->reason);
@@ -115,6 +118,9 @@ QVariant PoseTableModel::data(const QModelIndex& index, int role) const {
   if (role == Qt::ForegroundRole && (index.column() == kCamera || index.column() == kLidar)) {
     const std::string& v = index.column() == kCamera ? r.camera : r.lidar;
     if (r.detected && v != "ok") return QBrush(QColor(190, 30, 30));
+    // A lidar side found without some of its scans: amber, the tooltip says which.
+    if (r.detected && index.column() == kLidar && !r.unread_scans.empty())
+      return QBrush(QColor(180, 110, 0));
   }
   return {};
 }

@@ -17,10 +17,11 @@ struct PoseRow {
   std::string id, image;
   int scans = 0;
   bool detected = false;
-  std::string camera, lidar;             // verdicts ("ok" or the reason)
-  std::vector<std::string> lidar_notes;  // what else the lidar detector saw (candidates, layers)
-  bool rejected = false;                 // by the operator
-  std::optional<PoseOutcome> outcome;    // after a calibration
+  std::string camera, lidar;              // verdicts ("ok" or the reason)
+  std::vector<std::string> lidar_notes;   // what else the lidar detector saw (candidates, layers)
+  std::vector<std::string> unread_scans;  // the scans left out, with why
+  bool rejected = false;                  // by the operator
+  std::optional<PoseOutcome> outcome;     // after a calibration
 };
 
 class PoseTableModel : public QAbstractTableModel {

@@ -111,7 +111,9 @@ void EmitLidarBox(YAML::Emitter& out, const char* key, const LidarBox& box) {
 }
 
 // Checks that `relative` names an existing file inside `root`; returns the reason otherwise.
-std::string CheckInside(const fs::path& root, const std::string& relative) {
+// With `missing` set, a path that is inside but names nothing is not refused: *missing says so.
+std::string CheckInside(const fs::path& root, const std::string& relative,
+                        std::string* missing = nullptr) {
   if (relative.empty()) return "an empty path";
   const fs::path rel(relative);
   if (rel.is_absolute()) return "'" + relative + "' is an absolute path; paths must be relative";
@@ -120,7 +122,11 @@ std::string CheckInside(const fs::path& root, const std::string& relative) {
   const fs::path base = fs::weakly_canonical(root, ec);
   auto [b, f] = std::mismatch(base.begin(), base.end(), full.begin(), full.end());
   if (b != base.end()) return "'" + relative + "' points outside the dataset folder";
-  if (!fs::exists(full, ec)) return "'" + relative + "' does not exist";
+  if (!fs::exists(full, ec)) {
+    if (!missing) return "'" + relative + "' does not exist";
+    *missing = "'" + relative + "' does not exist";
+    return "";
+  }
   if (fs::is_directory(full, ec)) return "'" + relative + "' is a folder, not a file";
   return "";
 }
@@ -237,11 +243,16 @@ StatusOr<Dataset> ParseManifest(const YAML::Node& doc, const fs::path& manifest,
       e.lidar_roi = ParseLidarBox(p["lidar_roi"], "lidar_roi", &err);
       if (!e.lidar_roi) return error(pose + ": " + err);
     }
-    std::string bad = CheckInside(d.root, e.image);
+    // A pose's file that is not there fails that pose when it is detected, not the dataset.
+    std::string missing;
+    std::string bad = CheckInside(d.root, e.image, &missing);
     if (!bad.empty()) return error(pose + " image: " + bad);
+    if (!missing.empty()) warnings->push_back(pose + " image: " + missing);
     for (const std::string& s : e.scans) {
-      bad = CheckInside(d.root, s);
+      missing.clear();
+      bad = CheckInside(d.root, s, &missing);
       if (!bad.empty()) return error(pose + " scan: " + bad);
+      if (!missing.empty()) warnings->push_back(pose + " scan: " + missing);
     }
     d.poses.push_back(std::move(e));
   }

@@ -189,28 +189,43 @@ PoseState DetectPose(const Dataset& dataset, const PoseEntry& entry, const Intri
   PoseState state = PoseState::Named(entry.id);
   state.detected = true;
   try {
+    // Each sensor goes as far as its own files allow: an unreadable image fails the camera side
+    // only, an unreadable scan is left out of the pose's lidar side, which fails only when no
+    // scan is left.
     auto image = ReadImage(dataset.Resolve(entry.image));
-    if (!image) {
-      state.load_error = image.message();
-      return state;
-    }
     std::vector<Scan> scans;
     for (const std::string& s : entry.scans) {
       auto scan = ReadScan(dataset.Resolve(s));
-      if (!scan) {
-        state.load_error = scan.message();
-        return state;
-      }
-      scans.push_back(std::move(*scan));
+      if (scan)
+        scans.push_back(std::move(*scan));
+      else
+        state.unread_scans.push_back(scan.message());
     }
+    const std::string no_scan =
+        state.unread_scans.empty()
+            ? std::string()
+            : (entry.scans.size() == 1 ? "" : "none of its scans can be read: ") +
+                  state.unread_scans.front();
     if (!dataset.target.IsRing()) {
-      // Session::FromDataset has made sure the intrinsics are given.
-      if (k) DetectBoardPose(*image, scans, dataset, entry, *k, options, &state);
+      // DetectBoardPose needs both; Session::FromDataset has made sure the intrinsics are given.
+      if (!image) state.camera.verdict = image.message();
+      if (scans.empty()) state.lidar.verdict = no_scan;
+      if (image && !scans.empty() && k)
+        DetectBoardPose(*image, scans, dataset, entry, *k, options, &state);
+      else if (!image && !scans.empty())
+        state.lidar.verdict = "not looked for: the board is found with the camera's help";
       return state;
     }
     lidar::LidarDetectionOptions lidar = options.lidar;
     if (const auto& box = dataset.LidarRoiOf(entry)) lidar.roi = lidar::RegionOfInterest::Of(*box);
-    state.lidar = lidar::DetectLidarTarget(scans, dataset.target, lidar);
+    if (scans.empty())
+      state.lidar.verdict = no_scan;
+    else
+      state.lidar = lidar::DetectLidarTarget(scans, dataset.target, lidar);
+    if (!image) {
+      state.camera.verdict = image.message();
+      return state;
+    }
     CameraDetectionOptions camera = options.camera;
     if (entry.image_roi) {
       const ImageRoi& r = *entry.image_roi;
@@ -262,6 +277,8 @@ bool Session::Detect(const std::atomic<bool>* cancel, const ProgressFn& progress
   for (size_t i : todo) {
     const PoseState& p = poses_[i];
     if (!p.detected) continue;
+    for (const std::string& why : p.unread_scans)
+      LogWarning("pose '" + p.id + "': a scan is left out: " + why);
     if (p.Usable())
       LogInfo("pose '" + p.id + "': ok");
     else

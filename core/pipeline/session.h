@@ -36,7 +36,10 @@ struct PoseState {
   }
   std::string id;
   bool detected = false;
-  std::string load_error;  // an unreadable image or scan: the pose is failed, the rest goes on
+  std::string load_error;  // the detection itself failed: the pose is failed, the rest goes on
+  // The pose's scans that cannot be read, each with why: left out of its lidar side (an
+  // unreadable image fails its camera side, camera.verdict saying why).
+  std::vector<std::string> unread_scans;
   // What each sensor found: for the ring its hole's circle; for a chessboard the board's centre,
   // normal and points (lidar: the chosen candidate's), with the details below.
   lidar::LidarDetection lidar;

@@ -44,6 +44,7 @@ ringcal_test(ringcal_core_tests core
     study_test.cpp
     summary_text_test.cpp
     target_intrinsics_test.cpp
+    unreadable_pose_files_test.cpp
   LIBS ringcal_core opencv_imgcodecs opencv_imgproc nlohmann_json::nlohmann_json)
 target_compile_definitions(ringcal_core_tests PRIVATE RINGCAL_REAL_DATA="${RINGCAL_REAL_DATA}")
 ringcal_regex_sources(damaged_input_test.cpp)

@@ -69,27 +69,39 @@ TEST_P(BadManifest, IsRejectedWithTheFileAndTheReason) {
 }
 INSTANTIATE_TEST_SUITE_P(
     Files, BadManifest,
-    ::testing::Values(
-        BadCase{"manifests/not_yaml/dataset.yaml", "not valid YAML"},
-        BadCase{"manifests/wrong_format/dataset.yaml", "ringcal-dataset/9"},
-        BadCase{"manifests/no_format/dataset.yaml", "'format' is missing"},
-        BadCase{"manifests/radius_not_number/dataset.yaml", "target.outer_radius"},
-        BadCase{"manifests/inner_not_smaller/dataset.yaml", "must be smaller"},
-        BadCase{"manifests/negative_radius/dataset.yaml", "positive"},
-        BadCase{"manifests/duplicate_ids/dataset.yaml", "used twice"},
-        BadCase{"manifests/path_outside/dataset.yaml", "outside the dataset folder"},
-        BadCase{"manifests/absolute_path/dataset.yaml", "absolute path"},
-        BadCase{"manifests/missing_image/dataset.yaml", "nothere.png' does not exist"},
-        BadCase{"manifests/missing_scan/dataset.yaml", "scan_2.pcd' does not exist"},
-        BadCase{"manifests/no_poses/dataset.yaml", "'poses' is missing"},
-        BadCase{"manifests/poses_not_list/dataset.yaml", "list of poses"},
-        BadCase{"manifests/empty_scans/dataset.yaml", "'scans' is empty"},
-        BadCase{"manifests/image_size_text/dataset.yaml", "camera.image_width"},
-        BadCase{"manifests/layers_list/dataset.yaml", "lidar.layers"},
-        BadCase{"manifests/missing_intrinsics/dataset.yaml", "camera.yaml' does not exist"},
-        BadCase{"manifests/empty_file/dataset.yaml", "not a YAML mapping"},
-        BadCase{"manifests/missing_folder/dataset.yaml", "does not exist"}),
+    ::testing::Values(BadCase{"manifests/not_yaml/dataset.yaml", "not valid YAML"},
+                      BadCase{"manifests/wrong_format/dataset.yaml", "ringcal-dataset/9"},
+                      BadCase{"manifests/no_format/dataset.yaml", "'format' is missing"},
+                      BadCase{"manifests/radius_not_number/dataset.yaml", "target.outer_radius"},
+                      BadCase{"manifests/inner_not_smaller/dataset.yaml", "must be smaller"},
+                      BadCase{"manifests/negative_radius/dataset.yaml", "positive"},
+                      BadCase{"manifests/duplicate_ids/dataset.yaml", "used twice"},
+                      BadCase{"manifests/path_outside/dataset.yaml", "outside the dataset folder"},
+                      BadCase{"manifests/absolute_path/dataset.yaml", "absolute path"},
+                      BadCase{"manifests/no_poses/dataset.yaml", "'poses' is missing"},
+                      BadCase{"manifests/poses_not_list/dataset.yaml", "list of poses"},
+                      BadCase{"manifests/empty_scans/dataset.yaml", "'scans' is empty"},
+                      BadCase{"manifests/image_size_text/dataset.yaml", "camera.image_width"},
+                      BadCase{"manifests/layers_list/dataset.yaml", "lidar.layers"},
+                      BadCase{"manifests/missing_intrinsics/dataset.yaml",
+                              "camera.yaml' does not exist"},
+                      BadCase{"manifests/empty_file/dataset.yaml", "not a YAML mapping"},
+                      BadCase{"manifests/missing_folder/dataset.yaml", "does not exist"}),
     CaseName);
+
+// A pose's image or scan that is not there fails that pose when it is detected (the session
+// says so, and `ringcal check` refuses the dataset), not the whole dataset.
+TEST(BadManifest, AMissingPoseFileIsAWarningNamingIt) {
+  for (const auto& [folder, file] : {std::pair{"missing_image", "nothere.png' does not exist"},
+                                     std::pair{"missing_scan", "scan_2.pcd' does not exist"}}) {
+    std::vector<std::string> warnings;
+    auto dataset = ReadDatasetManifest(test::BadDir() / "manifests" / folder, &warnings);
+    ASSERT_TRUE(dataset.ok()) << folder << ": " << dataset.message();
+    std::string all;
+    for (const std::string& w : warnings) all += w + "\n";
+    EXPECT_NE(all.find(file), std::string::npos) << folder << ": " << all;
+  }
+}
 
 class BadScan : public ::testing::TestWithParam<BadCase> {};
 TEST_P(BadScan, IsRejectedWithTheFileAndTheReason) {

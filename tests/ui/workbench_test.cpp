@@ -83,7 +83,10 @@ TEST(Workbench, AFolderDroppedOnTheWindowOpens) {
   EXPECT_EQ(window.pose_model()->rowCount(), 8);
 }
 
-TEST(Workbench, ACorruptScanFailsItsPoseAndTheRestCalibrates) {
+// Issue 22 defects 4 and 5: a scan cut short is left out of its pose, whose camera side and
+// other scans stand; a scan the manifest names but that is not there fails its pose at most, not
+// the dataset.
+TEST(Workbench, AnUnreadableScanIsLeftOutOfItsPoseAndTheRestCalibrates) {
   test::TempDir dir;
   const fs::path ds = dir / "ds";
   fs::copy(Sample(), ds, fs::copy_options::recursive);
@@ -92,26 +95,33 @@ TEST(Workbench, ACorruptScanFailsItsPoseAndTheRestCalibrates) {
     broken << "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
               "WIDTH 100\nHEIGHT 1\nPOINTS 100\nDATA binary\n\x01\x02";
   }
+  fs::remove(ds / "p06/scan_001.pcd");
   ui::MainWindow window;
   window.show();
   QSignalSpy detected(&window, &ui::MainWindow::detectionFinished);
   ASSERT_TRUE(window.OpenDataset(QString::fromStdString(ds.string())));
   ASSERT_TRUE(detected.wait(20000));
-  EXPECT_EQ(Cell(window, 2, ui::PoseTableModel::kLidar), "failed");
-  const QString tip =
-      window.pose_model()->index(2, ui::PoseTableModel::kLidar).data(Qt::ToolTipRole).toString();
-  EXPECT_TRUE(tip.contains("scan_002.pcd")) << tip.toStdString();
-  for (int row : {0, 1, 3, 4, 5, 6, 7})
+  for (int row = 0; row < 8; ++row) {
+    EXPECT_EQ(Cell(window, row, ui::PoseTableModel::kCamera), "ok") << row;
     EXPECT_EQ(Cell(window, row, ui::PoseTableModel::kLidar), "ok") << row;
-  // The log says which pose failed and why.
+  }
+  for (const auto& [row, scan] : {std::pair{2, "scan_002.pcd"}, std::pair{5, "scan_001.pcd"}}) {
+    const QString tip = window.pose_model()
+                            ->index(row, ui::PoseTableModel::kLidar)
+                            .data(Qt::ToolTipRole)
+                            .toString();
+    EXPECT_TRUE(tip.contains("left out") && tip.contains(scan)) << tip.toStdString();
+  }
+  // The log says which pose lost which scan and why.
   const QString log = window.findChild<QPlainTextEdit*>("log")->toPlainText();
   EXPECT_TRUE(log.contains("pose 'p03'") && log.contains("scan_002.pcd")) << log.toStdString();
+  EXPECT_TRUE(log.contains("p06/scan_001.pcd' does not exist")) << log.toStdString();
   QSignalSpy done(&window, &ui::MainWindow::calibrationFinished);
   ASSERT_TRUE(window.Calibrate());
   ASSERT_TRUE(done.wait(30000));
   EXPECT_TRUE(done[0][0].toBool());
-  EXPECT_EQ(Cell(window, 2, ui::PoseTableModel::kStatus), "not used");
-  EXPECT_EQ(Cell(window, 3, ui::PoseTableModel::kStatus), "used");
+  for (int row = 0; row < 8; ++row)
+    EXPECT_EQ(Cell(window, row, ui::PoseTableModel::kStatus), "used") << row;
 }
 
 TEST(Workbench, ThumbnailsChartAndSortingByResidualAfterCalibrating) {
