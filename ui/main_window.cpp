@@ -213,6 +213,7 @@ bool MainWindow::OpenDataset(const QString& path) {
     ReportError(tr("Busy"), tr("Wait for the running job to end, or cancel it, first."));
     return false;
   }
+  if (!opening_session_ && !ConfirmDiscard()) return false;  // OpenSession asked already
   std::vector<std::string> warnings;
   auto dataset = ringcal::OpenDataset(path.toStdString(), &warnings);
   for (const std::string& w : warnings) Log(tr("warning: %1").arg(QString::fromStdString(w)));
@@ -220,10 +221,13 @@ bool MainWindow::OpenDataset(const QString& path) {
     ReportError(tr("Cannot open the dataset"), QString::fromStdString(dataset.message()));
     return false;
   }
-  // The parameters carry over to the new dataset, but the camera model is the dataset's own:
-  // given with an intrinsics file, else estimated.
-  pipeline::SessionOptions options = parameters_->options();
-  if (!opening_session_) options.camera_model.reset();
+  // A dataset starts from the defaults (a session from its own parameters), the camera model
+  // the dataset's own: given with an intrinsics file, else estimated.
+  if (!opening_session_ && !parameters_->NonDefault().isEmpty())
+    Log(tr("parameters back to their defaults for the new dataset (they were changed: %1)")
+            .arg(parameters_->NonDefault().join(", ")));
+  pipeline::SessionOptions options =
+      opening_session_ ? parameters_->options() : pipeline::SessionOptions{};
   TakeSessionRois(&*dataset);
   auto session = pipeline::Session::FromDataset(*dataset, {}, options);
   session_.reset();
@@ -236,10 +240,21 @@ bool MainWindow::OpenDataset(const QString& path) {
   ShowWarnings({});
   chart_->SetBars({});
   overlay_tab_->SetPicture({});
+  // Not the last dataset's picture while this one's poses are detected.
+  image_tab_->SetPlaceholder(tr("Detecting the poses of %1…")
+                                 .arg(QString::fromStdString(dataset->root.filename().string())));
+  lidar_row_ = overlay_row_ = -1;
   Log(tr("opened %1: %2 poses").arg(path).arg(dataset->poses.size()));
   pages_->setCurrentWidget(views_);
-  if (!opening_session_) AddRecentPath(path);
-  statusBar()->showMessage(tr("%1 — %2 poses").arg(path).arg(dataset->poses.size()));
+  if (!opening_session_) {
+    AddRecentPath(path);
+    session_path_.clear();  // a new dataset is no saved session's, and has nothing unsaved
+    SetDirty(false);
+  }
+  statusBar()->showMessage(
+      tr("%1 — %2 poses")
+          .arg(QString::fromStdString(dataset->root.lexically_normal().string()))
+          .arg(dataset->poses.size()));
   SetTitle(QString::fromStdString(dataset->root.filename().string()));
   if (!session) {
     ReportError(tr("The dataset cannot be calibrated yet"),
@@ -247,6 +262,10 @@ bool MainWindow::OpenDataset(const QString& path) {
   } else {
     session_ = std::make_unique<pipeline::Session>(std::move(*session));
     options.camera_model = session_->camera_model();
+    pipeline::SessionOptions defaults;
+    defaults.camera_model =
+        dataset->camera.intrinsics.empty() ? IntrinsicsSource::kJoint : IntrinsicsSource::kGiven;
+    parameters_->SetDefaults(defaults);
     parameters_->SetOptions(options);
     undo_->clear();
     pending_options_.reset();

@@ -6,6 +6,7 @@
 #include <QImage>
 #include <QMainWindow>
 #include <QString>
+#include <functional>
 #include <map>
 #include <memory>
 #include <utility>
@@ -61,6 +62,11 @@ class MainWindow : public QMainWindow {
   bool SaveSession(const QString& path);
   bool OpenSession(const QString& path);
   bool dirty() const { return dirty_; }
+  // Asks what a session whose dataset is not found should open instead (the missing path in,
+  // a folder or "" out); by default a question and a folder dialog.
+  void SetDatasetLocator(std::function<QString(const QString&)> locate) {
+    locate_dataset_ = std::move(locate);
+  }
   // Writes the dataset as the workbench holds it (the poses' regions of interest included) to
   // dataset.yaml in its folder, for the command line; an existing one is kept as
   // dataset.yaml.bak first. File > Save dataset manifest asks before replacing one.
@@ -165,6 +171,9 @@ class MainWindow : public QMainWindow {
   // The running job's stage and fraction done, in the status bar's progress bar.
   void ShowStage(const QString& stage, double fraction);
   void closeEvent(QCloseEvent* event) override;
+  // With unsaved changes: Save (true once saved), Discard (true) or Cancel (false).
+  bool ConfirmDiscard();
+  QString LocateDatasetDialog(const QString& missing);
   void SetDirty(bool dirty);
 
   std::unique_ptr<pipeline::Session> session_;
@@ -213,6 +222,7 @@ class MainWindow : public QMainWindow {
   int overlay_row_ = -1;          // the pose the overlay tab shows
   bool calibrated_once_ = false;  // flag changes re-solve only once the user has calibrated
   QString session_path_;
+  std::function<QString(const QString&)> locate_dataset_;
   int log_listener_ = -1;
 };
 

@@ -7,6 +7,7 @@
 #include <QPlainTextEdit>
 #include <QSettings>
 
+#include "job_runner.h"
 #include "main_window.h"
 #include "parameters_panel.h"
 #include "pipeline/session_file.h"
@@ -16,24 +17,23 @@
 
 namespace ringcal::ui {
 
+bool MainWindow::ConfirmDiscard() {
+  if (!dirty_) return true;
+  const auto answer = QMessageBox::question(
+      this, tr("Unsaved changes"), tr("The session has unsaved changes. Save them first?"),
+      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  if (answer == QMessageBox::Cancel) return false;
+  if (answer == QMessageBox::Discard) return true;
+  QString path = session_path_;
+  if (path.isEmpty())
+    path = QFileDialog::getSaveFileName(this, tr("Save the session"), "calibration.ringcal");
+  return !path.isEmpty() && SaveSession(path);
+}
+
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (dirty_) {
-    const auto answer = QMessageBox::question(
-        this, tr("Unsaved changes"), tr("The session has unsaved changes. Save them first?"),
-        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
-    if (answer == QMessageBox::Cancel) {
-      event->ignore();
-      return;
-    }
-    if (answer == QMessageBox::Save) {
-      QString path = session_path_;
-      if (path.isEmpty())
-        path = QFileDialog::getSaveFileName(this, tr("Save the session"), "calibration.ringcal");
-      if (path.isEmpty() || !SaveSession(path)) {
-        event->ignore();
-        return;
-      }
-    }
+  if (!ConfirmDiscard()) {
+    event->ignore();
+    return;
   }
   QSettings settings("ringcal", "workbench");
   settings.setValue("geometry", saveGeometry());
@@ -57,6 +57,7 @@ bool MainWindow::SaveSession(const QString& path) {
   }
   f.options = parameters_->options();
   f.result = last_solve_.result;
+  if (last_solve_.result) f.summary = last_solve_.summary;
   const Status s = pipeline::WriteSessionFile(f, path.toStdString());
   if (!s.ok()) {
     ReportError(tr("Cannot save the session"), QString::fromStdString(s.message()));
@@ -111,10 +112,28 @@ void MainWindow::SaveManifestDialog() {
 }
 
 bool MainWindow::OpenSession(const QString& path) {
+  if (jobs_->busy()) {
+    ReportError(tr("Busy"), tr("Wait for the running job to end, or cancel it, first."));
+    return false;
+  }
   auto f = pipeline::ReadSessionFile(path.toStdString());
   if (!f) {
     ReportError(tr("Cannot open the session"), QString::fromStdString(f.message()));
     return false;
+  }
+  if (!ConfirmDiscard()) return false;
+  // Neither beside the session file as saved nor where it was: the user says where it is now.
+  bool moved = false;
+  std::error_code ec;
+  if (!std::filesystem::exists(f->dataset, ec)) {
+    const QString missing = QString::fromStdString(f->dataset.string());
+    const QString found = locate_dataset_ ? locate_dataset_(missing) : LocateDatasetDialog(missing);
+    if (found.isEmpty()) {
+      Log(tr("session %1 not opened: its dataset %2 is not there").arg(path, missing));
+      return false;
+    }
+    f->dataset = found.toStdString();
+    moved = true;
   }
   parameters_->SetOptions(f->options);
   session_image_rois_ = f->image_rois;
@@ -137,12 +156,37 @@ bool MainWindow::OpenSession(const QString& path) {
   last_solve_.result = f->result;
   calibrated_once_ = f->result.has_value();
   if (f->result) {
+    // The summary as saved (verdicts, leave-one-out shifts, warnings); a file from before it was
+    // kept has each pose's residual only, which the summary's verdicts are rebuilt from.
+    if (f->summary) {
+      last_solve_.summary = *f->summary;
+    } else {
+      for (const PoseOutcome& o : f->result->poses)
+        last_solve_.summary.poses.push_back({o.id, o.used, o.reason, o.residual_rms});
+      last_solve_.summary.residual_rms = f->result->residual_rms;
+    }
     last_solve_.summary.outcome = extrinsic::CalibrateSummary::Outcome::kOk;
+    last_solve_.summary.T_camera_lidar = f->result->T_camera_lidar;
+    last_solve_.summary.covariance = f->result->covariance;
     ShowResult();
   }
   session_path_ = path;
-  SetDirty(false);
+  SetDirty(moved);  // the dataset's new place is saved with the session
+  if (moved)
+    Log(tr("the session's dataset is now %1; save the session to keep it")
+            .arg(QString::fromStdString(f->dataset.string())));
   return true;
+}
+
+QString MainWindow::LocateDatasetDialog(const QString& missing) {
+  const auto answer = QMessageBox::question(
+      this, tr("Where is the dataset?"),
+      tr("The session's dataset is not at %1 (nor beside the session file as it was saved). "
+         "Locate its folder?")
+          .arg(missing),
+      QMessageBox::Open | QMessageBox::Cancel);
+  if (answer != QMessageBox::Open) return {};
+  return QFileDialog::getExistingDirectory(this, tr("Locate the dataset folder"));
 }
 
 }  // namespace ringcal::ui

@@ -5,9 +5,13 @@
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGroupBox>
+#include <QLabel>
+#include <QPushButton>
 #include <QSignalBlocker>
 #include <QSpinBox>
 #include <QVBoxLayout>
+#include <cmath>
+#include <initializer_list>
 
 namespace ringcal::ui {
 
@@ -79,9 +83,23 @@ ParametersPanel::ParametersPanel(QWidget* parent) : QWidget(parent) {
   sf->addRow(tr("Method"), method_);
   sf->addRow(tr("Outlier floor"), outlier_floor_);
   sf->addRow(leave_one_out_);
+  reset_ = new QPushButton(tr("Reset to defaults"));
+  reset_->setObjectName("resetParameters");
+  connect(reset_, &QPushButton::clicked, this, [this] { ResetToDefaults(); });
   auto* layout = new QVBoxLayout(this);
   for (QGroupBox* g : {camera, lidar, solver}) layout->addWidget(g);
+  layout->addWidget(reset_, 0, Qt::AlignRight);
   layout->addStretch(1);
+  for (QFormLayout* form : {cf, lf, sf})
+    for (int row = 0; row < form->rowCount(); ++row) {
+      QLayoutItem* label = form->itemAt(row, QFormLayout::LabelRole);
+      QLayoutItem* field = form->itemAt(row, QFormLayout::FieldRole);
+      if (!field) field = form->itemAt(row, QFormLayout::SpanningRole);
+      if (!field || !field->widget()) continue;
+      auto* text = label ? qobject_cast<QLabel*>(label->widget()) : nullptr;
+      labelled_.emplace_back(field->widget(), text ? text->text() : leave_one_out_->text());
+      field->widget()->setProperty("baseToolTip", field->widget()->toolTip());
+    }
 
   auto detection = [this] { Read(true); };
   auto solve = [this] { Read(false); };
@@ -114,6 +132,75 @@ void ParametersPanel::SetOptions(const pipeline::SessionOptions& o) {
   outlier_floor_->setValue(1000 * o.solver.outlier_floor);
   leave_one_out_->setChecked(o.solver.leave_one_out);
   showing_ = false;
+  MarkNonDefault();
+}
+
+void ParametersPanel::SetDefaults(const pipeline::SessionOptions& defaults) {
+  defaults_ = defaults;
+  MarkNonDefault();
+}
+
+bool ParametersPanel::ResetToDefaults() {
+  if (NonDefault().isEmpty()) return false;
+  const pipeline::SessionOptions before = options_;
+  // The detections depend on every value but the solver's.
+  int solver_changes = 0;
+  for (QWidget* w : std::initializer_list<QWidget*>{method_, outlier_floor_, leave_one_out_})
+    solver_changes += w->property("nonDefault").toBool();
+  const bool detection = NonDefault().size() > solver_changes;
+  SetOptions(defaults_);
+  emit edited(before, options_, detection);
+  return true;
+}
+
+QStringList ParametersPanel::NonDefault() const {
+  QStringList names;
+  for (const auto& [widget, label] : labelled_)
+    if (widget->property("nonDefault").toBool()) names << label;
+  return names;
+}
+
+void ParametersPanel::MarkNonDefault() {
+  const pipeline::SessionOptions& o = options_;
+  const pipeline::SessionOptions& d = defaults_;
+  // Values go through spin boxes scaled to mm or %, so equal is to far below their last digit.
+  auto differs = [](double a, double b) { return std::abs(a - b) > 1e-9 * (1 + std::abs(b)); };
+  auto mark = [](QWidget* w, bool changed, const QString& default_text) {
+    QFont f = w->font();
+    f.setBold(changed);
+    w->setFont(f);
+    w->setProperty("nonDefault", changed);
+    const QString base = w->property("baseToolTip").toString();
+    const QString note = changed ? tr("Changed; the default is %1").arg(default_text) : QString();
+    w->setToolTip(base.isEmpty() || note.isEmpty() ? base + note : base + "\n\n" + note);
+  };
+  auto text = [](QDoubleSpinBox* s, double shown) { return s->textFromValue(shown) + s->suffix(); };
+  mark(model_, o.camera_model != d.camera_model,
+       d.camera_model ? QString::fromStdString(ToString(*d.camera_model)) : tr("the dataset's"));
+  mark(principal_point_, o.principal_point != d.principal_point,
+       QString::fromStdString(ToString(d.principal_point)));
+  mark(edge_coverage_, differs(o.camera.min_edge_coverage, d.camera.min_edge_coverage),
+       text(edge_coverage_, d.camera.min_edge_coverage));
+  mark(edge_rms_, differs(o.camera.max_edge_rms_px, d.camera.max_edge_rms_px),
+       text(edge_rms_, d.camera.max_edge_rms_px));
+  mark(radii_misfit_, differs(o.camera.max_inner_radius_misfit, d.camera.max_inner_radius_misfit),
+       text(radii_misfit_, 100 * d.camera.max_inner_radius_misfit));
+  mark(min_layers_, o.lidar.min_layers_on_hole != d.lidar.min_layers_on_hole,
+       QString::number(d.lidar.min_layers_on_hole));
+  mark(radius_misfit_, differs(o.lidar.max_radius_misfit, d.lidar.max_radius_misfit),
+       text(radius_misfit_, 1000 * d.lidar.max_radius_misfit));
+  mark(border_rms_, differs(o.lidar.max_border_rms, d.lidar.max_border_rms),
+       text(border_rms_, 1000 * d.lidar.max_border_rms));
+  mark(method_, o.solver.method != d.solver.method,
+       QString::fromStdString(extrinsic::ToString(d.solver.method)));
+  mark(outlier_floor_, differs(o.solver.outlier_floor, d.solver.outlier_floor),
+       text(outlier_floor_, 1000 * d.solver.outlier_floor));
+  mark(leave_one_out_, o.solver.leave_one_out != d.solver.leave_one_out,
+       d.solver.leave_one_out ? tr("on") : tr("off"));
+  const QStringList changed = NonDefault();
+  reset_->setEnabled(!changed.isEmpty());
+  reset_->setToolTip(changed.isEmpty() ? tr("Every value is its default")
+                                       : tr("Back to the defaults: %1").arg(changed.join(", ")));
 }
 
 void ParametersPanel::Read(bool detection) {
@@ -133,6 +220,7 @@ void ParametersPanel::Read(bool detection) {
     o.solver.method = *m;
   o.solver.outlier_floor = outlier_floor_->value() / 1000;
   o.solver.leave_one_out = leave_one_out_->isChecked();
+  MarkNonDefault();
   emit edited(before, options_, detection);
 }
 

@@ -3,13 +3,17 @@
 // (then the poses are detected again) or only the solve (then it is only solved again).
 #pragma once
 
+#include <QStringList>
 #include <QWidget>
+#include <utility>
+#include <vector>
 
 #include "pipeline/session.h"
 
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QPushButton;
 class QSpinBox;
 
 namespace ringcal::ui {
@@ -22,6 +26,15 @@ class ParametersPanel : public QWidget {
   // Shows `options` without reporting a change.
   void SetOptions(const pipeline::SessionOptions& options);
   pipeline::SessionOptions options() const { return options_; }
+  // The values a dataset starts with (its camera model among them): a value that differs is
+  // shown bold with the default in its tooltip, and Reset to defaults goes back to them.
+  void SetDefaults(const pipeline::SessionOptions& defaults);
+  const pipeline::SessionOptions& defaults() const { return defaults_; }
+  // The edits since the defaults, as one edit (undoable like any other); false when none.
+  bool ResetToDefaults();
+  // The widgets whose value is not the default (named by their form labels), for tests and the
+  // reset button's tooltip.
+  QStringList NonDefault() const;
 
  signals:
   void edited(const pipeline::SessionOptions& before, const pipeline::SessionOptions& after,
@@ -29,8 +42,9 @@ class ParametersPanel : public QWidget {
 
  private:
   void Read(bool detection);
+  void MarkNonDefault();
 
-  pipeline::SessionOptions options_;
+  pipeline::SessionOptions options_, defaults_;
   bool showing_ = false;
   QComboBox* model_ = nullptr;
   QComboBox* principal_point_ = nullptr;
@@ -43,6 +57,9 @@ class ParametersPanel : public QWidget {
   QComboBox* method_ = nullptr;
   QCheckBox* leave_one_out_ = nullptr;
   QDoubleSpinBox* outlier_floor_ = nullptr;
+  QPushButton* reset_ = nullptr;
+  // Each value's widget with its form label's text, and whether it is at its default.
+  std::vector<std::pair<QWidget*, QString>> labelled_;
 };
 
 }  // namespace ringcal::ui

@@ -7,6 +7,7 @@
 #include "common/files.h"
 #include "common/text_limits.h"
 #include "io/result_json.h"
+#include "pipeline/summary_json.h"
 
 namespace ringcal::pipeline {
 
@@ -92,6 +93,8 @@ Status WriteSessionFile(const SessionFile& s, const fs::path& path) {
   j["format"] = kSessionFormat;
   const fs::path base = fs::absolute(path).parent_path();
   j["dataset"] = fs::absolute(s.dataset).lexically_relative(base).generic_string();
+  // Where it was, for a session file copied elsewhere without its dataset.
+  j["dataset_absolute"] = fs::absolute(s.dataset).lexically_normal().generic_string();
   ordered_json flags = ordered_json::object();
   for (const auto& [id, reason] : s.rejected) flags[id] = reason;
   j["rejected"] = flags;
@@ -120,6 +123,7 @@ Status WriteSessionFile(const SessionFile& s, const fs::path& path) {
   p["leave_one_out"] = o.solver.leave_one_out;
   j["parameters"] = p;
   if (s.result) j["result"] = ResultToTree(*s.result);
+  if (s.result && s.summary) j["summary"] = SummaryToTree(*s.summary);
   return WriteFileAtomically(path, j.dump(2) + "\n");
 }
 
@@ -139,7 +143,16 @@ StatusOr<SessionFile> ReadSessionFile(const fs::path& path) {
     return error(std::string("not a ringcal session (format ") + kSessionFormat + " expected)");
   if (!j.contains("dataset") || !j["dataset"].is_string()) return error("key 'dataset' is missing");
   SessionFile s;
-  s.dataset = fs::absolute(path).parent_path() / j["dataset"].get<std::string>();
+  s.dataset =
+      (fs::absolute(path).parent_path() / j["dataset"].get<std::string>()).lexically_normal();
+  // A session file moved away from its dataset: the dataset where it was when saved, if it is
+  // still there. When neither is, the caller says so (and the workbench asks where it is).
+  std::error_code ec;
+  if (!fs::exists(s.dataset, ec) && j.contains("dataset_absolute") &&
+      j["dataset_absolute"].is_string()) {
+    const fs::path before = fs::path(j["dataset_absolute"].get<std::string>()).lexically_normal();
+    if (before.is_absolute() && fs::exists(before, ec)) s.dataset = before;
+  }
   if (j.contains("rejected")) {
     if (!j["rejected"].is_object()) return error("'rejected' should map pose ids to reasons");
     for (auto it = j["rejected"].begin(); it != j["rejected"].end(); ++it)
@@ -196,6 +209,11 @@ StatusOr<SessionFile> ReadSessionFile(const fs::path& path) {
     auto r = ResultFromTree(j["result"], &why);
     if (!r) return error("'result': " + why);
     s.result = *r;
+  }
+  if (s.result && j.contains("summary") && !j["summary"].is_null()) {
+    std::string why;
+    s.summary = SummaryFromTree(j["summary"], &why);
+    if (!s.summary) return error("'summary': " + why);
   }
   return s;
 }

@@ -2,7 +2,7 @@
 // relative to the session file), the operator's accept/reject flags with reasons, each pose's
 // regions of interest in its image and its scans (over the dataset's own), the
 // parameters of the workbench's Parameters panel (camera model, principal point, detection and
-// solver options) and the last result. Written atomically.
+// solver options) and the last result with its summary. Written atomically.
 #pragma once
 
 #include <filesystem>
@@ -20,7 +20,9 @@ namespace ringcal::pipeline {
 inline constexpr const char* kSessionFormat = "ringcal-session/1";
 
 struct SessionFile {
-  std::filesystem::path dataset;                // absolute once read
+  // Absolute once read: relative to the session file as written, else where it was when saved
+  // (the file moved without its dataset), else the first of these though it is not there.
+  std::filesystem::path dataset;
   std::map<std::string, std::string> rejected;  // pose id -> reason
   // Pose id -> its region of interest; nullopt: the whole image, whatever the dataset says. A
   // pose not listed keeps the dataset's.
@@ -29,6 +31,9 @@ struct SessionFile {
   std::map<std::string, std::optional<LidarBox>> lidar_rois;
   SessionOptions options;  // camera_model unset: the dataset's own (given with a file)
   std::optional<CalibrationResult> result;
+  // The solver's summary of that result (verdicts, leave-one-out shifts, warnings); absent from
+  // files written before it was kept, then each pose's residual is all there is.
+  std::optional<extrinsic::CalibrateSummary> summary;
 };
 
 Status WriteSessionFile(const SessionFile& session, const std::filesystem::path& path);

@@ -1,5 +1,5 @@
-// Session files: the parameters round trip, old files without them still read, bad values are
-// refused with the file and the key named.
+// Session files: the parameters and the summary round trip, old files without them still read,
+// bad values are refused with the file and the key named.
 #include <gtest/gtest.h>
 
 #include "pipeline/session_file.h"
@@ -66,6 +66,61 @@ TEST(SessionFile, BadParametersNameTheFileAndTheKey) {
     ASSERT_FALSE(r.ok()) << body;
     EXPECT_NE(r.message().find("bad.ringcal"), std::string::npos) << r.message();
     EXPECT_NE(r.message().find(key), std::string::npos) << r.message();
+  }
+}
+
+TEST(SessionFile, TheSummaryRoundTripsAndADamagedOneIsRefused) {
+  test::TempDir dir;
+  SessionFile f;
+  f.dataset = dir / "ds";
+  f.result = CalibrationResult{};
+  f.result->poses = {{"p01", true, 0.002, ""}, {"p02", false, 3.1, "its residual is 1500 sigma"}};
+  extrinsic::CalibrateSummary s;
+  extrinsic::PoseVerdict a{"p01", true, "", 0.002};
+  a.weight = 0.75;
+  a.loo_translation = 0.0042;
+  a.loo_rotation = 0.0011;
+  a.loo_computed = true;
+  s.poses = {a, {"p02", false, "its residual is 1500 sigma", 3.1}};
+  s.warnings = {"only 2 poses: the result rests on each of them"};
+  s.residual_rms = 0.002;
+  s.rounds = 3;
+  s.hole_shrink = 0.0017;
+  f.summary = s;
+  ASSERT_TRUE(WriteSessionFile(f, dir / "s.ringcal").ok());
+  auto r = ReadSessionFile(dir / "s.ringcal");
+  ASSERT_TRUE(r.ok()) << r.message();
+  ASSERT_TRUE(r->summary.has_value());
+  const extrinsic::CalibrateSummary& back = *r->summary;
+  ASSERT_EQ(back.poses.size(), 2u);
+  EXPECT_TRUE(back.poses[0].loo_computed);
+  EXPECT_DOUBLE_EQ(back.poses[0].loo_translation, 0.0042);
+  EXPECT_DOUBLE_EQ(back.poses[0].loo_rotation, 0.0011);
+  EXPECT_DOUBLE_EQ(back.poses[0].weight, 0.75);
+  EXPECT_FALSE(back.poses[1].used);
+  EXPECT_FALSE(back.poses[1].loo_computed);
+  EXPECT_EQ(back.poses[1].reason, "its residual is 1500 sigma");
+  EXPECT_EQ(back.warnings, s.warnings);
+  EXPECT_EQ(back.rounds, 3);
+  EXPECT_FALSE(back.edge_offset.has_value());
+  ASSERT_TRUE(back.hole_shrink.has_value());
+  EXPECT_DOUBLE_EQ(*back.hole_shrink, 0.0017);
+
+  const std::pair<const char*, const char*> cases[] = {
+      {R"({"poses": [{"id": "p01", "loo_translation": "far"}]})", "loo_translation"},
+      {R"({"poses": [{"id": "p01", "residual_rms": 1e300}]})", "residual_rms"},
+      {R"({"poses": [{"used": true}]})", "'id'"},
+      {R"({"warnings": [3]})", "warnings"},
+      {R"({"hole_shrink": null})", "hole_shrink"},
+  };
+  for (const auto& [body, key] : cases) {
+    test::WriteText(dir / "bad.ringcal",
+                    std::string(R"({"format": "ringcal-session/1", "dataset": "ds", "result": )") +
+                        ResultToJson(*f.result) + R"(, "summary": )" + body + "}");
+    auto bad = ReadSessionFile(dir / "bad.ringcal");
+    ASSERT_FALSE(bad.ok()) << body;
+    EXPECT_NE(bad.message().find("bad.ringcal"), std::string::npos) << bad.message();
+    EXPECT_NE(bad.message().find(key), std::string::npos) << bad.message();
   }
 }
 
