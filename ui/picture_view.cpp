@@ -104,6 +104,21 @@ void PictureView::SetZoom(double zoom) {
   Show();
 }
 
+void PictureView::ZoomAt(double zoom, const QPoint& viewport_point) {
+  const QPointF under = ToPicture(viewport_point);  // the picture's point under the cursor
+  SetZoom(zoom);
+  if (picture_.isNull()) return;
+  // The label at its new size now, not at the next layout pass, so the scroll bars have their
+  // new ranges; then scrolled so that `under` is at `viewport_point` again.
+  label_->resize(label_->sizeHint().expandedTo(scroll_->viewport()->size()));
+  const QSizeF shown = QSizeF(picture_.size()) * zoom_;
+  const QPointF corner((label_->width() - shown.width()) / 2,
+                       (label_->height() - shown.height()) / 2);
+  const QPointF at = corner + under * zoom_ - QPointF(viewport_point);
+  scroll_->horizontalScrollBar()->setValue(static_cast<int>(std::lround(at.x())));
+  scroll_->verticalScrollBar()->setValue(static_cast<int>(std::lround(at.y())));
+}
+
 void PictureView::SetFit() {
   fit_ = true;
   if (zoom_box_->currentIndex() != 0) zoom_box_->setCurrentIndex(0);
@@ -150,7 +165,7 @@ bool PictureView::eventFilter(QObject* watched, QEvent* event) {
       }
       if (!in && z < zoom_ / 1.001) next = i;
     }
-    if (next > 0) zoom_box_->setCurrentIndex(next);
+    if (next > 0) ZoomAt(zoom_box_->itemData(next).toDouble(), wheel->position().toPoint());
     return true;
   }
   auto* mouse = static_cast<QMouseEvent*>(event);

@@ -26,6 +26,8 @@ class PictureView : public QWidget {
   void SetPlaceholder(const QString& text);
   void SetZoom(double zoom);  // 1 = one image pixel per screen pixel
   void SetFit();              // the whole picture in the view, kept as the view resizes (default)
+  // The zoom Ctrl + wheel gives: the picture's point under `viewport_point` stays under it.
+  void ZoomAt(double zoom, const QPoint& viewport_point);
   double zoom() const { return zoom_; }
   QLabel* label() const { return label_; }
   // Adds a control to the row, after the zoom and the controls added before.
