@@ -49,17 +49,17 @@ namespace {
 
 const QSize kThumbnail(48, 36);
 
-// Small pictures of the poses' images for the pose table; run on the worker after detection.
-std::vector<QImage> Thumbnails(const Dataset& dataset, const std::atomic<bool>* cancel) {
-  std::vector<QImage> out;
-  for (const PoseEntry& p : dataset.poses) {
+// Small pictures of the poses' images for the pose table, run on the worker after detection: the
+// poses from out->size() on, so a job cancelled part way leaves the rest to the next job.
+void AddThumbnails(const Dataset& dataset, const std::atomic<bool>* cancel,
+                   std::vector<QImage>* out) {
+  for (size_t i = out->size(); i < dataset.poses.size(); ++i) {
     if (cancel && cancel->load()) break;
-    QImage image(QString::fromStdString(dataset.Resolve(p.image).string()));
-    out.push_back(image.isNull()
-                      ? QImage()
-                      : image.scaled(kThumbnail, Qt::KeepAspectRatio, Qt::SmoothTransformation));
+    QImage image(QString::fromStdString(dataset.Resolve(dataset.poses[i].image).string()));
+    out->push_back(image.isNull()
+                       ? QImage()
+                       : image.scaled(kThumbnail, Qt::KeepAspectRatio, Qt::SmoothTransformation));
   }
-  return out;
 }
 
 }  // namespace
@@ -270,13 +270,8 @@ bool MainWindow::OpenDataset(const QString& path) {
     undo_->clear();
     pending_options_.reset();
     solve_after_detect_ = false;
-    pipeline::Session* s = session_.get();
-    std::vector<QImage>* thumbs = &thumbnails_;
-    jobs_->Start("detect",
-                 [s, thumbs](const std::atomic<bool>* cancel, const pipeline::ProgressFn& p) {
-                   s->Detect(cancel, p);
-                   *thumbs = Thumbnails(s->dataset(), cancel);
-                 });
+    thumbnails_.clear();
+    StartDetect();
   }
   UpdateActions();
   if (pose_model_->rowCount() > 0) SelectPose(0);
@@ -297,12 +292,25 @@ bool MainWindow::Calibrate() {
   if (!session_ || jobs_->busy()) return false;
   pipeline::Session* s = session_.get();
   pipeline::Session::SolveOutcome* out = &last_solve_;
-  const bool started = jobs_->Start(
-      "calibrate", [s, out](const std::atomic<bool>* cancel, const pipeline::ProgressFn& p) {
-        *out = s->Solve(cancel, p);
-      });
+  std::vector<QImage>* thumbs = &thumbnails_;
+  const bool started = jobs_->Start("calibrate", [s, out, thumbs](const std::atomic<bool>* cancel,
+                                                                  const pipeline::ProgressFn& p) {
+    *out = s->Solve(cancel, p);  // detecting the poses a cancelled detection left
+    AddThumbnails(s->dataset(), cancel, thumbs);
+  });
   UpdateActions();
   return started;
+}
+
+void MainWindow::StartDetect() {
+  pipeline::Session* s = session_.get();
+  std::vector<QImage>* thumbs = &thumbnails_;
+  jobs_->Start("detect",
+               [s, thumbs](const std::atomic<bool>* cancel, const pipeline::ProgressFn& p) {
+                 s->Detect(cancel, p);
+                 AddThumbnails(s->dataset(), cancel, thumbs);
+               });
+  UpdateActions();
 }
 
 void MainWindow::CancelJob() {
@@ -314,8 +322,8 @@ void MainWindow::OnJobFinished(const QString& name, bool cancelled) {
   UpdateActions();
   if (!session_) return;
   pose_model_->SetDetections(session_->poses());
+  if (thumbnails_.size() != pose_model_->thumbnail_count()) pose_model_->SetThumbnails(thumbnails_);
   if (name == "detect") {
-    pose_model_->SetThumbnails(thumbnails_);
     FitPosesDock();
     int usable = 0;
     for (const auto& p : session_->poses()) usable += p.Usable();

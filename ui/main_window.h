@@ -165,6 +165,8 @@ class MainWindow : public QMainWindow {
   void OnParametersEdited(const pipeline::SessionOptions& before,
                           const pipeline::SessionOptions& after, bool detection);
   void ApplyPendingOptions();
+  // Detects the poses not detected yet on the worker, then makes the thumbnails still missing.
+  void StartDetect();
   void UpdateActions();
   // "NAME[*] — ringcal workbench": the dataset's folder or the session file's name.
   void SetTitle(const QString& name);

@@ -113,11 +113,7 @@ void MainWindow::ApplyPendingRois() {
   pending_image_rois_.clear();
   pending_lidar_rois_.clear();
   solve_after_detect_ = solve_after_detect_ || calibrated_once_;
-  pipeline::Session* s = session_.get();
-  jobs_->Start("detect", [s](const std::atomic<bool>* cancel, const pipeline::ProgressFn& p) {
-    s->Detect(cancel, p);
-  });
-  UpdateActions();
+  StartDetect();
 }
 
 void MainWindow::BuildLidarRegionControls() {

@@ -90,11 +90,7 @@ void MainWindow::ApplyPendingOptions() {
   parameters_->SetOptions(shown);
   Log(tr("detection parameters changed: detecting every pose again"));
   solve_after_detect_ = calibrated_once_;
-  pipeline::Session* s = session_.get();
-  jobs_->Start("detect", [s](const std::atomic<bool>* cancel, const pipeline::ProgressFn& p) {
-    s->Detect(cancel, p);
-  });
-  UpdateActions();
+  StartDetect();
 }
 
 }  // namespace ringcal::ui

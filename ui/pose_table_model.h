@@ -41,6 +41,7 @@ class PoseTableModel : public QAbstractTableModel {
   void SetRejected(const std::string& id, bool rejected);
   // Small pictures of the poses' images, shown beside their ids (in the dataset's order).
   void SetThumbnails(const std::vector<QImage>& thumbnails);
+  size_t thumbnail_count() const { return thumbnails_.size(); }
   const std::vector<PoseRow>& rows() const { return rows_; }
 
   int rowCount(const QModelIndex& parent = {}) const override;

@@ -124,6 +124,29 @@ TEST(Workbench, AnUnreadableScanIsLeftOutOfItsPoseAndTheRestCalibrates) {
     EXPECT_EQ(Cell(window, row, ui::PoseTableModel::kStatus), "used") << row;
 }
 
+// Issue 22, defect 10: a detection cancelled and then resumed (by Calibrate, which detects what
+// is left) ends with every thumbnail, not none.
+TEST(Workbench, ThumbnailsComeAfterADetectionCancelledAndResumed) {
+  ui::MainWindow window;
+  window.show();
+  QSignalSpy detected(&window, &ui::MainWindow::detectionFinished);
+  ASSERT_TRUE(window.OpenSample());
+  window.CancelJob();  // at once: the worker has not reached the thumbnails
+  ASSERT_TRUE(detected.wait(20000));
+  ASSERT_LT(window.pose_model()->thumbnail_count(), 8u);
+  QSignalSpy done(&window, &ui::MainWindow::calibrationFinished);
+  ASSERT_TRUE(window.Calibrate());
+  ASSERT_TRUE(done.wait(30000));
+  EXPECT_TRUE(done[0][0].toBool());
+  ASSERT_EQ(window.pose_model()->thumbnail_count(), 8u);
+  for (int row = 0; row < 8; ++row) {
+    const QVariant icon =
+        window.pose_model()->index(row, ui::PoseTableModel::kId).data(Qt::DecorationRole);
+    ASSERT_TRUE(icon.canConvert<QImage>()) << row;
+    EXPECT_EQ(icon.value<QImage>().width(), 48) << row;
+  }
+}
+
 TEST(Workbench, ThumbnailsChartAndSortingByResidualAfterCalibrating) {
   ui::MainWindow window;
   window.show();
