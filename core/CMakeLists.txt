@@ -25,6 +25,7 @@ add_library(ringcal_core STATIC
   camera/intrinsics.cpp
   camera/pinhole_view.cpp
   camera/projection.cpp
+  camera/ring_absence.cpp
   camera/ring_segmentation.cpp
   camera/target_intrinsics.cpp
   common/files.cpp

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "camera/ellipse_fit.h"
+#include "camera/ring_absence.h"
 
 namespace ringcal {
 
@@ -192,7 +193,7 @@ RingSearch FindRings(const cv::Mat& gray_in, double radius_ratio,
     double score;
   };
   std::vector<Candidate> found;
-  for (int level : {40, 55, 70, 85, 100, 120, 140, 165}) {
+  for (int level : kRingSearchLevels) {
     cv::Mat mask = gray < level;
     std::vector<std::vector<cv::Point>> contours;
     std::vector<cv::Vec4i> hierarchy;
@@ -230,9 +231,7 @@ RingSearch FindRings(const cv::Mat& gray_in, double radius_ratio,
     }
   }
   if (found.empty()) {
-    search.why_none = "no ring found: no dark region with a concentric hole in the ratio " +
-                      std::to_string(radius_ratio).substr(0, 4) + " of the ring's radii" +
-                      (o.roi ? " inside the region of interest" : "");
+    search.why_none = WhyNoRing(gray, radius_ratio, o);
     return search;
   }
   std::sort(found.begin(), found.end(),

@@ -14,6 +14,10 @@
 
 namespace ringcal {
 
+// The grey levels the image is thresholded at, darker first: what shows through the hole can be
+// anything but the printed black, so one of them separates the ring from both its sides.
+inline constexpr int kRingSearchLevels[] = {40, 55, 70, 85, 100, 120, 140, 165};
+
 struct RingSegmentationOptions {
   double min_outer_axis_px = 8;    // smallest ring taken (semi-axis), pixels
   double ratio_tolerance = 0.12;   // |inner/outer axis ratio - radius ratio|

@@ -142,7 +142,7 @@ TEST(CameraDetection, AManifestWithAWrongRadiusIsToldByTheInnerEdge) {
   }
 }
 
-TEST(CameraDetection, VerdictsForNoRingTwoRingsAndAnOccludedRing) {
+TEST(CameraDetection, VerdictsForNoRingTwoRingsAndAnOccludedOrCutRing) {
   sim::SimulationOptions o = sim::SimulationOptions::Default();
   const sim::CameraRenderer renderer(o.camera, o.render);
   std::mt19937_64 rng(4);
@@ -188,7 +188,30 @@ TEST(CameraDetection, VerdictsForNoRingTwoRingsAndAnOccludedRing) {
   const CameraDetection hidden =
       DetectCameraTarget(renderer.Finish(ideal, rng), o.camera, TargetSpec{});
   EXPECT_FALSE(hidden.usable);
-  EXPECT_FALSE(hidden.verdict.empty());
+  // Said as such (issue 22, defect 14: "no ring found ... ratio 0.69" sent the user to the radii).
+  EXPECT_NE(hidden.verdict.find("partly hidden"), std::string::npos) << hidden.verdict;
+
+  // Other things in front of the ring than the simulator's post: a dark disc over its edge (a
+  // hand, a head), a light bar across it (a cable, a leg in a light coat).
+  const cv::Mat clean = renderer.RenderIdeal(pose.scene, o.T_camera_lidar);
+  const cv::Point centre(static_cast<int>(c.x()), static_cast<int>(c.y()));
+  const int radius = static_cast<int>(r);
+  cv::Mat hand = clean.clone(), bar = clean.clone();
+  cv::circle(hand, centre + cv::Point(radius, radius / 2), radius / 2, cv::Scalar(30), cv::FILLED);
+  cv::rectangle(bar, cv::Rect(centre.x - 2 * radius, centre.y + radius / 3, 4 * radius, radius / 4),
+                cv::Scalar(200), cv::FILLED);
+  for (const auto& [name, picture] : {std::pair{"hand", hand}, std::pair{"bar", bar}}) {
+    const CameraDetection d =
+        DetectCameraTarget(renderer.Finish(picture, rng), o.camera, TargetSpec{});
+    EXPECT_FALSE(d.usable) << name;
+    EXPECT_NE(d.verdict.find("partly hidden"), std::string::npos) << name << ": " << d.verdict;
+  }
+  // The image's border through the ring: the picture cut at its centre.
+  const cv::Mat image = renderer.Finish(clean.clone(), rng);
+  const cv::Mat cut = image(cv::Rect(centre.x, 0, image.cols - centre.x, image.rows)).clone();
+  const CameraDetection off = MeasureCameraRing(cut, nullptr, TargetSpec{});
+  EXPECT_FALSE(off.ring_measured);
+  EXPECT_NE(off.verdict.find("cut by the image's border"), std::string::npos) << off.verdict;
 }
 
 }  // namespace

@@ -27,11 +27,13 @@
 #include <filesystem>
 #include <fstream>
 
+#include "io/result.h"
 #include "main_window.h"
 #include "parameters_panel.h"
 #include "picture_view.h"
 #include "pose_table_model.h"
 #include "residual_chart.h"
+#include "sim/simulator.h"
 #include "start_page.h"
 #include "test_util.h"
 #include "ui_test_util.h"
@@ -126,6 +128,38 @@ TEST(Workbench, AnUnreadableScanIsLeftOutOfItsPoseAndTheRestCalibrates) {
 
 // Issue 22, defect 10: a detection cancelled and then resumed (by Calibrate, which detects what
 // is left) ends with every thumbnail, not none.
+// Issue 22, defect 14: a ring with something in front of it is said to be partly hidden (it was
+// "no ring found ... ratio 0.69", which sent the user to the manifest's radii).
+TEST(Workbench, APartlyHiddenRingIsSaidToBe) {
+  test::TempDir dir;
+  sim::SimulationOptions o = sim::SimulationOptions::Default();
+  o.faults.occluded = 1;
+  o.poses = 4;
+  ASSERT_TRUE(sim::SimulateDataset(o, dir / "ds", dir / "truth.json").ok());
+  const auto truth = ReadResult(dir / "truth.json");
+  ASSERT_TRUE(truth.ok()) << truth.message();
+  ui::MainWindow window;
+  window.show();
+  QSignalSpy detected(&window, &ui::MainWindow::detectionFinished);
+  ASSERT_TRUE(window.OpenDataset(QString::fromStdString((dir / "ds").string())));
+  ASSERT_TRUE(detected.wait(20000));
+  int hidden = 0;
+  for (int row = 0; row < 4; ++row) {
+    const bool occluded =
+        truth->poses[static_cast<size_t>(row)].reason.find("occluded") != std::string::npos;
+    const QString tip = window.pose_model()
+                            ->index(row, ui::PoseTableModel::kCamera)
+                            .data(Qt::ToolTipRole)
+                            .toString();
+    EXPECT_EQ(Cell(window, row, ui::PoseTableModel::kCamera), occluded ? "failed" : "ok") << row;
+    if (occluded) {
+      EXPECT_TRUE(tip.contains("partly hidden")) << tip.toStdString();
+    }
+    hidden += occluded;
+  }
+  EXPECT_EQ(hidden, 1);
+}
+
 TEST(Workbench, ThumbnailsComeAfterADetectionCancelledAndResumed) {
   ui::MainWindow window;
   window.show();
