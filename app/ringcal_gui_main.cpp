@@ -40,7 +40,23 @@ int main(int argc, char** argv) {
   const QCommandLineOption tab(
       "tab", "Show this view: image, overlay or 3d; or parameters, the parameters dock.", "VIEW");
   parser.addOption(tab);
+  const QCommandLineOption size("size", "Open the window at this size, pixels (1024x700).", "WxH");
+  parser.addOption(size);
   parser.process(app);
+  QSize window_size;
+  if (parser.isSet(size)) {
+    const QStringList wh = parser.value(size).split('x');
+    bool w_ok = false, h_ok = false;
+    if (wh.size() == 2) window_size = QSize(wh[0].toInt(&w_ok), wh[1].toInt(&h_ok));
+    // From a phone's screen to a wall's: the window manager clips it to the screen anyway.
+    if (!w_ok || !h_ok || window_size.width() < 320 || window_size.height() < 240 ||
+        window_size.width() > 16384 || window_size.height() > 16384) {
+      std::fprintf(stderr,
+                   "ringcal-gui: --size %s: expected WIDTHxHEIGHT in pixels, from 320x240\n",
+                   qPrintable(parser.value(size)));
+      return 2;
+    }
+  }
   const QString view = parser.value(tab);
   if (parser.isSet(tab) && !QStringList{"image", "overlay", "3d", "parameters"}.contains(view)) {
     std::fprintf(stderr, "ringcal-gui: --tab %s: no such view (image, overlay, 3d, parameters)\n",
@@ -49,6 +65,7 @@ int main(int argc, char** argv) {
   }
 
   ringcal::ui::MainWindow window;
+  if (window_size.isValid()) window.resize(window_size);
   window.show();
   if (parser.isSet(calibrate))
     QObject::connect(&window, &ringcal::ui::MainWindow::detectionFinished, &window,

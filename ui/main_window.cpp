@@ -22,6 +22,7 @@
 #include <QSettings>
 #include <QShortcut>
 #include <QSortFilterProxyModel>
+#include <QSplitter>
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -164,6 +165,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   auto* results_dock = results_dock_ = new QDockWidget(tr("Results"), this);
   results_dock->setObjectName("resultsDock");
   results_dock->setWidget(BuildResultsPane());
+  parameters_dock_ = parameters_dock;
   addDockWidget(Qt::RightDockWidgetArea, results_dock);
   addDockWidget(Qt::RightDockWidgetArea, parameters_dock);
   tabifyDockWidget(results_dock, parameters_dock);
@@ -172,7 +174,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   log_ = new QPlainTextEdit;
   log_->setObjectName("log");
   log_->setReadOnly(true);
-  auto* log_dock = new QDockWidget(tr("Log"), this);
+  auto* log_dock = log_dock_ = new QDockWidget(tr("Log"), this);
   log_dock->setObjectName("logDock");
   log_dock->setWidget(log_);
   addDockWidget(Qt::BottomDockWidgetArea, log_dock);
@@ -200,6 +202,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   QSettings settings("ringcal", "workbench");
   restoreGeometry(settings.value("geometry").toByteArray());
   restoreState(settings.value("state").toByteArray());
+  // Which arrangement that is (a narrow window's leaves the results under the picture).
+  narrow_layout_ = dockWidgetArea(results_dock_) == Qt::BottomDockWidgetArea;
+  results_split_->setOrientation(narrow_layout_ ? Qt::Horizontal : Qt::Vertical);
 }
 
 MainWindow::~MainWindow() {

@@ -21,6 +21,7 @@ class QProgressBar;
 class QPushButton;
 class QTableView;
 class QSortFilterProxyModel;
+class QSplitter;
 class QStackedWidget;
 class QTabWidget;
 class QUndoStack;
@@ -145,6 +146,13 @@ class MainWindow : public QMainWindow {
   QWidget* BuildResultsPane();  // the summary, its warnings and the residual chart
   void ShowWarnings(const QStringList& warnings);
   void FitPosesDock();
+  // Below kNarrowWindowPx the results and parameters go under the pose list, so that the table,
+  // the picture and the summary each keep their width; above it they stand right of the picture.
+  // Done when the window crosses the width, and the docks fitted to their contents again when it
+  // grows (else the picture takes all the new room).
+  bool ArrangeDocks();  // true when the docks moved
+  void resizeEvent(class QResizeEvent* event) override;
+  bool eventFilter(QObject* watched, QEvent* event) override;
   void ShowPose(int row);  // every view of the pose; each part below redraws one of them
   bool CanShowPose(int row) const;
   void ShowImage(int row);
@@ -203,6 +211,10 @@ class MainWindow : public QMainWindow {
   class QLabel* result_warnings_ = nullptr;  // wrapped, under the summary; hidden when none
   class QDockWidget* results_dock_ = nullptr;
   class QDockWidget* poses_dock_ = nullptr;
+  class QDockWidget* parameters_dock_ = nullptr;
+  class QDockWidget* log_dock_ = nullptr;
+  QSplitter* results_split_ = nullptr;  // the summary over the chart, or beside it
+  bool narrow_layout_ = false;          // the results under the poses (ArrangeDocks)
   class ResidualChart* chart_ = nullptr;
   QPlainTextEdit* log_ = nullptr;
   QProgressBar* progress_ = nullptr;

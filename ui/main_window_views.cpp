@@ -11,6 +11,7 @@
 #include <QMimeData>
 #include <QPixmap>
 #include <QPlainTextEdit>
+#include <QResizeEvent>
 #include <QScrollBar>
 #include <QSlider>
 #include <QSortFilterProxyModel>
@@ -19,6 +20,7 @@
 #include <QStackedWidget>
 #include <QTabWidget>
 #include <QTableView>
+#include <QTimer>
 #include <QUrl>
 #include <QVBoxLayout>
 #include <iterator>
@@ -153,11 +155,12 @@ QWidget* MainWindow::BuildResultsPane() {
   column->addWidget(results_, 1);
   column->addWidget(result_warnings_);
   chart_ = new ResidualChart;
-  auto* split = new QSplitter(Qt::Vertical);
+  auto* split = results_split_ = new QSplitter(Qt::Vertical);
   split->addWidget(summary);
   split->addWidget(chart_);
   split->setStretchFactor(0, 3);
   split->setStretchFactor(1, 2);
+  split->installEventFilter(this);
   return split;
 }
 
@@ -172,8 +175,64 @@ void MainWindow::FitResultsDock(const QString& text) {
   int widest = 0;
   for (const QString& line : text.split('\n'))
     widest = std::max(widest, results_->fontMetrics().horizontalAdvance(line));
-  FitDock(results_dock_, results_,
-          widest + 2 * static_cast<int>(results_->document()->documentMargin()) + 2);
+  const int content = widest + 2 * static_cast<int>(results_->document()->documentMargin()) + 2;
+  if (narrow_layout_) {
+    // Beside the chart: the summary its width (and a scroll bar's), the chart the rest.
+    const int summary = content + results_->verticalScrollBar()->sizeHint().width() + 4;
+    const int total = results_split_->width();
+    results_split_->setSizes({std::min(summary, total * 70 / 100), std::max(0, total - summary)});
+    return;
+  }
+  FitDock(results_dock_, results_, content);
+}
+
+namespace {
+// Narrower than this, pixels, the pose table (about 330 px with its thumbnails), a picture worth
+// looking at (600) and the summary (about 430) do not stand side by side.
+constexpr int kNarrowWindowPx = 1360;
+}  // namespace
+
+bool MainWindow::ArrangeDocks() {
+  const bool narrow = width() < kNarrowWindowPx;
+  if (narrow == narrow_layout_) return false;
+  narrow_layout_ = narrow;
+  // Narrow: the pose list down the whole left side, the results (summary beside chart), the
+  // parameters and the log in tabs under the picture.
+  setCorner(Qt::BottomLeftCorner, narrow ? Qt::LeftDockWidgetArea : Qt::BottomDockWidgetArea);
+  const Qt::DockWidgetArea area = narrow ? Qt::BottomDockWidgetArea : Qt::RightDockWidgetArea;
+  addDockWidget(area, results_dock_);
+  addDockWidget(area, parameters_dock_);
+  tabifyDockWidget(results_dock_, parameters_dock_);
+  if (narrow) {
+    tabifyDockWidget(results_dock_, log_dock_);
+  } else {
+    addDockWidget(Qt::BottomDockWidgetArea, log_dock_);
+    resizeDocks({log_dock_}, {120}, Qt::Vertical);
+  }
+  results_split_->setOrientation(narrow ? Qt::Horizontal : Qt::Vertical);
+  if (narrow) resizeDocks({results_dock_}, {height() * 42 / 100}, Qt::Vertical);
+  results_dock_->raise();
+  return true;
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+  // Beside the chart, the summary keeps its width as the results pane resizes.
+  if (watched == results_split_ && event->type() == QEvent::Resize && narrow_layout_ &&
+      last_solve_.result)
+    FitResultsDock(results_->toPlainText());
+  return QMainWindow::eventFilter(watched, event);
+}
+
+void MainWindow::resizeEvent(QResizeEvent* event) {
+  QMainWindow::resizeEvent(event);
+  const bool arranged = ArrangeDocks();
+  if (arranged || event->size().width() > event->oldSize().width()) {
+    // After the docks have their new place (the layout settles on the next pass).
+    QTimer::singleShot(0, this, [this] {
+      FitPosesDock();
+      if (last_solve_.result) FitResultsDock(results_->toPlainText());
+    });
+  }
 }
 
 void MainWindow::FitPosesDock() {
@@ -189,11 +248,19 @@ void MainWindow::FitPosesDock() {
 void MainWindow::NamePictureControls(TargetType type) {
   // In DetectionLayers' order: what pose_pictures.cpp draws for each.
   const bool ring = type == TargetType::kRing;
-  const QString names[] = {ring ? tr("Ellipses") : tr("Board outline"),
-                           ring ? tr("Edge points") : tr("Corners"), tr("Centre"),
-                           ring ? tr("Lidar circle") : tr("Lidar rectangle")};
-  for (size_t i = 0; i < layer_boxes_.size() && i < std::size(names); ++i)
+  // Short names (the row fits a 600-pixel picture), the whole of what they draw as tooltips.
+  const QString names[] = {ring ? tr("Ellipses") : tr("Outline"),
+                           ring ? tr("Edges") : tr("Corners"), tr("Centre"), tr("Lidar")};
+  const QString tips[] = {
+      ring ? tr("The ring's two ellipses") : tr("The board's outline"),
+      ring ? tr("The sub-pixel edge points of both the ring's edges") : tr("The corners found"),
+      ring ? tr("The ring's centre") : tr("The board's centre"),
+      ring ? tr("The lidar's circle, taken into the image by the transform")
+           : tr("The lidar's board rectangle, taken into the image by the transform")};
+  for (size_t i = 0; i < layer_boxes_.size() && i < std::size(names); ++i) {
     layer_boxes_[i]->setText(names[i]);
+    layer_boxes_[i]->setToolTip(tips[i]);
+  }
 }
 
 void MainWindow::BuildPictureControls() {

@@ -3,6 +3,7 @@
 #include <QPainter>
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 namespace ringcal::ui {
 
@@ -34,6 +35,22 @@ QSize ResidualChart::sizeHint() const {
   return {360, kTop + kRow * static_cast<int>(std::max<size_t>(bars_.size(), 2)) + 24};
 }
 
+QString ResidualChart::Title() const {
+  // The longest that fits over the bars: the chart stands beside the summary on a narrow window.
+  const int room = std::max(40, width() - kLabel - kRight) + kRight;
+  const QString titles[] = {tr("residual, mm (bar) · leave-one-out shift, mm (orange)"),
+                            tr("residual (bar) · leave-one-out (orange), mm"),
+                            tr("residual · leave-one-out, mm"), tr("residual, LOO [mm]")};
+  for (const QString& t : titles)
+    if (fontMetrics().horizontalAdvance(t) <= room) return t;
+  return titles[std::size(titles) - 1];
+}
+
+bool ResidualChart::TitleFits() const {
+  return fontMetrics().horizontalAdvance(Title()) <=
+         std::max(40, width() - kLabel - kRight) + kRight;
+}
+
 void ResidualChart::paintEvent(QPaintEvent*) {
   QPainter p(this);
   p.fillRect(rect(), palette().base());
@@ -56,8 +73,7 @@ void ResidualChart::paintEvent(QPaintEvent*) {
   const int width = std::max(40, this->width() - kLabel - kRight);
   auto x = [&](double mm) { return kLabel + static_cast<int>(width * std::min(mm, top) / top); };
   p.setPen(palette().color(QPalette::Text));
-  p.drawText(QRect(kLabel, 2, width, kTop - 4), Qt::AlignLeft | Qt::AlignVCenter,
-             tr("residual, mm (bar) · leave-one-out shift, mm (orange)"));
+  p.drawText(QRect(kLabel, 2, width, kTop - 4), Qt::AlignLeft | Qt::AlignVCenter, Title());
   const int bottom = kTop + kRow * static_cast<int>(bars_.size());
   for (double t = 0; t <= top + 1e-9; t += step) {
     p.setPen(QPen(palette().color(QPalette::Mid), 1, Qt::DotLine));

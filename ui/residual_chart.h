@@ -25,6 +25,8 @@ class ResidualChart : public QWidget {
   void SetBars(std::vector<ResidualBar> bars);
   const std::vector<ResidualBar>& bars() const { return bars_; }
   QSize sizeHint() const override;
+  QString Title() const;   // the title drawn: the longest of its wordings that fits
+  bool TitleFits() const;  // false when even the shortest is cut
 
  protected:
   void paintEvent(QPaintEvent* event) override;

@@ -40,8 +40,8 @@ TEST(ChessboardWorkbench, TheRealRecordingShowsItsBoardsInBothViews) {
   // The Image tab's toggles say what a chessboard's picture draws.
   QStringList toggles;
   for (const QCheckBox* box : window.findChildren<QCheckBox*>()) toggles << box->text();
-  EXPECT_TRUE(toggles.contains("Board outline")) << toggles.join(", ").toStdString();
-  EXPECT_TRUE(toggles.contains("Lidar rectangle")) << toggles.join(", ").toStdString();
+  EXPECT_TRUE(toggles.contains("Outline")) << toggles.join(", ").toStdString();
+  EXPECT_TRUE(toggles.contains("Lidar")) << toggles.join(", ").toStdString();
   EXPECT_FALSE(toggles.contains("Ellipses")) << toggles.join(", ").toStdString();
   window.pose_view()->selectRow(16);  // pose17
   window.ShowView(2);
