@@ -5,6 +5,12 @@
 
 namespace ringcal::ui {
 
+namespace {
+// Characters of a left-out pose's reason in its Status cell: about the width of the other
+// columns together.
+constexpr int kShortReason = 36;
+}  // namespace
+
 PoseTableModel::PoseTableModel(QObject* parent) : QAbstractTableModel(parent) {}
 
 void PoseTableModel::SetDataset(const Dataset& dataset) {
@@ -40,10 +46,12 @@ void PoseTableModel::SetDetections(const std::vector<pipeline::PoseState>& poses
 
 void PoseTableModel::SetResult(const std::optional<CalibrationResult>& result) {
   for (PoseRow& r : rows_) {
+    if (r.outcome && r.outcome->residual_rms > 0) r.last_residual = r.outcome->residual_rms;
     r.outcome.reset();
     if (!result) continue;
     for (const PoseOutcome& o : result->poses)
       if (o.id == r.id) r.outcome = o;
+    if (r.outcome && r.outcome->residual_rms > 0) r.last_residual = r.outcome->residual_rms;
   }
   emit dataChanged(index(0, 0), index(rowCount() - 1, kColumnCount - 1));
 }
@@ -84,9 +92,18 @@ QVariant PoseTableModel::data(const QModelIndex& index, int role) const {
       case kResidual:
         if (r.outcome && r.outcome->residual_rms > 0)
           return QString::number(1000 * r.outcome->residual_rms, 'f', 1);
+        if (r.rejected && r.last_residual > 0)
+          return QString::number(1000 * r.last_residual, 'f', 1);
         return {};
       case kStatus:
         if (r.rejected) return tr("rejected");
+        if (LeftOutBySolver(r)) {
+          // The reason's first clause (the table stays narrow), the whole in the tooltip.
+          QString why = QString::fromStdString(r.outcome->reason);
+          why = why.left(why.indexOf(" (") < 0 ? why.size() : why.indexOf(" ("));
+          if (why.size() > kShortReason) why = why.left(kShortReason - 1) + "…";
+          return tr("left out: %1").arg(why);
+        }
         if (r.outcome) return r.outcome->used ? tr("used") : tr("not used");
         return {};
       default:
@@ -115,6 +132,13 @@ QVariant PoseTableModel::data(const QModelIndex& index, int role) const {
     }
     if (index.column() == kStatus && r.outcome) return QString::fromStdString(r.outcome->reason);
   }
+  // A pose the solver left out stands out (the operator did not ask for it); a rejected pose's
+  // residual is its last, greyed.
+  if (role == Qt::BackgroundRole && LeftOutBySolver(r)) return QBrush(QColor(255, 236, 200));
+  if (role == Qt::ForegroundRole && index.column() == kResidual && r.rejected)
+    return QBrush(QColor(140, 140, 140));
+  if (role == Qt::ToolTipRole && index.column() == kResidual && r.rejected && r.last_residual > 0)
+    return tr("%1 mm when it was last used; rejected since").arg(1000 * r.last_residual, 0, 'f', 2);
   if (role == Qt::ForegroundRole && (index.column() == kCamera || index.column() == kLidar)) {
     const std::string& v = index.column() == kCamera ? r.camera : r.lidar;
     if (r.detected && v != "ok") return QBrush(QColor(190, 30, 30));
@@ -123,6 +147,11 @@ QVariant PoseTableModel::data(const QModelIndex& index, int role) const {
       return QBrush(QColor(180, 110, 0));
   }
   return {};
+}
+
+bool PoseTableModel::LeftOutBySolver(const PoseRow& r) {
+  // Detected on both sides and not rejected, yet not used: the solver's own verdict.
+  return !r.rejected && r.outcome && !r.outcome->used && r.camera == "ok" && r.lidar == "ok";
 }
 
 bool PoseTableModel::setData(const QModelIndex& index, const QVariant& value, int role) {

@@ -22,6 +22,9 @@ struct PoseRow {
   std::vector<std::string> unread_scans;  // the scans left out, with why
   bool rejected = false;                  // by the operator
   std::optional<PoseOutcome> outcome;     // after a calibration
+  // A pose rejected by the operator: its residual in the last solve that used it, shown greyed
+  // so that re-accepting it can be judged (0: none yet).
+  double last_residual = 0;
 };
 
 class PoseTableModel : public QAbstractTableModel {
@@ -57,6 +60,8 @@ class PoseTableModel : public QAbstractTableModel {
   void useToggled(const QString& id, bool use);
 
  private:
+  static bool LeftOutBySolver(const PoseRow& r);
+
   std::vector<PoseRow> rows_;
   std::vector<QImage> thumbnails_;
 };

@@ -35,5 +35,55 @@ TEST(PoseTable, TheLidarTooltipAddsWhatTheDetectorSawWhenThePoseIsNotUsable) {
   EXPECT_EQ(tip(1), "ok");  // a usable pose keeps its tooltip short
 }
 
+// Issue 22's basics: a pose the solver left out stands out and says why in its row; a pose the
+// operator rejected keeps its last residual, greyed.
+TEST(PoseTable, PosesLeftOutStandOutAndRejectedOnesKeepTheirLastResidual) {
+  Dataset dataset;
+  for (const std::string id : {"p01", "p02", "p03"}) {
+    PoseEntry pose;
+    pose.id = id;
+    dataset.poses.push_back(pose);
+  }
+  ui::PoseTableModel model;
+  model.SetDataset(dataset);
+  std::vector<pipeline::PoseState> poses(3);
+  for (size_t i = 0; i < 3; ++i) {
+    poses[i].id = dataset.poses[i].id;
+    poses[i].detected = true;
+    poses[i].camera.verdict = poses[i].lidar.verdict = "ok";
+  }
+  model.SetDetections(poses);
+  CalibrationResult first;
+  first.poses = {{"p01", true, 0.0021, ""},
+                 {"p02", false, 1.2,
+                  "camera and lidar targets disagree by 120 cm (median pose 0.2 cm): a "
+                  "mismatched pair?"},
+                 {"p03", true, 0.0013, ""}};
+  model.SetResult(first);
+  const auto cell = [&](int row, int column, int role = Qt::DisplayRole) {
+    return model.index(row, column).data(role);
+  };
+  const QString left_out = cell(1, ui::PoseTableModel::kStatus).toString();
+  EXPECT_TRUE(left_out.startsWith("left out: camera and lidar targets disagree"))
+      << left_out.toStdString();
+  EXPECT_FALSE(left_out.contains("median")) << left_out.toStdString();  // the first clause only
+  EXPECT_TRUE(cell(1, ui::PoseTableModel::kStatus, Qt::ToolTipRole).toString().contains("median"));
+  EXPECT_TRUE(cell(1, ui::PoseTableModel::kId, Qt::BackgroundRole).isValid());
+  EXPECT_FALSE(cell(0, ui::PoseTableModel::kId, Qt::BackgroundRole).isValid());
+  EXPECT_EQ(cell(0, ui::PoseTableModel::kStatus).toString().toStdString(), "used");
+
+  // p01 rejected and solved again without it: its 2.1 mm stays, greyed, with a tooltip.
+  model.SetRejected("p01", true);
+  CalibrationResult second = first;
+  second.poses[0] = {"p01", false, 0, "rejected by the operator"};
+  model.SetResult(second);
+  EXPECT_EQ(cell(0, ui::PoseTableModel::kStatus).toString().toStdString(), "rejected");
+  EXPECT_EQ(cell(0, ui::PoseTableModel::kResidual).toString().toStdString(), "2.1");
+  EXPECT_TRUE(cell(0, ui::PoseTableModel::kResidual, Qt::ForegroundRole).isValid());
+  EXPECT_TRUE(cell(0, ui::PoseTableModel::kResidual, Qt::ToolTipRole).toString().contains("2.10"));
+  EXPECT_FALSE(cell(0, ui::PoseTableModel::kId, Qt::BackgroundRole).isValid());  // not the solver's
+  EXPECT_EQ(cell(2, ui::PoseTableModel::kResidual).toString().toStdString(), "1.3");
+}
+
 }  // namespace
 }  // namespace ringcal
