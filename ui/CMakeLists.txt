@@ -16,6 +16,7 @@ add_library(ringcal_ui STATIC
   lidar_view.h
   main_window.cpp
   main_window.h
+  main_window_guide.cpp
   main_window_menus.cpp
   main_window_report.cpp
   main_window_roi.cpp

@@ -388,6 +388,10 @@ void MainWindow::ApplyPendingFlags() {
 void MainWindow::UpdateActions() {
   const bool busy = jobs_->busy();
   calibrate_action_->setEnabled(session_ && !busy);
+  // The last result is the worker's while a calibration runs.
+  export_action_->setEnabled(last_solve_.result.has_value() && !busy);
+  report_action_->setEnabled(last_solve_.result.has_value() && !busy);
+  Guide();
   const bool starting = busy && progress_->isHidden();  // a job began since the last call
   progress_->setVisible(busy);
   cancel_->setVisible(busy);

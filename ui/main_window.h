@@ -49,6 +49,11 @@ class MainWindow : public QMainWindow {
   // A session file (.ringcal) or else a dataset: what the start page's recent list and a drop
   // on the window open.
   bool OpenPath(const QString& path);
+  // File > Close: back to the start page (asking first about unsaved changes).
+  void CloseDataset();
+  class QLabel* guidance() const {
+    return guidance_;
+  }
   bool showing_start_page() const;
   // The selected pose, as a row of pose_model() (the dataset's order, whatever the sorting).
   int CurrentPose() const;
@@ -176,6 +181,11 @@ class MainWindow : public QMainWindow {
   // Detects the poses not detected yet on the worker, then makes the thumbnails still missing.
   void StartDetect();
   void UpdateActions();
+  void FillRecentMenu(class QMenu* menu);
+  void StepPose(int step);  // the next (+1) or previous (-1) pose in the table's order
+  void ShowHowTo();
+  // What to do next, over the results: after detection, after calibration, or with nothing open.
+  void Guide();
   // "NAME[*] — ringcal workbench": the dataset's folder or the session file's name.
   void SetTitle(const QString& name);
   // The running job's stage and fraction done, in the status bar's progress bar.
@@ -220,6 +230,9 @@ class MainWindow : public QMainWindow {
   QProgressBar* progress_ = nullptr;
   QPushButton* cancel_ = nullptr;
   QAction* calibrate_action_ = nullptr;
+  QAction* export_action_ = nullptr;  // enabled with a result, as is the report's
+  QAction* report_action_ = nullptr;
+  class QLabel* guidance_ = nullptr;
   // Accept/reject flags ticked while a job ran: applied (and the solve rerun) when it ends, since
   // the session is the worker's until then.
   std::vector<std::pair<std::string, bool>> pending_flags_;

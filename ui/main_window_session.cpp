@@ -172,6 +172,7 @@ bool MainWindow::OpenSession(const QString& path) {
   }
   session_path_ = path;
   SetDirty(moved);  // the dataset's new place is saved with the session
+  UpdateActions();
   if (moved)
     Log(tr("the session's dataset is now %1; save the session to keep it")
             .arg(QString::fromStdString(f->dataset.string())));

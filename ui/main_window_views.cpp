@@ -152,6 +152,11 @@ QWidget* MainWindow::BuildResultsPane() {
   auto* column = new QVBoxLayout(summary);
   column->setContentsMargins(0, 0, 0, 0);
   column->setSpacing(2);
+  guidance_ = new QLabel;
+  guidance_->setObjectName("guidance");
+  guidance_->setWordWrap(true);
+  guidance_->setStyleSheet("QLabel { background: #e8f0fb; padding: 3px; }");
+  column->addWidget(guidance_);
   column->addWidget(results_, 1);
   column->addWidget(result_warnings_);
   chart_ = new ResidualChart;
