@@ -246,6 +246,7 @@ bool MainWindow::OpenDataset(const QString& path) {
   chart_->SetBars({});
   overlay_tab_->SetPicture({});
   // Not the last dataset's picture while this one's poses are detected.
+  image_tab_->SetCaption({});
   image_tab_->SetPlaceholder(tr("Detecting the poses of %1…")
                                  .arg(QString::fromStdString(dataset->root.filename().string())));
   lidar_row_ = overlay_row_ = -1;

@@ -159,6 +159,7 @@ void MainWindow::CloseDataset() {
   ShowWarnings({});
   chart_->SetBars({});
   image_tab_->SetPicture({});
+  image_tab_->SetCaption({});
   overlay_tab_->SetPicture({});
   undo_->clear();
   SetDirty(false);

@@ -65,6 +65,15 @@ void MainWindow::ShowImage(int row) {
         tr("Pose %1: the image cannot be read").arg(QString::fromStdString(entry.id)));
   else
     image_tab_->SetPicture(picture);
+  // The pose and how it fits, on the picture itself.
+  QString caption = QString::fromStdString(entry.id);
+  const PoseRow& r = pose_model_->rows()[static_cast<size_t>(row)];
+  if (r.outcome && r.outcome->residual_rms > 0)
+    caption += tr(" · residual %1 mm").arg(1000 * r.outcome->residual_rms, 0, 'f', 2);
+  else if (r.rejected && r.last_residual > 0)
+    caption += tr(" · rejected (residual %1 mm when used)").arg(1000 * r.last_residual, 0, 'f', 2);
+  if (r.outcome && !r.outcome->used && !r.rejected) caption += tr(" · left out");
+  image_tab_->SetCaption(picture.isNull() ? QString() : caption);
 }
 
 void MainWindow::ShowOverlay(int row) {

@@ -26,6 +26,12 @@ PictureView::PictureView(const QString& name, const QString& placeholder, QWidge
   scroll_->setWidgetResizable(true);
   scroll_->setAlignment(Qt::AlignCenter);
   scroll_->viewport()->installEventFilter(this);
+  caption_ = new QLabel(scroll_->viewport());
+  caption_->setObjectName(name + "Caption");
+  caption_->setStyleSheet(
+      "QLabel { background: rgba(0, 0, 0, 150); color: white; padding: 2px 6px; }");
+  caption_->setAttribute(Qt::WA_TransparentForMouseEvents);  // drags and clicks go on through
+  caption_->hide();
   zoom_box_ = new QComboBox;
   zoom_box_->addItem(tr("Fit"), 0.0);  // the whole picture in the view, as the view resizes
   for (int percent : {25, 50, 100, 150, 200, 300, 400, 800})
@@ -83,6 +89,18 @@ QPointF PictureView::ToPicture(const QPoint& viewport_point) const {
   const QPointF corner((label_->width() - shown.width()) / 2,
                        (label_->height() - shown.height()) / 2);
   return (QPointF(in_label) - corner) / zoom_;
+}
+
+void PictureView::SetCaption(const QString& text) {
+  caption_->setText(text);
+  caption_->adjustSize();
+  caption_->move(6, 6);
+  caption_->setVisible(!text.isEmpty());
+  caption_->raise();
+}
+
+QString PictureView::caption() const {
+  return caption_->isVisible() ? caption_->text() : QString();
 }
 
 void PictureView::SetPicture(const QImage& picture) {

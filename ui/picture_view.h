@@ -24,6 +24,9 @@ class PictureView : public QWidget {
   PictureView(const QString& name, const QString& placeholder, QWidget* parent = nullptr);
   void SetPicture(const QImage& picture);  // null: the placeholder text
   void SetPlaceholder(const QString& text);
+  // A line over the picture's top-left corner that stays there as it scrolls ("" hides it).
+  void SetCaption(const QString& text);
+  QString caption() const;
   void SetZoom(double zoom);  // 1 = one image pixel per screen pixel
   void SetFit();              // the whole picture in the view, kept as the view resizes (default)
   // The zoom Ctrl + wheel gives: the picture's point under `viewport_point` stays under it.
@@ -56,6 +59,7 @@ class PictureView : public QWidget {
   bool RegionEvent(QEvent* event, class QMouseEvent* mouse);
 
   QLabel* label_ = nullptr;
+  QLabel* caption_ = nullptr;
   QScrollArea* scroll_ = nullptr;
   QComboBox* zoom_box_ = nullptr;
   QToolBar* controls_ = nullptr;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <opencv2/imgproc.hpp>
 
 #include "camera/projection.h"
@@ -11,6 +12,39 @@
 namespace ringcal::pipeline {
 
 namespace {
+
+// The range colours' key, at the picture's bottom left: the scale as a bar between its two ends
+// in metres, on a dark backing so that it reads over any image. Sized to the picture.
+void DrawRangeLegend(cv::Mat& out, const cv::Mat& lut, double lo, double hi) {
+  const double unit = std::max(1.0, out.cols / 640.0);  // the sizes below are for 640 px
+  const int bar_w = static_cast<int>(120 * unit), bar_h = static_cast<int>(8 * unit);
+  const double font = 0.4 * unit;
+  const int thick = std::max(1, static_cast<int>(unit));
+  char low[32], high[32];
+  std::snprintf(low, sizeof low, "%.1f m", lo);
+  std::snprintf(high, sizeof high, "%.1f m", hi);
+  int base = 0;
+  const cv::Size lo_size = cv::getTextSize(low, cv::FONT_HERSHEY_SIMPLEX, font, thick, &base);
+  const cv::Size hi_size = cv::getTextSize(high, cv::FONT_HERSHEY_SIMPLEX, font, thick, &base);
+  const int pad = static_cast<int>(4 * unit);
+  const int w = lo_size.width + bar_w + hi_size.width + 4 * pad;
+  const int h = std::max({bar_h, lo_size.height, hi_size.height}) + 2 * pad;
+  if (w + 2 * pad > out.cols || h + 2 * pad > out.rows) return;
+  const cv::Rect box(pad, out.rows - h - pad, w, h);
+  cv::Mat backing = out(box);
+  backing.convertTo(backing, -1, 0.35, 0);  // darkened, not hidden
+  const int mid = box.y + h / 2;
+  cv::putText(out, low, cv::Point(box.x + pad, mid + lo_size.height / 2), cv::FONT_HERSHEY_SIMPLEX,
+              font, cv::Scalar(255, 255, 255), thick, cv::LINE_AA);
+  const int bar_x = box.x + 2 * pad + lo_size.width;
+  for (int x = 0; x < bar_w; ++x) {
+    const cv::Vec3b c = lut.at<cv::Vec3b>(0, x * 255 / std::max(1, bar_w - 1));
+    cv::line(out, cv::Point(bar_x + x, mid - bar_h / 2), cv::Point(bar_x + x, mid + bar_h / 2),
+             cv::Scalar(c[0], c[1], c[2]));
+  }
+  cv::putText(out, high, cv::Point(bar_x + bar_w + pad, mid + hi_size.height / 2),
+              cv::FONT_HERSHEY_SIMPLEX, font, cv::Scalar(255, 255, 255), thick, cv::LINE_AA);
+}
 
 std::vector<cv::Point> Polyline(const std::vector<Eigen::Vector2d>& pts) {
   std::vector<cv::Point> out;
@@ -117,6 +151,7 @@ cv::Mat DrawOverlay(const cv::Mat& image, const std::vector<Scan>& scans, const 
                cv::Scalar(c[0], c[1], c[2]), cv::FILLED, cv::LINE_AA);
   }
   cv::addWeighted(layer, o.opacity, out, 1.0 - o.opacity, 0.0, out);
+  if (o.legend && !ranges.empty()) DrawRangeLegend(out, lut, lo, hi);
   const cv::Scalar camera_colour(60, 220, 60), lidar_colour(255, 60, 255);
   if (detection && detection->board_camera.usable) {
     cv::polylines(out, Polyline(OutlineInImage(detection->board_camera.outline, k)), true,

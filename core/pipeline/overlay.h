@@ -20,6 +20,7 @@ struct OverlayOptions {
   double min_range = 0, max_range = 0;  // colour scale, m; 0 = from the points
   int point_radius = 2;                 // pixels
   double opacity = 0.85;
+  bool legend = true;  // the range colours' key at the bottom left, in metres
 };
 
 // Points of an ellipse fitted in ideal pixels (the pinhole's undistorted ones, or those of a

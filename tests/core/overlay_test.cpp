@@ -118,6 +118,7 @@ TEST(Overlay, ThePictureShowsOnlyWhatTheLensSees) {
   scan.points = {far_right};
   pipeline::OverlayOptions options;
   options.opacity = 1;
+  options.legend = false;  // the dots alone (the next test has the key)
   const cv::Mat none = pipeline::DrawOverlay(grey, {scan}, Rigid3(), k, nullptr, 0.23, options);
   EXPECT_EQ(ChangedPixels(none, grey), 0);
   scan.points = {far_right, ahead};
@@ -126,6 +127,41 @@ TEST(Overlay, ThePictureShowsOnlyWhatTheLensSees) {
   EXPECT_NE(one.at<cv::Vec3b>(cvRound(px.y()), cvRound(px.x())), grey.at<cv::Vec3b>(0, 0));
   EXPECT_EQ(one.at<cv::Vec3b>(240, 212), grey.at<cv::Vec3b>(0, 0));
   EXPECT_LT(ChangedPixels(one, grey), 30);  // one dot of radius 2
+}
+
+// Issue 22's basics: the range colours' key, at the bottom left, with both ends of the scale;
+// none when no point is in view (nothing to key).
+TEST(Overlay, TheRangeColoursHaveAKey) {
+  const cv::Mat grey(480, 640, CV_8UC3, cv::Scalar(90, 90, 90));
+  Scan scan;
+  for (float z : {3.0f, 5.0f, 8.0f}) {
+    ScanPoint p;
+    p.z = z;
+    scan.points.push_back(p);
+  }
+  pipeline::OverlayOptions options;
+  options.min_range = 3;
+  options.max_range = 8;
+  const cv::Mat keyed =
+      pipeline::DrawOverlay(grey, {scan}, Rigid3(), Camera(), nullptr, 0.23, options);
+  const cv::Mat corner = keyed(cv::Rect(0, 440, 260, 40));
+  // Turbo's ends: a dark blue (blue channel above red) and a dark red (red above blue).
+  bool blue = false, red = false;
+  for (int y = 0; y < corner.rows; ++y)
+    for (int x = 0; x < corner.cols; ++x) {
+      const cv::Vec3b c = corner.at<cv::Vec3b>(y, x);
+      blue |= c[0] > 120 && c[2] < 90;
+      red |= c[2] > 120 && c[0] < 60;
+    }
+  EXPECT_TRUE(blue && red);
+  options.legend = false;
+  const cv::Mat plain =
+      pipeline::DrawOverlay(grey, {scan}, Rigid3(), Camera(), nullptr, 0.23, options);
+  EXPECT_GT(ChangedPixels(keyed, plain), 500);
+  EXPECT_EQ(ChangedPixels(plain(cv::Rect(0, 440, 260, 40)), grey(cv::Rect(0, 440, 260, 40))), 0);
+  options.legend = true;
+  const cv::Mat empty = pipeline::DrawOverlay(grey, {}, Rigid3(), Camera(), nullptr, 0.23, options);
+  EXPECT_EQ(ChangedPixels(empty, grey), 0);
 }
 
 TEST(Overlay, ALidarCircleBehindTheCameraIsNotDrawn) {

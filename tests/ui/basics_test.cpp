@@ -1,5 +1,6 @@
 // Issue 22's missing basics: the keyboard from anywhere in the window, Close, the recent-files
-// menu, Help, Export only with a result, and the "what next" line over the results.
+// menu, Help, Export only with a result, the pose's residual on its picture, and the "what
+// next" line over the results.
 #include <gtest/gtest.h>
 
 #include <QAbstractButton>
@@ -52,6 +53,10 @@ TEST(Basics, KeyboardCloseRecentHelpExportAndWhatNext) {
   ASSERT_TRUE(window.Calibrate());
   ASSERT_TRUE(done.wait(30000));
   EXPECT_TRUE(export_action->isEnabled());
+  // The pose's residual on its picture.
+  const QString caption = window.image_tab()->caption();
+  EXPECT_TRUE(caption.startsWith("p02 · residual ") && caption.endsWith(" mm"))
+      << caption.toStdString();
   EXPECT_TRUE(window.guidance()->text().contains("Calibrated from 8 poses"))
       << window.guidance()->text().toStdString();
   EXPECT_TRUE(window.guidance()->text().contains("export"))
