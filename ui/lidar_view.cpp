@@ -1,5 +1,7 @@
 #include "lidar_view.h"
 
+#include <Eigen/Geometry>
+
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -9,6 +11,8 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
+#include <vtkBillboardTextActor3D.h>
+#include <vtkTextProperty.h>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QFutureWatcher>
@@ -103,12 +107,21 @@ LidarView::LidarView(QWidget* parent) : QWidget(parent) {
   clear->setText(tr("Clear box"));
   clear->setToolTip(tr("Forget the pose's own box (the dataset's lidar.roi, if any, applies)"));
   connect(clear, &QToolButton::clicked, this, &LidarView::clearBoxRequested);
+  auto* reset = new QToolButton;
+  reset->setObjectName("resetViewButton");
+  reset->setText(tr("Reset view"));
+  reset->setToolTip(tr("Back to the view from behind the lidar, on the target(s)"));
+  connect(reset, &QToolButton::clicked, this, [this] {
+    reset_camera_ = true;
+    Rebuild();
+  });
   widget_->installEventFilter(this);
   auto* bar = new QHBoxLayout;
   bar->addWidget(all_);
   bar->addWidget(colour_);
   bar->addWidget(pick_);
   bar->addWidget(clear);
+  bar->addWidget(reset);
   bar->addStretch(1);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -152,7 +165,7 @@ void LidarView::SetAllPoses(bool all) {
 
 void LidarView::Clear() {
   for (auto& [kind, actor] : actors_) {
-    renderer_->RemoveActor(actor);
+    renderer_->RemoveViewProp(actor);
     actor->Delete();
   }
   actors_.clear();
@@ -163,10 +176,29 @@ int LidarView::ActorCount(const std::string& kind) const {
   return static_cast<int>(actors_.count(kind));
 }
 
-void LidarView::Add(const std::string& kind, vtkActor* actor) {
+void LidarView::Add(const std::string& kind, vtkProp* actor) {
   actor->Register(nullptr);
-  renderer_->AddActor(actor);
+  renderer_->AddViewProp(actor);
   actors_.emplace(kind, actor);
+}
+
+void LidarView::AddLabel(const std::string& text, const Eigen::Vector3d& at) {
+  auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+  label->SetInput(text.c_str());
+  label->SetPosition(at.x(), at.y(), at.z());
+  label->GetTextProperty()->SetFontSize(15);
+  label->GetTextProperty()->SetColor(1.0, 1.0, 1.0);
+  label->GetTextProperty()->SetBackgroundColor(0.0, 0.0, 0.0);
+  label->GetTextProperty()->SetBackgroundOpacity(0.5);
+  Add("label", label);
+}
+
+void LidarView::AddAxes() {
+  const Eigen::Vector3d o = Eigen::Vector3d::Zero();
+  Add("axes", Polyline({o, Eigen::Vector3d::UnitX()}, {230, 60, 60}, 2.5f, false));
+  Add("axes", Polyline({o, Eigen::Vector3d::UnitY()}, {60, 200, 60}, 2.5f, false));
+  Add("axes", Polyline({o, Eigen::Vector3d::UnitZ()}, {80, 120, 255}, 2.5f, false));
+  AddLabel("lidar", Eigen::Vector3d(0, 0, -0.15));
 }
 
 const std::vector<ScanPoint>& LidarView::PointsOf(size_t index) {
@@ -337,9 +369,13 @@ bool LidarView::eventFilter(QObject* watched, QEvent* event) {
 
 void LidarView::Rebuild() {
   Clear();
+  if (!dataset_.poses.empty()) AddAxes();
   for (size_t i = 0; i < poses_.size() && i < dataset_.poses.size(); ++i) {
     const bool selected = static_cast<int>(i) == selected_;
     if (selected || all_->isChecked()) AddPose(i, selected);
+    // With every pose drawn, which is which.
+    if (all_->isChecked() && poses_[i].detected && poses_[i].lidar.normal.norm() > 0.5)
+      AddLabel(dataset_.poses[i].id, poses_[i].lidar.centre + Eigen::Vector3d(0, 0, 0.45));
   }
   if (T_camera_lidar_ && intrinsics_.fx > 0 && intrinsics_.image_width > 0) {
     // The camera's frustum to 1 m ahead, in the lidar frame (a fisheye's corners past 90 deg
@@ -375,6 +411,20 @@ void LidarView::Rebuild() {
       camera->SetPosition(eye.data());
       camera->SetViewUp(0, 0, 1);
       camera->SetViewAngle(40);
+      // Moved along that direction until the targets, the lidar's axes and (calibrated) the
+      // camera's frustum are all in view.
+      Eigen::AlignedBox3d box(Eigen::Vector3d::Zero());
+      for (size_t i = 0; i < poses_.size(); ++i) {
+        const bool shown = static_cast<int>(i) == selected_ || all_->isChecked();
+        if (shown && poses_[i].detected && poses_[i].lidar.normal.norm() > 0.5)
+          box.extend(poses_[i].lidar.centre + Eigen::Vector3d::Constant(0.5)),
+              box.extend(poses_[i].lidar.centre - Eigen::Vector3d::Constant(0.5));
+      }
+      box.extend(Eigen::Vector3d::Constant(1.0));  // the axes
+      if (T_camera_lidar_) box.extend(T_camera_lidar_->Inverse() * Eigen::Vector3d(0, 0, 1));
+      double bounds[6] = {box.min().x(), box.max().x(), box.min().y(),
+                          box.max().y(), box.min().z(), box.max().z()};
+      renderer_->ResetCamera(bounds);
       renderer_->ResetCameraClippingRange();
     } else {
       renderer_->ResetCamera();

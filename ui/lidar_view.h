@@ -2,8 +2,9 @@
 // hole's border points coloured by their robust weight, the fitted circle with its normal and the
 // board plane; optionally every pose at once; after a calibration, the camera frustum and the
 // camera's circles carried into the lidar frame beside the lidar's; the selected pose's region of
-// interest as a violet box. Drawing only, but for Pick target: a click on the scan points gives
-// the point clicked, for a box around the target.
+// interest as a violet box; the lidar frame's axes, and with every pose drawn each one's id. Reset
+// view frames the targets, the axes and the frustum. Drawing only, but for Pick target: a click
+// on the scan points gives the point clicked, for a box around the target.
 #pragma once
 
 #include <QWidget>
@@ -23,6 +24,7 @@ class QToolButton;
 class QComboBox;
 class QVTKOpenGLNativeWidget;
 class vtkActor;
+class vtkProp;
 class vtkRenderer;
 class vtkGenericOpenGLRenderWindow;
 
@@ -47,7 +49,8 @@ class LidarView : public QWidget {
   void Clear();
 
   // Actors on the stage by kind: "points", "border", "circle", "normal", "plane",
-  // "camera-circle", "frustum"; for a chessboard "board-points", "rectangle", "camera-board".
+  // "camera-circle", "frustum", "axes", "label"; for a chessboard "board-points", "rectangle",
+  // "camera-board".
   int ActorCount(const std::string& kind) const;
   QVTKOpenGLNativeWidget* vtk_widget() const { return widget_; }
   // The scan point drawn at `point` of the VTK widget (Qt's coordinates), if any.
@@ -79,7 +82,11 @@ class LidarView : public QWidget {
   // What the colours mean, for the target's type.
   static QString Legend(TargetType target);
   void AddBox(const LidarBox& box);  // the pose's region of interest, as kind "roi"
-  void Add(const std::string& kind, vtkActor* actor);
+  void Add(const std::string& kind, vtkProp* actor);
+  // A pose's id beside its circle (kind "label"), with All poses on.
+  void AddLabel(const std::string& text, const Eigen::Vector3d& at);
+  // The lidar frame's axes at its origin, 1 m long: x red, y green, z blue (kind "axes").
+  void AddAxes();
 
   QVTKOpenGLNativeWidget* widget_ = nullptr;
   QCheckBox* all_ = nullptr;
@@ -89,7 +96,7 @@ class LidarView : public QWidget {
   vtkActor* selected_points_ = nullptr;  // the selected pose's point cloud, among actors_
   vtkGenericOpenGLRenderWindow* window_ = nullptr;
   vtkRenderer* renderer_ = nullptr;
-  std::multimap<std::string, vtkActor*> actors_;
+  std::multimap<std::string, vtkProp*> actors_;  // actors, and the poses' text labels
   std::map<size_t, std::vector<ScanPoint>> points_;
   std::set<size_t> loading_;  // poses whose points a worker is reading
   int generation_ = 0;        // which dataset a worker's points belong to

@@ -15,6 +15,7 @@
 #include <QTableView>
 #include <QTest>
 #include <QTimer>
+#include <QToolButton>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -78,8 +79,11 @@ TEST(MainWindow, TheLidarViewHoldsThePosesPointsAndCirclesAndTheCameraAfterCalib
   EXPECT_EQ(view->ActorCount("plane"), 1);
   EXPECT_EQ(view->ActorCount("camera-circle"), 0);  // not calibrated yet
   EXPECT_EQ(view->ActorCount("frustum"), 0);
+  EXPECT_EQ(view->ActorCount("axes"), 3);  // the lidar frame's, with its "lidar" label
+  EXPECT_EQ(view->ActorCount("label"), 1);
   view->SetAllPoses(true);
   EXPECT_EQ(view->ActorCount("circle"), 8);
+  EXPECT_EQ(view->ActorCount("label"), 9);  // and each pose's id, with every pose drawn
   // The other poses' points are read on worker threads: the window does not wait for them, and
   // draws each as it arrives.
   EXPECT_EQ(view->ActorCount("points"), 1);
@@ -90,6 +94,17 @@ TEST(MainWindow, TheLidarViewHoldsThePosesPointsAndCirclesAndTheCameraAfterCalib
   ASSERT_TRUE(done.wait(30000));
   EXPECT_EQ(view->ActorCount("camera-circle"), 1);
   EXPECT_EQ(view->ActorCount("frustum"), 5);  // the image's outline and four edges
+  // Reset view frames the target, the axes and the frustum: the camera's centre is in view.
+  auto* reset = view->findChild<QToolButton*>("resetViewButton");
+  ASSERT_NE(reset, nullptr);
+  reset->click();
+  const Rigid3 T_lidar_camera = window.last_result()->T_camera_lidar.Inverse();
+  for (const Eigen::Vector3d& p :
+       {T_lidar_camera * Eigen::Vector3d::Zero(), Eigen::Vector3d(Eigen::Vector3d::Zero())}) {
+    const QPoint at = view->WidgetPointOf(p);
+    EXPECT_TRUE(view->vtk_widget()->rect().contains(at))
+        << "(" << p.transpose() << ") drawn at " << at.x() << ", " << at.y();
+  }
   // What was drawn is on screen: the render window holds more than the background.
   const QImage frame = view->vtk_widget()->grabFramebuffer();
   ASSERT_FALSE(frame.isNull());
