@@ -87,8 +87,10 @@ TEST(ImageRegion, DrawnAroundOneOfTwoRingsTheCameraUsesIt) {
     EXPECT_EQ(CameraVerdict(window, 0), "ok");
     EXPECT_TRUE(window.dirty());
     // For the README's picture: RINGCAL_SCREENSHOT_DIR=docs/screenshots.
-    if (const char* shots = std::getenv("RINGCAL_SCREENSHOT_DIR"))
+    if (const char* shots = std::getenv("RINGCAL_SCREENSHOT_DIR")) {
+      QTest::qWait(300);  // the window laid out as a user would see it
       window.grab().save(QString(shots) + "/image_roi.png");
+    }
 
     // Undone: the whole image again, and the verdict with it.
     window.undo_stack()->undo();
@@ -199,8 +201,10 @@ TEST(LidarRegion, PickingTheTargetInThe3dViewGivesThePoseABox) {
   EXPECT_TRUE(pose.lidar.usable) << pose.lidar.verdict;
   EXPECT_LT((pose.lidar.centre - target).norm(), 0.01);
   EXPECT_EQ(view->ActorCount("roi"), 6);  // two faces, four edges
-  if (const char* shots = std::getenv("RINGCAL_SCREENSHOT_DIR"))
+  if (const char* shots = std::getenv("RINGCAL_SCREENSHOT_DIR")) {
+    QTest::qWait(300);  // the window laid out as a user would see it
     window.grab().save(QString(shots) + "/lidar_roi.png");
+  }
 
   window.undo_stack()->undo();
   ASSERT_TRUE(detected.wait(20000));
