@@ -138,10 +138,9 @@ std::string WhyNoRing(const cv::Mat& gray, double radius_ratio, const RingSegmen
   bool hidden = false, cut = false;
   double other_ratio = 0;
   for (int level : kRingSearchLevels) {
-    cv::Mat mask = gray < level;
     std::vector<std::vector<cv::Point>> contours;
     std::vector<cv::Vec4i> hierarchy;
-    cv::findContours(mask, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+    DarkRegions(gray, level, &contours, &hierarchy);
     for (size_t i = 0; i < contours.size(); ++i) {
       if (hierarchy[i][3] >= 0 || contours[i].size() < 20) continue;  // outer boundaries
       const cv::Rect box = cv::boundingRect(contours[i]);

@@ -170,6 +170,12 @@ std::vector<Eigen::Vector2d> FindEdgePoints(const cv::Mat& image, const EdgeGuid
   return out;
 }
 
+void DarkRegions(const cv::Mat& gray, int level, std::vector<std::vector<cv::Point>>* contours,
+                 std::vector<cv::Vec4i>* hierarchy) {
+  const cv::Mat mask = gray < level;
+  cv::findContours(mask, *contours, *hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+}
+
 RingSearch FindRings(const cv::Mat& gray_in, double radius_ratio,
                      const RingSegmentationOptions& o) {
   RingSearch search;
@@ -194,10 +200,9 @@ RingSearch FindRings(const cv::Mat& gray_in, double radius_ratio,
   };
   std::vector<Candidate> found;
   for (int level : kRingSearchLevels) {
-    cv::Mat mask = gray < level;
     std::vector<std::vector<cv::Point>> contours;
     std::vector<cv::Vec4i> hierarchy;
-    cv::findContours(mask, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
+    DarkRegions(gray, level, &contours, &hierarchy);
     for (size_t i = 0; i < contours.size(); ++i) {
       if (hierarchy[i][3] >= 0 || hierarchy[i][2] < 0) continue;  // outer contours with a hole
       if (contours[i].size() < 20) continue;

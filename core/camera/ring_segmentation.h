@@ -18,6 +18,11 @@ namespace ringcal {
 // anything but the printed black, so one of them separates the ring from both its sides.
 inline constexpr int kRingSearchLevels[] = {40, 55, 70, 85, 100, 120, 140, 165};
 
+// The dark regions of `gray` at one of those levels: their boundaries, and how they nest
+// (cv::RETR_CCOMP: outer boundaries, each with its holes).
+void DarkRegions(const cv::Mat& gray, int level, std::vector<std::vector<cv::Point>>* contours,
+                 std::vector<cv::Vec4i>* hierarchy);
+
 struct RingSegmentationOptions {
   double min_outer_axis_px = 8;    // smallest ring taken (semi-axis), pixels
   double ratio_tolerance = 0.12;   // |inner/outer axis ratio - radius ratio|

@@ -35,7 +35,7 @@ namespace fs = std::filesystem;
 using test::Cell;
 
 fs::path Sample() {
-  return fs::canonical(test::DataDir() / "../../resources/sample");
+  return test::SampleDir();
 }
 
 // Answers the next modal question with `button` once it shows; counts the questions answered.

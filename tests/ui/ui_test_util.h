@@ -26,6 +26,11 @@ inline void MakeDataset(const test::TempDir& dir) {
   }
 }
 
+// The sample dataset bundled with ringcal (resources/sample), as the workbench opens it.
+inline std::filesystem::path SampleDir() {
+  return std::filesystem::canonical(test::DataDir() / "../../resources/sample");
+}
+
 inline QString Cell(const ui::MainWindow& w, int row, int column) {
   return w.pose_model()->index(row, column).data().toString();
 }

@@ -45,7 +45,7 @@ namespace fs = std::filesystem;
 using test::Cell;
 
 fs::path Sample() {
-  return fs::canonical(test::DataDir() / "../../resources/sample");
+  return test::SampleDir();
 }
 
 TEST(Workbench, StartsOnTheStartPageAndListsWhatWasOpened) {
