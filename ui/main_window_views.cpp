@@ -37,6 +37,15 @@
 
 namespace ringcal::ui {
 
+namespace {
+// Characters of a left-out pose's reason in the summary's verdict column: the table then fits
+// the dock beside the chart; the pose table's Status tooltip and the log have the whole reason.
+constexpr size_t kVerdictChars = 14;
+// Narrower than this, pixels, the pose table (about 330 px with its thumbnails), a picture worth
+// looking at (600) and the summary (about 430) do not stand side by side.
+constexpr int kNarrowWindowPx = 1360;
+}  // namespace
+
 void MainWindow::ShowView(int index) {
   views_->setCurrentIndex(index);
 }
@@ -116,7 +125,7 @@ void MainWindow::ShowResult() {
   }
   // The table unwrapped, its columns aligned; the warnings, long sentences, wrapped below it.
   const QString table = QString::fromStdString(
-      pipeline::FormatSummary(last_solve_.summary, *result, /*warnings=*/false));
+      pipeline::FormatSummary(last_solve_.summary, *result, /*warnings=*/false, kVerdictChars));
   results_->setLineWrapMode(QPlainTextEdit::NoWrap);
   results_->setPlainText(table.trimmed());
   QStringList warnings;
@@ -194,17 +203,12 @@ void MainWindow::FitResultsDock(const QString& text) {
     // Beside the chart: the summary its width (and a scroll bar's), the chart the rest.
     const int summary = content + results_->verticalScrollBar()->sizeHint().width() + 4;
     const int total = results_split_->width();
-    results_split_->setSizes({std::min(summary, total * 70 / 100), std::max(0, total - summary)});
+    const int shown = std::min(summary, total * 76 / 100);  // the chart keeps the rest
+    results_split_->setSizes({shown, total - shown});
     return;
   }
   FitDock(results_dock_, results_, content);
 }
-
-namespace {
-// Narrower than this, pixels, the pose table (about 330 px with its thumbnails), a picture worth
-// looking at (600) and the summary (about 430) do not stand side by side.
-constexpr int kNarrowWindowPx = 1360;
-}  // namespace
 
 bool MainWindow::ArrangeDocks() {
   const bool narrow = width() < kNarrowWindowPx;

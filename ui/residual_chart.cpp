@@ -36,19 +36,19 @@ QSize ResidualChart::sizeHint() const {
 }
 
 QString ResidualChart::Title() const {
-  // The longest that fits over the bars: the chart stands beside the summary on a narrow window.
-  const int room = std::max(40, width() - kLabel - kRight) + kRight;
+  // The longest that fits over the bars (or, narrower still, over the ids too): the chart stands
+  // beside the summary on a narrow window.
   const QString titles[] = {tr("residual, mm (bar) · leave-one-out shift, mm (orange)"),
                             tr("residual (bar) · leave-one-out (orange), mm"),
                             tr("residual · leave-one-out, mm"), tr("residual, LOO [mm]")};
-  for (const QString& t : titles)
-    if (fontMetrics().horizontalAdvance(t) <= room) return t;
+  for (const int room : {width() - kLabel, width() - 4})
+    for (const QString& t : titles)
+      if (fontMetrics().horizontalAdvance(t) <= room) return t;
   return titles[std::size(titles) - 1];
 }
 
 bool ResidualChart::TitleFits() const {
-  return fontMetrics().horizontalAdvance(Title()) <=
-         std::max(40, width() - kLabel - kRight) + kRight;
+  return fontMetrics().horizontalAdvance(Title()) <= width() - 4;
 }
 
 void ResidualChart::paintEvent(QPaintEvent*) {
@@ -73,7 +73,10 @@ void ResidualChart::paintEvent(QPaintEvent*) {
   const int width = std::max(40, this->width() - kLabel - kRight);
   auto x = [&](double mm) { return kLabel + static_cast<int>(width * std::min(mm, top) / top); };
   p.setPen(palette().color(QPalette::Text));
-  p.drawText(QRect(kLabel, 2, width, kTop - 4), Qt::AlignLeft | Qt::AlignVCenter, Title());
+  const QString title = Title();
+  const int title_x = fontMetrics().horizontalAdvance(title) <= this->width() - kLabel ? kLabel : 2;
+  p.drawText(QRect(title_x, 2, this->width() - title_x - 2, kTop - 4),
+             Qt::AlignLeft | Qt::AlignVCenter, title);
   const int bottom = kTop + kRow * static_cast<int>(bars_.size());
   for (double t = 0; t <= top + 1e-9; t += step) {
     p.setPen(QPen(palette().color(QPalette::Mid), 1, Qt::DotLine));

@@ -4,6 +4,7 @@
 #include <cstdarg>
 #include <cstdio>
 #include <sstream>
+#include <vector>
 
 #include "geometry/rotation.h"
 
@@ -40,7 +41,7 @@ std::string SolvedLine(const extrinsic::CalibrateSummary& s) {
 }
 
 std::string FormatSummary(const extrinsic::CalibrateSummary& s, const CalibrationResult& r,
-                          bool warnings) {
+                          bool warnings, size_t verdict_chars) {
   std::string out;
   const Rigid3& T = r.T_camera_lidar;
   const Eigen::Matrix4d m = T.Matrix();
@@ -102,6 +103,14 @@ std::string FormatSummary(const extrinsic::CalibrateSummary& s, const Calibratio
     std::snprintf(buf, sizeof buf, fmt, v);
     return known ? std::string(buf) : std::string("-");
   };
+  // Cut by characters of UTF-8 text, not bytes: a reason may hold non-ASCII (an id, a path).
+  auto verdict = [verdict_chars](const std::string& reason) {
+    std::vector<size_t> starts;  // where each character begins
+    for (size_t i = 0; i < reason.size(); ++i)
+      if ((static_cast<unsigned char>(reason[i]) & 0xC0) != 0x80) starts.push_back(i);
+    if (verdict_chars == 0 || starts.size() <= verdict_chars) return reason;
+    return reason.substr(0, starts[verdict_chars - 1]) + "\u2026";
+  };
   for (const PoseOutcome& p : r.poses) {
     const extrinsic::PoseVerdict* v = nullptr;
     for (const auto& candidate : s.poses)
@@ -111,7 +120,7 @@ std::string FormatSummary(const extrinsic::CalibrateSummary& s, const Calibratio
            number(v != nullptr, "%.2f", 1000 * p.residual_rms).c_str(),
            number(loo, "%.2f", loo ? 1000 * v->loo_translation : 0).c_str(),
            number(loo, "%.3f", loo ? v->loo_rotation * 180 / M_PI : 0).c_str(),
-           p.used ? "ok" : p.reason.c_str());
+           p.used ? "ok" : verdict(p.reason).c_str());
   }
   if (warnings)
     for (const std::string& w : s.warnings) Append(&out, "warning: %s\n", w.c_str());

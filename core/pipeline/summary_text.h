@@ -11,9 +11,11 @@
 namespace ringcal::pipeline {
 
 // With `warnings`, the solver's warnings follow the table, a "warning: " line each (the
-// workbench shows them apart).
+// workbench shows them apart). With `verdict_chars` above 0 a pose's reason is cut to that many
+// characters, an ellipsis ending it (the workbench's dock; the pose table has the whole reason).
 std::string FormatSummary(const extrinsic::CalibrateSummary& summary,
-                          const CalibrationResult& result, bool warnings = true);
+                          const CalibrationResult& result, bool warnings = true,
+                          size_t verdict_chars = 0);
 
 // The log's line for a solve: "solved from 6 of 8 poses (p03, p07 left out): residual 2.31 mm"
 // (the poses the solver was given, those it used, and the residual over the used ones).

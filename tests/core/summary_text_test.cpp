@@ -66,6 +66,14 @@ TEST(SummaryText, APoseWithoutAResidualOrALeaveOneOutShowsADash) {
   std::getline(p03, verdict);
   EXPECT_EQ(used + " " + rms + " " + loo_mm + " " + loo_deg, "no - - -") << text;
   EXPECT_EQ(verdict, "  lidar: no board") << text;
+
+  // Cut for the workbench's dock, by characters (an "é" is two bytes), with an ellipsis; a
+  // reason that fits is left whole.
+  r.poses[2].reason = "caméra: the ring looks partly hidden";
+  const std::string cut = FormatSummary(s, r, true, 10);
+  EXPECT_NE(PoseLine(cut, "p03").find("  caméra: t\u2026"), std::string::npos) << cut;
+  r.poses[2].reason = "lidar: ok?";
+  EXPECT_NE(PoseLine(FormatSummary(s, r, true, 10), "p03").find("  lidar: ok?"), std::string::npos);
 }
 
 }  // namespace

@@ -14,6 +14,8 @@
 #include "main_window.h"
 #include "picture_view.h"
 #include "residual_chart.h"
+#include "sim/simulator.h"
+#include "test_util.h"
 #include "ui_test_util.h"
 
 namespace ringcal {
@@ -46,6 +48,31 @@ TEST(Layout, NothingIsCutOnASmallOrALargeScreenAfterCalibrating) {
     ASSERT_TRUE(done[0][0].toBool());
     ExpectWhole(window, size);
   }
+}
+
+// Poses the solver left out put long reasons in the summary's verdict column and metres into the
+// chart: still nothing cut on the small screen.
+TEST(Layout, PosesLeftOutCutNothingOnASmallScreen) {
+  test::TempDir dir;
+  sim::SimulationOptions o = sim::SimulationOptions::Default();
+  o.poses = 10;
+  o.faults.mismatched_pairs = 1;
+  ASSERT_TRUE(sim::SimulateDataset(o, dir / "ds").ok());
+  ui::MainWindow window;
+  window.resize(1024, 700);
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  QSignalSpy detected(&window, &ui::MainWindow::detectionFinished);
+  ASSERT_TRUE(window.OpenDataset(QString::fromStdString((dir / "ds").string())));
+  ASSERT_TRUE(detected.wait(20000));
+  QSignalSpy done(&window, &ui::MainWindow::calibrationFinished);
+  ASSERT_TRUE(window.Calibrate());
+  ASSERT_TRUE(done.wait(30000));
+  ASSERT_TRUE(window.last_result().has_value());
+  int left_out = 0;
+  for (const PoseOutcome& p : window.last_result()->poses) left_out += !p.used;
+  ASSERT_EQ(left_out, 2);  // the mismatched pair
+  ExpectWhole(window, QSize(1024, 700));
 }
 
 TEST(Layout, AWindowMadeWiderGivesTheDocksTheirContentsWidth) {
