@@ -38,9 +38,10 @@
 namespace ringcal::ui {
 
 namespace {
-// Characters of a left-out pose's reason in the summary's verdict column: the table then fits
-// the dock beside the chart; the pose table's Status tooltip and the log have the whole reason.
-constexpr size_t kVerdictChars = 14;
+// Characters of a pose's reason in the summary's verdict column, beside the chart on a narrow
+// window and in the dock of a wide one ("rejected by the operator" whole): the table then fits;
+// the pose table's Status tooltip and the log have the whole reason.
+constexpr size_t kVerdictCharsNarrow = 14, kVerdictCharsWide = 24;
 // Narrower than this, pixels, the pose table (about 330 px with its thumbnails), a picture worth
 // looking at (600) and the summary (about 430) do not stand side by side.
 constexpr int kNarrowWindowPx = 1360;
@@ -125,7 +126,8 @@ void MainWindow::ShowResult() {
   }
   // The table unwrapped, its columns aligned; the warnings, long sentences, wrapped below it.
   const QString table = QString::fromStdString(
-      pipeline::FormatSummary(last_solve_.summary, *result, /*warnings=*/false, kVerdictChars));
+      pipeline::FormatSummary(last_solve_.summary, *result, /*warnings=*/false,
+                              narrow_layout_ ? kVerdictCharsNarrow : kVerdictCharsWide));
   results_->setLineWrapMode(QPlainTextEdit::NoWrap);
   results_->setPlainText(table.trimmed());
   QStringList warnings;
@@ -236,7 +238,7 @@ bool MainWindow::ArrangeDocks() {
 bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
   // Beside the chart, the summary keeps its width as the results pane resizes.
   if (watched == results_split_ && event->type() == QEvent::Resize && narrow_layout_ &&
-      last_solve_.result)
+      !jobs_->busy() && last_solve_.result)
     FitResultsDock(results_->toPlainText());
   return QMainWindow::eventFilter(watched, event);
 }
@@ -246,9 +248,13 @@ void MainWindow::resizeEvent(QResizeEvent* event) {
   const bool arranged = ArrangeDocks();
   if (arranged || event->size().width() > event->oldSize().width()) {
     // After the docks have their new place (the layout settles on the next pass).
-    QTimer::singleShot(0, this, [this] {
+    QTimer::singleShot(0, this, [this, arranged] {
       FitPosesDock();
-      if (last_solve_.result) FitResultsDock(results_->toPlainText());
+      if (jobs_->busy() || !last_solve_.result) return;  // the result is the worker's meanwhile
+      if (arranged)
+        ShowResult();  // its verdicts cut for the new place; fits the dock too
+      else
+        FitResultsDock(results_->toPlainText());
     });
   }
 }
