@@ -207,6 +207,7 @@ TEST(MainWindow, CancelStopsACalibrationWithinASecond) {
 
 TEST(MainWindow, RejectingAPoseResolvesAndUpdatesTheTable) {
   ui::MainWindow window;
+  window.resize(1600, 960);  // wide: the summary's verdicts whole to 24 characters
   window.show();
   QSignalSpy done(&window, &ui::MainWindow::calibrationFinished);
   OpenAndCalibrateSample(window, done);
