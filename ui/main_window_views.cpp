@@ -82,7 +82,7 @@ void MainWindow::ShowImage(int row) {
     caption += tr(" · residual %1 mm").arg(1000 * r.outcome->residual_rms, 0, 'f', 2);
   else if (r.rejected && r.last_residual > 0)
     caption += tr(" · rejected (residual %1 mm when used)").arg(1000 * r.last_residual, 0, 'f', 2);
-  if (r.outcome && !r.outcome->used && !r.rejected) caption += tr(" · left out");
+  if (PoseTableModel::LeftOutBySolver(r)) caption += tr(" · left out");
   image_tab_->SetCaption(picture.isNull() ? QString() : caption);
 }
 

@@ -150,7 +150,6 @@ QVariant PoseTableModel::data(const QModelIndex& index, int role) const {
 }
 
 bool PoseTableModel::LeftOutBySolver(const PoseRow& r) {
-  // Detected on both sides and not rejected, yet not used: the solver's own verdict.
   return !r.rejected && r.outcome && !r.outcome->used && r.camera == "ok" && r.lidar == "ok";
 }
 

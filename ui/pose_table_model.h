@@ -46,6 +46,9 @@ class PoseTableModel : public QAbstractTableModel {
   void SetThumbnails(const std::vector<QImage>& thumbnails);
   size_t thumbnail_count() const { return thumbnails_.size(); }
   const std::vector<PoseRow>& rows() const { return rows_; }
+  // Detected on both sides and not rejected, yet not used: the solver's own verdict (the rows
+  // the table tints).
+  static bool LeftOutBySolver(const PoseRow& r);
 
   int rowCount(const QModelIndex& parent = {}) const override;
   int columnCount(const QModelIndex& parent = {}) const override;
@@ -60,8 +63,6 @@ class PoseTableModel : public QAbstractTableModel {
   void useToggled(const QString& id, bool use);
 
  private:
-  static bool LeftOutBySolver(const PoseRow& r);
-
   std::vector<PoseRow> rows_;
   std::vector<QImage> thumbnails_;
 };
