@@ -34,10 +34,6 @@ namespace {
 namespace fs = std::filesystem;
 using test::Cell;
 
-fs::path Sample() {
-  return test::SampleDir();
-}
-
 // Answers the next modal question with `button` once it shows; counts the questions answered.
 struct Answer {
   explicit Answer(QMessageBox::StandardButton button) {
@@ -87,7 +83,7 @@ Saved CalibrateAndSave(const fs::path& dataset, const QString& file) {
 TEST(Reopening, ASessionShowsTheSummaryChartAndWarningsItWasSavedWith) {
   test::TempDir dir;
   const QString file = QString::fromStdString((dir / "cal.ringcal").string());
-  const Saved saved = CalibrateAndSave(Sample(), file);
+  const Saved saved = CalibrateAndSave(test::SampleDir(), file);
   ASSERT_TRUE(saved.text.contains("loo[mm]"));
   int with_loo = 0;
   for (const ui::ResidualBar& b : saved.bars) with_loo += b.loo_mm > 0;
@@ -111,7 +107,7 @@ TEST(Reopening, ASessionShowsTheSummaryChartAndWarningsItWasSavedWith) {
 
 TEST(Reopening, ASessionFileMovedAwayFindsItsDatasetOrAsksWhereItIs) {
   test::TempDir dir;
-  fs::copy(Sample(), dir / "ds", fs::copy_options::recursive);
+  fs::copy(test::SampleDir(), dir / "ds", fs::copy_options::recursive);
   fs::create_directories(dir / "a/b");
   const QString file = QString::fromStdString((dir / "a/b/cal.ringcal").string());
   CalibrateAndSave(dir / "ds", file);
@@ -161,7 +157,7 @@ TEST(Reopening, ASessionFileMovedAwayFindsItsDatasetOrAsksWhereItIs) {
 
 TEST(Reopening, UnsavedChangesAreNotDroppedWithoutAskingAndTheOldImageGoes) {
   test::TempDir dir;
-  fs::copy(Sample(), dir / "other", fs::copy_options::recursive);
+  fs::copy(test::SampleDir(), dir / "other", fs::copy_options::recursive);
   ui::MainWindow window;
   window.show();
   test::OpenSample(window);
@@ -175,7 +171,7 @@ TEST(Reopening, UnsavedChangesAreNotDroppedWithoutAskingAndTheOldImageGoes) {
     EXPECT_EQ(cancel.answered, 1);
     EXPECT_TRUE(cancel.text.contains("unsaved")) << cancel.text.toStdString();
   }
-  EXPECT_EQ(window.session()->dataset().root, Sample());
+  EXPECT_EQ(window.session()->dataset().root, test::SampleDir());
   EXPECT_TRUE(window.dirty());
   EXPECT_EQ(Cell(window, 2, ui::PoseTableModel::kStatus), "rejected");
 
@@ -195,7 +191,7 @@ TEST(Reopening, UnsavedChangesAreNotDroppedWithoutAskingAndTheOldImageGoes) {
 
 TEST(Reopening, ParametersStartFromTheDefaultsMarkChangesAndReset) {
   test::TempDir dir;
-  fs::copy(Sample(), dir / "other", fs::copy_options::recursive);
+  fs::copy(test::SampleDir(), dir / "other", fs::copy_options::recursive);
   ui::MainWindow window;
   window.show();
   test::OpenSample(window);

@@ -44,10 +44,6 @@ namespace {
 namespace fs = std::filesystem;
 using test::Cell;
 
-fs::path Sample() {
-  return test::SampleDir();
-}
-
 TEST(Workbench, StartsOnTheStartPageAndListsWhatWasOpened) {
   {
     ui::MainWindow window;
@@ -62,7 +58,8 @@ TEST(Workbench, StartsOnTheStartPageAndListsWhatWasOpened) {
   again.show();
   QListWidget* recent = again.start_page()->recent_list();
   ASSERT_GE(recent->count(), 1);
-  EXPECT_EQ(recent->item(0)->data(Qt::UserRole).toString().toStdString(), Sample().string());
+  EXPECT_EQ(recent->item(0)->data(Qt::UserRole).toString().toStdString(),
+            test::SampleDir().string());
   QSignalSpy detected(&again, &ui::MainWindow::detectionFinished);
   emit recent->itemActivated(recent->item(0));
   ASSERT_TRUE(detected.wait(20000));
@@ -74,7 +71,7 @@ TEST(Workbench, AFolderDroppedOnTheWindowOpens) {
   window.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
   QMimeData mime;
-  mime.setUrls({QUrl::fromLocalFile(QString::fromStdString(Sample().string()))});
+  mime.setUrls({QUrl::fromLocalFile(QString::fromStdString(test::SampleDir().string()))});
   QSignalSpy detected(&window, &ui::MainWindow::detectionFinished);
   QDragEnterEvent enter(QPoint(50, 50), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
   QApplication::sendEvent(&window, &enter);
@@ -91,7 +88,7 @@ TEST(Workbench, AFolderDroppedOnTheWindowOpens) {
 TEST(Workbench, AnUnreadableScanIsLeftOutOfItsPoseAndTheRestCalibrates) {
   test::TempDir dir;
   const fs::path ds = dir / "ds";
-  fs::copy(Sample(), ds, fs::copy_options::recursive);
+  fs::copy(test::SampleDir(), ds, fs::copy_options::recursive);
   {
     std::ofstream broken(ds / "p03/scan_002.pcd", std::ios::trunc);
     broken << "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
