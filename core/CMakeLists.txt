@@ -45,6 +45,7 @@ add_library(ringcal_core STATIC
   geometry/rotation.cpp
   io/dataset_manifest.cpp
   io/dataset_pairing.cpp
+  io/image_header.cpp
   io/image_io.cpp
   io/intrinsics_forms.cpp
   io/intrinsics_io.cpp

@@ -4,6 +4,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "common/files.h"
+#include "io/image_header.h"
 
 namespace ringcal {
 
@@ -12,6 +13,9 @@ StatusOr<cv::Mat> ReadImage(const std::filesystem::path& path, ImageColor color)
   auto bytes = ReadFileBytes(path);
   if (!bytes) return bytes.status();
   if (bytes->empty()) return Status::Error(FileError(path, "the image file is empty"));
+  // The decoders allocate what the header claims: the claim is bounded first.
+  if (const std::string why = CheckImageHeader(*bytes); !why.empty())
+    return Status::Error(FileError(path, why));
   cv::Mat image;
   try {
     const cv::Mat raw(1, static_cast<int>(bytes->size()), CV_8UC1, bytes->data());

@@ -131,12 +131,17 @@ class BadImage : public ::testing::TestWithParam<BadCase> {};
 TEST_P(BadImage, IsRejectedWithTheFileAndTheReason) {
   ExpectRejected(Reader::kImage, GetParam());
 }
-INSTANTIATE_TEST_SUITE_P(Files, BadImage,
-                         ::testing::Values(BadCase{"images/truncated.png", "cannot decode"},
-                                           BadCase{"images/not_an_image.png", "cannot decode"},
-                                           BadCase{"images/empty.jpg", "empty"},
-                                           BadCase{"images/missing.png", "does not exist"}),
-                         CaseName);
+INSTANTIATE_TEST_SUITE_P(
+    Files, BadImage,
+    ::testing::Values(BadCase{"images/truncated.png", "cannot decode"},
+                      BadCase{"images/not_an_image.png", "not an image ringcal reads"},
+                      BadCase{"images/huge_claim.png", "header claims 30000 x 30000"},
+                      BadCase{"images/huge_claim.jpg", "header claims 30000 x 30000"},
+                      BadCase{"images/huge_claim.bmp", "header claims 30000 x 30000"},
+                      BadCase{"images/huge_claim.pgm", "header claims 30000 x 30000"},
+                      BadCase{"images/empty.jpg", "empty"},
+                      BadCase{"images/missing.png", "does not exist"}),
+    CaseName);
 
 class BadIntrinsics : public ::testing::TestWithParam<BadCase> {};
 TEST_P(BadIntrinsics, IsRejectedWithTheFileAndTheReason) {
