@@ -1,7 +1,11 @@
 # Warnings for ringcal's own targets (never for third-party headers, which come in as SYSTEM).
 function(ringcal_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow=local
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic
     -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual)
+  # GCC's local-only shadow warning; clang (the fuzz build, tests/fuzz) has no such option.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wshadow=local)
+  endif()
   if(RINGCAL_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

@@ -1,0 +1,8 @@
+// PLY scans: our checks, then PCL's PLY reader.
+#include "fuzz_input.h"
+#include "io/scan_io.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  (void)ringcal::ReadScan(ringcal::fuzz::WriteInput(data, size, "scan.ply"));
+  return 0;
+}
