@@ -29,6 +29,7 @@ add_library(ringcal_core STATIC
   camera/ring_segmentation.cpp
   camera/target_intrinsics.cpp
   common/files.cpp
+  common/staged_outputs.cpp
   common/text_limits.cpp
   common/log.cpp
   common/quiet_libraries.cpp

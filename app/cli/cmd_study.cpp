@@ -7,6 +7,7 @@
 #include "cli/cli_app.h"
 #include "cli/progress.h"
 #include "common/files.h"
+#include "common/staged_outputs.h"
 #include "sim/study_report.h"
 
 namespace ringcal::cli {

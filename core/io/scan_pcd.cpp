@@ -7,12 +7,12 @@
 #include <cstring>
 #include <fstream>
 #include <optional>
-#include <random>
 #include <sstream>
 #include <vector>
 
 #include "common/files.h"
 #include "common/quiet_libraries.h"
+#include "common/staged_outputs.h"
 #include "io/scan_io.h"
 
 namespace ringcal {
@@ -319,39 +319,31 @@ Status WriteScanPcd(const Scan& scan, const fs::path& path, PcdEncoding encoding
     std::memcpy(rec + 16, &r, sizeof(r));
   }
 
-  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
-  std::random_device rd;
-  const fs::path tmp = dir / ("." + path.filename().string() + ".tmp-" + std::to_string(rd()));
   QuietThirdPartyLogging();
-  pcl::PCDWriter writer;
-  int rc = -1;
-  try {
-    switch (encoding) {
-      case PcdEncoding::kAscii:
-        rc = writer.writeASCII(tmp.string(), cloud, Eigen::Vector4f::Zero(),
-                               Eigen::Quaternionf::Identity(), 9);
-        break;
-      case PcdEncoding::kBinary:
-        rc = writer.writeBinary(tmp.string(), cloud);
-        break;
-      case PcdEncoding::kBinaryCompressed:
-        rc = writer.writeBinaryCompressed(tmp.string(), cloud);
-        break;
+  StagedFiles file;  // PCL writes only to files: its file is the temporary, renamed when whole
+  const Status written = file.AddWritten(path, [&](const fs::path& tmp) {
+    pcl::PCDWriter writer;
+    int rc = -1;
+    try {
+      switch (encoding) {
+        case PcdEncoding::kAscii:
+          rc = writer.writeASCII(tmp.string(), cloud, Eigen::Vector4f::Zero(),
+                                 Eigen::Quaternionf::Identity(), 9);
+          break;
+        case PcdEncoding::kBinary:
+          rc = writer.writeBinary(tmp.string(), cloud);
+          break;
+        case PcdEncoding::kBinaryCompressed:
+          rc = writer.writeBinaryCompressed(tmp.string(), cloud);
+          break;
+      }
+    } catch (const std::exception&) {
+      rc = -1;
     }
-  } catch (const std::exception&) {
-    rc = -1;
-  }
-  std::error_code ec;
-  if (rc < 0) {
-    fs::remove(tmp, ec);
-    return Status::Error(FileError(path, "PCL cannot write the scan"));
-  }
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    return Status::Error(FileError(path, "cannot replace the file: " + ec.message()));
-  }
-  return Status::Ok();
+    return rc < 0 ? Status::Error(FileError(path, "PCL cannot write the scan")) : Status::Ok();
+  });
+  if (!written.ok()) return written;
+  return file.Commit();
 }
 
 }  // namespace ringcal

@@ -8,6 +8,7 @@
 
 #include "camera/projection.h"
 #include "common/files.h"
+#include "common/staged_outputs.h"
 #include "common/version.h"
 #include "io/dataset.h"
 #include "io/image_io.h"
@@ -73,6 +74,8 @@ StatusOr<SimulationSummary> SimulateDataset(const SimulationOptions& o, const fs
   const fs::path& tmp = folder.path();
   std::error_code ec;
   const fs::path gt_path = ground_truth.empty() ? out_dir / "ground_truth.json" : ground_truth;
+  if (!ground_truth.empty())  // written after the folder: checked before any work
+    if (Status s = CheckWritable(ground_truth); !s.ok()) return s;
 
   std::mt19937_64 rng(o.seed);
   report("placing poses", 0.0);
@@ -101,7 +104,7 @@ StatusOr<SimulationSummary> SimulateDataset(const SimulationOptions& o, const fs
   if (o.write_intrinsics) {
     dataset.camera.intrinsics = "camera.yaml";
     const Status s = WriteIntrinsicsOpenCv(o.camera, tmp / "camera.yaml");
-    if (!s.ok()) return s;
+    if (!s.ok()) return folder.Unstaged(s);
   }
 
   ordered_json truth;
@@ -134,14 +137,14 @@ StatusOr<SimulationSummary> SimulateDataset(const SimulationOptions& o, const fs
     const int image_index =
         pose.faults.swapped_with >= 0 ? pose.faults.swapped_with : static_cast<int>(i);
     Status s = WriteImage(tmp / entry.image, images[static_cast<size_t>(image_index)]);
-    if (!s.ok()) return s;
+    if (!s.ok()) return folder.Unstaged(s);
     std::mt19937_64 scan_rng = SeededRng(o.seed, static_cast<int>(i), 2);
     for (int k = 0; k < o.scans_per_pose; ++k) {
       char name[32];
       std::snprintf(name, sizeof(name), "/scan_%03d.pcd", k);
       entry.scans.push_back(pose.id + name);
       s = WriteScanPcd(SimulateScan(pose.scene, o.lidar, scan_rng), tmp / entry.scans.back());
-      if (!s.ok()) return s;
+      if (!s.ok()) return folder.Unstaged(s);
       ++scans_written;
     }
     dataset.poses.push_back(entry);
@@ -190,17 +193,17 @@ StatusOr<SimulationSummary> SimulateDataset(const SimulationOptions& o, const fs
   }
 
   Status s = WriteDatasetManifest(dataset, tmp / kManifestName);
-  if (!s.ok()) return s;
+  if (!s.ok()) return folder.Unstaged(s);
   s = WriteJson(tmp / "truth_poses.json", truth);
-  if (!s.ok()) return s;
+  if (!s.ok()) return folder.Unstaged(s);
   if (o.contour_noise_px > 0) {
     s = WriteJson(tmp / "contours.json", contours);
-    if (!s.ok()) return s;
+    if (!s.ok()) return folder.Unstaged(s);
   }
   const bool gt_inside = ground_truth.empty();
   if (gt_inside) {
     s = WriteResult(gt, tmp / "ground_truth.json");
-    if (!s.ok()) return s;
+    if (!s.ok()) return folder.Unstaged(s);
   }
   s = folder.Commit();
   if (!s.ok()) return s;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/files.h"
+#include "common/staged_outputs.h"
 #include "common/version.h"
 
 namespace ringcal::sim {
@@ -158,7 +159,7 @@ Status WriteStudy(const StudyResult& result, const fs::path& dir) {
   if (s)
     s = WriteFileAtomically(folder.path() / "summary.json", Json(result, cells).dump(2) + "\n");
   if (s) s = WriteStudyPlot(result, cells, folder.path() / "study.png");
-  return s ? folder.Commit() : s;
+  return s ? folder.Commit() : folder.Unstaged(s);
 }
 
 }  // namespace ringcal::sim

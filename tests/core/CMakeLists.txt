@@ -16,6 +16,7 @@ ringcal_test(ringcal_core_tests core
     exports_test.cpp
     extrinsic_test.cpp
     files_test.cpp
+    staged_outputs_test.cpp
     image_header_test.cpp
     image_io_test.cpp
     image_roi_test.cpp

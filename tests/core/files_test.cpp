@@ -35,32 +35,6 @@ TEST(Files, ReadMissingFileNamesIt) {
   EXPECT_NE(r.message().find("does not exist"), std::string::npos);
 }
 
-TEST(Files, AStagedFolderAppearsOnCommitAndLeavesNothingWithout) {
-  test::TempDir dir;
-  auto entries = [&] {
-    int n = 0;
-    for (const auto& e : std::filesystem::directory_iterator(dir.path())) n += !e.path().empty();
-    return n;
-  };
-  {
-    StagedFolder folder(dir / "abandoned");
-    ASSERT_TRUE(folder.status().ok());
-    ASSERT_TRUE(WriteFileAtomically(folder.path() / "a.txt", "a").ok());
-  }
-  EXPECT_EQ(entries(), 0);  // neither the folder nor its staging copy
-  StagedFolder folder(dir / "out");
-  ASSERT_TRUE(WriteFileAtomically(folder.path() / "a.txt", "a").ok());
-  ASSERT_TRUE(folder.Commit().ok());
-  EXPECT_EQ(test::ReadText(dir / "out" / "a.txt"), "a");
-  EXPECT_EQ(entries(), 1);
-  // A folder with something in it is refused, by name, and kept.
-  StagedFolder again(dir / "out");
-  ASSERT_FALSE(again.status().ok());
-  EXPECT_NE(again.status().message().find("out"), std::string::npos);
-  EXPECT_FALSE(again.Commit().ok());
-  EXPECT_EQ(test::ReadText(dir / "out" / "a.txt"), "a");
-}
-
 TEST(Files, LowerExtension) {
   EXPECT_EQ(LowerExtension("a/B.PCD"), ".pcd");
   EXPECT_EQ(LowerExtension("noext"), "");
