@@ -12,6 +12,11 @@
 
 namespace ringcal::cli {
 
+void WarnUnreadScans(const std::string& pose_id, const std::vector<std::string>& reasons) {
+  for (const std::string& why : reasons)
+    std::cerr << "ringcal: warning: pose '" << pose_id << "': a scan is left out: " << why << "\n";
+}
+
 int BadInput(const std::string& message) {
   std::cerr << "ringcal: error: " << message << "\n";
   return kExitBadInput;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace CLI {
 class App;
@@ -19,6 +20,10 @@ int Run(int argc, char** argv);
 
 // "ringcal: error: <message>" on stderr; returns kExitBadInput.
 int BadInput(const std::string& message);
+
+// "ringcal: warning: pose 'ID': a scan is left out: <why>" for each scan of the pose that could
+// not be read: the pose goes on with the others, but the user hears which file and why.
+void WarnUnreadScans(const std::string& pose_id, const std::vector<std::string>& reasons);
 
 // Each subcommand registers its options on `app` and returns the callback's exit code through
 // *exit_code when it runs.

@@ -11,7 +11,9 @@
 #include "cli/cli_app.h"
 #include "cli/progress.h"
 #include "common/files.h"
+#include "common/staged_outputs.h"
 #include "io/exports.h"
+#include "io/result.h"
 #include "pipeline/report_html.h"
 #include "pipeline/session.h"
 #include "pipeline/summary_text.h"
@@ -92,6 +94,8 @@ int RunCalibrate(const CalibrateCommandOptions& c) {
   if (!c.report.empty()) outputs.push_back(c.report);
   if (const Status clash = CheckOutputs(outputs, session->InputFiles()); !clash.ok())
     return BadInput(clash.message());
+  for (const std::filesystem::path& out : outputs)  // before minutes of solving, not after
+    if (const Status s = CheckWritable(out); !s.ok()) return BadInput(s.message());
   std::stringstream ids(c.reject);
   std::string id;
   while (std::getline(ids, id, ','))
@@ -102,9 +106,11 @@ int RunCalibrate(const CalibrateCommandOptions& c) {
   auto outcome = session->Solve(
       nullptr, [&](const std::string& stage, double f) { progress.Update(stage, f); });
   progress.Done();
-  for (const pipeline::PoseState& p : session->poses())
+  for (const pipeline::PoseState& p : session->poses()) {
+    WarnUnreadScans(p.id, p.unread_scans);
     if (!p.Usable())
       std::cerr << "ringcal: pose '" << p.id << "' not usable: " << p.Verdict() << "\n";
+  }
   if (session->IntrinsicsEstimated() && session->intrinsics_estimate())
     std::fputs(
         pipeline::FormatIntrinsicsEstimate(session->camera_model(), *session->intrinsics_estimate())
@@ -114,22 +120,28 @@ int RunCalibrate(const CalibrateCommandOptions& c) {
     std::cerr << "ringcal: calibration not possible: " << outcome.summary.message << "\n";
     return kExitCannotCalibrate;
   }
-  const Status written = WriteResult(*outcome.result, c.output);
-  if (!written.ok()) return BadInput(written.message());
+  // Every output is written whole first, then all are renamed into place together: a run that
+  // fails here leaves none of them, and no earlier file half-replaced.
+  StagedFiles files;
+  auto result_text = ResultFileText(*outcome.result, c.output);
+  if (!result_text) return BadInput(result_text.message());
+  if (const Status s = files.Add(c.output, *result_text); !s.ok()) return BadInput(s.message());
   for (const ExportRequest& e : exports) {
-    const Status s = WriteExport(e.format, *outcome.result, e.path);
-    if (!s.ok()) return BadInput(s.message());
+    auto text = ExportToText(e.format, *outcome.result);
+    if (!text) return BadInput(FileError(e.path, "not written: " + text.message()));
+    if (const Status s = files.Add(e.path, *text); !s.ok()) return BadInput(s.message());
   }
   const std::string summary = pipeline::FormatSummary(outcome.summary, *outcome.result);
   if (!c.report.empty()) {
     ProgressLine drawing;
-    const Status s = WriteFileAtomically(
+    const Status s = files.Add(
         c.report, pipeline::CalibrationReportHtml(
                       *session, *outcome.result, summary,
                       [&](const std::string& stage, double f) { drawing.Update(stage, f); }));
     drawing.Done();
     if (!s.ok()) return BadInput(s.message());
   }
+  if (const Status s = files.Commit(); !s.ok()) return BadInput(s.message());
   std::fputs(summary.c_str(), stdout);
   std::printf("\nresult written to %s\n", c.output.c_str());
   if (!c.report.empty()) std::printf("report written to %s\n", c.report.c_str());

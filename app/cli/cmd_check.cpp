@@ -7,6 +7,8 @@
 #include <memory>
 
 #include "cli/cli_app.h"
+#include "common/files.h"
+#include "common/staged_outputs.h"
 #include "io/dataset.h"
 #include "io/image_io.h"
 #include "io/intrinsics_io.h"
@@ -27,6 +29,11 @@ int RunCheck(const CheckOptions& o) {
   auto dataset = OpenDataset(o.dataset, &warnings);
   for (const std::string& w : warnings) std::cerr << "ringcal: warning: " << w << "\n";
   if (!dataset) return BadInput(dataset.message());
+  if (!o.write_manifest.empty()) {
+    if (const Status clash = CheckOutputs({o.write_manifest}, dataset->Files()); !clash.ok())
+      return BadInput(clash.message());
+    if (const Status s = CheckWritable(o.write_manifest); !s.ok()) return BadInput(s.message());
+  }
 
   int problems = 0;
   auto problem = [&](const std::string& message) {

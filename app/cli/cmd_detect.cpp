@@ -8,6 +8,7 @@
 #include "cli/cli_app.h"
 #include "cli/progress.h"
 #include "common/files.h"
+#include "common/staged_outputs.h"
 #include "pipeline/detections_json.h"
 
 namespace ringcal::cli {
@@ -25,6 +26,7 @@ int RunDetect(const DetectCommandOptions& c) {
   if (!session) return BadInput(session.message());
   if (const Status clash = CheckOutputs({c.output}, session->InputFiles()); !clash.ok())
     return BadInput(clash.message());
+  if (const Status s = CheckWritable(c.output); !s.ok()) return BadInput(s.message());
   ProgressLine progress;
   session->Detect(nullptr, [&](const std::string& stage, double f) { progress.Update(stage, f); });
   progress.Done();
@@ -33,6 +35,7 @@ int RunDetect(const DetectCommandOptions& c) {
   int usable = 0;
   std::printf("%-8s %-7s %-7s  %s\n", "pose", "lidar", "camera", "verdict");
   for (const pipeline::PoseState& p : session->poses()) {
+    WarnUnreadScans(p.id, p.unread_scans);
     usable += p.Usable();
     std::printf("%-8s %-7s %-7s  %s\n", p.id.c_str(), p.lidar.usable ? "ok" : "-",
                 p.camera.usable ? "ok" : "-", p.Verdict().c_str());

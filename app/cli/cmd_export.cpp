@@ -5,6 +5,7 @@
 
 #include "cli/cli_app.h"
 #include "common/files.h"
+#include "common/staged_outputs.h"
 #include "io/exports.h"
 
 namespace ringcal::cli {
@@ -40,11 +41,15 @@ int RunExport(const ExportCommandOptions& o) {
   for (const ExportRequest& r : requests) outputs.push_back(r.path);
   if (const Status clash = CheckOutputs(outputs, {o.result}); !clash.ok())
     return BadInput(clash.message());
+  StagedFiles files;  // every export whole, then all renamed into place: none on a failure
   for (const ExportRequest& r : requests) {
-    const Status written = WriteExport(r.format, *result, r.path, o.frames);
-    if (!written.ok()) return BadInput(written.message());
-    std::cerr << "ringcal: wrote " << ToString(r.format) << " to " << r.path.string() << "\n";
+    auto text = ExportToText(r.format, *result, o.frames);
+    if (!text) return BadInput(FileError(r.path, "not written: " + text.message()));
+    if (const Status s = files.Add(r.path, *text); !s.ok()) return BadInput(s.message());
   }
+  if (const Status s = files.Commit(); !s.ok()) return BadInput(s.message());
+  for (const ExportRequest& r : requests)
+    std::cerr << "ringcal: wrote " << ToString(r.format) << " to " << r.path.string() << "\n";
   if (print) {
     auto text = ExportToText(*print, *result, o.frames);
     if (!text) return BadInput(text.message());

@@ -7,6 +7,8 @@
 
 #include "camera/chessboard.h"
 #include "cli/cli_app.h"
+#include "common/files.h"
+#include "common/staged_outputs.h"
 #include "io/intrinsics_io.h"
 
 namespace ringcal::cli {
@@ -31,6 +33,9 @@ int RunIntrinsics(const IntrinsicsCommandOptions& c) {
   o.fix_aspect_ratio = c.fix_aspect;
   o.lens = c.lens == "fisheye" ? LensModel::kFisheye : LensModel::kPinhole;
   std::vector<std::filesystem::path> images(c.images.begin(), c.images.end());
+  if (const Status clash = CheckOutputs({c.output}, images); !clash.ok())
+    return BadInput(clash.message());
+  if (const Status s = CheckWritable(c.output); !s.ok()) return BadInput(s.message());
   auto calib = CalibrateFromChessboards(images, o);
   if (!calib) return BadInput(calib.message());
   for (const std::string& s : calib->skipped) std::cerr << "ringcal: warning: " << s << "\n";

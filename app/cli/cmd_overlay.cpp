@@ -9,6 +9,8 @@
 
 #include "cli/cli_app.h"
 #include "cli/progress.h"
+#include "common/files.h"
+#include "common/staged_outputs.h"
 #include "io/image_io.h"
 #include "pipeline/overlay.h"
 
@@ -28,15 +30,26 @@ int RunOverlay(const OverlayCommandOptions& c) {
   auto session = pipeline::Session::Open(c.dataset, {}, options, &warnings);
   if (!session) return BadInput(session.message());
   const Intrinsics k = result->intrinsics ? *result->intrinsics : session->intrinsics();
-  std::error_code ec;
-  std::filesystem::create_directories(c.out_dir, ec);
-  if (ec) return BadInput("'" + c.out_dir + "': cannot create the folder: " + ec.message());
+  const Dataset& d = session->dataset();
+  // One picture per pose, none of them an input (the folder may be the dataset's own), all
+  // written whole and renamed into place together at the end: a failure leaves the folder as it
+  // was (and no folder, if it made it).
+  const std::filesystem::path out_dir(c.out_dir);
+  std::vector<std::filesystem::path> pictures, inputs = session->InputFiles();
+  for (const PoseEntry& pose : d.poses) pictures.push_back(out_dir / (pose.id + ".png"));
+  inputs.push_back(c.result);
+  if (const Status clash = CheckOutputs(pictures, inputs); !clash.ok())
+    return BadInput(clash.message());
+  StagedFiles files;
+  if (const Status s = files.MakeFolder(out_dir); !s.ok()) return BadInput(s.message());
+  for (const std::filesystem::path& p : pictures)
+    if (const Status s = CheckWritable(p); !s.ok()) return BadInput(s.message());
   ProgressLine progress;
   session->Detect(nullptr, [&](const std::string& stage, double f) { progress.Update(stage, f); });
-  const Dataset& d = session->dataset();
   int written = 0;
   for (size_t i = 0; i < d.poses.size(); ++i) {
     const PoseEntry& pose = d.poses[i];
+    WarnUnreadScans(pose.id, session->poses()[i].unread_scans);
     progress.Update("drawing pose " + std::to_string(i + 1) + "/" + std::to_string(d.poses.size()),
                     static_cast<double>(i) / d.poses.size());
     auto overlay = pipeline::PoseOverlay(d, pose, &session->poses()[i], result->T_camera_lidar, k);
@@ -47,12 +60,13 @@ int RunOverlay(const OverlayCommandOptions& c) {
     cv::Mat& picture = *overlay;
     cv::putText(picture, pose.id, cv::Point(8, 22), cv::FONT_HERSHEY_SIMPLEX, 0.6,
                 cv::Scalar(255, 255, 255), 2, cv::LINE_AA);
-    const auto path = std::filesystem::path(c.out_dir) / (pose.id + ".png");
-    const Status s = WriteImage(path, picture);
-    if (!s.ok()) return BadInput(s.message());
+    auto bytes = EncodeImage(pictures[i], picture);
+    if (!bytes) return BadInput(bytes.message());
+    if (const Status s = files.Add(pictures[i], *bytes); !s.ok()) return BadInput(s.message());
     ++written;
   }
   progress.Done();
+  if (const Status s = files.Commit(); !s.ok()) return BadInput(s.message());
   std::cout << written << " overlay images written to " << c.out_dir << "\n";
   return kExitOk;
 }

@@ -73,6 +73,8 @@ struct Dataset {
 
   std::filesystem::path Resolve(const std::string& relative) const { return root / relative; }
   const PoseEntry* FindPose(const std::string& id) const;
+  // Every file the dataset names, and its manifest where it has one: what no output may replace.
+  std::vector<std::filesystem::path> Files() const;
   // The box the lidar looks in for `pose`: its own, else the dataset's (nullopt: everywhere).
   const std::optional<LidarBox>& LidarRoiOf(const PoseEntry& pose) const {
     return pose.lidar_roi ? pose.lidar_roi : lidar.roi;

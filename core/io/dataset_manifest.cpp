@@ -17,6 +17,18 @@ namespace ringcal {
 
 namespace fs = std::filesystem;
 
+std::vector<fs::path> Dataset::Files() const {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  if (fs::exists(root / kManifestName, ec)) files.push_back(root / kManifestName);
+  if (!camera.intrinsics.empty()) files.push_back(Resolve(camera.intrinsics));
+  for (const PoseEntry& p : poses) {
+    files.push_back(Resolve(p.image));
+    for (const std::string& scan : p.scans) files.push_back(Resolve(scan));
+  }
+  return files;
+}
+
 const PoseEntry* Dataset::FindPose(const std::string& id) const {
   for (const PoseEntry& p : poses)
     if (p.id == id) return &p;

@@ -31,7 +31,7 @@ StatusOr<cv::Mat> ReadImage(const std::filesystem::path& path, ImageColor color)
   return image;
 }
 
-Status WriteImage(const std::filesystem::path& path, const cv::Mat& image) {
+StatusOr<std::string> EncodeImage(const std::filesystem::path& path, const cv::Mat& image) {
   std::vector<uchar> buffer;
   try {
     if (!cv::imencode(LowerExtension(path).empty() ? ".png" : LowerExtension(path), image, buffer))
@@ -39,7 +39,13 @@ Status WriteImage(const std::filesystem::path& path, const cv::Mat& image) {
   } catch (const cv::Exception& e) {
     return Status::Error(FileError(path, "OpenCV cannot encode the image: " + e.msg));
   }
-  return WriteFileAtomically(path, std::string(buffer.begin(), buffer.end()));
+  return std::string(buffer.begin(), buffer.end());
+}
+
+Status WriteImage(const std::filesystem::path& path, const cv::Mat& image) {
+  auto bytes = EncodeImage(path, image);
+  if (!bytes) return bytes.status();
+  return WriteFileAtomically(path, *bytes);
 }
 
 }  // namespace ringcal

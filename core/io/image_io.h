@@ -1,8 +1,10 @@
-// Camera images, through OpenCV (PNG, JPEG, or any format OpenCV reads).
+// Camera images, through OpenCV: PNG, JPEG, BMP, TIFF and PNM, each header's claimed size
+// bounded first (io/image_header.h).
 #pragma once
 
 #include <filesystem>
 #include <opencv2/core.hpp>
+#include <string>
 
 #include "common/status.h"
 
@@ -13,6 +15,8 @@ enum class ImageColor { kGray, kColor };
 StatusOr<cv::Mat> ReadImage(const std::filesystem::path& path,
                             ImageColor color = ImageColor::kGray);
 
+// The bytes of `image` in the format `path`'s extension names (PNG without one).
+StatusOr<std::string> EncodeImage(const std::filesystem::path& path, const cv::Mat& image);
 // Writes a PNG/JPEG (by extension) atomically.
 Status WriteImage(const std::filesystem::path& path, const cv::Mat& image);
 

@@ -42,7 +42,11 @@ struct CalibrationResult {
 
 // Reads a result file; the format is chosen by extension (.json, or .yaml/.yml).
 StatusOr<CalibrationResult> ReadResult(const std::filesystem::path& path);
-// Writes a result file atomically; the format is chosen by extension (.json, .yaml, .yml).
+// The text of a result file for `path`; the format is chosen by its extension (.json, .yaml,
+// .yml). Refused for another extension or a transform that is not finite.
+StatusOr<std::string> ResultFileText(const CalibrationResult& result,
+                                     const std::filesystem::path& path);
+// Writes a result file atomically (ResultFileText).
 Status WriteResult(const CalibrationResult& result, const std::filesystem::path& path);
 
 // The same in memory, for previews and tests.

@@ -164,13 +164,19 @@ StatusOr<CalibrationResult> ReadResult(const fs::path& path) {
   return *result;
 }
 
-Status WriteResult(const CalibrationResult& result, const fs::path& path) {
+StatusOr<std::string> ResultFileText(const CalibrationResult& result, const fs::path& path) {
   const std::string ext = LowerExtension(path);
   if (ext != ".json" && !IsYaml(path))
     return Status::Error(FileError(path, "the result file must end in .json, .yaml or .yml"));
   if (!result.T_camera_lidar.IsFinite())
     return Status::Error(FileError(path, "not written: the transform is not finite"));
-  return WriteFileAtomically(path, IsYaml(path) ? ResultToYaml(result) : ResultToJson(result));
+  return IsYaml(path) ? ResultToYaml(result) : ResultToJson(result);
+}
+
+Status WriteResult(const CalibrationResult& result, const fs::path& path) {
+  auto text = ResultFileText(result, path);
+  if (!text) return text.status();
+  return WriteFileAtomically(path, *text);
 }
 
 }  // namespace ringcal

@@ -121,14 +121,7 @@ StatusOr<Session> Session::FromDataset(Dataset dataset,
 }
 
 std::vector<std::filesystem::path> Session::InputFiles() const {
-  std::vector<std::filesystem::path> files;
-  const std::filesystem::path manifest = dataset_.root / kManifestName;
-  std::error_code ec;
-  if (std::filesystem::exists(manifest, ec)) files.push_back(manifest);
-  for (const PoseEntry& p : dataset_.poses) {
-    files.push_back(dataset_.Resolve(p.image));
-    for (const std::string& scan : p.scans) files.push_back(dataset_.Resolve(scan));
-  }
+  std::vector<std::filesystem::path> files = dataset_.Files();
   if (!intrinsics_file_.empty()) files.push_back(intrinsics_file_);
   return files;
 }
