@@ -4,6 +4,6 @@
 #include "pipeline/session_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  (void)ringcal::ReadSessionFile(ringcal::fuzz::WriteInput(data, size, "work.ringcal"));
+  (void)ringcal::pipeline::ReadSessionFile(ringcal::fuzz::WriteInput(data, size, "work.ringcal"));
   return 0;
 }
