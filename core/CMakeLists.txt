@@ -53,6 +53,7 @@ add_library(ringcal_core STATIC
   io/result_io.cpp
   io/result_json.cpp
   io/scan_io.cpp
+  io/ply_header.cpp
   io/scan_pcd.cpp
   io/target_yaml.cpp
   io/export_kitti.cpp

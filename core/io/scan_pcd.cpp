@@ -13,6 +13,7 @@
 #include "common/files.h"
 #include "common/quiet_libraries.h"
 #include "common/staged_outputs.h"
+#include "io/ply_header.h"
 #include "io/scan_io.h"
 
 namespace ringcal {
@@ -190,8 +191,20 @@ std::string CheckPcdBody(const fs::path& path) {
     if (size < need)
       return "truncated: the header says " + std::to_string(points) + " points (" +
              std::to_string(need) + " bytes) but the file has " + std::to_string(size) + " bytes";
-  } else if (size < data_idx + 8) {  // binary_compressed: two uint32 sizes at least
-    return "truncated: no compressed body after the header";
+  } else {  // binary_compressed: two uint32 sizes, then the compressed bytes
+    if (size < data_idx + 8) return "truncated: no compressed body after the header";
+    // As PCL itself read the header (a file without WIDTH takes its POINTS): PCL trusts the
+    // uncompressed size and copies the points out of it, so it must be exactly theirs.
+    uint32_t sizes[2] = {0, 0};
+    std::ifstream in(path, std::ios::binary);
+    in.seekg(data_idx);
+    in.read(reinterpret_cast<char*>(sizes), sizeof(sizes));
+    if (!in || sizes[1] == 0 ||
+        static_cast<double>(sizes[1]) != static_cast<double>(points) * header.point_step ||
+        sizes[0] > size - data_idx - 8)
+      return "the compressed body's sizes (" + std::to_string(sizes[0]) + " bytes, " +
+             std::to_string(sizes[1]) + " uncompressed) do not match the file and its header " +
+             "(a damaged or hostile file)";
   }
   return "";
 }
@@ -266,6 +279,8 @@ StatusOr<Scan> ReadPclScan(const fs::path& path, bool ply) {
   pcl::PCLPointCloud2 cloud;
   try {
     if (ply) {
+      const std::string bad = CheckPlyClaim(path);
+      if (!bad.empty()) return Status::Error(FileError(path, bad));
       pcl::PLYReader reader;
       if (reader.read(path.string(), cloud) < 0)
         return Status::Error(FileError(path, "not a readable PLY file (PCL's reader failed)"));

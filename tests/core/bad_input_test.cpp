@@ -123,7 +123,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"scans/kitti_bad_size.bin", "not a multiple of 16"},
         BadCase{"scans/kitti_empty.bin", "empty"},
         BadCase{"scans/kitti_inf.bin", "infinite coordinate"}, BadCase{"scans/garbage.ply", "PLY"},
-        BadCase{"scans/not_ply.ply", "PLY"}, BadCase{"scans/unknown.xyz", "unknown scan format"},
+        BadCase{"scans/not_ply.ply", "PLY"},
+        // Found by tests/fuzz: PCL allocated 48 GB for the count, and copied from an empty buffer.
+        BadCase{"scans/ply_negative_count.ply", "has the count '-6'"},
+        BadCase{"scans/ply_claims_billions.ply",
+                "PLY header claims more records than its 12 bytes"},
+        BadCase{"scans/compressed_points_without_width.pcd", "compressed body's sizes"},
+        BadCase{"scans/unknown.xyz", "unknown scan format"},
         BadCase{"scans/missing.pcd", "does not exist"}),
     CaseName);
 
@@ -149,18 +155,21 @@ TEST_P(BadIntrinsics, IsRejectedWithTheFileAndTheReason) {
 }
 INSTANTIATE_TEST_SUITE_P(
     Files, BadIntrinsics,
-    ::testing::Values(BadCase{"intrinsics/opencv_matrix_2x2.yaml", "3x3"},
-                      BadCase{"intrinsics/opencv_no_camera_matrix.yaml",
-                              "'camera_matrix' is missing"},
-                      BadCase{"intrinsics/opencv_negative_focal.yaml", "positive"},
-                      BadCase{"intrinsics/opencv_bad_distortion_count.yaml", "4, 5, 8, 12 or 14"},
-                      BadCase{"intrinsics/opencv_syntax.yaml", "OpenCV cannot parse"},
-                      BadCase{"intrinsics/ros_missing_matrix.yaml", "'camera_matrix' is missing"},
-                      BadCase{"intrinsics/ros_data_not_numbers.yaml", "list of numbers"},
-                      BadCase{"intrinsics/ros_rows_mismatch.yaml", "does not match"},
-                      BadCase{"intrinsics/ros_unknown_model.yaml", "omni_radtan' is not supported"},
-                      BadCase{"intrinsics/ros_nan_focal.yaml", "NaN"},
-                      BadCase{"intrinsics/ros_matrix_without_data.yaml", "a list 'data'"}),
+    ::testing::Values(
+        BadCase{"intrinsics/opencv_matrix_2x2.yaml", "3x3"},
+        // Found by tests/fuzz: OpenCV allocated 48 GB for the claimed columns.
+        BadCase{"intrinsics/opencv_matrix_huge_claim.yaml", "whole numbers"},
+        BadCase{"intrinsics/opencv_matrix_billion_columns.yaml", "claims 3x1000000000 values"},
+        BadCase{"intrinsics/opencv_no_camera_matrix.yaml", "'camera_matrix' is missing"},
+        BadCase{"intrinsics/opencv_negative_focal.yaml", "positive"},
+        BadCase{"intrinsics/opencv_bad_distortion_count.yaml", "4, 5, 8, 12 or 14"},
+        BadCase{"intrinsics/opencv_syntax.yaml", "OpenCV cannot parse"},
+        BadCase{"intrinsics/ros_missing_matrix.yaml", "'camera_matrix' is missing"},
+        BadCase{"intrinsics/ros_data_not_numbers.yaml", "list of numbers"},
+        BadCase{"intrinsics/ros_rows_mismatch.yaml", "does not match"},
+        BadCase{"intrinsics/ros_unknown_model.yaml", "omni_radtan' is not supported"},
+        BadCase{"intrinsics/ros_nan_focal.yaml", "NaN"},
+        BadCase{"intrinsics/ros_matrix_without_data.yaml", "a list 'data'"}),
     CaseName);
 
 class BadResult : public ::testing::TestWithParam<BadCase> {};
