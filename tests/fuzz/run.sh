@@ -65,9 +65,10 @@ run_one() {
 }
 
 status=0
-for ((i = 0; i < ${#targets[@]}; i += 2)); do
+jobs=${RINGCAL_FUZZ_JOBS:-$(nproc)}
+for ((i = 0; i < ${#targets[@]}; i += jobs)); do
   pids=()
-  for t in "${targets[@]:i:2}"; do
+  for t in "${targets[@]:i:jobs}"; do
     run_one "$t" &
     pids+=("$!:$t")
   done
