@@ -1,11 +1,8 @@
 # Warnings for ringcal's own targets (never for third-party headers, which come in as SYSTEM).
 function(ringcal_warnings target)
+  # -Wshadow=local is GCC's; clang (the fuzz build, tests/fuzz) has no such option.
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic
-    -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual)
-  # GCC's local-only shadow warning; clang (the fuzz build, tests/fuzz) has no such option.
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-    target_compile_options(${target} PRIVATE -Wshadow=local)
-  endif()
+    $<$<CXX_COMPILER_ID:GNU>:-Wshadow=local> -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual)
   if(RINGCAL_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
