@@ -1,5 +1,6 @@
 #include "io/ply_header.h"
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -73,6 +74,9 @@ std::string CheckPlyClaim(const fs::path& path) {
     } else if (key == "end_header") {
       ended = true;
       break;
+    } else if (key != "comment" && key != "obj_info" && !key.empty()) {
+      return "not a readable PLY file (header line " + std::to_string(n + 1) +
+             " is not format, element, property, comment or end_header)";
     }
   }
   if (!ended) return "not a readable PLY file (no end_header in its first megabyte)";
@@ -83,7 +87,10 @@ std::string CheckPlyClaim(const fs::path& path) {
   const double body = size > static_cast<double>(read) ? size - static_cast<double>(read) : 0;
   double need = 0;
   for (const Element& e : elements)
-    need += e.count * static_cast<double>(format == "ascii" ? 2 * e.properties : e.binary_bytes);
+    // A record without properties still takes a line of ASCII, and a byte (PCL loops over it
+    // all the same: four billion empty records are minutes of work).
+    need += e.count * static_cast<double>(format == "ascii" ? 2 * std::max<size_t>(1, e.properties)
+                                                            : std::max<size_t>(1, e.binary_bytes));
   if (need > body + 1)
     return "the PLY header claims more records than its " +
            std::to_string(static_cast<long long>(body)) + " bytes of " + format +

@@ -104,10 +104,14 @@ std::string CheckPcdClaim(const fs::path& path) {
     if (key == "SIZE" || key == "COUNT") {
       std::vector<size_t>& numbers = key == "SIZE" ? sizes : counts;
       numbers.clear();
-      for (long long v; words >> v;) {
-        if (v <= 0 || v > (1 << 20))
-          return "not a readable PCD file (bad " + key + " in the header)";
-        numbers.push_back(static_cast<size_t>(v));
+      // Every word a whole number up to 2^20: one that overflows would stop a stream read
+      // silently here, and PCL would take it as 4294967295 bytes a value.
+      for (std::string word; words >> word;) {
+        if (word.size() > 7 || word.find_first_not_of("0123456789") != std::string::npos ||
+            std::stoul(word) == 0 || std::stoul(word) > (1u << 20))
+          return "not a readable PCD file (bad " + key + " '" + word.substr(0, 16) +
+                 "' in the header)";
+        numbers.push_back(std::stoul(word));
       }
     } else if (key == "WIDTH" || key == "HEIGHT") {
       long long v = -1;

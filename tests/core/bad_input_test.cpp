@@ -129,6 +129,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"scans/ply_claims_billions.ply",
                 "PLY header claims more records than its 12 bytes"},
         BadCase{"scans/compressed_points_without_width.pcd", "compressed body's sizes"},
+        BadCase{"scans/size_overflows.pcd", "bad SIZE '42222222222222"},
+        BadCase{"scans/ply_records_without_properties.ply", "header line 4 is not format"},
         BadCase{"scans/unknown.xyz", "unknown scan format"},
         BadCase{"scans/missing.pcd", "does not exist"}),
     CaseName);
