@@ -68,10 +68,10 @@ TEST(OutputsCli, OverlayIntoAFolderPairedByNameIsRefusedAndNoImageChanges) {
 TEST(OutputsCli, OverlayLeavesItsFolderAsItWasWhenOnePictureCannotBeWritten) {
   test::TempDir dir;
   fs::create_directories(dir / "pictures" / "p05.png");  // a folder where a picture would go
-  const test::CliRun r =
-      test::Ringcal("overlay " + Sample().string() + " " +
-                        (Sample() / "ground_truth.json").string() + " -o " + (dir / "pictures").string(),
-                    dir);
+  const test::CliRun r = test::Ringcal("overlay " + Sample().string() + " " +
+                                           (Sample() / "ground_truth.json").string() + " -o " +
+                                           (dir / "pictures").string(),
+                                       dir);
   EXPECT_EQ(r.code, 2) << r.err;
   EXPECT_NE(r.err.find("p05.png"), std::string::npos) << r.err;
   EXPECT_EQ(Names(dir / "pictures"), (std::set<std::string>{"p05.png"}));
