@@ -42,6 +42,14 @@ StatusOr<std::string> ReadFileBytes(const fs::path& path) {
   return bytes;
 }
 
+std::string ReadFileHead(const fs::path& path, size_t max_bytes) {
+  std::string head(max_bytes, '\0');
+  std::ifstream file(path, std::ios::binary);
+  file.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(file.gcount()));
+  return head;
+}
+
 Status WriteFileAtomically(const fs::path& path, const std::string& content) {
   StagedFiles file;
   if (Status s = file.Add(path, content); !s.ok()) return s;

@@ -18,6 +18,10 @@ Status CheckRegularFile(const std::filesystem::path& path);
 // not exist", "is a folder", ...).
 StatusOr<std::string> ReadFileBytes(const std::filesystem::path& path);
 
+// At most the first `max_bytes` of the file ("" when it cannot be read): for headers, so that a
+// header line as long as the file is never read whole.
+std::string ReadFileHead(const std::filesystem::path& path, size_t max_bytes);
+
 // Writes `content` to `path` so that a reader sees either the old file or the whole new one: one
 // StagedFiles (common/staged_outputs.h) of one file. On any failure `path` is left as it was.
 // Only a regular file (or no file) at `path` is replaced.

@@ -1,10 +1,11 @@
 #include "io/ply_header.h"
 
 #include <algorithm>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <vector>
+
+#include "common/files.h"
 
 namespace ringcal {
 
@@ -33,12 +34,7 @@ struct Element {
 }  // namespace
 
 std::string CheckPlyClaim(const fs::path& path) {
-  std::string head(kMaxHeaderBytes, '\0');
-  {
-    std::ifstream file(path, std::ios::binary);
-    file.read(head.data(), static_cast<std::streamsize>(head.size()));
-    head.resize(static_cast<size_t>(file.gcount()));
-  }
+  const std::string head = ReadFileHead(path, kMaxHeaderBytes);
   std::istringstream in(head);
   std::string line, format;
   size_t read = 0;

@@ -84,13 +84,7 @@ constexpr size_t kMaxHeaderBytes = 1 << 20;  // header lines, comments included
 constexpr size_t kMaxLzfExpansion = 88;      // 264 / 3
 
 std::string CheckPcdClaim(const fs::path& path) {
-  // The first megabyte at most: a header line as long as the file must not be read whole.
-  std::string head(kMaxHeaderBytes, '\0');
-  {
-    std::ifstream file(path, std::ios::binary);
-    file.read(head.data(), static_cast<std::streamsize>(head.size()));
-    head.resize(static_cast<size_t>(file.gcount()));
-  }
+  const std::string head = ReadFileHead(path, kMaxHeaderBytes);
   std::istringstream in(head);
   std::string line;
   size_t read = 0, width = 0, height = 1;
