@@ -36,6 +36,8 @@ add_library(ringcal_core STATIC
   domain/target.cpp
   extrinsic/arun.cpp
   extrinsic/calibrate.cpp
+  extrinsic/consensus.cpp
+  extrinsic/consistency.cpp
   extrinsic/covariance.cpp
   extrinsic/icp_reference.cpp
   extrinsic/joint_refine.cpp

@@ -4,9 +4,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <random>
 #include <sstream>
 
+#include "extrinsic/consensus.h"
+#include "extrinsic/consistency.h"
 #include "extrinsic/icp_reference.h"
 #include "extrinsic/matches.h"
 
@@ -54,59 +55,6 @@ struct Solved {
   int rounds = 0;
 };
 
-// Arun's guess on every triple of poses (or 500 of them), keeping the one most poses agree with
-// (centre within 15 cm, normal within 10 deg): the indices of those poses, or none when fewer
-// than four poses or no three agree. A RANSAC over triples: it finds the consistent poses even
-// when half of them are mismatched pairs, where any median over all poses breaks down.
-std::vector<size_t> ConsensusSet(const std::vector<PosePair>& poses, const ArunOptions& o) {
-  const size_t n = poses.size();
-  if (n < 4) return {};
-  std::vector<std::array<size_t, 3>> triples;
-  for (size_t a = 0; a < n; ++a)
-    for (size_t b = a + 1; b < n; ++b)
-      for (size_t c = b + 1; c < n; ++c) triples.push_back({a, b, c});
-  if (triples.size() > 500) {
-    std::mt19937 rng(12345);  // fixed: the same poses give the same result
-    std::shuffle(triples.begin(), triples.end(), rng);
-    triples.resize(500);
-  }
-  std::vector<size_t> best;
-  double best_cost = INFINITY;
-  for (const auto& t : triples) {
-    auto T = ArunInitialGuess({poses[t[0]], poses[t[1]], poses[t[2]]}, o);
-    if (!T) continue;
-    std::vector<size_t> agree;
-    double cost = 0;
-    for (size_t i = 0; i < n; ++i) {
-      // A pose agrees when every one of its features does.
-      bool agrees = true;
-      double dc_sum = 0;
-      for (const FeaturePair& f : poses[i].features) {
-        const double dc = (f.camera.centre - *T * f.lidar.centre).norm();
-        const double dn =
-            std::acos(std::clamp(f.camera.normal.dot(T->rotation() * f.lidar.normal), -1.0, 1.0));
-        agrees = agrees && dc < 0.15 && dn < 10 * M_PI / 180;
-        dc_sum += dc;
-      }
-      if (agrees) agree.push_back(i), cost += dc_sum;
-    }
-    if (agree.size() > best.size() || (agree.size() == best.size() && cost < best_cost))
-      best = agree, best_cost = cost;
-  }
-  if (best.size() < 3) return {};
-  return best;
-}
-
-// Arun on the consensus set (on every pose when there is none): a mismatched pair among the
-// poses can turn the plain guess upside down, and the refinement would not recover from that.
-StatusOr<Rigid3> RobustInitialGuess(const std::vector<PosePair>& poses, const ArunOptions& o) {
-  const std::vector<size_t> agree = ConsensusSet(poses, o);
-  if (agree.empty()) return ArunInitialGuess(poses, o);
-  std::vector<PosePair> inliers;
-  for (size_t i : agree) inliers.push_back(poses[i]);
-  return ArunInitialGuess(inliers, o);
-}
-
 Solved Solve(const std::vector<PosePair>& poses, const CalibrateOptions& o,
              const std::atomic<bool>* cancel, const ProgressFn& progress) {
   Solved s;
@@ -138,6 +86,9 @@ Solved Solve(const std::vector<PosePair>& poses, const CalibrateOptions& o,
         return s;
       }
       s.T = r.T_camera_lidar;
+      // With every pose's covariances: the solve weighted by them (consistency.h), which they
+      // describe; the point matching weighs a far ring's uncertain depth as a near one's.
+      if (auto w = WeightedCircleSolve(poses, s.T, {})) s.T = *w;
       s.weight = r.pose_weight;
       s.rounds = r.rounds;
       s.rms = r.pose_rms;
@@ -147,6 +98,105 @@ Solved Solve(const std::vector<PosePair>& poses, const CalibrateOptions& o,
   if (s.rms.empty()) s.rms = PoseResiduals(poses, s.T, o.refine.points_per_circle);
   s.ok = true;
   return s;
+}
+
+std::string Ids(const std::vector<PosePair>& all, const std::vector<size_t>& which) {
+  std::string s;
+  for (size_t i : which) s += (s.empty() ? "" : ", ") + all[i].id;
+  return s;
+}
+
+std::string Fixed(double v, int digits) {
+  std::ostringstream s;
+  s.precision(digits);
+  s << std::fixed << v;
+  return s.str();
+}
+
+// Each pose's residual under T, and the weight of those in `active` (the solve's order).
+void SetResiduals(const std::vector<PosePair>& all, const std::vector<size_t>& active,
+                  const Solved& solved, const CalibrateOptions& o, CalibrateSummary* out) {
+  const std::vector<double> rms = PoseResiduals(all, solved.T, o.refine.points_per_circle);
+  for (size_t i = 0; i < all.size(); ++i) out->poses[i].residual_rms = rms[i];
+  for (size_t k = 0; k < active.size(); ++k) out->poses[active[k]].weight = solved.weight[k];
+}
+
+// Why the poses in `active` were refused as a whole.
+std::string InconsistentMessage(const std::vector<PosePair>& all, const std::vector<size_t>& active,
+                                const std::vector<size_t>& dropped, const ConsistencyTest& t,
+                                int min_poses, const CalibrateSummary* out) {
+  double sum2 = 0;
+  for (size_t i : active) sum2 += std::pow(out->poses[i].residual_rms, 2);
+  std::string m = "the poses disagree: the residuals of " + Ids(all, active) + " (RMS " +
+                  Cm(std::sqrt(sum2 / static_cast<double>(active.size()))) +
+                  ") are beyond what their detections' uncertainty explains (chi-square " +
+                  Fixed(t.chi2, 1) + " over " + std::to_string(t.dof) +
+                  " degrees of freedom, at most " + Fixed(t.limit, 1) + ")";
+  if (!dropped.empty()) m += "; set aside before them: " + Ids(all, dropped);
+  m += "; no consistent set of " + std::to_string(min_poses) +
+       ": check that each image and its scan were taken together, and each pose's detections";
+  if (static_cast<int>(active.size()) > min_poses)
+    m += "; with no pose standing out, an error they all share may be the cause: intrinsics "
+         "that are not the camera's, a lidar range bias";
+  return m;
+}
+
+// The consistency gate on the poses the relative test kept. While their residuals are more than
+// their detections' uncertainty explains and one pose stands out (PoseOutlier), it is set aside
+// and the rest solved again. What is left is tested as a whole (out->consistency); a set that
+// fails with no pose standing out has an error they all share (the intrinsics, a range bias),
+// refused here when o.refuse_inconsistent. False when refused (out says why) or cancelled.
+bool GateConsistency(const std::vector<PosePair>& all, const CalibrateOptions& o,
+                     const std::atomic<bool>* cancel, const ProgressFn& progress,
+                     std::vector<size_t>* active, Solved* solved, CalibrateSummary* out) {
+  std::vector<size_t> dropped;
+  for (;;) {
+    std::vector<PosePair> in;
+    for (size_t i : *active) in.push_back(all[i]);
+    const ConsistencyTest t = TestConsistency(in, solved->T, o.camera_scale_sigma);
+    out->consistency = t;
+    const std::vector<PoseChiSquare> each = PoseChiSquares(all, solved->T, o.camera_scale_sigma);
+    for (size_t i = 0; i < all.size(); ++i) {
+      out->poses[i].chi2 = each[i].chi2;
+      out->poses[i].chi2_dof = each[i].dof;
+    }
+    if (!t.tested || t.consistent) return true;
+    std::vector<PoseChiSquare> kept;
+    for (size_t i : *active) kept.push_back(each[i]);
+    const std::optional<size_t> outlier = PoseOutlier(kept);
+    if (!outlier || static_cast<int>(active->size()) <= o.min_poses) {
+      out->inconsistency = InconsistentMessage(all, *active, dropped, t, o.min_poses, out);
+      if (!o.refuse_inconsistent) return true;
+      out->outcome = CalibrateSummary::Outcome::kInconsistent;
+      out->message = out->inconsistency;
+      for (size_t i : *active) out->poses[i].used = false;
+      return false;
+    }
+    const size_t worst = (*active)[*outlier];
+    PoseVerdict& v = out->poses[worst];
+    v.used = false;
+    v.inconsistent = true;
+    v.reason =
+        "its targets disagree with the other poses' beyond the detections' uncertainty "
+        "(chi-square " +
+        Fixed(each[worst].chi2, 1) + " over " + std::to_string(each[worst].dof) + ", residual " +
+        Cm(v.residual_rms) + "): a mismatched image/scan pair or a bad detection";
+    dropped.push_back(worst);
+    active->erase(std::find(active->begin(), active->end(), worst));
+    in.clear();
+    for (size_t i : *active) in.push_back(all[i]);
+    *solved = Solve(in, o, cancel, progress);
+    if (solved->cancelled) {
+      out->outcome = CalibrateSummary::Outcome::kCancelled;
+      out->message = "cancelled";
+      return false;
+    }
+    if (!solved->ok) {
+      out->message = "the solver failed: " + solved->message;
+      return false;
+    }
+    SetResiduals(all, *active, *solved, o, out);
+  }
 }
 
 // Calibrate on poses that each hold a feature both sensors measured.
@@ -168,9 +218,26 @@ CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const Calib
   Solved solved;
   for (int pass = 0; pass < 4; ++pass) {
     if (static_cast<int>(active.size()) < o.min_poses) {
+      if (static_cast<int>(all.size()) >= o.min_poses) {
+        // Enough poses, but those the outlier test kept are too few: they disagree.
+        std::vector<size_t> aside;
+        for (size_t i = 0; i < all.size(); ++i)
+          if (std::find(active.begin(), active.end(), i) == active.end()) aside.push_back(i);
+        out.outcome = CalibrateSummary::Outcome::kInconsistent;
+        out.message = "the poses disagree: " + std::to_string(aside.size()) + " of " +
+                      std::to_string(all.size()) + " (" + Ids(all, aside) +
+                      ") stand out from the others by their targets' disagreement; no "
+                      "consistent set of " +
+                      std::to_string(o.min_poses) +
+                      ": check that each image and its scan were taken together, and each "
+                      "pose's detections";
+        for (PoseVerdict& v : out.poses) v.used = false;
+        return out;
+      }
       out.message = "only " + std::to_string(active.size()) + " usable pose" +
                     (active.size() == 1 ? "" : "s") + " (" + std::to_string(o.min_poses) +
-                    " needed, 6 recommended): add poses seen by both sensors";
+                    " needed, " + std::to_string(o.recommended_poses) +
+                    " recommended): add poses seen by both sensors";
       return out;
     }
     std::vector<PosePair> poses;
@@ -245,6 +312,7 @@ CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const Calib
     }
     break;
   }
+  if (!GateConsistency(all, o, cancel, progress, &active, &solved, &out)) return out;
 
   std::vector<PosePair> used;
   for (size_t i : active) used.push_back(all[i]);
@@ -262,8 +330,9 @@ CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const Calib
   for (double r : solved.rms) sum2 += r * r;
   out.residual_rms = std::sqrt(sum2 / std::max<size_t>(1, solved.rms.size()));
   if (static_cast<int>(used.size()) < o.recommended_poses) {
-    std::string w = "only " + std::to_string(used.size()) +
-                    " poses used; 6 or more are recommended: with fewer, a pose that is off is "
+    std::string w = "only " + std::to_string(used.size()) + " poses used; " +
+                    std::to_string(o.recommended_poses) +
+                    " or more are recommended: with fewer, a pose that is off is "
                     "hard to tell from the rest and the 1-sigma rests on few residuals";
     if (o.leave_one_out && used.size() <= static_cast<size_t>(o.min_poses))
       w += "; no pose's influence could be checked (leaving one out needs " +

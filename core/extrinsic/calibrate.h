@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "extrinsic/arun.h"
+#include "extrinsic/consistency.h"
 #include "extrinsic/pose_pair.h"
 #include "extrinsic/refine.h"
 
@@ -39,6 +40,14 @@ struct CalibrateOptions {
   // (bench/extrinsic_accuracy.cpp). With intrinsics of a real camera, whose focal length is
   // rarely known better than 0.1 %, raise it to that.
   double camera_scale_sigma = 0.0001;
+  // The precision gate (pipeline::Session::Solve): a result whose translation 1-sigma (the norm
+  // over x, y, z) is above this is refused, not presented (m; 0: no limit). 10 mm keeps a result's
+  // 3-sigma within 3 cm, what a lidar point misplaced by it costs at 20 m: 0.1 deg of bearing.
+  double max_translation_sigma = 0.010;
+  // Whether Calibrate refuses poses that fail the consistency gate as a whole (kInconsistent).
+  // The session turns it off and decides after refining the intrinsics with the lidar, which can
+  // remove the error every pose shares.
+  bool refuse_inconsistent = true;
 };
 
 struct PoseVerdict {
@@ -49,16 +58,29 @@ struct PoseVerdict {
   double weight = 1;                             // mean robust weight
   double loo_translation = 0, loo_rotation = 0;  // m and rad the result moves without this pose
   bool loo_computed = false;  // false: leave-one-out off, or too few poses to leave one out
+  // The consistency gate's chi-square of the pose under the result, over `chi2_dof` degrees of
+  // freedom (0: the pose's detections carry no covariance, not tested).
+  double chi2 = 0;
+  int chi2_dof = 0;
+  bool inconsistent = false;  // set aside by the consistency gate
 };
 
 struct CalibrateSummary {
-  enum class Outcome { kOk, kNotPossible, kCancelled };
+  // kInconsistent: the poses disagree beyond their detections' uncertainty and no consistent set
+  // of min_poses is left (extrinsic/consistency.h); kTooUncertain: the result's 1-sigma is above
+  // max_translation_sigma. Both are refusals: no transform is presented.
+  enum class Outcome { kOk, kNotPossible, kInconsistent, kTooUncertain, kCancelled };
+  bool Refused() const {
+    return outcome == Outcome::kInconsistent || outcome == Outcome::kTooUncertain;
+  }
   Outcome outcome = Outcome::kNotPossible;
-  std::string message;  // for kNotPossible: what the user can do
+  std::string message;  // unless kOk: what the user can do
   Rigid3 T_camera_lidar;
   Rigid3 initial_guess;  // Arun's
   std::optional<Eigen::Matrix<double, 6, 6>> covariance;
   std::vector<PoseVerdict> poses;  // in the input order
+  ConsistencyTest consistency;     // of the poses used, under the result
+  std::string inconsistency;       // when that failed: why, what to check (the refusal's message)
   std::vector<std::string> warnings;
   double residual_rms = 0;  // m, over the used poses
   int rounds = 0;

@@ -2,6 +2,7 @@
 #include <array>
 #include <cmath>
 
+#include "extrinsic/consistency.h"
 #include "extrinsic/matches.h"
 #include "extrinsic/refine.h"
 #include "geometry/rotation.h"
@@ -10,12 +11,31 @@ namespace ringcal::extrinsic {
 
 namespace {
 
+// Camera centres all scaled by (1 + b): t moves by b times the weighted mean camera centre.
+void AddCameraScale(const std::vector<PosePair>& poses, const std::vector<double>& weights,
+                    double camera_scale_sigma, Eigen::Matrix<double, 6, 6>* cov) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  double wsum = 0;
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const double w = weights.empty() ? 1.0 : weights[i];
+    if (w > 0)
+      for (const FeaturePair& p : poses[i].features) mean += w * p.camera.centre, wsum += w;
+  }
+  if (wsum > 0) mean /= wsum;
+  cov->block<3, 3>(3, 3) += camera_scale_sigma * camera_scale_sigma * mean * mean.transpose();
+}
+
 bool CircleCovariance(const std::vector<PosePair>& poses, const Rigid3& T,
                       const std::vector<double>& weights, double camera_scale_sigma,
                       Eigen::Matrix<double, 6, 6>* cov) {
   // Per pose: the centre residual e_c = c_cam - (R c_lid + t) and the normal residual
   // e_n = n_cam - R n_lid scaled by r / sqrt(2) (what a tilt moves the circle's points by, RMS).
   // With R = R0 exp([w]x): d(R x)/dw = -R0 [x]x, d/dt = I.
+  double birge = 0;
+  if (DetectionCovariance(poses, T, weights, cov, &birge)) {
+    AddCameraScale(poses, weights, camera_scale_sigma, cov);
+    return cov->allFinite();
+  }
   const Eigen::Matrix3d R = T.RotationMatrix();
   Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
   double sum2 = 0, wsum = 0;
@@ -42,14 +62,7 @@ bool CircleCovariance(const std::vector<PosePair>& poses, const Rigid3& T,
   const Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(H);
   if (!lu.isInvertible()) return false;
   *cov = (sum2 / dof) * lu.inverse();
-  // Camera centres all scaled by (1 + b): t moves by b times the weighted mean camera centre.
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (size_t i = 0; i < poses.size(); ++i) {
-    const double w = weights.empty() ? 1.0 : weights[i];
-    if (w > 0)
-      for (const FeaturePair& p : poses[i].features) mean += w * p.camera.centre / wsum;
-  }
-  cov->block<3, 3>(3, 3) += camera_scale_sigma * camera_scale_sigma * mean * mean.transpose();
+  AddCameraScale(poses, weights, camera_scale_sigma, cov);
   return cov->allFinite();
 }
 

@@ -32,6 +32,14 @@ struct Feature : Circle3 {
   std::vector<Eigen::Vector3d> surface;  // points measured on the feature's plane
   std::vector<Eigen::Vector3d> edges;    // points measured on its border
   std::vector<Segment3> outline;         // its border as straight edges
+  // The detector's covariances of `centre` (m^2) and of the unit `normal`; zero when it gave
+  // none, which leaves the pose out of the consistency gate (extrinsic/consistency.h).
+  Eigen::Matrix3d centre_covariance = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d normal_covariance = Eigen::Matrix3d::Zero();
+  // What an error every pose shares moves `centre` by (m^2): the camera intrinsics estimated from
+  // the target. The gate counts it; the transform's covariance takes it from the session, whole.
+  Eigen::Matrix3d shared_covariance = Eigen::Matrix3d::Zero();
+  Eigen::Matrix3d shared_normal_covariance = Eigen::Matrix3d::Zero();  // the same, of `normal`
   bool IsCircle() const { return radius > 0; }
   static Feature Circle(const std::string& id, const Circle3& c) {
     Feature f;

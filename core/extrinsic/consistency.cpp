@@ -1,0 +1,212 @@
+#include "extrinsic/consistency.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <algorithm>
+#include <boost/math/distributions/chi_squared.hpp>
+#include <cmath>
+
+#include "geometry/rotation.h"
+
+namespace ringcal::extrinsic {
+
+namespace {
+
+// The pseudo-inverse's floor: eigenvalues below this fraction of the largest are taken as the
+// null direction of a unit normal's covariance (rank 2: a unit vector cannot move along itself).
+constexpr double kRankTolerance = 1e-9;
+
+// The pseudo-inverse of the symmetric S over its `rank` largest eigen-directions; false when S is
+// not positive there.
+bool PseudoInverse(const Eigen::Matrix3d& S, int rank, Eigen::Matrix3d* inverse) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(S);
+  const Eigen::Vector3d values = eig.eigenvalues();  // ascending
+  if (!(values(2) > 0)) return false;
+  inverse->setZero();
+  for (int i = 3 - rank; i < 3; ++i) {
+    if (!(values(i) > kRankTolerance * values(2))) return false;
+    *inverse += eig.eigenvectors().col(i) * eig.eigenvectors().col(i).transpose() / values(i);
+  }
+  return true;
+}
+
+// One circle pair's residuals under T and their information (the inverse of their covariance):
+// the centre's, and the normal's in the plane across the camera normal.
+struct CircleTerms {
+  Eigen::Vector3d dc, dn;
+  Eigen::Matrix3d Wc, Wn;
+};
+
+// `shared`: with what every pose shares (the intrinsics' part and the relative depth error).
+bool Terms(const FeaturePair& f, const Eigen::Matrix3d& R, const Rigid3& T, bool shared,
+           double relative_depth_sigma, CircleTerms* t) {
+  if (!f.lidar.IsCircle() || !f.camera.IsCircle()) return false;
+  for (const Eigen::Matrix3d* m : {&f.lidar.centre_covariance, &f.lidar.normal_covariance,
+                                   &f.camera.centre_covariance, &f.camera.normal_covariance})
+    if (!(m->trace() > 0)) return false;  // zero: the detector gave none
+  const Eigen::Vector3d c = f.camera.centre;
+  Eigen::Matrix3d Sc = f.camera.centre_covariance + R * f.lidar.centre_covariance * R.transpose();
+  if (shared)
+    Sc += f.camera.shared_covariance +
+          relative_depth_sigma * relative_depth_sigma * c * c.transpose();
+  // Both unit normals move across themselves only: the difference lives in the plane across the
+  // camera normal, where both covariances are taken.
+  const Eigen::Vector3d n = f.camera.normal.normalized();
+  const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - n * n.transpose();
+  Eigen::Matrix3d Sn = f.camera.normal_covariance + R * f.lidar.normal_covariance * R.transpose();
+  if (shared) Sn += f.camera.shared_normal_covariance;
+  Sn = across * Sn * across;
+  if (!PseudoInverse(Sc, 3, &t->Wc) || !PseudoInverse(Sn, 2, &t->Wn)) return false;
+  t->dc = c - T * f.lidar.centre;
+  t->dn = across * (n - R * f.lidar.normal.normalized());
+  return true;
+}
+
+}  // namespace
+
+std::vector<PoseChiSquare> PoseChiSquares(const std::vector<PosePair>& poses, const Rigid3& T,
+                                          double relative_depth_sigma) {
+  const Eigen::Matrix3d R = T.RotationMatrix();
+  std::vector<PoseChiSquare> out(poses.size());
+  for (size_t i = 0; i < poses.size(); ++i) {
+    double chi2 = 0;
+    int dof = 0;
+    bool known = !poses[i].features.empty();
+    for (const FeaturePair& f : poses[i].features) {
+      CircleTerms t;
+      if (!Terms(f, R, T, true, relative_depth_sigma, &t)) {
+        known = false;
+        break;
+      }
+      chi2 += t.dc.dot(t.Wc * t.dc) + t.dn.dot(t.Wn * t.dn);
+      dof += 5;
+    }
+    if (known) out[i] = {chi2, dof};
+  }
+  return out;
+}
+
+double ConsistencyLimit(int dof) {
+  return boost::math::quantile(
+      boost::math::complement(boost::math::chi_squared(dof), kConsistencyLevel));
+}
+
+std::optional<size_t> PoseOutlier(const std::vector<PoseChiSquare>& poses) {
+  if (poses.empty()) return std::nullopt;
+  std::vector<double> ratios;
+  for (const PoseChiSquare& p : poses) {
+    if (p.dof <= 0) return std::nullopt;
+    ratios.push_back(p.chi2 / boost::math::median(boost::math::chi_squared(p.dof)));
+  }
+  std::vector<double> sorted = ratios;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double scale = std::max(1.0, sorted[sorted.size() / 2]);
+  size_t worst = 0;
+  for (size_t i = 1; i < poses.size(); ++i)
+    if (ratios[i] > ratios[worst]) worst = i;
+  const double level = kConsistencyLevel / static_cast<double>(poses.size());
+  const double limit = boost::math::quantile(
+      boost::math::complement(boost::math::chi_squared(poses[worst].dof), level));
+  if (poses[worst].chi2 / scale > limit) return worst;
+  return std::nullopt;
+}
+
+ConsistencyTest TestConsistency(const std::vector<PosePair>& poses, const Rigid3& T,
+                                double relative_depth_sigma) {
+  ConsistencyTest t;
+  const std::vector<PoseChiSquare> each = PoseChiSquares(poses, T, relative_depth_sigma);
+  for (const PoseChiSquare& p : each) {
+    if (p.dof == 0) return t;  // a pose without covariances: no test
+    t.chi2 += p.chi2;
+    t.dof += p.dof;
+  }
+  t.dof -= 6;  // the transform fitted to them
+  if (t.dof <= 0) return t;
+  t.tested = true;
+  t.limit = ConsistencyLimit(t.dof);
+  t.consistent = t.chi2 <= t.limit;
+  if (!t.consistent) {
+    size_t worst = 0;
+    for (size_t i = 1; i < each.size(); ++i)
+      if (each[i].chi2 > each[worst].chi2) worst = i;
+    t.worst = worst;
+  }
+  return t;
+}
+
+// Gauss-Newton steps of the weighted solve at most, and the step (rad and m, summed) below which
+// it has converged: a few steps from the refinement's transform, which is already close.
+constexpr int kWeightedSolveSteps = 20;
+constexpr double kWeightedSolveStep = 1e-10;
+
+std::optional<Rigid3> WeightedCircleSolve(const std::vector<PosePair>& poses, const Rigid3& start,
+                                          const std::vector<double>& weights) {
+  Eigen::Matrix3d R = start.RotationMatrix();
+  Eigen::Vector3d t = start.translation();
+  for (int step = 0; step < kWeightedSolveSteps; ++step) {
+    const Rigid3 T(R, t);
+    Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 1> g = Eigen::Matrix<double, 6, 1>::Zero();
+    int circles = 0;
+    for (size_t i = 0; i < poses.size(); ++i) {
+      if (!weights.empty() && weights[i] <= 0) continue;
+      for (const FeaturePair& f : poses[i].features) {
+        CircleTerms c;
+        if (!Terms(f, R, T, false, 0.0, &c)) return std::nullopt;
+        Eigen::Matrix<double, 3, 6> Jc = Eigen::Matrix<double, 3, 6>::Zero();
+        Jc.leftCols<3>() = -R * Skew(f.lidar.centre);
+        Jc.rightCols<3>() = Eigen::Matrix3d::Identity();
+        Eigen::Matrix<double, 3, 6> Jn = Eigen::Matrix<double, 3, 6>::Zero();
+        Jn.leftCols<3>() = -R * Skew(f.lidar.normal.normalized());
+        H += Jc.transpose() * c.Wc * Jc + Jn.transpose() * c.Wn * Jn;
+        g += Jc.transpose() * c.Wc * c.dc + Jn.transpose() * c.Wn * c.dn;
+        ++circles;
+      }
+    }
+    if (circles < 2) return std::nullopt;
+    const Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(H);
+    if (!lu.isInvertible()) return std::nullopt;
+    const Eigen::Matrix<double, 6, 1> d = lu.solve(g);
+    if (!d.allFinite()) return std::nullopt;
+    R = R * MatrixFromRotationVector(d.head<3>());
+    t += d.tail<3>();
+    if (d.norm() < kWeightedSolveStep) break;
+  }
+  return Rigid3(NearestRotation(R), t);
+}
+
+bool DetectionCovariance(const std::vector<PosePair>& poses, const Rigid3& T,
+                         const std::vector<double>& weights, Eigen::Matrix<double, 6, 6>* cov,
+                         double* birge) {
+  const Eigen::Matrix3d R = T.RotationMatrix();
+  Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
+  double chi2 = 0;
+  int dof = -6;
+  for (size_t i = 0; i < poses.size(); ++i) {
+    if (!weights.empty() && weights[i] <= 0) continue;
+    for (const FeaturePair& f : poses[i].features) {
+      CircleTerms t, with_shared;
+      if (!Terms(f, R, T, false, 0.0, &t) || !Terms(f, R, T, true, 0.0, &with_shared)) return false;
+      // Predictions T l (centre) and R n (normal), with R = R0 exp([w]x): d/dw = -R0 [x]x.
+      Eigen::Matrix<double, 3, 6> Jc = Eigen::Matrix<double, 3, 6>::Zero();
+      Jc.leftCols<3>() = -R * Skew(f.lidar.centre);
+      Jc.rightCols<3>() = Eigen::Matrix3d::Identity();
+      Eigen::Matrix<double, 3, 6> Jn = Eigen::Matrix<double, 3, 6>::Zero();
+      Jn.leftCols<3>() = -R * Skew(f.lidar.normal.normalized());
+      H += Jc.transpose() * t.Wc * Jc + Jn.transpose() * t.Wn * Jn;
+      // The scale from residuals judged with what the poses share, which the session's
+      // covariance adds to this one: without, an intrinsics error would be counted twice.
+      chi2 += with_shared.dc.dot(with_shared.Wc * with_shared.dc) +
+              with_shared.dn.dot(with_shared.Wn * with_shared.dn);
+      dof += 5;
+    }
+  }
+  if (dof <= 0) return false;
+  const Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(H);
+  if (!lu.isInvertible()) return false;
+  *birge = std::sqrt(chi2 / dof);
+  *cov = std::max(1.0, chi2 / dof) * lu.inverse();
+  return cov->allFinite();
+}
+
+}  // namespace ringcal::extrinsic
