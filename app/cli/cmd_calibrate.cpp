@@ -33,6 +33,7 @@ struct CalibrateCommandOptions {
   std::string report;
   std::string method = "refine";
   bool no_leave_one_out = false;
+  double max_sigma_mm = 1000 * extrinsic::CalibrateOptions{}.max_translation_sigma;
 };
 
 int RunCalibrate(const CalibrateCommandOptions& c) {
@@ -65,6 +66,9 @@ int RunCalibrate(const CalibrateCommandOptions& c) {
   if (!method) return BadInput("--method must be refine, arun or icp");
   options.solver.method = *method;
   options.solver.leave_one_out = !c.no_leave_one_out;
+  if (!(c.max_sigma_mm >= 0) || !std::isfinite(c.max_sigma_mm))
+    return BadInput("--max-sigma must be a number of millimetres, 0 or more (0: no limit)");
+  options.solver.max_translation_sigma = c.max_sigma_mm / 1000;
   std::vector<ExportRequest> exports;
   for (const std::string& spec : c.exports) {
     auto request = ParseExportRequest(spec);
@@ -117,7 +121,9 @@ int RunCalibrate(const CalibrateCommandOptions& c) {
             .c_str(),
         stdout);
   if (!outcome.result) {
-    std::cerr << "ringcal: calibration not possible: " << outcome.summary.message << "\n";
+    const bool refused = outcome.summary.Refused();
+    std::cerr << "ringcal: calibration " << (refused ? "refused: " : "not possible: ")
+              << outcome.summary.message << "\n";
     return kExitCannotCalibrate;
   }
   // Every output is written whole first, then all are renamed into place together: a run that
@@ -171,6 +177,10 @@ void AddCalibrateCommand(CLI::App& app, int* exit_code) {
                   "Also write a self-contained HTML report: the transform, the poses and their "
                   "overlays");
   cmd->add_option("--method", o->method, "refine (default), arun (initial guess only) or icp")
+      ->capture_default_str();
+  cmd->add_option("--max-sigma", o->max_sigma_mm,
+                  "Refuse (exit 3) a result whose translation 1-sigma is above this, mm (0: no "
+                  "limit)")
       ->capture_default_str();
   cmd->add_flag("--no-leave-one-out", o->no_leave_one_out, "Skip the per-pose influence check");
   cmd->callback([o, exit_code] { *exit_code = RunCalibrate(*o); });

@@ -151,6 +151,10 @@ class Session {
   void UseIntrinsics(const Intrinsics& k);
   // Each usable, accepted pose's pair of features under the current intrinsics.
   std::vector<extrinsic::PosePair> UsablePairs() const;
+  // What the estimated intrinsics' covariance `k_cov` (fx, fy, cx, cy) moves the pose's camera
+  // circle by: its shared covariances, for the consistency gate.
+  void SharedCircleCovariance(const PoseState& p, const Eigen::Matrix4d& k_cov,
+                              extrinsic::Feature* camera) const;
   // With `joint`: the intrinsics refined with the lidar's circles of the poses `out` used, and
   // the transform solved again with them, when the evidence supports it (otherwise `out` stays,
   // and a note says why).

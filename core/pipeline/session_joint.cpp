@@ -121,7 +121,9 @@ void Session::RefineWithLidar(SolveOutcome* out, const std::atomic<bool>* cancel
   }
   UseIntrinsics(j.intrinsics);
   const std::vector<extrinsic::PosePair> again = UsablePairs();
-  extrinsic::CalibrateSummary solved = extrinsic::Calibrate(again, options_.solver, cancel, {});
+  extrinsic::CalibrateOptions solver = options_.solver;
+  solver.refuse_inconsistent = false;  // Session::Solve decides on the final solve
+  extrinsic::CalibrateSummary solved = extrinsic::Calibrate(again, solver, cancel, {});
   if (solved.outcome != extrinsic::CalibrateSummary::Outcome::kOk) {
     UseIntrinsics(start);
     return keep("the transform could not be solved again with them: " + solved.message);
@@ -131,6 +133,11 @@ void Session::RefineWithLidar(SolveOutcome* out, const std::atomic<bool>* cancel
   // solve with the refined intrinsics gives the verdicts, the outlier flags, the leave-one-out
   // shifts and the poses' part of the covariance. Its residuals are taken at the joint transform.
   solved.T_camera_lidar = j.T_camera_lidar;
+  std::vector<extrinsic::PosePair> used_pairs;
+  for (size_t i = 0; i < again.size() && i < solved.poses.size(); ++i)
+    if (solved.poses[i].used) used_pairs.push_back(again[i]);
+  solved.consistency =
+      extrinsic::TestConsistency(used_pairs, j.T_camera_lidar, options_.solver.camera_scale_sigma);
   const std::vector<double> rms =
       extrinsic::PoseResiduals(again, j.T_camera_lidar, options_.solver.refine.points_per_circle);
   double sum2 = 0;

@@ -31,6 +31,9 @@ pipeline::Session::SolveOutcome SolveWithoutFile(std::optional<IntrinsicsSource>
   dataset->camera.intrinsics.clear();
   pipeline::SessionOptions o;
   o.camera_model = model;
+  // What these tests look at is the intrinsics and the transform, not whether the precision gate
+  // would present them (the rings-only estimate's 1-sigma is some 45 mm: refused by default).
+  o.solver.max_translation_sigma = 0;
   auto session = pipeline::Session::FromDataset(*dataset, {}, o);
   EXPECT_TRUE(session.ok()) << session.message();
   auto out = session->Solve();
@@ -103,6 +106,7 @@ TEST(SessionJoint, AFileTheLidarRefutesIsReplacedWithAWarning) {
   ASSERT_TRUE(WriteIntrinsicsOpenCv(wrong, dir / "wrong.yaml").ok());
   pipeline::SessionOptions o;
   o.camera_model = IntrinsicsSource::kJoint;
+  o.solver.max_translation_sigma = 0;  // the intrinsics are under test, not the gate
   auto session = pipeline::Session::Open(kSample, dir / "wrong.yaml", o, nullptr);
   ASSERT_TRUE(session.ok()) << session.message();
   const auto out = session->Solve();

@@ -27,6 +27,7 @@ TEST(SessionUncertainty, EstimatedIntrinsicsWidenTheOneSigmaToCoverTheirError) {
   pipeline::SessionOptions o;
   o.camera_model = IntrinsicsSource::kTwoFocal;
   o.principal_point = pipeline::PrincipalPoint::kFree;
+  o.solver.max_translation_sigma = 0;  // the 1-sigma itself is under test: no gate on it
   auto estimated = pipeline::Session::Open(kSample, {}, o, nullptr);
   ASSERT_TRUE(given.ok() && estimated.ok()) << given.message() << estimated.message();
   const auto g = given->Solve();
@@ -76,6 +77,34 @@ TEST(EdgeCorrelation, WhiteNoiseIsNotInflatedAndAnAr1SequenceIsByItsKnownFactor)
   EXPECT_GE(CorrelatedNoiseInflation(white), 1.0);
   EXPECT_NEAR(CorrelatedNoiseInflation(ar), 9.0, 1.8);
   EXPECT_EQ(CorrelatedNoiseInflation({}), 1.0);
+}
+
+// The precision gate: the rings-only intrinsics leave the sample's transform some 45 mm uncertain,
+// which is refused by default (no result, the 1-sigma and the limit in the message); the same
+// solve with the limit off or wide enough is presented, with that 1-sigma.
+TEST(SessionUncertainty, AResultTooUncertainIsRefusedUnlessTheLimitAllowsIt) {
+  pipeline::SessionOptions o;
+  o.camera_model = IntrinsicsSource::kTwoFocal;
+  auto strict = pipeline::Session::Open(kSample, {}, o, nullptr);
+  o.solver.max_translation_sigma = 0;
+  auto open = pipeline::Session::Open(kSample, {}, o, nullptr);
+  ASSERT_TRUE(strict.ok() && open.ok()) << strict.message() << open.message();
+  const auto refused = strict->Solve();
+  const auto taken = open->Solve();
+  ASSERT_TRUE(taken.result && taken.result->covariance) << taken.summary.message;
+  const double sigma = TranslationSigma(*taken.result).norm();
+  ASSERT_GT(sigma, extrinsic::CalibrateOptions{}.max_translation_sigma);
+  EXPECT_FALSE(refused.result);
+  EXPECT_EQ(refused.summary.outcome, extrinsic::CalibrateSummary::Outcome::kTooUncertain);
+  EXPECT_TRUE(refused.summary.Refused());
+  char expected[40];
+  std::snprintf(expected, sizeof expected, "%.1f mm", 1000 * sigma);
+  EXPECT_NE(refused.summary.message.find(expected), std::string::npos) << refused.summary.message;
+  // Just above the result's 1-sigma, it passes.
+  o.solver.max_translation_sigma = 1.01 * sigma;
+  auto wide = pipeline::Session::Open(kSample, {}, o, nullptr);
+  ASSERT_TRUE(wide.ok());
+  EXPECT_TRUE(wide->Solve().result);
 }
 
 }  // namespace

@@ -69,7 +69,9 @@ TEST(CalibrateCli, IntrinsicsFromTheTargetWhenNoneAreGiven) {
   ASSERT_TRUE(truth.ok() && truth->intrinsics);
 
   const auto result = dir / "result.json";
-  test::CliRun c = test::Ringcal("calibrate " + ds.string() + " -o " + result.string(), dir);
+  // Without the limit: the intrinsics are under test here, not the precision gate.
+  test::CliRun c =
+      test::Ringcal("calibrate " + ds.string() + " --max-sigma 0 -o " + result.string(), dir);
   ASSERT_EQ(c.code, 0) << c.err;
   // The default: the rings' two-focal estimate, then refined with the lidar's circles (joint).
   EXPECT_NE(c.out.find("camera intrinsics estimated from the target (two-focal, the rings alone, "
@@ -94,8 +96,9 @@ TEST(CalibrateCli, IntrinsicsFromTheTargetWhenNoneAreGiven) {
   EXPECT_LT(TranslationDistance(r->T_camera_lidar, truth->T_camera_lidar), 0.02);
 
   // The rings alone, asked for.
-  c = test::Ringcal(
-      "calibrate " + ds.string() + " -o " + result.string() + " --camera-model two-focal", dir);
+  c = test::Ringcal("calibrate " + ds.string() + " --max-sigma 0 -o " + result.string() +
+                        " --camera-model two-focal",
+                    dir);
   ASSERT_EQ(c.code, 0) << c.err;
   EXPECT_NE(c.out.find("intrinsics [px] (two-focal):"), std::string::npos) << c.out;
   r = ReadResult(result);
@@ -105,16 +108,18 @@ TEST(CalibrateCli, IntrinsicsFromTheTargetWhenNoneAreGiven) {
   EXPECT_NEAR(r->intrinsics->fy, truth->intrinsics->fy, 0.02 * truth->intrinsics->fy);
   EXPECT_LT(TranslationDistance(r->T_camera_lidar, truth->T_camera_lidar), 0.1);
 
-  // One focal length with the principal point held at the image centre: fx == fy in the result.
+  // One focal length with the principal point held at the image centre, on a camera with fx 1.8 %
+  // from fy and its principal point 4 px off the centre: the estimate is printed with its held
+  // principal point, and the poses then disagree by far more than their detections allow (every
+  // ring's depth and place off alike), which is refused, no result written.
+  fs::remove(result);
   c = test::Ringcal("calibrate " + ds.string() + " -o " + result.string() +
                         " --camera-model one-focal --principal-point centre",
                     dir);
-  ASSERT_EQ(c.code, 0) << c.err;
-  r = ReadResult(result);
-  ASSERT_TRUE(r.ok() && r->intrinsics) << r.message();
-  EXPECT_EQ(r->camera_model, IntrinsicsSource::kOneFocal);
-  EXPECT_EQ(r->intrinsics->fx, r->intrinsics->fy);
-  EXPECT_DOUBLE_EQ(r->intrinsics->cx, 319.5);
+  EXPECT_EQ(c.code, 3) << c.err;
+  EXPECT_NE(c.out.find("cx 319.50 (held)"), std::string::npos) << c.out;
+  EXPECT_NE(c.err.find("calibration refused: the poses disagree"), std::string::npos) << c.err;
+  EXPECT_FALSE(fs::exists(result));
 
   // Bad principal points and a given model without a file are refused before any work.
   for (const char* bad :

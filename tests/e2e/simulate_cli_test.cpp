@@ -68,8 +68,10 @@ TEST(SimulateCli, ASecondTargetFaultIsSeenAndLeftOut) {
       EXPECT_NE(p.reason.find("second target"), std::string::npos) << p.reason;
     }
   EXPECT_EQ(unused, 2);
-  const test::CliRun c =
-      test::Ringcal("calibrate " + ds.string() + " -o " + (dir / "r.json").string(), dir);
+  // Six poses of two scans leave the transform some 16 mm uncertain, which the precision gate
+  // refuses by default; what is under test is why each pose was left out.
+  const test::CliRun c = test::Ringcal(
+      "calibrate " + ds.string() + " --max-sigma 0 -o " + (dir / "r.json").string(), dir);
   ASSERT_EQ(c.code, 0) << c.err;
   auto r = ReadResult(dir / "r.json");
   ASSERT_TRUE(r.ok());
