@@ -359,6 +359,8 @@ void MainWindow::OnJobFinished(const QString& name, bool cancelled) {
       const QString why = QString::fromStdString(summary.message);
       if (summary.outcome == extrinsic::CalibrateSummary::Outcome::kCancelled)
         Log(tr("calibration cancelled"));
+      else if (summary.Refused())
+        ReportError(tr("Calibration refused"), why);
       else
         ReportError(tr("Calibration not possible"), why);
     }

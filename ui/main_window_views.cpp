@@ -115,11 +115,16 @@ void MainWindow::OpenDatasetDialog() {
 void MainWindow::ShowResult() {
   const auto& result = last_solve_.result;
   pose_model_->SetResult(result);
+  // Refused: red, and no transform, whatever the last one was.
+  const bool refused = !result && last_solve_.summary.Refused();
+  results_->setStyleSheet(refused ? QStringLiteral("QPlainTextEdit { color: #b41e1e; }")
+                                  : QString());
   if (!result) {
     // A sentence, not a table: wrapped to the dock's width.
     results_->setLineWrapMode(QPlainTextEdit::WidgetWidth);
-    results_->setPlainText(tr("Calibration not possible: %1")
-                               .arg(QString::fromStdString(last_solve_.summary.message)));
+    results_->setPlainText(
+        (refused ? tr("Calibration refused: %1") : tr("Calibration not possible: %1"))
+            .arg(QString::fromStdString(last_solve_.summary.message)));
     ShowWarnings({});
     chart_->SetBars({});
     return;
