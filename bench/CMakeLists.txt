@@ -35,3 +35,7 @@ ringcal_warnings(ringcal_bench_sim_chessboard)
 add_executable(ringcal_bench_joint joint_intrinsics.cpp)
 target_link_libraries(ringcal_bench_joint PRIVATE ringcal_core)
 ringcal_warnings(ringcal_bench_joint)
+
+add_executable(ringcal_bench_trust trust_gate.cpp)
+target_link_libraries(ringcal_bench_trust PRIVATE ringcal_core)
+ringcal_warnings(ringcal_bench_trust)
