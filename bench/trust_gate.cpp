@@ -5,7 +5,8 @@
 // Per (n, k): how often it refused, how often it returned a result it should not have, and the
 // error of the results it returned.
 //   ringcal_bench_trust [SEEDS=20] [SCANS=3] [FIRST_SEED=1] [MAX_SIGMA_MM=the default, 10]
-// RINGCAL_BENCH_VERBOSE=1 prints every run that returned a wrong result.
+// RINGCAL_BENCH_VERBOSE=1 prints every run that returned a wrong result, and why each clean set
+// was refused.
 #include <unistd.h>
 
 #include <algorithm>
@@ -95,6 +96,9 @@ int main(int argc, char** argv) {
         ++c.runs;
         if (!out.result) {
           ++c.refused;
+          if (verbose && k == 0)
+            std::fprintf(stderr, "seed %d n %d k 0 refused: %s\n", seed, n,
+                         out.summary.message.c_str());
           continue;
         }
         const CalibrationResult& r = *out.result;

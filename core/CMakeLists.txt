@@ -85,6 +85,7 @@ add_library(ringcal_core STATIC
   pipeline/session_intrinsics.cpp
   pipeline/session_joint.cpp
   pipeline/session_file.cpp
+  pipeline/session_gates.cpp
   pipeline/summary_json.cpp
   pipeline/summary_text.cpp
   sim/camera_sim.cpp

@@ -166,7 +166,9 @@ bool GateConsistency(const std::vector<PosePair>& all, const CalibrateOptions& o
     const std::optional<size_t> outlier = PoseOutlier(kept);
     if (!outlier || static_cast<int>(active->size()) <= o.min_poses) {
       out->inconsistency = InconsistentMessage(all, *active, dropped, t, o.min_poses, out);
-      if (!o.refuse_inconsistent) return true;
+      // More than min_poses with none standing out: refused only when it matters, when the
+      // 1-sigma scaled by the excess (InconsistencyMatters) is too large.
+      if (!o.refuse_inconsistent || static_cast<int>(active->size()) > o.min_poses) return true;
       out->outcome = CalibrateSummary::Outcome::kInconsistent;
       out->message = out->inconsistency;
       for (size_t i : *active) out->poses[i].used = false;
@@ -322,6 +324,15 @@ CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const Calib
   Eigen::Matrix<double, 6, 6> cov;
   if (ExtrinsicCovariance(used, solved.T, solved.weight, o.camera_scale_sigma, &cov, o.refine))
     out.covariance = cov;
+  if (!out.consistency.consistent) {
+    if (o.refuse_inconsistent && InconsistencyMatters(out, o)) {
+      out.outcome = CalibrateSummary::Outcome::kInconsistent;
+      out.message = out.inconsistency;
+      for (PoseVerdict& v : out.poses) v.used = false;
+      return out;
+    }
+    out.warnings.push_back(out.inconsistency + "; the 1-sigma is scaled by it");
+  }
   bool edges = false;
   for (const PosePair& p : used)
     for (const FeaturePair& f : p.features) edges = edges || !f.lidar.edges.empty();
@@ -368,6 +379,12 @@ CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const Calib
 }
 
 }  // namespace
+
+bool InconsistencyMatters(const CalibrateSummary& s, const CalibrateOptions& o) {
+  if (!(o.max_translation_sigma > 0)) return false;  // no limit: the 1-sigma says it
+  if (!s.covariance) return true;
+  return std::sqrt(s.covariance->bottomRightCorner<3, 3>().trace()) > o.max_translation_sigma;
+}
 
 CalibrateSummary Calibrate(const std::vector<PosePair>& all, const CalibrateOptions& o,
                            const std::atomic<bool>* cancel, const ProgressFn& progress) {

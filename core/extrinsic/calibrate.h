@@ -92,6 +92,11 @@ struct CalibrateSummary {
   std::optional<double> hole_shrink;
 };
 
+// Whether poses that fail the consistency gate as a whole, none standing out, are to be refused:
+// when the 1-sigma (scaled by their excess scatter) is missing or above max_translation_sigma.
+// A small excess, which detections' covariances a little too small give, only widens the 1-sigma.
+bool InconsistencyMatters(const CalibrateSummary& summary, const CalibrateOptions& options);
+
 CalibrateSummary Calibrate(const std::vector<PosePair>& poses, const CalibrateOptions& options = {},
                            const std::atomic<bool>* cancel = nullptr,
                            const ProgressFn& progress = {});

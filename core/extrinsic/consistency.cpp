@@ -134,39 +134,59 @@ ConsistencyTest TestConsistency(const std::vector<PosePair>& poses, const Rigid3
   return t;
 }
 
+namespace {
+
 // Gauss-Newton steps of the weighted solve at most, and the step (rad and m, summed) below which
 // it has converged: a few steps from the refinement's transform, which is already close.
 constexpr int kWeightedSolveSteps = 20;
 constexpr double kWeightedSolveStep = 1e-10;
+
+// The weighted solve's normal equations at T over the poses with a positive weight: H and g of
+// the residuals weighed by the detections' covariances, and their chi-square with what the poses
+// share counted too.
+struct NormalEquations {
+  Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 6, 1> g = Eigen::Matrix<double, 6, 1>::Zero();
+  double chi2_shared = 0;
+  int circles = 0;
+};
+
+// False when a pose carries no covariance.
+bool Accumulate(const std::vector<PosePair>& poses, const Rigid3& T,
+                const std::vector<double>& weights, NormalEquations* n) {
+  const Eigen::Matrix3d R = T.RotationMatrix();
+  for (size_t i = 0; i < poses.size(); ++i) {
+    if (!weights.empty() && weights[i] <= 0) continue;
+    for (const FeaturePair& f : poses[i].features) {
+      CircleTerms c, shared;
+      if (!Terms(f, R, T, false, 0.0, &c) || !Terms(f, R, T, true, 0.0, &shared)) return false;
+      // Predictions T l (centre) and R n (normal), with R = R0 exp([w]x): d/dw = -R0 [x]x.
+      Eigen::Matrix<double, 3, 6> Jc = Eigen::Matrix<double, 3, 6>::Zero();
+      Jc.leftCols<3>() = -R * Skew(f.lidar.centre);
+      Jc.rightCols<3>() = Eigen::Matrix3d::Identity();
+      Eigen::Matrix<double, 3, 6> Jn = Eigen::Matrix<double, 3, 6>::Zero();
+      Jn.leftCols<3>() = -R * Skew(f.lidar.normal.normalized());
+      n->H += Jc.transpose() * c.Wc * Jc + Jn.transpose() * c.Wn * Jn;
+      n->g += Jc.transpose() * c.Wc * c.dc + Jn.transpose() * c.Wn * c.dn;
+      n->chi2_shared += shared.dc.dot(shared.Wc * shared.dc) + shared.dn.dot(shared.Wn * shared.dn);
+      ++n->circles;
+    }
+  }
+  return true;
+}
+
+}  // namespace
 
 std::optional<Rigid3> WeightedCircleSolve(const std::vector<PosePair>& poses, const Rigid3& start,
                                           const std::vector<double>& weights) {
   Eigen::Matrix3d R = start.RotationMatrix();
   Eigen::Vector3d t = start.translation();
   for (int step = 0; step < kWeightedSolveSteps; ++step) {
-    const Rigid3 T(R, t);
-    Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
-    Eigen::Matrix<double, 6, 1> g = Eigen::Matrix<double, 6, 1>::Zero();
-    int circles = 0;
-    for (size_t i = 0; i < poses.size(); ++i) {
-      if (!weights.empty() && weights[i] <= 0) continue;
-      for (const FeaturePair& f : poses[i].features) {
-        CircleTerms c;
-        if (!Terms(f, R, T, false, 0.0, &c)) return std::nullopt;
-        Eigen::Matrix<double, 3, 6> Jc = Eigen::Matrix<double, 3, 6>::Zero();
-        Jc.leftCols<3>() = -R * Skew(f.lidar.centre);
-        Jc.rightCols<3>() = Eigen::Matrix3d::Identity();
-        Eigen::Matrix<double, 3, 6> Jn = Eigen::Matrix<double, 3, 6>::Zero();
-        Jn.leftCols<3>() = -R * Skew(f.lidar.normal.normalized());
-        H += Jc.transpose() * c.Wc * Jc + Jn.transpose() * c.Wn * Jn;
-        g += Jc.transpose() * c.Wc * c.dc + Jn.transpose() * c.Wn * c.dn;
-        ++circles;
-      }
-    }
-    if (circles < 2) return std::nullopt;
-    const Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(H);
+    NormalEquations n;
+    if (!Accumulate(poses, Rigid3(R, t), weights, &n) || n.circles < 2) return std::nullopt;
+    const Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(n.H);
     if (!lu.isInvertible()) return std::nullopt;
-    const Eigen::Matrix<double, 6, 1> d = lu.solve(g);
+    const Eigen::Matrix<double, 6, 1> d = lu.solve(n.g);
     if (!d.allFinite()) return std::nullopt;
     R = R * MatrixFromRotationVector(d.head<3>());
     t += d.tail<3>();
@@ -178,34 +198,16 @@ std::optional<Rigid3> WeightedCircleSolve(const std::vector<PosePair>& poses, co
 bool DetectionCovariance(const std::vector<PosePair>& poses, const Rigid3& T,
                          const std::vector<double>& weights, Eigen::Matrix<double, 6, 6>* cov,
                          double* birge) {
-  const Eigen::Matrix3d R = T.RotationMatrix();
-  Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
-  double chi2 = 0;
-  int dof = -6;
-  for (size_t i = 0; i < poses.size(); ++i) {
-    if (!weights.empty() && weights[i] <= 0) continue;
-    for (const FeaturePair& f : poses[i].features) {
-      CircleTerms t, with_shared;
-      if (!Terms(f, R, T, false, 0.0, &t) || !Terms(f, R, T, true, 0.0, &with_shared)) return false;
-      // Predictions T l (centre) and R n (normal), with R = R0 exp([w]x): d/dw = -R0 [x]x.
-      Eigen::Matrix<double, 3, 6> Jc = Eigen::Matrix<double, 3, 6>::Zero();
-      Jc.leftCols<3>() = -R * Skew(f.lidar.centre);
-      Jc.rightCols<3>() = Eigen::Matrix3d::Identity();
-      Eigen::Matrix<double, 3, 6> Jn = Eigen::Matrix<double, 3, 6>::Zero();
-      Jn.leftCols<3>() = -R * Skew(f.lidar.normal.normalized());
-      H += Jc.transpose() * t.Wc * Jc + Jn.transpose() * t.Wn * Jn;
-      // The scale from residuals judged with what the poses share, which the session's
-      // covariance adds to this one: without, an intrinsics error would be counted twice.
-      chi2 += with_shared.dc.dot(with_shared.Wc * with_shared.dc) +
-              with_shared.dn.dot(with_shared.Wn * with_shared.dn);
-      dof += 5;
-    }
-  }
+  NormalEquations n;
+  if (!Accumulate(poses, T, weights, &n)) return false;
+  const int dof = 5 * n.circles - 6;
   if (dof <= 0) return false;
-  const Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(H);
+  const Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(n.H);
   if (!lu.isInvertible()) return false;
-  *birge = std::sqrt(chi2 / dof);
-  *cov = std::max(1.0, chi2 / dof) * lu.inverse();
+  // The scale from the residuals judged with what the poses share, which the session's
+  // covariance adds to this one: without, an intrinsics error would be counted twice.
+  *birge = std::sqrt(n.chi2_shared / dof);
+  *cov = std::max(1.0, n.chi2_shared / dof) * lu.inverse();
   return cov->allFinite();
 }
 

@@ -32,11 +32,6 @@ constexpr const char* kJointNeedsPinhole =
     "the joint refinement with the lidar (--camera-model joint) takes a pinhole camera without "
     "distortion, and this intrinsics file has distortion: use --camera-model given";
 
-size_t UsedCount(const extrinsic::CalibrateSummary& s) {
-  return static_cast<size_t>(std::count_if(s.poses.begin(), s.poses.end(),
-                                           [](const extrinsic::PoseVerdict& v) { return v.used; }));
-}
-
 }  // namespace
 
 std::string ToString(PrincipalPoint p) {
@@ -358,30 +353,6 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
     out.summary.message = std::string("internal error in the solver: ") + e.what();
   }
   out.summary.hole_shrink = hole_shrink_;
-  if (out.summary.outcome == extrinsic::CalibrateSummary::Outcome::kOk &&
-      options_.solver.refuse_inconsistent) {
-    const extrinsic::ConsistencyTest& t = out.summary.consistency;
-    if (t.tested && !t.consistent) {
-      std::string why = out.summary.inconsistency;
-      if (why.empty()) {  // consistent under the point solve, not under the joint one
-        char text[300];
-        std::snprintf(text, sizeof text,
-                      "the poses disagree: their residuals (RMS %.1f cm over %zu poses) are beyond "
-                      "what their detections' uncertainty explains (chi-square %.1f over %d "
-                      "degrees of freedom, at most %.1f)",
-                      100 * out.summary.residual_rms, UsedCount(out.summary), t.chi2, t.dof,
-                      t.limit);
-        why = text;
-      }
-      if (given_ && model_ == IntrinsicsSource::kGiven)
-        why +=
-            "; if the intrinsics file may be wrong, --camera-model joint checks it against the "
-            "lidar";
-      out.summary.outcome = extrinsic::CalibrateSummary::Outcome::kInconsistent;
-      out.summary.message = why;
-      for (extrinsic::PoseVerdict& v : out.summary.poses) v.used = false;
-    }
-  }
   if (out.summary.outcome == extrinsic::CalibrateSummary::Outcome::kNotPossible)
     LogWarning("calibration not possible: " + out.summary.message);
   if (out.summary.Refused()) LogWarning("calibration refused: " + out.summary.message);
@@ -421,26 +392,7 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
           "taken again with them moved)");
     }
   }
-  // The precision gate: a result whose 1-sigma lets it lie further off than the user takes is not
-  // presented. Without a covariance (a board set of fewer than 7 poses) there is nothing to gate
-  // on; the summary says the 1-sigma is missing.
-  const double max_sigma = options_.solver.max_translation_sigma;
-  if (max_sigma > 0 && out.summary.covariance) {
-    const double sigma = std::sqrt(out.summary.covariance->bottomRightCorner<3, 3>().trace());
-    if (!(sigma <= max_sigma)) {
-      char text[400];
-      std::snprintf(text, sizeof text,
-                    "the result is too uncertain to use: its translation 1-sigma is %.1f mm "
-                    "(over x, y and z), above the %.1f mm allowed (--max-sigma), so it may be "
-                    "%.0f mm off: add poses, nearer and spread across the field of view, or "
-                    "tilted",
-                    1000 * sigma, 1000 * max_sigma, 3000 * sigma);
-      out.summary.outcome = extrinsic::CalibrateSummary::Outcome::kTooUncertain;
-      out.summary.message = text;
-      LogWarning(std::string("calibration refused: ") + text);
-      return out;
-    }
-  }
+  if (RefuseInconsistent(&out.summary) || RefuseUncertain(&out.summary)) return out;
   LogInfo(SolvedLine(out.summary));
   for (const std::string& w : out.summary.warnings) LogWarning(w);  // the log dock shows them whole
 
@@ -475,35 +427,6 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
   last_result_ = r;
   out.result = r;
   return out;
-}
-
-void Session::SharedCircleCovariance(const PoseState& p, const Eigen::Matrix4d& k_cov,
-                                     extrinsic::Feature* camera) const {
-  // First order, numerically: each of fx, fy, cx, cy moved by its 1-sigma either way, the pose's
-  // camera circle taken again with it (as IntrinsicsCovariance does for the transform).
-  Eigen::Matrix<double, 3, 4> Jc = Eigen::Matrix<double, 3, 4>::Zero(), Jn = Jc;
-  for (int k = 0; k < 4; ++k) {
-    const double sigma = std::sqrt(std::max(0.0, k_cov(k, k)));
-    if (!(sigma > 0) || (k == 1 && model_ == IntrinsicsSource::kOneFocal)) continue;
-    CameraDetection moved[2] = {p.camera, p.camera};
-    for (int side = 0; side < 2; ++side) {
-      Intrinsics K = intrinsics_;
-      double* values[] = {&K.fx, &K.fy, &K.cx, &K.cy};
-      *values[k] += side == 0 ? sigma : -sigma;
-      if (k == 0 && model_ == IntrinsicsSource::kOneFocal) K.fy += side == 0 ? sigma : -sigma;
-      EstimateCameraPose(K, dataset_.target, &moved[side], options_.camera);
-      if (!moved[side].usable) return;  // no shared part: the gate is the stricter for it
-    }
-    Jc.col(k) = (moved[0].centre - moved[1].centre) / (2 * sigma);
-    Jn.col(k) = (moved[0].normal - moved[1].normal) / (2 * sigma);
-  }
-  Eigen::Matrix4d K_cov = k_cov;
-  if (model_ == IntrinsicsSource::kOneFocal) {  // fy is fx: its column is in fx's
-    K_cov.row(1).setZero();
-    K_cov.col(1).setZero();
-  }
-  camera->shared_covariance = Jc * K_cov * Jc.transpose();
-  camera->shared_normal_covariance = Jn * K_cov * Jn.transpose();
 }
 
 }  // namespace ringcal::pipeline

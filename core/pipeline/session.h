@@ -151,6 +151,11 @@ class Session {
   void UseIntrinsics(const Intrinsics& k);
   // Each usable, accepted pose's pair of features under the current intrinsics.
   std::vector<extrinsic::PosePair> UsablePairs() const;
+  // The trust gates on the final solve, its covariance whole (session_gates.cpp): poses that
+  // disagree beyond their detections' uncertainty when it matters (InconsistencyMatters), a
+  // result whose 1-sigma is above the limit. Each turns the summary into a refusal with its reason.
+  bool RefuseInconsistent(extrinsic::CalibrateSummary* summary) const;
+  bool RefuseUncertain(extrinsic::CalibrateSummary* summary) const;
   // What the estimated intrinsics' covariance `k_cov` (fx, fy, cx, cy) moves the pose's camera
   // circle by: its shared covariances, for the consistency gate.
   void SharedCircleCovariance(const PoseState& p, const Eigen::Matrix4d& k_cov,

@@ -1,0 +1,68 @@
+// Session: the trust gates on the final solve. A calibration that cannot be trusted is refused,
+// not presented with a warning: the poses disagree beyond their detections' uncertainty (after
+// the joint refinement, which can remove an intrinsics error every pose shares), or the result's
+// 1-sigma lets it lie further off than CalibrateOptions::max_translation_sigma allows.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "common/log.h"
+#include "pipeline/session.h"
+
+namespace ringcal::pipeline {
+
+namespace {
+
+size_t UsedCount(const extrinsic::CalibrateSummary& s) {
+  return static_cast<size_t>(std::count_if(s.poses.begin(), s.poses.end(),
+                                           [](const extrinsic::PoseVerdict& v) { return v.used; }));
+}
+
+}  // namespace
+
+bool Session::RefuseInconsistent(extrinsic::CalibrateSummary* s) const {
+  if (!options_.solver.refuse_inconsistent) return false;
+  const extrinsic::ConsistencyTest& t = s->consistency;
+  if (!t.tested || t.consistent || !extrinsic::InconsistencyMatters(*s, options_.solver))
+    return false;
+  std::string why = s->inconsistency;
+  if (why.empty()) {  // consistent under the point solve, not under the joint one
+    char text[300];
+    std::snprintf(text, sizeof text,
+                  "the poses disagree: their residuals (RMS %.1f cm over %zu poses) are beyond "
+                  "what their detections' uncertainty explains (chi-square %.1f over %d degrees "
+                  "of freedom, at most %.1f)",
+                  100 * s->residual_rms, UsedCount(*s), t.chi2, t.dof, t.limit);
+    why = text;
+  }
+  if (given_ && model_ == IntrinsicsSource::kGiven)
+    why +=
+        "; if the intrinsics file may be wrong, the joint camera model (--camera-model joint) "
+        "checks it against the lidar";
+  s->outcome = extrinsic::CalibrateSummary::Outcome::kInconsistent;
+  s->message = why;
+  for (extrinsic::PoseVerdict& v : s->poses) v.used = false;
+  LogWarning("calibration refused: " + why);
+  return true;
+}
+
+bool Session::RefuseUncertain(extrinsic::CalibrateSummary* s) const {
+  // Without a covariance (a board set of fewer than 7 poses) there is nothing to gate on; the
+  // summary says the 1-sigma is missing.
+  const double max_sigma = options_.solver.max_translation_sigma;
+  if (!(max_sigma > 0) || !s->covariance) return false;
+  const double sigma = std::sqrt(s->covariance->bottomRightCorner<3, 3>().trace());
+  if (sigma <= max_sigma) return false;
+  char text[400];
+  std::snprintf(text, sizeof text,
+                "the result is too uncertain to use: its translation 1-sigma is %.1f mm (over x, "
+                "y and z), above the %.1f mm allowed (--max-sigma), so it may be %.0f mm off: add "
+                "poses, nearer and spread across the field of view, or tilted",
+                1000 * sigma, 1000 * max_sigma, 3000 * sigma);
+  s->outcome = extrinsic::CalibrateSummary::Outcome::kTooUncertain;
+  s->message = text;
+  LogWarning(std::string("calibration refused: ") + text);
+  return true;
+}
+
+}  // namespace ringcal::pipeline
