@@ -143,9 +143,10 @@ std::string InconsistentMessage(const std::vector<PosePair>& all, const std::vec
 
 // The consistency gate on the poses the relative test kept. While their residuals are more than
 // their detections' uncertainty explains and one pose stands out (PoseOutlier), it is set aside
-// and the rest solved again. What is left is tested as a whole (out->consistency); a set that
-// fails with no pose standing out has an error they all share (the intrinsics, a range bias),
-// refused here when o.refuse_inconsistent. False when refused (out says why) or cancelled.
+// and the rest solved again. What is left is tested as a whole (out->consistency, and the
+// refusal's text in out->inconsistency); down to min_poses and still failing, it is refused here
+// when o.refuse_inconsistent. A larger set that fails with no pose standing out is judged once
+// its covariance is known (InconsistencyMatters). False when refused or cancelled.
 bool GateConsistency(const std::vector<PosePair>& all, const CalibrateOptions& o,
                      const std::atomic<bool>* cancel, const ProgressFn& progress,
                      std::vector<size_t>* active, Solved* solved, CalibrateSummary* out) {
@@ -331,7 +332,15 @@ CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const Calib
       for (PoseVerdict& v : out.poses) v.used = false;
       return out;
     }
-    out.warnings.push_back(out.inconsistency + "; the 1-sigma is scaled by it");
+    const ConsistencyTest& t = out.consistency;
+    out.warnings.push_back(
+        "the poses' residuals are beyond what their detections' uncertainty explains "
+        "(chi-square " +
+        Fixed(t.chi2, 1) + " over " + std::to_string(t.dof) + " degrees of freedom, at most " +
+        Fixed(t.limit, 1) + "), with no pose standing out: the 1-sigma is widened " +
+        Fixed(std::sqrt(t.chi2 / t.dof), 2) +
+        " times for it; an error they all share may be the cause (intrinsics that are not the "
+        "camera's, a lidar range bias)");
   }
   bool edges = false;
   for (const PosePair& p : used)

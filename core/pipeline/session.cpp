@@ -31,7 +31,6 @@ constexpr const char* kTargetIntrinsicsArePinhole =
 constexpr const char* kJointNeedsPinhole =
     "the joint refinement with the lidar (--camera-model joint) takes a pinhole camera without "
     "distortion, and this intrinsics file has distortion: use --camera-model given";
-
 }  // namespace
 
 std::string ToString(PrincipalPoint p) {

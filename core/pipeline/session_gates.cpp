@@ -23,8 +23,10 @@ size_t UsedCount(const extrinsic::CalibrateSummary& s) {
 bool Session::RefuseInconsistent(extrinsic::CalibrateSummary* s) const {
   if (!options_.solver.refuse_inconsistent) return false;
   const extrinsic::ConsistencyTest& t = s->consistency;
-  if (!t.tested || t.consistent || !extrinsic::InconsistencyMatters(*s, options_.solver))
-    return false;
+  if (!t.tested || t.consistent) return false;
+  // Down to min_poses, no consistent set is left; more, it is refused when it matters.
+  const bool at_minimum = static_cast<int>(UsedCount(*s)) <= options_.solver.min_poses;
+  if (!at_minimum && !extrinsic::InconsistencyMatters(*s, options_.solver)) return false;
   std::string why = s->inconsistency;
   if (why.empty()) {  // consistent under the point solve, not under the joint one
     char text[300];
