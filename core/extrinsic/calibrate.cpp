@@ -152,18 +152,17 @@ bool GateConsistency(const std::vector<PosePair>& all, const CalibrateOptions& o
                      std::vector<size_t>* active, Solved* solved, CalibrateSummary* out) {
   std::vector<size_t> dropped;
   for (;;) {
-    std::vector<PosePair> in;
-    for (size_t i : *active) in.push_back(all[i]);
-    const ConsistencyTest t = TestConsistency(in, solved->T, o.camera_scale_sigma);
-    out->consistency = t;
+    // Every pose's chi-square once, the test on those in the solve.
     const std::vector<PoseChiSquare> each = PoseChiSquares(all, solved->T, o.camera_scale_sigma);
     for (size_t i = 0; i < all.size(); ++i) {
       out->poses[i].chi2 = each[i].chi2;
       out->poses[i].chi2_dof = each[i].dof;
     }
-    if (!t.tested || t.consistent) return true;
     std::vector<PoseChiSquare> kept;
     for (size_t i : *active) kept.push_back(each[i]);
+    const ConsistencyTest t = TestConsistency(kept);
+    out->consistency = t;
+    if (!t.tested || t.consistent) return true;
     const std::optional<size_t> outlier = PoseOutlier(kept);
     if (!outlier || static_cast<int>(active->size()) <= o.min_poses) {
       out->inconsistency = InconsistentMessage(all, *active, dropped, t, o.min_poses, out);
@@ -186,7 +185,7 @@ bool GateConsistency(const std::vector<PosePair>& all, const CalibrateOptions& o
         Cm(v.residual_rms) + "): a mismatched image/scan pair or a bad detection";
     dropped.push_back(worst);
     active->erase(std::find(active->begin(), active->end(), worst));
-    in.clear();
+    std::vector<PosePair> in;
     for (size_t i : *active) in.push_back(all[i]);
     *solved = Solve(in, o, cancel, progress);
     if (solved->cancelled) {

@@ -111,11 +111,9 @@ std::optional<size_t> PoseOutlier(const std::vector<PoseChiSquare>& poses) {
   return std::nullopt;
 }
 
-ConsistencyTest TestConsistency(const std::vector<PosePair>& poses, const Rigid3& T,
-                                double relative_depth_sigma) {
+ConsistencyTest TestConsistency(const std::vector<PoseChiSquare>& poses) {
   ConsistencyTest t;
-  const std::vector<PoseChiSquare> each = PoseChiSquares(poses, T, relative_depth_sigma);
-  for (const PoseChiSquare& p : each) {
+  for (const PoseChiSquare& p : poses) {
     if (p.dof == 0) return t;  // a pose without covariances: no test
     t.chi2 += p.chi2;
     t.dof += p.dof;
@@ -125,13 +123,12 @@ ConsistencyTest TestConsistency(const std::vector<PosePair>& poses, const Rigid3
   t.tested = true;
   t.limit = ConsistencyLimit(t.dof);
   t.consistent = t.chi2 <= t.limit;
-  if (!t.consistent) {
-    size_t worst = 0;
-    for (size_t i = 1; i < each.size(); ++i)
-      if (each[i].chi2 > each[worst].chi2) worst = i;
-    t.worst = worst;
-  }
   return t;
+}
+
+ConsistencyTest TestConsistency(const std::vector<PosePair>& poses, const Rigid3& T,
+                                double relative_depth_sigma) {
+  return TestConsistency(PoseChiSquares(poses, T, relative_depth_sigma));
 }
 
 namespace {

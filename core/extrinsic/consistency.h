@@ -44,7 +44,6 @@ struct ConsistencyTest {
   bool consistent = true;
   double chi2 = 0, limit = 0;
   int dof = 0;
-  std::optional<size_t> worst;  // the pose with the largest chi-square, when not consistent
 };
 
 // The pose that stands out among poses solved together, if one does: its chi-square, over the
@@ -53,7 +52,10 @@ struct ConsistencyTest {
 // kConsistencyLevel / n (one pose of n tested).
 std::optional<size_t> PoseOutlier(const std::vector<PoseChiSquare>& poses);
 
-// The gate over the poses solved together (T their solution): chi-square with 5 a circle less 6.
+// The gate over the poses solved together, from their chi-squares under their solution: the sum
+// against chi-square with their degrees of freedom less the transform's 6.
+ConsistencyTest TestConsistency(const std::vector<PoseChiSquare>& poses);
+// The same from the poses and T.
 ConsistencyTest TestConsistency(const std::vector<PosePair>& poses, const Rigid3& T,
                                 double relative_depth_sigma);
 
