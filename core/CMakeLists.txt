@@ -34,6 +34,7 @@ add_library(ringcal_core STATIC
   common/log.cpp
   common/quiet_libraries.cpp
   domain/target.cpp
+  extrinsic/accuracy.cpp
   extrinsic/arun.cpp
   extrinsic/calibrate.cpp
   extrinsic/consensus.cpp
@@ -42,6 +43,7 @@ add_library(ringcal_core STATIC
   extrinsic/icp_reference.cpp
   extrinsic/joint_refine.cpp
   extrinsic/matches.cpp
+  extrinsic/next_pose.cpp
   extrinsic/pose_pair.cpp
   extrinsic/refine.cpp
   geometry/rigid3.cpp
@@ -82,6 +84,7 @@ add_library(ringcal_core STATIC
   pipeline/overlay.cpp
   pipeline/report_html.cpp
   pipeline/session.cpp
+  pipeline/session_accuracy.cpp
   pipeline/session_intrinsics.cpp
   pipeline/session_joint.cpp
   pipeline/session_file.cpp

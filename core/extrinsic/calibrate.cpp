@@ -380,6 +380,8 @@ CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const Calib
       v.loo_translation = TranslationDistance(s.T, solved.T);
       v.loo_rotation = RotationDistance(s.T, solved.T);
       v.loo_computed = true;
+      const FeaturePair& f = used[k].features.front();
+      v.loo_prediction = Prediction{s.T * f.lidar.centre, f.camera.centre};
     }
   }
   out.outcome = CalibrateSummary::Outcome::kOk;

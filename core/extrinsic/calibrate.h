@@ -9,8 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "extrinsic/accuracy.h"
 #include "extrinsic/arun.h"
 #include "extrinsic/consistency.h"
+#include "extrinsic/next_pose.h"
 #include "extrinsic/pose_pair.h"
 #include "extrinsic/refine.h"
 
@@ -58,6 +60,9 @@ struct PoseVerdict {
   double weight = 1;                             // mean robust weight
   double loo_translation = 0, loo_rotation = 0;  // m and rad the result moves without this pose
   bool loo_computed = false;  // false: leave-one-out off, or too few poses to leave one out
+  // With loo_computed: the pose's (first feature's) centre as the transform solved without the
+  // pose predicts it in the camera frame, beside the camera's own.
+  std::optional<Prediction> loo_prediction;
   // The consistency gate's chi-square of the pose under the result, over `chi2_dof` degrees of
   // freedom (0: the pose's detections carry no covariance, not tested).
   double chi2 = 0;
@@ -90,6 +95,10 @@ struct CalibrateSummary {
   // With the ring, when its poses show one: how much smaller the lidar sees the hole, rad of the
   // range (the spot's half-angle as the hole shows it; lidar/lidar_spot.h, set by the session).
   std::optional<double> hole_shrink;
+  // How accurate the result is without ground truth (extrinsic/accuracy.h), and which pose to add
+  // next (extrinsic/next_pose.h); both set by the session, which knows the camera.
+  std::optional<Accuracy> accuracy;
+  std::optional<NextPoseHint> next_pose;
 };
 
 // Whether poses that fail the consistency gate as a whole, none standing out, are to be refused:

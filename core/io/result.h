@@ -10,6 +10,7 @@
 
 #include "camera/intrinsics.h"
 #include "common/status.h"
+#include "extrinsic/accuracy.h"
 #include "geometry/rigid3.h"
 
 namespace ringcal {
@@ -36,8 +37,10 @@ struct CalibrationResult {
   std::optional<Eigen::Vector4d> intrinsics_sigma;
   std::vector<PoseOutcome> poses;
   double residual_rms = 0;  // m
-  std::string created;      // ISO 8601; filled in when written if empty
-  std::string software;     // "ringcal VERSION"; filled in when written if empty
+  // Leave-one-out prediction error and the 1-sigma at ranges (extrinsic/accuracy.h).
+  std::optional<extrinsic::Accuracy> accuracy;
+  std::string created;   // ISO 8601; filled in when written if empty
+  std::string software;  // "ringcal VERSION"; filled in when written if empty
 };
 
 // Reads a result file; the format is chosen by extension (.json, or .yaml/.yml).

@@ -59,6 +59,57 @@ bool ReadNumber(const json& obj, const char* key, double* out, std::string* erro
   return true;
 }
 
+// The accuracy block: the leave-one-out prediction and the 1-sigma at ranges.
+ordered_json AccuracyToTree(const extrinsic::Accuracy& a) {
+  ordered_json j;
+  j["loo_poses"] = a.predicted_poses;
+  j["loo_prediction_rms"] = a.prediction_rms;
+  j["loo_prediction_px_rms"] = a.prediction_px_rms;
+  ordered_json ranges = ordered_json::array();
+  for (const extrinsic::RangeAccuracy& r : a.ranges)
+    ranges.push_back({{"range", r.range}, {"image_px", r.image_px}, {"ray", r.ray_m}});
+  j["at_range"] = ranges;
+  return j;
+}
+
+// Damage in a file, not accuracy: a misplacement beyond this (m or px) is no result's.
+constexpr double kMaxAccuracyValue = 1e6;
+
+bool AccuracyFromTree(const json& j, extrinsic::Accuracy* a, std::string* error) {
+  if (!j.is_object()) {
+    *error = "'accuracy' should be a mapping";
+    return false;
+  }
+  auto number = [&](const json& o, const char* key, double* out) {
+    if (!ReadNumber(o, key, out, error)) return false;
+    if (*out < 0 || *out > kMaxAccuracyValue) {
+      *error = std::string("'accuracy.") + key + "' should be between 0 and 1e6";
+      return false;
+    }
+    return true;
+  };
+  double poses = 0;
+  if (!number(j, "loo_poses", &poses) || !number(j, "loo_prediction_rms", &a->prediction_rms) ||
+      !number(j, "loo_prediction_px_rms", &a->prediction_px_rms))
+    return false;
+  a->predicted_poses = static_cast<int>(poses);
+  if (!j.contains("at_range")) return true;
+  if (!j["at_range"].is_array() || j["at_range"].size() > extrinsic::kAccuracyRanges.size()) {
+    *error = "'accuracy.at_range' should be a list of at most 4 ranges";
+    return false;
+  }
+  for (const json& r : j["at_range"]) {
+    extrinsic::RangeAccuracy v;
+    if (!r.is_object() || !number(r, "range", &v.range) || !number(r, "image_px", &v.image_px) ||
+        !number(r, "ray", &v.ray_m)) {
+      if (error->empty()) *error = "'accuracy.at_range' should hold mappings";
+      return false;
+    }
+    a->ranges.push_back(v);
+  }
+  return true;
+}
+
 }  // namespace
 
 ordered_json ResultToTree(const CalibrationResult& r) {
@@ -102,6 +153,7 @@ ordered_json ResultToTree(const CalibrationResult& r) {
   }
   j["poses"] = poses;
   j["residual_rms"] = r.residual_rms;
+  if (r.accuracy) j["accuracy"] = AccuracyToTree(*r.accuracy);
   j["created"] = r.created.empty() ? NowIso8601() : r.created;
   j["software"] = r.software.empty() ? std::string(kSoftware) : r.software;
   return j;
@@ -269,6 +321,11 @@ std::optional<CalibrationResult> ResultFromTree(const json& j, std::string* erro
     }
   }
   if (!ReadNumber(j, "residual_rms", &r.residual_rms, error)) return std::nullopt;
+  if (j.contains("accuracy")) {
+    extrinsic::Accuracy a;
+    if (!AccuracyFromTree(j["accuracy"], &a, error)) return std::nullopt;
+    r.accuracy = a;
+  }
   if (j.contains("created") && j["created"].is_string())
     r.created = j["created"].get<std::string>();
   if (j.contains("software") && j["software"].is_string())

@@ -392,6 +392,13 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
     }
   }
   if (RefuseInconsistent(&out.summary) || RefuseUncertain(&out.summary)) return out;
+  {
+    pairs = UsablePairs();  // under the intrinsics the result was solved with
+    std::vector<extrinsic::PosePair> used;
+    for (size_t i = 0; i < pairs.size() && i < out.summary.poses.size(); ++i)
+      if (out.summary.poses[i].used) used.push_back(pairs[i]);
+    Assess(used, &out.summary);
+  }
   LogInfo(SolvedLine(out.summary));
   for (const std::string& w : out.summary.warnings) LogWarning(w);  // the log dock shows them whole
 
@@ -402,6 +409,7 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
   r.camera_model = UsedModel();
   if (k_covariance) r.intrinsics_sigma = k_covariance->diagonal().cwiseMax(0.0).cwiseSqrt().eval();
   r.residual_rms = out.summary.residual_rms;
+  r.accuracy = out.summary.accuracy;
   r.created = NowIso8601();
   r.software = kSoftware;
   for (const PoseState& p : poses_) {

@@ -156,6 +156,10 @@ class Session {
   // result whose 1-sigma is above the limit. Each turns the summary into a refusal with its reason.
   bool RefuseInconsistent(extrinsic::CalibrateSummary* summary) const;
   bool RefuseUncertain(extrinsic::CalibrateSummary* summary) const;
+  // A kept result's accuracy without ground truth and the next pose to add (session_accuracy.cpp),
+  // from the pairs the solve `used`.
+  void Assess(const std::vector<extrinsic::PosePair>& used,
+              extrinsic::CalibrateSummary* summary) const;
   // What the estimated intrinsics' covariance `k_cov` (fx, fy, cx, cy) moves the pose's camera
   // circle by: its shared covariances, for the consistency gate.
   void SharedCircleCovariance(const PoseState& p, const Eigen::Matrix4d& k_cov,

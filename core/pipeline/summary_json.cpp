@@ -44,6 +44,57 @@ bool Flag(const json& j, const char* key, bool* out, std::string* why) {
   return true;
 }
 
+bool Vector(const json& j, const char* key, Eigen::Vector3d* out, std::string* why) {
+  if (!j.contains(key)) return true;
+  const json& v = j[key];
+  bool ok = v.is_array() && v.size() == 3;
+  for (size_t i = 0; ok && i < 3; ++i) {
+    ok = v[i].is_number() && std::isfinite(v[i].get<double>()) &&
+         std::abs(v[i].get<double>()) <= kMaxSummaryValue;
+    if (ok) (*out)(static_cast<int>(i)) = v[i].get<double>();
+  }
+  if (!ok) *why = std::string("'") + key + "' should be 3 finite numbers";
+  return ok;
+}
+
+ordered_json Array(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
+
+ordered_json NextPoseToTree(const extrinsic::NextPoseHint& h) {
+  ordered_json j;
+  j["axis"] = h.axis;
+  j["sigma_now"] = h.sigma_now;
+  j["sigma_after"] = h.sigma_after;
+  j["centre"] = Array(h.centre);
+  j["distance"] = h.distance;
+  j["bearing"] = h.bearing;
+  j["height"] = h.height;
+  j["yaw"] = h.yaw;
+  j["pitch"] = h.pitch;
+  return j;
+}
+
+std::optional<extrinsic::NextPoseHint> NextPoseFromTree(const json& j, std::string* why) {
+  extrinsic::NextPoseHint h;
+  double axis = 0;
+  if (!j.is_object() || !Number(j, "axis", &axis, why) ||
+      !Number(j, "sigma_now", &h.sigma_now, why) ||
+      !Number(j, "sigma_after", &h.sigma_after, why) || !Vector(j, "centre", &h.centre, why) ||
+      !Number(j, "distance", &h.distance, why) || !Number(j, "bearing", &h.bearing, why) ||
+      !Number(j, "height", &h.height, why) || !Number(j, "yaw", &h.yaw, why) ||
+      !Number(j, "pitch", &h.pitch, why)) {
+    *why = "'next_pose': " + (why->empty() ? std::string("should be an object") : *why);
+    return std::nullopt;
+  }
+  if (axis < 0 || axis > 2) {
+    *why = "'next_pose': 'axis' should be 0, 1 or 2";
+    return std::nullopt;
+  }
+  h.axis = static_cast<int>(axis);
+  return h;
+}
+
 }  // namespace
 
 ordered_json SummaryToTree(const extrinsic::CalibrateSummary& s) {
@@ -60,6 +111,10 @@ ordered_json SummaryToTree(const extrinsic::CalibrateSummary& s) {
       p["loo_translation"] = v.loo_translation;
       p["loo_rotation"] = v.loo_rotation;
     }
+    if (v.loo_prediction) {
+      p["loo_predicted"] = Array(v.loo_prediction->predicted);
+      p["measured"] = Array(v.loo_prediction->measured);
+    }
     poses.push_back(p);
   }
   j["poses"] = poses;
@@ -68,6 +123,7 @@ ordered_json SummaryToTree(const extrinsic::CalibrateSummary& s) {
   j["rounds"] = s.rounds;
   if (s.edge_offset) j["edge_offset"] = *s.edge_offset;
   if (s.hole_shrink) j["hole_shrink"] = *s.hole_shrink;
+  if (s.next_pose) j["next_pose"] = NextPoseToTree(*s.next_pose);
   return j;
 }
 
@@ -99,6 +155,15 @@ std::optional<extrinsic::CalibrateSummary> SummaryFromTree(const json& j, std::s
         *why = "pose '" + v.id + "': " + *why;
         return std::nullopt;
       }
+      if (p.contains("loo_predicted") && p.contains("measured")) {
+        extrinsic::Prediction pr;
+        if (!Vector(p, "loo_predicted", &pr.predicted, why) ||
+            !Vector(p, "measured", &pr.measured, why)) {
+          *why = "pose '" + v.id + "': " + *why;
+          return std::nullopt;
+        }
+        v.loo_prediction = pr;
+      }
       s.poses.push_back(v);
     }
   }
@@ -122,6 +187,10 @@ std::optional<extrinsic::CalibrateSummary> SummaryFromTree(const json& j, std::s
   s.rounds = static_cast<int>(rounds);
   if (std::isfinite(edge)) s.edge_offset = edge;
   if (std::isfinite(hole)) s.hole_shrink = hole;
+  if (j.contains("next_pose")) {
+    s.next_pose = NextPoseFromTree(j["next_pose"], why);
+    if (!s.next_pose) return std::nullopt;
+  }
   return s;
 }
 

@@ -21,6 +21,47 @@ void Append(std::string* out, const char* fmt, ...) {
   *out += buf;
 }
 
+// How accurate the result is where it is used, and the pose to add next: short lines, as narrow
+// as the others (the workbench's dock).
+void AppendAccuracy(std::string* out, const extrinsic::CalibrateSummary& s,
+                    const CalibrationResult& r) {
+  if (r.accuracy && r.accuracy->predicted_poses > 0) {
+    const extrinsic::Accuracy& a = *r.accuracy;
+    Append(out, "prediction (leave-one-out, %d poses):\n  %.1f mm", a.predicted_poses,
+           1000 * a.prediction_rms);
+    if (a.prediction_px_rms > 0) Append(out, ", %.2f px", a.prediction_px_rms);
+    *out += " RMS\n";
+  }
+  if (r.accuracy && !r.accuracy->ranges.empty()) {
+    std::string head = "1-sigma at", image = "  image [px]:", ray = "  ray [cm]:  ";
+    for (const extrinsic::RangeAccuracy& m : r.accuracy->ranges) {
+      Append(&head, " %5.0f m", m.range);
+      Append(&image, " %7.2f", m.image_px);
+      Append(&ray, " %7.2f", 100 * m.ray_m);
+    }
+    *out += head + "\n" + image + "\n" + ray + "\n";
+  }
+  if (s.next_pose) {
+    const extrinsic::NextPoseHint& h = *s.next_pose;
+    constexpr double kDeg = 180 / M_PI;
+    Append(out, "next pose: %s worst, %.2f mm;\n", extrinsic::AxisName(h.axis), 1000 * h.sigma_now);
+    Append(out, "  board at %.1f m, %.0f deg %s, %.2f m %s,\n", h.distance,
+           std::abs(h.bearing) * kDeg, h.bearing >= 0 ? "left" : "right", std::abs(h.height),
+           h.height >= 0 ? "up" : "down");
+    if (std::abs(h.yaw) > 1e-9)
+      Append(out, "  face turned %.0f deg to the %s,", std::abs(h.yaw) * kDeg,
+             h.yaw > 0 ? "right" : "left");
+    else
+      *out += "  facing the lidar,";
+    if (std::abs(h.pitch) > 1e-9)
+      Append(out, " tipped %.0f deg %s", std::abs(h.pitch) * kDeg,
+             h.pitch > 0 ? "back" : "forward");
+    else
+      *out += " upright";
+    Append(out, ":\n  %.2f mm expected\n", 1000 * h.sigma_after);
+  }
+}
+
 }  // namespace
 
 std::string SolvedLine(const extrinsic::CalibrateSummary& s) {
@@ -93,6 +134,7 @@ std::string FormatSummary(const extrinsic::CalibrateSummary& s, const Calibratio
   if (s.hole_shrink)
     Append(&out, "hole: lidar %.2f mrad in, %.1f mm at 5 m\n", 1000 * *s.hole_shrink,
            5000 * *s.hole_shrink);
+  AppendAccuracy(&out, s, r);
   out += "\n";
   Append(&out, "%-8s %-5s %9s %9s %9s  %s\n", "pose", "used", "rms[mm]", "loo[mm]", "loo[deg]",
          "verdict");

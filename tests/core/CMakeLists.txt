@@ -2,6 +2,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs imgproc)
 find_package(nlohmann_json 3 REQUIRED)
 ringcal_test(ringcal_core_tests core
   SOURCES
+    accuracy_test.cpp
     bad_input_test.cpp
     calibration_test.cpp
     camera_fisheye_test.cpp
@@ -41,6 +42,7 @@ ringcal_test(ringcal_core_tests core
     second_target_test.cpp
     session_file_test.cpp
     session_joint_test.cpp
+    session_accuracy_test.cpp
     session_uncertainty_test.cpp
     sim_chessboard_test.cpp
     sim_test.cpp

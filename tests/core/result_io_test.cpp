@@ -87,6 +87,35 @@ TEST(ResultIo, ResultWithoutOptionalPartsRoundTrips) {
   EXPECT_NE(back->software.find("ringcal"), std::string::npos);
 }
 
+TEST(ResultIo, TheAccuracyStatementRoundTripsAndADamagedOneIsRefused) {
+  test::TempDir dir;
+  CalibrationResult r = test::SampleResult();
+  extrinsic::Accuracy a;
+  a.predicted_poses = 7;
+  a.prediction_rms = 0.0123;
+  a.prediction_px_rms = 0.84;
+  for (double range : extrinsic::kAccuracyRanges)
+    a.ranges.push_back({range, 3.0 / range + 0.5, 0.002 + 1e-4 * range});
+  r.accuracy = a;
+  for (const char* name : {"r.json", "r.yaml"}) {
+    ASSERT_TRUE(WriteResult(r, dir / name).ok());
+    auto back = ReadResult(dir / name);
+    ASSERT_TRUE(back.ok() && back->accuracy) << name << ": " << back.message();
+    EXPECT_EQ(back->accuracy->predicted_poses, 7) << name;
+    EXPECT_DOUBLE_EQ(back->accuracy->prediction_px_rms, 0.84) << name;
+    ASSERT_EQ(back->accuracy->ranges.size(), 4u) << name;
+    EXPECT_DOUBLE_EQ(back->accuracy->ranges[3].range, 50) << name;
+    EXPECT_DOUBLE_EQ(back->accuracy->ranges[1].ray_m, 0.003) << name;
+  }
+  auto j = nlohmann::json::parse(ResultToJson(r));
+  j["accuracy"]["at_range"][0]["image_px"] = -1;
+  test::WriteText(dir / "bad.json", j.dump());
+  auto bad = ReadResult(dir / "bad.json");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.message().find("bad.json"), std::string::npos) << bad.message();
+  EXPECT_NE(bad.message().find("image_px"), std::string::npos) << bad.message();
+}
+
 TEST(ResultIo, RefusesUnknownExtensionAndKeepsExistingFile) {
   test::TempDir dir;
   test::WriteText(dir / "r.txt", "precious");

@@ -76,12 +76,30 @@ TEST(SessionFile, TheSummaryRoundTripsAndADamagedOneIsRefused) {
   f.result = CalibrationResult{};
   f.result->poses = {{"p01", true, 0.002, ""}, {"p02", false, 3.1, "its residual is 1500 sigma"}};
   extrinsic::CalibrateSummary s;
-  extrinsic::PoseVerdict a{"p01", true, "", 0.002};
+  extrinsic::PoseVerdict a, b;
+  a.id = "p01";
+  a.residual_rms = 0.002;
   a.weight = 0.75;
   a.loo_translation = 0.0042;
   a.loo_rotation = 0.0011;
   a.loo_computed = true;
-  s.poses = {a, {"p02", false, "its residual is 1500 sigma", 3.1}};
+  a.loo_prediction = extrinsic::Prediction{{0.1, -0.2, 5.004}, {0.1, -0.2, 5.0}};
+  b.id = "p02";
+  b.used = false;
+  b.reason = "its residual is 1500 sigma";
+  b.residual_rms = 3.1;
+  s.poses = {a, b};
+  extrinsic::NextPoseHint hint;
+  hint.axis = 2;
+  hint.sigma_now = 0.004;
+  hint.sigma_after = 0.003;
+  hint.centre = {3, 1, 0.1};
+  hint.distance = hint.centre.norm();
+  hint.bearing = 0.32;
+  hint.height = 0.1;
+  hint.yaw = -0.26;
+  hint.pitch = 0.35;
+  s.next_pose = hint;
   s.warnings = {"only 2 poses: the result rests on each of them"};
   s.residual_rms = 0.002;
   s.rounds = 3;
@@ -105,6 +123,16 @@ TEST(SessionFile, TheSummaryRoundTripsAndADamagedOneIsRefused) {
   EXPECT_FALSE(back.edge_offset.has_value());
   ASSERT_TRUE(back.hole_shrink.has_value());
   EXPECT_DOUBLE_EQ(*back.hole_shrink, 0.0017);
+  ASSERT_TRUE(back.poses[0].loo_prediction.has_value());
+  EXPECT_DOUBLE_EQ(back.poses[0].loo_prediction->predicted.z(), 5.004);
+  EXPECT_DOUBLE_EQ(back.poses[0].loo_prediction->measured.y(), -0.2);
+  EXPECT_FALSE(back.poses[1].loo_prediction.has_value());
+  ASSERT_TRUE(back.next_pose.has_value());
+  EXPECT_EQ(back.next_pose->axis, 2);
+  EXPECT_DOUBLE_EQ(back.next_pose->sigma_after, 0.003);
+  EXPECT_DOUBLE_EQ(back.next_pose->centre.y(), 1);
+  EXPECT_DOUBLE_EQ(back.next_pose->yaw, -0.26);
+  EXPECT_DOUBLE_EQ(back.next_pose->pitch, 0.35);
 
   const std::pair<const char*, const char*> cases[] = {
       {R"({"poses": [{"id": "p01", "loo_translation": "far"}]})", "loo_translation"},
@@ -112,6 +140,10 @@ TEST(SessionFile, TheSummaryRoundTripsAndADamagedOneIsRefused) {
       {R"({"poses": [{"used": true}]})", "'id'"},
       {R"({"warnings": [3]})", "warnings"},
       {R"({"hole_shrink": null})", "hole_shrink"},
+      {R"({"poses": [{"id": "p01", "loo_predicted": [1, 2], "measured": [1, 2, 3]}]})",
+       "loo_predicted"},
+      {R"({"next_pose": {"axis": 7}})", "axis"},
+      {R"({"next_pose": {"centre": "here"}})", "centre"},
   };
   for (const auto& [body, key] : cases) {
     test::WriteText(dir / "bad.ringcal",
