@@ -43,12 +43,41 @@ QString PoseToAdd(const std::vector<const pipeline::PoseState*>& used) {
   return {};
 }
 
+QString NextPoseSentence(const extrinsic::NextPoseHint& h) {
+  constexpr double kToDeg = 180 / M_PI;
+  const QString turn = std::abs(h.yaw) < 1e-9
+                           ? QObject::tr("facing the lidar")
+                           : QObject::tr("its face turned %1 deg to the %2")
+                                 .arg(std::abs(h.yaw) * kToDeg, 0, 'f', 0)
+                                 .arg(h.yaw > 0 ? QObject::tr("right") : QObject::tr("left"));
+  const QString tip = std::abs(h.pitch) < 1e-9
+                          ? QObject::tr("upright")
+                          : QObject::tr("tipped %1 deg %2")
+                                .arg(std::abs(h.pitch) * kToDeg, 0, 'f', 0)
+                                .arg(h.pitch > 0 ? QObject::tr("back") : QObject::tr("forward"));
+  return QObject::tr(
+             "Next pose: the board %1 m away, %2 deg to the %3, %4 m %5 the lidar, %6, "
+             "%7, would take the worst axis, %8, from %9 to %10 mm of 1-sigma.")
+      .arg(h.distance, 0, 'f', 1)
+      .arg(std::abs(h.bearing) * kToDeg, 0, 'f', 0)
+      .arg(h.bearing >= 0 ? QObject::tr("left") : QObject::tr("right"))
+      .arg(std::abs(h.height), 0, 'f', 2)
+      .arg(h.height >= 0 ? QObject::tr("above") : QObject::tr("below"))
+      .arg(turn, tip, QString::fromUtf8(extrinsic::AxisName(h.axis)))
+      .arg(1000 * h.sigma_now, 0, 'f', 2)
+      .arg(1000 * h.sigma_after, 0, 'f', 2);
+}
+
 void MainWindow::Guide() {
   QString text;
   if (!session_) {
     text = tr("Open a dataset (Ctrl+O), a session (Ctrl+Shift+O) or the sample data to begin.");
   } else if (jobs_->busy()) {
     text = tr("Working: the progress is in the status bar (Cancel stops it).");
+  } else if (!last_solve_.result && last_solve_.summary.Refused()) {
+    text =
+        tr("Calibration refused (why: below). Red rows disagree: untick or retake them, or "
+           "add poses, then Calibrate again.");
   } else if (!last_solve_.result) {
     const auto& poses = session_->poses();
     int detected = 0, usable = 0;
@@ -99,10 +128,17 @@ void MainWindow::Guide() {
     for (const extrinsic::PoseVerdict& v : last_solve_.summary.poses)
       for (const pipeline::PoseState& p : session_->poses())
         if (v.used && p.id == v.id && p.lidar.usable) in_use.push_back(&p);
-    const QString add = PoseToAdd(in_use);
+    // The solver's hint, from the detections' covariances; without them, the rule of thumb.
+    const QString add = last_solve_.summary.next_pose
+                            ? NextPoseSentence(*last_solve_.summary.next_pose)
+                            : PoseToAdd(in_use);
     if (!add.isEmpty()) text += " " + add;
   }
   guidance_->setText(text);
+  guidance_->setToolTip(text);
+  // A word-wrapped label in the results column is laid out one line high; give it the lines its
+  // text needs at its width.
+  guidance_->setMinimumHeight(guidance_->heightForWidth(std::max(guidance_->width(), 200)));
 }
 
 }  // namespace ringcal::ui

@@ -161,8 +161,14 @@ bool MainWindow::OpenSession(const QString& path) {
     if (f->summary) {
       last_solve_.summary = *f->summary;
     } else {
-      for (const PoseOutcome& o : f->result->poses)
-        last_solve_.summary.poses.push_back({o.id, o.used, o.reason, o.residual_rms});
+      for (const PoseOutcome& o : f->result->poses) {
+        extrinsic::PoseVerdict v;
+        v.id = o.id;
+        v.used = o.used;
+        v.reason = o.reason;
+        v.residual_rms = o.residual_rms;
+        last_solve_.summary.poses.push_back(v);
+      }
       last_solve_.summary.residual_rms = f->result->residual_rms;
     }
     last_solve_.summary.outcome = extrinsic::CalibrateSummary::Outcome::kOk;

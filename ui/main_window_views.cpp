@@ -114,9 +114,10 @@ void MainWindow::OpenDatasetDialog() {
 
 void MainWindow::ShowResult() {
   const auto& result = last_solve_.result;
-  pose_model_->SetResult(result);
-  // Refused: red, and no transform, whatever the last one was.
+  // Refused: red, and no transform, whatever the last one was; the table says which poses
+  // disagree.
   const bool refused = !result && last_solve_.summary.Refused();
+  pose_model_->SetResult(result, last_solve_.summary.poses, refused);
   results_->setStyleSheet(refused ? QStringLiteral("QPlainTextEdit { color: #b41e1e; }")
                                   : QString());
   if (!result) {

@@ -13,4 +13,8 @@ namespace ringcal::ui {
 // their lidar circles; "" when they vary enough.
 QString PoseToAdd(const std::vector<const pipeline::PoseState*>& used);
 
+// The solver's next-pose hint as a sentence: where to hold the board, and what it would do to the
+// worst-determined axis.
+QString NextPoseSentence(const extrinsic::NextPoseHint& hint);
+
 }  // namespace ringcal::ui

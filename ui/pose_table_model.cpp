@@ -2,6 +2,8 @@
 
 #include <QBrush>
 #include <QColor>
+#include <QStringList>
+#include <cmath>
 
 namespace ringcal::ui {
 
@@ -9,6 +11,28 @@ namespace {
 // Characters of a left-out pose's reason in its Status cell: about the width of the other
 // columns together.
 constexpr int kShortReason = 36;
+// The Status cell's tooltip: why the pose was left out, how its residual compares with what its
+// detections explain, and how much the result leans on it.
+QString StatusTip(const PoseRow& r) {
+  QStringList lines;
+  if (r.outcome && !r.outcome->reason.empty()) lines << QString::fromStdString(r.outcome->reason);
+  if (!r.verdict) return lines.join("\n");
+  const extrinsic::PoseVerdict& v = *r.verdict;
+  if (v.chi2_dof > 0)
+    lines << PoseTableModel::tr(
+                 "chi-square %1 over %2 degrees of freedom (at most %3 for a pose "
+                 "whose detections' uncertainty explains its residual)")
+                 .arg(v.chi2, 0, 'f', 1)
+                 .arg(v.chi2_dof)
+                 .arg(extrinsic::ConsistencyLimit(v.chi2_dof), 0, 'f', 1);
+  if (v.loo_computed)
+    lines << PoseTableModel::tr("without it the result moves %1 mm and %2°")
+                 .arg(1000 * v.loo_translation, 0, 'f', 2)
+                 .arg(v.loo_rotation * 180 / M_PI, 0, 'f', 3);
+  if (r.refused) lines << PoseTableModel::tr("the calibration was refused: no transform is shown");
+  return lines.join("\n");
+}
+
 }  // namespace
 
 PoseTableModel::PoseTableModel(QObject* parent) : QAbstractTableModel(parent) {}
@@ -44,10 +68,23 @@ void PoseTableModel::SetDetections(const std::vector<pipeline::PoseState>& poses
   emit dataChanged(index(0, 0), index(rowCount() - 1, kColumnCount - 1));
 }
 
-void PoseTableModel::SetResult(const std::optional<CalibrationResult>& result) {
+PoseDoubt DoubtOf(const PoseRow& r) {
+  if (!r.verdict || r.rejected) return PoseDoubt::kNone;
+  if (r.verdict->inconsistent) return PoseDoubt::kSetAside;
+  if (r.verdict->chi2_dof > 0 && r.verdict->chi2 > extrinsic::ConsistencyLimit(r.verdict->chi2_dof))
+    return PoseDoubt::kDoubtful;
+  return PoseDoubt::kNone;
+}
+
+void PoseTableModel::SetResult(const std::optional<CalibrationResult>& result,
+                               const std::vector<extrinsic::PoseVerdict>& verdicts, bool refused) {
   for (PoseRow& r : rows_) {
     if (r.outcome && r.outcome->residual_rms > 0) r.last_residual = r.outcome->residual_rms;
     r.outcome.reset();
+    r.verdict.reset();
+    r.refused = refused;
+    for (const extrinsic::PoseVerdict& v : verdicts)
+      if (v.id == r.id) r.verdict = v;
     if (!result) continue;
     for (const PoseOutcome& o : result->poses)
       if (o.id == r.id) r.outcome = o;
@@ -97,6 +134,13 @@ QVariant PoseTableModel::data(const QModelIndex& index, int role) const {
         return {};
       case kStatus:
         if (r.rejected) return tr("rejected");
+        // A word; the chi-square and what it means in the tooltip.
+        if (DoubtOf(r) == PoseDoubt::kSetAside) return tr("set aside: disagrees");
+        if (DoubtOf(r) == PoseDoubt::kDoubtful)
+          return r.refused                       ? tr("disagrees")
+                 : r.outcome && !r.outcome->used ? tr("left out: disagrees")
+                                                 : tr("used, doubtful");
+        if (r.refused && r.verdict && !r.outcome) return tr("in the refused set");
         if (LeftOutBySolver(r)) {
           // The reason's first clause (the table stays narrow), the whole in the tooltip.
           QString why = QString::fromStdString(r.outcome->reason);
@@ -130,8 +174,14 @@ QVariant PoseTableModel::data(const QModelIndex& index, int role) const {
         tip += "\n- " + tr("left out: %1").arg(QString::fromStdString(why));
       return tip;
     }
-    if (index.column() == kStatus && r.outcome) return QString::fromStdString(r.outcome->reason);
+    if (index.column() == kStatus && (r.outcome || r.verdict)) return StatusTip(r);
   }
+  // A pose the solver doubts stands out: red when it disagrees with the rest (set aside, or in a
+  // refused set), pale amber when it stayed in.
+  if (role == Qt::BackgroundRole && DoubtOf(r) != PoseDoubt::kNone)
+    return QBrush(DoubtOf(r) == PoseDoubt::kDoubtful && r.outcome && r.outcome->used
+                      ? QColor(255, 246, 210)
+                      : QColor(255, 214, 214));
   // A pose the solver left out stands out (the operator did not ask for it); a rejected pose's
   // residual is its last, greyed.
   if (role == Qt::BackgroundRole && LeftOutBySolver(r)) return QBrush(QColor(255, 236, 200));

@@ -25,7 +25,17 @@ struct PoseRow {
   // A pose rejected by the operator: its residual in the last solve that used it, shown greyed
   // so that re-accepting it can be judged (0: none yet).
   double last_residual = 0;
+  // The solver's word on the pose in the last solve, kept or refused: its chi-square, whether the
+  // consistency gate set it aside, its leave-one-out shift.
+  std::optional<extrinsic::PoseVerdict> verdict;
+  bool refused = false;  // the last solve was refused
 };
+
+// How far the solver doubts a pose: set aside by the consistency gate, or its residual beyond
+// what its detections explain (its chi-square above the quantile at kConsistencyLevel) though it
+// stayed in the set, or in the set that was refused.
+enum class PoseDoubt { kNone, kDoubtful, kSetAside };
+PoseDoubt DoubtOf(const PoseRow& row);
 
 class PoseTableModel : public QAbstractTableModel {
   Q_OBJECT
@@ -40,7 +50,10 @@ class PoseTableModel : public QAbstractTableModel {
 
   void SetDataset(const Dataset& dataset);
   void SetDetections(const std::vector<pipeline::PoseState>& poses);
-  void SetResult(const std::optional<CalibrationResult>& result);
+  // The last solve's result (none when it failed or was refused), the solver's verdicts and
+  // whether it refused.
+  void SetResult(const std::optional<CalibrationResult>& result,
+                 const std::vector<extrinsic::PoseVerdict>& verdicts = {}, bool refused = false);
   void SetRejected(const std::string& id, bool rejected);
   // Small pictures of the poses' images, shown beside their ids (in the dataset's order).
   void SetThumbnails(const std::vector<QImage>& thumbnails);
