@@ -39,3 +39,7 @@ ringcal_warnings(ringcal_bench_joint)
 add_executable(ringcal_bench_trust trust_gate.cpp)
 target_link_libraries(ringcal_bench_trust PRIVATE ringcal_core)
 ringcal_warnings(ringcal_bench_trust)
+
+add_executable(ringcal_bench_accuracy accuracy_statement.cpp)
+target_link_libraries(ringcal_bench_accuracy PRIVATE ringcal_core)
+ringcal_warnings(ringcal_bench_accuracy)
