@@ -258,6 +258,24 @@ StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& o, std::
                       : " so that every layer crosses the hole and the ring is inside the image") +
           "; check the extrinsic, the fields of view and the distances");
   }
+  for (size_t j = 0; j < o.placed_boards.size(); ++j) {
+    SampledPose pose;
+    const Board target{o.placed_boards[j], o.target};
+    pose.scene.boards.push_back(target);
+    pose.scene.wall_distance = o.wall_distance;
+    pose.scene.room = o.lidar.SeesAllAround();
+    if (o.ground_height > 0) pose.scene.ground_height = o.ground_height;
+    if (!rosette)
+      pose.beams_through_hole =
+          chessboard ? BeamsOnBoard(pose.scene, o.lidar) : BeamsThroughHole(pose.scene, o.lidar);
+    char id[16];
+    std::snprintf(id, sizeof(id), "p%02d", o.poses + static_cast<int>(j) + 1);
+    if (!TargetInImage(target, o))
+      return Status::Error(std::string("placed board ") + id +
+                           ": the camera does not see it whole");
+    pose.id = id;
+    poses.push_back(std::move(pose));
+  }
   return poses;
 }
 

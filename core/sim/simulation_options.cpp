@@ -78,6 +78,9 @@ bool SimulationOptions::Check(std::string* why) const {
   };
   if (poses < 1 || poses > 1000) return fail("--poses must be 1 to 1000");
   if (scans_per_pose < 1 || scans_per_pose > 1000) return fail("--scans must be 1 to 1000");
+  for (const Rigid3& b : placed_boards)
+    if (!b.IsFinite() || b.translation().norm() > 1e3)
+      return fail("a placed board must be a finite pose within 1 km of the lidar");
   if (!(distance_min > 0.5) || !(distance_max >= distance_min))
     return fail("the target distances must satisfy 0.5 m < min <= max");
   if (!(yaw_max_deg >= 0 && yaw_max_deg < 80 && pitch_max_deg >= 0 && pitch_max_deg < 80))

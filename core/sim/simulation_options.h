@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "camera/intrinsics.h"
 #include "geometry/rigid3.h"
@@ -63,6 +64,10 @@ struct SimulationOptions {
   double wall_distance = 15.0;  // m, background wall behind the targets (lidar x)
   double ground_height = 0.5;   // m, the lidar's height over the ground; <= 0 = no ground
   Faults faults;
+  // Boards placed as told (T_lidar_board, as PlaceBoard gives), after the random poses: the pose a
+  // calibration's next-pose hint asks for, say. They carry no fault; one the camera cannot see
+  // whole fails the run. The random poses are the same with or without them.
+  std::vector<Rigid3> placed_boards;
 
   std::string image_format = "png";  // png or jpg
   bool write_intrinsics = true;      // camera.yaml in the dataset (the true intrinsics)

@@ -264,6 +264,39 @@ TEST(Simulator, SameSeedGivesTheSameBytesAndAnotherSeedDoesNot) {
   EXPECT_LE(same_as_c, 2);      // only camera.yaml and dataset.yaml do not depend on the seed
 }
 
+// A board placed as told comes after the random poses, which stay byte for byte; one the camera
+// cannot see whole fails the run, naming it.
+TEST(Simulator, PlacedBoardsFollowTheRandomPosesWhichStayTheSame) {
+  test::TempDir dir;
+  sim::SimulationOptions o = SmallOptions(42);
+  ASSERT_TRUE(sim::SimulateDataset(o, dir / "a").ok());
+  const Eigen::Vector3d centre(4.0, 0.3, 0.0);
+  o.placed_boards = {sim::PlaceBoard(centre, 0.2, 0.1, 0)};
+  auto placed = sim::SimulateDataset(o, dir / "b");
+  ASSERT_TRUE(placed.ok()) << placed.message();
+  EXPECT_EQ(placed->poses, o.poses + 1);
+  for (const auto& e : fs::recursive_directory_iterator(dir / "a")) {
+    const fs::path rel = fs::relative(e.path(), dir / "a");
+    if (e.is_regular_file() && rel.string().rfind("p0", 0) == 0) {  // the poses' files
+      EXPECT_EQ(test::ReadText(e.path()), test::ReadText(dir / "b" / rel)) << rel;
+    }
+  }
+  const auto truth = nlohmann::json::parse(test::ReadText(placed->truth_poses));
+  bool found = false;
+  for (const auto& p : truth["poses"]) {
+    if (p["id"] != "p05") continue;
+    found = true;
+    const auto& c = p["centre_lidar"];
+    EXPECT_NEAR(c[0].get<double>(), centre.x(), 1e-9);
+    EXPECT_NEAR(c[1].get<double>(), centre.y(), 1e-9);
+  }
+  EXPECT_TRUE(found) << truth.dump();
+  o.placed_boards = {sim::PlaceBoard(Eigen::Vector3d(0, 6, 0), 0, 0, 0)};  // beside the camera
+  auto unseen = sim::SimulateDataset(o, dir / "c");
+  ASSERT_FALSE(unseen.ok());
+  EXPECT_NE(unseen.message().find("placed board p05"), std::string::npos) << unseen.message();
+}
+
 TEST(Simulator, InjectsTheRequestedFaults) {
   test::TempDir dir;
   sim::SimulationOptions o = SmallOptions(8);
