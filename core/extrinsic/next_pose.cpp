@@ -25,9 +25,10 @@ constexpr double kBearingStepDeg = 5, kBearingMaxDeg = 85;
 constexpr double kYawsDeg[] = {-30, -15, 0, 15, 30};
 constexpr double kPitchesDeg[] = {-20, 0, 20};
 // A candidate counts when both sensors see the board's face within this angle of their ray (deg)
-// and its whole circle lies this far inside the image (px), as the simulator's poses do.
+// and its whole outline lies inside the image by this fraction of the image's shorter side: a
+// board is placed by eye, and the transform the check uses is the estimate, not the truth.
 constexpr double kMaxViewAngleDeg = 60;
-constexpr double kImageMarginPx = 8;
+constexpr double kImageMarginFraction = 0.05;
 constexpr int kCirclePoints = 16;
 
 Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
@@ -90,6 +91,7 @@ bool CircleInImage(const Rigid3& T, const Eigen::Vector3d& centre, const Eigen::
                    double radius, const Intrinsics& k) {
   const double w = k.image_width > 0 ? k.image_width : 2 * k.cx;
   const double h = k.image_height > 0 ? k.image_height : 2 * k.cy;
+  const double margin = kImageMarginFraction * std::min(w, h);
   const Eigen::Matrix3d b = BasisAlong(normal);
   for (int i = 0; i < kCirclePoints; ++i) {
     const double a = 2 * M_PI * i / kCirclePoints;
@@ -97,8 +99,8 @@ bool CircleInImage(const Rigid3& T, const Eigen::Vector3d& centre, const Eigen::
         T * (centre + radius * (std::cos(a) * b.col(0) + std::sin(a) * b.col(1)));
     if (p.z() <= 0.1) return false;  // a pinhole takes points ahead; a fisheye's board too
     const Eigen::Vector2d q = ProjectPoint(k, p);
-    if (!q.allFinite() || q.x() < kImageMarginPx || q.y() < kImageMarginPx ||
-        q.x() > w - kImageMarginPx || q.y() > h - kImageMarginPx)
+    if (!q.allFinite() || q.x() < margin || q.y() < margin || q.x() > w - margin ||
+        q.y() > h - margin)
       return false;
   }
   return true;
@@ -139,7 +141,8 @@ Mat6 CircleInformation(const Rigid3& T, const Eigen::Vector3d& lidar_centre,
 }
 
 std::optional<NextPoseHint> SuggestNextPose(const std::vector<PosePair>& used, const Rigid3& T,
-                                            const Mat6& covariance, const Intrinsics& k) {
+                                            const Mat6& covariance, const Intrinsics& k,
+                                            double outline_radius) {
   const Eigen::Matrix3d R = T.RotationMatrix();
   Mat6 info = Mat6::Zero();
   Shared shared;
@@ -209,7 +212,7 @@ std::optional<NextPoseHint> SuggestNextPose(const std::vector<PosePair>& used, c
             if (std::abs(normal.dot(centre.normalized())) < cos_view ||
                 std::abs((R * normal).dot(cam.normalized())) < cos_view)
               continue;
-            if (!CircleInImage(T, centre, normal, radius, k)) continue;
+            if (!CircleInImage(T, centre, normal, std::max(radius, outline_radius), k)) continue;
             const Eigen::Matrix3d cc =
                 Denormalise(shared.camera_centre, BasisAlong(cam), CameraCentreScale(cam.norm()));
             const Eigen::Matrix3d cl =

@@ -43,12 +43,14 @@ struct NextPoseHint {
 // "camera x (right)", "camera y (down)", "camera z (forward)".
 const char* AxisName(int axis);
 
-// Nullopt when the poses carry no detection covariances (the hint has nothing to scale), when
-// fewer than 2 circles are used, or when no candidate lies inside the image.
+// `outline_radius`: how far from the circle's centre the target reaches in its plane (the ring's
+// outer radius), which the image must hold whole; 0: the circle's own radius. Nullopt when the
+// poses carry no detection covariances (the hint has nothing to scale), when fewer than 3 circles
+// are used, or when no candidate lies inside the image.
 std::optional<NextPoseHint> SuggestNextPose(const std::vector<PosePair>& used,
                                             const Rigid3& T_camera_lidar,
                                             const Eigen::Matrix<double, 6, 6>& covariance,
-                                            const Intrinsics& camera);
+                                            const Intrinsics& camera, double outline_radius = 0);
 
 // The information (6x6, over the covariance's perturbation) a circle pose adds: centre and
 // normal residuals weighted by the given covariances (camera frame for the camera's, lidar frame

@@ -391,14 +391,15 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
           "taken again with them moved)");
     }
   }
-  if (RefuseInconsistent(&out.summary) || RefuseUncertain(&out.summary)) return out;
+  if (RefuseInconsistent(&out.summary)) return out;
   {
     pairs = UsablePairs();  // under the intrinsics the result was solved with
     std::vector<extrinsic::PosePair> used;
     for (size_t i = 0; i < pairs.size() && i < out.summary.poses.size(); ++i)
       if (out.summary.poses[i].used) used.push_back(pairs[i]);
-    Assess(used, &out.summary);
+    Assess(used, &out.summary);  // a result too uncertain to use is told which pose would help
   }
+  if (RefuseUncertain(&out.summary)) return out;
   LogInfo(SolvedLine(out.summary));
   for (const std::string& w : out.summary.warnings) LogWarning(w);  // the log dock shows them whole
 

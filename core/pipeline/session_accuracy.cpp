@@ -14,7 +14,9 @@ void Session::Assess(const std::vector<extrinsic::PosePair>& used,
   extrinsic::Accuracy a = extrinsic::PredictionAccuracy(predictions, &intrinsics_);
   if (s->covariance) {
     a.ranges = extrinsic::RangeMisplacement(s->T_camera_lidar, *s->covariance, intrinsics_);
-    s->next_pose = extrinsic::SuggestNextPose(used, s->T_camera_lidar, *s->covariance, intrinsics_);
+    // The whole ring must stay in the image; a board's outline is not a circle (no hint yet).
+    s->next_pose = extrinsic::SuggestNextPose(used, s->T_camera_lidar, *s->covariance, intrinsics_,
+                                              dataset_.target.outer_radius);
   }
   if (a.predicted_poses > 0 || !a.ranges.empty()) s->accuracy = a;
 }

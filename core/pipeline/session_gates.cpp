@@ -8,6 +8,7 @@
 
 #include "common/log.h"
 #include "pipeline/session.h"
+#include "pipeline/summary_text.h"
 
 namespace ringcal::pipeline {
 
@@ -63,6 +64,8 @@ bool Session::RefuseUncertain(extrinsic::CalibrateSummary* s) const {
                 1000 * sigma, 1000 * max_sigma, 3000 * sigma);
   s->outcome = extrinsic::CalibrateSummary::Outcome::kTooUncertain;
   s->message = text;
+  if (s->next_pose)
+    s->message += "; the pose that would help most: " + DescribeNextPose(*s->next_pose);
   LogWarning(std::string("calibration refused: ") + text);
   return true;
 }

@@ -21,6 +21,24 @@ void Append(std::string* out, const char* fmt, ...) {
   *out += buf;
 }
 
+constexpr double kToDeg = 180 / M_PI;
+
+// How the hinted board is turned about the vertical and tipped about its horizontal axis.
+std::string Turn(const extrinsic::NextPoseHint& h) {
+  if (std::abs(h.yaw) < 1e-9) return "facing the lidar";
+  std::string out;
+  Append(&out, "its face turned %.0f deg to the %s", std::abs(h.yaw) * kToDeg,
+         h.yaw > 0 ? "right" : "left");
+  return out;
+}
+
+std::string Tip(const extrinsic::NextPoseHint& h) {
+  if (std::abs(h.pitch) < 1e-9) return "upright";
+  std::string out;
+  Append(&out, "tipped %.0f deg %s", std::abs(h.pitch) * kToDeg, h.pitch > 0 ? "back" : "forward");
+  return out;
+}
+
 // How accurate the result is where it is used, and the pose to add next: short lines, as narrow
 // as the others (the workbench's dock).
 void AppendAccuracy(std::string* out, const extrinsic::CalibrateSummary& s,
@@ -43,22 +61,12 @@ void AppendAccuracy(std::string* out, const extrinsic::CalibrateSummary& s,
   }
   if (s.next_pose) {
     const extrinsic::NextPoseHint& h = *s.next_pose;
-    constexpr double kDeg = 180 / M_PI;
     Append(out, "next pose: %s worst, %.2f mm;\n", extrinsic::AxisName(h.axis), 1000 * h.sigma_now);
     Append(out, "  board at %.1f m, %.0f deg %s, %.2f m %s,\n", h.distance,
-           std::abs(h.bearing) * kDeg, h.bearing >= 0 ? "left" : "right", std::abs(h.height),
+           std::abs(h.bearing) * kToDeg, h.bearing >= 0 ? "left" : "right", std::abs(h.height),
            h.height >= 0 ? "up" : "down");
-    if (std::abs(h.yaw) > 1e-9)
-      Append(out, "  face turned %.0f deg to the %s,", std::abs(h.yaw) * kDeg,
-             h.yaw > 0 ? "right" : "left");
-    else
-      *out += "  facing the lidar,";
-    if (std::abs(h.pitch) > 1e-9)
-      Append(out, " tipped %.0f deg %s", std::abs(h.pitch) * kDeg,
-             h.pitch > 0 ? "back" : "forward");
-    else
-      *out += " upright";
-    Append(out, ":\n  %.2f mm expected\n", 1000 * h.sigma_after);
+    Append(out, "  %s, %s:\n", Turn(h).c_str(), Tip(h).c_str());
+    Append(out, "  %.2f mm expected\n", 1000 * h.sigma_after);
   }
 }
 
@@ -166,6 +174,15 @@ std::string FormatSummary(const extrinsic::CalibrateSummary& s, const Calibratio
   }
   if (warnings)
     for (const std::string& w : s.warnings) Append(&out, "warning: %s\n", w.c_str());
+  return out;
+}
+
+std::string DescribeNextPose(const extrinsic::NextPoseHint& h) {
+  std::string out;
+  Append(&out, "a board at %.1f m, %.0f deg %s, %.2f m %s, %s, %s (%s 1-sigma %.2f -> %.2f mm)",
+         h.distance, std::abs(h.bearing) * kToDeg, h.bearing >= 0 ? "left" : "right",
+         std::abs(h.height), h.height >= 0 ? "up" : "down", Turn(h).c_str(), Tip(h).c_str(),
+         extrinsic::AxisName(h.axis), 1000 * h.sigma_now, 1000 * h.sigma_after);
   return out;
 }
 

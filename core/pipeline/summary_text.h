@@ -21,6 +21,10 @@ std::string FormatSummary(const extrinsic::CalibrateSummary& summary,
 // (the poses the solver was given, those it used, and the residual over the used ones).
 std::string SolvedLine(const extrinsic::CalibrateSummary& summary);
 
+// The next-pose hint in one line: "a board at 3.3 m, 25 deg right, 0.08 m up, its face turned
+// 30 deg to the right, tipped 20 deg back (camera y (down) 1-sigma 5.58 -> 4.23 mm)".
+std::string DescribeNextPose(const extrinsic::NextPoseHint& hint);
+
 // The intrinsics estimated from the target, with their 1-sigma and the views they came from.
 std::string FormatIntrinsicsEstimate(IntrinsicsSource model,
                                      const TargetIntrinsicsResult& estimate);

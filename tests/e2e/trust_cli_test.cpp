@@ -76,6 +76,9 @@ TEST(TrustCli, AConsistentMajorityIsUsedAndTheLimitDecidesWhetherItIsPresented) 
   EXPECT_EQ(strict.code, 3) << strict.out;
   EXPECT_NE(strict.err.find("calibration refused: the result is too uncertain"), std::string::npos)
       << strict.err;
+  // It says which pose would help most.
+  EXPECT_NE(strict.err.find("the pose that would help most: a board at"), std::string::npos)
+      << strict.err;
   EXPECT_FALSE(fs::exists(result));
   const test::CliRun loose =
       test::Ringcal(base + " --max-sigma " + std::to_string(1.1 * sigma_mm), set.dir);
