@@ -7,9 +7,9 @@
 //     result's own misplacement of those circles (the estimated against the true transform).
 //  2. The 1-sigma at 5-50 m (px in the image, cm across a camera ray) against the estimated
 //     transform's true misplacement at the same points, RMS over seeds.
-//  3. The next-pose hint: from a set of few poses, the hint is realised as the fresh pose nearest
-//     to it (range, bearing, height, turn), and that pose added; against a fresh pose drawn at
-//     random. A trial is won when the suggested pose shrinks the worst 1-sigma axis more.
+//  3. The next-pose hint: from a set of few poses, the suggested board is placed in the same rig
+//     and added; against a fresh pose drawn at random. A trial is won when the suggested pose
+//     shrinks the worst 1-sigma axis (the one the hint named) more.
 //   ringcal_bench_accuracy [SEEDS=20] [SCANS=3] [FIRST_SEED=1]
 #include <unistd.h>
 
@@ -29,6 +29,7 @@
 #include "common/quiet_libraries.h"
 #include "io/result.h"
 #include "pipeline/session.h"
+#include "sim/pose_sampler.h"
 #include "sim/simulator.h"
 
 using namespace ringcal;
@@ -36,50 +37,25 @@ using bench::Percentile;
 
 namespace {
 
-constexpr double kDeg = M_PI / 180;
 // Each seed: a set of kSetPoses poses for 1 and 2, sets of kFewPoses for 3, and fresh poses.
 constexpr int kSetPoses = 8, kFewPoses = 5, kPoses = 30;
 constexpr int kRandomDraws = 3;  // random fresh poses each suggested one is compared with
-// The realisation's scale of each placement coordinate: what a person placing a board by eye
-// holds it to (m, rad, m, rad, rad).
-constexpr double kRangeScale = 0.5, kBearingScale = 5 * kDeg, kHeightScale = 0.1;
-constexpr double kTurnScale = 15 * kDeg, kTipScale = 10 * kDeg;
-
-struct Placement {
-  double distance, bearing, height, yaw, pitch;
-};
-
-// A detected lidar circle's placement, as extrinsic::NextPoseHint states one.
-Placement PlacementOf(const Eigen::Vector3d& centre, Eigen::Vector3d normal) {
-  if (normal.dot(centre) > 0) normal = -normal;  // the face towards the lidar
-  const Eigen::Vector3d facing = -Eigen::Vector3d(centre.x(), centre.y(), 0).normalized();
-  const Eigen::Vector3d flat = Eigen::Vector3d(normal.x(), normal.y(), 0).normalized();
-  const double yaw = std::atan2(facing.cross(flat).z(), facing.dot(flat));
-  return {centre.norm(), std::atan2(centre.y(), centre.x()), centre.z(), yaw,
-          std::asin(std::clamp(normal.z(), -1.0, 1.0))};
-}
-
-double Gap(const Placement& a, const Placement& b) {
-  auto sq = [](double d, double s) { return (d / s) * (d / s); };
-  return std::sqrt(sq(a.distance - b.distance, kRangeScale) +
-                   sq(a.bearing - b.bearing, kBearingScale) +
-                   sq(a.height - b.height, kHeightScale) + sq(a.yaw - b.yaw, kTurnScale) +
-                   sq(a.pitch - b.pitch, kTipScale));
-}
-
-std::optional<pipeline::Session::SolveOutcome> SolveWith(pipeline::Session* s,
-                                                         const std::set<std::string>& in) {
+pipeline::Session::SolveOutcome SolveWith(pipeline::Session* s, const std::set<std::string>& in) {
   for (const pipeline::PoseState& p : s->poses()) {
     s->Accept(p.id);
     if (!in.count(p.id)) s->Reject(p.id);
   }
-  auto out = s->Solve();
-  if (!out.result || !out.result->covariance) return std::nullopt;
-  return out;
+  return s->Solve();
 }
 
-Eigen::Vector3d TranslationSigma(const CalibrationResult& r) {
-  return r.covariance->diagonal().tail<3>().cwiseSqrt();
+// A solve's translation 1-sigma: kept, or refused as too uncertain (which has one); none when
+// the poses disagreed or it failed.
+std::optional<Eigen::Vector3d> TranslationSigma(const pipeline::Session::SolveOutcome& out) {
+  using Outcome = extrinsic::CalibrateSummary::Outcome;
+  const Outcome o = out.summary.outcome;
+  if ((o != Outcome::kOk && o != Outcome::kTooUncertain) || !out.summary.covariance)
+    return std::nullopt;
+  return out.summary.covariance->diagonal().tail<3>().cwiseSqrt().eval();
 }
 
 }  // namespace
@@ -91,11 +67,12 @@ int main(int argc, char** argv) {
   const int first_seed = argc > 3 ? std::atoi(argv[3]) : 1;
   const std::filesystem::path scratch = std::filesystem::temp_directory_path() /
                                         ("ringcal-bench-accuracy-" + std::to_string(getpid()));
+  const std::filesystem::path scratch_hint = scratch.string() + "-hint";
   std::vector<double> loo_mm, fresh_mm, loo_px, fresh_px, board_mm, ratio_mm, ratio_px;
   double said_px2[4] = {}, true_px2[4] = {}, said_ray2[4] = {}, true_ray2[4] = {};
   int ranges_n = 0;
-  int trials = 0, wins = 0, no_hint = 0;
-  std::vector<double> gaps, gain_hint, gain_random;
+  int trials = 0, wins = 0, no_hint = 0, unplaceable = 0, base_refused = 0;
+  std::vector<double> predicted_gain, gain_hint, gain_random;
   for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
     sim::SimulationOptions o = sim::SimulationOptions::Default();
     o.seed = static_cast<uint64_t>(seed);
@@ -119,8 +96,8 @@ int main(int argc, char** argv) {
     // 1 and 2: the first kSetPoses usable poses; the fresh poses are those after the few-pose sets.
     const std::set<std::string> set(ids.begin(), ids.begin() + kSetPoses);
     const std::vector<std::string> fresh(ids.begin() + kSetPoses + 2 * kFewPoses, ids.end());
-    if (auto out = SolveWith(&*session, set); out && out->result->accuracy) {
-      const CalibrationResult& r = *out->result;
+    if (const auto out = SolveWith(&*session, set); out.result && out.result->accuracy) {
+      const CalibrationResult& r = *out.result;
       double e2 = 0, p2 = 0, b2 = 0;
       for (const pipeline::PoseState& p : session->poses()) {
         if (std::find(fresh.begin(), fresh.end(), p.id) == fresh.end()) continue;
@@ -164,34 +141,43 @@ int main(int argc, char** argv) {
       }
     }
 
-    // 3: two sets of few poses each, their hint realised by the nearest fresh pose.
+    // 3: two sets of few poses each; the suggested board placed in the same rig (the simulator
+    // adds it after the random poses, which stay as they were), against random fresh poses.
     std::mt19937 rng(static_cast<unsigned>(seed));
     for (int part = 0; part < 2; ++part) {
       const auto begin = ids.begin() + kSetPoses + part * kFewPoses;
       const std::set<std::string> few(begin, begin + kFewPoses);
       const auto base = SolveWith(&*session, few);
-      if (!base || !base->summary.next_pose) {
+      const auto base_sigma = TranslationSigma(base);
+      if (!base_sigma || !base.summary.next_pose) {
         ++no_hint;
         continue;
       }
-      const extrinsic::NextPoseHint& h = *base->summary.next_pose;
-      const Placement want{h.distance, h.bearing, h.height, h.yaw, h.pitch};
-      std::string nearest;
-      double best = INFINITY;
-      for (const pipeline::PoseState& p : session->poses()) {
-        if (std::find(fresh.begin(), fresh.end(), p.id) == fresh.end()) continue;
-        const double gap = Gap(want, PlacementOf(p.lidar.centre, p.lidar.normal));
-        if (gap < best) best = gap, nearest = p.id;
+      base_refused += !base.result;
+      const extrinsic::NextPoseHint& h = *base.summary.next_pose;
+      sim::SimulationOptions with = o;
+      // The hint's pitch tips the face up; PlaceBoard's tips it down.
+      with.placed_boards = {sim::PlaceBoard(h.centre, h.yaw, -h.pitch, 0)};
+      std::filesystem::remove_all(scratch_hint);
+      auto sim_hint = sim::SimulateDataset(with, scratch_hint, {}, {});
+      if (!sim_hint) {
+        std::fprintf(stderr, "seed %d: the suggested board: %s\n", seed,
+                     sim_hint.message().c_str());
+        ++unplaceable;
+        continue;
       }
-      gaps.push_back(best);
-      const double before = TranslationSigma(*base->result)(h.axis);
+      auto hinted_session = pipeline::Session::Open(sim_hint->dataset, {}, {}, nullptr);
+      if (!hinted_session) return std::fprintf(stderr, "%s\n", hinted_session.message().c_str()), 1;
+      const double before = (*base_sigma)(h.axis);
       auto after = [&](const std::string& id) {
         std::set<std::string> in = few;
         in.insert(id);
-        const auto out = SolveWith(&*session, in);
-        return out ? TranslationSigma(*out->result)(h.axis) : before;  // refused: no gain
+        const auto sigma = TranslationSigma(SolveWith(&*hinted_session, in));
+        return sigma ? (*sigma)(h.axis) : before;  // the poses disagreed: no gain
       };
-      const double hinted = after(nearest);
+      const std::string added = hinted_session->poses().back().id;
+      const double hinted = after(added);
+      predicted_gain.push_back(1 - h.sigma_after / h.sigma_now);
       for (int d = 0; d < kRandomDraws; ++d) {
         const std::string& other =
             fresh[std::uniform_int_distribution<size_t>(0, fresh.size() - 1)(rng)];
@@ -205,6 +191,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "seed %d done\n", seed);
   }
   std::filesystem::remove_all(scratch);
+  std::filesystem::remove_all(scratch_hint);
   std::printf("%d seeds from %d, %d scans a pose\n", seeds, first_seed, scans);
   std::printf(
       "1. leave-one-out prediction over %d poses against fresh poses (%zu sets):\n"
@@ -228,11 +215,12 @@ int main(int argc, char** argv) {
         std::sqrt(true_ray2[g] / said_ray2[g]));
   std::printf(
       "3. next pose from %d poses: %d trials, the suggested pose shrank the worst axis more in "
-      "%d (%.1f %%); %d sets without a hint or refused\n"
-      "   worst-axis 1-sigma shrunk by: suggested median %.1f %%, random median %.1f %%; "
-      "realisation gap median %.2f (p90 %.2f)\n",
-      kFewPoses, trials, wins, trials ? 100.0 * wins / trials : 0.0, no_hint,
-      100 * Percentile(gain_hint, 0.5), 100 * Percentile(gain_random, 0.5), Percentile(gaps, 0.5),
-      Percentile(gaps, 0.9));
+      "%d (%.1f %%); %d sets too uncertain to use (refused, with the hint), %d without a hint, %d "
+      "suggestions the simulator could not place\n"
+      "   worst-axis 1-sigma shrunk by: suggested median %.1f %% (predicted %.1f %%), random "
+      "median %.1f %%\n",
+      kFewPoses, trials, wins, trials ? 100.0 * wins / trials : 0.0, base_refused, no_hint,
+      unplaceable, 100 * Percentile(gain_hint, 0.5), 100 * Percentile(predicted_gain, 0.5),
+      100 * Percentile(gain_random, 0.5));
   return 0;
 }
