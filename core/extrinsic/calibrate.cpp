@@ -336,10 +336,10 @@ CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const Calib
         "the poses' residuals are beyond what their detections' uncertainty explains "
         "(chi-square " +
         Fixed(t.chi2, 1) + " over " + std::to_string(t.dof) + " degrees of freedom, at most " +
-        Fixed(t.limit, 1) + "), with no pose standing out: the 1-sigma is widened " +
-        Fixed(std::sqrt(t.chi2 / t.dof), 2) +
-        " times for it; an error they all share may be the cause (intrinsics that are not the "
-        "camera's, a lidar range bias)");
+        Fixed(t.limit, 1) +
+        "), with no pose standing out: the 1-sigma is widened for it (the centres' and the "
+        "normals' covariances each scaled by their residuals); an error they all share may be "
+        "the cause (intrinsics that are not the camera's, a lidar range bias)");
   }
   bool edges = false;
   for (const PosePair& p : used)

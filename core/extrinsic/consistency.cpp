@@ -137,6 +137,11 @@ namespace {
 // it has converged: a few steps from the refinement's transform, which is already close.
 constexpr int kWeightedSolveSteps = 20;
 constexpr double kWeightedSolveStep = 1e-10;
+// The variance components' estimate: passes (it settles in 3 to 4), and the degrees of freedom
+// the detectors' own covariances count for (one pose's worth: with few poses the residuals alone
+// would decide the factors on a handful of numbers).
+constexpr int kVarianceComponentPasses = 5;
+constexpr double kPriorDof = 5;
 
 // The weighted solve's normal equations at T over the poses with a positive weight: H and g of
 // the residuals weighed by the detections' covariances, and their chi-square with what the poses
@@ -146,6 +151,12 @@ struct NormalEquations {
   Eigen::Matrix<double, 6, 1> g = Eigen::Matrix<double, 6, 1>::Zero();
   double chi2_shared = 0;
   int circles = 0;
+  // The same split into the centres' and the normals' parts (H with the detections' weights, the
+  // chi-square and Hs with what the poses share counted), for their variance components.
+  Eigen::Matrix<double, 6, 6> H_centres = Eigen::Matrix<double, 6, 6>::Zero(),
+                              H_normals = H_centres;
+  Eigen::Matrix<double, 6, 6> Hs_centres = H_centres, Hs_normals = H_centres;
+  double chi2_centres = 0, chi2_normals = 0;
 };
 
 // False when a pose carries no covariance.
@@ -163,12 +174,18 @@ bool Accumulate(const std::vector<PosePair>& poses, const Rigid3& T,
       Jc.rightCols<3>() = Eigen::Matrix3d::Identity();
       Eigen::Matrix<double, 3, 6> Jn = Eigen::Matrix<double, 3, 6>::Zero();
       Jn.leftCols<3>() = -R * Skew(f.lidar.normal.normalized());
-      n->H += Jc.transpose() * c.Wc * Jc + Jn.transpose() * c.Wn * Jn;
+      n->H_centres += Jc.transpose() * c.Wc * Jc;
+      n->H_normals += Jn.transpose() * c.Wn * Jn;
+      n->Hs_centres += Jc.transpose() * shared.Wc * Jc;
+      n->Hs_normals += Jn.transpose() * shared.Wn * Jn;
       n->g += Jc.transpose() * c.Wc * c.dc + Jn.transpose() * c.Wn * c.dn;
-      n->chi2_shared += shared.dc.dot(shared.Wc * shared.dc) + shared.dn.dot(shared.Wn * shared.dn);
+      n->chi2_centres += shared.dc.dot(shared.Wc * shared.dc);
+      n->chi2_normals += shared.dn.dot(shared.Wn * shared.dn);
       ++n->circles;
     }
   }
+  n->H = n->H_centres + n->H_normals;
+  n->chi2_shared = n->chi2_centres + n->chi2_normals;
   return true;
 }
 
@@ -204,7 +221,27 @@ bool DetectionCovariance(const std::vector<PosePair>& poses, const Rigid3& T,
   // The scale from the residuals judged with what the poses share, which the session's
   // covariance adds to this one: without, an intrinsics error would be counted twice.
   *birge = std::sqrt(n.chi2_shared / dof);
-  *cov = std::max(1.0, n.chi2_shared / dof) * lu.inverse();
+  // One factor for the centres' covariances and one for the normals', each the chi-square of its
+  // residuals over its redundancy (Foerstner's variance components, iterated), with the detectors'
+  // own covariances counted as kPriorDof degrees of freedom for a factor of 1. A detector may state
+  // one well and the other not: one common factor would widen the translation for the normals'
+  // excess (on simulated rigs their chi-square ran 1.1-1.7 times their redundancy, the centres'
+  // 0.4-1.2).
+  double f_centres = 1, f_normals = 1;
+  for (int pass = 0; pass < kVarianceComponentPasses; ++pass) {
+    const Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> scaled(n.Hs_centres / f_centres +
+                                                               n.Hs_normals / f_normals);
+    if (!scaled.isInvertible()) return false;
+    const Eigen::Matrix<double, 6, 6> inv = scaled.inverse();
+    const double r_centres = 3.0 * n.circles - (inv * n.Hs_centres).trace() / f_centres;
+    const double r_normals = 2.0 * n.circles - (inv * n.Hs_normals).trace() / f_normals;
+    f_centres = (n.chi2_centres + kPriorDof) / (std::max(0.0, r_centres) + kPriorDof);
+    f_normals = (n.chi2_normals + kPriorDof) / (std::max(0.0, r_normals) + kPriorDof);
+  }
+  const Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> weighted(n.H_centres / f_centres +
+                                                               n.H_normals / f_normals);
+  if (!weighted.isInvertible()) return false;
+  *cov = weighted.inverse();
   return cov->allFinite();
 }
 

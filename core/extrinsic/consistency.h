@@ -67,10 +67,11 @@ std::optional<Rigid3> WeightedCircleSolve(const std::vector<PosePair>& poses, co
 
 // The transform's covariance over [rotation vector of a right perturbation (rad), translation
 // (m)] from the detections' own covariances: (sum J' S^-1 J)^-1 over the circles of the poses
-// with a positive weight (empty: all), times their chi-square (the shared part of the covariance
-// counted, its effect on T left to the caller) over its degrees of freedom when that is above 1
-// (residuals larger than the covariances say: Birge's ratio, whose square root goes to `birge`).
-// False when a pose carries no covariance or the poses fix no transform.
+// with a positive weight (empty: all), the centres' and the normals' covariances each scaled by
+// their variance component: their residuals' chi-square (the shared part of the covariance
+// counted, its effect on T left to the caller) over their redundancy, the detectors' own
+// covariances counted as a prior. `birge`: the square root of the whole chi-square over its
+// degrees of freedom. False when a pose carries no covariance or the poses fix no transform.
 bool DetectionCovariance(const std::vector<PosePair>& poses, const Rigid3& T,
                          const std::vector<double>& weights, Eigen::Matrix<double, 6, 6>* cov,
                          double* birge);
