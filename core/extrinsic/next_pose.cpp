@@ -48,12 +48,6 @@ Eigen::Matrix3d BasisAlong(const Eigen::Vector3d& z) {
   return b;
 }
 
-Eigen::Matrix3d ClampPsd(const Eigen::Matrix3d& m) {
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(0.5 * (m + m.transpose()));
-  return es.eigenvectors() * es.eigenvalues().cwiseMax(0.0).asDiagonal() *
-         es.eigenvectors().transpose();
-}
-
 Mat6 ClampPsd(const Mat6& m) {
   Eigen::SelfAdjointEigenSolver<Mat6> es(0.5 * (m + m.transpose()));
   return es.eigenvectors() * es.eigenvalues().cwiseMax(0.0).asDiagonal() *
@@ -203,6 +197,16 @@ std::optional<NextPoseHint> SuggestNextPose(const std::vector<PosePair>& used, c
         if (cam.z() <= 0) continue;
         const Eigen::Vector3d facing =
             -Eigen::Vector3d(centre.x(), centre.y(), 0).normalized();  // back to the lidar
+        // The detections' covariances there (PSD: congruent to a mean of PSD matrices), the
+        // same for every turn of the board.
+        const Eigen::Matrix3d cc =
+            Denormalise(shared.camera_centre, BasisAlong(cam), CameraCentreScale(cam.norm()));
+        const Eigen::Matrix3d cl =
+            Denormalise(shared.lidar_centre, BasisAlong(centre), LidarCentreScale(d));
+        const Eigen::Matrix3d nc =
+            Denormalise(shared.camera_normal, BasisAlong(cam), NormalScale(cam.norm()));
+        const Eigen::Matrix3d nl =
+            Denormalise(shared.lidar_normal, BasisAlong(centre), NormalScale(d));
         for (double yaw : kYawsDeg)
           for (double pitch : kPitchesDeg) {
             const Eigen::Vector3d turned =
@@ -213,16 +217,7 @@ std::optional<NextPoseHint> SuggestNextPose(const std::vector<PosePair>& used, c
                 std::abs((R * normal).dot(cam.normalized())) < cos_view)
               continue;
             if (!CircleInImage(T, centre, normal, std::max(radius, outline_radius), k)) continue;
-            const Eigen::Matrix3d cc =
-                Denormalise(shared.camera_centre, BasisAlong(cam), CameraCentreScale(cam.norm()));
-            const Eigen::Matrix3d cl =
-                Denormalise(shared.lidar_centre, BasisAlong(centre), LidarCentreScale(d));
-            const Eigen::Matrix3d nc =
-                Denormalise(shared.camera_normal, BasisAlong(cam), NormalScale(cam.norm()));
-            const Eigen::Matrix3d nl =
-                Denormalise(shared.lidar_normal, BasisAlong(centre), NormalScale(d));
-            const Mat6 added = info + CircleInformation(T, centre, normal, ClampPsd(cc),
-                                                        ClampPsd(cl), ClampPsd(nc), ClampPsd(nl));
+            const Mat6 added = info + CircleInformation(T, centre, normal, cc, cl, nc, nl);
             Eigen::FullPivLU<Mat6> after(added);
             if (!after.isInvertible()) continue;
             const Mat6 post = after.inverse() + rest;
