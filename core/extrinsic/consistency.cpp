@@ -137,9 +137,9 @@ namespace {
 // it has converged: a few steps from the refinement's transform, which is already close.
 constexpr int kWeightedSolveSteps = 20;
 constexpr double kWeightedSolveStep = 1e-10;
-// The variance components' estimate: passes (it settles in 3 to 4), and the degrees of freedom
-// the detectors' own covariances count for (one pose's worth: with few poses the residuals alone
-// would decide the factors on a handful of numbers).
+// The variance components' estimate: passes (each refines the redundancies the last factors
+// give), and the degrees of freedom the detectors' own covariances count for (one pose's worth:
+// with few poses the residuals alone would decide the factors on a handful of numbers).
 constexpr int kVarianceComponentPasses = 5;
 constexpr double kPriorDof = 5;
 
