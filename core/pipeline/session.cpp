@@ -356,6 +356,12 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
     LogWarning("calibration not possible: " + out.summary.message);
   if (out.summary.Refused()) LogWarning("calibration refused: " + out.summary.message);
   if (out.summary.outcome != extrinsic::CalibrateSummary::Outcome::kOk) return out;
+  // The pairs the result used, under the intrinsics it was solved with (the joint refinement may
+  // have changed them): for the intrinsics' share of the covariance and the accuracy statement.
+  pairs = UsablePairs();
+  std::vector<extrinsic::PosePair> used;
+  for (size_t i = 0; i < pairs.size() && i < out.summary.poses.size(); ++i)
+    if (out.summary.poses[i].used) used.push_back(pairs[i]);
   std::optional<Eigen::Matrix4d> k_covariance;
   if (joint_)
     k_covariance = joint_->intrinsics_covariance;
@@ -363,10 +369,6 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
     k_covariance = estimate_->covariance;
   if (k_covariance && out.summary.covariance) {
     // The poses' residuals cannot show an error of the intrinsics every pose shares.
-    pairs = UsablePairs();
-    std::vector<extrinsic::PosePair> used;
-    for (size_t i = 0; i < pairs.size(); ++i)
-      if (out.summary.poses[i].used) used.push_back(pairs[i]);
     const auto from_intrinsics =
         IntrinsicsCovariance(used, out.summary.T_camera_lidar, *k_covariance);
     if (from_intrinsics) {
@@ -392,13 +394,7 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
     }
   }
   if (RefuseInconsistent(&out.summary)) return out;
-  {
-    pairs = UsablePairs();  // under the intrinsics the result was solved with
-    std::vector<extrinsic::PosePair> used;
-    for (size_t i = 0; i < pairs.size() && i < out.summary.poses.size(); ++i)
-      if (out.summary.poses[i].used) used.push_back(pairs[i]);
-    Assess(used, &out.summary);  // a result too uncertain to use is told which pose would help
-  }
+  Assess(used, &out.summary);  // a result too uncertain to use is told which pose would help
   if (RefuseUncertain(&out.summary)) return out;
   LogInfo(SolvedLine(out.summary));
   for (const std::string& w : out.summary.warnings) LogWarning(w);  // the log dock shows them whole
