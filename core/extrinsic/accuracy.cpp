@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "camera/projection.h"
+#include "geometry/rotation.h"
 
 namespace ringcal::extrinsic {
 
@@ -14,12 +15,6 @@ namespace {
 // hardly holds).
 constexpr int kGridSide = 5;
 constexpr double kGridInset = 0.1;
-
-Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
 
 std::vector<Eigen::Vector3d> FieldRays(const Intrinsics& k) {
   const double w = k.image_width > 0 ? k.image_width : 2 * k.cx;

@@ -7,6 +7,7 @@
 
 #include "camera/projection.h"
 #include "extrinsic/pose_pair.h"
+#include "geometry/rotation.h"
 
 namespace ringcal::extrinsic {
 
@@ -30,12 +31,6 @@ constexpr double kPitchesDeg[] = {-20, 0, 20};
 constexpr double kMaxViewAngleDeg = 60;
 constexpr double kImageMarginFraction = 0.05;
 constexpr int kCirclePoints = 16;
-
-Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
 
 // An orthonormal basis whose third column is the unit `z`.
 Eigen::Matrix3d BasisAlong(const Eigen::Vector3d& z) {
