@@ -14,23 +14,32 @@ Eigen::Vector3d BeamDirection(double azimuth, double elevation) {
 std::vector<Beam> ToBeams(const Scan& scan, int scan_index, const LayerOptions& options,
                           std::string* note) {
   std::vector<Beam> beams;
-  beams.reserve(scan.points.size());
+  AppendBeams(scan, scan_index, options, note, nullptr, &beams);
+  return beams;
+}
+
+void AppendBeams(const Scan& scan, int scan_index, const LayerOptions& options, std::string* note,
+                 const std::function<bool(const Eigen::Vector3d&)>& keep, std::vector<Beam>* out) {
+  const size_t first = out->size();
+  out->reserve(first + scan.points.size());
   for (const ScanPoint& q : scan.points) {
     Beam b;
     b.point = Eigen::Vector3d(q.x, q.y, q.z);
     b.range = b.point.norm();
-    if (b.range < 1e-6) continue;
+    if (b.range < 1e-6 || (keep && !keep(b.point))) continue;
     b.azimuth = std::atan2(b.point.y(), b.point.x());
     b.elevation = std::asin(std::clamp(b.point.z() / b.range, -1.0, 1.0));
     b.layer = scan.has_layer ? q.layer : -1;
     b.scan = scan_index;
     if (scan.has_intensity) b.intensity = q.intensity;
-    beams.push_back(b);
+    out->push_back(b);
   }
-  if (scan.has_layer || beams.empty()) return beams;
+  if (scan.has_layer || out->size() == first) return;
+  Beam* beams = out->data() + first;
+  const size_t count = out->size() - first;
 
   // Layers from elevation: sort, split where the elevation jumps.
-  std::vector<size_t> order(beams.size());
+  std::vector<size_t> order(count);
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(),
             [&](size_t a, size_t b) { return beams[a].elevation < beams[b].elevation; });
@@ -45,16 +54,15 @@ std::vector<Beam> ToBeams(const Scan& scan, int scan_index, const LayerOptions& 
   }
   if (widest > kMaxLayerSpanDeg * M_PI / 180.0) {
     // One "layer" spread over degrees: the elevations are continuous (a non-repetitive lidar).
-    for (Beam& b : beams) b.layer = -1;
+    for (size_t k = 0; k < count; ++k) beams[k].layer = -1;
     if (note)
       *note = "the elevations form no layers (one run of them spans " +
               std::to_string(static_cast<int>(std::lround(widest * 180 / M_PI))) + " deg)";
-    return beams;
+    return;
   }
   if (note && layer + 1 > kMaxLayers)
     *note = "found " + std::to_string(layer + 1) +
             " elevation clusters: the scan may not come from a multi-layer lidar";
-  return beams;
 }
 
 std::vector<std::vector<const Beam*>> LayersByAzimuth(const std::vector<Beam>& beams, int scan) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -48,6 +49,11 @@ struct LayerOptions {
 // (a run of them wider than kMaxLayerSpanDeg) leave every beam's layer at -1.
 std::vector<Beam> ToBeams(const Scan& scan, int scan_index, const LayerOptions& options = {},
                           std::string* note = nullptr);
+// The same beams appended to *out, only those whose point `keep` accepts (all when it is empty);
+// the layers are found from this scan's beams alone. A 128-layer sweep is 260,000 beams: they are
+// made in place, never copied.
+void AppendBeams(const Scan& scan, int scan_index, const LayerOptions& options, std::string* note,
+                 const std::function<bool(const Eigen::Vector3d&)>& keep, std::vector<Beam>* out);
 
 // Beams of each layer of one scan, in increasing azimuth: result[layer] (empty layers kept).
 std::vector<std::vector<const Beam*>> LayersByAzimuth(const std::vector<Beam>& beams, int scan);

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <optional>
 #include <set>
 
@@ -174,10 +175,14 @@ LidarDetection DetectLidarTarget(const std::vector<Scan>& scans, const TargetSpe
     return d;
   }
   std::vector<Beam> beams;
+  size_t total = 0;
+  for (const Scan& scan : scans) total += scan.points.size();
+  beams.reserve(total);
   for (size_t s = 0; s < scans.size(); ++s) {
     std::string note;
-    for (Beam& b : ToBeams(scans[s], static_cast<int>(s), o.layers, &note))
-      if (!o.roi || o.roi->Contains(b.point)) beams.push_back(b);
+    std::function<bool(const Eigen::Vector3d&)> inside;
+    if (o.roi) inside = [&](const Eigen::Vector3d& p) { return o.roi->Contains(p); };
+    AppendBeams(scans[s], static_cast<int>(s), o.layers, &note, inside, &beams);
     if (!note.empty()) d.notes.push_back("scan " + std::to_string(s) + ": " + note);
   }
   for (const Beam& b : beams) d.layers = std::max(d.layers, b.layer + 1);
