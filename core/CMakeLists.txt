@@ -8,6 +8,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 include(RingcalPcl)
 
 configure_file(common/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/common/version.h @ONLY)
@@ -52,6 +54,8 @@ add_library(ringcal_core STATIC
   io/dataset_pairing.cpp
   io/image_header.cpp
   io/image_io.cpp
+  io/opencv_codecs.cpp
+  io/png_jpeg.cpp
   io/intrinsics_forms.cpp
   io/intrinsics_io.cpp
   io/result_io.cpp
@@ -108,8 +112,20 @@ target_include_directories(ringcal_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(ringcal_core
   PUBLIC Eigen3::Eigen opencv_core spdlog::spdlog Ceres::ceres Threads::Threads
-  PRIVATE opencv_imgproc opencv_imgcodecs opencv_calib3d yaml-cpp
+  PRIVATE opencv_imgproc opencv_calib3d yaml-cpp PNG::PNG JPEG::JPEG ${CMAKE_DL_LIBS}
           nlohmann_json::nlohmann_json ringcal::pcl)
+
+# OpenCV's image codecs (BMP, TIFF, PNM) as a plugin loaded on first use (io/opencv_codecs.h):
+# linked into the engine they load GDAL and some 120 libraries into every run.
+add_library(ringcal_opencv_codecs MODULE io/opencv_codecs_plugin.cpp)
+target_link_libraries(ringcal_opencv_codecs PRIVATE opencv_core opencv_imgcodecs)
+set_target_properties(ringcal_opencv_codecs PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden)
+ringcal_warnings(ringcal_opencv_codecs)
+add_dependencies(ringcal_core ringcal_opencv_codecs)
+set_property(SOURCE io/opencv_codecs.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  RINGCAL_OPENCV_CODECS_BUILT_AT="$<TARGET_FILE:ringcal_opencv_codecs>"
+  RINGCAL_BUILD_TREE="${CMAKE_BINARY_DIR}")
+install(TARGETS ringcal_opencv_codecs LIBRARY DESTINATION lib/ringcal)
 set_target_properties(ringcal_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 ringcal_warnings(ringcal_core)
 

@@ -12,6 +12,8 @@ packages=(
   # core libraries
   libeigen3-dev libceres-dev libopencv-dev libpcl-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
+  # PNG and JPEG read and written directly (core/io/png_jpeg.h), not through OpenCV's codecs
+  libpng-dev libjpeg-dev
   # Debian's VTK 9 CMake config needs the MPI C headers
   libopenmpi-dev
   # GUI

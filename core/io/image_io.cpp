@@ -1,12 +1,18 @@
 #include "io/image_io.h"
 
-#include <new>
-#include <opencv2/imgcodecs.hpp>
-
 #include "common/files.h"
 #include "io/image_header.h"
+#include "io/opencv_codecs.h"
+#include "io/png_jpeg.h"
 
 namespace ringcal {
+
+namespace {
+
+// OpenCV's default JPEG quality, what imwrite gave the JPEGs ringcal wrote before.
+constexpr int kJpegQuality = 95;
+
+}  // namespace
 
 StatusOr<cv::Mat> ReadImage(const std::filesystem::path& path, ImageColor color) {
   // Decoding from bytes we read ourselves tells "missing" apart from "corrupt".
@@ -16,30 +22,35 @@ StatusOr<cv::Mat> ReadImage(const std::filesystem::path& path, ImageColor color)
   // The decoders allocate what the header claims: the claim is bounded first.
   if (const std::string why = CheckImageHeader(*bytes); !why.empty())
     return Status::Error(FileError(path, why));
-  cv::Mat image;
-  try {
-    const cv::Mat raw(1, static_cast<int>(bytes->size()), CV_8UC1, bytes->data());
-    image = cv::imdecode(raw, color == ImageColor::kGray ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR);
-  } catch (const cv::Exception& e) {
-    return Status::Error(FileError(path, "OpenCV cannot decode the image: " + e.msg));
-  } catch (const std::bad_alloc&) {  // a damaged header can claim a huge image
-    return Status::Error(FileError(path, "OpenCV cannot decode the image: too large"));
+  const bool gray = color == ImageColor::kGray;
+  const std::string format = ReadImageHeader(*bytes).format;
+  if (format == "PNG" || format == "JPEG") {
+    std::string why;
+    cv::Mat image =
+        format == "PNG" ? DecodePng(*bytes, gray, &why) : DecodeJpeg(*bytes, gray, &why);
+    if (!image.empty()) return image;
+    if (!why.empty()) return Status::Error(FileError(path, why));
   }
-  if (image.empty())
-    return Status::Error(
-        FileError(path, "OpenCV cannot decode the image (corrupt, truncated or unknown format)"));
+  auto image = OpenCvDecode(*bytes, gray);
+  if (!image) return Status::Error(FileError(path, image.status().message()));
   return image;
 }
 
 StatusOr<std::string> EncodeImage(const std::filesystem::path& path, const cv::Mat& image) {
-  std::vector<uchar> buffer;
-  try {
-    if (!cv::imencode(LowerExtension(path).empty() ? ".png" : LowerExtension(path), image, buffer))
-      return Status::Error(FileError(path, "OpenCV cannot encode the image"));
-  } catch (const cv::Exception& e) {
-    return Status::Error(FileError(path, "OpenCV cannot encode the image: " + e.msg));
+  const std::string ext = LowerExtension(path).empty() ? ".png" : LowerExtension(path);
+  std::string bytes, why;
+  const bool eight_bit = image.depth() == CV_8U && (image.channels() == 1 || image.channels() == 3);
+  if (ext == ".png" && eight_bit) {
+    if (!EncodePng(image, &bytes, &why)) return Status::Error(FileError(path, why));
+    return bytes;
   }
-  return std::string(buffer.begin(), buffer.end());
+  if ((ext == ".jpg" || ext == ".jpeg") && eight_bit) {
+    if (!EncodeJpeg(image, kJpegQuality, &bytes, &why)) return Status::Error(FileError(path, why));
+    return bytes;
+  }
+  auto encoded = OpenCvEncode(ext, image);
+  if (!encoded) return Status::Error(FileError(path, encoded.status().message()));
+  return encoded;
 }
 
 Status WriteImage(const std::filesystem::path& path, const cv::Mat& image) {

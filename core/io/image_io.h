@@ -1,5 +1,6 @@
-// Camera images, through OpenCV: PNG, JPEG, BMP, TIFF and PNM, each header's claimed size
-// bounded first (io/image_header.h).
+// Camera images: PNG and JPEG through libpng and libjpeg (io/png_jpeg.h), BMP, TIFF and PNM
+// through OpenCV (io/opencv_codecs.h); each header's claimed size bounded first
+// (io/image_header.h).
 #pragma once
 
 #include <filesystem>

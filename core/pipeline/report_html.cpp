@@ -5,17 +5,21 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "common/version.h"
+#include "io/png_jpeg.h"
 #include "pipeline/overlay.h"
 #include "pipeline/summary_text.h"
 
 namespace ringcal::pipeline {
 
 namespace {
+
+// The report's inline pictures: JPEG quality 88 keeps a report of 8 poses below a megabyte with
+// the rings' edges still sharp.
+constexpr int kReportJpegQuality = 88;
 
 std::string Escape(const std::string& text) {
   std::string out;
@@ -49,10 +53,11 @@ std::string Format(const char* fmt, double v) {
 
 // The picture as an <img> with its JPEG inline (a report of 8 poses stays below a megabyte).
 std::string InlineJpeg(const cv::Mat& picture, const std::string& alt) {
-  std::vector<uchar> jpeg;
-  if (!cv::imencode(".jpg", picture, jpeg, {cv::IMWRITE_JPEG_QUALITY, 88})) return "";
+  std::string jpeg, why;
+  if (!EncodeJpeg(picture, kReportJpegQuality, &jpeg, &why)) return "";
   return "<img alt=\"" + Escape(alt) + "\" src=\"data:image/jpeg;base64," +
-         YAML::EncodeBase64(jpeg.data(), jpeg.size()) + "\">";
+         YAML::EncodeBase64(reinterpret_cast<const unsigned char*>(jpeg.data()), jpeg.size()) +
+         "\">";
 }
 
 // Horizontal bars of each pose's residual (mm), unused poses in grey, as inline SVG.

@@ -20,6 +20,7 @@ ringcal_test(ringcal_core_tests core
     files_test.cpp
     staged_outputs_test.cpp
     image_header_test.cpp
+    png_jpeg_test.cpp
     image_io_test.cpp
     image_roi_test.cpp
     hostile_input_test.cpp

@@ -58,6 +58,15 @@ echo "installed ringcal on the installed sample: translation error $translation 
 awk -v t="$translation" 'BEGIN { exit !(t != "" && t < 20) }' ||
   fail "translation error '$translation' mm on the sample (expected below 20)"
 [ -f "$work/sample/overlay/p01.png" ] || fail "no overlay image for p01"
+# PNG and JPEG are read without OpenCV's codecs; the other formats through the plugin, which the
+# installed ringcal finds beside itself (a PGM in place of the sample's first picture).
+[ -e "$root/usr/lib/ringcal/ringcal_opencv_codecs.so" ] || fail "the package lacks the codec plugin"
+grep -q libopencv-imgcodecs <<<"$depends" || fail "Depends lacks libopencv-imgcodecs (the plugin)"
+cp -r "$root/usr/share/ringcal/sample" "$work/pgm"
+{ printf 'P5\n640 480\n255\n'; head -c 307200 /dev/zero | tr '\0' '\200'; } >"$work/pgm/p01/image.pgm"
+sed -i 's|p01/image.png|p01/image.pgm|' "$work/pgm/dataset.yaml"
+"$root/usr/bin/ringcal" check "$work/pgm" >"$work/pgm.log" 2>&1 ||
+  { cat "$work/pgm.log"; fail "the installed ringcal cannot read a PGM picture"; }
 
 if [ "$gui" = ON ]; then
   for f in usr/bin/ringcal-gui usr/share/applications/ringcal.desktop \

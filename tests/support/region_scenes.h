@@ -5,9 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "io/image_io.h"
 #include "pipeline/overlay.h"
 #include "pipeline/session.h"
 #include "sim/simulator.h"
@@ -32,11 +32,12 @@ inline void SampleWithTwoRings(const test::TempDir& dir, cv::Rect* first, cv::Re
   *first = cv::boundingRect(outline);
   *first = cv::Rect(first->x - 15, first->y - 15, first->width + 30, first->height + 30);
   *second = *first + cv::Point(330, 0);
-  cv::Mat image = cv::imread((dir / "p01/image.png").string(), cv::IMREAD_GRAYSCALE);
-  ASSERT_FALSE(image.empty());
+  auto read = ReadImage(dir / "p01/image.png");
+  ASSERT_TRUE(read.ok()) << read.message();
+  cv::Mat image = *read;
   ASSERT_EQ((*second & cv::Rect(0, 0, image.cols, image.rows)), *second);
   image(*first).copyTo(image(*second));
-  ASSERT_TRUE(cv::imwrite((dir / "p01/image.png").string(), image));
+  ASSERT_TRUE(WriteImage(dir / "p01/image.png", image).ok());
 }
 
 // Six simulated poses of 3 scans (seed 5), three of them with a second target (ring and hole)
