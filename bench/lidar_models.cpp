@@ -46,8 +46,11 @@ int main(int argc, char** argv) {
   const double mount =
       std::getenv("RINGCAL_BENCH_MOUNT") ? std::atof(std::getenv("RINGCAL_BENCH_MOUNT")) : 1.7;
   const bool verbose = std::getenv("RINGCAL_BENCH_VERBOSE") != nullptr;
-  std::printf("%-12s %5s %6s %8s %8s %8s %9s %9s %9s\n", "lidar", "scans", "poses", "used %",
-              "c med mm", "c p95 mm", "n med deg", "ms/pose", "points");
+  // c/sig, n/sig: the median error over the detection's own 1-sigma (the root of its
+  // covariance's trace): about 0.9 for a 3-d centre, 0.8 for a normal (2 free directions) when the
+  // estimator does what the data allow and says so.
+  std::printf("%-12s %5s %6s %8s %8s %8s %9s %6s %6s %9s %9s\n", "lidar", "scans", "poses",
+              "used %", "c med mm", "c p95 mm", "n med deg", "c/sig", "n/sig", "ms/pose", "points");
   for (const std::string& name : sim::LidarPresetNames()) {
     if (only != "all" && only != name) continue;
     sim::SimulationOptions o = sim::SimulationOptions::Default();
@@ -55,7 +58,7 @@ int main(int argc, char** argv) {
     o.ground_height = mount;
     o.poses = poses;
     const int scans = scans_arg > 0 ? scans_arg : DefaultScans(o.lidar);
-    std::vector<double> centre_mm, normal_deg;
+    std::vector<double> centre_mm, normal_deg, centre_ratio, normal_ratio;
     int total = 0, refused = 0;
     double seconds = 0, points = 0;
     for (int seed = 1; seed <= seeds; ++seed) {
@@ -106,10 +109,11 @@ int main(int argc, char** argv) {
         if (verbose && centre_mm.back() > 10.0)
           std::fprintf(stderr,
                        "%s seed %d %s: centre %.1f mm off, %d layers on the hole, %zu "
-                       "border points, rms %.1f mm, free radius %.1f mm, range %.1f m\n",
+                       "border points, rms %.1f mm, free radius %.1f mm, range %.1f m, "
+                       "1-sigma %.1f mm\n",
                        name.c_str(), seed, pose.id.c_str(), centre_mm.back(), det.layers_on_hole,
                        det.border.size(), 1000 * det.border_rms, 1000 * det.free_radius,
-                       sim::BoardCentre(T).norm());
+                       sim::BoardCentre(T).norm(), 1000 * std::sqrt(det.centre_covariance.trace()));
         if (std::getenv("RINGCAL_BENCH_DUMP") && centre_mm.back() > 10.0) {
           const Eigen::Vector3d c = sim::BoardCentre(T);
           std::fprintf(stderr, "  truth (%.3f %.3f %.3f) found (%.3f %.3f %.3f)\n", c.x(), c.y(),
@@ -124,12 +128,18 @@ int main(int argc, char** argv) {
         }
         normal_deg.push_back(std::acos(std::clamp(det.normal.dot(sim::BoardNormal(T)), -1.0, 1.0)) *
                              180 / M_PI);
+        centre_ratio.push_back(centre_mm.back() / 1000 /
+                               std::sqrt(std::max(1e-18, det.centre_covariance.trace())));
+        normal_ratio.push_back(normal_deg.back() * M_PI / 180 /
+                               std::sqrt(std::max(1e-18, det.normal_covariance.trace())));
       }
     }
-    std::printf("%-12s %5d %6d %8.1f %8.2f %8.2f %9.3f %9.1f %9.0f\n", name.c_str(), scans, total,
-                100.0 * (total - refused) / std::max(1, total), Percentile(centre_mm, 0.5),
-                Percentile(centre_mm, 0.95), Percentile(normal_deg, 0.5),
-                1000 * seconds / std::max(1, total), points / std::max(1, total * scans));
+    std::printf("%-12s %5d %6d %8.1f %8.2f %8.2f %9.3f %6.2f %6.2f %9.1f %9.0f\n", name.c_str(),
+                scans, total, 100.0 * (total - refused) / std::max(1, total),
+                Percentile(centre_mm, 0.5), Percentile(centre_mm, 0.95),
+                Percentile(normal_deg, 0.5), Percentile(centre_ratio, 0.5),
+                Percentile(normal_ratio, 0.5), 1000 * seconds / std::max(1, total),
+                points / std::max(1, total * scans));
     std::fflush(stdout);
   }
   return 0;

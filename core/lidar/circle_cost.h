@@ -18,21 +18,30 @@ void CircleAxis(const T* angles, T* n) {
   n[2] = ceres::sin(angles[0]);
 }
 
-// A border point P: [Pi1, Pi2] / sigma with Pi1 = N . (P - C) (eq. 7, distance to the circle's
-// plane) and Pi2 = |N x (P - C)| - r (eq. 8, distance to the axis minus the radius).
+// A border point P is where its beam (from the lidar, at the origin, through P) crossed the board
+// at the hole's edge: on the circle's plane by construction (lidar/hole_border.h puts it there),
+// so it tells nothing across the plane. Its residual is eq. 8 at the beam's crossing of the
+// candidate plane X = (N . C / N . D) D: Pi2 = |N x (X - C)| - r, over sigma. Eq. 7's distance to
+// the plane (Pi1) of a point projected onto the plane of the previous fit would hold the plane to
+// that fit with the border's small sigma (a few mm, where the board's points have the range noise)
+// and count that as information: the 4-layer lidar's normals came out 0.39 deg median off, 1.4
+// times their own 1-sigma.
 template <typename T>
 void BorderResidual(const Eigen::Vector3d& p, const T* centre, const T* angles, const T& radius,
                     double sigma, T* residual) {
   T n[3];
   CircleAxis(angles, n);
-  const T d[3] = {T(p.x()) - centre[0], T(p.y()) - centre[1], T(p.z()) - centre[2]};
+  const Eigen::Vector3d dir = p.normalized();
+  const T along = n[0] * T(dir.x()) + n[1] * T(dir.y()) + n[2] * T(dir.z());
+  const T reach = (n[0] * centre[0] + n[1] * centre[1] + n[2] * centre[2]) / along;
+  const T d[3] = {reach * T(dir.x()) - centre[0], reach * T(dir.y()) - centre[1],
+                  reach * T(dir.z()) - centre[2]};
   const T cross[3] = {n[1] * d[2] - n[2] * d[1], n[2] * d[0] - n[0] * d[2],
                       n[0] * d[1] - n[1] * d[0]};
   // The tiny constant keeps the derivative of the square root finite on the axis itself.
   const T axis_distance =
       ceres::sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2] + T(1e-18));
-  residual[0] = (n[0] * d[0] + n[1] * d[1] + n[2] * d[2]) / T(sigma);
-  residual[1] = (axis_distance - radius) / T(sigma);
+  residual[0] = (axis_distance - radius) / T(sigma);
 }
 
 struct CircleBorderCost {
@@ -46,7 +55,7 @@ struct CircleBorderCost {
   }
 
   static ceres::CostFunction* Create(const Eigen::Vector3d& p, double radius, double sigma) {
-    return new ceres::AutoDiffCostFunction<CircleBorderCost, 2, 3, 2>(
+    return new ceres::AutoDiffCostFunction<CircleBorderCost, 1, 3, 2>(
         new CircleBorderCost(p, radius, sigma));
   }
 
@@ -66,7 +75,7 @@ struct FreeRadiusBorderCost {
   }
 
   static ceres::CostFunction* Create(const Eigen::Vector3d& p, double sigma) {
-    return new ceres::AutoDiffCostFunction<FreeRadiusBorderCost, 2, 3, 2, 1>(
+    return new ceres::AutoDiffCostFunction<FreeRadiusBorderCost, 1, 3, 2, 1>(
         new FreeRadiusBorderCost(p, sigma));
   }
 

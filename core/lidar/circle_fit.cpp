@@ -161,9 +161,9 @@ CircleFitResult FitKnownRadiusCircle(const std::vector<BorderPoint>& border,
   // Residuals and the Cauchy weights the solution gave each border point.
   double sum2 = 0;
   for (const BorderPoint& p : border) {
-    double r[2];
+    double r[1];
     BorderResidual(p.point, centre, angles, apparent, 1.0, r);
-    const double d = std::hypot(r[0], r[1]);
+    const double d = std::abs(r[0]);
     const double s = d / (o.border_sigma * o.robust_scale);
     result.residuals.push_back(d);
     result.weights.push_back(1.0 / (1.0 + s * s));

@@ -119,7 +119,14 @@ LidarDetection FitCandidate(const BoardCandidate& board, const TargetSpec& targe
     for (size_t k = 0; k < gaps.size(); ++k)
       if (std::max(r.residuals[2 * k], r.residuals[2 * k + 1]) <= off_border)
         on_border.push_back(gaps[k]);
-    if (on_border.size() == gaps.size() || on_border.size() < 2) break;
+    // A lost beam or a stray return leaves a gap or two off the circle; when most of the border
+    // is off it, or too few layers would be left, it is the circle that is wrong (a wrong target
+    // size in the manifest): the gaps stay, and the radius check tells it.
+    std::set<int> layers_left;
+    for (const Gap& g : on_border) layers_left.insert(g.layer);
+    if (on_border.size() == gaps.size() || 2 * on_border.size() < gaps.size() ||
+        static_cast<int>(layers_left.size()) < o.min_layers_on_hole)
+      break;
     d.notes.push_back(std::to_string(gaps.size() - on_border.size()) +
                       " gap(s) off the hole's border left out (more than " +
                       Centimetres(off_border) + " from the circle)");

@@ -23,15 +23,23 @@ TEST(CircleCost, AxisAnglesGiveTheDocumentedNormal) {
   EXPECT_NEAR(n[2], 0.0, 1e-15);
 }
 
-TEST(CircleCost, BorderResidualsAtAHandComputedPoint) {
-  // Circle centred at (5, 0, 0), axis -x, radius 0.23. The point (5.01, 0.3, 0.4) lies 0.01 off
-  // the plane along the axis and 0.5 from the axis, so Pi1 = -0.01 and Pi2 = 0.5 - 0.23.
+TEST(CircleCost, BorderResidualIsTheBeamsCrossingOfThePlaneFromTheCircle) {
+  // Circle centred at (5, 0, 0), axis -x, radius 0.23. The point (5, 0.3, 0.4) is on the plane,
+  // 0.5 from the axis: Pi2 = 0.5 - 0.23. The point (10, 0.6, 0.8) is on the same beam, twice as
+  // far: its beam crosses the plane at the same place, and the residual is the same.
   const double centre[3] = {5, 0, 0}, angles[2] = {0, M_PI};
-  CircleBorderCost cost(Eigen::Vector3d(5.01, 0.3, 0.4), 0.23, 0.01);
-  double r[2];
-  ASSERT_TRUE(cost(centre, angles, r));
-  EXPECT_NEAR(r[0], -0.01 / 0.01, 1e-9);
-  EXPECT_NEAR(r[1], (0.5 - 0.23) / 0.01, 1e-9);
+  double r[1];
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(5, 0.3, 0.4), Eigen::Vector3d(10, 0.6, 0.8)}) {
+    CircleBorderCost cost(p, 0.23, 0.01);
+    ASSERT_TRUE(cost(centre, angles, r));
+    EXPECT_NEAR(r[0], (0.5 - 0.23) / 0.01, 1e-9) << p.transpose();
+  }
+  // A plane moved 1 m nearer (x = 4): the beam through (5, 0.3, 0.4) crosses it at 0.8 of the
+  // way, 0.4 from the axis.
+  const double nearer[3] = {4, 0, 0};
+  CircleBorderCost cost(Eigen::Vector3d(5, 0.3, 0.4), 0.23, 0.01);
+  ASSERT_TRUE(cost(nearer, angles, r));
+  EXPECT_NEAR(r[0], (0.4 - 0.23) / 0.01, 1e-9);
 }
 
 TEST(CircleCost, BoardPlaneResidualIsTheDistanceAlongTheBeam) {
