@@ -64,6 +64,25 @@ TEST(MainWindow, ADatasetWithoutIntrinsicsOpensItsPosesAndSaysWhyItCannotBeCalib
   EXPECT_EQ(errors.count(), 2);
 }
 
+TEST(MainWindow, TheFirstPosesPointsAreDrawnWhileThePosesAreDetected) {
+  // A 128-layer dataset's detection takes seconds: with the 3D view open, the first pose's scan
+  // points are on screen as the dataset opens, its detection drawn when it ends.
+  ui::MainWindow window;
+  window.show();
+  window.ShowView(2);
+  QSignalSpy detected(&window, &ui::MainWindow::detectionFinished);
+  ASSERT_TRUE(window.OpenDataset(
+      QString::fromStdString(test::DataDir().string() + "/../../resources/sample")));
+  ui::LidarView* view = window.lidar_view();
+  EXPECT_TRUE(window.jobs()->busy());  // still detecting
+  EXPECT_EQ(view->ActorCount("points"), 1);
+  EXPECT_EQ(view->ActorCount("circle"), 0);  // no detection yet
+  ASSERT_TRUE(detected.wait(30000));
+  for (int i = 0; i < 200 && view->ActorCount("circle") == 0; ++i) QTest::qWait(25);
+  EXPECT_EQ(view->ActorCount("points"), 1);
+  EXPECT_EQ(view->ActorCount("circle"), 1);
+}
+
 TEST(MainWindow, TheLidarViewHoldsThePosesPointsAndCirclesAndTheCameraAfterCalibration) {
   ui::MainWindow window;
   window.show();
