@@ -63,6 +63,14 @@ void JpegExit(j_common_ptr info) {
 
 void JpegQuiet(j_common_ptr, int) {}  // warnings (a corrupt stretch the decoder mends)
 
+// libjpeg's error manager, its errors jumping to e->jump and its warnings kept quiet.
+jpeg_error_mgr* QuietErrors(JpegError* e) {
+  jpeg_error_mgr* manager = jpeg_std_error(&e->manager);
+  manager->error_exit = JpegExit;
+  manager->emit_message = JpegQuiet;
+  return manager;
+}
+
 bool EightBitPicture(const cv::Mat& image, std::string* why) {
   if (image.depth() == CV_8U && (image.channels() == 1 || image.channels() == 3) && !image.empty())
     return true;
@@ -127,9 +135,7 @@ cv::Mat DecodeJpeg(const std::string& bytes, bool gray, std::string* why) {
   cv::Mat image;
   jpeg_decompress_struct info;
   JpegError error;
-  info.err = jpeg_std_error(&error.manager);
-  error.manager.error_exit = JpegExit;
-  error.manager.emit_message = JpegQuiet;
+  info.err = QuietErrors(&error);
   if (setjmp(error.jump)) {
     jpeg_destroy_decompress(&info);
     *why = std::string("cannot decode the JPEG (damaged): ") + error.message;
@@ -200,9 +206,7 @@ bool EncodeJpeg(const cv::Mat& image, int quality, std::string* out, std::string
   unsigned long size = 0;
   jpeg_compress_struct info;
   JpegError error;
-  info.err = jpeg_std_error(&error.manager);
-  error.manager.error_exit = JpegExit;
-  error.manager.emit_message = JpegQuiet;
+  info.err = QuietErrors(&error);
   if (setjmp(error.jump)) {
     jpeg_destroy_compress(&info);
     std::free(buffer);
