@@ -18,6 +18,7 @@ add_library(ringcal_ui STATIC
   main_window.h
   main_window_guide.cpp
   main_window_menus.cpp
+  main_window_open.cpp
   pose_advice.h
   main_window_report.cpp
   main_window_roi.cpp
