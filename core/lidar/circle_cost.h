@@ -24,8 +24,8 @@ void CircleAxis(const T* angles, T* n) {
 // candidate plane X = (N . C / N . D) D: Pi2 = |N x (X - C)| - r, over sigma. Eq. 7's distance to
 // the plane (Pi1) of a point projected onto the plane of the previous fit would hold the plane to
 // that fit with the border's small sigma (a few mm, where the board's points have the range noise)
-// and count that as information: the 4-layer lidar's normals came out 0.39 deg median off, 1.4
-// times their own 1-sigma.
+// and count that as information: the 4-layer lidar's normals came out 0.39 deg median off, their
+// median error 1.14 times their own 1-sigma (an honest 1-sigma gives about 0.8).
 template <typename T>
 void BorderResidual(const Eigen::Vector3d& p, const T* centre, const T* angles, const T& radius,
                     double sigma, T* residual) {
