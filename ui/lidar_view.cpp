@@ -145,6 +145,12 @@ void LidarView::SetPoses(const Dataset& dataset, const std::vector<pipeline::Pos
                          const Intrinsics& intrinsics, int selected,
                          const std::optional<Rigid3>& T_camera_lidar) {
   if (selected != selected_ || dataset.root != dataset_.root) reset_camera_ = true;
+  // The first pose's points come before its detection (MainWindow draws them as the dataset
+  // opens): once the detection comes, the view frames the target, not the whole sweep.
+  const auto detected = [](const std::vector<pipeline::PoseState>& p, int i) {
+    return i >= 0 && static_cast<size_t>(i) < p.size() && p[static_cast<size_t>(i)].detected;
+  };
+  if (detected(poses, selected) && !detected(poses_, selected_)) reset_camera_ = true;
   if (dataset.root != dataset_.root) {
     points_.clear();
     loading_.clear();

@@ -81,6 +81,13 @@ TEST(MainWindow, TheFirstPosesPointsAreDrawnWhileThePosesAreDetected) {
   for (int i = 0; i < 200 && view->ActorCount("circle") == 0; ++i) QTest::qWait(25);
   EXPECT_EQ(view->ActorCount("points"), 1);
   EXPECT_EQ(view->ActorCount("circle"), 1);
+  // With its detection the view frames the target, as Reset view does, not the whole scan.
+  const Eigen::Vector3d centre = window.session()->poses()[0].lidar.centre;
+  const QPoint framed = view->WidgetPointOf(centre);
+  auto* reset = view->findChild<QToolButton*>("resetViewButton");
+  ASSERT_NE(reset, nullptr);
+  reset->click();
+  EXPECT_LE((view->WidgetPointOf(centre) - framed).manhattanLength(), 1);
 }
 
 TEST(MainWindow, TheLidarViewHoldsThePosesPointsAndCirclesAndTheCameraAfterCalibration) {
