@@ -39,7 +39,7 @@ StatusOr<cv::Mat> ReadImage(const std::filesystem::path& path, ImageColor color)
 StatusOr<std::string> EncodeImage(const std::filesystem::path& path, const cv::Mat& image) {
   const std::string ext = LowerExtension(path).empty() ? ".png" : LowerExtension(path);
   std::string bytes, why;
-  const bool eight_bit = image.depth() == CV_8U && (image.channels() == 1 || image.channels() == 3);
+  const bool eight_bit = WritableAsPngOrJpeg(image);
   if (ext == ".png" && eight_bit) {
     if (!EncodePng(image, &bytes, &why)) return Status::Error(FileError(path, why));
     return bytes;

@@ -72,13 +72,16 @@ jpeg_error_mgr* QuietErrors(JpegError* e) {
 }
 
 bool EightBitPicture(const cv::Mat& image, std::string* why) {
-  if (image.depth() == CV_8U && (image.channels() == 1 || image.channels() == 3) && !image.empty())
-    return true;
+  if (WritableAsPngOrJpeg(image) && !image.empty()) return true;
   *why = "only 8-bit grey or colour pictures are written as PNG or JPEG here";
   return false;
 }
 
 }  // namespace
+
+bool WritableAsPngOrJpeg(const cv::Mat& image) {
+  return image.depth() == CV_8U && (image.channels() == 1 || image.channels() == 3);
+}
 
 cv::Mat DecodePng(const std::string& bytes, bool gray, std::string* why) {
   PngState state;

@@ -16,6 +16,8 @@ namespace ringcal {
 cv::Mat DecodePng(const std::string& bytes, bool gray, std::string* why);
 cv::Mat DecodeJpeg(const std::string& bytes, bool gray, std::string* why);
 
+// Whether EncodePng and EncodeJpeg take the picture's kind: 8-bit grey or BGR.
+bool WritableAsPngOrJpeg(const cv::Mat& image);
 // The file's bytes of an 8-bit grey or BGR picture; false (and *why) for any other picture.
 bool EncodePng(const cv::Mat& image, std::string* out, std::string* why);
 // quality: 1..100, as OpenCV's IMWRITE_JPEG_QUALITY (95 its default).
