@@ -31,6 +31,7 @@ add_library(ringcal_core STATIC
   camera/ring_segmentation.cpp
   camera/target_intrinsics.cpp
   common/files.cpp
+  common/option_check.cpp
   common/staged_outputs.cpp
   common/text_limits.cpp
   common/log.cpp
@@ -39,6 +40,7 @@ add_library(ringcal_core STATIC
   extrinsic/accuracy.cpp
   extrinsic/arun.cpp
   extrinsic/calibrate.cpp
+  extrinsic/calibrate_options.cpp
   extrinsic/consensus.cpp
   extrinsic/consistency.cpp
   extrinsic/covariance.cpp
@@ -92,6 +94,7 @@ add_library(ringcal_core STATIC
   pipeline/session_intrinsics.cpp
   pipeline/session_joint.cpp
   pipeline/session_file.cpp
+  pipeline/session_options.cpp
   pipeline/session_gates.cpp
   pipeline/summary_json.cpp
   pipeline/summary_text.cpp

@@ -1,5 +1,7 @@
 #include "camera/camera_detector.h"
 
+#include "common/option_check.h"
+
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -10,6 +12,12 @@
 #include "camera/projection.h"
 
 namespace ringcal {
+
+bool CameraDetectionOptions::Check(std::string* why) const {
+  return segmentation.Check(why) && OptionIn(why, "min_edge_coverage", min_edge_coverage, 0, 1) &&
+         OptionAbove(why, "max_edge_rms_px", max_edge_rms_px, 0) &&
+         OptionIn(why, "max_inner_radius_misfit", max_inner_radius_misfit, 0, 1);
+}
 
 namespace {
 

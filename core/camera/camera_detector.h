@@ -25,6 +25,7 @@ struct CameraDetectionOptions {
   // is refused: beyond it the manifest's radii are not the board's. 0: no check. Simulated poses
   // measure within 0.13 % (1.3 % with 10 grey levels of noise and 1.5 px of blur).
   double max_inner_radius_misfit = 0.02;
+  bool Check(std::string* why) const;
 };
 
 struct CameraDetection {

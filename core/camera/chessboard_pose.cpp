@@ -1,5 +1,7 @@
 #include "camera/chessboard_pose.h"
 
+#include "common/option_check.h"
+
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <algorithm>
@@ -29,6 +31,11 @@ std::array<Eigen::Vector3d, 4> BoardOutline(const TargetSpec& t) {
   const double w = t.board_width.value_or(0) / 2, h = t.board_height.value_or(0) / 2;
   return {Eigen::Vector3d(-w, -h, 0), Eigen::Vector3d(w, -h, 0), Eigen::Vector3d(w, h, 0),
           Eigen::Vector3d(-w, h, 0)};
+}
+
+bool ChessboardPoseOptions::Check(std::string* why) const {
+  return OptionAbove(why, "max_rms_px", max_rms_px, 0) &&
+         OptionAbove(why, "min_sigma_px", min_sigma_px, 0);
 }
 
 namespace {

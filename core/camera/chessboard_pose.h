@@ -22,6 +22,7 @@ struct ChessboardPoseOptions {
   // Corner noise never taken below this (px): findChessboardCornersSB's corners are good to about
   // a tenth of a pixel on sharp images, and a residual below that says nothing more.
   double min_sigma_px = 0.05;
+  bool Check(std::string* why) const;
 };
 
 // The board's frame: origin at the board's centre, x along board_width, y along board_height,

@@ -1,7 +1,9 @@
 #include "camera/ellipse_fit.h"
+
 #include "camera/ellipse_bias.h"
 #include "camera/ellipse_penalised.h"
 #include "camera/point_parameter_solver.h"
+#include "common/option_check.h"
 
 #include <ceres/ceres.h>
 
@@ -10,6 +12,12 @@
 #include <opencv2/imgproc.hpp>
 
 namespace ringcal {
+
+bool EllipseFitOptions::Check(std::string* why) const {
+  return OptionAtLeast(why, "max_iterations", max_iterations, 1) &&
+         OptionAtLeast(why, "huber_px", huber_px, 0) &&
+         OptionAtLeast(why, "max_axis_per_extent", max_axis_per_extent, 0);
+}
 
 namespace {
 

@@ -29,6 +29,7 @@ struct EllipseFitOptions {
   // one (camera/ellipse_penalised.h). On such arcs the corrected fit keeps a tail of ellipses
   // much too large and the penalised one comes out too small; their errors partly cancel.
   bool penalise_partial_arcs = true;
+  bool Check(std::string* why) const;
 };
 
 // Geometric fit started from `start` (the algebraic fit when absent), its bias removed as the

@@ -1,5 +1,7 @@
 #include "camera/ring_segmentation.h"
 
+#include "common/option_check.h"
+
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
@@ -9,6 +11,18 @@
 #include "camera/ring_absence.h"
 
 namespace ringcal {
+
+bool RingSegmentationOptions::Check(std::string* why) const {
+  // An edge fit has 5 parameters and its coverage is a share of the normals: far more than 5.
+  constexpr int kMinEdgeSamples = 16;
+  if (roi && (roi->width <= 0 || roi->height <= 0))
+    return OptionAbove(why, "roi width and height", std::min(roi->width, roi->height), 0);
+  return OptionAbove(why, "min_outer_axis_px", min_outer_axis_px, 0) &&
+         OptionIn(why, "ratio_tolerance", ratio_tolerance, 0, 1) &&
+         OptionIn(why, "max_centre_offset", max_centre_offset, 0, 1) &&
+         OptionAtLeast(why, "edge_samples", edge_samples, kMinEdgeSamples) &&
+         OptionAbove(why, "edge_search_px", edge_search_px, 0);
+}
 
 namespace {
 

@@ -30,6 +30,7 @@ struct RingSegmentationOptions {
   std::optional<cv::Rect> roi;     // only this part of the image
   int edge_samples = 480;          // normals per boundary for the sub-pixel edges
   double edge_search_px = 4;       // how far along a normal the edge is looked for
+  bool Check(std::string* why) const;
 };
 
 struct RingEdges {

@@ -1,10 +1,16 @@
 #include "extrinsic/arun.h"
 
+#include "common/option_check.h"
+
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <cmath>
 
 namespace ringcal::extrinsic {
+
+bool ArunOptions::Check(std::string* why) const {
+  return OptionAtLeast(why, "normal_weight", normal_weight, 0);
+}
 
 StatusOr<Rigid3> ArunInitialGuess(const std::vector<PosePair>& poses, const ArunOptions& o) {
   // Every feature pair is a correspondence of centres and of normals (the ring: one a pose).

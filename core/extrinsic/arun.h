@@ -16,6 +16,7 @@ struct ArunOptions {
   // one plane at the lidar's height; the centres then leave the tilt about the lidar's horizontal
   // axes weakly determined, and the normals pin it. 0 = centres only (the paper's eqs. 15-18).
   double normal_weight = 1.0;
+  bool Check(std::string* why) const;
 };
 
 // T_camera_lidar with camera centre ~ R * lidar centre + t. Needs 3 poses at least (2 with

@@ -210,6 +210,10 @@ CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const Calib
     v.id = p.id;
     out.poses.push_back(v);
   }
+  if (std::string why; !o.Check(&why)) {
+    out.message = "the solver's options: " + why;
+    return out;  // kNotPossible
+  }
   // The first solve starts from the poses that agree with each other; every pass then judges
   // every pose, those left out included, against the transform of the poses in.
   std::vector<size_t> active = ConsensusSet(all, o.arun);

@@ -50,6 +50,8 @@ struct CalibrateOptions {
   // The session turns it off and decides after refining the intrinsics with the lidar, which can
   // remove the error every pose shares.
   bool refuse_inconsistent = true;
+  // Whether every value is in its range; else *why names the first that is not, and its value.
+  bool Check(std::string* why) const;
 };
 
 struct PoseVerdict {

@@ -68,6 +68,7 @@ StatusOr<Session> Session::Open(const std::filesystem::path& path,
 StatusOr<Session> Session::FromDataset(Dataset dataset,
                                        const std::filesystem::path& intrinsics_file,
                                        const SessionOptions& options) {
+  if (std::string why; !options.Check(&why)) return Status::Error("the options: " + why);
   Session s;
   s.dataset_ = std::move(dataset);
   s.options_ = options;

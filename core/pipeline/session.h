@@ -72,6 +72,8 @@ struct SessionOptions {
   ChessboardPoseOptions chessboard;
   lidar::PlainBoardOptions plain_board;
   extrinsic::CalibrateOptions solver;
+  // Every nested options struct's Check: *why names the first value out of range.
+  bool Check(std::string* why) const;
 };
 
 class Session {

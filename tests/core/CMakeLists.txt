@@ -33,6 +33,7 @@ ringcal_test(ringcal_core_tests core
     lidar_test.cpp
     log_test.cpp
     odd_data_test.cpp
+    options_check_test.cpp
     overlay_test.cpp
     projection_test.cpp
     real_chessboard_test.cpp
