@@ -93,6 +93,7 @@ add_library(ringcal_core STATIC
   pipeline/session_accuracy.cpp
   pipeline/session_intrinsics.cpp
   pipeline/session_joint.cpp
+  pipeline/parameters.cpp
   pipeline/session_file.cpp
   pipeline/session_options.cpp
   pipeline/session_gates.cpp

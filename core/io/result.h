@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "camera/intrinsics.h"
@@ -27,6 +28,14 @@ struct PoseOutcome {
   std::string reason;       // why not used (empty when used)
 };
 
+// A value a result was computed with (pipeline/parameters.h says what each key is): a number,
+// a switch or a choice.
+using ParameterValue = std::variant<double, bool, std::string>;
+struct ParameterSetting {
+  std::string key;
+  ParameterValue value;
+};
+
 struct CalibrationResult {
   Rigid3 T_camera_lidar;
   std::optional<Eigen::Matrix<double, 6, 6>> covariance;  // absent = not estimated
@@ -39,6 +48,9 @@ struct CalibrationResult {
   double residual_rms = 0;  // m
   // Leave-one-out prediction error and the 1-sigma at ranges (extrinsic/accuracy.h).
   std::optional<extrinsic::Accuracy> accuracy;
+  // The parameters it was computed with, so that what is drawn from it (`ringcal overlay`) is
+  // detected as it was; empty in files written before they were kept.
+  std::vector<ParameterSetting> parameters;
   std::string created;   // ISO 8601; filled in when written if empty
   std::string software;  // "ringcal VERSION"; filled in when written if empty
 };

@@ -110,7 +110,47 @@ bool AccuracyFromTree(const json& j, extrinsic::Accuracy* a, std::string* error)
   return true;
 }
 
+// A result's parameters are a dozen; more is not a result's (a file's damage, or a bomb).
+constexpr size_t kMaxParameterSettings = 1000;
+
 }  // namespace
+
+ordered_json ParameterSettingsToTree(const std::vector<ParameterSetting>& settings) {
+  ordered_json j = ordered_json::object();
+  // A whole number below this is written as one (a count reads as 2, not 2.0).
+  constexpr double kMaxWrittenWhole = 1e15;
+  for (const ParameterSetting& s : settings) {
+    const double* v = std::get_if<double>(&s.value);
+    if (v && std::floor(*v) == *v && std::abs(*v) < kMaxWrittenWhole)
+      j[s.key] = static_cast<long long>(*v);
+    else
+      std::visit([&](const auto& x) { j[s.key] = x; }, s.value);
+  }
+  return j;
+}
+
+std::optional<std::vector<ParameterSetting>> ParameterSettingsFromTree(const json& j,
+                                                                       std::string* error) {
+  if (!j.is_object() || j.size() > kMaxParameterSettings) {
+    *error = "'parameters' should be a mapping of at most " +
+             std::to_string(kMaxParameterSettings) + " keys";
+    return std::nullopt;
+  }
+  std::vector<ParameterSetting> settings;
+  for (const auto& [key, v] : j.items()) {
+    if (v.is_boolean()) {
+      settings.push_back({key, v.get<bool>()});
+    } else if (v.is_number()) {
+      settings.push_back({key, v.get<double>()});
+    } else if (v.is_string()) {
+      settings.push_back({key, v.get<std::string>()});
+    } else {
+      *error = "'parameters." + key + "' should be a number, true/false or a name";
+      return std::nullopt;
+    }
+  }
+  return settings;
+}
 
 ordered_json ResultToTree(const CalibrationResult& r) {
   ordered_json j;
@@ -154,6 +194,7 @@ ordered_json ResultToTree(const CalibrationResult& r) {
   j["poses"] = poses;
   j["residual_rms"] = r.residual_rms;
   if (r.accuracy) j["accuracy"] = AccuracyToTree(*r.accuracy);
+  if (!r.parameters.empty()) j["parameters"] = ParameterSettingsToTree(r.parameters);
   j["created"] = r.created.empty() ? NowIso8601() : r.created;
   j["software"] = r.software.empty() ? std::string(kSoftware) : r.software;
   return j;
@@ -325,6 +366,11 @@ std::optional<CalibrationResult> ResultFromTree(const json& j, std::string* erro
     extrinsic::Accuracy a;
     if (!AccuracyFromTree(j["accuracy"], &a, error)) return std::nullopt;
     r.accuracy = a;
+  }
+  if (j.contains("parameters")) {
+    auto settings = ParameterSettingsFromTree(j["parameters"], error);
+    if (!settings) return std::nullopt;
+    r.parameters = std::move(*settings);
   }
   if (j.contains("created") && j["created"].is_string())
     r.created = j["created"].get<std::string>();

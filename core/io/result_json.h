@@ -11,4 +11,10 @@ nlohmann::ordered_json ResultToTree(const CalibrationResult& result);
 // *error gets the reason when the tree is not a valid result (the caller adds the file name).
 std::optional<CalibrationResult> ResultFromTree(const nlohmann::json& tree, std::string* error);
 
+// The "parameters" mapping of result and session files: each value a number, true/false or a
+// name. What each key may hold is pipeline/parameters.h's to check.
+nlohmann::ordered_json ParameterSettingsToTree(const std::vector<ParameterSetting>& settings);
+std::optional<std::vector<ParameterSetting>> ParameterSettingsFromTree(const nlohmann::json& tree,
+                                                                       std::string* error);
+
 }  // namespace ringcal

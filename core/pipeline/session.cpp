@@ -16,6 +16,7 @@
 #include "io/scan_io.h"
 #include "lidar/lidar_spot.h"
 #include "pipeline/board_pose.h"
+#include "pipeline/parameters.h"
 #include "pipeline/summary_text.h"
 
 namespace ringcal::pipeline {
@@ -408,6 +409,7 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
   if (k_covariance) r.intrinsics_sigma = k_covariance->diagonal().cwiseMax(0.0).cwiseSqrt().eval();
   r.residual_rms = out.summary.residual_rms;
   r.accuracy = out.summary.accuracy;
+  r.parameters = ParameterSettings(options_);
   r.created = NowIso8601();
   r.software = kSoftware;
   for (const PoseState& p : poses_) {

@@ -7,6 +7,7 @@
 #include "common/files.h"
 #include "common/text_limits.h"
 #include "io/result_json.h"
+#include "pipeline/parameters.h"
 #include "pipeline/summary_json.h"
 
 namespace ringcal::pipeline {
@@ -17,65 +18,27 @@ using nlohmann::ordered_json;
 
 namespace {
 
-// The "parameters" object: every key optional, each checked for its type and range.
-bool ReadParameters(const json& p, SessionOptions* o, std::string* why) {
-  auto number = [&](const char* key, double lo, double hi, double* out) {
-    if (!p.contains(key)) return true;
-    if (!p[key].is_number() || !(p[key].get<double>() >= lo && p[key].get<double>() <= hi)) {
-      *why = std::string("'") + key + "' should be a number from " + std::to_string(lo) + " to " +
-             std::to_string(hi);
-      return false;
-    }
-    *out = p[key].get<double>();
-    return true;
-  };
-  if (p.contains("camera_model")) {
-    const std::string m = p["camera_model"].is_string() ? p["camera_model"].get<std::string>() : "";
-    if (m == "auto") {
-      o->camera_model.reset();
-    } else if (auto model = IntrinsicsSourceFromString(m)) {
-      o->camera_model = *model;
-    } else {
-      *why = "'camera_model' should be auto, given, joint, two-focal or one-focal";
-      return false;
-    }
+// The "parameters" object: every key optional, each checked by the registry for its type and
+// range. Files from before principal_point_x and _y kept the held point as principal_point_value,
+// [x, y].
+Status ReadParameters(json p, SessionOptions* o) {
+  if (p.contains("principal_point_value")) {
+    const json v = p["principal_point_value"];
+    if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
+      return Status::Error("'principal_point_value' should be [x, y] in pixels");
+    p["principal_point_x"] = v[0];
+    p["principal_point_y"] = v[1];
+    p.erase("principal_point_value");
   }
-  if (p.contains("principal_point")) {
-    bool found = false;
-    for (PrincipalPoint pp : {PrincipalPoint::kAuto, PrincipalPoint::kFree, PrincipalPoint::kCentre,
-                              PrincipalPoint::kGiven, PrincipalPoint::kValue})
-      if (p["principal_point"] == ToString(pp)) o->principal_point = pp, found = true;
-    if (!found) {
-      *why = "'principal_point' should be auto, free, centre, given or value";
-      return false;
-    }
-  }
-  if (o->principal_point == PrincipalPoint::kValue) {
-    const json& v = p.contains("principal_point_value") ? p["principal_point_value"] : json();
-    if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number()) {
-      *why = "'principal_point_value' should be [x, y] in pixels";
-      return false;
-    }
-    o->principal_point_value = Eigen::Vector2d(v[0].get<double>(), v[1].get<double>());
-  }
-  double layers = o->lidar.min_layers_on_hole;
-  const bool ok = number("min_edge_coverage", 0, 1, &o->camera.min_edge_coverage) &&
-                  number("max_edge_rms_px", 0, 100, &o->camera.max_edge_rms_px) &&
-                  number("max_inner_radius_misfit", 0, 1, &o->camera.max_inner_radius_misfit) &&
-                  number("min_layers_on_hole", 1, 1000, &layers) &&
-                  number("max_radius_misfit", 0, 10, &o->lidar.max_radius_misfit) &&
-                  number("max_border_rms", 0, 10, &o->lidar.max_border_rms) &&
-                  number("outlier_floor", 0, 100, &o->solver.outlier_floor);
-  if (!ok) return false;
-  o->lidar.min_layers_on_hole = static_cast<int>(layers);
-  if (p.contains("leave_one_out")) {
-    if (!p["leave_one_out"].is_boolean()) {
-      *why = "'leave_one_out' should be true or false";
-      return false;
-    }
-    o->solver.leave_one_out = p["leave_one_out"].get<bool>();
-  }
-  return true;
+  if (p.contains("principal_point") && p["principal_point"] == ToString(PrincipalPoint::kValue) &&
+      !(p.contains("principal_point_x") && p.contains("principal_point_y")))
+    return Status::Error(
+        "'principal_point' is value: 'principal_point_x' and 'principal_point_y' "
+        "should say where, px");
+  std::string why;
+  auto settings = ParameterSettingsFromTree(p, &why);
+  if (!settings) return Status::Error(why);
+  return ApplyParameterSettings(*settings, o);
 }
 
 // {"min": [x, y, z], "max": [x, y, z]}: the numbers under each key (ParseLidarBox checks them).
@@ -106,22 +69,7 @@ Status WriteSessionFile(const SessionFile& s, const fs::path& path) {
   for (const auto& [id, b] : s.lidar_rois)
     boxes[id] = b ? ordered_json{{"min", b->min}, {"max", b->max}} : ordered_json();
   j["lidar_roi"] = boxes;
-  const SessionOptions& o = s.options;
-  j["method"] = extrinsic::ToString(o.solver.method);
-  ordered_json p;
-  p["camera_model"] = o.camera_model ? ToString(*o.camera_model) : "auto";
-  p["principal_point"] = ToString(o.principal_point);
-  if (o.principal_point == PrincipalPoint::kValue)
-    p["principal_point_value"] = {o.principal_point_value.x(), o.principal_point_value.y()};
-  p["min_edge_coverage"] = o.camera.min_edge_coverage;
-  p["max_edge_rms_px"] = o.camera.max_edge_rms_px;
-  p["max_inner_radius_misfit"] = o.camera.max_inner_radius_misfit;
-  p["min_layers_on_hole"] = o.lidar.min_layers_on_hole;
-  p["max_radius_misfit"] = o.lidar.max_radius_misfit;
-  p["max_border_rms"] = o.lidar.max_border_rms;
-  p["outlier_floor"] = o.solver.outlier_floor;
-  p["leave_one_out"] = o.solver.leave_one_out;
-  j["parameters"] = p;
+  j["parameters"] = ParameterSettingsToTree(ParameterSettings(s.options));
   if (s.result) j["result"] = ResultToTree(*s.result);
   if (s.result && s.summary) j["summary"] = SummaryToTree(*s.summary);
   return WriteFileAtomically(path, j.dump(2) + "\n");
@@ -191,7 +139,7 @@ StatusOr<SessionFile> ReadSessionFile(const fs::path& path) {
       s.lidar_rois[it.key()] = box;
     }
   }
-  if (j.contains("method")) {
+  if (j.contains("method")) {  // files from before it was among the parameters
     const auto m = j["method"].is_string()
                        ? extrinsic::MethodFromString(j["method"].get<std::string>())
                        : std::nullopt;
@@ -201,8 +149,8 @@ StatusOr<SessionFile> ReadSessionFile(const fs::path& path) {
   if (j.contains("parameters")) {
     const json& p = j["parameters"];
     if (!p.is_object()) return error("'parameters' should be an object");
-    std::string why;
-    if (!ReadParameters(p, &s.options, &why)) return error("'parameters': " + why);
+    if (const Status st = ReadParameters(p, &s.options); !st.ok())
+      return error("'parameters': " + st.message());
   }
   if (j.contains("result") && !j["result"].is_null()) {
     std::string why;
@@ -216,6 +164,28 @@ StatusOr<SessionFile> ReadSessionFile(const fs::path& path) {
     if (!s.summary) return error("'summary': " + why);
   }
   return s;
+}
+
+StatusOr<Session> OpenSessionFile(const SessionFile& file, const fs::path& intrinsics_file,
+                                  const SessionOptions& options,
+                                  std::vector<std::string>* warnings) {
+  std::error_code ec;
+  if (!fs::exists(file.dataset, ec))
+    return Status::Error(FileError(file.dataset, "the session's dataset is not there"));
+  auto session = Session::Open(file.dataset, intrinsics_file, options, warnings);
+  if (!session) return session;
+  auto gone = [&](const std::string& id, const char* what) {
+    if (warnings)
+      warnings->push_back("the session's " + std::string(what) + " of pose '" + id +
+                          "' is left out: the dataset has no such pose");
+  };
+  for (const auto& [id, reason] : file.rejected)
+    if (!session->Reject(id, reason)) gone(id, "rejection");
+  for (const auto& [id, roi] : file.image_rois)
+    if (!session->SetImageRoi(id, roi)) gone(id, "image region");
+  for (const auto& [id, box] : file.lidar_rois)
+    if (!session->SetLidarRoi(id, box)) gone(id, "lidar box");
+  return session;
 }
 
 }  // namespace ringcal::pipeline

@@ -39,4 +39,12 @@ struct SessionFile {
 Status WriteSessionFile(const SessionFile& session, const std::filesystem::path& path);
 StatusOr<SessionFile> ReadSessionFile(const std::filesystem::path& path);
 
+// The session a file holds, as the workbench left it: its dataset opened with `options` (the
+// file's, or those with the caller's changes), the operator's rejections and each pose's regions
+// applied. A pose the file names that the dataset no longer has is told in *warnings.
+StatusOr<Session> OpenSessionFile(const SessionFile& file,
+                                  const std::filesystem::path& intrinsics_file,
+                                  const SessionOptions& options,
+                                  std::vector<std::string>* warnings);
+
 }  // namespace ringcal::pipeline

@@ -55,7 +55,9 @@ TEST(SessionFile, BadParametersNameTheFileAndTheKey) {
   const std::pair<const char*, const char*> cases[] = {
       {R"("min_edge_coverage": 2)", "min_edge_coverage"},
       {R"("camera_model": "three-focal")", "camera_model"},
-      {R"("principal_point": "value")", "principal_point_value"},
+      {R"("principal_point": "value")", "principal_point_x"},
+      {R"("principal_point": "value", "principal_point_value": [3])", "principal_point_value"},
+      {R"("min_layers_on_hole": 1)", "min_layers_on_hole"},
       {R"("leave_one_out": "yes")", "leave_one_out"},
   };
   for (const auto& [body, key] : cases) {
