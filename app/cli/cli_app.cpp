@@ -61,6 +61,8 @@ int Run(int argc, char** argv) {
       return app.exit(e);
     } catch (const CLI::CallForVersion& e) {
       return app.exit(e);
+    } catch (const CLI::Success& e) {  // a listing such as calibrate --help-parameters, printed
+      return app.exit(e);
     } catch (const CLI::ParseError& e) {
       app.exit(e);  // prints the reason and the usage
       return kExitBadInput;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "cli/cli_app.h"
@@ -14,8 +15,10 @@
 #include "common/staged_outputs.h"
 #include "io/exports.h"
 #include "io/result.h"
+#include "pipeline/parameters.h"
 #include "pipeline/report_html.h"
 #include "pipeline/session.h"
+#include "pipeline/session_file.h"
 #include "pipeline/summary_text.h"
 
 namespace ringcal::cli {
@@ -23,7 +26,7 @@ namespace ringcal::cli {
 namespace {
 
 struct CalibrateCommandOptions {
-  std::string dataset;
+  std::string dataset;  // or a workbench session file (.ringcal)
   std::string output = "result.json";
   std::string camera_model;
   std::string intrinsics;
@@ -34,10 +37,21 @@ struct CalibrateCommandOptions {
   std::string method = "refine";
   bool no_leave_one_out = false;
   double max_sigma_mm = 1000 * extrinsic::CalibrateOptions{}.max_translation_sigma;
+  std::vector<std::string> sets;  // KEY=VALUE, over the session file's and the options above
+  // Which of the options with a default were typed: only those change a session file's values.
+  bool method_given = false, max_sigma_given = false;
 };
 
 int RunCalibrate(const CalibrateCommandOptions& c) {
-  pipeline::SessionOptions options;
+  // A session file: the workbench's parameters, rejections and regions, as it saved them.
+  std::optional<pipeline::SessionFile> session_file;
+  if (std::filesystem::path(c.dataset).extension() == ".ringcal") {
+    auto f = pipeline::ReadSessionFile(c.dataset);
+    if (!f) return BadInput(f.message());
+    session_file = std::move(*f);
+  }
+  pipeline::SessionOptions options =
+      session_file ? session_file->options : pipeline::SessionOptions{};
   if (!c.camera_model.empty()) {
     const auto model = IntrinsicsSourceFromString(c.camera_model);
     if (!model) return BadInput("--camera-model must be joint, two-focal, one-focal or given");
@@ -62,13 +76,20 @@ int RunCalibrate(const CalibrateCommandOptions& c) {
                       "'");
     }
   }
-  const auto method = extrinsic::MethodFromString(c.method);
-  if (!method) return BadInput("--method must be refine, arun or icp");
-  options.solver.method = *method;
-  options.solver.leave_one_out = !c.no_leave_one_out;
-  if (!(c.max_sigma_mm >= 0) || !std::isfinite(c.max_sigma_mm))
-    return BadInput("--max-sigma must be a number of millimetres, 0 or more (0: no limit)");
-  options.solver.max_translation_sigma = c.max_sigma_mm / 1000;
+  if (c.method_given) {
+    const auto method = extrinsic::MethodFromString(c.method);
+    if (!method) return BadInput("--method must be refine, arun or icp");
+    options.solver.method = *method;
+  }
+  if (c.no_leave_one_out) options.solver.leave_one_out = false;
+  if (c.max_sigma_given) {
+    const pipeline::Parameter* sigma = pipeline::FindParameter("max_translation_sigma");
+    if (const Status s = sigma->Set(c.max_sigma_mm / 1000, &options); !s.ok())
+      return BadInput("--max-sigma (mm): " + s.message());
+  }
+  for (const std::string& set : c.sets)
+    if (const Status s = pipeline::SetParameterFromText(set, &options); !s.ok())
+      return BadInput(s.message());
   std::vector<ExportRequest> exports;
   for (const std::string& spec : c.exports) {
     auto request = ParseExportRequest(spec);
@@ -90,7 +111,9 @@ int RunCalibrate(const CalibrateCommandOptions& c) {
   }
 
   std::vector<std::string> warnings;
-  auto session = pipeline::Session::Open(c.dataset, c.intrinsics, options, &warnings);
+  auto session = session_file
+                     ? pipeline::OpenSessionFile(*session_file, c.intrinsics, options, &warnings)
+                     : pipeline::Session::Open(c.dataset, c.intrinsics, options, &warnings);
   for (const std::string& w : warnings) std::cerr << "ringcal: warning: " << w << "\n";
   if (!session) return BadInput(session.message());
   std::vector<std::filesystem::path> outputs{c.output};
@@ -161,7 +184,17 @@ int RunCalibrate(const CalibrateCommandOptions& c) {
 void AddCalibrateCommand(CLI::App& app, int* exit_code) {
   auto o = std::make_shared<CalibrateCommandOptions>();
   CLI::App* cmd = app.add_subcommand("calibrate", "Solve T_camera_lidar from a dataset");
-  cmd->add_option("DATASET", o->dataset, "Dataset folder or its dataset.yaml")->required();
+  cmd->add_flag_callback(
+      "--help-parameters",
+      [] {
+        std::fputs(pipeline::ParametersHelp().c_str(), stdout);
+        throw CLI::Success();
+      },
+      "List the parameters --set takes, with their units, ranges and defaults, and exit");
+  cmd->add_option("DATASET", o->dataset,
+                  "Dataset folder, its dataset.yaml, or a workbench session (.ringcal): its "
+                  "parameters, rejected poses and regions")
+      ->required();
   cmd->add_option("-o,--output", o->output, "Result file (.json or .yaml)")->capture_default_str();
   cmd->add_option("--camera-model", o->camera_model,
                   "given (default with intrinsics), joint (default without: two-focal refined "
@@ -176,14 +209,23 @@ void AddCalibrateCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--report", o->report,
                   "Also write a self-contained HTML report: the transform, the poses and their "
                   "overlays");
-  cmd->add_option("--method", o->method, "refine (default), arun (initial guess only) or icp")
-      ->capture_default_str();
-  cmd->add_option("--max-sigma", o->max_sigma_mm,
-                  "Refuse (exit 3) a result whose translation 1-sigma is above this, mm (0: no "
-                  "limit)")
-      ->capture_default_str();
+  CLI::Option* method =
+      cmd->add_option("--method", o->method, "refine (default), arun (initial guess only) or icp")
+          ->capture_default_str();
+  CLI::Option* max_sigma =
+      cmd->add_option("--max-sigma", o->max_sigma_mm,
+                      "Refuse (exit 3) a result whose translation 1-sigma is above this, mm (0: "
+                      "no limit)")
+          ->capture_default_str();
+  cmd->add_option("--set", o->sets,
+                  "KEY=VALUE: a parameter, as the workbench's Parameters panel has it (see "
+                  "--help-parameters); may be given again for another");
   cmd->add_flag("--no-leave-one-out", o->no_leave_one_out, "Skip the per-pose influence check");
-  cmd->callback([o, exit_code] { *exit_code = RunCalibrate(*o); });
+  cmd->callback([o, exit_code, method, max_sigma] {
+    o->method_given = method->count() > 0;
+    o->max_sigma_given = max_sigma->count() > 0;
+    *exit_code = RunCalibrate(*o);
+  });
 }
 
 }  // namespace ringcal::cli

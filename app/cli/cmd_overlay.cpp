@@ -13,6 +13,7 @@
 #include "common/staged_outputs.h"
 #include "io/image_io.h"
 #include "pipeline/overlay.h"
+#include "pipeline/parameters.h"
 
 namespace ringcal::cli {
 
@@ -26,7 +27,11 @@ int RunOverlay(const OverlayCommandOptions& c) {
   auto result = ReadResult(c.result);
   if (!result) return BadInput(result.message());
   std::vector<std::string> warnings;
+  // Detected again as they were for the result (a file from before the result kept them: the
+  // defaults).
   pipeline::SessionOptions options;
+  if (const Status s = pipeline::ApplyParameterSettings(result->parameters, &options); !s.ok())
+    return BadInput(FileError(c.result, "its parameters: " + s.message()));
   auto session = pipeline::Session::Open(c.dataset, {}, options, &warnings);
   if (!session) return BadInput(session.message());
   const Intrinsics k = result->intrinsics ? *result->intrinsics : session->intrinsics();
