@@ -1,20 +1,18 @@
-// The Parameters dock: the detection and solver options a user may want to turn, in a form.
-// Every edit is reported with the whole option set and whether the detections depend on it
-// (then the poses are detected again) or only the solve (then it is only solved again).
+// The Parameters dock: every parameter of the registry (pipeline/parameters.h) in a form, with
+// its range, unit and help as the registry says them. Every edit is reported with the whole option
+// set and whether the detections depend on it (then the poses are detected again) or only the
+// solve (then it is only solved again).
 #pragma once
 
 #include <QStringList>
 #include <QWidget>
-#include <utility>
+#include <string>
 #include <vector>
 
-#include "pipeline/session.h"
+#include "pipeline/parameters.h"
 
-class QCheckBox;
-class QComboBox;
-class QDoubleSpinBox;
+class QLabel;
 class QPushButton;
-class QSpinBox;
 
 namespace ringcal::ui {
 
@@ -32,34 +30,34 @@ class ParametersPanel : public QWidget {
   const pipeline::SessionOptions& defaults() const { return defaults_; }
   // The edits since the defaults, as one edit (undoable like any other); false when none.
   bool ResetToDefaults();
-  // The widgets whose value is not the default (named by their form labels), for tests and the
-  // reset button's tooltip.
+  // The parameters whose value is not the default (named by their form labels), for tests and
+  // the reset button's tooltip.
   QStringList NonDefault() const;
+  // The widget that edits a parameter (its objectName is the key); nullptr for an unknown key.
+  QWidget* Field(const std::string& key) const;
 
  signals:
   void edited(const pipeline::SessionOptions& before, const pipeline::SessionOptions& after,
               bool detection);
 
  private:
-  void Read(bool detection);
+  struct Row {
+    const pipeline::Parameter* parameter = nullptr;
+    QWidget* field = nullptr;
+    QString base_tooltip;
+  };
+  void Read(const Row& row);
+  void Show(const Row& row, const ParameterValue& value);
+  ParameterValue Value(const Row& row) const;
+  // The value as the panel shows it, with its unit or its choice's label.
+  QString Text(const Row& row, const ParameterValue& value) const;
   void MarkNonDefault();
+  void EnableDependent();
 
   pipeline::SessionOptions options_, defaults_;
   bool showing_ = false;
-  QComboBox* model_ = nullptr;
-  QComboBox* principal_point_ = nullptr;
-  QDoubleSpinBox* edge_coverage_ = nullptr;
-  QDoubleSpinBox* edge_rms_ = nullptr;
-  QDoubleSpinBox* radii_misfit_ = nullptr;
-  QSpinBox* min_layers_ = nullptr;
-  QDoubleSpinBox* radius_misfit_ = nullptr;
-  QDoubleSpinBox* border_rms_ = nullptr;
-  QComboBox* method_ = nullptr;
-  QCheckBox* leave_one_out_ = nullptr;
-  QDoubleSpinBox* outlier_floor_ = nullptr;
+  std::vector<Row> rows_;
   QPushButton* reset_ = nullptr;
-  // Each value's widget with its form label's text, and whether it is at its default.
-  std::vector<std::pair<QWidget*, QString>> labelled_;
 };
 
 }  // namespace ringcal::ui

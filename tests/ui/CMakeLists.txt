@@ -1,7 +1,7 @@
 find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Test)
 find_package(nlohmann_json 3 REQUIRED)
 ringcal_test(ringcal_ui_tests ui OWN_MAIN
-  SOURCES basics_test.cpp chessboard_ui_test.cpp pose_advice_test.cpp regions_ui_test.cpp main_window_test.cpp pose_table_test.cpp
+  SOURCES basics_test.cpp chessboard_ui_test.cpp parameters_registry_test.cpp pose_advice_test.cpp regions_ui_test.cpp main_window_test.cpp pose_table_test.cpp
     layout_test.cpp picture_view_test.cpp reopening_test.cpp residual_chart_test.cpp trust_ui_test.cpp
     workbench_test.cpp
     ui_test_main.cpp

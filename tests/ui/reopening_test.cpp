@@ -196,7 +196,7 @@ TEST(Reopening, ParametersStartFromTheDefaultsMarkChangesAndReset) {
   window.show();
   test::OpenSample(window);
   ui::ParametersPanel* panel = window.parameters();
-  auto* layers = panel->findChild<QSpinBox*>("minLayers");
+  auto* layers = panel->findChild<QSpinBox*>("min_layers_on_hole");
   auto* reset = panel->findChild<QPushButton*>("resetParameters");
   ASSERT_TRUE(layers && reset);
   EXPECT_TRUE(panel->NonDefault().isEmpty());

@@ -280,7 +280,7 @@ TEST(Workbench, ParameterEditsRerunWhatDependsOnThemAndUndo) {
   EXPECT_EQ(window.session()->options().solver.method, extrinsic::Method::kArun);
   // A detection parameter: the sample's 4 layers no longer suffice, every lidar side fails, and
   // the solve that follows says it is not possible.
-  auto* layers = window.parameters()->findChild<QSpinBox*>("minLayers");
+  auto* layers = window.parameters()->findChild<QSpinBox*>("min_layers_on_hole");
   ASSERT_NE(layers, nullptr);
   const int before = layers->value();
   layers->setValue(5);
