@@ -47,8 +47,17 @@ std::vector<size_t> Inliers(const Ellipse& e, const std::vector<Eigen::Vector2d>
   return keep;
 }
 
-// Keeps the points within 4 robust standard deviations of the ellipse (0.25 to 1.5 px): after a
-// first pass at 1.5 px, what a straight occluder's edge left that the fit half followed.
+// An edge point further than this off its ellipse (px) is not the ellipse's: sub-pixel edges lie
+// within a few tenths of a pixel of it, an occluder's or a reflection's edge anywhere.
+constexpr double kEdgeInlierPx = 1.5;
+// The second pass keeps the points within this many robust standard deviations of the refit, but
+// never fewer than those within kTightInlierFloorPx (a sharp image's sigma can be 0.05 px) nor
+// beyond kEdgeInlierPx.
+constexpr double kTightInlierSigmas = 4;
+constexpr double kTightInlierFloorPx = 0.25;
+
+// Keeps the points within kTightInlierSigmas robust standard deviations of the ellipse: after a
+// first pass at kEdgeInlierPx, what a straight occluder's edge left that the fit half followed.
 std::vector<size_t> TightInliers(const Ellipse& e, const std::vector<Eigen::Vector2d>& pts) {
   std::vector<double> r(pts.size());
   for (size_t i = 0; i < pts.size(); ++i) r[i] = e.Distance(pts[i]);
@@ -56,7 +65,7 @@ std::vector<size_t> TightInliers(const Ellipse& e, const std::vector<Eigen::Vect
   std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2),
                    sorted.end());
   const double sigma = sorted.empty() ? 0 : 1.4826 * sorted[sorted.size() / 2];
-  const double limit = std::clamp(4 * sigma, 0.25, 1.5);
+  const double limit = std::clamp(kTightInlierSigmas * sigma, kTightInlierFloorPx, kEdgeInlierPx);
   std::vector<size_t> keep;
   for (size_t i = 0; i < pts.size(); ++i)
     if (r[i] < limit) keep.push_back(i);
@@ -104,11 +113,12 @@ void FitRing(const RingEdges& ring, std::vector<Eigen::Vector2d> outer_ideal,
     return;
   }
   // Edge points off the ellipse (an occluder, a reflection) are dropped and the fit redone,
-  // twice: those beyond 1.5 px, then those beyond 4 robust sigmas of the refit (what a straight
-  // occluder's edge left that the first fit half followed). The coverage is judged each time.
+  // twice: those beyond kEdgeInlierPx, then those beyond kTightInlierSigmas robust sigmas of the
+  // refit (what a straight occluder's edge left that the first fit half followed). The coverage is
+  // judged each time.
   for (int pass = 0; pass < 2; ++pass) {
     auto inliers = [pass](const Ellipse& e, const std::vector<Eigen::Vector2d>& pts) {
-      return pass == 0 ? Inliers(e, pts, 1.5) : TightInliers(e, pts);
+      return pass == 0 ? Inliers(e, pts, kEdgeInlierPx) : TightInliers(e, pts);
     };
     outer_ideal = Pick(outer_ideal, inliers(*outer, outer_ideal));
     inner_ideal = Pick(inner_ideal, inliers(*inner, inner_ideal));

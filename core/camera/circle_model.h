@@ -11,6 +11,11 @@
 
 namespace ringcal::circle_model {
 
+// The Huber scale of an edge point's residual in the costs below (px): the sub-pixel edges the
+// detector keeps lie within a few tenths of a pixel of their ellipse, so beyond this a point is
+// down-weighted as one that does not belong (what the edge inlier passes left).
+constexpr double kEdgeHuberPx = 1.5;
+
 // Unit normal from (elevation, azimuth).
 template <typename T>
 void Axis(const T* angles, T* n) {

@@ -162,7 +162,8 @@ RingPoseResult EstimateRingPose(const std::vector<Eigen::Vector2d>& outer,
       psi[k] = CircleAngleOfRay(result.closed_form, x);
       problem.AddResidualBlock(new ceres::AutoDiffCostFunction<ProjectedCircleCost, 2, 3, 2, 1>(
                                    new ProjectedCircleCost(x, r, fx, fy)),
-                               new ceres::HuberLoss(1.5), c, angles, &psi[k]);
+                               new ceres::HuberLoss(circle_model::kEdgeHuberPx), c, angles,
+                               &psi[k]);
       ordering->AddElementToGroup(&psi[k], 0);
       ++k;
     }

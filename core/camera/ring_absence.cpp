@@ -189,8 +189,8 @@ std::string WhyNoRing(const cv::Mat& gray, double radius_ratio, const RingSegmen
       const auto hole_fit = hole >= 0
                                 ? FitEllipseAlgebraic(ToPoints(contours[static_cast<size_t>(hole)]))
                                 : std::nullopt;
-      if (whole && hole_fit && whole->rms <= 1.5 && hole_fit->rms <= 1.5 &&
-          whole->b >= o.min_outer_axis_px) {
+      if (whole && hole_fit && whole->rms <= kMaxContourEllipseRmsPx &&
+          hole_fit->rms <= kMaxContourEllipseRmsPx && whole->b >= o.min_outer_axis_px) {
         const double ra = hole_fit->a / whole->a, rb = hole_fit->b / whole->b;
         if (std::abs(ra - rb) < o.ratio_tolerance && 0.5 * (ra + rb) >= kMinOtherRatio &&
             whole->b >= kMinPieceAxisPx)

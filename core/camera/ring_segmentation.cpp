@@ -94,7 +94,10 @@ std::optional<AreaEdge> EdgeByArea(const cv::Mat& image, const Eigen::Vector2d& 
   for (int i = 0; i <= m; ++i) lo += v[static_cast<size_t>(i)], hi += v[static_cast<size_t>(n - i)];
   lo /= m + 1;
   hi /= m + 1;
-  if (!(hi - lo > 8.0)) return std::nullopt;
+  // Grey levels between the two sides' plateaus below which there is no step to locate: the
+  // noise of a strip's mean (a few levels on 8-bit images) would place it.
+  constexpr double kMinStepContrast = 8.0;
+  if (!(hi - lo > kMinStepContrast)) return std::nullopt;
   double area = 0;
   for (int i = 0; i < n; ++i)
     area += 0.5 * step * (v[static_cast<size_t>(i)] + v[static_cast<size_t>(i + 1)] - 2 * lo);
@@ -221,7 +224,8 @@ RingSearch FindRings(const cv::Mat& gray_in, double radius_ratio,
       if (hierarchy[i][3] >= 0 || hierarchy[i][2] < 0) continue;  // outer contours with a hole
       if (contours[i].size() < 20) continue;
       auto outer = FitEllipseAlgebraic(ToPoints(contours[i], offset));
-      if (!outer || outer->b < o.min_outer_axis_px || outer->rms > 1.5) continue;
+      if (!outer || outer->b < o.min_outer_axis_px || outer->rms > kMaxContourEllipseRmsPx)
+        continue;
       // The largest hole of the region is the ring's inside.
       int best_child = -1;
       double best_area = 0;
@@ -231,7 +235,7 @@ RingSearch FindRings(const cv::Mat& gray_in, double radius_ratio,
       }
       if (best_child < 0 || contours[static_cast<size_t>(best_child)].size() < 12) continue;
       auto inner = FitEllipseAlgebraic(ToPoints(contours[static_cast<size_t>(best_child)], offset));
-      if (!inner || inner->rms > 1.5) continue;
+      if (!inner || inner->rms > kMaxContourEllipseRmsPx) continue;
       const double ra = inner->a / outer->a, rb = inner->b / outer->b;
       if (std::abs(ra - radius_ratio) > o.ratio_tolerance ||
           std::abs(rb - radius_ratio) > o.ratio_tolerance)

@@ -18,6 +18,10 @@ namespace ringcal {
 // anything but the printed black, so one of them separates the ring from both its sides.
 inline constexpr int kRingSearchLevels[] = {40, 55, 70, 85, 100, 120, 140, 165};
 
+// A region's boundary is taken for an ellipse when the algebraic fit lies within this of its
+// contour, RMS (px): a contour's pixel steps leave some 0.3-0.5 px; a corner or a notch several.
+inline constexpr double kMaxContourEllipseRmsPx = 1.5;
+
 // The dark regions of `gray` at one of those levels: their boundaries, and how they nest
 // (cv::RETR_CCOMP: outer boundaries, each with its holes).
 void DarkRegions(const cv::Mat& gray, int level, std::vector<std::vector<cv::Point>>* contours,

@@ -160,7 +160,7 @@ bool Refine(const std::vector<const RingView*>& views, const TargetIntrinsicsOpt
         problem.AddResidualBlock(
             new ceres::AutoDiffCostFunction<circle_model::EdgeWithIntrinsicsCost, 2, 4, 3, 2, 1>(
                 new circle_model::EdgeWithIntrinsicsCost(u, r, one_focal)),
-            new ceres::HuberLoss(1.5), kp, s.c, s.angles, &s.psi[j]);
+            new ceres::HuberLoss(circle_model::kEdgeHuberPx), kp, s.c, s.angles, &s.psi[j]);
         ordering->AddElementToGroup(&s.psi[j], 0);
         ++j;
       }

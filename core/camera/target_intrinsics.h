@@ -15,6 +15,7 @@
 
 #include "camera/ellipse.h"
 #include "camera/intrinsics.h"
+#include "domain/target.h"
 
 namespace ringcal {
 
@@ -31,7 +32,8 @@ struct TargetIntrinsicsOptions {
   std::optional<Eigen::Vector2d> principal_point;
   int image_width = 0, image_height = 0;  // for the numerical conditioning; 0 = from the ellipses
   bool refine = true;                     // the non-linear refinement after the linear solution
-  double outer_radius = 0.33, inner_radius = 0.23;  // m; only their ratio matters for K
+  // m; only their ratio matters for K
+  double outer_radius = kDefaultRingOuterRadius, inner_radius = kDefaultRingInnerRadius;
 };
 
 struct TargetIntrinsicsResult {

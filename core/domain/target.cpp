@@ -1,9 +1,17 @@
 #include "domain/target.h"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 namespace ringcal {
+
+std::string DefaultRingRadiiText() {
+  char text[64];
+  std::snprintf(text, sizeof text, "the ring radii %g m and %g m", kDefaultRingOuterRadius,
+                kDefaultRingInnerRadius);
+  return text;
+}
 
 std::string ToString(TargetType type) {
   return type == TargetType::kChessboard ? "chessboard" : "ring";

@@ -11,6 +11,14 @@
 
 namespace ringcal {
 
+// The paper's ring target (section V.A): a black ring 0.33 m outside, 0.23 m inside, whose inside
+// is a hole through the board. The default of every radius ringcal takes (m).
+inline constexpr double kDefaultRingOuterRadius = 0.33;
+inline constexpr double kDefaultRingInnerRadius = 0.23;
+
+// "the ring radii 0.33 m and 0.23 m": what a dataset without a target is taken to hold.
+std::string DefaultRingRadiiText();
+
 enum class TargetType { kRing, kChessboard };  // "ring", "chessboard"
 std::string ToString(TargetType type);
 std::optional<TargetType> TargetTypeFromString(const std::string& name);
@@ -29,8 +37,8 @@ struct ChessboardSpec {
 struct TargetSpec {
   TargetType type = TargetType::kRing;
   // The ring: a printed black ring whose inner circle is a hole through the board.
-  double outer_radius = 0.33;          // m, outer edge of the printed black ring
-  double inner_radius = 0.23;          // m, inner edge of the ring = border of the hole
+  double outer_radius = kDefaultRingOuterRadius;  // m, outer edge of the printed black ring
+  double inner_radius = kDefaultRingInnerRadius;  // m, inner edge of the ring = border of the hole
   std::optional<double> board_width;   // m; the ring's optional, the chessboard's required
   std::optional<double> board_height;  // m
   ChessboardSpec chessboard;           // type chessboard

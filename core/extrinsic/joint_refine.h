@@ -20,6 +20,7 @@
 
 #include "camera/intrinsics.h"
 #include "camera/target_intrinsics.h"
+#include "domain/target.h"
 #include "geometry/rigid3.h"
 
 namespace ringcal::extrinsic {
@@ -33,9 +34,10 @@ struct JointPose {
 };
 
 struct JointOptions {
-  bool one_focal = false;                           // fx = fy
-  bool principal_point_held = false;                // held at the initial intrinsics' value
-  double outer_radius = 0.33, inner_radius = 0.23;  // m, the ring's edges
+  bool one_focal = false;                         // fx = fy
+  bool principal_point_held = false;              // held at the initial intrinsics' value
+  double outer_radius = kDefaultRingOuterRadius;  // m, the ring's edges
+  double inner_radius = kDefaultRingInnerRadius;
   int max_iterations = 100;
   bool Check(std::string* why) const;
 };

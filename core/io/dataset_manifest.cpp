@@ -165,7 +165,7 @@ StatusOr<Dataset> ParseManifest(const YAML::Node& doc, const fs::path& manifest,
     std::string why;
     if (!ParseTarget(target, &d.target, warnings, &why)) return error(why);
   } else {
-    warnings->push_back("no 'target' given; assuming the ring radii 0.33 m and 0.23 m");
+    warnings->push_back("no 'target' given; assuming " + DefaultRingRadiiText());
   }
   std::string why;
   if (!d.target.Check(&why)) return error(why);

@@ -43,8 +43,8 @@ StatusOr<Dataset> PairDatasetByStem(const fs::path& folder, std::vector<std::str
   Dataset d;
   d.root = folder;
   warnings->push_back(FileError(folder, "no " + std::string(kManifestName) +
-                                            "; poses paired by file name, ring radii assumed "
-                                            "0.33 m and 0.23 m"));
+                                            "; poses paired by file name, " +
+                                            DefaultRingRadiiText() + " assumed"));
   std::set<std::string> used_scans;
   for (const auto& [stem, image] : images) {
     std::string why;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "domain/target.h"
 #include "lidar/hole_border.h"
 
 namespace ringcal::lidar {
@@ -32,10 +33,10 @@ double AlongBeamPlaneSigma(const std::vector<Eigen::Vector3d>& points, const Pla
 constexpr double kMaxSpotHalfAngle = 0.003;
 
 struct CircleFitOptions {
-  double radius = 0.23;        // m, the hole's radius (known)
-  double border_sigma = 0.01;  // m, expected scatter of the border points
-  double plane_sigma = 0.02;   // m, expected scatter of the board points off their plane
-  double robust_scale = 2.5;   // Cauchy loss scale, in sigmas
+  double radius = kDefaultRingInnerRadius;  // m, the hole's radius (known)
+  double border_sigma = 0.01;               // m, expected scatter of the border points
+  double plane_sigma = 0.02;  // m, expected scatter of the board points off their plane
+  double robust_scale = 2.5;  // Cauchy loss scale, in sigmas
   // m: how much smaller than `radius` the hole may look (kMaxSpotHalfAngle times the range); the
   // border then fits the apparent radius in [radius - max_spot_shrink, radius]. 0 holds it.
   double max_spot_shrink = 0;

@@ -31,7 +31,9 @@ struct Gap {
 struct GapOptions {
   double depth_jump = 0.5;      // m: a beam this much farther than both sides went through
   double side_agreement = 0.6;  // m: the two sides' ranges differ by at most this much
-  double max_chord = 0.8;       // m: the widest gap taken for a hole (hole diameter + margin)
+  // m: the widest gap taken for a hole (hole diameter + margin); the ring's detector takes at most
+  // 3 inner radii of its target
+  double max_chord = 0.8;
 };
 
 // Every gap of every layer of every scan that sees through (Gap::SeesThrough).

@@ -208,8 +208,9 @@ LidarDetection DetectLidarTarget(const std::vector<Scan>& scans, const TargetSpe
 
   GapOptions gap_options = o.gaps;
   // The widest chord is the hole's diameter plus a beam step on each side, stretched by the
-  // board's yaw (1 / cos 35 deg): 1.5 diameters leaves room.
-  gap_options.max_chord = std::min(gap_options.max_chord, 3.0 * target.inner_radius);
+  // board's yaw (1 / cos 35 deg): 1.5 diameters (3 radii) leaves room.
+  constexpr double kMaxChordPerRadius = 3.0;
+  gap_options.max_chord = std::min(gap_options.max_chord, kMaxChordPerRadius * target.inner_radius);
   const std::vector<Gap> gaps = FindGaps(beams, static_cast<int>(scans.size()), gap_options);
   if (gaps.empty()) {
     d.verdict =
@@ -231,7 +232,10 @@ LidarDetection DetectLidarTarget(const std::vector<Scan>& scans, const TargetSpe
   auto score = [&](const LidarDetection& c) {
     return std::abs(c.free_radius - target.inner_radius) + c.border_rms;
   };
-  const size_t tried = std::min<size_t>(search.candidates.size(), 3);
+  // A circle fit each, best first: three let a gap between boards or another hole ranked above
+  // the target be passed over, at a third of the cost of all the finder examined.
+  constexpr size_t kCandidatesFitted = 3;
+  const size_t tried = std::min(search.candidates.size(), kCandidatesFitted);
   std::vector<Eigen::Vector3d> usable;  // centres of the candidates that pass as the target
   for (size_t i = 0; i < tried; ++i) {
     LidarDetection c = FitCandidate(search.candidates[i], target, o);

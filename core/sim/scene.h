@@ -22,8 +22,8 @@ namespace ringcal::sim {
 enum class Surface { kNone, kBoard, kRing, kSquare, kWall, kGround };
 
 struct BoardShape {
-  double outer_radius = 0.33;  // m, outer edge of the printed ring
-  double inner_radius = 0.23;  // m, inner edge of the ring = border of the hole
+  double outer_radius = kDefaultRingOuterRadius;  // m, outer edge of the printed ring
+  double inner_radius = kDefaultRingInnerRadius;  // m, inner edge of the ring = border of the hole
   double width = 1.0, height = 1.0;
   bool has_hole = true;  // false: a plain board (a distractor for the lidar)
   bool has_ring = true;
