@@ -18,7 +18,7 @@ bool JobRunner::Start(const QString& name, Job job) {
   if (thread_) return false;
   cancel_ = false;
   thread_ = QThread::create([this, name, job = std::move(job)] {
-    const pipeline::ProgressFn report = [this](const std::string& stage, double fraction) {
+    const ProgressFn report = [this](const std::string& stage, double fraction) {
       const QString text = QString::fromStdString(stage);
       QMetaObject::invokeMethod(
           this, [this, text, fraction] { emit progress(text, fraction); }, Qt::QueuedConnection);

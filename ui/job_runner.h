@@ -17,7 +17,7 @@ class JobRunner : public QObject {
   Q_OBJECT
 
  public:
-  using Job = std::function<void(const std::atomic<bool>* cancel, const pipeline::ProgressFn&)>;
+  using Job = std::function<void(const std::atomic<bool>* cancel, const ProgressFn&)>;
 
   explicit JobRunner(QObject* parent = nullptr);
   ~JobRunner() override;  // cancels and waits for a running job

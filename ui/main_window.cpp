@@ -216,7 +216,7 @@ bool MainWindow::Calibrate() {
   pipeline::Session::SolveOutcome* out = &last_solve_;
   std::vector<QImage>* thumbs = &thumbnails_;
   const bool started = jobs_->Start("calibrate", [s, out, thumbs](const std::atomic<bool>* cancel,
-                                                                  const pipeline::ProgressFn& p) {
+                                                                  const ProgressFn& p) {
     *out = s->Solve(cancel, p);  // detecting the poses a cancelled detection left
     AddThumbnails(s->dataset(), cancel, thumbs);
   });
@@ -228,7 +228,7 @@ void MainWindow::StartDetect() {
   pipeline::Session* s = session_.get();
   std::vector<QImage>* thumbs = &thumbnails_;
   jobs_->Start("detect",
-               [s, thumbs](const std::atomic<bool>* cancel, const pipeline::ProgressFn& p) {
+               [s, thumbs](const std::atomic<bool>* cancel, const ProgressFn& p) {
                  s->Detect(cancel, p);
                  AddThumbnails(s->dataset(), cancel, thumbs);
                });

@@ -18,7 +18,7 @@ bool MainWindow::SaveReport(const QString& path) {
   QString* error = &report_error_;
   const std::string file = path.toStdString();
   const bool started = jobs_->Start(
-      "report", [s, solve, error, file](const std::atomic<bool>*, const pipeline::ProgressFn& p) {
+      "report", [s, solve, error, file](const std::atomic<bool>*, const ProgressFn& p) {
         const Status written = WriteFileAtomically(
             file,
             pipeline::CalibrationReportHtml(

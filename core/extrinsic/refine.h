@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "common/progress.h"
 #include "extrinsic/pose_pair.h"
 #include "geometry/rigid3.h"
 
@@ -25,8 +26,6 @@ struct RefineOptions {
   double converged_rotation = 1e-7;     // rad, change of R between rounds
   bool Check(std::string* why) const;
 };
-
-using ProgressFn = std::function<void(const std::string& stage, double fraction)>;
 
 struct RefineSummary {
   bool usable = false;

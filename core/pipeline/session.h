@@ -16,6 +16,7 @@
 #include "camera/chessboard_pose.h"
 #include "camera/intrinsics.h"
 #include "camera/target_intrinsics.h"
+#include "common/progress.h"
 #include "common/status.h"
 #include "extrinsic/calibrate.h"
 #include "extrinsic/joint_refine.h"
@@ -25,8 +26,6 @@
 #include "lidar/plain_board.h"
 
 namespace ringcal::pipeline {
-
-using ProgressFn = std::function<void(const std::string& stage, double fraction)>;
 
 struct PoseState {
   static PoseState Named(const std::string& id) {

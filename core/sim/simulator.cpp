@@ -61,7 +61,7 @@ Status WriteJson(const fs::path& path, const ordered_json& j) {
 
 StatusOr<SimulationSummary> SimulateDataset(const SimulationOptions& o, const fs::path& out_dir,
                                             const fs::path& ground_truth,
-                                            const ProgressCallback& progress) {
+                                            const ProgressFn& progress) {
   const auto start = std::chrono::steady_clock::now();
   auto report = [&](const std::string& stage, double fraction) {
     if (progress) progress(stage, fraction);

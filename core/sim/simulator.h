@@ -5,6 +5,7 @@
 #include <functional>
 #include <string>
 
+#include "common/progress.h"
 #include "common/status.h"
 #include "sim/simulation_options.h"
 
@@ -22,9 +23,6 @@ struct SimulationSummary {
   std::filesystem::path truth_poses;   // per-pose true centres and normals in both frames
 };
 
-// Called with a stage ("rendering pose 3/8") and the fraction done.
-using ProgressCallback = std::function<void(const std::string& stage, double fraction)>;
-
 // Writes the dataset into `out_dir` (which must not exist or be empty): dataset.yaml,
 // camera.yaml, pNN/image.png, pNN/scan_KKK.pcd, truth_poses.json and, with contour noise,
 // contours.json. The ground truth goes to `ground_truth` (default out_dir/ground_truth.json).
@@ -33,6 +31,6 @@ using ProgressCallback = std::function<void(const std::string& stage, double fra
 StatusOr<SimulationSummary> SimulateDataset(const SimulationOptions& options,
                                             const std::filesystem::path& out_dir,
                                             const std::filesystem::path& ground_truth = {},
-                                            const ProgressCallback& progress = {});
+                                            const ProgressFn& progress = {});
 
 }  // namespace ringcal::sim

@@ -289,7 +289,7 @@ bool StudyOptions::Check(std::string* why) const {
   return rig.Check(why);
 }
 
-StatusOr<StudyResult> RunStudy(const StudyOptions& o, const StudyProgress& progress,
+StatusOr<StudyResult> RunStudy(const StudyOptions& o, const ProgressFn& progress,
                                const std::atomic<bool>* cancel) {
   const auto start = std::chrono::steady_clock::now();
   std::string why;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "camera/intrinsics.h"
+#include "common/progress.h"
 #include "common/status.h"
 #include "sim/simulation_options.h"
 
@@ -62,12 +63,10 @@ struct StudyResult {
   double seconds = 0;
 };
 
-// Called with a stage and the fraction done, from whichever thread finished a trial.
-using StudyProgress = std::function<void(const std::string& stage, double fraction)>;
-
 // Fails on bad options or when the rig gives no poses; a trial that cannot be solved is a row
-// with ok = false and the reason. Returns early (Status) when `cancel` is set.
-StatusOr<StudyResult> RunStudy(const StudyOptions& options, const StudyProgress& progress = {},
+// with ok = false and the reason. Returns early (Status) when `cancel` is set. `progress` is called
+// from whichever thread finished a trial.
+StatusOr<StudyResult> RunStudy(const StudyOptions& options, const ProgressFn& progress = {},
                                const std::atomic<bool>* cancel = nullptr);
 
 // The camera model of a test: "one-focal" (test 1) or "two-focal" (test 2).
