@@ -40,7 +40,9 @@ add_library(ringcal_core STATIC
   extrinsic/accuracy.cpp
   extrinsic/arun.cpp
   extrinsic/calibrate.cpp
+  extrinsic/calibrate_influence.cpp
   extrinsic/calibrate_options.cpp
+  extrinsic/calibrate_solve.cpp
   extrinsic/consensus.cpp
   extrinsic/consistency.cpp
   extrinsic/covariance.cpp

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <sstream>
 
+#include "extrinsic/calibrate_steps.h"
 #include "extrinsic/consensus.h"
 #include "extrinsic/consistency.h"
-#include "extrinsic/icp_reference.h"
 #include "extrinsic/matches.h"
 
 namespace ringcal::extrinsic {
@@ -44,60 +44,6 @@ double Median(std::vector<double> v) {
   if (v.empty()) return 0;
   std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
   return v[v.size() / 2];
-}
-
-struct Solved {
-  bool ok = false;
-  bool cancelled = false;
-  std::string message;
-  Rigid3 T, initial;
-  std::vector<double> rms, weight;
-  int rounds = 0;
-};
-
-Solved Solve(const std::vector<PosePair>& poses, const CalibrateOptions& o,
-             const std::atomic<bool>* cancel, const ProgressFn& progress) {
-  Solved s;
-  auto guess = RobustInitialGuess(poses, o.arun);
-  if (!guess) {
-    s.message = guess.message();
-    return s;
-  }
-  s.initial = *guess;
-  s.weight.assign(poses.size(), 1.0);
-  switch (o.method) {
-    case Method::kArun:
-      s.T = *guess;
-      break;
-    case Method::kIcp: {
-      auto icp = IcpReference(poses, *guess, o.refine.points_per_circle);
-      if (!icp) {
-        s.message = icp.message();
-        return s;
-      }
-      s.T = *icp;
-      break;
-    }
-    case Method::kRefine: {
-      const RefineSummary r = RefineExtrinsic(poses, *guess, o.refine, cancel, progress);
-      if (!r.usable) {
-        s.cancelled = r.cancelled;
-        s.message = r.message;
-        return s;
-      }
-      s.T = r.T_camera_lidar;
-      // With every pose's covariances: the solve weighted by them (consistency.h), which they
-      // describe; the point matching weighs a far ring's uncertain depth as a near one's.
-      if (auto w = WeightedCircleSolve(poses, s.T, {})) s.T = *w;
-      s.weight = r.pose_weight;
-      s.rounds = r.rounds;
-      s.rms = r.pose_rms;
-      break;
-    }
-  }
-  if (s.rms.empty()) s.rms = PoseResiduals(poses, s.T, o.refine.points_per_circle);
-  s.ok = true;
-  return s;
 }
 
 std::string Ids(const std::vector<PosePair>& all, const std::vector<size_t>& which) {
@@ -201,6 +147,10 @@ bool GateConsistency(const std::vector<PosePair>& all, const CalibrateOptions& o
   }
 }
 
+// Solve, judge every pose, solve again with those kept: a pose set aside or taken back changes the
+// median the next pass judges by, and the set settles in one or two passes; the last is kept.
+constexpr int kOutlierPasses = 4;
+
 // Calibrate on poses that each hold a feature both sensors measured.
 CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const CalibrateOptions& o,
                                    const std::atomic<bool>* cancel, const ProgressFn& progress) {
@@ -222,7 +172,7 @@ CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const Calib
     for (size_t i = 0; i < all.size(); ++i) active.push_back(i);
 
   Solved solved;
-  for (int pass = 0; pass < 4; ++pass) {
+  for (int pass = 0; pass < kOutlierPasses; ++pass) {
     if (static_cast<int>(active.size()) < o.min_poses) {
       if (static_cast<int>(all.size()) >= o.min_poses) {
         // Enough poses, but those the outlier test kept are too few: they disagree.
@@ -301,7 +251,7 @@ CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const Calib
     std::vector<size_t> keep;
     for (size_t i = 0; i < all.size(); ++i)
       if (rms[i] <= limit) keep.push_back(i);
-    const bool settled = keep == active || pass == 3;
+    const bool settled = keep == active || pass == kOutlierPasses - 1;
     if (!settled) {
       active = keep;
       continue;
@@ -363,31 +313,7 @@ CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const Calib
     out.warnings.push_back(w);
   }
 
-  if (o.leave_one_out && used.size() > static_cast<size_t>(o.min_poses)) {
-    CalibrateOptions loo = o;
-    loo.refine.max_rounds = std::min(o.refine.max_rounds, 5);  // from a nearby start
-    for (size_t k = 0; k < used.size(); ++k) {
-      if (cancel && cancel->load()) {
-        out.outcome = CalibrateSummary::Outcome::kCancelled;
-        out.message = "cancelled";
-        return out;
-      }
-      if (progress)
-        progress("leave-one-out " + std::to_string(k + 1) + "/" + std::to_string(used.size()),
-                 static_cast<double>(k) / used.size());
-      std::vector<PosePair> rest;
-      for (size_t j = 0; j < used.size(); ++j)
-        if (j != k) rest.push_back(used[j]);
-      const Solved s = Solve(rest, loo, cancel, {});
-      if (!s.ok) continue;
-      PoseVerdict& v = out.poses[active[k]];
-      v.loo_translation = TranslationDistance(s.T, solved.T);
-      v.loo_rotation = RotationDistance(s.T, solved.T);
-      v.loo_computed = true;
-      const FeaturePair& f = used[k].features.front();
-      v.loo_prediction = Prediction{s.T * f.lidar.centre, f.camera.centre};
-    }
-  }
+  if (!LeaveOneOut(used, active, solved, o, cancel, progress, &out)) return out;  // cancelled
   out.outcome = CalibrateSummary::Outcome::kOk;
   return out;
 }

@@ -220,6 +220,39 @@ TEST(Calibrate, ACancelStopsTheSolve) {
   EXPECT_EQ(s.outcome, CalibrateSummary::Outcome::kCancelled);
 }
 
+// A cancel that comes while Ceres iterates (the workbench's Cancel during a solve) stops it from
+// Ceres' iteration callback: the first round's solve is the last thing that ran.
+TEST(Calibrate, ACancelDuringTheRefinementStopsItFromCeres) {
+  std::mt19937_64 rng(5);
+  const auto poses = MakePoses(kTruth, 8, 0.2, 0.003, 0.3, rng);
+  std::atomic<bool> cancel{false};
+  std::vector<std::string> stages;
+  const auto s = Calibrate(poses, {}, &cancel, [&](const std::string& stage, double) {
+    stages.push_back(stage);
+    if (stage == "refining, round 1") cancel = true;  // after the round's own check
+  });
+  EXPECT_EQ(s.outcome, CalibrateSummary::Outcome::kCancelled);
+  ASSERT_FALSE(stages.empty());
+  EXPECT_EQ(stages.back(), "refining, round 1");
+}
+
+// And one during leave-one-out, after the solve itself, the last pose's solve included: cancelled,
+// no transform presented.
+TEST(Calibrate, ACancelDuringLeaveOneOutStopsIt) {
+  std::mt19937_64 rng(5);
+  const auto poses = MakePoses(kTruth, 8, 0.2, 0.003, 0.3, rng);
+  for (const char* when : {"leave-one-out 2/8", "leave-one-out 8/8"}) {
+    std::atomic<bool> cancel{false};
+    std::string last;
+    const auto s = Calibrate(poses, {}, &cancel, [&](const std::string& stage, double) {
+      last = stage;
+      if (stage == when) cancel = true;
+    });
+    EXPECT_EQ(s.outcome, CalibrateSummary::Outcome::kCancelled) << when;
+    EXPECT_EQ(last, when);
+  }
+}
+
 TEST(PointCost, ResidualAndGradientsAreRight) {
   const double pose[7] = {0.1, -0.2, 0.05, std::sqrt(1 - 0.01 - 0.04 - 0.0025), 0.3, -0.1, 2.0};
   const Eigen::Vector3d l(5, 1, -0.2), c(1, 2, 3);

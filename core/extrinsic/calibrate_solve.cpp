@@ -1,0 +1,55 @@
+// One solve of a set of poses (calibrate_steps.h).
+#include "extrinsic/calibrate_steps.h"
+#include "extrinsic/consensus.h"
+#include "extrinsic/consistency.h"
+#include "extrinsic/icp_reference.h"
+#include "extrinsic/matches.h"
+
+namespace ringcal::extrinsic {
+
+Solved Solve(const std::vector<PosePair>& poses, const CalibrateOptions& o,
+             const std::atomic<bool>* cancel, const ProgressFn& progress) {
+  Solved s;
+  auto guess = RobustInitialGuess(poses, o.arun);
+  if (!guess) {
+    s.message = guess.message();
+    return s;
+  }
+  s.initial = *guess;
+  s.weight.assign(poses.size(), 1.0);
+  switch (o.method) {
+    case Method::kArun:
+      s.T = *guess;
+      break;
+    case Method::kIcp: {
+      auto icp = IcpReference(poses, *guess, o.refine.points_per_circle);
+      if (!icp) {
+        s.message = icp.message();
+        return s;
+      }
+      s.T = *icp;
+      break;
+    }
+    case Method::kRefine: {
+      const RefineSummary r = RefineExtrinsic(poses, *guess, o.refine, cancel, progress);
+      if (!r.usable) {
+        s.cancelled = r.cancelled;
+        s.message = r.message;
+        return s;
+      }
+      s.T = r.T_camera_lidar;
+      // With every pose's covariances: the solve weighted by them (consistency.h), which they
+      // describe; the point matching weighs a far ring's uncertain depth as a near one's.
+      if (auto w = WeightedCircleSolve(poses, s.T, {})) s.T = *w;
+      s.weight = r.pose_weight;
+      s.rounds = r.rounds;
+      s.rms = r.pose_rms;
+      break;
+    }
+  }
+  if (s.rms.empty()) s.rms = PoseResiduals(poses, s.T, o.refine.points_per_circle);
+  s.ok = true;
+  return s;
+}
+
+}  // namespace ringcal::extrinsic
