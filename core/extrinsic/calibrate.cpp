@@ -166,7 +166,7 @@ CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const Calib
   }
   // The first solve starts from the poses that agree with each other; every pass then judges
   // every pose, those left out included, against the transform of the poses in.
-  std::vector<size_t> active = ConsensusSet(all, o.arun);
+  std::vector<size_t> active = ConsensusSet(all, o.arun, o.consensus);
   if (static_cast<int>(active.size()) < o.min_poses) active.clear();
   if (active.empty())
     for (size_t i = 0; i < all.size(); ++i) active.push_back(i);

@@ -11,6 +11,7 @@
 
 #include "extrinsic/accuracy.h"
 #include "extrinsic/arun.h"
+#include "extrinsic/consensus.h"
 #include "extrinsic/consistency.h"
 #include "extrinsic/next_pose.h"
 #include "extrinsic/pose_pair.h"
@@ -25,6 +26,7 @@ std::optional<Method> MethodFromString(const std::string& name);
 struct CalibrateOptions {
   Method method = Method::kRefine;
   ArunOptions arun;
+  ConsensusOptions consensus;  // the RANSAC over triples the solve starts from
   RefineOptions refine;
   // A pose is set aside when its residual exceeds all of: outlier_factor x the median pose
   // residual, the median plus outlier_mads robust deviations, and outlier_floor.

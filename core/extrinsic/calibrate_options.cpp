@@ -9,7 +9,7 @@ bool CalibrateOptions::Check(std::string* why) const {
   constexpr int kFewestPoses = 2;
   // Below 1 the median pose itself would be an outlier.
   constexpr double kFewestOutlierFactor = 1;
-  return arun.Check(why) && refine.Check(why) &&
+  return arun.Check(why) && consensus.Check(why) && refine.Check(why) &&
          OptionAtLeast(why, "outlier_factor", outlier_factor, kFewestOutlierFactor) &&
          OptionAtLeast(why, "outlier_mads", outlier_mads, 0) &&
          OptionAtLeast(why, "outlier_floor", outlier_floor, 0) &&

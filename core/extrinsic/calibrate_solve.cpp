@@ -10,7 +10,7 @@ namespace ringcal::extrinsic {
 Solved Solve(const std::vector<PosePair>& poses, const CalibrateOptions& o,
              const std::atomic<bool>* cancel, const ProgressFn& progress) {
   Solved s;
-  auto guess = RobustInitialGuess(poses, o.arun);
+  auto guess = RobustInitialGuess(poses, o.arun, o.consensus);
   if (!guess) {
     s.message = guess.message();
     return s;

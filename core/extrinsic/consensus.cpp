@@ -5,24 +5,34 @@
 #include <cmath>
 #include <random>
 
+#include "common/option_check.h"
+
 namespace ringcal::extrinsic {
 
-std::vector<size_t> ConsensusSet(const std::vector<PosePair>& poses, const ArunOptions& o) {
+bool ConsensusOptions::Check(std::string* why) const {
+  return OptionAbove(why, "consensus centre_m", centre_m, 0) &&
+         OptionIn(why, "consensus normal_deg", normal_deg, 0, 180) &&
+         OptionAtLeast(why, "consensus max_triples", max_triples, 1);
+}
+
+std::vector<size_t> ConsensusSet(const std::vector<PosePair>& poses, const ArunOptions& arun,
+                                 const ConsensusOptions& o) {
   const size_t n = poses.size();
   if (n < 4) return {};
   std::vector<std::array<size_t, 3>> triples;
   for (size_t a = 0; a < n; ++a)
     for (size_t b = a + 1; b < n; ++b)
       for (size_t c = b + 1; c < n; ++c) triples.push_back({a, b, c});
-  if (triples.size() > kMaxConsensusTriples) {
-    std::mt19937 rng(kConsensusSeed);
+  const size_t max_triples = static_cast<size_t>(std::max(1, o.max_triples));
+  if (triples.size() > max_triples) {
+    std::mt19937 rng(o.seed);
     std::shuffle(triples.begin(), triples.end(), rng);
-    triples.resize(kMaxConsensusTriples);
+    triples.resize(max_triples);
   }
   std::vector<size_t> best;
   double best_cost = INFINITY;
   for (const auto& t : triples) {
-    auto T = ArunInitialGuess({poses[t[0]], poses[t[1]], poses[t[2]]}, o);
+    auto T = ArunInitialGuess({poses[t[0]], poses[t[1]], poses[t[2]]}, arun);
     if (!T) continue;
     std::vector<size_t> agree;
     double cost = 0;
@@ -34,7 +44,7 @@ std::vector<size_t> ConsensusSet(const std::vector<PosePair>& poses, const ArunO
         const double dc = (f.camera.centre - *T * f.lidar.centre).norm();
         const double dn =
             std::acos(std::clamp(f.camera.normal.dot(T->rotation() * f.lidar.normal), -1.0, 1.0));
-        agrees = agrees && dc < kConsensusCentreM && dn < kConsensusNormalDeg * M_PI / 180;
+        agrees = agrees && dc < o.centre_m && dn < o.normal_deg * M_PI / 180;
         dc_sum += dc;
       }
       if (agrees) agree.push_back(i), cost += dc_sum;
@@ -46,12 +56,13 @@ std::vector<size_t> ConsensusSet(const std::vector<PosePair>& poses, const ArunO
   return best;
 }
 
-StatusOr<Rigid3> RobustInitialGuess(const std::vector<PosePair>& poses, const ArunOptions& o) {
-  const std::vector<size_t> agree = ConsensusSet(poses, o);
-  if (agree.empty()) return ArunInitialGuess(poses, o);
+StatusOr<Rigid3> RobustInitialGuess(const std::vector<PosePair>& poses, const ArunOptions& arun,
+                                    const ConsensusOptions& o) {
+  const std::vector<size_t> agree = ConsensusSet(poses, arun, o);
+  if (agree.empty()) return ArunInitialGuess(poses, arun);
   std::vector<PosePair> inliers;
   for (size_t i : agree) inliers.push_back(poses[i]);
-  return ArunInitialGuess(inliers, o);
+  return ArunInitialGuess(inliers, arun);
 }
 
 }  // namespace ringcal::extrinsic

@@ -3,6 +3,7 @@
 // may be mismatched pairs, where any median over all of them breaks down.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "common/status.h"
@@ -11,22 +12,27 @@
 
 namespace ringcal::extrinsic {
 
-// A pose agrees with a triple's transform when each of its features' camera centre lies within
-// this of the lidar's carried over (m) and their normals within kConsensusNormalDeg: far above a
-// detection's error (millimetres to a centimetre), far below what a pose of another place gives.
-constexpr double kConsensusCentreM = 0.15;
-constexpr double kConsensusNormalDeg = 10.0;
-// Triples tried at most (all of them up to 11 poses); a sample drawn with a fixed seed beyond,
-// so that the same poses give the same result.
-constexpr size_t kMaxConsensusTriples = 500;
-constexpr unsigned kConsensusSeed = 12345;
+struct ConsensusOptions {
+  // A pose agrees with a triple's transform when each of its features' camera centre lies within
+  // centre_m of the lidar's carried over and their normals within normal_deg: far above a
+  // detection's error (millimetres to a centimetre), far below what a pose of another place gives.
+  double centre_m = 0.15;
+  double normal_deg = 10.0;
+  // Triples tried at most (all of them up to 11 poses); a sample drawn with `seed` beyond, so
+  // that the same poses give the same result.
+  int max_triples = 500;
+  unsigned seed = 12345;
+  bool Check(std::string* why) const;
+};
 
 // The indices of the poses that agree with the best triple, or none when fewer than four poses
 // or no three agree.
-std::vector<size_t> ConsensusSet(const std::vector<PosePair>& poses, const ArunOptions& o);
+std::vector<size_t> ConsensusSet(const std::vector<PosePair>& poses, const ArunOptions& arun,
+                                 const ConsensusOptions& o = {});
 
 // Arun on the consensus set (on every pose when there is none): a mismatched pair among the
 // poses can turn the plain guess upside down, and the refinement would not recover from that.
-StatusOr<Rigid3> RobustInitialGuess(const std::vector<PosePair>& poses, const ArunOptions& o);
+StatusOr<Rigid3> RobustInitialGuess(const std::vector<PosePair>& poses, const ArunOptions& arun,
+                                    const ConsensusOptions& o = {});
 
 }  // namespace ringcal::extrinsic

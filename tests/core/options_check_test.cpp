@@ -37,6 +37,10 @@ TEST(OptionsCheck, EachStructNamesItsBadFieldAndValue) {
                                   "2");
   ExpectRefused<CalibrateOptions>([](auto* o) { o->arun.normal_weight = -1; }, "normal_weight",
                                   "-1");
+  ExpectRefused<CalibrateOptions>([](auto* o) { o->consensus.centre_m = 0; }, "consensus centre_m",
+                                  "0");
+  ExpectRefused<extrinsic::ConsensusOptions>([](auto* o) { o->max_triples = 0; },
+                                             "consensus max_triples", "0");
   ExpectRefused<CalibrateOptions>([](auto* o) { o->max_translation_sigma = -0.01; },
                                   "max_translation_sigma", "-0.01");
   ExpectRefused<CameraDetectionOptions>([](auto* o) { o->min_edge_coverage = 1.5; },
