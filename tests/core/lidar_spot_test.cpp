@@ -179,6 +179,10 @@ TEST(LidarSpot, ARayLidarShowsNoneAndKeepsItsCircles) {
   EXPECT_FALSE(spot.Shows()) << spot.half_angle << " +- " << spot.sigma;
   EXPECT_GE(spot.poses, 6);
   EXPECT_LT(std::abs(spot.half_angle), lidar::kSpotEvidenceSigmas * spot.sigma);
+  // And not for want of evidence: a spot of 1 mrad half-angle, under half the VLP-16's, would
+  // show over these poses.
+  EXPECT_LT(lidar::kSpotEvidenceSigmas * spot.sigma, 0.001) << spot.sigma;
+  EXPECT_GT(spot.sigma, 0.0);
   for (size_t i = 0; i < p.found.size(); ++i) {
     EXPECT_FALSE(p.found[i].spot_fitted);
     EXPECT_EQ(p.found[i].centre, centres[i]);
