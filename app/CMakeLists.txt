@@ -11,6 +11,7 @@ add_library(ringcal_cli STATIC
   cli/cmd_overlay.cpp
   cli/cmd_simulate.cpp
   cli/cmd_study.cpp
+  cli/dataset_argument.cpp
   cli/progress.cpp
 )
 target_include_directories(ringcal_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

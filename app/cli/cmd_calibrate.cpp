@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "cli/cli_app.h"
+#include "cli/dataset_argument.h"
 #include "cli/progress.h"
 #include "common/files.h"
 #include "common/staged_outputs.h"
@@ -18,7 +19,6 @@
 #include "pipeline/parameters.h"
 #include "pipeline/report_html.h"
 #include "pipeline/session.h"
-#include "pipeline/session_file.h"
 #include "pipeline/summary_text.h"
 
 namespace ringcal::cli {
@@ -42,54 +42,47 @@ struct CalibrateCommandOptions {
   bool method_given = false, max_sigma_given = false;
 };
 
-int RunCalibrate(const CalibrateCommandOptions& c) {
-  // A session file: the workbench's parameters, rejections and regions, as it saved them.
-  std::optional<pipeline::SessionFile> session_file;
-  if (std::filesystem::path(c.dataset).extension() == ".ringcal") {
-    auto f = pipeline::ReadSessionFile(c.dataset);
-    if (!f) return BadInput(f.message());
-    session_file = std::move(*f);
-  }
-  pipeline::SessionOptions options =
-      session_file ? session_file->options : pipeline::SessionOptions{};
+// The named options over the session file's (or the defaults): only those typed change it.
+Status NamedOptions(const CalibrateCommandOptions& c, pipeline::SessionOptions* options) {
   if (!c.camera_model.empty()) {
     const auto model = IntrinsicsSourceFromString(c.camera_model);
-    if (!model) return BadInput("--camera-model must be joint, two-focal, one-focal or given");
-    options.camera_model = *model;
+    if (!model) return Status::Error("--camera-model must be joint, two-focal, one-focal or given");
+    options->camera_model = *model;
   }
   if (!c.principal_point.empty()) {
     const std::string& p = c.principal_point;
     double x = 0, y = 0;
     char comma = 0, extra = 0;
     if (p == "free") {
-      options.principal_point = pipeline::PrincipalPoint::kFree;
+      options->principal_point = pipeline::PrincipalPoint::kFree;
     } else if (p == "centre" || p == "center") {
-      options.principal_point = pipeline::PrincipalPoint::kCentre;
+      options->principal_point = pipeline::PrincipalPoint::kCentre;
     } else if (p == "given") {
-      options.principal_point = pipeline::PrincipalPoint::kGiven;
+      options->principal_point = pipeline::PrincipalPoint::kGiven;
     } else if (std::sscanf(p.c_str(), "%lf %c %lf %c", &x, &comma, &y, &extra) == 3 &&
                comma == ',' && std::isfinite(x) && std::isfinite(y)) {
-      options.principal_point = pipeline::PrincipalPoint::kValue;
-      options.principal_point_value = Eigen::Vector2d(x, y);
+      options->principal_point = pipeline::PrincipalPoint::kValue;
+      options->principal_point_value = Eigen::Vector2d(x, y);
     } else {
-      return BadInput("--principal-point must be free, centre, given or X,Y in pixels, not '" + p +
-                      "'");
+      return Status::Error("--principal-point must be free, centre, given or X,Y in pixels, not '" +
+                           p + "'");
     }
   }
   if (c.method_given) {
     const auto method = extrinsic::MethodFromString(c.method);
-    if (!method) return BadInput("--method must be refine, arun or icp");
-    options.solver.method = *method;
+    if (!method) return Status::Error("--method must be refine, arun or icp");
+    options->solver.method = *method;
   }
-  if (c.no_leave_one_out) options.solver.leave_one_out = false;
+  if (c.no_leave_one_out) options->solver.leave_one_out = false;
   if (c.max_sigma_given) {
     const pipeline::Parameter* sigma = pipeline::FindParameter("max_translation_sigma");
-    if (const Status s = sigma->Set(c.max_sigma_mm / 1000, &options); !s.ok())
-      return BadInput("--max-sigma (mm): " + s.message());
+    if (const Status s = sigma->Set(c.max_sigma_mm / 1000, options); !s.ok())
+      return Status::Error("--max-sigma (mm): " + s.message());
   }
-  for (const std::string& set : c.sets)
-    if (const Status s = pipeline::SetParameterFromText(set, &options); !s.ok())
-      return BadInput(s.message());
+  return Status::Ok();
+}
+
+int RunCalibrate(const CalibrateCommandOptions& c) {
   std::vector<ExportRequest> exports;
   for (const std::string& spec : c.exports) {
     auto request = ParseExportRequest(spec);
@@ -110,11 +103,9 @@ int RunCalibrate(const CalibrateCommandOptions& c) {
                       "' does not exist");
   }
 
-  std::vector<std::string> warnings;
-  auto session = session_file
-                     ? pipeline::OpenSessionFile(*session_file, c.intrinsics, options, &warnings)
-                     : pipeline::Session::Open(c.dataset, c.intrinsics, options, &warnings);
-  for (const std::string& w : warnings) std::cerr << "ringcal: warning: " << w << "\n";
+  auto session =
+      OpenDatasetArgument(c.dataset, c.intrinsics, c.sets,
+                          [&](pipeline::SessionOptions* o) { return NamedOptions(c, o); });
   if (!session) return BadInput(session.message());
   std::vector<std::filesystem::path> outputs{c.output};
   for (const ExportRequest& e : exports) outputs.push_back(e.path);
@@ -217,9 +208,7 @@ void AddCalibrateCommand(CLI::App& app, int* exit_code) {
                       "Refuse (exit 3) a result whose translation 1-sigma is above this, mm (0: "
                       "no limit)")
           ->capture_default_str();
-  cmd->add_option("--set", o->sets,
-                  "KEY=VALUE: a parameter, as the workbench's Parameters panel has it (see "
-                  "--help-parameters); may be given again for another");
+  AddSetOption(cmd, &o->sets);
   cmd->add_flag("--no-leave-one-out", o->no_leave_one_out, "Skip the per-pose influence check");
   cmd->callback([o, exit_code, method, max_sigma] {
     o->method_given = method->count() > 0;

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cli/cli_app.h"
+#include "cli/dataset_argument.h"
 #include "cli/progress.h"
 #include "common/files.h"
 #include "common/staged_outputs.h"
@@ -17,12 +18,11 @@ namespace {
 
 struct DetectCommandOptions {
   std::string dataset, output = "detections.json", intrinsics;
+  std::vector<std::string> sets;  // KEY=VALUE
 };
 
 int RunDetect(const DetectCommandOptions& c) {
-  std::vector<std::string> warnings;
-  auto session = pipeline::Session::Open(c.dataset, c.intrinsics, {}, &warnings);
-  for (const std::string& w : warnings) std::cerr << "ringcal: warning: " << w << "\n";
+  auto session = OpenDatasetArgument(c.dataset, c.intrinsics, c.sets);
   if (!session) return BadInput(session.message());
   if (const Status clash = CheckOutputs({c.output}, session->InputFiles()); !clash.ok())
     return BadInput(clash.message());
@@ -50,8 +50,12 @@ int RunDetect(const DetectCommandOptions& c) {
 void AddDetectCommand(CLI::App& app, int* exit_code) {
   auto o = std::make_shared<DetectCommandOptions>();
   CLI::App* cmd = app.add_subcommand("detect", "Detect the target in every pose, without solving");
-  cmd->add_option("DATASET", o->dataset, "Dataset folder or its dataset.yaml")->required();
+  cmd->add_option("DATASET", o->dataset,
+                  "Dataset folder, its dataset.yaml, or a workbench session (.ringcal): its "
+                  "parameters and regions")
+      ->required();
   cmd->add_option("-o,--output", o->output, "Detections file (JSON)")->capture_default_str();
+  AddSetOption(cmd, &o->sets);
   cmd->add_option("--intrinsics", o->intrinsics, "Camera intrinsics file (OpenCV or ROS YAML)");
   cmd->callback([o, exit_code] { *exit_code = RunDetect(*o); });
 }

@@ -70,6 +70,19 @@ TEST(ParametersCli, ASessionFileRunsWithItsRejectionsRegionsAndParameters) {
   EXPECT_FALSE(Pose(*r, "p03")->used);
 }
 
+// detect takes --set too: a detection parameter changes what it finds.
+TEST(ParametersCli, DetectTakesTheParametersOfTheCommandLine) {
+  test::TempDir dir;
+  const std::string out = " -o " + (dir / "d.json").string();
+  const test::CliRun plain = test::Ringcal("detect " + Sample().string() + out, dir);
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  EXPECT_NE(plain.out.find("8 of 8 poses usable"), std::string::npos) << plain.out;
+  const test::CliRun strict =
+      test::Ringcal("detect " + Sample().string() + out + " --set min_layers_on_hole=1000", dir);
+  ASSERT_EQ(strict.code, 0) << strict.err;
+  EXPECT_NE(strict.out.find("0 of 8 poses usable"), std::string::npos) << strict.out;
+}
+
 TEST(ParametersCli, HelpListsEveryParameterAndABadSetNamesItsKey) {
   test::TempDir dir;
   const test::CliRun help = test::Ringcal("calibrate --help-parameters", dir);
