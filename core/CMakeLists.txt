@@ -93,6 +93,7 @@ add_library(ringcal_core STATIC
   pipeline/report_html.cpp
   pipeline/session.cpp
   pipeline/session_accuracy.cpp
+  pipeline/session_detect.cpp
   pipeline/session_intrinsics.cpp
   pipeline/session_joint.cpp
   pipeline/parameters.cpp

@@ -1,9 +1,26 @@
-// SessionOptions::Check: every options struct the session hands on, each checked by its own.
+// SessionOptions: the principal point's names, and Check, every options struct the session
+// hands on checked by its own.
 #include <cmath>
 
 #include "pipeline/session.h"
 
 namespace ringcal::pipeline {
+
+std::string ToString(PrincipalPoint p) {
+  switch (p) {
+    case PrincipalPoint::kAuto:
+      return "auto";
+    case PrincipalPoint::kFree:
+      return "free";
+    case PrincipalPoint::kCentre:
+      return "centre";
+    case PrincipalPoint::kGiven:
+      return "given";
+    case PrincipalPoint::kValue:
+      return "value";
+  }
+  return "auto";
+}
 
 bool SessionOptions::Check(std::string* why) const {
   if (principal_point == PrincipalPoint::kValue && !principal_point_value.allFinite()) {
