@@ -12,6 +12,7 @@ add_library(ringcal_ui STATIC
   job_runner.cpp
   job_runner.h
   lidar_view.cpp
+  lidar_view_scene.cpp
   vtk_shapes.cpp
   lidar_view.h
   main_window.cpp
