@@ -20,6 +20,7 @@
 #include "geometry/rotation.h"
 #include "lidar/lidar_detector.h"
 #include "lidar/lidar_spot.h"
+#include "pipeline/ring_pair.h"
 #include "sim/camera_sim.h"
 #include "sim/lidar_presets.h"
 #include "sim/lidar_sim.h"
@@ -80,8 +81,7 @@ int main(int argc, char** argv) {
           pose.faults.swapped_with >= 0 ? pose.faults.swapped_with : static_cast<int>(i);
       const auto c = DetectCameraTarget(images[static_cast<size_t>(image)], o.camera, TargetSpec{});
       if (!l.usable || !c.usable) continue;
-      pairs.push_back(
-          extrinsic::CirclePair(pose.id, {l.centre, l.normal, 0.23}, {c.centre, c.normal, 0.23}));
+      pairs.push_back(pipeline::RingPair(pose.id, l, c, TargetSpec{}.inner_radius));
       faulty.push_back(pose.faults.swapped_with >= 0);
     }
     detect_seconds += Seconds(t0);

@@ -91,6 +91,7 @@ add_library(ringcal_core STATIC
   pipeline/detections_json.cpp
   pipeline/overlay.cpp
   pipeline/report_html.cpp
+  pipeline/ring_pair.cpp
   pipeline/session.cpp
   pipeline/session_accuracy.cpp
   pipeline/session_detect.cpp

@@ -11,6 +11,7 @@
 #include "io/intrinsics_io.h"
 #include "pipeline/board_pose.h"
 #include "pipeline/parameters.h"
+#include "pipeline/ring_pair.h"
 #include "pipeline/summary_text.h"
 
 namespace ringcal::pipeline {
@@ -170,15 +171,8 @@ std::vector<extrinsic::PosePair> Session::UsablePairs() const {
       pairs.push_back(BoardPair(p));
       continue;
     }
-    extrinsic::PosePair pair =
-        extrinsic::CirclePair(p.id, {p.lidar.centre, p.lidar.normal, dataset_.target.inner_radius},
-                              {p.camera.centre, p.camera.normal, dataset_.target.inner_radius});
-    extrinsic::FeaturePair& f = pair.features.front();
-    f.lidar.centre_covariance = p.lidar.centre_covariance;
-    f.lidar.normal_covariance = p.lidar.normal_covariance;
-    f.camera.centre_covariance = p.camera.centre_covariance;
-    f.camera.normal_covariance = p.camera.normal_covariance;
-    if (k_cov) SharedCircleCovariance(p, *k_cov, &f.camera);
+    extrinsic::PosePair pair = RingPair(p.id, p.lidar, p.camera, dataset_.target.inner_radius);
+    if (k_cov) SharedCircleCovariance(p, *k_cov, &pair.features.front().camera);
     pairs.push_back(std::move(pair));
   }
   return pairs;

@@ -8,6 +8,7 @@
 #include "camera/camera_detector.h"
 #include "extrinsic/calibrate.h"
 #include "lidar/lidar_detector.h"
+#include "pipeline/ring_pair.h"
 #include "sim/camera_sim.h"
 #include "sim/lidar_sim.h"
 #include "sim/pose_sampler.h"
@@ -47,8 +48,7 @@ class SimulatedRigs : public ::testing::Test {
         const auto c = DetectCameraTarget(renderer.Render(pose.scene, o.T_camera_lidar, rng),
                                           o.camera, TargetSpec{});
         ASSERT_TRUE(l.usable && c.usable) << l.verdict << " / " << c.verdict;
-        rig.pairs.push_back(
-            extrinsic::CirclePair(pose.id, {l.centre, l.normal, 0.23}, {c.centre, c.normal, 0.23}));
+        rig.pairs.push_back(pipeline::RingPair(pose.id, l, c, TargetSpec{}.inner_radius));
       }
       rigs->push_back(rig);
     }
