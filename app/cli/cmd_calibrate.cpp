@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <sstream>
 
 #include "cli/cli_app.h"
@@ -62,7 +61,9 @@ Status NamedOptions(const CalibrateCommandOptions& c, pipeline::SessionOptions* 
     } else if (std::sscanf(p.c_str(), "%lf %c %lf %c", &x, &comma, &y, &extra) == 3 &&
                comma == ',' && std::isfinite(x) && std::isfinite(y)) {
       options->principal_point = pipeline::PrincipalPoint::kValue;
-      options->principal_point_value = Eigen::Vector2d(x, y);
+      for (auto [key, v] : {std::pair{"principal_point_x", x}, {"principal_point_y", y}})
+        if (const Status s = pipeline::FindParameter(key)->Set(v, options); !s.ok())
+          return Status::Error("--principal-point: " + s.message());
     } else {
       return Status::Error("--principal-point must be free, centre, given or X,Y in pixels, not '" +
                            p + "'");

@@ -106,6 +106,14 @@ TEST(ParametersCli, HelpListsEveryParameterAndABadSetNamesItsKey) {
         << c.err;
     EXPECT_FALSE(fs::exists(dir / "r.json")) << bad;
   }
+  // A named option goes through the same ranges.
+  const test::CliRun pp =
+      test::Ringcal("calibrate " + Sample().string() + " -o " + (dir / "r.json").string() +
+                        " --camera-model two-focal --principal-point=-5,3",
+                    dir);
+  EXPECT_EQ(pp.code, 2);
+  EXPECT_NE(pp.err.find("'principal_point_x'"), std::string::npos) << pp.err;
+  EXPECT_FALSE(fs::exists(dir / "r.json"));
 }
 
 TEST(ParametersCli, OverlayRefusesAResultWhoseParametersAreDamaged) {
