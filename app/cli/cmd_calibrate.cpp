@@ -41,13 +41,15 @@ struct CalibrateCommandOptions {
   bool method_given = false, max_sigma_given = false;
 };
 
-// The named options over the session file's (or the defaults): only those typed change it.
+// The named options over the session file's (or the defaults): only those typed change it, each
+// through its parameter's check.
 Status NamedOptions(const CalibrateCommandOptions& c, pipeline::SessionOptions* options) {
-  if (!c.camera_model.empty()) {
-    const auto model = IntrinsicsSourceFromString(c.camera_model);
-    if (!model) return Status::Error("--camera-model must be joint, two-focal, one-focal or given");
-    options->camera_model = *model;
-  }
+  auto set = [&](const char* flag, const char* key, const ParameterValue& v) {
+    const Status s = pipeline::FindParameter(key)->Set(v, options);
+    return s.ok() ? s : Status::Error(std::string(flag) + ": " + s.message());
+  };
+  if (!c.camera_model.empty())
+    if (Status s = set("--camera-model", "camera_model", c.camera_model); !s.ok()) return s;
   if (!c.principal_point.empty()) {
     const std::string& p = c.principal_point;
     double x = 0, y = 0;
@@ -62,24 +64,18 @@ Status NamedOptions(const CalibrateCommandOptions& c, pipeline::SessionOptions* 
                comma == ',' && std::isfinite(x) && std::isfinite(y)) {
       options->principal_point = pipeline::PrincipalPoint::kValue;
       for (auto [key, v] : {std::pair{"principal_point_x", x}, {"principal_point_y", y}})
-        if (const Status s = pipeline::FindParameter(key)->Set(v, options); !s.ok())
-          return Status::Error("--principal-point: " + s.message());
+        if (Status s = set("--principal-point", key, v); !s.ok()) return s;
     } else {
       return Status::Error("--principal-point must be free, centre, given or X,Y in pixels, not '" +
                            p + "'");
     }
   }
-  if (c.method_given) {
-    const auto method = extrinsic::MethodFromString(c.method);
-    if (!method) return Status::Error("--method must be refine, arun or icp");
-    options->solver.method = *method;
-  }
+  if (c.method_given)
+    if (Status s = set("--method", "method", c.method); !s.ok()) return s;
   if (c.no_leave_one_out) options->solver.leave_one_out = false;
-  if (c.max_sigma_given) {
-    const pipeline::Parameter* sigma = pipeline::FindParameter("max_translation_sigma");
-    if (const Status s = sigma->Set(c.max_sigma_mm / 1000, options); !s.ok())
-      return Status::Error("--max-sigma (mm): " + s.message());
-  }
+  if (c.max_sigma_given)  // typed in mm
+    if (Status s = set("--max-sigma", "max_translation_sigma", c.max_sigma_mm / 1000); !s.ok())
+      return s;
   return Status::Ok();
 }
 
