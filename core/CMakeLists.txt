@@ -97,6 +97,7 @@ add_library(ringcal_core STATIC
   pipeline/session_detect.cpp
   pipeline/session_intrinsics.cpp
   pipeline/session_joint.cpp
+  pipeline/parameter_list.cpp
   pipeline/parameters.cpp
   pipeline/session_file.cpp
   pipeline/session_options.cpp
