@@ -130,6 +130,20 @@ TEST(ParameterRegistry, EveryParameterGoesThroughThePanelTheCommandLineAndBothFi
   }
 }
 
+// The held principal point's fields are for the "value" choice only: greyed out until it is made.
+TEST(ParameterRegistry, APanelFieldIsEnabledOnlyWhereItApplies) {
+  ui::ParametersPanel panel;
+  QWidget* x = panel.Field("principal_point_x");
+  auto* choice = qobject_cast<QComboBox*>(panel.Field("principal_point"));
+  ASSERT_TRUE(x && choice);
+  EXPECT_FALSE(x->isEnabled());
+  choice->setCurrentIndex(choice->findData("value"));
+  EXPECT_TRUE(x->isEnabled());
+  EXPECT_TRUE(panel.Field("principal_point_y")->isEnabled());
+  choice->setCurrentIndex(choice->findData("free"));
+  EXPECT_FALSE(x->isEnabled());
+}
+
 // A file's parameters are taken whole or not at all: one value out of range refuses them, naming
 // it, and leaves the options as they were.
 TEST(ParameterRegistry, AFilesSettingsAreRefusedWholeNamingTheBadOne) {
