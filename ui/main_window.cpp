@@ -215,11 +215,11 @@ bool MainWindow::Calibrate() {
   pipeline::Session* s = session_.get();
   pipeline::Session::SolveOutcome* out = &last_solve_;
   std::vector<QImage>* thumbs = &thumbnails_;
-  const bool started = jobs_->Start("calibrate", [s, out, thumbs](const std::atomic<bool>* cancel,
-                                                                  const ProgressFn& p) {
-    *out = s->Solve(cancel, p);  // detecting the poses a cancelled detection left
-    AddThumbnails(s->dataset(), cancel, thumbs);
-  });
+  const bool started = jobs_->Start(
+      "calibrate", [s, out, thumbs](const std::atomic<bool>* cancel, const ProgressFn& p) {
+        *out = s->Solve(cancel, p);  // detecting the poses a cancelled detection left
+        AddThumbnails(s->dataset(), cancel, thumbs);
+      });
   UpdateActions();
   return started;
 }
@@ -227,11 +227,10 @@ bool MainWindow::Calibrate() {
 void MainWindow::StartDetect() {
   pipeline::Session* s = session_.get();
   std::vector<QImage>* thumbs = &thumbnails_;
-  jobs_->Start("detect",
-               [s, thumbs](const std::atomic<bool>* cancel, const ProgressFn& p) {
-                 s->Detect(cancel, p);
-                 AddThumbnails(s->dataset(), cancel, thumbs);
-               });
+  jobs_->Start("detect", [s, thumbs](const std::atomic<bool>* cancel, const ProgressFn& p) {
+    s->Detect(cancel, p);
+    AddThumbnails(s->dataset(), cancel, thumbs);
+  });
   UpdateActions();
 }
 

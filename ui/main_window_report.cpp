@@ -17,14 +17,13 @@ bool MainWindow::SaveReport(const QString& path) {
   report_error_.clear();
   QString* error = &report_error_;
   const std::string file = path.toStdString();
-  const bool started = jobs_->Start(
-      "report", [s, solve, error, file](const std::atomic<bool>*, const ProgressFn& p) {
-        const Status written = WriteFileAtomically(
-            file,
-            pipeline::CalibrationReportHtml(
-                *s, *solve->result, pipeline::FormatSummary(solve->summary, *solve->result), p));
-        if (!written.ok()) *error = QString::fromStdString(written.message());
-      });
+  const bool started = jobs_->Start("report", [s, solve, error, file](const std::atomic<bool>*,
+                                                                      const ProgressFn& p) {
+    const Status written = WriteFileAtomically(
+        file, pipeline::CalibrationReportHtml(
+                  *s, *solve->result, pipeline::FormatSummary(solve->summary, *solve->result), p));
+    if (!written.ok()) *error = QString::fromStdString(written.message());
+  });
   UpdateActions();
   return started;
 }
