@@ -211,9 +211,11 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
     LogWarning("calibration not possible: " + out.summary.message);
   if (out.summary.Refused()) LogWarning("calibration refused: " + out.summary.message);
   if (out.summary.outcome != extrinsic::CalibrateSummary::Outcome::kOk) return out;
-  // The pairs the result used, under the intrinsics it was solved with (the joint refinement may
-  // have changed them): for the intrinsics' share of the covariance and the accuracy statement.
-  pairs = UsablePairs();
+  // The pairs the result used, under the intrinsics it was solved with: for the intrinsics' share
+  // of the covariance and the accuracy statement. Only the joint refinement changes them (and it
+  // sets joint_ when it does); the pairs are taken again then only, as each pose's shared
+  // covariance costs eight camera poses.
+  if (joint_) pairs = UsablePairs();
   std::vector<extrinsic::PosePair> used;
   for (size_t i = 0; i < pairs.size() && i < out.summary.poses.size(); ++i)
     if (out.summary.poses[i].used) used.push_back(pairs[i]);
