@@ -8,12 +8,18 @@ namespace ringcal::pipeline {
 
 namespace {
 
-// A real value in metres, shown in millimetres.
-Parameter Metres(std::string key, std::string group, std::string label, double min, double max) {
+// An entry with its key, the panel's box and label; the rest as each sets it.
+Parameter Entry(std::string key, std::string group, std::string label) {
   Parameter p;
   p.key = std::move(key);
   p.group = std::move(group);
   p.label = std::move(label);
+  return p;
+}
+
+// A real value in metres, shown in millimetres.
+Parameter Metres(std::string key, std::string group, std::string label, double min, double max) {
+  Parameter p = Entry(std::move(key), std::move(group), std::move(label));
   p.unit = "m";
   p.min = min;
   p.max = max;
@@ -40,10 +46,7 @@ std::vector<Parameter> MakeParameterList() {
   std::vector<Parameter> r;
   using O = SessionOptions;
   {
-    Parameter p;
-    p.key = "camera_model";
-    p.group = "Camera";
-    p.label = "Intrinsics";
+    Parameter p = Entry("camera_model", "Camera", "Intrinsics");
     p.help =
         "Where the camera's intrinsics come from: auto (given with an intrinsics file, else "
         "joint), given (the file's, as they are), joint (two-focal refined with the lidar's "
@@ -67,10 +70,7 @@ std::vector<Parameter> MakeParameterList() {
     r.push_back(p);
   }
   {
-    Parameter p;
-    p.key = "principal_point";
-    p.group = "Camera";
-    p.label = "Principal point";
+    Parameter p = Entry("principal_point", "Camera", "Principal point");
     p.help =
         "With intrinsics estimated: auto (the intrinsics file's when there is one, else free), "
         "free, centre (held at the image centre), given (held at the file's) or value (held at "
@@ -96,10 +96,8 @@ std::vector<Parameter> MakeParameterList() {
   // Pixel coordinates: any image ringcal reads is narrower than this (io/image_header.h).
   constexpr double kMaxPixelCoordinate = 100000;
   for (int axis = 0; axis < 2; ++axis) {
-    Parameter p;
-    p.key = axis == 0 ? "principal_point_x" : "principal_point_y";
-    p.group = "Camera";
-    p.label = axis == 0 ? "Principal point x" : "Principal point y";
+    Parameter p = Entry(axis == 0 ? "principal_point_x" : "principal_point_y", "Camera",
+                        axis == 0 ? "Principal point x" : "Principal point y");
     p.help = "The principal point held with principal_point = value, px";
     p.unit = "px";
     p.min = 0;
@@ -114,10 +112,7 @@ std::vector<Parameter> MakeParameterList() {
     r.push_back(p);
   }
   {
-    Parameter p;
-    p.key = "min_edge_coverage";
-    p.group = "Camera";
-    p.label = "Min. edge coverage";
+    Parameter p = Entry("min_edge_coverage", "Camera", "Min. edge coverage");
     p.help =
         "The share of each of the ring's fitted edges that must be seen in the image; a pose "
         "below it is refused (occluded or cut by the image's border)";
@@ -129,10 +124,7 @@ std::vector<Parameter> MakeParameterList() {
     r.push_back(p);
   }
   {
-    Parameter p;
-    p.key = "max_edge_rms_px";
-    p.group = "Camera";
-    p.label = "Max. edge RMS";
+    Parameter p = Entry("max_edge_rms_px", "Camera", "Max. edge RMS");
     p.help = "How far the ring's edge points may lie from their fitted ellipse, RMS, px";
     p.unit = "px";
     p.min = 0.1;
@@ -143,10 +135,7 @@ std::vector<Parameter> MakeParameterList() {
     r.push_back(p);
   }
   {
-    Parameter p;
-    p.key = "max_inner_radius_misfit";
-    p.group = "Camera";
-    p.label = "Max. radii misfit";
+    Parameter p = Entry("max_inner_radius_misfit", "Camera", "Max. radii misfit");
     p.help =
         "How far the ring's inner edge, measured on the plane its outer edge gives, may be from "
         "the manifest's inner radius, as a share of it, before the pose is refused (a wrong "
@@ -163,10 +152,7 @@ std::vector<Parameter> MakeParameterList() {
     r.push_back(p);
   }
   {
-    Parameter p;
-    p.key = "min_layers_on_hole";
-    p.group = "Lidar";
-    p.label = "Min. layers on the hole";
+    Parameter p = Entry("min_layers_on_hole", "Lidar", "Min. layers on the hole");
     p.help =
         "How many of the lidar's layers must cross the target's hole (one chord leaves the "
         "circle two places); scans without layers (Livox) are judged by their border points";
@@ -195,10 +181,7 @@ std::vector<Parameter> MakeParameterList() {
     r.push_back(p);
   }
   {
-    Parameter p;
-    p.key = "method";
-    p.group = "Solver";
-    p.label = "Method";
+    Parameter p = Entry("method", "Solver", "Method");
     p.help =
         "refine (the robust refinement of every correspondence), arun (the closed-form initial "
         "guess only) or icp (PCL's ICP, a reference)";
@@ -236,10 +219,7 @@ std::vector<Parameter> MakeParameterList() {
     r.push_back(p);
   }
   {
-    Parameter p;
-    p.key = "leave_one_out";
-    p.group = "Solver";
-    p.label = "leave-one-out influence";
+    Parameter p = Entry("leave_one_out", "Solver", "leave-one-out influence");
     p.help = "Solve again without each pose to say how far it moves the result";
     p.type = ParameterType::kBool;
     p.effect = ParameterEffect::kSolve;
