@@ -5,8 +5,9 @@
 // hole a little off as well as the right one), but the spot is the lidar's, the same on every
 // pose: together the poses' free radii say whether the hole looks smaller, and then every pose's
 // circle is fitted with its radius free down to the spot's largest shrink. On the simulator's
-// VLP-16 (its 5 mrad spot measured on the real recording, docs/real-data) the known-radius centres
-// lie 5.2 mm off the truth (median), 3.1 mm fitted for the spot (bench/lidar_models.cpp).
+// VLP-16 (its spot as the real recording shows it, docs/real-data), 10 sweeps a pose, the
+// known-radius centres lie 2.8-3.9 mm off the truth (median of 8 poses, seeds 1-6), 1.4-2.6 mm
+// fitted for the spot (tests/core/lidar_spot_test.cpp).
 #pragma once
 
 #include <cmath>

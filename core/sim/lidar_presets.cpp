@@ -66,10 +66,12 @@ StatusOr<LidarModel> LidarPreset(const std::string& name) {
   if (name == "paper") return LidarModel();  // 4 layers 0.8 deg apart, +-50 deg, 0.25 deg step
   // Velodyne VLP-16: 16 layers 2 deg apart over -15..+15 deg, 0.2 deg at 10 Hz (1800 columns),
   // +-3 cm accuracy. Its spot and its weak returns' long reading as the real recording shows
-  // them (docs/real-data): 5 mrad, 12 mm.
+  // them (docs/real-data): 12 mm long on the black print, and a 5.5 mrad spot, whose board edges
+  // lie 2.53 mrad of their range out on the simulated chessboard rig (the recording's: 2.59,
+  // `ringcal_bench_sim_chessboard` and `ringcal_bench_real_chessboard`).
   if (name == "vlp16") {
     LidarModel m = Spinning(name, Uniform(16, -15.0, 15.0), 1800, 0.015, 100.0);
-    m.beam_divergence_mrad = 5.0;
+    m.beam_divergence_mrad = 5.5;
     m.dark_range_bias = 0.012;
     return m;
   }

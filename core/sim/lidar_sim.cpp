@@ -115,23 +115,29 @@ std::vector<int> CountBeams(const Scene& scene, const LidarModel& lidar, int boa
   return count;
 }
 
-// Rays across a beam's spot: its axis and kSpotRays around it at half the cone's angle.
-constexpr int kSpotRays = 6;
+// Rays across a beam's spot, its energy spread evenly over the footprint: kSpotRays on a sunflower
+// (Vogel) spiral over the footprint's disc, the outermost within 2 % of its rim. The footprint was
+// once its axis and six rays on the rim: its hexagon made the hole's apparent edge depend on
+// where along the edge a layer crossed (the return switched as whole rays crossed the edge), which
+// no real spot does, and it pulled the centres of the holes only two layers cross 10-14 mm up or
+// down (bench/lidar_models.cpp).
+constexpr int kSpotRays = 19;
+constexpr double kGoldenAngle = 2.39996322972865332;  // rad, pi (3 - sqrt 5)
 
 // What a beam of the given divergence returns: the strongest of the surfaces its spot covers,
 // each scored by its share of the spot's rays times its reflectivity over its range squared, at
 // the mean range of its rays. A ray beam (0 divergence) returns what its axis hits.
 RayHit StrongestReturn(const SceneInFrame& world, const Eigen::Vector3d& dir,
                        double divergence_rad) {
-  const RayHit axis = world.Cast(Eigen::Vector3d::Zero(), dir);
-  if (divergence_rad <= 0) return axis;
-  std::vector<RayHit> hits{axis};
+  if (divergence_rad <= 0) return world.Cast(Eigen::Vector3d::Zero(), dir);
   const Eigen::Vector3d u = dir.unitOrthogonal(), v = dir.cross(u);
   const double t = std::tan(divergence_rad / 2);
+  std::vector<RayHit> hits;
+  hits.reserve(kSpotRays);
   for (int k = 0; k < kSpotRays; ++k) {
-    const double a = 2 * M_PI * k / kSpotRays;
+    const double rho = std::sqrt((k + 0.5) / kSpotRays), a = k * kGoldenAngle;
     hits.push_back(world.Cast(Eigen::Vector3d::Zero(),
-                              (dir + t * (std::cos(a) * u + std::sin(a) * v)).normalized()));
+                              (dir + rho * t * (std::cos(a) * u + std::sin(a) * v)).normalized()));
   }
   RayHit best;
   double best_score = 0;

@@ -48,10 +48,11 @@ struct LidarModel {
   // recording's VLP-16 read its board's black squares 8 to 19 mm behind the white, 12 mm median
   // (docs/real-data).
   double dark_range_bias = 0.0;
-  // A beam is a spot: full angle of its cone, mrad (0: a ray). The return is the strongest of
-  // what the spot covers (its share of the spot times reflectivity over range squared), so a
-  // spot that touches a near board returns from it and the board looks larger by the spot's
-  // radius. The recording's board edges lay 5 mm out at 1.5 to 2.5 m: 5 mrad.
+  // A beam is a spot: full angle of its cone, mrad (0: a ray), its energy spread evenly over it.
+  // The return is the strongest of what the spot covers (its share of the spot times reflectivity
+  // over range squared): a spot that covers enough of a near bright board returns from it and the
+  // board looks larger, by less than the spot's radius and more the farther the background; a
+  // dark print before a bright background looks smaller.
   double beam_divergence_mrad = 0.0;
   double max_range = 80.0;     // m
   bool ring_field = true;      // the scans carry the layer index (PCD field "ring")

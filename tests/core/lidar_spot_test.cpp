@@ -95,8 +95,8 @@ TEST(CircleFit, TheRadiusFreedForASpotStaysWithinItsBounds) {
   EXPECT_NE(why.find("shrink"), std::string::npos) << why;
 }
 
-// Eight poses of the simulator's VLP-16 (its spot is 5 mrad, measured on the real recording) or of
-// a ray lidar, 10 sweeps each, detected one by one.
+// Eight poses of the simulator's VLP-16 (its spot as the real recording shows it) or of a ray
+// lidar, 10 sweeps each, detected one by one.
 struct Poses {
   std::vector<sim::SampledPose> truth;
   std::vector<lidar::LidarDetection> found;
@@ -117,10 +117,10 @@ struct Poses {
   }
 };
 
-Poses Detect(double divergence_mrad, uint64_t seed) {
+Poses Detect(bool spot, uint64_t seed) {
   sim::SimulationOptions o = sim::SimulationOptions::Default();
   o.lidar = *sim::LidarPreset("vlp16");
-  o.lidar.beam_divergence_mrad = divergence_mrad;
+  if (!spot) o.lidar.beam_divergence_mrad = 0;
   o.ground_height = 1.7;
   o.poses = 8;
   o.seed = seed;
@@ -139,20 +139,21 @@ Poses Detect(double divergence_mrad, uint64_t seed) {
 }
 
 TEST(LidarSpot, AVlp16sSpotShowsOverItsPosesAndFittingForItBringsTheCentresIn) {
-  Poses p = Detect(5.0, 1);
+  Poses p = Detect(true, 1);
   ASSERT_EQ(p.found.size(), 8u);
   const double before = p.MedianCentreErrorMm();
   std::vector<Eigen::Vector3d> held;  // the detector's own, at the target's radius
   for (const lidar::LidarDetection& d : p.found) held.push_back(d.centre);
   const lidar::SpotEvidence spot = lidar::FitForLidarSpot(p.Pointers(), kRadius);
   EXPECT_TRUE(spot.Shows()) << spot.half_angle << " +- " << spot.sigma;
-  // Less than the spot's 2.5 mrad half-angle: the board must cover more than one ray of its
-  // spot to win the return (sim/lidar_sim.cpp), so the edge lies between.
+  // Less than the spot's half-angle: the black ring must cover enough of the spot to win the
+  // return over what lies behind the hole (sim/lidar_sim.cpp), so the edge lies between (seeds 1
+  // to 6: 0.7-1.4 mrad).
   EXPECT_GT(spot.half_angle, 0.0003);
-  EXPECT_LT(spot.half_angle, 0.0025);
+  EXPECT_LT(spot.half_angle, 0.5e-3 * sim::LidarPreset("vlp16")->beam_divergence_mrad);
   EXPECT_GT(spot.sigma, 0.0);
   const double after = p.MedianCentreErrorMm();
-  // Seeds 1 to 6 of this set: 4.7-6.1 mm before, 1.5-2.6 after, but for seed 3 (2.8, 2.6).
+  // Seeds 1 to 6 of this set: 2.8-3.9 mm before, 1.4-2.4 after, but for seed 6 (2.8, 2.6).
   EXPECT_LT(after, 0.7 * before);
   EXPECT_LT(after, 4.0);
   for (const lidar::LidarDetection& d : p.found) {
@@ -172,7 +173,7 @@ TEST(LidarSpot, AVlp16sSpotShowsOverItsPosesAndFittingForItBringsTheCentresIn) {
 }
 
 TEST(LidarSpot, ARayLidarShowsNoneAndKeepsItsCircles) {
-  Poses p = Detect(0.0, 1);
+  Poses p = Detect(false, 1);
   std::vector<Eigen::Vector3d> centres;
   for (const lidar::LidarDetection& d : p.found) centres.push_back(d.centre);
   const lidar::SpotEvidence spot = lidar::FitForLidarSpot(p.Pointers(), kRadius);

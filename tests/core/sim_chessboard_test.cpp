@@ -220,7 +220,7 @@ TEST(DarkReturns, BrightReturnsAreTheUpperOfTwoClassesOfIntensity) {
 }
 
 // The VLP-16 as the real recording shows it: its black-square returns read 12 mm long, and its
-// 5 mrad spot returns from the board up to its radius (5 mm at 2 m) beyond the board's edge.
+// 5.5 mrad spot returns from the board up to its radius (5.5 mm at 2 m) beyond the board's edge.
 TEST(SimulatedChessboard, TheVlp16ReadsDarkSquaresLongAndSeesTheBoardLarger) {
   sim::LidarModel vlp16 = *sim::LidarPreset("vlp16");
   vlp16.range_noise = 0;
