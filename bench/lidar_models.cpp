@@ -4,8 +4,10 @@
 // whose hole at least 2 layers cross, or wholly inside a rosette's field of view), with the
 // ground `MOUNT` metres below the lidar.
 //   ringcal_bench_lidar_models [SEEDS=20] [POSES=8] [SCANS=0: the preset's own] [PRESET|all]
-// Environment: RINGCAL_BENCH_MOUNT=M (default 1.7), RINGCAL_BENCH_VERBOSE=1 (each refusal, and
-// each hole more than 10 mm off), RINGCAL_BENCH_DUMP=1 (with it, those holes' border points).
+// Environment: RINGCAL_BENCH_MOUNT=M (default 1.7), RINGCAL_BENCH_FIRST_SEED=K (default 1: seeds
+// K to K + SEEDS - 1), RINGCAL_BENCH_VERBOSE=1 (each refusal, and each hole more than 10 mm off),
+// RINGCAL_BENCH_DUMP=1 (with it, those holes' error along and across the board and their border
+// points, in the board's plane about the true centre).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +18,7 @@
 #include "bench_stats.h"
 
 #include "common/quiet_libraries.h"
+#include "lidar/circle_fit.h"
 #include "lidar/lidar_detector.h"
 #include "lidar/lidar_spot.h"
 #include "sim/lidar_presets.h"
@@ -46,6 +49,9 @@ int main(int argc, char** argv) {
   const double mount =
       std::getenv("RINGCAL_BENCH_MOUNT") ? std::atof(std::getenv("RINGCAL_BENCH_MOUNT")) : 1.7;
   const bool verbose = std::getenv("RINGCAL_BENCH_VERBOSE") != nullptr;
+  const int first_seed = std::getenv("RINGCAL_BENCH_FIRST_SEED")
+                             ? std::atoi(std::getenv("RINGCAL_BENCH_FIRST_SEED"))
+                             : 1;
   // c/sig, n/sig: the median error over the detection's own 1-sigma (the root of its
   // covariance's trace): about 0.9 for a 3-d centre, 0.8 for a normal (2 free directions) when the
   // estimator does what the data allow and says so.
@@ -61,7 +67,7 @@ int main(int argc, char** argv) {
     std::vector<double> centre_mm, normal_deg, centre_ratio, normal_ratio;
     int total = 0, refused = 0;
     double seconds = 0, points = 0;
-    for (int seed = 1; seed <= seeds; ++seed) {
+    for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
       o.seed = static_cast<uint64_t>(seed);
       std::mt19937_64 rng(o.seed);
       auto sampled = sim::SamplePoses(o, rng);
@@ -118,9 +124,21 @@ int main(int argc, char** argv) {
           const Eigen::Vector3d c = sim::BoardCentre(T);
           std::fprintf(stderr, "  truth (%.3f %.3f %.3f) found (%.3f %.3f %.3f)\n", c.x(), c.y(),
                        c.z(), det.centre.x(), det.centre.y(), det.centre.z());
-          for (const auto& b : det.border)
-            std::fprintf(stderr, "  border L%d S%d (%.3f %.3f %.3f) res %.1f mm\n", b.layer, b.scan,
-                         b.point.x(), b.point.y(), b.point.z(), 1000 * b.residual);
+          Eigen::Vector3d uu, vv;
+          const Eigen::Vector3d nt = sim::BoardNormal(T);
+          lidar::PlaneBasis(nt, &uu, &vv);
+          const Eigen::Vector3d e = det.centre - c;
+          std::fprintf(stderr, "  err u %.1f v %.1f n %.1f mm, apparent r %.1f, cov_v %.1f mm\n",
+                       1000 * e.dot(uu), 1000 * e.dot(vv), 1000 * e.dot(nt),
+                       1000 * det.apparent_radius,
+                       1000 * std::sqrt(vv.dot(det.centre_covariance * vv)));
+          for (const auto& b : det.border) {
+            const Eigen::Vector3d q = b.point - c;
+            const double qu = q.dot(uu), qv = q.dot(vv);
+            std::fprintf(stderr, "  border L%d S%d u %.1f v %.1f n %.1f rho-r %.1f res %.1f mm\n",
+                         b.layer, b.scan, 1000 * qu, 1000 * qv, 1000 * q.dot(nt),
+                         1000 * (std::hypot(qu, qv) - det.apparent_radius), 1000 * b.residual);
+          }
           for (size_t l = 0; l < pose.beams_through_hole.size(); ++l)
             if (pose.beams_through_hole[l])
               std::fprintf(stderr, "  layer %zu: %d beams through\n", l,

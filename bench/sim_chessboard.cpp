@@ -21,7 +21,9 @@
 
 #include "bench_stats.h"
 #include "common/quiet_libraries.h"
+#include "extrinsic/matches.h"
 #include "geometry/rotation.h"
+#include "pipeline/board_pose.h"
 #include "pipeline/session.h"
 #include "rig_overrides.h"
 #include "sim/lidar_presets.h"
@@ -84,7 +86,7 @@ int main(int argc, char** argv) {
               first_seed, poses);
   for (const Rig& rig : Rigs()) {
     const int scans = scans_asked > 0 ? scans_asked : rig.lidar == "paper" ? 10 : 1;
-    std::vector<double> t_mm, r_deg;
+    std::vector<double> t_mm, r_deg, edge_mrad;
     std::vector<Eigen::Matrix<double, 6, 1>> errors, sigmas;
     int used = 0, offered = 0, failed = 0;
     double seconds = 0;
@@ -123,6 +125,13 @@ int main(int argc, char** argv) {
           std::fprintf(stderr, "seed %d %s: %s\n", seed, p.id.c_str(), p.reason.c_str());
       }
       const Rigid3& T = out.result->T_camera_lidar;
+      // The simulated spot as the solver sees it: how far out of the camera's outline the
+      // lidar's board edges lie under the true transform (the recording's: 2.6 mrad).
+      std::vector<extrinsic::PosePair> pairs;
+      for (const pipeline::PoseState& p : session->poses())
+        if (p.Usable()) pairs.push_back(pipeline::BoardPair(p));
+      if (!pairs.empty())
+        edge_mrad.push_back(1000 * extrinsic::EdgeOffset(pairs, o.T_camera_lidar));
       t_mm.push_back(1000 * TranslationDistance(T, o.T_camera_lidar));
       r_deg.push_back(RotationDistance(T, o.T_camera_lidar) * 180 / M_PI);
       if (std::getenv("RINGCAL_BENCH_VERBOSE"))
@@ -147,6 +156,9 @@ int main(int argc, char** argv) {
       for (int k = 0; k < 6; ++k) std::printf(" %.2f", bench::SpreadOverSigma(errors, sigmas, k));
       std::printf("\n");
     }
+    if (!edge_mrad.empty())
+      std::printf("  board edges %.2f mrad of their range outside the camera's outline (median)\n",
+                  bench::Percentile(edge_mrad, 0.5));
     std::printf("  detection and solve %.2f s a seed\n", seconds / seeds);
     std::fflush(stdout);
   }
