@@ -16,6 +16,7 @@ endif()
 # The sample dataset, for both programs (ringcal-gui --sample looks beside its binary first).
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/sample DESTINATION share/ringcal)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/docs/formats.md
+  ${PROJECT_SOURCE_DIR}/docs/simulator.md
   DESTINATION share/doc/ringcal)
 
 set(CPACK_GENERATOR DEB)

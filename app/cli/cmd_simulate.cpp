@@ -197,7 +197,7 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
   for (const std::string& n : sim::LidarPresetNames()) lidars += (lidars.empty() ? "" : ", ") + n;
   cmd->add_option("--lidar", o->lidar,
                   "Lidar model: " + lidars +
-                      " (docs/formats.md lists their layers, columns and fields of view)")
+                      " (docs/simulator.md lists their layers, columns and fields of view)")
       ->capture_default_str();
   cmd->add_option("--layers", o->layers, "Layers of the paper lidar (default 4, 0.8 deg apart)");
   cmd->add_option("--min-layers", o->min_layers,

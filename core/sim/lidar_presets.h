@@ -1,6 +1,6 @@
 // Named lidars for `ringcal simulate --lidar NAME` and the benchmarks: the paper's 4-layer lidar,
 // today's spinning lidars with their real elevation tables and column counts, and non-repetitive
-// solid-state lidars. docs/formats.md lists them.
+// solid-state lidars. docs/simulator.md lists them.
 #pragma once
 
 #include <string>
