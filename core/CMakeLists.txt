@@ -99,6 +99,7 @@ add_library(ringcal_core STATIC
   pipeline/session_joint.cpp
   pipeline/parameter_list.cpp
   pipeline/parameters.cpp
+  pipeline/pose_regions.cpp
   pipeline/session_file.cpp
   pipeline/session_options.cpp
   pipeline/session_gates.cpp

@@ -4,13 +4,12 @@
 #include <QToolButton>
 #include <QUndoStack>
 
-#include <cmath>
-#include <set>
-
 #include "job_runner.h"
 #include "lidar_view.h"
 #include "main_window.h"
 #include "picture_view.h"
+#include "pipeline/pose_regions.h"
+#include "pipeline/session_file.h"
 #include "value_command.h"
 
 namespace ringcal::ui {
@@ -118,37 +117,17 @@ void MainWindow::ApplyPendingRois() {
 
 void MainWindow::BuildLidarRegionControls() {
   connect(lidar_view_, &LidarView::targetPicked, this, [this](const Eigen::Vector3d& point) {
-    if (!session_) return;
-    // A cube around the point clicked that holds the whole board when the click is near its
-    // hole, and little beside it.
-    const TargetSpec& t = session_->dataset().target;
-    const double half = 0.5 * std::hypot(t.board_width.value_or(3 * t.outer_radius),
-                                         t.board_height.value_or(3 * t.outer_radius)) +
-                        0.1;
-    LidarBox box;
-    for (int i = 0; i < 3; ++i) box.min[i] = point[i] - half, box.max[i] = point[i] + half;
-    SetLidarRoi(CurrentPose(), box);
+    if (session_)
+      SetLidarRoi(CurrentPose(), pipeline::BoxAroundTarget(session_->dataset().target, point));
   });
   connect(lidar_view_, &LidarView::clearBoxRequested, this,
           [this] { SetLidarRoi(CurrentPose(), std::nullopt); });
 }
 
 void MainWindow::TakeSessionRois(Dataset* dataset) {
-  for (PoseEntry& p : dataset->poses) {
-    const auto roi = session_image_rois_.find(p.id);
-    if (roi != session_image_rois_.end()) p.image_roi = roi->second;
-    const auto box = session_lidar_rois_.find(p.id);
-    if (box != session_lidar_rois_.end()) p.lidar_roi = box->second;
-  }
-  std::set<std::string> missing;
-  for (const auto& [id, roi] : session_image_rois_)
-    if (!dataset->FindPose(id)) missing.insert(id);
-  for (const auto& [id, box] : session_lidar_rois_)
-    if (!dataset->FindPose(id)) missing.insert(id);
-  for (const std::string& id : missing)
-    Log(tr("warning: the session's regions of pose '%1' are left out: the dataset has no such "
-           "pose")
-            .arg(QString::fromStdString(id)));
+  std::vector<std::string> warnings;
+  pipeline::PutSessionRegions(session_image_rois_, session_lidar_rois_, dataset, &warnings);
+  for (const std::string& w : warnings) Log(tr("warning: %1").arg(QString::fromStdString(w)));
   session_image_rois_.clear();
   session_lidar_rois_.clear();
 }

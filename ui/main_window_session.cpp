@@ -147,33 +147,19 @@ bool MainWindow::OpenSession(const QString& path) {
   AddRecentPath(path);
   SetTitle(QFileInfo(path).fileName());
   if (session_) {
-    for (const auto& [id, reason] : f->rejected) {
-      session_->Reject(id, reason);  // only rejected_, which the detection worker never touches
-      pose_model_->SetRejected(id, true);
-    }
+    // Only rejected_, which the detection worker never touches.
+    std::vector<std::string> warnings;
+    pipeline::RejectAsSaved(f->rejected, &*session_, &warnings);
+    for (const std::string& w : warnings) Log(tr("warning: %1").arg(QString::fromStdString(w)));
+    for (const auto& [id, reason] : f->rejected)
+      if (session_->dataset().FindPose(id)) pose_model_->SetRejected(id, true);
   }
   last_solve_ = {};
   last_solve_.result = f->result;
   calibrated_once_ = f->result.has_value();
-  if (f->result) {
-    // The summary as saved (verdicts, leave-one-out shifts, warnings); a file from before it was
-    // kept has each pose's residual only, which the summary's verdicts are rebuilt from.
-    if (f->summary) {
-      last_solve_.summary = *f->summary;
-    } else {
-      for (const PoseOutcome& o : f->result->poses) {
-        extrinsic::PoseVerdict v;
-        v.id = o.id;
-        v.used = o.used;
-        v.reason = o.reason;
-        v.residual_rms = o.residual_rms;
-        last_solve_.summary.poses.push_back(v);
-      }
-      last_solve_.summary.residual_rms = f->result->residual_rms;
-    }
-    last_solve_.summary.outcome = extrinsic::CalibrateSummary::Outcome::kOk;
-    last_solve_.summary.T_camera_lidar = f->result->T_camera_lidar;
-    last_solve_.summary.covariance = f->result->covariance;
+  // The summary as saved (verdicts, leave-one-out shifts, warnings), or rebuilt from the result.
+  if (auto summary = pipeline::SavedSummary(*f)) {
+    last_solve_.summary = std::move(*summary);
     ShowResult();
   }
   session_path_ = path;

@@ -166,25 +166,79 @@ StatusOr<SessionFile> ReadSessionFile(const fs::path& path) {
   return s;
 }
 
+namespace {
+
+PoseEntry* FindPose(Dataset* dataset, const std::string& id) {
+  for (PoseEntry& p : dataset->poses)
+    if (p.id == id) return &p;
+  return nullptr;
+}
+
+void LeftOut(const std::string& id, const char* what, std::vector<std::string>* warnings) {
+  if (warnings)
+    warnings->push_back("the session's " + std::string(what) + " of pose '" + id +
+                        "' is left out: the dataset has no such pose");
+}
+
+}  // namespace
+
+void PutSessionRegions(const std::map<std::string, std::optional<ImageRoi>>& image_rois,
+                       const std::map<std::string, std::optional<LidarBox>>& lidar_rois,
+                       Dataset* dataset, std::vector<std::string>* warnings) {
+  for (const auto& [id, roi] : image_rois) {
+    if (PoseEntry* p = FindPose(dataset, id))
+      p->image_roi = roi;
+    else
+      LeftOut(id, "image region", warnings);
+  }
+  for (const auto& [id, box] : lidar_rois) {
+    if (PoseEntry* p = FindPose(dataset, id))
+      p->lidar_roi = box;
+    else
+      LeftOut(id, "lidar box", warnings);
+  }
+}
+
+void RejectAsSaved(const std::map<std::string, std::string>& rejected, Session* session,
+                   std::vector<std::string>* warnings) {
+  for (const auto& [id, reason] : rejected)
+    if (!session->Reject(id, reason)) LeftOut(id, "rejection", warnings);
+}
+
+std::optional<extrinsic::CalibrateSummary> SavedSummary(const SessionFile& file) {
+  if (!file.result) return std::nullopt;
+  extrinsic::CalibrateSummary s;
+  if (file.summary) {
+    s = *file.summary;
+  } else {
+    for (const PoseOutcome& o : file.result->poses) {
+      extrinsic::PoseVerdict v;
+      v.id = o.id;
+      v.used = o.used;
+      v.reason = o.reason;
+      v.residual_rms = o.residual_rms;
+      s.poses.push_back(v);
+    }
+    s.residual_rms = file.result->residual_rms;
+  }
+  s.outcome = extrinsic::CalibrateSummary::Outcome::kOk;
+  s.T_camera_lidar = file.result->T_camera_lidar;
+  s.covariance = file.result->covariance;
+  return s;
+}
+
 StatusOr<Session> OpenSessionFile(const SessionFile& file, const fs::path& intrinsics_file,
                                   const SessionOptions& options,
                                   std::vector<std::string>* warnings) {
   std::error_code ec;
   if (!fs::exists(file.dataset, ec))
     return Status::Error(FileError(file.dataset, "the session's dataset is not there"));
-  auto session = Session::Open(file.dataset, intrinsics_file, options, warnings);
+  auto dataset = OpenDataset(file.dataset, warnings);
+  if (!dataset) return dataset.status();
+  PutSessionRegions(file.image_rois, file.lidar_rois, &*dataset, warnings);
+  auto session = Session::FromDataset(std::move(*dataset), intrinsics_file, options);
   if (!session) return session;
-  auto gone = [&](const std::string& id, const char* what) {
-    if (warnings)
-      warnings->push_back("the session's " + std::string(what) + " of pose '" + id +
-                          "' is left out: the dataset has no such pose");
-  };
-  for (const auto& [id, reason] : file.rejected)
-    if (!session->Reject(id, reason)) gone(id, "rejection");
-  for (const auto& [id, roi] : file.image_rois)
-    if (!session->SetImageRoi(id, roi)) gone(id, "image region");
-  for (const auto& [id, box] : file.lidar_rois)
-    if (!session->SetLidarRoi(id, box)) gone(id, "lidar box");
+  RejectAsSaved(file.rejected, &*session, warnings);
   return session;
 }
 

@@ -39,6 +39,23 @@ struct SessionFile {
 Status WriteSessionFile(const SessionFile& session, const std::filesystem::path& path);
 StatusOr<SessionFile> ReadSessionFile(const std::filesystem::path& path);
 
+// The file's regions of interest put on the dataset's poses, before its session is made (what
+// `OpenSessionFile` and the workbench's opening of a session share). A region of a pose the
+// dataset does not have is told in *warnings.
+void PutSessionRegions(const std::map<std::string, std::optional<ImageRoi>>& image_rois,
+                       const std::map<std::string, std::optional<LidarBox>>& lidar_rois,
+                       Dataset* dataset, std::vector<std::string>* warnings);
+
+// The operator's rejections of a file on a session; a pose the dataset does not have is told in
+// *warnings.
+void RejectAsSaved(const std::map<std::string, std::string>& rejected, Session* session,
+                   std::vector<std::string>* warnings);
+
+// The solver's summary of the file's result: as saved, or, for a file from before it was kept,
+// rebuilt from each pose's outcome (verdict, residual) and the result's transform. None without a
+// result.
+std::optional<extrinsic::CalibrateSummary> SavedSummary(const SessionFile& file);
+
 // The session a file holds, as the workbench left it: its dataset opened with `options` (the
 // file's, or those with the caller's changes), the operator's rejections and each pose's regions
 // applied. A pose the file names that the dataset no longer has is told in *warnings.

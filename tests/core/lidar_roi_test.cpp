@@ -6,6 +6,7 @@
 
 #include "io/dataset.h"
 #include "pipeline/detections_json.h"
+#include "pipeline/pose_regions.h"
 #include "pipeline/session.h"
 #include "test_util.h"
 
@@ -93,6 +94,33 @@ TEST(LidarRoi, MalformedBoxesAreRefusedNamingTheKey) {
           << d.message();
     }
   }
+}
+
+// The box the workbench sets when the user picks the target in the 3D view: around the point
+// picked, as wide as the board's diagonal and the margin each way, so that the sample's board is
+// found again inside a box around a point picked near its hole.
+TEST(LidarRoi, TheBoxAroundAPickedPointHoldsTheWholeBoard) {
+  TargetSpec t;
+  t.board_width = 0.8, t.board_height = 0.6;  // half-diagonal 0.5 m
+  const LidarBox box = pipeline::BoxAroundTarget(t, Eigen::Vector3d(4, -1, 0.5));
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(box.max[i] - box.min[i], 2 * (0.5 + pipeline::kPickedBoxMargin), 1e-12) << i;
+  EXPECT_NEAR(box.min[0], 4 - 0.6, 1e-12);
+  EXPECT_NEAR(box.max[2], 0.5 + 0.6, 1e-12);
+
+  auto clean = pipeline::Session::Open(kSample, {}, {}, nullptr);
+  ASSERT_TRUE(clean.ok()) << clean.message();
+  clean->Detect();
+  const lidar::LidarDetection& found = clean->poses()[0].lidar;
+  ASSERT_TRUE(found.usable);
+  const Eigen::Vector3d near_hole = found.centre + 0.05 * found.normal.unitOrthogonal();
+  auto boxed = pipeline::Session::Open(kSample, {}, {}, nullptr);
+  ASSERT_TRUE(boxed.ok());
+  ASSERT_TRUE(boxed->SetLidarRoi(boxed->dataset().poses[0].id,
+                                 pipeline::BoxAroundTarget(boxed->dataset().target, near_hole)));
+  boxed->Detect();
+  ASSERT_TRUE(boxed->poses()[0].lidar.usable) << boxed->poses()[0].lidar.verdict;
+  EXPECT_LT((boxed->poses()[0].lidar.centre - found.centre).norm(), 0.005);
 }
 
 }  // namespace

@@ -158,5 +158,75 @@ TEST(SessionFile, TheSummaryRoundTripsAndADamagedOneIsRefused) {
   }
 }
 
+Dataset TwoPoses() {
+  Dataset d;
+  d.poses.push_back({"p1", "p1.png", {"p1.pcd"}, ImageRoi{1, 2, 30, 40}, std::nullopt});
+  d.poses.push_back({"p2", "p2.png", {"p2.pcd"}, std::nullopt, LidarBox{{0, 0, 0}, {1, 1, 1}}});
+  return d;
+}
+
+// What `OpenSessionFile` and the workbench's opening of a session share: each region on its
+// pose (a cleared one clears the dataset's), each rejection on its pose, and a pose the dataset
+// no longer has one warning naming it, the rest applied.
+TEST(SessionFile, RegionsAndRejectionsGoOnTheirPosesAndAPoseGoneIsAWarning) {
+  Dataset d = TwoPoses();
+  std::vector<std::string> warnings;
+  PutSessionRegions({{"p1", std::nullopt}, {"p2", ImageRoi{5, 6, 70, 80}}, {"gone", std::nullopt}},
+                    {{"p2", std::nullopt}}, &d, &warnings);
+  EXPECT_FALSE(d.poses[0].image_roi.has_value());
+  EXPECT_EQ(d.poses[1].image_roi, (ImageRoi{5, 6, 70, 80}));
+  EXPECT_FALSE(d.poses[1].lidar_roi.has_value());
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("'gone'"), std::string::npos) << warnings[0];
+
+  auto session = Session::FromDataset(d, {}, {});
+  ASSERT_TRUE(session.ok()) << session.message();
+  warnings.clear();
+  RejectAsSaved({{"p2", "blurred"}, {"p9", "gone too"}}, &*session, &warnings);
+  EXPECT_EQ(session->rejected(), (std::map<std::string, std::string>{{"p2", "blurred"}}));
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("'p9'"), std::string::npos) << warnings[0];
+}
+
+// A file from before the summary was kept: its verdicts rebuilt from the result's poses, the
+// transform and covariance the result's; a kept summary is taken as it is; no result, none.
+TEST(SessionFile, TheSummaryIsTheSavedOneOrRebuiltFromTheResult) {
+  SessionFile f;
+  EXPECT_FALSE(SavedSummary(f).has_value());
+  CalibrationResult r;
+  r.T_camera_lidar = Rigid3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.1, -0.2, 0.3));
+  r.residual_rms = 0.004;
+  r.covariance = Eigen::Matrix<double, 6, 6>::Identity() * 1e-6;
+  PoseOutcome used, refused;
+  used.id = "p1", used.used = true, used.residual_rms = 0.003;
+  refused.id = "p2", refused.used = false, refused.reason = "rejected by the operator";
+  r.poses = {used, refused};
+  f.result = r;
+  auto s = SavedSummary(f);
+  ASSERT_TRUE(s.has_value());
+  EXPECT_EQ(s->outcome, extrinsic::CalibrateSummary::Outcome::kOk);
+  ASSERT_EQ(s->poses.size(), 2u);
+  EXPECT_EQ(s->poses[0].id, "p1");
+  EXPECT_TRUE(s->poses[0].used);
+  EXPECT_EQ(s->poses[0].residual_rms, 0.003);
+  EXPECT_FALSE(s->poses[1].used);
+  EXPECT_EQ(s->poses[1].reason, "rejected by the operator");
+  EXPECT_EQ(s->residual_rms, 0.004);
+  EXPECT_EQ(s->T_camera_lidar.translation(), Eigen::Vector3d(0.1, -0.2, 0.3));
+  ASSERT_TRUE(s->covariance.has_value());
+  EXPECT_EQ((*s->covariance)(2, 2), 1e-6);
+
+  extrinsic::CalibrateSummary kept;
+  kept.warnings = {"only 3 poses"};
+  kept.residual_rms = 0.005;
+  f.summary = kept;
+  s = SavedSummary(f);
+  ASSERT_TRUE(s.has_value());
+  EXPECT_EQ(s->warnings, kept.warnings);
+  EXPECT_EQ(s->residual_rms, 0.005);
+  EXPECT_TRUE(s->poses.empty());
+  EXPECT_EQ(s->T_camera_lidar.translation(), Eigen::Vector3d(0.1, -0.2, 0.3));
+}
+
 }  // namespace
 }  // namespace ringcal::pipeline
