@@ -10,6 +10,7 @@ add_library(ringcal_ui STATIC
   export_dialog.cpp
   export_dialog.h
   job_runner.cpp
+  session_edits.cpp
   job_runner.h
   lidar_view.cpp
   lidar_view_scene.cpp

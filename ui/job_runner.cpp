@@ -14,10 +14,10 @@ JobRunner::~JobRunner() {
   }
 }
 
-bool JobRunner::Start(const QString& name, Job job) {
+bool JobRunner::Start(Job job, Done done) {
   if (thread_) return false;
   cancel_ = false;
-  thread_ = QThread::create([this, name, job = std::move(job)] {
+  thread_ = QThread::create([this, job = std::move(job)] {
     const ProgressFn report = [this](const std::string& stage, double fraction) {
       const QString text = QString::fromStdString(stage);
       QMetaObject::invokeMethod(
@@ -25,10 +25,10 @@ bool JobRunner::Start(const QString& name, Job job) {
     };
     job(&cancel_, report);
   });
-  connect(thread_, &QThread::finished, this, [this, name] {
+  connect(thread_, &QThread::finished, this, [this, done = std::move(done)] {
     thread_->deleteLater();
     thread_ = nullptr;
-    emit finished(name, cancel_.load());
+    if (done) done(cancel_.load());
   });
   thread_->start();
   return true;

@@ -1,5 +1,6 @@
-// Runs one long job at a time (detection, calibration) on a worker thread. Progress and the end
-// come back to the GUI thread as queued signals carrying values; the job gets a cancel flag.
+// Runs one long job at a time (detection, calibration, report) on a worker thread. Progress comes
+// back to the GUI thread as queued signals carrying values, the end as the job's own callback on
+// the GUI thread; the job gets a cancel flag.
 #pragma once
 
 #include <QObject>
@@ -18,12 +19,14 @@ class JobRunner : public QObject {
 
  public:
   using Job = std::function<void(const std::atomic<bool>* cancel, const ProgressFn&)>;
+  // Called on the GUI thread once the job is over (busy() false by then).
+  using Done = std::function<void(bool cancelled)>;
 
   explicit JobRunner(QObject* parent = nullptr);
   ~JobRunner() override;  // cancels and waits for a running job
 
-  // Starts `job` unless one is running (then returns false).
-  bool Start(const QString& name, Job job);
+  // Starts `job` unless one is running (then returns false); `done` follows its end.
+  bool Start(Job job, Done done);
   void Cancel();
   bool busy() const { return thread_ != nullptr; }
   // Blocks until the running job is over (for shutdown).
@@ -31,7 +34,6 @@ class JobRunner : public QObject {
 
  signals:
   void progress(const QString& stage, double fraction);
-  void finished(const QString& name, bool cancelled);
 
  private:
   QThread* thread_ = nullptr;

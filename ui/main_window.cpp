@@ -192,7 +192,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   statusBar()->addPermanentWidget(cancel_);
   connect(cancel_, &QPushButton::clicked, this, &MainWindow::CancelJob);
   connect(jobs_, &JobRunner::progress, this, &MainWindow::ShowStage);
-  connect(jobs_, &JobRunner::finished, this, &MainWindow::OnJobFinished);
   statusBar()->showMessage(tr("No dataset open"));
   UpdateActions();
   // The window's layout of the last run.
@@ -216,10 +215,11 @@ bool MainWindow::Calibrate() {
   pipeline::Session::SolveOutcome* out = &last_solve_;
   std::vector<QImage>* thumbs = &thumbnails_;
   const bool started = jobs_->Start(
-      "calibrate", [s, out, thumbs](const std::atomic<bool>* cancel, const ProgressFn& p) {
+      [s, out, thumbs](const std::atomic<bool>* cancel, const ProgressFn& p) {
         *out = s->Solve(cancel, p);  // detecting the poses a cancelled detection left
         AddThumbnails(s->dataset(), cancel, thumbs);
-      });
+      },
+      [this](bool cancelled) { OnJobEnded(&MainWindow::OnCalibrateEnded, cancelled); });
   UpdateActions();
   return started;
 }
@@ -227,10 +227,12 @@ bool MainWindow::Calibrate() {
 void MainWindow::StartDetect() {
   pipeline::Session* s = session_.get();
   std::vector<QImage>* thumbs = &thumbnails_;
-  jobs_->Start("detect", [s, thumbs](const std::atomic<bool>* cancel, const ProgressFn& p) {
-    s->Detect(cancel, p);
-    AddThumbnails(s->dataset(), cancel, thumbs);
-  });
+  jobs_->Start(
+      [s, thumbs](const std::atomic<bool>* cancel, const ProgressFn& p) {
+        s->Detect(cancel, p);
+        AddThumbnails(s->dataset(), cancel, thumbs);
+      },
+      [this](bool cancelled) { OnJobEnded(&MainWindow::OnDetectEnded, cancelled); });
   UpdateActions();
 }
 
@@ -239,68 +241,67 @@ void MainWindow::CancelJob() {
   Log(tr("cancelling..."));
 }
 
-void MainWindow::OnJobFinished(const QString& name, bool cancelled) {
+void MainWindow::OnJobEnded(bool (MainWindow::*ended)(bool cancelled), bool cancelled) {
   UpdateActions();
   if (!session_) return;
   pose_model_->SetDetections(session_->poses());
   if (thumbnails_.size() != pose_model_->thumbnail_count()) pose_model_->SetThumbnails(thumbnails_);
-  if (name == "detect") {
-    FitPosesDock();
-    int usable = 0;
-    for (const auto& p : session_->poses()) usable += p.Usable();
-    Log(cancelled
-            ? tr("detection cancelled")
-            : tr("detections: %1 of %2 poses usable").arg(usable).arg(session_->poses().size()));
-    // Each pose's verdict and the intrinsics estimate came through the engine's log.
-    if (!cancelled && session_->IntrinsicsEstimated() && session_->intrinsics_estimate() &&
-        !session_->intrinsics_estimate()->ok)
-      ReportError(tr("The camera intrinsics could not be estimated"),
-                  QString::fromStdString(session_->intrinsics_estimate()->why));
-    emit detectionFinished();
-    if (solve_after_detect_ && !cancelled) {
-      solve_after_detect_ = false;
-      ShowPose(CurrentPose());
-      Calibrate();
-      return;
-    }
-  } else if (name == "calibrate") {
-    calibrated_once_ = true;
-    const auto& summary = last_solve_.summary;
-    ShowResult();
-    if (last_solve_.result) {
-      Log(tr("calibrated: residual %1 mm").arg(1000 * last_solve_.result->residual_rms, 0, 'f', 2));
-      SetDirty(true);
-    } else {
-      const QString why = QString::fromStdString(summary.message);
-      if (summary.outcome == extrinsic::CalibrateSummary::Outcome::kCancelled)
-        Log(tr("calibration cancelled"));
-      else if (summary.Refused())
-        ReportError(tr("Calibration refused"), why);
-      else
-        ReportError(tr("Calibration not possible"), why);
-    }
-    emit calibrationFinished(last_solve_.result.has_value());
-  } else if (name == "report") {
-    OnReportFinished();
-  }
+  if (!(this->*ended)(cancelled)) return;
   ShowPose(CurrentPose());
-  // Each waits for a job the one before it starts (the session is the worker's until it ends).
-  ApplyPendingFlags();
-  ApplyPendingRois();
-  ApplyPendingOptions();
+  ApplyEdits();
 }
 
-void MainWindow::ApplyPendingFlags() {
-  if (pending_flags_.empty() || jobs_->busy()) return;
-  for (const auto& [id, use] : pending_flags_) {
-    if (use)
-      session_->Accept(id);
-    else
-      session_->Reject(id);
+bool MainWindow::OnDetectEnded(bool cancelled) {
+  FitPosesDock();
+  int usable = 0;
+  for (const auto& p : session_->poses()) usable += p.Usable();
+  Log(cancelled
+          ? tr("detection cancelled")
+          : tr("detections: %1 of %2 poses usable").arg(usable).arg(session_->poses().size()));
+  // Each pose's verdict and the intrinsics estimate came through the engine's log.
+  if (!cancelled && session_->IntrinsicsEstimated() && session_->intrinsics_estimate() &&
+      !session_->intrinsics_estimate()->ok)
+    ReportError(tr("The camera intrinsics could not be estimated"),
+                QString::fromStdString(session_->intrinsics_estimate()->why));
+  emit detectionFinished();
+  if (solve_after_detect_ && !cancelled) {
+    solve_after_detect_ = false;
+    ShowPose(CurrentPose());
+    Calibrate();
+    return false;
   }
-  pending_flags_.clear();
-  // Re-solve on its own from the cached detections once the user has calibrated.
-  if (calibrated_once_) Calibrate();
+  return true;
+}
+
+bool MainWindow::OnCalibrateEnded(bool) {
+  calibrated_once_ = true;
+  const auto& summary = last_solve_.summary;
+  ShowResult();
+  if (last_solve_.result) {
+    Log(tr("calibrated: residual %1 mm").arg(1000 * last_solve_.result->residual_rms, 0, 'f', 2));
+    SetDirty(true);
+  } else {
+    const QString why = QString::fromStdString(summary.message);
+    if (summary.outcome == extrinsic::CalibrateSummary::Outcome::kCancelled)
+      Log(tr("calibration cancelled"));
+    else if (summary.Refused())
+      ReportError(tr("Calibration refused"), why);
+    else
+      ReportError(tr("Calibration not possible"), why);
+  }
+  emit calibrationFinished(last_solve_.result.has_value());
+  return true;
+}
+
+void MainWindow::ApplyEdits() {
+  if (edits_.empty() || !session_ || jobs_->busy()) return;
+  const EditEffect effect = edits_.ApplyAll(session_.get());
+  if (effect == EditEffect::kDetect) {
+    solve_after_detect_ = solve_after_detect_ || calibrated_once_;
+    StartDetect();
+  } else if (effect == EditEffect::kSolve && calibrated_once_) {
+    Calibrate();  // from the cached detections
+  }
 }
 
 void MainWindow::UpdateActions() {

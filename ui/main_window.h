@@ -14,6 +14,7 @@
 
 #include "pipeline/session.h"
 #include "pose_pictures.h"
+#include "session_edits.h"
 
 class QLabel;
 class QPlainTextEdit;
@@ -138,10 +139,8 @@ class MainWindow : public QMainWindow {
   void NamePictureControls(TargetType type);
   void BuildRegionControls();
   void BuildLidarRegionControls();
-  void ApplyPendingRois();
   void TakeSessionRois(Dataset* dataset);  // an opening session's regions, over the dataset's
   void SaveReportDialog();
-  void OnReportFinished();
   void BuildMenus(const std::vector<class QDockWidget*>& docks);
   // Widens `dock` to show `content` pixels of its widget's contents, up to 36 % of the window;
   // never narrows what the user made wider. The results dock fits the widest line of `text` (the
@@ -171,13 +170,18 @@ class MainWindow : public QMainWindow {
   void SaveManifestDialog();
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
-  void OnJobFinished(const QString& name, bool cancelled);
+  // The end of every job: the views take the session back, the job's own end runs (`ended`; false
+  // when it started the next job), then the edits queued while it ran are applied.
+  void OnJobEnded(bool (MainWindow::*ended)(bool cancelled), bool cancelled);
+  bool OnDetectEnded(bool cancelled);
+  bool OnCalibrateEnded(bool cancelled);
+  bool OnReportEnded(bool cancelled);
   void OnUseToggled(const QString& id, bool use);
-  void ApplyPendingFlags();
   void QueueUse(const QString& id, bool use);
   void OnParametersEdited(const pipeline::SessionOptions& before,
                           const pipeline::SessionOptions& after, bool detection);
-  void ApplyPendingOptions();
+  // Applies the queued edits unless a job runs, then detects or solves again as they need.
+  void ApplyEdits();
   // Detects the poses not detected yet on the worker, then makes the thumbnails still missing.
   void StartDetect();
   void UpdateActions();
@@ -233,14 +237,12 @@ class MainWindow : public QMainWindow {
   QAction* export_action_ = nullptr;  // enabled with a result, as is the report's
   QAction* report_action_ = nullptr;
   class QLabel* guidance_ = nullptr;
-  // Accept/reject flags ticked while a job ran: applied (and the solve rerun) when it ends, since
-  // the session is the worker's until then.
-  std::vector<std::pair<std::string, bool>> pending_flags_;
-  // Likewise a parameter edit (the options, and whether the detections depend on it).
-  std::optional<std::pair<pipeline::SessionOptions, bool>> pending_options_;
-  // Likewise the regions of interest set (pose id to region), and those of a session opening.
-  std::map<std::string, std::optional<ImageRoi>> pending_image_rois_, session_image_rois_;
-  std::map<std::string, std::optional<LidarBox>> pending_lidar_rois_, session_lidar_rois_;
+  // Flags, regions and parameters edited while a job ran: applied when it ends (the session is
+  // the worker's until then), and what they need done again then.
+  SessionEdits edits_;
+  // The regions of interest of a session opening (pose id to region), put on its dataset.
+  std::map<std::string, std::optional<ImageRoi>> session_image_rois_;
+  std::map<std::string, std::optional<LidarBox>> session_lidar_rois_;
   class QToolButton* roi_button_ = nullptr;
   bool solve_after_detect_ = false;  // a detection edit after a calibration: solve again
   class ParametersPanel* parameters_ = nullptr;

@@ -82,7 +82,7 @@ bool MainWindow::OpenDataset(const QString& path) {
     parameters_->SetDefaults(defaults);
     parameters_->SetOptions(options);
     undo_->clear();
-    pending_options_.reset();
+    edits_.Clear();
     solve_after_detect_ = false;
     thumbnails_.clear();
     // The first pose's scan points at once in the 3D view, while the poses are detected (a

@@ -17,13 +17,15 @@ bool MainWindow::SaveReport(const QString& path) {
   report_error_.clear();
   QString* error = &report_error_;
   const std::string file = path.toStdString();
-  const bool started = jobs_->Start("report", [s, solve, error, file](const std::atomic<bool>*,
-                                                                      const ProgressFn& p) {
-    const Status written = WriteFileAtomically(
-        file, pipeline::CalibrationReportHtml(
-                  *s, *solve->result, pipeline::FormatSummary(solve->summary, *solve->result), p));
-    if (!written.ok()) *error = QString::fromStdString(written.message());
-  });
+  const bool started = jobs_->Start(
+      [s, solve, error, file](const std::atomic<bool>*, const ProgressFn& p) {
+        const Status written = WriteFileAtomically(
+            file,
+            pipeline::CalibrationReportHtml(
+                *s, *solve->result, pipeline::FormatSummary(solve->summary, *solve->result), p));
+        if (!written.ok()) *error = QString::fromStdString(written.message());
+      },
+      [this](bool cancelled) { OnJobEnded(&MainWindow::OnReportEnded, cancelled); });
   UpdateActions();
   return started;
 }
@@ -43,12 +45,13 @@ void MainWindow::SaveReportDialog() {
     ReportError(tr("Busy"), tr("Wait for the running job to end, or cancel it, first."));
 }
 
-void MainWindow::OnReportFinished() {
+bool MainWindow::OnReportEnded(bool) {
   if (report_error_.isEmpty())
     Log(tr("report written to %1").arg(report_path_));
   else
     ReportError(tr("The report could not be written"), report_error_);
   emit reportFinished(report_error_.isEmpty());
+  return true;
 }
 
 }  // namespace ringcal::ui

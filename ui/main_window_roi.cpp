@@ -16,6 +16,14 @@ namespace ringcal::ui {
 
 namespace {
 
+// The edit queue's keys of a pose's regions.
+std::string ImageRoiKey(const std::string& pose) {
+  return "image_roi/" + pose;
+}
+std::string LidarRoiKey(const std::string& pose) {
+  return "lidar_roi/" + pose;
+}
+
 QString Describe(const std::optional<ImageRoi>& roi) {
   if (!roi) return QObject::tr("the whole image");
   return QObject::tr("%1 x %2 pixels at (%3, %4)")
@@ -56,9 +64,8 @@ void MainWindow::SetImageRoi(int row, const std::optional<ImageRoi>& roi) {
   if (!session_ || row < 0 || row >= static_cast<int>(session_->dataset().poses.size())) return;
   const PoseEntry& entry = session_->dataset().poses[static_cast<size_t>(row)];
   // A region queued while a job runs is the one to undo back from.
-  const auto queued = pending_image_rois_.find(entry.id);
-  const std::optional<ImageRoi> before =
-      queued != pending_image_rois_.end() ? queued->second : entry.image_roi;
+  const auto* queued = edits_.Queued<std::optional<ImageRoi>>(ImageRoiKey(entry.id));
+  const std::optional<ImageRoi> before = queued ? *queued : entry.image_roi;
   if (before == roi) return;
   const QString id = QString::fromStdString(entry.id);
   undo_->push(new ValueCommand<std::optional<ImageRoi>>(
@@ -69,9 +76,8 @@ void MainWindow::SetImageRoi(int row, const std::optional<ImageRoi>& roi) {
 void MainWindow::SetLidarRoi(int row, const std::optional<LidarBox>& box) {
   if (!session_ || row < 0 || row >= static_cast<int>(session_->dataset().poses.size())) return;
   const PoseEntry& entry = session_->dataset().poses[static_cast<size_t>(row)];
-  const auto queued = pending_lidar_rois_.find(entry.id);
-  const std::optional<LidarBox> before =
-      queued != pending_lidar_rois_.end() ? queued->second : entry.lidar_roi;
+  const auto* queued = edits_.Queued<std::optional<LidarBox>>(LidarRoiKey(entry.id));
+  const std::optional<LidarBox> before = queued ? *queued : entry.lidar_roi;
   if (before == box) return;
   const QString id = QString::fromStdString(entry.id);
   undo_->push(new ValueCommand<std::optional<LidarBox>>(
@@ -82,15 +88,21 @@ void MainWindow::SetLidarRoi(int row, const std::optional<LidarBox>& box) {
 
 void MainWindow::ApplyImageRoi(const QString& id, const std::optional<ImageRoi>& roi) {
   if (!session_) return;
-  pending_image_rois_[id.toStdString()] = roi;
+  const std::string pose = id.toStdString();
+  edits_.Push(
+      ImageRoiKey(pose), EditEffect::kDetect,
+      [pose, roi](pipeline::Session* s, EditEffect) { s->SetImageRoi(pose, roi); }, roi);
   SetDirty(true);
   Log(tr("pose '%1': the camera looks in %2").arg(id, Describe(roi)));
-  if (!jobs_->busy()) ApplyPendingRois();  // else when the running job ends
+  ApplyEdits();  // now, or when the running job ends
 }
 
 void MainWindow::ApplyLidarRoi(const QString& id, const std::optional<LidarBox>& box) {
   if (!session_) return;
-  pending_lidar_rois_[id.toStdString()] = box;
+  const std::string pose = id.toStdString();
+  edits_.Push(
+      LidarRoiKey(pose), EditEffect::kDetect,
+      [pose, box](pipeline::Session* s, EditEffect) { s->SetLidarRoi(pose, box); }, box);
   SetDirty(true);
   Log(box ? tr("pose '%1': the lidar looks in the box from (%2, %3, %4) to (%5, %6, %7) m")
                 .arg(id)
@@ -101,18 +113,7 @@ void MainWindow::ApplyLidarRoi(const QString& id, const std::optional<LidarBox>&
                 .arg(box->max[1], 0, 'f', 2)
                 .arg(box->max[2], 0, 'f', 2)
           : tr("pose '%1': the lidar box is cleared").arg(id));
-  if (!jobs_->busy()) ApplyPendingRois();
-}
-
-void MainWindow::ApplyPendingRois() {
-  if ((pending_image_rois_.empty() && pending_lidar_rois_.empty()) || !session_ || jobs_->busy())
-    return;
-  for (const auto& [id, roi] : pending_image_rois_) session_->SetImageRoi(id, roi);
-  for (const auto& [id, box] : pending_lidar_rois_) session_->SetLidarRoi(id, box);
-  pending_image_rois_.clear();
-  pending_lidar_rois_.clear();
-  solve_after_detect_ = solve_after_detect_ || calibrated_once_;
-  StartDetect();
+  ApplyEdits();
 }
 
 void MainWindow::BuildLidarRegionControls() {

@@ -52,10 +52,17 @@ void MainWindow::ApplyUse(const QString& id, bool use) {
 }
 
 void MainWindow::QueueUse(const QString& id, bool use) {
-  pending_flags_.emplace_back(id.toStdString(), use);
+  const std::string pose = id.toStdString();
+  // Re-solved from the cached detections once the user has calibrated.
+  edits_.Push("use/" + pose, EditEffect::kSolve, [pose, use](pipeline::Session* s, EditEffect) {
+    if (use)
+      s->Accept(pose);
+    else
+      s->Reject(pose);
+  });
   SetDirty(true);
   Log(use ? tr("pose '%1' accepted").arg(id) : tr("pose '%1' rejected").arg(id));
-  if (!jobs_->busy()) ApplyPendingFlags();  // else when the running job ends
+  ApplyEdits();  // now, or when the running job ends
 }
 
 void MainWindow::OnParametersEdited(const pipeline::SessionOptions& before,
@@ -69,28 +76,22 @@ void MainWindow::ApplyOptions(const pipeline::SessionOptions& options, bool dete
   parameters_->SetOptions(options);
   if (!session_) return;
   SetDirty(true);
-  pending_options_ =
-      std::make_pair(options, detection || (pending_options_ && pending_options_->second));
-  if (!jobs_->busy()) ApplyPendingOptions();  // else when the running job ends
-}
-
-void MainWindow::ApplyPendingOptions() {
-  if (!pending_options_ || !session_ || jobs_->busy()) return;
-  const auto [options, detection] = *pending_options_;
-  pending_options_.reset();
-  if (!detection) {
-    session_->SetSolverOptions(options.solver);
-    Log(tr("solver parameters changed"));
-    if (calibrated_once_) Calibrate();
-    return;
-  }
-  session_->SetOptions(options);
-  pipeline::SessionOptions shown = options;  // the model the session could take
-  shown.camera_model = session_->camera_model();
-  parameters_->SetOptions(shown);
-  Log(tr("detection parameters changed: detecting every pose again"));
-  solve_after_detect_ = calibrated_once_;
-  StartDetect();
+  // A solver parameter re-solves (once the user has calibrated); a detection one detects every
+  // pose again. The options are the whole set, so the one queued last holds the edits before it.
+  edits_.Push("options", detection ? EditEffect::kDetect : EditEffect::kSolve,
+              [this, options](pipeline::Session* s, EditEffect effect) {
+                if (effect != EditEffect::kDetect) {
+                  s->SetSolverOptions(options.solver);
+                  Log(tr("solver parameters changed"));
+                  return;
+                }
+                s->SetOptions(options);
+                pipeline::SessionOptions shown = options;  // the model the session could take
+                shown.camera_model = s->camera_model();
+                parameters_->SetOptions(shown);
+                Log(tr("detection parameters changed: detecting every pose again"));
+              });
+  ApplyEdits();  // now, or when the running job ends
 }
 
 }  // namespace ringcal::ui
