@@ -248,7 +248,10 @@ void MainWindow::OnJobEnded(bool (MainWindow::*ended)(bool cancelled), bool canc
   if (thumbnails_.size() != pose_model_->thumbnail_count()) pose_model_->SetThumbnails(thumbnails_);
   if (!(this->*ended)(cancelled)) return;
   ShowPose(CurrentPose());
-  ApplyEdits();
+  // A cancelled job's queued edits are applied without starting another job: the user stopped.
+  if (!edits_.empty())
+    Log(tr("%n edit(s) made during the job applied", "", static_cast<int>(edits_.size())));
+  ApplyEdits(!cancelled);
 }
 
 bool MainWindow::OnDetectEnded(bool cancelled) {
@@ -293,9 +296,16 @@ bool MainWindow::OnCalibrateEnded(bool) {
   return true;
 }
 
-void MainWindow::ApplyEdits() {
+void MainWindow::ApplyEdits(bool start_job) {
   if (edits_.empty() || !session_ || jobs_->busy()) return;
   const EditEffect effect = edits_.ApplyAll(session_.get());
+  if (!start_job) {
+    if (effect == EditEffect::kDetect)
+      Log(tr("the poses they change are detected again with the next Calibrate"));
+    else if (effect == EditEffect::kSolve && calibrated_once_)
+      Log(tr("they take effect with the next Calibrate"));
+    return;
+  }
   if (effect == EditEffect::kDetect) {
     solve_after_detect_ = solve_after_detect_ || calibrated_once_;
     StartDetect();

@@ -89,7 +89,7 @@ class MainWindow : public QMainWindow {
 
   // What the undo commands apply: a pose's use flag (and the table's box), a parameter set.
   void ApplyUse(const QString& id, bool use);
-  void ApplyOptions(const pipeline::SessionOptions& options, bool detection);
+  void ApplyOptions(const pipeline::SessionOptions& options);
   QUndoStack* undo_stack() const { return undo_; }
   // The camera's region of interest of the pose at `row` (nullopt: the whole image), as the
   // Image tab's Draw region does: undoable; the pose is detected again inside it.
@@ -180,8 +180,9 @@ class MainWindow : public QMainWindow {
   void QueueUse(const QString& id, bool use);
   void OnParametersEdited(const pipeline::SessionOptions& before,
                           const pipeline::SessionOptions& after, bool detection);
-  // Applies the queued edits unless a job runs, then detects or solves again as they need.
-  void ApplyEdits();
+  // Applies the queued edits unless a job runs, then detects or solves again as they need
+  // (unless start_job is false: after a cancelled job).
+  void ApplyEdits(bool start_job = true);
   // Detects the poses not detected yet on the worker, then makes the thumbnails still missing.
   void StartDetect();
   void UpdateActions();

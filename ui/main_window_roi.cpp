@@ -16,14 +16,6 @@ namespace ringcal::ui {
 
 namespace {
 
-// The edit queue's keys of a pose's regions.
-std::string ImageRoiKey(const std::string& pose) {
-  return "image_roi/" + pose;
-}
-std::string LidarRoiKey(const std::string& pose) {
-  return "lidar_roi/" + pose;
-}
-
 QString Describe(const std::optional<ImageRoi>& roi) {
   if (!roi) return QObject::tr("the whole image");
   return QObject::tr("%1 x %2 pixels at (%3, %4)")
@@ -90,8 +82,14 @@ void MainWindow::ApplyImageRoi(const QString& id, const std::optional<ImageRoi>&
   if (!session_) return;
   const std::string pose = id.toStdString();
   edits_.Push(
-      ImageRoiKey(pose), EditEffect::kDetect,
-      [pose, roi](pipeline::Session* s, EditEffect) { s->SetImageRoi(pose, roi); }, roi);
+      ImageRoiKey(pose),
+      [pose, roi](pipeline::Session* s) {
+        const PoseEntry* p = s->dataset().FindPose(pose);
+        if (!p || p->image_roi == roi) return EditEffect::kNone;
+        s->SetImageRoi(pose, roi);
+        return EditEffect::kDetect;
+      },
+      roi);
   SetDirty(true);
   Log(tr("pose '%1': the camera looks in %2").arg(id, Describe(roi)));
   ApplyEdits();  // now, or when the running job ends
@@ -101,8 +99,14 @@ void MainWindow::ApplyLidarRoi(const QString& id, const std::optional<LidarBox>&
   if (!session_) return;
   const std::string pose = id.toStdString();
   edits_.Push(
-      LidarRoiKey(pose), EditEffect::kDetect,
-      [pose, box](pipeline::Session* s, EditEffect) { s->SetLidarRoi(pose, box); }, box);
+      LidarRoiKey(pose),
+      [pose, box](pipeline::Session* s) {
+        const PoseEntry* p = s->dataset().FindPose(pose);
+        if (!p || p->lidar_roi == box) return EditEffect::kNone;
+        s->SetLidarRoi(pose, box);
+        return EditEffect::kDetect;
+      },
+      box);
   SetDirty(true);
   Log(box ? tr("pose '%1': the lidar looks in the box from (%2, %3, %4) to (%5, %6, %7) m")
                 .arg(id)

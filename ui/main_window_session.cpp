@@ -50,10 +50,22 @@ bool MainWindow::SaveSession(const QString& path) {
   if (!session_) return false;
   pipeline::SessionFile f;
   f.dataset = session_->dataset().root;
+  // What the user sees: the session with the edits still queued for the running job (the panel
+  // shows the parameters edited already).
   f.rejected = session_->rejected();
   for (const PoseEntry& p : session_->dataset().poses) {
     f.image_rois[p.id] = p.image_roi;
     f.lidar_rois[p.id] = p.lidar_roi;
+    if (const bool* use = edits_.Queued<bool>(UseKey(p.id))) {
+      if (*use)
+        f.rejected.erase(p.id);
+      else if (!f.rejected.count(p.id))
+        f.rejected[p.id] = pipeline::kRejectedByOperator;
+    }
+    if (const auto* roi = edits_.Queued<std::optional<ImageRoi>>(ImageRoiKey(p.id)))
+      f.image_rois[p.id] = *roi;
+    if (const auto* box = edits_.Queued<std::optional<LidarBox>>(LidarRoiKey(p.id)))
+      f.lidar_rois[p.id] = *box;
   }
   f.options = parameters_->options();
   f.result = last_solve_.result;

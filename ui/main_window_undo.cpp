@@ -6,6 +6,7 @@
 #include "job_runner.h"
 #include "main_window.h"
 #include "parameters_panel.h"
+#include "pipeline/parameters.h"
 #include "pose_table_model.h"
 #include "value_command.h"
 
@@ -54,43 +55,55 @@ void MainWindow::ApplyUse(const QString& id, bool use) {
 void MainWindow::QueueUse(const QString& id, bool use) {
   const std::string pose = id.toStdString();
   // Re-solved from the cached detections once the user has calibrated.
-  edits_.Push("use/" + pose, EditEffect::kSolve, [pose, use](pipeline::Session* s, EditEffect) {
-    if (use)
-      s->Accept(pose);
-    else
-      s->Reject(pose);
-  });
+  edits_.Push(
+      UseKey(pose),
+      [pose, use](pipeline::Session* s) {
+        if (s->rejected().count(pose) == (use ? 0u : 1u)) return EditEffect::kNone;
+        if (use)
+          s->Accept(pose);
+        else
+          s->Reject(pose);
+        return EditEffect::kSolve;
+      },
+      use);
   SetDirty(true);
   Log(use ? tr("pose '%1' accepted").arg(id) : tr("pose '%1' rejected").arg(id));
   ApplyEdits();  // now, or when the running job ends
 }
 
+// What the edit takes again is told when it is applied (ApplyOptions), not by the panel's flag.
 void MainWindow::OnParametersEdited(const pipeline::SessionOptions& before,
-                                    const pipeline::SessionOptions& after, bool detection) {
+                                    const pipeline::SessionOptions& after, bool) {
   undo_->push(new ValueCommand<pipeline::SessionOptions>(
       tr("change the parameters"), before, after,
-      [this, detection](const pipeline::SessionOptions& o) { ApplyOptions(o, detection); }));
+      [this](const pipeline::SessionOptions& o) { ApplyOptions(o); }));
 }
 
-void MainWindow::ApplyOptions(const pipeline::SessionOptions& options, bool detection) {
+void MainWindow::ApplyOptions(const pipeline::SessionOptions& options) {
   parameters_->SetOptions(options);
   if (!session_) return;
   SetDirty(true);
   // A solver parameter re-solves (once the user has calibrated); a detection one detects every
-  // pose again. The options are the whole set, so the one queued last holds the edits before it.
-  edits_.Push("options", detection ? EditEffect::kDetect : EditEffect::kSolve,
-              [this, options](pipeline::Session* s, EditEffect effect) {
-                if (effect != EditEffect::kDetect) {
-                  s->SetSolverOptions(options.solver);
-                  Log(tr("solver parameters changed"));
-                  return;
-                }
-                s->SetOptions(options);
-                pipeline::SessionOptions shown = options;  // the model the session could take
-                shown.camera_model = s->camera_model();
-                parameters_->SetOptions(shown);
-                Log(tr("detection parameters changed: detecting every pose again"));
-              });
+  // pose again; the options are the whole set, so the one queued last holds the edits before it.
+  // Which, the registry tells against what the panel showed: the session's options with the
+  // camera model it took.
+  edits_.Push(kOptionsKey, [this, options](pipeline::Session* s) {
+    pipeline::SessionOptions shown = s->options();
+    shown.camera_model = s->camera_model();
+    const auto effect = pipeline::EffectOfChange(shown, options);
+    if (!effect) return EditEffect::kNone;
+    if (*effect == pipeline::ParameterEffect::kSolve) {
+      s->SetSolverOptions(options.solver);
+      Log(tr("solver parameters changed"));
+      return EditEffect::kSolve;
+    }
+    s->SetOptions(options);
+    shown = options;  // the model the session could take
+    shown.camera_model = s->camera_model();
+    parameters_->SetOptions(shown);
+    Log(tr("detection parameters changed: detecting every pose again"));
+    return EditEffect::kDetect;
+  });
   ApplyEdits();  // now, or when the running job ends
 }
 

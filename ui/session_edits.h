@@ -1,8 +1,7 @@
 // The workbench's edits of a session that wait for the running job to end (the session is the
-// worker's until then): pose flags, regions of interest, parameters. Each entry carries what it
-// takes again once applied; an edit of something already queued replaces the queued one and
-// keeps the stronger of the two effects (a detection parameter changed, then a solver one: the
-// poses are still detected again).
+// worker's until then): pose flags, regions of interest, parameters. An edit of something already
+// queued replaces the queued one; each says, once applied, what it takes again, so that edits
+// undone before they were applied take nothing.
 #pragma once
 
 #include <any>
@@ -14,19 +13,23 @@
 
 namespace ringcal::ui {
 
-// What an edit takes again: nothing, the solve (from the cached detections), or the detection
-// (and then the solve, once the user has calibrated).
+// What an applied edit takes again: nothing (it changed nothing), the solve (from the cached
+// detections), or the detection (and then the solve, once the user has calibrated).
 enum class EditEffect { kNone = 0, kSolve = 1, kDetect = 2 };
+
+// The queue's keys: what an edit sets.
+std::string UseKey(const std::string& pose);
+std::string ImageRoiKey(const std::string& pose);
+std::string LidarRoiKey(const std::string& pose);
+inline constexpr const char* kOptionsKey = "options";
 
 class SessionEdits {
  public:
-  // Applies the edit to the session; `effect` is the entry's, which an edit replaced may have
-  // made stronger than the one it was queued with.
-  using Apply = std::function<void(pipeline::Session* session, EditEffect effect)>;
+  // Applies the edit to the session and says what it takes again.
+  using Apply = std::function<EditEffect(pipeline::Session* session)>;
 
-  // Queues an edit of `key` ("use/p01", "image_roi/p01", "options"); `value` is what it sets,
-  // for Queued().
-  void Push(const std::string& key, EditEffect effect, Apply apply, std::any value = {});
+  // Queues an edit of `key`; `value` is what it sets, for Queued().
+  void Push(const std::string& key, Apply apply, std::any value = {});
   // The value last queued for `key`, or null.
   template <typename T>
   const T* Queued(const std::string& key) const {
@@ -35,6 +38,7 @@ class SessionEdits {
     return nullptr;
   }
   bool empty() const { return entries_.empty(); }
+  size_t size() const { return entries_.size(); }
   // Applies every queued edit in the order queued, empties the queue and returns the strongest
   // effect among them.
   EditEffect ApplyAll(pipeline::Session* session);
@@ -43,7 +47,6 @@ class SessionEdits {
  private:
   struct Entry {
     std::string key;
-    EditEffect effect = EditEffect::kNone;
     Apply apply;
     std::any value;
   };

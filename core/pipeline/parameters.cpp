@@ -125,6 +125,17 @@ bool SameParameterValue(const ParameterValue& a, const ParameterValue& b) {
   return a == b;
 }
 
+std::optional<ParameterEffect> EffectOfChange(const SessionOptions& before,
+                                              const SessionOptions& after) {
+  std::optional<ParameterEffect> effect;
+  for (const Parameter& p : Parameters()) {
+    if (SameParameterValue(p.Get(before), p.Get(after))) continue;
+    if (p.effect == ParameterEffect::kDetection) return ParameterEffect::kDetection;
+    effect = ParameterEffect::kSolve;
+  }
+  return effect;
+}
+
 std::vector<ParameterSetting> ParameterSettings(const SessionOptions& options) {
   std::vector<ParameterSetting> settings;
   for (const Parameter& p : Parameters()) settings.push_back({p.key, p.Get(options)});

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,11 @@ const Parameter* FindParameter(const std::string& key);
 
 // Whether two values of a parameter are the same to far below what the panel shows.
 bool SameParameterValue(const ParameterValue& a, const ParameterValue& b);
+
+// What going from `before` to `after` takes again: none when no parameter changed (an edit undone
+// before it was applied), the solve when only solve parameters did, else the detection.
+std::optional<ParameterEffect> EffectOfChange(const SessionOptions& before,
+                                              const SessionOptions& after);
 
 // Every parameter's value, in the registry's order, for the session and result files.
 std::vector<ParameterSetting> ParameterSettings(const SessionOptions& options);

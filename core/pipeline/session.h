@@ -60,6 +60,9 @@ enum class PrincipalPoint {
 };
 std::string ToString(PrincipalPoint p);
 
+// The reason a pose rejected without one is given (the workbench's use box, old session files).
+inline constexpr const char* kRejectedByOperator = "rejected by the operator";
+
 struct SessionOptions {
   // nullopt: `given` when the dataset or --intrinsics names an intrinsics file, else joint (which
   // keeps two-focal when the lidar's evidence does not support it: Session::Solve).
@@ -113,7 +116,7 @@ class Session {
   const std::vector<PoseState>& poses() const { return poses_; }
 
   // Operator flags. Reject returns false for an unknown pose id.
-  bool Reject(const std::string& id, const std::string& reason = "rejected by the operator");
+  bool Reject(const std::string& id, const std::string& reason = kRejectedByOperator);
   bool Accept(const std::string& id);
   const std::map<std::string, std::string>& rejected() const { return rejected_; }
 

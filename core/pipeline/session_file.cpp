@@ -104,7 +104,7 @@ StatusOr<SessionFile> ReadSessionFile(const fs::path& path) {
   if (j.contains("rejected")) {
     if (!j["rejected"].is_object()) return error("'rejected' should map pose ids to reasons");
     for (auto it = j["rejected"].begin(); it != j["rejected"].end(); ++it)
-      s.rejected[it.key()] = it->is_string() ? it->get<std::string>() : "rejected by the operator";
+      s.rejected[it.key()] = it->is_string() ? it->get<std::string>() : kRejectedByOperator;
   }
   if (j.contains("image_roi")) {
     if (!j["image_roi"].is_object())

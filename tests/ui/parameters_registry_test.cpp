@@ -159,5 +159,26 @@ TEST(ParameterRegistry, AFilesSettingsAreRefusedWholeNamingTheBadOne) {
   EXPECT_FALSE(pipeline::ApplyParameterSettings({{"method", std::string("fast")}}, &o).ok());
 }
 
+// What an edit of the panel takes again, from the registry: nothing for a value set back to what
+// it was, the solve for a solver parameter, the detection as soon as one detection parameter is in.
+TEST(ParameterRegistry, AChangeTakesAgainWhatItsParametersAffect) {
+  const pipeline::SessionOptions before;
+  EXPECT_FALSE(pipeline::EffectOfChange(before, before).has_value());
+  for (const pipeline::Parameter& p : pipeline::Parameters()) {
+    if (p.type != pipeline::ParameterType::kReal) continue;
+    pipeline::SessionOptions after = before;
+    const double v = std::get<double>(p.Get(before));
+    ASSERT_TRUE(p.Set(ParameterValue(v == p.max ? p.min : p.max), &after).ok()) << p.key;
+    const auto effect = pipeline::EffectOfChange(before, after);
+    ASSERT_TRUE(effect.has_value()) << p.key;
+    EXPECT_EQ(*effect, p.effect) << p.key;
+    // With a detection parameter changed too, the detection whatever the first was.
+    pipeline::SessionOptions both = after;
+    both.lidar.min_layers_on_hole = before.lidar.min_layers_on_hole + 1;
+    EXPECT_EQ(pipeline::EffectOfChange(before, both), pipeline::ParameterEffect::kDetection)
+        << p.key;
+  }
+}
+
 }  // namespace
 }  // namespace ringcal

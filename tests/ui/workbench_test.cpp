@@ -29,9 +29,11 @@
 #include <fstream>
 
 #include "io/result.h"
+#include "job_runner.h"
 #include "main_window.h"
 #include "parameters_panel.h"
 #include "picture_view.h"
+#include "pipeline/session_file.h"
 #include "pose_table_model.h"
 #include "residual_chart.h"
 #include "sim/simulator.h"
@@ -262,6 +264,56 @@ TEST(Workbench, RejectingUndoAndRedoResolveEachTime) {
   EXPECT_EQ(use(3).data(Qt::CheckStateRole).toInt(), Qt::Unchecked);
   EXPECT_TRUE(log->toPlainText().contains("redone: " + undo_label.mid(6)))
       << log->toPlainText().toStdString();
+}
+
+// Edits made while a solve runs wait in one queue: a session saved meanwhile holds them, they are
+// applied together when it ends and one solve follows; edits undone before the job ended take no
+// job at all, and a cancelled job's edits are applied without starting another.
+TEST(Workbench, EditsMadeDuringAJobAreAppliedTogetherAndUndoneOnesTakeNothing) {
+  ui::MainWindow window;
+  window.show();
+  QSignalSpy done(&window, &ui::MainWindow::calibrationFinished);
+  test::OpenAndCalibrateSample(window, done);
+  auto use = [&](int row) { return window.pose_model()->index(row, ui::PoseTableModel::kUse); };
+  const std::string id3 = window.session()->dataset().poses[3].id;
+  const auto* log = window.findChild<QPlainTextEdit*>("log");
+  auto* undo = window.findChild<QAction*>("undoAction");
+  ASSERT_TRUE(undo);
+
+  // Rejected during a solve: saved with the session, applied after it, one solve more.
+  ASSERT_TRUE(window.Calibrate());
+  ASSERT_TRUE(window.jobs()->busy());
+  ASSERT_TRUE(window.pose_model()->setData(use(3), Qt::Unchecked, Qt::CheckStateRole));
+  EXPECT_TRUE(window.session()->rejected().empty());  // the worker's until it ends
+  test::TempDir dir;
+  ASSERT_TRUE(window.SaveSession(QString::fromStdString((dir / "s.ringcal").string())));
+  auto saved = pipeline::ReadSessionFile(dir / "s.ringcal");
+  ASSERT_TRUE(saved.ok()) << saved.message();
+  EXPECT_EQ(saved->rejected.count(id3), 1u);
+  ASSERT_TRUE(done.wait(30000));  // the solve running
+  EXPECT_TRUE(log->toPlainText().contains("1 edit(s) made during the job applied"))
+      << log->toPlainText().toStdString();
+  ASSERT_TRUE(done.wait(30000));  // the one the rejection takes
+  EXPECT_EQ(window.session()->rejected().count(id3), 1u);
+  EXPECT_EQ(Cell(window, 3, ui::PoseTableModel::kStatus), "rejected");
+
+  // Ticked again and undone while a solve runs: nothing changed, no solve follows.
+  ASSERT_TRUE(window.Calibrate());
+  ASSERT_TRUE(window.pose_model()->setData(use(3), Qt::Checked, Qt::CheckStateRole));
+  undo->trigger();
+  ASSERT_TRUE(done.wait(30000));
+  EXPECT_FALSE(window.jobs()->busy());
+  EXPECT_FALSE(done.wait(1500));
+  EXPECT_EQ(window.session()->rejected().count(id3), 1u);
+
+  // Ticked again during a solve that is then cancelled: applied, and no job started for it.
+  ASSERT_TRUE(window.Calibrate());
+  ASSERT_TRUE(window.pose_model()->setData(use(3), Qt::Checked, Qt::CheckStateRole));
+  window.CancelJob();
+  ASSERT_TRUE(done.wait(30000));
+  EXPECT_FALSE(window.jobs()->busy());
+  EXPECT_TRUE(window.session()->rejected().empty());
+  EXPECT_FALSE(done.wait(1500));
 }
 
 TEST(Workbench, ParameterEditsRerunWhatDependsOnThemAndUndo) {
