@@ -16,6 +16,21 @@ namespace ringcal::ui {
 
 namespace {
 
+// The queue's edit of one of a pose's regions (`field`, set through `set`): nothing to do again
+// when the pose has that region already, else its detection.
+template <typename Region>
+SessionEdits::Apply RegionEdit(const std::string& pose, const std::optional<Region>& region,
+                               std::optional<Region> PoseEntry::*field,
+                               bool (pipeline::Session::*set)(const std::string&,
+                                                              const std::optional<Region>&)) {
+  return [pose, region, field, set](pipeline::Session* s) {
+    const PoseEntry* p = s->dataset().FindPose(pose);
+    if (!p || p->*field == region) return EditEffect::kNone;
+    (s->*set)(pose, region);
+    return EditEffect::kDetect;
+  };
+}
+
 QString Describe(const std::optional<ImageRoi>& roi) {
   if (!roi) return QObject::tr("the whole image");
   return QObject::tr("%1 x %2 pixels at (%3, %4)")
@@ -81,15 +96,8 @@ void MainWindow::SetLidarRoi(int row, const std::optional<LidarBox>& box) {
 void MainWindow::ApplyImageRoi(const QString& id, const std::optional<ImageRoi>& roi) {
   if (!session_) return;
   const std::string pose = id.toStdString();
-  edits_.Push(
-      ImageRoiKey(pose),
-      [pose, roi](pipeline::Session* s) {
-        const PoseEntry* p = s->dataset().FindPose(pose);
-        if (!p || p->image_roi == roi) return EditEffect::kNone;
-        s->SetImageRoi(pose, roi);
-        return EditEffect::kDetect;
-      },
-      roi);
+  edits_.Push(ImageRoiKey(pose),
+              RegionEdit(pose, roi, &PoseEntry::image_roi, &pipeline::Session::SetImageRoi), roi);
   SetDirty(true);
   Log(tr("pose '%1': the camera looks in %2").arg(id, Describe(roi)));
   ApplyEdits();  // now, or when the running job ends
@@ -98,15 +106,8 @@ void MainWindow::ApplyImageRoi(const QString& id, const std::optional<ImageRoi>&
 void MainWindow::ApplyLidarRoi(const QString& id, const std::optional<LidarBox>& box) {
   if (!session_) return;
   const std::string pose = id.toStdString();
-  edits_.Push(
-      LidarRoiKey(pose),
-      [pose, box](pipeline::Session* s) {
-        const PoseEntry* p = s->dataset().FindPose(pose);
-        if (!p || p->lidar_roi == box) return EditEffect::kNone;
-        s->SetLidarRoi(pose, box);
-        return EditEffect::kDetect;
-      },
-      box);
+  edits_.Push(LidarRoiKey(pose),
+              RegionEdit(pose, box, &PoseEntry::lidar_roi, &pipeline::Session::SetLidarRoi), box);
   SetDirty(true);
   Log(box ? tr("pose '%1': the lidar looks in the box from (%2, %3, %4) to (%5, %6, %7) m")
                 .arg(id)
