@@ -5,6 +5,8 @@
 #include <QStringList>
 #include <cmath>
 
+#include "camera/camera_verdicts.h"
+
 namespace ringcal::ui {
 
 namespace {
@@ -60,6 +62,7 @@ void PoseTableModel::SetDetections(const std::vector<pipeline::PoseState>& poses
       rows_[i].camera = rows_[i].lidar = p.load_error;
     } else {
       rows_[i].camera = p.camera.verdict;
+      rows_[i].camera_waiting = p.camera.verdict == kRingWaitsForIntrinsics;
       rows_[i].lidar = p.lidar.verdict;
       rows_[i].lidar_notes = p.lidar.notes;
     }
@@ -123,7 +126,7 @@ QVariant PoseTableModel::data(const QModelIndex& index, int role) const {
       case kId:
         return QString::fromStdString(r.id);
       case kCamera:
-        return short_verdict(r.camera);
+        return r.detected && r.camera_waiting ? tr("waiting") : short_verdict(r.camera);
       case kLidar:
         return short_verdict(r.lidar);
       case kResidual:
@@ -191,6 +194,8 @@ QVariant PoseTableModel::data(const QModelIndex& index, int role) const {
     return tr("%1 mm when it was last used; rejected since").arg(1000 * r.last_residual, 0, 'f', 2);
   if (role == Qt::ForegroundRole && (index.column() == kCamera || index.column() == kLidar)) {
     const std::string& v = index.column() == kCamera ? r.camera : r.lidar;
+    if (r.detected && index.column() == kCamera && r.camera_waiting)
+      return QBrush(QColor(120, 120, 120));  // a step not taken yet, not a failure
     if (r.detected && v != "ok") return QBrush(QColor(190, 30, 30));
     // A lidar side found without some of its scans: amber, the tooltip says which.
     if (r.detected && index.column() == kLidar && !r.unread_scans.empty())

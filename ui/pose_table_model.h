@@ -18,6 +18,7 @@ struct PoseRow {
   int scans = 0;
   bool detected = false;
   std::string camera, lidar;              // verdicts ("ok" or the reason)
+  bool camera_waiting = false;            // its ring measured, its pose waiting for intrinsics
   std::vector<std::string> lidar_notes;   // what else the lidar detector saw (candidates, layers)
   std::vector<std::string> unread_scans;  // the scans left out, with why
   bool rejected = false;                  // by the operator

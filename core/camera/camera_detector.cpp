@@ -1,5 +1,6 @@
 #include "camera/camera_detector.h"
 
+#include "camera/camera_verdicts.h"
 #include "common/option_check.h"
 
 #include <algorithm>
@@ -152,7 +153,7 @@ void FitRing(const RingEdges& ring, std::vector<Eigen::Vector2d> outer_ideal,
   d.outer_ideal = std::move(outer_ideal);
   d.inner_ideal = std::move(inner_ideal);
   d.ring_measured = true;
-  d.verdict = "ring found, its pose waits for the camera intrinsics";
+  d.verdict = kRingWaitsForIntrinsics;
 }
 
 }  // namespace

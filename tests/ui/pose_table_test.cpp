@@ -1,6 +1,10 @@
 // The pose table's model on its own: what its cells and tooltips say for detections it is given.
 #include <gtest/gtest.h>
 
+#include <QBrush>
+#include <QColor>
+
+#include "camera/camera_verdicts.h"
 #include "pose_table_model.h"
 
 namespace ringcal {
@@ -33,6 +37,37 @@ TEST(PoseTable, TheLidarTooltipAddsWhatTheDetectorSawWhenThePoseIsNotUsable) {
             "no board with a hole found\n- a hole candidate at (5.0, 0.1, 0.2) m: radius "
             "misfit 4 cm");
   EXPECT_EQ(tip(1), "ok");  // a usable pose keeps its tooltip short
+}
+
+// A detection cancelled before the intrinsics were estimated leaves rings measured whose poses
+// wait for them: "waiting", greyed, not a red "failed"; a ring not found is still "failed".
+TEST(PoseTable, ARingWaitingForTheIntrinsicsIsNotAFailure) {
+  Dataset dataset;
+  for (const std::string id : {"p01", "p02"}) {
+    PoseEntry pose;
+    pose.id = id;
+    dataset.poses.push_back(pose);
+  }
+  ui::PoseTableModel model;
+  model.SetDataset(dataset);
+  std::vector<pipeline::PoseState> poses(2);
+  for (size_t i = 0; i < 2; ++i) {
+    poses[i].id = dataset.poses[i].id;
+    poses[i].detected = true;
+    poses[i].lidar.verdict = "ok";
+  }
+  poses[0].camera.ring_measured = true;
+  poses[0].camera.verdict = kRingWaitsForIntrinsics;
+  poses[1].camera.verdict = "no ring found";
+  model.SetDetections(poses);
+  const auto cell = [&](int row, int role) {
+    return model.index(row, ui::PoseTableModel::kCamera).data(role);
+  };
+  EXPECT_EQ(cell(0, Qt::DisplayRole).toString().toStdString(), "waiting");
+  EXPECT_EQ(cell(0, Qt::ToolTipRole).toString().toStdString(), kRingWaitsForIntrinsics);
+  EXPECT_EQ(cell(0, Qt::ForegroundRole).value<QBrush>().color(), QColor(120, 120, 120));
+  EXPECT_EQ(cell(1, Qt::DisplayRole).toString().toStdString(), "failed");
+  EXPECT_EQ(cell(1, Qt::ForegroundRole).value<QBrush>().color(), QColor(190, 30, 30));
 }
 
 // Issue 22's basics: a pose the solver left out stands out and says why in its row; a pose the
