@@ -10,6 +10,27 @@
 namespace ringcal {
 namespace {
 
+// A dataset of the poses `ids`, and their detections: both sides "ok".
+Dataset PosesNamed(const std::vector<std::string>& ids) {
+  Dataset dataset;
+  for (const std::string& id : ids) {
+    PoseEntry pose;
+    pose.id = id;
+    dataset.poses.push_back(pose);
+  }
+  return dataset;
+}
+
+std::vector<pipeline::PoseState> DetectedOk(const Dataset& dataset) {
+  std::vector<pipeline::PoseState> poses(dataset.poses.size());
+  for (size_t i = 0; i < poses.size(); ++i) {
+    poses[i].id = dataset.poses[i].id;
+    poses[i].detected = true;
+    poses[i].camera.verdict = poses[i].lidar.verdict = "ok";
+  }
+  return poses;
+}
+
 TEST(PoseTable, TheLidarTooltipAddsWhatTheDetectorSawWhenThePoseIsNotUsable) {
   Dataset dataset;
   for (const std::string id : {"p01", "p02"}) {
@@ -42,20 +63,10 @@ TEST(PoseTable, TheLidarTooltipAddsWhatTheDetectorSawWhenThePoseIsNotUsable) {
 // A detection cancelled before the intrinsics were estimated leaves rings measured whose poses
 // wait for them: "waiting", greyed, not a red "failed"; a ring not found is still "failed".
 TEST(PoseTable, ARingWaitingForTheIntrinsicsIsNotAFailure) {
-  Dataset dataset;
-  for (const std::string id : {"p01", "p02"}) {
-    PoseEntry pose;
-    pose.id = id;
-    dataset.poses.push_back(pose);
-  }
+  const Dataset dataset = PosesNamed({"p01", "p02"});
   ui::PoseTableModel model;
   model.SetDataset(dataset);
-  std::vector<pipeline::PoseState> poses(2);
-  for (size_t i = 0; i < 2; ++i) {
-    poses[i].id = dataset.poses[i].id;
-    poses[i].detected = true;
-    poses[i].lidar.verdict = "ok";
-  }
+  std::vector<pipeline::PoseState> poses = DetectedOk(dataset);
   poses[0].camera.ring_measured = true;
   poses[0].camera.verdict = kRingWaitsForIntrinsics;
   poses[1].camera.verdict = "no ring found";
@@ -73,21 +84,10 @@ TEST(PoseTable, ARingWaitingForTheIntrinsicsIsNotAFailure) {
 // Issue 22's basics: a pose the solver left out stands out and says why in its row; a pose the
 // operator rejected keeps its last residual, greyed.
 TEST(PoseTable, PosesLeftOutStandOutAndRejectedOnesKeepTheirLastResidual) {
-  Dataset dataset;
-  for (const std::string id : {"p01", "p02", "p03"}) {
-    PoseEntry pose;
-    pose.id = id;
-    dataset.poses.push_back(pose);
-  }
+  const Dataset dataset = PosesNamed({"p01", "p02", "p03"});
   ui::PoseTableModel model;
   model.SetDataset(dataset);
-  std::vector<pipeline::PoseState> poses(3);
-  for (size_t i = 0; i < 3; ++i) {
-    poses[i].id = dataset.poses[i].id;
-    poses[i].detected = true;
-    poses[i].camera.verdict = poses[i].lidar.verdict = "ok";
-  }
-  model.SetDetections(poses);
+  model.SetDetections(DetectedOk(dataset));
   CalibrationResult first;
   first.poses = {{"p01", true, 0.0021, ""},
                  {"p02", false, 1.2,
