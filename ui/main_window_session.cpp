@@ -163,8 +163,7 @@ bool MainWindow::OpenSession(const QString& path) {
     std::vector<std::string> warnings;
     pipeline::RejectAsSaved(f->rejected, &*session_, &warnings);
     for (const std::string& w : warnings) Log(tr("warning: %1").arg(QString::fromStdString(w)));
-    for (const auto& [id, reason] : f->rejected)
-      if (session_->dataset().FindPose(id)) pose_model_->SetRejected(id, true);
+    for (const auto& [id, reason] : session_->rejected()) pose_model_->SetRejected(id, true);
   }
   last_solve_ = {};
   last_solve_.result = f->result;

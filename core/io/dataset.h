@@ -73,6 +73,9 @@ struct Dataset {
 
   std::filesystem::path Resolve(const std::string& relative) const { return root / relative; }
   const PoseEntry* FindPose(const std::string& id) const;
+  PoseEntry* FindPose(const std::string& id) {
+    return const_cast<PoseEntry*>(static_cast<const Dataset*>(this)->FindPose(id));
+  }
   // Every file the dataset names, and its manifest where it has one: what no output may replace.
   std::vector<std::filesystem::path> Files() const;
   // The box the lidar looks in for `pose`: its own, else the dataset's (nullopt: everywhere).

@@ -168,12 +168,6 @@ StatusOr<SessionFile> ReadSessionFile(const fs::path& path) {
 
 namespace {
 
-PoseEntry* FindPose(Dataset* dataset, const std::string& id) {
-  for (PoseEntry& p : dataset->poses)
-    if (p.id == id) return &p;
-  return nullptr;
-}
-
 void LeftOut(const std::string& id, const char* what, std::vector<std::string>* warnings) {
   if (warnings)
     warnings->push_back("the session's " + std::string(what) + " of pose '" + id +
@@ -186,13 +180,13 @@ void PutSessionRegions(const std::map<std::string, std::optional<ImageRoi>>& ima
                        const std::map<std::string, std::optional<LidarBox>>& lidar_rois,
                        Dataset* dataset, std::vector<std::string>* warnings) {
   for (const auto& [id, roi] : image_rois) {
-    if (PoseEntry* p = FindPose(dataset, id))
+    if (PoseEntry* p = dataset->FindPose(id))
       p->image_roi = roi;
     else
       LeftOut(id, "image region", warnings);
   }
   for (const auto& [id, box] : lidar_rois) {
-    if (PoseEntry* p = FindPose(dataset, id))
+    if (PoseEntry* p = dataset->FindPose(id))
       p->lidar_roi = box;
     else
       LeftOut(id, "lidar box", warnings);
