@@ -1,6 +1,7 @@
 #include "sim/lidar_sim.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace ringcal::sim {
@@ -132,12 +133,12 @@ RayHit StrongestReturn(const SceneInFrame& world, const Eigen::Vector3d& dir,
   if (divergence_rad <= 0) return world.Cast(Eigen::Vector3d::Zero(), dir);
   const Eigen::Vector3d u = dir.unitOrthogonal(), v = dir.cross(u);
   const double t = std::tan(divergence_rad / 2);
-  std::vector<RayHit> hits;
-  hits.reserve(kSpotRays);
+  std::array<RayHit, kSpotRays> hits;  // a beam's rays, cast for every beam of every scan
   for (int k = 0; k < kSpotRays; ++k) {
     const double rho = std::sqrt((k + 0.5) / kSpotRays), a = k * kGoldenAngle;
-    hits.push_back(world.Cast(Eigen::Vector3d::Zero(),
-                              (dir + rho * t * (std::cos(a) * u + std::sin(a) * v)).normalized()));
+    hits[static_cast<size_t>(k)] =
+        world.Cast(Eigen::Vector3d::Zero(),
+                   (dir + rho * t * (std::cos(a) * u + std::sin(a) * v)).normalized());
   }
   RayHit best;
   double best_score = 0;
