@@ -233,7 +233,7 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
           1000 * std::sqrt(out.summary.covariance->bottomRightCorner<3, 3>().trace());
       const double intrinsics_mm =
           1000 * std::sqrt(from_intrinsics->bottomRightCorner<3, 3>().trace());
-      *out.summary.covariance += *from_intrinsics;
+      if (!joint_) *out.summary.covariance += *from_intrinsics;
       if (intrinsics_mm > poses_mm) {
         char text[320];
         std::snprintf(
@@ -244,12 +244,17 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
             intrinsics_mm, poses_mm);
         out.summary.warnings.push_back(text);
       }
-    } else {
+    } else if (!joint_) {
       out.summary.warnings.push_back(
           "the 1-sigma leaves out the estimated intrinsics' uncertainty (a pose could not be "
           "taken again with them moved)");
     }
   }
+  // The joint problem's covariance is over the intrinsics, the transform and every pose's circle
+  // at once: its transform's part holds the intrinsics' share and their correlation with the
+  // poses', which the sum of the two shares above leaves out (ringcal_bench_joint: spread over
+  // the summed 1-sigma up to 2.6 on the rotation about x, over the joint's 0.9-1.1).
+  if (joint_) out.summary.covariance = joint_->covariance;
   if (RefuseInconsistent(&out.summary)) return out;
   Assess(used, &out.summary);  // a result too uncertain to use is told which pose would help
   if (RefuseUncertain(&out.summary)) return out;

@@ -61,6 +61,10 @@ TEST(SessionJoint, TheDefaultWithoutAFileSharpensTheRingsIntrinsicsWithTheLidar)
   EXPECT_LT(std::hypot(k.cx - t.cx, k.cy - t.cy), 2.0);
   const double error = TranslationDistance(joint.result->T_camera_lidar, truth.T_camera_lidar);
   EXPECT_LT(error, 0.025);
+  // Its covariance is the joint problem's (over the intrinsics and the transform together, the
+  // 1-sigma JointRefine.OneSigmaMatchesTheSpreadOverTrials bounds from both sides), not the
+  // fixed-intrinsics solve's with the intrinsics' share added.
+  EXPECT_TRUE(joint.result->covariance->isApprox(session->joint_estimate()->covariance));
   // Its 1-sigma covers the error and is several times smaller than the rings-only one.
   const Eigen::Vector3d sj = joint.result->covariance->diagonal().tail<3>().cwiseSqrt();
   const Eigen::Vector3d sr = rings.result->covariance->diagonal().tail<3>().cwiseSqrt();
