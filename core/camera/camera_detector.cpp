@@ -182,6 +182,8 @@ CameraDetection MeasureCameraRing(const cv::Mat& gray, const Intrinsics* k,
   const RingEdges& ring = search.rings.front();
   d.outer_edges = ring.outer;
   d.inner_edges = ring.inner;
+  d.outer_samples = ring.outer_samples;
+  d.inner_samples = ring.inner_samples;
   if (search.rings.size() > 1) {
     for (const RingEdges& r : search.rings) d.rings_in_view.push_back(r.outer_guess);
     d.verdict = std::to_string(search.rings.size()) +
@@ -225,9 +227,24 @@ CameraDetection MeasureCameraRing(const cv::Mat& gray, const Intrinsics* k,
   edges.outer_samples = edges.inner_samples = samples;
   d.outer_edges = edges.outer;
   d.inner_edges = edges.inner;
+  d.outer_samples = d.inner_samples = samples;
   d.view = view;
   FitRing(edges, ImageToView(*k, view, edges.outer), ImageToView(*k, view, edges.inner), o, &d);
   return d;
+}
+
+void RefitCameraRing(const Intrinsics& k, CameraDetection* det, const CameraDetectionOptions& o) {
+  CameraDetection& d = *det;
+  if (d.view || k.lens != LensModel::kPinhole || d.rings_found != 1 || d.outer_edges.empty() ||
+      d.inner_edges.empty())
+    return;
+  RingEdges edges;
+  edges.outer_samples = d.outer_samples;
+  edges.inner_samples = d.inner_samples;
+  d.usable = d.ring_measured = false;
+  d.outer_ideal.clear();
+  d.inner_ideal.clear();
+  FitRing(edges, Ideal(&k, d.outer_edges), Ideal(&k, d.inner_edges), o, &d);
 }
 
 void EstimateCameraPose(const Intrinsics& k, const TargetSpec& target, CameraDetection* det,

@@ -37,6 +37,7 @@ struct CameraDetection {
   Ellipse outer, inner;
   std::optional<PinholeView> view;
   std::vector<Eigen::Vector2d> outer_edges, inner_edges;  // sub-pixel edge points, image pixels
+  int outer_samples = 0, inner_samples = 0;               // normals tried for them (coverage)
   // The edge points kept for the fits (those on the ellipses), in the ellipses' ideal pixels.
   std::vector<Eigen::Vector2d> outer_ideal, inner_ideal;
   CirclePose closed_form;  // eqs. 10-11 from the outer ellipse, disambiguated by the inner one
@@ -65,6 +66,13 @@ CameraDetection MeasureCameraRing(const cv::Mat& gray, const Intrinsics* intrins
 // from it): sets usable, the pose and its covariance, or the verdict.
 void EstimateCameraPose(const Intrinsics& intrinsics, const TargetSpec& target,
                         CameraDetection* detection, const CameraDetectionOptions& options = {});
+
+// The ellipses fitted again from the edge points through another pinhole distortion (the joint
+// refinement's k1, k2, or none again): sets ring_measured or the verdict, as MeasureCameraRing
+// does; the pose is then to be estimated again. A ring found through a fisheye's view is left as
+// it is (its edges were measured along that view).
+void RefitCameraRing(const Intrinsics& intrinsics, CameraDetection* detection,
+                     const CameraDetectionOptions& options = {});
 
 // Both steps.
 CameraDetection DetectCameraTarget(const cv::Mat& gray, const Intrinsics& intrinsics,

@@ -55,6 +55,29 @@ inline void GatherCovariance(ceres::Covariance& cov, const std::vector<const dou
   }
 }
 
+// An edge point (image pixels) against the projected circle, the intrinsics free with a radial
+// distortion: k = fx, fy, cx, cy (one-focal: fx for both), d = k1, k2 (OpenCV's radial terms;
+// held at 0 when not refined, where this is circle_model::EdgeWithIntrinsicsCost).
+struct EdgeWithRadialCost {
+  EdgeWithRadialCost(const Eigen::Vector2d& u, double radius, bool one_focal)
+      : u_(u), r_(radius), one_focal_(one_focal) {}
+  template <typename T>
+  bool operator()(const T* k, const T* d, const T* c, const T* angles, const T* psi, T* res) const {
+    T X[3];
+    circle_model::Point(c, angles, r_, psi[0], X);
+    const T x = X[0] / X[2], y = X[1] / X[2];
+    const T r2 = x * x + y * y;
+    const T radial = T(1) + d[0] * r2 + d[1] * r2 * r2;
+    const T& fy = one_focal_ ? k[0] : k[1];
+    res[0] = k[0] * x * radial + k[2] - T(u_.x());
+    res[1] = fy * y * radial + k[3] - T(u_.y());
+    return true;
+  }
+  Eigen::Vector2d u_;
+  double r_;
+  bool one_focal_;
+};
+
 // R^T x with R = R0 exp([w]x): exp(-[w]x) R0^T x.
 template <typename T>
 void IntoLidar(const Eigen::Matrix3d& R0, const T* w, const T* x, T* out) {

@@ -19,6 +19,7 @@ namespace ringcal::extrinsic {
 
 namespace {
 
+using joint::EdgeWithRadialCost;
 using joint::GatherCovariance;
 using joint::LidarCentreCost;
 using joint::LidarNormalCost;
@@ -110,8 +111,8 @@ class JointProblem {
       for (int ring = 0; ring < 2; ++ring)
         for (const Eigen::Vector2d& u : Edges(v, ring)) {
           double r[2];
-          circle_model::EdgeWithIntrinsicsCost(u, Radius(ring), o_.one_focal)(
-              kp_, states_[v].c, states_[v].angles, &states_[v].psi[j++], r);
+          EdgeWithRadialCost(u, Radius(ring), o_.one_focal)(
+              kp_, d_, states_[v].c, states_[v].angles, &states_[v].psi[j++], r);
           sum += r[0] * r[0] + r[1] * r[1];
           n += 2;
         }
@@ -135,11 +136,11 @@ class JointProblem {
       for (int ring = 0; ring < 2; ++ring) {
         for (const Eigen::Vector2d& u : Edges(v, ring)) {
           problem.AddResidualBlock(
-              new ceres::AutoDiffCostFunction<circle_model::EdgeWithIntrinsicsCost, 2, 4, 3, 2, 1>(
-                  new circle_model::EdgeWithIntrinsicsCost(u, Radius(ring), o_.one_focal)),
+              new ceres::AutoDiffCostFunction<EdgeWithRadialCost, 2, 4, 2, 3, 2, 1>(
+                  new EdgeWithRadialCost(u, Radius(ring), o_.one_focal)),
               new ceres::ScaledLoss(new ceres::HuberLoss(kEdgeHuberPx), edge_weight,
                                     ceres::TAKE_OWNERSHIP),
-              kp_, s.c, s.angles, &s.psi[j]);
+              kp_, d_, s.c, s.angles, &s.psi[j]);
           ordering->AddElementToGroup(&s.psi[j], 0);
           ++j;
         }
@@ -160,12 +161,17 @@ class JointProblem {
           new ceres::HuberLoss(kLidarHuberSigmas), w_, s.angles);
     }
     ordering->AddElementToGroup(kp_, 1);
+    ordering->AddElementToGroup(d_, 1);
     ordering->AddElementToGroup(w_, 1);
     ordering->AddElementToGroup(t_, 1);
     std::vector<int> held;
     if (o_.one_focal) held.push_back(1);
     if (o_.principal_point_held) held.insert(held.end(), {2, 3});
     if (!held.empty()) problem.SetManifold(kp_, new ceres::SubsetManifold(4, held));
+    if (o_.radial_terms == 0)
+      problem.SetParameterBlockConstant(d_);
+    else if (o_.radial_terms == 1)
+      problem.SetManifold(d_, new ceres::SubsetManifold(2, {1}));
 
     ceres::Solver::Summary summary;
     ceres::Solve(PointParameterSolverOptions(ordering, max_iterations), &problem, &summary);
@@ -201,17 +207,17 @@ class JointProblem {
     if (covariance) {
       ceres::Covariance::Options cov_options;
       ceres::Covariance cov(cov_options);
-      const double* blocks[] = {kp_, w_, t_};
+      const double* blocks[] = {kp_, d_, w_, t_};
       std::vector<std::pair<const double*, const double*>> pairs;
-      for (int a = 0; a < 3; ++a)
-        for (int b = a; b < 3; ++b) pairs.emplace_back(blocks[a], blocks[b]);
+      for (int a = 0; a < 4; ++a)
+        for (int b = a; b < 4; ++b) pairs.emplace_back(blocks[a], blocks[b]);
       if (!cov.Compute(pairs, &problem)) {
         *why =
             "the joint refinement's covariance could not be computed (the poses do not fix "
             "the intrinsics and the transform together)";
         return false;
       }
-      GatherCovariance(cov, {kp_, w_, t_}, {4, 3, 3}, &covariance_);
+      GatherCovariance(cov, {kp_, d_, w_, t_}, {4, 2, 3, 3}, &covariance_);
     }
     return true;
   }
@@ -277,12 +283,13 @@ class JointProblem {
   }
 
   Eigen::Vector4d K() const { return Eigen::Vector4d(kp_[0], kp_[1], kp_[2], kp_[3]); }
+  Eigen::Vector2d Distortion() const { return Eigen::Vector2d(d_[0], d_[1]); }
   Rigid3 T() const {
     return Rigid3(
         NearestRotation(R0_ * MatrixFromRotationVector(Eigen::Vector3d(w_[0], w_[1], w_[2]))),
         Eigen::Vector3d(t_[0], t_[1], t_[2]));
   }
-  const Eigen::Matrix<double, 10, 10>& covariance() const { return covariance_; }
+  const Eigen::Matrix<double, 12, 12>& covariance() const { return covariance_; }
   double edge_variance() const { return edge_variance_; }
   double edge_inflation() const { return edge_inflation_; }
   double lidar_ratio() const { return lidar_ratio_; }
@@ -296,21 +303,27 @@ class JointProblem {
   const std::vector<JointPose>& poses_;
   JointOptions o_;
   double kp_[4] = {0, 0, 0, 0};
+  double d_[2] = {0, 0};  // k1, k2
   Eigen::Matrix3d R0_ = Eigen::Matrix3d::Identity();
   double w_[3] = {0, 0, 0}, t_[3] = {0, 0, 0};
   std::vector<PoseState> states_;
   std::vector<EdgeContour> contours_;
   double edge_variance_ = 1;  // px^2 per coordinate
   double edge_inflation_ = 1, lidar_scale2_ = 1, lidar_ratio_ = 1;
-  Eigen::Matrix<double, 10, 10> covariance_ = Eigen::Matrix<double, 10, 10>::Zero();  // K, w, t
+  Eigen::Matrix<double, 12, 12> covariance_ = Eigen::Matrix<double, 12, 12>::Zero();  // K, d, w, t
 };
 
 }  // namespace
 
 bool JointOptions::Check(std::string* why) const {
-  if (outer_radius > inner_radius && inner_radius > 0 && max_iterations >= 1) return true;
+  if (outer_radius > inner_radius && inner_radius > 0 && max_iterations >= 1 && radial_terms >= 0 &&
+      radial_terms <= kMaxJointRadialTerms)
+    return true;
   if (why)
-    *why = "joint refinement options out of range (outer radius > inner radius > 0, 1+ iterations)";
+    *why =
+        "joint refinement options out of range (outer radius > inner radius > 0, 1+ iterations, "
+        "0-" +
+        std::to_string(kMaxJointRadialTerms) + " radial terms)";
   return false;
 }
 
@@ -341,8 +354,10 @@ JointResult RefineIntrinsicsWithLidar(const std::vector<JointPose>& poses,
   result.intrinsics.fy = k(1);
   result.intrinsics.cx = k(2);
   result.intrinsics.cy = k(3);
+  if (o.radial_terms > 0)
+    result.intrinsics.distortion = {problem.Distortion()(0), problem.Distortion()(1), 0, 0};
   result.T_camera_lidar = problem.T();
-  const Eigen::Matrix<double, 10, 10>& covariance = problem.covariance();
+  const Eigen::Matrix<double, 12, 12>& covariance = problem.covariance();
   result.intrinsics_covariance = covariance.topLeftCorner<4, 4>();
   if (o.one_focal) {  // fy is fx
     result.intrinsics_covariance.row(1) = result.intrinsics_covariance.row(0);
@@ -350,6 +365,8 @@ JointResult RefineIntrinsicsWithLidar(const std::vector<JointPose>& poses,
   }
   for (int i = 0; i < 4; ++i)
     result.intrinsics_sigma(i) = std::sqrt(std::max(0.0, result.intrinsics_covariance(i, i)));
+  for (int i = 0; i < 2; ++i)
+    result.distortion_sigma(i) = std::sqrt(std::max(0.0, covariance(4 + i, 4 + i)));
   result.covariance = covariance.bottomRightCorner<6, 6>();
   result.edge_rms_px = std::sqrt(2 * problem.edge_variance());
   result.edge_inflation = problem.edge_inflation();

@@ -34,17 +34,22 @@ struct JointPose {
 };
 
 struct JointOptions {
-  bool one_focal = false;                         // fx = fy
-  bool principal_point_held = false;              // held at the initial intrinsics' value
+  bool one_focal = false;             // fx = fy
+  bool principal_point_held = false;  // held at the initial intrinsics' value
+  // Radial distortion refined too: 0 (none), 1 (k1) or 2 (k1, k2), from zero. The edge points are
+  // then the image's own pixels (the initial intrinsics have no distortion).
+  int radial_terms = 0;
   double outer_radius = kDefaultRingOuterRadius;  // m, the ring's edges
   double inner_radius = kDefaultRingInnerRadius;
   int max_iterations = 100;
   bool Check(std::string* why) const;
 };
 
-// Poses the joint problem needs at least: the intrinsics add up to 4 unknowns to the transform's
+// Poses the joint problem needs at least: the intrinsics add up to 6 unknowns to the transform's
 // 6, and each pose's lidar circle gives 5 equations (centre 3, normal 2) beside its camera circle.
 inline constexpr int kMinJointPoses = 4;
+// The radial terms it refines at most (k1, k2).
+inline constexpr int kMaxJointRadialTerms = 2;
 
 struct JointResult {
   bool ok = false;
@@ -54,6 +59,8 @@ struct JointResult {
   // Of fx, fy, cx, cy (one-focal: fy = fx; held entries 0), pixels^2.
   Eigen::Matrix4d intrinsics_covariance = Eigen::Matrix4d::Zero();
   Eigen::Vector4d intrinsics_sigma = Eigen::Vector4d::Zero();
+  // Of k1, k2 when refined (intrinsics.distortion is then k1, k2, 0, 0), else 0.
+  Eigen::Vector2d distortion_sigma = Eigen::Vector2d::Zero();
   // Of T over [rotation vector of a right perturbation (rad), translation (m)] (io/result.h's
   // convention), the intrinsics' part included.
   Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Zero();

@@ -44,6 +44,9 @@ struct CalibrationResult {
   // With intrinsics estimated (camera_model not given): the 1-sigma of fx, fy, cx, cy in pixels,
   // 0 for a value held.
   std::optional<Eigen::Vector4d> intrinsics_sigma;
+  // With the radial distortion estimated too (the joint refinement's k1, k2): their 1-sigma, 0
+  // for a term held.
+  std::optional<Eigen::Vector2d> distortion_sigma;
   std::vector<PoseOutcome> poses;
   double residual_rms = 0;  // m
   // Leave-one-out prediction error and the 1-sigma at ranges (extrinsic/accuracy.h).

@@ -179,6 +179,10 @@ ordered_json ResultToTree(const CalibrationResult& r) {
     if (r.intrinsics_sigma) {
       const Eigen::Vector4d& sg = *r.intrinsics_sigma;
       in["sigma"] = {{"fx", sg(0)}, {"fy", sg(1)}, {"cx", sg(2)}, {"cy", sg(3)}};
+      if (r.distortion_sigma) {
+        in["sigma"]["k1"] = (*r.distortion_sigma)(0);
+        in["sigma"]["k2"] = (*r.distortion_sigma)(1);
+      }
     }
     j["intrinsics"] = in;
   }
@@ -325,6 +329,16 @@ std::optional<CalibrationResult> ResultFromTree(const json& j, std::string* erro
         return std::nullopt;
       }
       r.intrinsics_sigma = v;
+      if (sg.contains("k1") || sg.contains("k2")) {
+        Eigen::Vector2d d = Eigen::Vector2d::Zero();
+        for (auto [key, out] : {std::pair{"k1", &d(0)}, {"k2", &d(1)}})
+          if (sg.contains(key) && !ReadNumber(sg, key, out, error)) return std::nullopt;
+        if (!(d.minCoeff() >= 0)) {
+          *error = "'intrinsics.sigma' values should be 0 or more";
+          return std::nullopt;
+        }
+        r.distortion_sigma = d;
+      }
     }
     std::string why;
     if (!k.Check(&why)) {

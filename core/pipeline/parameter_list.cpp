@@ -2,11 +2,15 @@
 // lives in SessionOptions, its range and unit, and why.
 #include "pipeline/parameter_list.h"
 
+#include <algorithm>
 #include <type_traits>
 
 namespace ringcal::pipeline {
 
 namespace {
+
+// joint_distortion's values, by the number of radial terms refined.
+const char* const kRadialNames[] = {"none", "k1", "k1-k2"};
 
 // An entry with its key, the panel's box and label; the rest as each sets it.
 Parameter Entry(std::string key, std::string group, std::string label) {
@@ -90,6 +94,40 @@ std::vector<Parameter> MakeParameterList() {
            {PrincipalPoint::kAuto, PrincipalPoint::kFree, PrincipalPoint::kCentre,
             PrincipalPoint::kGiven, PrincipalPoint::kValue})
         if (ToString(pp) == std::get<std::string>(v)) o->principal_point = pp;
+    };
+    r.push_back(p);
+  }
+  {
+    Parameter p = Entry("joint_focal", "Camera", "Joint focal lengths");
+    p.help =
+        "The joint refinement's focal lengths: two (fx and fy free) or one (fx = fy, square "
+        "pixels)";
+    p.type = ParameterType::kChoice;
+    p.effect = ParameterEffect::kSolve;
+    p.choices = {{"two", "fx and fy"}, {"one", "one (fx = fy)"}};
+    p.get = [](const O& o) {
+      return ParameterValue(std::string(o.joint_one_focal ? "one" : "two"));
+    };
+    p.put = [](const ParameterValue& v, O* o) {
+      o->joint_one_focal = std::get<std::string>(v) == "one";
+    };
+    r.push_back(p);
+  }
+  {
+    Parameter p = Entry("joint_distortion", "Camera", "Joint distortion");
+    p.help =
+        "The radial distortion the joint refinement estimates with the intrinsics, without an "
+        "intrinsics file: none, k1, or k1-k2 (OpenCV's radial terms; a lens whose straight lines "
+        "bow)";
+    p.type = ParameterType::kChoice;
+    p.effect = ParameterEffect::kSolve;
+    p.choices = {{"none", "none"}, {"k1", "k1"}, {"k1-k2", "k1 and k2"}};
+    p.get = [](const O& o) {
+      return ParameterValue(kRadialNames[std::clamp(o.joint_radial_terms, 0, 2)]);
+    };
+    p.put = [](const ParameterValue& v, O* o) {
+      for (int i = 0; i < 3; ++i)
+        if (std::get<std::string>(v) == kRadialNames[i]) o->joint_radial_terms = i;
     };
     r.push_back(p);
   }

@@ -267,6 +267,7 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
   r.intrinsics = intrinsics_;
   r.camera_model = UsedModel();
   if (k_covariance) r.intrinsics_sigma = k_covariance->diagonal().cwiseMax(0.0).cwiseSqrt().eval();
+  if (joint_ && intrinsics_.distortion.size() >= 2) r.distortion_sigma = joint_->distortion_sigma;
   r.residual_rms = out.summary.residual_rms;
   r.accuracy = out.summary.accuracy;
   r.parameters = ParameterSettings(options_);

@@ -69,6 +69,9 @@ struct SessionOptions {
   std::optional<IntrinsicsSource> camera_model;
   PrincipalPoint principal_point = PrincipalPoint::kAuto;
   Eigen::Vector2d principal_point_value = Eigen::Vector2d::Zero();
+  // The joint refinement's camera: fx = fy, and how many radial terms (k1, k2) it refines.
+  bool joint_one_focal = false;
+  int joint_radial_terms = 0;
   lidar::LidarDetectionOptions lidar;
   CameraDetectionOptions camera;
   ChessboardPoseOptions chessboard;

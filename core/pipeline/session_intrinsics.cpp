@@ -66,12 +66,18 @@ void Session::EstimateIntrinsics(const ProgressFn& progress) {
 
 void Session::UseIntrinsics(const Intrinsics& k) {
   const int w = intrinsics_.image_width, h = intrinsics_.image_height;
+  // The rings' ellipses were fitted through the distortion of the moment: through another one
+  // (the joint refinement's k1, k2, or none again) they are fitted again from their edge points.
+  const bool refit = k.lens == LensModel::kPinhole && k.distortion != intrinsics_.distortion;
   intrinsics_ = k;
   if (w > 0) intrinsics_.image_width = w;
   if (h > 0) intrinsics_.image_height = h;
-  for (PoseState& p : poses_)
-    if (p.load_error.empty() && p.camera.ring_measured)
+  for (PoseState& p : poses_) {
+    if (!p.load_error.empty()) continue;
+    if (refit) RefitCameraRing(intrinsics_, &p.camera, options_.camera);
+    if (p.camera.ring_measured)
       EstimateCameraPose(intrinsics_, dataset_.target, &p.camera, options_.camera);
+  }
 }
 
 std::optional<Eigen::Matrix<double, 6, 6>> Session::IntrinsicsCovariance(

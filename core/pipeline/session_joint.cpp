@@ -19,11 +19,16 @@ namespace {
 // radii are not the manifest's): one set in a thousand of consistent data is refused by it.
 constexpr double kJointTestLevel = 0.001;
 
-std::string Sigmas(const Intrinsics& k, const Eigen::Vector4d& sigma) {
-  char text[200];
-  std::snprintf(text, sizeof text,
-                "fx %.2f +- %.2f, fy %.2f +- %.2f, cx %.2f +- %.2f, cy %.2f +- %.2f", k.fx,
-                sigma(0), k.fy, sigma(1), k.cx, sigma(2), k.cy, sigma(3));
+std::string Sigmas(const extrinsic::JointResult& j) {
+  const Intrinsics& k = j.intrinsics;
+  const Eigen::Vector4d& sigma = j.intrinsics_sigma;
+  char text[260];
+  int n = std::snprintf(text, sizeof text,
+                        "fx %.2f +- %.2f, fy %.2f +- %.2f, cx %.2f +- %.2f, cy %.2f +- %.2f", k.fx,
+                        sigma(0), k.fy, sigma(1), k.cx, sigma(2), k.cy, sigma(3));
+  if (k.distortion.size() >= 2 && n > 0 && n < static_cast<int>(sizeof text))
+    std::snprintf(text + n, sizeof text - n, ", k1 %.4f +- %.4f, k2 %.4f +- %.4f", k.distortion[0],
+                  j.distortion_sigma(0), k.distortion[1], j.distortion_sigma(1));
   return text;
 }
 
@@ -69,6 +74,13 @@ void Session::RefineWithLidar(SolveOutcome* out, const std::atomic<bool>* cancel
   if (progress) progress("refining the intrinsics with the lidar's circles", 0.95);
   extrinsic::JointOptions o;
   o.principal_point_held = IntrinsicsEstimated() ? HeldPrincipalPoint().has_value() : false;
+  o.one_focal = options_.joint_one_focal;
+  // A file's camera keeps the file's lens: its distortion is not estimated again.
+  o.radial_terms = IntrinsicsEstimated() ? options_.joint_radial_terms : 0;
+  if (!IntrinsicsEstimated() && options_.joint_radial_terms > 0)
+    LogInfo(
+        "the joint refinement keeps the intrinsics file's distortion (joint_distortion is "
+        "for a camera without a file)");
   o.outer_radius = dataset_.target.outer_radius;
   o.inner_radius = dataset_.target.inner_radius;
   const Intrinsics start = intrinsics_;
@@ -80,21 +92,28 @@ void Session::RefineWithLidar(SolveOutcome* out, const std::atomic<bool>* cancel
     return boost::math::quantile(
         boost::math::complement(boost::math::chi_squared(dof), kJointTestLevel));
   };
-  char text[480];
+  char text[640];
   std::string refuted;  // the file's intrinsics, when the lidar's circles refute them
   if (IntrinsicsEstimated()) {
     // Does the lidar agree with the rings' estimate? Hausman's test.
     if (!estimate_ || !estimate_->ok) return keep("no estimate from the rings to start from");
+    // With the distortion refined the two estimates are of different cameras (the rings' has
+    // none, so is not consistent under a distorting lens) and the test does not apply: the
+    // solve's consistency gate below still refuses poses that disagree.
     int dof = 0;
     const double h = extrinsic::HausmanStatistic(estimate_->intrinsics, estimate_->covariance,
                                                  j.intrinsics, j.intrinsics_covariance, &dof);
-    if (dof > 0 && h > limit(dof)) {
+    if (o.radial_terms > 0)
+      LogInfo(
+          "Hausman's test of the lidar against the rings' intrinsics is not made: the joint "
+          "refinement estimates a distortion the rings' estimate has not");
+    else if (dof > 0 && h > limit(dof)) {
       std::snprintf(text, sizeof text,
                     "the lidar's circles disagree with the rings' intrinsics (Hausman's "
                     "statistic %.1f over %d intrinsics, above %.1f): a lidar range bias, pose "
                     "pairs that do not belong together, or ring radii not the board's; the "
                     "intrinsics from the rings alone are kept (refined: %s)",
-                    h, dof, limit(dof), Sigmas(j.intrinsics, j.intrinsics_sigma).c_str());
+                    h, dof, limit(dof), Sigmas(j).c_str());
       return keep(text);
     }
   } else {
@@ -108,15 +127,14 @@ void Session::RefineWithLidar(SolveOutcome* out, const std::atomic<bool>* cancel
       std::snprintf(text, sizeof text,
                     "the lidar's circles agree with the intrinsics file (statistic %.1f over %d "
                     "intrinsics, at most %.1f): its intrinsics are kept (refined: %s)",
-                    s, dof, dof > 0 ? limit(dof) : 0.0,
-                    Sigmas(j.intrinsics, j.intrinsics_sigma).c_str());
+                    s, dof, dof > 0 ? limit(dof) : 0.0, Sigmas(j).c_str());
       LogInfo(text);
       return;
     }
     std::snprintf(text, sizeof text,
                   "the intrinsics file disagrees with the lidar's circles (statistic %.1f over "
                   "%d intrinsics, above %.1f): the intrinsics refined with them are used, %s",
-                  s, dof, limit(dof), Sigmas(j.intrinsics, j.intrinsics_sigma).c_str());
+                  s, dof, limit(dof), Sigmas(j).c_str());
     refuted = text;
   }
   UseIntrinsics(j.intrinsics);
@@ -153,8 +171,7 @@ void Session::RefineWithLidar(SolveOutcome* out, const std::atomic<bool>* cancel
   std::snprintf(text, sizeof text,
                 "camera intrinsics refined with the lidar's circles of %d poses: %s (edge RMS "
                 "%.2f px, the lidar's residuals %.2f times its fit's 1-sigma)",
-                j.poses, Sigmas(j.intrinsics, j.intrinsics_sigma).c_str(), j.edge_rms_px,
-                j.lidar_scale);
+                j.poses, Sigmas(j).c_str(), j.edge_rms_px, j.lidar_scale);
   LogInfo(text);
 }
 

@@ -2,6 +2,7 @@
 // hands on checked by its own.
 #include <cmath>
 
+#include "common/option_check.h"
 #include "pipeline/session.h"
 
 namespace ringcal::pipeline {
@@ -27,7 +28,9 @@ bool SessionOptions::Check(std::string* why) const {
     if (why) *why = "principal_point_value is not a finite point";
     return false;
   }
-  return lidar.Check(why) && camera.Check(why) && chessboard.Check(why) && plain_board.Check(why) &&
+  return OptionIn(why, "joint_radial_terms", joint_radial_terms, 0,
+                  extrinsic::kMaxJointRadialTerms) &&
+         lidar.Check(why) && camera.Check(why) && chessboard.Check(why) && plain_board.Check(why) &&
          solver.Check(why);
 }
 

@@ -117,12 +117,12 @@ std::string FormatSummary(const extrinsic::CalibrateSummary& s, const Calibratio
     // Estimated intrinsics: two values a line, as narrow as the lines above.
     const Intrinsics& k = *r.intrinsics;
     const Eigen::Vector4d& sg = *r.intrinsics_sigma;
-    auto value = [&](const char* name, double v, double sigma) {
+    auto value = [&](const char* name, double v, double sigma, int decimals = 2) {
       char buf[64];
       if (sigma > 0)
-        std::snprintf(buf, sizeof buf, "%s %.2f +- %.2f", name, v, sigma);
+        std::snprintf(buf, sizeof buf, "%s %.*f +- %.*f", name, decimals, v, decimals, sigma);
       else
-        std::snprintf(buf, sizeof buf, "%s %.2f (held)", name, v);
+        std::snprintf(buf, sizeof buf, "%s %.*f (held)", name, decimals, v);
       return std::string(buf);
     };
     Append(&out, "intrinsics [px] (%s):\n", ToString(r.camera_model).c_str());
@@ -132,6 +132,11 @@ std::string FormatSummary(const extrinsic::CalibrateSummary& s, const Calibratio
       Append(&out, "  %s  %s\n", value("fx", k.fx, sg(0)).c_str(),
              value("fy", k.fy, sg(1)).c_str());
     Append(&out, "  %s  %s\n", value("cx", k.cx, sg(2)).c_str(), value("cy", k.cy, sg(3)).c_str());
+    if (r.distortion_sigma && k.distortion.size() >= 2) {
+      const Eigen::Vector2d& d = *r.distortion_sigma;
+      Append(&out, "  %s  %s\n", value("k1", k.distortion[0], d(0), 4).c_str(),
+             value("k2", k.distortion[1], d(1), 4).c_str());
+    }
   }
   Append(&out, "residual RMS: %.2f mm over the used poses\n", 1000 * r.residual_rms);
   // The lidar sees a board larger by its beam's spot: as an angle, and at a board's range.

@@ -181,6 +181,45 @@ TEST(JointRefine, HausmansTestPassesConsistentLidarsAndRefusesARangeBias) {
   EXPECT_EQ(dof, 2);
 }
 
+TEST(JointRefine, RadialTermsAreRecoveredWithAOneSigmaThatMatchesTheirSpread) {
+  // A lens whose straight lines bow (barrel, 2-4 px at the rings' edges), seen without a file:
+  // the edges are the image's own pixels, the start has no distortion.
+  Intrinsics lens = Camera();
+  lens.distortion = {-0.2, 0.08, 0, 0};
+  const Rigid3 T = Truth();
+  Intrinsics start = WrongStart(lens);
+  start.distortion.clear();
+  JointOptions radial;
+  radial.radial_terms = 2;
+  double z2 = 0, plain_fx = 0, radial_fx = 0;
+  const int trials = 12;
+  for (int trial = 0; trial < trials; ++trial) {
+    const auto poses = Poses(lens, T, Rig{}, 10, 300 + trial);
+    const JointResult r = RefineIntrinsicsWithLidar(poses, start, WrongTransform(T), radial);
+    const JointResult plain = RefineIntrinsicsWithLidar(poses, start, WrongTransform(T), {});
+    ASSERT_TRUE(r.ok && plain.ok) << r.why << plain.why;
+    ASSERT_EQ(r.intrinsics.distortion.size(), 4u);
+    EXPECT_TRUE(plain.intrinsics.distortion.empty());
+    EXPECT_GT(r.distortion_sigma(0), 0);
+    z2 += std::pow((r.intrinsics.distortion[0] - lens.distortion[0]) / r.distortion_sigma(0), 2) /
+          trials;
+    radial_fx += std::abs(r.intrinsics.fx - lens.fx) / trials;
+    plain_fx += std::abs(plain.intrinsics.fx - lens.fx) / trials;
+    EXPECT_NEAR(r.intrinsics.distortion[0], lens.distortion[0], 0.05) << "trial " << trial;
+    EXPECT_NEAR(r.intrinsics.fx, lens.fx, 0.003 * lens.fx) << "trial " << trial;
+  }
+  // k1's error over its 1-sigma, RMS over 12 trials: about 0.6-1.4 when the 1-sigma is right.
+  EXPECT_GT(std::sqrt(z2), 0.5);
+  EXPECT_LT(std::sqrt(z2), 2.0);
+  // Without the radial terms the lens's bow goes into the focal length.
+  EXPECT_LT(2 * radial_fx, plain_fx);
+  JointOptions o;
+  o.radial_terms = 3;
+  std::string why;
+  EXPECT_FALSE(o.Check(&why));
+  EXPECT_NE(why.find("radial terms"), std::string::npos) << why;
+}
+
 TEST(JointRefine, RefusesTooFewPosesAndLidarCirclesWithoutCovariance) {
   const Intrinsics k = Camera();
   const Rigid3 T = Truth();

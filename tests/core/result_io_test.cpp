@@ -20,6 +20,10 @@ void ExpectSameResult(const CalibrationResult& a, const CalibrationResult& b) {
   EXPECT_EQ(a.camera_model, b.camera_model);
   ASSERT_TRUE(a.intrinsics_sigma && b.intrinsics_sigma);
   EXPECT_EQ(*a.intrinsics_sigma, *b.intrinsics_sigma);
+  ASSERT_EQ(a.distortion_sigma.has_value(), b.distortion_sigma.has_value());
+  if (a.distortion_sigma) {
+    EXPECT_EQ(*a.distortion_sigma, *b.distortion_sigma);
+  }
   ASSERT_EQ(a.poses.size(), b.poses.size());
   for (size_t i = 0; i < a.poses.size(); ++i) {
     EXPECT_EQ(a.poses[i].id, b.poses[i].id);

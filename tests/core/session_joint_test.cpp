@@ -23,14 +23,17 @@ CalibrationResult Truth() {
   return *truth;
 }
 
-// The sample without its intrinsics file, solved under `model` (nullopt: the default).
+// The sample without its intrinsics file, solved under `model` (nullopt: the default), with
+// `radial_terms` of distortion refined by the joint refinement.
 pipeline::Session::SolveOutcome SolveWithoutFile(std::optional<IntrinsicsSource> model,
-                                                 std::optional<pipeline::Session>* kept = nullptr) {
+                                                 std::optional<pipeline::Session>* kept = nullptr,
+                                                 int radial_terms = 0) {
   auto dataset = OpenDataset(kSample);
   EXPECT_TRUE(dataset.ok()) << dataset.message();
   dataset->camera.intrinsics.clear();
   pipeline::SessionOptions o;
   o.camera_model = model;
+  o.joint_radial_terms = radial_terms;
   // What these tests look at is the intrinsics and the transform, not whether the precision gate
   // would present them (the rings-only estimate's 1-sigma is some 45 mm: refused by default).
   o.solver.max_translation_sigma = 0;
@@ -83,6 +86,37 @@ TEST(SessionJoint, TheDefaultWithoutAFileSharpensTheRingsIntrinsicsWithTheLidar)
   char fx[32];
   std::snprintf(fx, sizeof fx, "fx %.2f +- ", k.fx);
   EXPECT_NE(summary.find(fx), std::string::npos) << summary;
+}
+
+TEST(SessionJoint, RadialTermsAskedForAreEstimatedAndReportedWithTheirOneSigma) {
+  // The sample's camera has no distortion: k1, k2 come out near 0, within 3 of their 1-sigma,
+  // and the rings fitted again through them still give the transform within 25 mm.
+  std::optional<pipeline::Session> session;
+  const auto out = SolveWithoutFile(std::nullopt, &session, 2);
+  ASSERT_TRUE(out.result) << out.summary.message;
+  ASSERT_EQ(out.result->camera_model, IntrinsicsSource::kJoint);
+  const Intrinsics& k = *out.result->intrinsics;
+  ASSERT_EQ(k.distortion.size(), 4u);
+  ASSERT_TRUE(out.result->distortion_sigma);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_GT((*out.result->distortion_sigma)(i), 1e-5) << i;
+    EXPECT_LT(std::abs(k.distortion[i]), 3 * (*out.result->distortion_sigma)(i)) << i;
+  }
+  EXPECT_EQ(session->intrinsics().distortion, k.distortion);  // the rings were taken through it
+  EXPECT_LT(TranslationDistance(out.result->T_camera_lidar, Truth().T_camera_lidar), 0.025);
+  const std::string summary = pipeline::FormatSummary(out.summary, *out.result);
+  char k1[48];
+  std::snprintf(k1, sizeof k1, "k1 %.4f +- %.4f", k.distortion[0],
+                (*out.result->distortion_sigma)(0));
+  EXPECT_NE(summary.find(k1), std::string::npos) << summary;
+  // Solved again without them, the rings are fitted again without distortion.
+  pipeline::SessionOptions plain = session->options();
+  plain.joint_radial_terms = 0;
+  session->SetOptions(plain);
+  const auto again = session->Solve();
+  ASSERT_TRUE(again.result) << again.summary.message;
+  EXPECT_TRUE(again.result->intrinsics->distortion.empty());
+  EXPECT_FALSE(again.result->distortion_sigma);
 }
 
 TEST(SessionJoint, AFileTheLidarAgreesWithIsKept) {
