@@ -4,7 +4,8 @@
 // true intrinsics given, alone and refined jointly from them (paired). Over seeds of simulated
 // rigs with the simulator's default camera and one with fx further from fy.
 //   ringcal_bench_joint [SEEDS=20] [POSES=10] [SCANS=10] [FIRST_SEED=1]
-// RINGCAL_BENCH_VERBOSE=1 prints every seed; RINGCAL_BENCH_CAMERA=0 or 1 runs that camera only.
+// A third camera has a barrel distortion, for the joint refinement with k1, k2 (joint_distortion).
+// RINGCAL_BENCH_VERBOSE=1 prints every seed; RINGCAL_BENCH_CAMERA=0, 1 or 2 runs that camera only.
 #include <unistd.h>
 
 #include <chrono>
@@ -31,12 +32,15 @@ struct Case {
   const char* name;
   std::optional<IntrinsicsSource> model;  // nullopt: the default
   bool with_file;                         // the true intrinsics given
+  int radial_terms = 0;                   // k1, k2 refined with the joint (joint_distortion)
 };
 
 struct Tally {
   std::vector<double> t_mm, r_deg, fx_pct, fy_pct, pp_px, seconds;
   std::vector<Eigen::Matrix<double, 6, 1>> errors, sigmas;
+  std::vector<Eigen::Matrix<double, 6, 1>> joint_sigmas;  // the joint problem's own, same sets
   std::vector<Eigen::Vector4d> k_errors, k_sigmas;
+  std::vector<Eigen::Matrix<double, 1, 1>> k1_errors, k1_sigmas;  // with k1 estimated
   int failed = 0, joint_used = 0;
 };
 
@@ -54,9 +58,11 @@ int main(int argc, char** argv) {
   const Case cases[] = {{"true intrinsics given", IntrinsicsSource::kGiven, true},
                         {"given, refined jointly", IntrinsicsSource::kJoint, true},
                         {"two-focal (rings alone)", IntrinsicsSource::kTwoFocal, false},
-                        {"default (joint)", std::nullopt, false}};
+                        {"default (joint)", std::nullopt, false},
+                        {"joint with k1, k2", std::nullopt, false, 2}};
+  constexpr int kCases = sizeof cases / sizeof cases[0];
   const char* only = std::getenv("RINGCAL_BENCH_CAMERA");
-  for (int camera = 0; camera < 2; ++camera) {
+  for (int camera = 0; camera < 3; ++camera) {
     if (only && std::atoi(only) != camera) continue;
     sim::SimulationOptions base = sim::SimulationOptions::Default();
     if (camera == 1) {  // the camera of the report: fx and fy 3.8 % apart
@@ -65,10 +71,18 @@ int main(int argc, char** argv) {
       base.camera.cx = 322.5;
       base.camera.cy = 236;
     }
+    if (camera == 2) {  // barrel, 2-4 px at the rings (RINGCAL_BENCH_K1 and _K2 for another)
+      const char* k1 = std::getenv("RINGCAL_BENCH_K1");
+      const char* k2 = std::getenv("RINGCAL_BENCH_K2");
+      base.camera.distortion = {k1 ? std::atof(k1) : -0.2, k2 ? std::atof(k2) : 0.08, 0, 0};
+    }
     const Intrinsics truth = base.camera;
-    std::printf("camera fx %.1f fy %.1f cx %.1f cy %.1f: %d seeds from %d x %d poses x %d scans\n",
-                truth.fx, truth.fy, truth.cx, truth.cy, seeds, first_seed, poses, scans);
-    Tally tally[4];
+    std::printf(
+        "camera fx %.1f fy %.1f cx %.1f cy %.1f k1 %.2f k2 %.2f: %d seeds from %d x %d poses x %d "
+        "scans\n",
+        truth.fx, truth.fy, truth.cx, truth.cy, truth.distortion.empty() ? 0 : truth.distortion[0],
+        truth.distortion.empty() ? 0 : truth.distortion[1], seeds, first_seed, poses, scans);
+    Tally tally[kCases];
     std::vector<double> paired_t[2];  // given alone and given refined jointly, same seeds
     for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
       sim::SimulationOptions o = base;
@@ -79,12 +93,20 @@ int main(int argc, char** argv) {
       auto sim = sim::SimulateDataset(o, scratch, {}, {});
       if (!sim) return std::fprintf(stderr, "seed %d: %s\n", seed, sim.message().c_str()), 1;
       double given_t = NAN, given_joint_t = NAN;
-      for (int c = 0; c < 4; ++c) {
+      for (int c = 0; c < kCases; ++c) {
+        // The joint refinement takes no file with distortion (the session refuses it).
+        if (cases[c].with_file && cases[c].model == IntrinsicsSource::kJoint &&
+            !truth.distortion.empty())
+          continue;
         auto dataset = OpenDataset(scratch / "dataset.yaml");
         if (!dataset) return std::fprintf(stderr, "%s\n", dataset.message().c_str()), 1;
         if (!cases[c].with_file) dataset->camera.intrinsics.clear();
         pipeline::SessionOptions options;
         options.camera_model = cases[c].model;
+        options.joint_radial_terms = cases[c].radial_terms;
+        // The rings-only estimate is mostly refused as too uncertain (--max-sigma), which is
+        // right; its error is still shown, for what the lidar adds.
+        if (cases[c].model == IntrinsicsSource::kTwoFocal) options.solver.max_translation_sigma = 0;
         const auto t0 = std::chrono::steady_clock::now();
         auto session = pipeline::Session::FromDataset(*dataset, {}, options);
         if (!session) return std::fprintf(stderr, "%s\n", session.message().c_str()), 1;
@@ -114,11 +136,18 @@ int main(int argc, char** argv) {
               Eigen::Vector4d(k.fx - truth.fx, k.fy - truth.fy, k.cx - truth.cx, k.cy - truth.cy));
           t.k_sigmas.push_back(*r.intrinsics_sigma);
         }
+        if (r.distortion_sigma && k.distortion.size() >= 2) {
+          const double k1 = truth.distortion.empty() ? 0 : truth.distortion[0];
+          t.k1_errors.push_back(Eigen::Matrix<double, 1, 1>(k.distortion[0] - k1));
+          t.k1_sigmas.push_back(Eigen::Matrix<double, 1, 1>((*r.distortion_sigma)(0)));
+        }
         if (verbose) {
           std::fprintf(stderr,
                        "seed %d %-24s %s: %6.2f mm %.3f deg  fx %.2f fy %.2f cx %.2f cy %.2f", seed,
                        cases[c].name, ToString(r.camera_model).c_str(), t.t_mm.back(),
                        t.r_deg.back(), k.fx, k.fy, k.cx, k.cy);
+          if (k.distortion.size() >= 2)
+            std::fprintf(stderr, " k1 %.4f k2 %.4f", k.distortion[0], k.distortion[1]);
           if (session->joint_estimate())  // the joint problem's own transform, for comparison
             std::fprintf(
                 stderr, "  (joint's own T: %.2f mm %.3f deg; lidar scale %.2f)",
@@ -137,13 +166,18 @@ int main(int argc, char** argv) {
         for (int i = 0; i < 6; ++i) sg(i) = std::sqrt((*r.covariance)(i, i));
         t.errors.push_back(e);
         t.sigmas.push_back(sg);
+        if (session->joint_estimate()) {
+          for (int i = 0; i < 6; ++i)
+            sg(i) = std::sqrt(std::max(0.0, session->joint_estimate()->covariance(i, i)));
+          t.joint_sigmas.push_back(sg);
+        }
       }
       if (std::isfinite(given_t) && std::isfinite(given_joint_t)) {
         paired_t[0].push_back(given_t);
         paired_t[1].push_back(given_joint_t);
       }
     }
-    for (int c = 0; c < 4; ++c) {
+    for (int c = 0; c < kCases; ++c) {
       const Tally& t = tally[c];
       std::printf("  %-24s (%d not solved, joint used %d):\n", cases[c].name, t.failed,
                   t.joint_used);
@@ -161,11 +195,23 @@ int main(int argc, char** argv) {
           std::printf(" %.2f", bench::SpreadOverSigma(t.errors, t.sigmas, i));
         std::printf("\n");
       }
+      if (!t.joint_sigmas.empty() && t.joint_sigmas.size() == t.errors.size()) {
+        std::printf("    spread / the joint problem's own 1-sigma, T:");
+        for (int i = 0; i < 6; ++i)
+          std::printf(" %.2f", bench::SpreadOverSigma(t.errors, t.joint_sigmas, i));
+        std::printf("\n");
+      }
       if (!t.k_errors.empty()) {
         std::printf("    spread / mean 1-sigma, intrinsics (fx fy cx cy):");
         for (int i = 0; i < 4; ++i)
           std::printf(" %.2f", bench::SpreadOverSigma(t.k_errors, t.k_sigmas, i));
         std::printf("\n");
+      }
+      if (!t.k1_errors.empty()) {
+        std::vector<double> abs_err;
+        for (const auto& e : t.k1_errors) abs_err.push_back(std::abs(e(0)));
+        std::printf("    k1 err: median %.4f   spread / mean 1-sigma %.2f\n",
+                    Percentile(abs_err, 0.5), bench::SpreadOverSigma(t.k1_errors, t.k1_sigmas, 0));
       }
       std::printf("    whole solve %.2f s a set (median)\n", Percentile(t.seconds, 0.5));
     }
