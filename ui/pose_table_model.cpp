@@ -63,7 +63,9 @@ void PoseTableModel::SetDetections(const std::vector<pipeline::PoseState>& poses
     } else {
       rows_[i].camera = p.camera.verdict;
       rows_[i].camera_waiting = p.camera.verdict == kRingWaitsForIntrinsics;
+      rows_[i].camera_needs_region = p.camera.needs_region;
       rows_[i].lidar = p.lidar.verdict;
+      rows_[i].lidar_needs_region = p.lidar.needs_region;
       rows_[i].lidar_notes = p.lidar.notes;
     }
     rows_[i].unread_scans = p.unread_scans;
@@ -167,10 +169,17 @@ QVariant PoseTableModel::data(const QModelIndex& index, int role) const {
       static_cast<size_t>(index.row()) < thumbnails_.size())
     return thumbnails_[static_cast<size_t>(index.row())];
   if (role == Qt::ToolTipRole) {
-    if (index.column() == kCamera) return QString::fromStdString(r.camera);
+    if (index.column() == kCamera) {
+      QString tip = QString::fromStdString(r.camera);
+      if (r.camera_needs_region)
+        tip += "\n" + tr("Here: Draw region on the Image tab, then drag around the target.");
+      return tip;
+    }
     if (index.column() == kLidar) {
       // When the pose is not usable, what else the detector saw helps to see why.
       QString tip = QString::fromStdString(r.lidar);
+      if (r.lidar_needs_region)
+        tip += "\n" + tr("Here: Pick target in the 3D view, then click a point on the target.");
       if (r.lidar != "ok")
         for (const std::string& note : r.lidar_notes) tip += "\n- " + QString::fromStdString(note);
       for (const std::string& why : r.unread_scans)

@@ -17,8 +17,10 @@ struct PoseRow {
   std::string id, image;
   int scans = 0;
   bool detected = false;
-  std::string camera, lidar;              // verdicts ("ok" or the reason)
-  bool camera_waiting = false;            // its ring measured, its pose waiting for intrinsics
+  std::string camera, lidar;    // verdicts ("ok" or the reason)
+  bool camera_waiting = false;  // its ring measured, its pose waiting for intrinsics
+  // Refused as more than one target is in view: the tooltip says how to draw a region here.
+  bool camera_needs_region = false, lidar_needs_region = false;
   std::vector<std::string> lidar_notes;   // what else the lidar detector saw (candidates, layers)
   std::vector<std::string> unread_scans;  // the scans left out, with why
   bool rejected = false;                  // by the operator

@@ -186,9 +186,10 @@ CameraDetection MeasureCameraRing(const cv::Mat& gray, const Intrinsics* k,
   d.inner_samples = ring.inner_samples;
   if (search.rings.size() > 1) {
     for (const RingEdges& r : search.rings) d.rings_in_view.push_back(r.outer_guess);
+    d.needs_region = true;
     d.verdict = std::to_string(search.rings.size()) +
-                " rings in view: give a region of interest around the target (drag one on the "
-                "workbench's Image tab, or image_roi in dataset.yaml)";
+                " rings in view: give a region of interest around the target (image_roi in "
+                "dataset.yaml)";
     return d;
   }
   if (!k || k->lens != LensModel::kFisheye) {

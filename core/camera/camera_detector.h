@@ -32,6 +32,9 @@ struct CameraDetection {
   bool usable = false;         // the pose in the camera frame is known
   bool ring_measured = false;  // one ring found and its two ellipses fitted
   std::string verdict;         // "ok", or why the pose cannot be used
+  // Refused as more than one ring is in view: a region of interest around one would choose it
+  // (the verdict names the manifest's image_roi; the workbench says how to draw one).
+  bool needs_region = false;
   // Fitted ellipses in ideal pixels: the pinhole's undistorted ones, or with a fisheye lens those
   // of `view`, a pinhole view turned toward the ring.
   Ellipse outer, inner;

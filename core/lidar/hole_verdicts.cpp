@@ -45,12 +45,12 @@ void RefuseASecondHole(const std::vector<Eigen::Vector3d>& usable, const TargetS
     if ((c - best->centre).norm() > 2 * target.outer_radius) others.push_back(c);
   if (!best->usable || others.empty()) return;
   best->usable = false;
+  best->needs_region = true;
   best->verdict = std::to_string(others.size() + 1) + " boards with a hole of the target's " +
                   "radius in view (at " + FormatPoint(best->centre);
   for (const Eigen::Vector3d& c : others) best->verdict += " and " + FormatPoint(c);
   best->verdict +=
-      "): give a lidar region of interest around the target (Pick target in the workbench's 3D "
-      "view, or lidar_roi in dataset.yaml)";
+      "): give a lidar region of interest around the target (lidar_roi in dataset.yaml)";
 }
 
 }  // namespace ringcal::lidar

@@ -32,7 +32,10 @@ struct LidarDetectionOptions {
 
 struct LidarDetection {
   bool usable = false;
-  std::string verdict;                               // "ok", or why the pose cannot be used
+  std::string verdict;  // "ok", or why the pose cannot be used
+  // Refused as more than one target is in view: a region of interest around one would choose it
+  // (the verdict names the manifest's lidar_roi; the workbench says how to draw one).
+  bool needs_region = false;
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // lidar frame, m
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // unit, toward the lidar
   Eigen::Matrix3d centre_covariance = Eigen::Matrix3d::Zero();

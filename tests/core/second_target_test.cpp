@@ -35,9 +35,12 @@ TEST(SecondTarget, NeitherSensorGuessesAndRegionsAroundTheTargetBringThePoseBack
     ++faulty;
     EXPECT_FALSE(p.Usable()) << p.id;
     // The camera sees both rings; the lidar, both holes where enough layers cross each.
-    EXPECT_NE(p.camera.verdict.find("2 rings in view"), std::string::npos) << p.camera.verdict;
+    // Each refusal says a region would choose, naming the manifest's key for it.
+    EXPECT_TRUE(p.camera.needs_region) << p.camera.verdict;
+    EXPECT_NE(p.camera.verdict.find("image_roi"), std::string::npos) << p.camera.verdict;
     if (!p.lidar.usable) {
-      EXPECT_NE(p.lidar.verdict.find("2 boards with a hole"), std::string::npos) << p.lidar.verdict;
+      EXPECT_TRUE(p.lidar.needs_region) << p.lidar.verdict;
+      EXPECT_NE(p.lidar.verdict.find("lidar_roi"), std::string::npos) << p.lidar.verdict;
       ++lidar_refused;
     }
   }

@@ -61,6 +61,10 @@ TEST(ImageRegion, DrawnAroundOneOfTwoRingsTheCameraUsesIt) {
     ASSERT_TRUE(detected.wait(20000));
     EXPECT_NE(CameraVerdict(window, 0).find("2 rings in view"), std::string::npos)
         << CameraVerdict(window, 0);
+    // The detector's verdict names the manifest's key; the workbench says how to draw one here.
+    EXPECT_TRUE(window.session()->poses()[0].camera.needs_region);
+    EXPECT_NE(CameraVerdict(window, 0).find("Draw region"), std::string::npos)
+        << CameraVerdict(window, 0);
     window.SelectPose(0);
     window.ShowView(0);
     QApplication::processEvents();
@@ -169,6 +173,10 @@ TEST(LidarRegion, PickingTheTargetInThe3dViewGivesThePoseABox) {
     if (window.session()->poses()[i].lidar.verdict.find("2 boards") != std::string::npos)
       row = static_cast<int>(i);
   ASSERT_GE(row, 0) << "no pose where the lidar saw both targets";
+  EXPECT_TRUE(window.session()->poses()[row].lidar.needs_region);
+  const QString lidar_tip =
+      window.pose_model()->index(row, ui::PoseTableModel::kLidar).data(Qt::ToolTipRole).toString();
+  EXPECT_TRUE(lidar_tip.contains("Pick target")) << lidar_tip.toStdString();
   const auto& t = truth["poses"][row];
   const Eigen::Vector3d target(t["centre_lidar"][0], t["centre_lidar"][1], t["centre_lidar"][2]);
 
