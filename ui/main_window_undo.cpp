@@ -93,7 +93,7 @@ void MainWindow::ApplyOptions(const pipeline::SessionOptions& options) {
     const auto effect = pipeline::EffectOfChange(shown, options);
     if (!effect) return EditEffect::kNone;
     if (*effect == pipeline::ParameterEffect::kSolve) {
-      s->SetSolverOptions(options.solver);
+      s->SetSolveOptions(options);
       Log(tr("solver parameters changed"));
       return EditEffect::kSolve;
     }

@@ -136,6 +136,11 @@ bool Session::SetLidarRoi(const std::string& id, const std::optional<LidarBox>& 
   return EditPose(id, [&](PoseEntry* p) { p->lidar_roi = box; });
 }
 
+void Session::SetSolveOptions(const SessionOptions& options) {
+  for (const Parameter& p : Parameters())
+    if (p.effect == ParameterEffect::kSolve) p.put(p.get(options), &options_);
+}
+
 void Session::SetOptions(const SessionOptions& options) {
   options_ = options;
   joint_asked_ = options.camera_model == IntrinsicsSource::kJoint;

@@ -133,8 +133,9 @@ class Session {
   // the cache). Returns false when cancelled.
   bool Detect(const std::atomic<bool>* cancel = nullptr, const ProgressFn& progress = {});
   void SetOptions(const SessionOptions& options);
-  // Only the solver's options: the detections stay.
-  void SetSolverOptions(const extrinsic::CalibrateOptions& solver) { options_.solver = solver; }
+  // Only the options the parameter registry says the solve alone reads (ParameterEffect::kSolve:
+  // the solver's, the joint refinement's camera): the detections stay.
+  void SetSolveOptions(const SessionOptions& options);
 
   // Solves from the cached detections (detecting first where needed). The result, also kept as
   // last_result(), lists every pose of the dataset with why it was not used.

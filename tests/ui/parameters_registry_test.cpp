@@ -10,9 +10,11 @@
 #include <QSpinBox>
 #include <cmath>
 
+#include "io/dataset.h"
 #include "io/result.h"
 #include "parameters_panel.h"
 #include "pipeline/parameters.h"
+#include "pipeline/session.h"
 #include "pipeline/session_file.h"
 #include "test_util.h"
 
@@ -178,6 +180,37 @@ TEST(ParameterRegistry, AChangeTakesAgainWhatItsParametersAffect) {
     EXPECT_EQ(pipeline::EffectOfChange(before, both), pipeline::ParameterEffect::kDetection)
         << p.key;
   }
+}
+
+// Every parameter the registry says only the solve reads, changed, reaches the session through
+// SetSolveOptions (the workbench's path for them), which keeps the detections.
+TEST(ParameterRegistry, ASolveParameterChangedReachesTheSessionAndKeepsTheDetections) {
+  auto dataset = OpenDataset(test::DataDir() / "../../resources/sample");
+  ASSERT_TRUE(dataset.ok()) << dataset.message();
+  auto session = pipeline::Session::FromDataset(*dataset, {}, {});
+  ASSERT_TRUE(session.ok()) << session.message();
+  ASSERT_TRUE(session->Detect());
+  int solve_parameters = 0;
+  for (const pipeline::Parameter& p : pipeline::Parameters()) {
+    if (p.effect != pipeline::ParameterEffect::kSolve) continue;
+    ++solve_parameters;
+    pipeline::SessionOptions after = session->options();
+    const ParameterValue now = p.Get(after);
+    ParameterValue other = now;
+    if (p.type == pipeline::ParameterType::kChoice) {
+      for (const pipeline::ParameterChoice& c : p.choices)
+        if (c.value != std::get<std::string>(now)) other = ParameterValue(c.value);
+    } else if (p.type == pipeline::ParameterType::kBool) {
+      other = ParameterValue(!std::get<bool>(now));
+    } else {
+      other = ParameterValue(std::get<double>(now) == p.max ? p.min : p.max);
+    }
+    ASSERT_TRUE(p.Set(other, &after).ok()) << p.key;
+    session->SetSolveOptions(after);
+    EXPECT_TRUE(pipeline::SameParameterValue(p.Get(session->options()), other)) << p.key;
+    EXPECT_TRUE(session->poses().front().detected) << p.key;
+  }
+  EXPECT_GE(solve_parameters, 3);  // the solver's and the joint refinement's at least
 }
 
 }  // namespace
