@@ -15,4 +15,12 @@ namespace ringcal::pipeline {
 extrinsic::PosePair RingPair(const std::string& id, const lidar::LidarDetection& lidar,
                              const CameraDetection& camera, double inner_radius);
 
+// With the intrinsics `k` estimated (covariance `k_cov` of fx, fy, cx, cy; `one_focal`: fy is
+// fx), the part of a camera circle's covariance every pose shares: first order, numerically, each
+// intrinsic moved by its 1-sigma either way and the circle taken again with it. Left out (the
+// consistency gate is then the stricter) when a moved circle cannot be taken.
+void AddIntrinsicsShare(const CameraDetection& camera, const Intrinsics& k,
+                        const Eigen::Matrix4d& k_cov, bool one_focal, const TargetSpec& target,
+                        const CameraDetectionOptions& options, extrinsic::Feature* feature);
+
 }  // namespace ringcal::pipeline

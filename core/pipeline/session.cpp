@@ -177,7 +177,9 @@ std::vector<extrinsic::PosePair> Session::UsablePairs() const {
       continue;
     }
     extrinsic::PosePair pair = RingPair(p.id, p.lidar, p.camera, dataset_.target.inner_radius);
-    if (k_cov) SharedCircleCovariance(p, *k_cov, &pair.features.front().camera);
+    if (k_cov)
+      AddIntrinsicsShare(p.camera, intrinsics_, *k_cov, model_ == IntrinsicsSource::kOneFocal,
+                         dataset_.target, options_.camera, &pair.features.front().camera);
     pairs.push_back(std::move(pair));
   }
   return pairs;

@@ -168,10 +168,6 @@ class Session {
   // from the pairs the solve `used`.
   void Assess(const std::vector<extrinsic::PosePair>& used,
               extrinsic::CalibrateSummary* summary) const;
-  // What the estimated intrinsics' covariance `k_cov` (fx, fy, cx, cy) moves the pose's camera
-  // circle by: its shared covariances, for the consistency gate.
-  void SharedCircleCovariance(const PoseState& p, const Eigen::Matrix4d& k_cov,
-                              extrinsic::Feature* camera) const;
   // With `joint`: the intrinsics refined with the lidar's circles of the poses `out` used, and
   // the transform solved again with them, when the evidence supports it (otherwise `out` stays,
   // and a note says why).

@@ -130,33 +130,4 @@ std::optional<Eigen::Matrix<double, 6, 6>> Session::IntrinsicsCovariance(
   return cov;
 }
 
-void Session::SharedCircleCovariance(const PoseState& p, const Eigen::Matrix4d& k_cov,
-                                     extrinsic::Feature* camera) const {
-  // First order, numerically: each of fx, fy, cx, cy moved by its 1-sigma either way, the pose's
-  // camera circle taken again with it (as IntrinsicsCovariance does for the transform).
-  Eigen::Matrix<double, 3, 4> Jc = Eigen::Matrix<double, 3, 4>::Zero(), Jn = Jc;
-  for (int k = 0; k < 4; ++k) {
-    const double sigma = std::sqrt(std::max(0.0, k_cov(k, k)));
-    if (!(sigma > 0) || (k == 1 && model_ == IntrinsicsSource::kOneFocal)) continue;
-    CameraDetection moved[2] = {p.camera, p.camera};
-    for (int side = 0; side < 2; ++side) {
-      Intrinsics K = intrinsics_;
-      double* values[] = {&K.fx, &K.fy, &K.cx, &K.cy};
-      *values[k] += side == 0 ? sigma : -sigma;
-      if (k == 0 && model_ == IntrinsicsSource::kOneFocal) K.fy += side == 0 ? sigma : -sigma;
-      EstimateCameraPose(K, dataset_.target, &moved[side], options_.camera);
-      if (!moved[side].usable) return;  // no shared part: the gate is the stricter for it
-    }
-    Jc.col(k) = (moved[0].centre - moved[1].centre) / (2 * sigma);
-    Jn.col(k) = (moved[0].normal - moved[1].normal) / (2 * sigma);
-  }
-  Eigen::Matrix4d K_cov = k_cov;
-  if (model_ == IntrinsicsSource::kOneFocal) {  // fy is fx: its column is in fx's
-    K_cov.row(1).setZero();
-    K_cov.col(1).setZero();
-  }
-  camera->shared_covariance = Jc * K_cov * Jc.transpose();
-  camera->shared_normal_covariance = Jn * K_cov * Jn.transpose();
-}
-
 }  // namespace ringcal::pipeline
