@@ -105,8 +105,7 @@ void FitRing(const RingEdges& ring, std::vector<Eigen::Vector2d> outer_ideal,
              std::vector<Eigen::Vector2d> inner_ideal, const CameraDetectionOptions& o,
              CameraDetection* det) {
   CameraDetection& d = *det;
-  EllipseFitOptions fit;
-  fit.huber_px = 1.0;
+  const EllipseFitOptions fit = RingEllipseFitOptions();
   auto outer = FitEllipseGeometric(outer_ideal, std::nullopt, fit);
   auto inner = FitEllipseGeometric(inner_ideal, std::nullopt, fit);
   if (!outer || !inner) {
@@ -232,6 +231,14 @@ CameraDetection MeasureCameraRing(const cv::Mat& gray, const Intrinsics* k,
   d.view = view;
   FitRing(edges, ImageToView(*k, view, edges.outer), ImageToView(*k, view, edges.inner), o, &d);
   return d;
+}
+
+EllipseFitOptions RingEllipseFitOptions() {
+  EllipseFitOptions fit;
+  fit.huber_px = 1.0;  // px: the sub-pixel edges lie within a few tenths of their ellipse
+  fit.correct_bias = false;
+  fit.penalise_partial_arcs = false;
+  return fit;
 }
 
 void RefitCameraRing(const Intrinsics& k, CameraDetection* det, const CameraDetectionOptions& o) {

@@ -9,6 +9,7 @@
 
 #include "camera/circle_pose.h"
 #include "camera/ellipse.h"
+#include "camera/ellipse_fit.h"
 #include "camera/intrinsics.h"
 #include "camera/pinhole_view.h"
 #include "camera/ring_segmentation.h"
@@ -56,6 +57,13 @@ struct CameraDetection {
   std::vector<Ellipse> rings_in_view;
   int image_width = 0, image_height = 0;
 };
+
+// The ellipse fit of the ring's edge points: geometric, with a Huber loss of 1 px against stray
+// points, no bias correction. The ring's pose is refined on the edge points themselves from the
+// closed form of these ellipses, so a bias correction moves neither it nor the transform
+// (ringcal_bench_ring_fits: closed-form and refined centre errors and the transform within
+// 0.01 mm with Box's correction, and with the blend, on the detector's own points).
+EllipseFitOptions RingEllipseFitOptions();
 
 // The ring in the image and its ellipses, without the pose. With `intrinsics` the edge points are
 // undistorted first (through a fisheye: found again in a pinhole view turned toward the ring);

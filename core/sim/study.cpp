@@ -14,6 +14,7 @@
 #include "extrinsic/joint_refine.h"
 #include "geometry/rotation.h"
 #include "lidar/lidar_detector.h"
+#include "pipeline/ring_pair.h"
 #include "sim/contours.h"
 #include "sim/lidar_sim.h"
 #include "sim/pose_sampler.h"
@@ -66,8 +67,9 @@ std::vector<RingView> ContourViews(const StudyOptions& o, const TrialScene& scen
                                 o.rig.target.outer_radius, o.contour_points, noise, rng);
     v.inner_edges = RingContour(board, o.rig.T_camera_lidar, o.rig.camera,
                                 o.rig.target.inner_radius, o.contour_points, noise, rng);
-    const auto outer = FitEllipseGeometric(v.outer_edges);
-    const auto inner = FitEllipseGeometric(v.inner_edges);
+    // The ring detector's own fit (its pose is then refined on the points, as the product's).
+    const auto outer = FitEllipseGeometric(v.outer_edges, std::nullopt, RingEllipseFitOptions());
+    const auto inner = FitEllipseGeometric(v.inner_edges, std::nullopt, RingEllipseFitOptions());
     if (!outer || !inner) continue;
     v.outer = *outer;
     v.inner = *inner;
@@ -76,16 +78,22 @@ std::vector<RingView> ContourViews(const StudyOptions& o, const TrialScene& scen
   return views;
 }
 
-// The intrinsics a test's trial works with (see the header).
-StatusOr<Intrinsics> StudyIntrinsicsFor(const StudyOptions& o, const std::vector<RingView>& views,
-                                        int test, int trial, int noise_index) {
+// The intrinsics a test's trial works with (see the header); estimated ones with their
+// covariance, which the camera circles then share (as the session's pairs do).
+struct StudyCamera {
+  Intrinsics k;
+  std::optional<Eigen::Matrix4d> covariance;
+};
+
+StatusOr<StudyCamera> StudyIntrinsicsFor(const StudyOptions& o, const std::vector<RingView>& views,
+                                         int test, int trial, int noise_index) {
   const Intrinsics& truth = o.rig.camera;
   if (o.intrinsics == StudyIntrinsics::kPerturbed) {
     // The same draw for both tests: they differ by the model only.
     std::mt19937_64 rng = SeededRng(o.seed, trial, 100 + noise_index);
     Intrinsics k = PerturbIntrinsics(truth, o.focal_noise, o.centre_noise_px, rng);
     if (test == 1) k.fx = k.fy = 0.5 * (k.fx + k.fy);
-    return k;
+    return StudyCamera{k, std::nullopt};
   }
   TargetIntrinsicsOptions t;
   t.model = test == 1 ? IntrinsicsSource::kOneFocal : IntrinsicsSource::kTwoFocal;
@@ -96,7 +104,19 @@ StatusOr<Intrinsics> StudyIntrinsicsFor(const StudyOptions& o, const std::vector
   t.inner_radius = o.rig.target.inner_radius;
   const TargetIntrinsicsResult k = EstimateIntrinsicsFromRings(views, t);
   if (!k.ok) return Status::Error("intrinsics: " + k.why);
-  return k.intrinsics;
+  return StudyCamera{k.intrinsics, k.covariance};
+}
+
+// The solver's pair of a pose as the session builds it: both circles with their covariances,
+// and with estimated intrinsics the part of the camera circle's that every pose shares.
+extrinsic::PosePair StudyPair(const std::string& id, const lidar::LidarDetection& lidar,
+                              const CameraDetection& camera, const StudyCamera& k, int test,
+                              const TargetSpec& target) {
+  extrinsic::PosePair pair = pipeline::RingPair(id, lidar, camera, target.inner_radius);
+  if (k.covariance)
+    pipeline::AddIntrinsicsShare(camera, k.k, *k.covariance, test == 1, target, {},
+                                 &pair.features.front().camera);
+  return pair;
 }
 
 // A row for every method of one test at one noise level, not solved (yet), with the reason.
@@ -129,7 +149,7 @@ CameraDetection ViewPose(const RingView& v, const Intrinsics& k, const TargetSpe
 StudyRow SolveJoint(const StudyOptions& o, const TrialScene& scene,
                     const std::vector<RingView>& views,
                     const std::vector<extrinsic::PosePair>& pairs,
-                    const extrinsic::CalibrateSummary& solved, const Intrinsics& k, int test,
+                    const extrinsic::CalibrateSummary& solved, const StudyCamera& k, int test,
                     double noise, int trial) {
   StudyRow r = Unsolved(test, noise, trial, "").front();
   r.method = "joint";
@@ -156,7 +176,7 @@ StudyRow SolveJoint(const StudyOptions& o, const TrialScene& scene,
   jo.outer_radius = target.outer_radius;
   jo.inner_radius = target.inner_radius;
   const extrinsic::JointResult j =
-      extrinsic::RefineIntrinsicsWithLidar(joint, k, solved.T_camera_lidar, jo);
+      extrinsic::RefineIntrinsicsWithLidar(joint, k.k, solved.T_camera_lidar, jo);
   if (!j.ok) {
     r.why = j.why;
     return r;
@@ -165,12 +185,15 @@ StudyRow SolveJoint(const StudyOptions& o, const TrialScene& scene,
   for (const extrinsic::JointPose& p : joint) {
     const CameraDetection d = ViewPose(p.view, j.intrinsics, target);
     if (!d.usable) continue;
-    again.push_back(extrinsic::CirclePair(p.view.id,
-                                          {p.lidar_centre, p.lidar_normal, target.inner_radius},
-                                          {d.centre, d.normal, target.inner_radius}));
+    // The rings' covariance still, as the session's pairs take it after the joint refinement.
+    for (size_t i = 0; i < scene.poses.size(); ++i)
+      if (scene.poses[i].id == p.view.id)
+        again.push_back(StudyPair(p.view.id, scene.lidar[i], d,
+                                  StudyCamera{j.intrinsics, k.covariance}, test, target));
   }
   extrinsic::CalibrateOptions c;
   c.leave_one_out = false;
+  c.refuse_inconsistent = false;  // the study measures the error; whether to trust it is not asked
   const extrinsic::CalibrateSummary s = extrinsic::Calibrate(again, c);
   if (s.outcome != extrinsic::CalibrateSummary::Outcome::kOk) {
     r.why = s.message;
@@ -201,19 +224,18 @@ std::vector<StudyRow> SolveTest(const StudyOptions& o, const TrialScene& scene,
     size_t i = 0;
     while (i < scene.poses.size() && scene.poses[i].id != v.id) ++i;
     if (i == scene.poses.size() || !scene.lidar[i].usable) continue;
-    const CameraDetection d = ViewPose(v, *k, target);
+    const CameraDetection d = ViewPose(v, k->k, target);
     if (!d.usable) continue;
-    const lidar::LidarDetection& l = scene.lidar[i];
-    pairs.push_back(extrinsic::CirclePair(v.id, {l.centre, l.normal, target.inner_radius},
-                                          {d.centre, d.normal, target.inner_radius}));
+    pairs.push_back(StudyPair(v.id, scene.lidar[i], d, *k, test, target));
   }
   for (size_t m = 0; m < kMethodCount; ++m) {
     StudyRow& r = rows[m];
-    r.fx_error_percent = 100 * (k->fx - truth.fx) / truth.fx;
-    r.fy_error_percent = 100 * (k->fy - truth.fy) / truth.fy;
+    r.fx_error_percent = 100 * (k->k.fx - truth.fx) / truth.fx;
+    r.fy_error_percent = 100 * (k->k.fy - truth.fy) / truth.fy;
     extrinsic::CalibrateOptions c;
     c.method = kMethods[m];
     c.leave_one_out = false;
+    c.refuse_inconsistent = false;
     const extrinsic::CalibrateSummary s = extrinsic::Calibrate(pairs, c);
     if (s.outcome != extrinsic::CalibrateSummary::Outcome::kOk) {
       r.why = s.message;
