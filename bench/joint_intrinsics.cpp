@@ -146,6 +146,10 @@ int main(int argc, char** argv) {
                        "seed %d %-24s %s: %6.2f mm %.3f deg  fx %.2f fy %.2f cx %.2f cy %.2f", seed,
                        cases[c].name, ToString(r.camera_model).c_str(), t.t_mm.back(),
                        t.r_deg.back(), k.fx, k.fy, k.cx, k.cy);
+          if (r.intrinsics_sigma)
+            std::fprintf(stderr, " (1-sigma %.2f %.2f %.2f %.2f)", (*r.intrinsics_sigma)(0),
+                         (*r.intrinsics_sigma)(1), (*r.intrinsics_sigma)(2),
+                         (*r.intrinsics_sigma)(3));
           if (k.distortion.size() >= 2)
             std::fprintf(stderr, " k1 %.4f k2 %.4f", k.distortion[0], k.distortion[1]);
           if (session->joint_estimate())  // the joint problem's own transform, for comparison
