@@ -43,7 +43,3 @@ ringcal_warnings(ringcal_bench_trust)
 add_executable(ringcal_bench_accuracy accuracy_statement.cpp)
 target_link_libraries(ringcal_bench_accuracy PRIVATE ringcal_core)
 ringcal_warnings(ringcal_bench_accuracy)
-
-add_executable(ringcal_bench_ring_fits ring_ellipse_fits.cpp)
-target_link_libraries(ringcal_bench_ring_fits PRIVATE ringcal_core)
-ringcal_warnings(ringcal_bench_ring_fits)

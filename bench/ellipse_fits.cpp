@@ -1,8 +1,7 @@
-// ringcal's geometric ellipse fit (as it is by default; with Box's bias correction alone, as the
-// default is on arcs of 270 deg and more; and uncorrected) against cv::fitEllipse,
-// cv::fitEllipseAMS and cv::fitEllipseDirect on the same noisy contour points (1-3 px, full and
-// partial arcs): mean and median centre error, mean and median semi-axis error, the mean signed
-// error of the semi-major axis (the bias), and time per fit.
+// ringcal's geometric ellipse fit (least squares, and with the ring detector's Huber loss) against
+// cv::fitEllipse, cv::fitEllipseAMS and cv::fitEllipseDirect on the same noisy contour points
+// (1-3 px, full and partial arcs): mean and median centre error, mean and median semi-axis error,
+// the mean signed error of the semi-major axis (the bias), and time per fit.
 // After each cell, the paired difference of ringcal's mean errors from the best OpenCV fit's, with
 // its standard error (the same points for every fit, so trial by trial), to tell a real lead or
 // deficit from the trials' own scatter.
@@ -19,6 +18,7 @@
 
 #include "bench_stats.h"
 
+#include "camera/camera_detector.h"
 #include "camera/ellipse_fit.h"
 
 using namespace ringcal;
@@ -47,17 +47,9 @@ int main(int argc, char** argv) {
   const std::vector<std::pair<const char*, Fit>> fits = {
       {"ringcal geometric",
        [](const auto& p) { return FitEllipseGeometric(p).value_or(Ellipse{}); }},
-      {"ringcal Box only",
+      {"ringcal Huber 1 px",
        [](const auto& p) {
-         EllipseFitOptions box;
-         box.penalise_partial_arcs = false;
-         return FitEllipseGeometric(p, std::nullopt, box).value_or(Ellipse{});
-       }},
-      {"ringcal uncorrected",
-       [](const auto& p) {
-         EllipseFitOptions plain;
-         plain.correct_bias = false;
-         return FitEllipseGeometric(p, std::nullopt, plain).value_or(Ellipse{});
+         return FitEllipseGeometric(p, std::nullopt, RingEllipseFitOptions()).value_or(Ellipse{});
        }},
       {"cv::fitEllipse", [&](const auto& p) { return FromRect(cv::fitEllipse(cv_points(p))); }},
       {"cv::fitEllipseAMS",

@@ -21,9 +21,7 @@ add_library(ringcal_core STATIC
   camera/circle_pose.cpp
   camera/ellipse.cpp
   camera/edge_correlation.cpp
-  camera/ellipse_bias.cpp
   camera/ellipse_fit.cpp
-  camera/ellipse_penalised.cpp
   camera/intrinsics.cpp
   camera/pinhole_view.cpp
   camera/projection.cpp

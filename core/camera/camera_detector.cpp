@@ -236,8 +236,6 @@ CameraDetection MeasureCameraRing(const cv::Mat& gray, const Intrinsics* k,
 EllipseFitOptions RingEllipseFitOptions() {
   EllipseFitOptions fit;
   fit.huber_px = 1.0;  // px: the sub-pixel edges lie within a few tenths of their ellipse
-  fit.correct_bias = false;
-  fit.penalise_partial_arcs = false;
   return fit;
 }
 

@@ -59,10 +59,11 @@ struct CameraDetection {
 };
 
 // The ellipse fit of the ring's edge points: geometric, with a Huber loss of 1 px against stray
-// points, no bias correction. The ring's pose is refined on the edge points themselves from the
-// closed form of these ellipses, so a bias correction moves neither it nor the transform
-// (ringcal_bench_ring_fits: closed-form and refined centre errors and the transform within
-// 0.01 mm with Box's correction, and with the blend, on the detector's own points).
+// points. The ring's pose is refined on the edge points themselves from the closed form of these
+// ellipses, so a bias correction of the fit moves neither it nor the transform (Box's and a blend
+// toward a penalised fit on partial arcs were measured on the detector's own points and gave the
+// same circles and transform within 0.01 mm, so were removed: `ringcal_bench_ring_fits` of
+// commit 07a1d61).
 EllipseFitOptions RingEllipseFitOptions();
 
 // The ring in the image and its ellipses, without the pose. With `intrinsics` the edge points are

@@ -1,7 +1,5 @@
 #include "camera/ellipse_fit.h"
 
-#include "camera/ellipse_bias.h"
-#include "camera/ellipse_penalised.h"
 #include "camera/point_parameter_solver.h"
 #include "common/option_check.h"
 
@@ -48,19 +46,6 @@ Ellipse Canonical(double cx, double cy, double a, double b, double angle) {
   e.b = b;
   e.angle = std::remainder(angle, M_PI);
   return e;
-}
-
-// The ellipse halfway between two, in parameters regular at a circle: centre, mean semi-axis
-// and eccentricity vector (a - b) / 2 (cos 2 angle, sin 2 angle).
-Ellipse Midway(const Ellipse& p, const Ellipse& q) {
-  auto eccentricity = [](const Ellipse& e) -> Eigen::Vector2d {
-    return 0.5 * (e.a - e.b) * Eigen::Vector2d(std::cos(2 * e.angle), std::sin(2 * e.angle));
-  };
-  const Eigen::Vector2d ecc = 0.5 * (eccentricity(p) + eccentricity(q));
-  const double mean = 0.25 * (p.a + p.b + q.a + q.b), half_difference = ecc.norm();
-  return Canonical(0.5 * (p.centre.x() + q.centre.x()), 0.5 * (p.centre.y() + q.centre.y()),
-                   mean + half_difference, mean - half_difference,
-                   0.5 * std::atan2(ecc.y(), ecc.x()));
 }
 
 double Rms(const Ellipse& e, const std::vector<Eigen::Vector2d>& points) {
@@ -125,22 +110,7 @@ std::optional<Ellipse> FitEllipseGeometric(const std::vector<Eigen::Vector2d>& p
   ceres::Solve(options, &problem, &summary);
   if (!summary.IsSolutionUsable() || !(std::abs(e[2]) > 0 && std::abs(e[3]) > 0))
     return std::nullopt;
-  if (!o.correct_bias || o.huber_px > 0) {
-    Ellipse out = Canonical(e[0], e[1], e[2], e[3], e[4]);
-    out.rms = Rms(out, points);
-    return out;
-  }
-  const Ellipse plain = Canonical(e[0], e[1], e[2], e[3], e[4]);
-  const Eigen::Matrix<double, 5, 1> bias = GeometricEllipseFitBias(e, phi, points);
-  Ellipse out =
-      Canonical(e[0] - bias(0), e[1] - bias(1), e[2] - bias(2), e[3] - bias(3), e[4] - bias(4));
-  if (o.penalise_partial_arcs && ArcCoverage(out, points) < 270 * M_PI / 180) {
-    const double rms = Rms(plain, points);
-    const double sigma2 =
-        rms * rms * static_cast<double>(points.size()) / static_cast<double>(points.size() - 5);
-    if (auto penalised = FitEllipsePenalised(points, plain, sigma2, L, o.max_iterations))
-      out = Midway(out, *penalised);
-  }
+  Ellipse out = Canonical(e[0], e[1], e[2], e[3], e[4]);
   out.rms = Rms(out, points);
   return out;
 }

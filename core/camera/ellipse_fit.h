@@ -21,14 +21,6 @@ struct EllipseFitOptions {
   // covering a third of an ellipse or more span a box whose diagonal is at least 1.5 times its
   // semi-major axis, so 0.75 holds for them; on shorter arcs it would bias the fit.
   double max_axis_per_extent = 0.75;
-  // Subtract the fit's second-order bias (camera/ellipse_bias.h) from the result. Squared loss
-  // only: with a Huber loss the fit is left as it is.
-  bool correct_bias = true;
-  // With correct_bias, on points covering less than 270 deg of the ellipse (judged on the
-  // corrected fit): the result is halfway between the corrected fit and the Jeffreys-penalised
-  // one (camera/ellipse_penalised.h). On such arcs the corrected fit keeps a tail of ellipses
-  // much too large and the penalised one comes out too small; their errors partly cancel.
-  bool penalise_partial_arcs = true;
   bool Check(std::string* why) const;
 };
 

@@ -12,8 +12,6 @@ ringcal_test(ringcal_core_tests core
     circle_cost_test.cpp
     damaged_input_test.cpp
     dataset_test.cpp
-    ellipse_bias_test.cpp
-    ellipse_penalised_test.cpp
     exports_test.cpp
     consistency_test.cpp
     extrinsic_test.cpp
