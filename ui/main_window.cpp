@@ -242,6 +242,13 @@ void MainWindow::CancelJob() {
 }
 
 void MainWindow::OnJobEnded(bool (MainWindow::*ended)(bool cancelled), bool cancelled) {
+  if (close_when_job_ends_) {
+    close_when_job_ends_ = false;
+    edits_ = SessionEdits();  // the edits go with the dataset (saved or discarded when asked)
+    SetDirty(false);
+    CloseDataset();
+    return;
+  }
   UpdateActions();
   if (!session_) return;
   pose_model_->SetDetections(session_->poses());

@@ -251,6 +251,8 @@ class MainWindow : public QMainWindow {
   bool dirty_ = false;
   int overlay_row_ = -1;          // the pose the overlay tab shows
   bool calibrated_once_ = false;  // flag changes re-solve only once the user has calibrated
+  // Close asked for while a job ran: the job was cancelled, the dataset closes when it ends.
+  bool close_when_job_ends_ = false;
   QString session_path_;
   std::function<QString(const QString&)> locate_dataset_;
   int log_listener_ = -1;

@@ -144,11 +144,15 @@ void MainWindow::StepPose(int step) {
 
 void MainWindow::CloseDataset() {
   if (!session_ && showing_start_page()) return;
+  if (!ConfirmDiscard()) return;
   if (jobs_->busy()) {
-    ReportError(tr("Busy"), tr("Wait for the running job to end, or cancel it, first."));
+    // As Quit does: unsaved work asked about, the job cancelled; the worker still holds the
+    // session, so the dataset closes once the job has stopped (OnJobEnded).
+    close_when_job_ends_ = true;
+    jobs_->Cancel();
+    statusBar()->showMessage(tr("Closing once the running job has stopped…"));
     return;
   }
-  if (!ConfirmDiscard()) return;
   session_.reset();
   last_solve_ = {};
   calibrated_once_ = false;

@@ -231,6 +231,24 @@ TEST(MainWindow, CancelStopsACalibrationWithinASecond) {
   EXPECT_FALSE(window.jobs()->busy());
 }
 
+// Close during a job does what Quit does: nothing unsaved to ask about here, so the job is
+// cancelled and the dataset closes once it has stopped (the worker held the session till then).
+TEST(MainWindow, CloseDuringACalibrationCancelsItAndClosesWhenItStops) {
+  ui::MainWindow window;
+  window.show();
+  OpenSample(window);
+  ASSERT_TRUE(window.Calibrate());
+  ASSERT_TRUE(window.jobs()->busy());
+  window.CloseDataset();
+  EXPECT_NE(window.session(), nullptr);  // not while the worker has it
+  QElapsedTimer clock;
+  clock.start();
+  while ((window.jobs()->busy() || window.session()) && clock.elapsed() < 10000) QTest::qWait(20);
+  EXPECT_FALSE(window.jobs()->busy());
+  EXPECT_EQ(window.session(), nullptr);
+  EXPECT_TRUE(window.showing_start_page());
+}
+
 TEST(MainWindow, RejectingAPoseResolvesAndUpdatesTheTable) {
   ui::MainWindow window;
   window.resize(1600, 960);  // wide: the summary's verdicts whole to 24 characters
