@@ -165,11 +165,17 @@ void Session::SetOptions(const SessionOptions& options) {
 
 std::vector<extrinsic::PosePair> Session::UsablePairs() const {
   std::vector<extrinsic::PosePair> pairs;
-  // The rings' own intrinsics estimate is uncertain; the camera circles carry that too, for the
-  // consistency gate. A file's intrinsics come without a covariance (the solver's
-  // camera_scale_sigma stands for them).
+  // Estimated intrinsics are uncertain; the camera circles carry that too, for the consistency
+  // gate: the joint refinement's covariance once it is used, else the rings' own. A file's
+  // intrinsics come without a covariance (the solver's camera_scale_sigma stands for them).
   std::optional<Eigen::Matrix4d> k_cov;
-  if (IntrinsicsEstimated() && estimate_ && estimate_->ok) k_cov = estimate_->covariance;
+  bool one_focal = model_ == IntrinsicsSource::kOneFocal;
+  if (joint_) {
+    k_cov = joint_->intrinsics_covariance;
+    one_focal = options_.joint_one_focal;
+  } else if (IntrinsicsEstimated() && estimate_ && estimate_->ok) {
+    k_cov = estimate_->covariance;
+  }
   for (const PoseState& p : poses_) {
     if (!p.Usable() || rejected_.count(p.id)) continue;
     if (!dataset_.target.IsRing()) {
@@ -178,8 +184,8 @@ std::vector<extrinsic::PosePair> Session::UsablePairs() const {
     }
     extrinsic::PosePair pair = RingPair(p.id, p.lidar, p.camera, dataset_.target.inner_radius);
     if (k_cov)
-      AddIntrinsicsShare(p.camera, intrinsics_, *k_cov, model_ == IntrinsicsSource::kOneFocal,
-                         dataset_.target, options_.camera, &pair.features.front().camera);
+      AddIntrinsicsShare(p.camera, intrinsics_, *k_cov, one_focal, dataset_.target, options_.camera,
+                         &pair.features.front().camera);
     pairs.push_back(std::move(pair));
   }
   return pairs;

@@ -138,11 +138,13 @@ void Session::RefineWithLidar(SolveOutcome* out, const std::atomic<bool>* cancel
     refuted = text;
   }
   UseIntrinsics(j.intrinsics);
+  joint_ = j;  // the pairs' shared covariance is the joint estimate's from here
   const std::vector<extrinsic::PosePair> again = UsablePairs();
   extrinsic::CalibrateOptions solver = options_.solver;
   solver.refuse_inconsistent = false;  // Session::Solve decides on the final solve
   extrinsic::CalibrateSummary solved = extrinsic::Calibrate(again, solver, cancel, {});
   if (solved.outcome != extrinsic::CalibrateSummary::Outcome::kOk) {
+    joint_.reset();
     UseIntrinsics(start);
     return keep("the transform could not be solved again with them: " + solved.message);
   }
@@ -165,7 +167,6 @@ void Session::RefineWithLidar(SolveOutcome* out, const std::atomic<bool>* cancel
     if (solved.poses[i].used) sum2 += rms[i] * rms[i], ++used;
   }
   solved.residual_rms = std::sqrt(sum2 / std::max(1, used));
-  joint_ = j;
   out->summary = std::move(solved);
   if (!refuted.empty()) out->summary.warnings.insert(out->summary.warnings.begin(), refuted);
   std::snprintf(text, sizeof text,
