@@ -185,11 +185,12 @@ StudyRow SolveJoint(const StudyOptions& o, const TrialScene& scene,
   for (const extrinsic::JointPose& p : joint) {
     const CameraDetection d = ViewPose(p.view, j.intrinsics, target);
     if (!d.usable) continue;
-    // The rings' covariance still, as the session's pairs take it after the joint refinement.
+    // The joint estimate's covariance, as the session's pairs take it after the refinement.
     for (size_t i = 0; i < scene.poses.size(); ++i)
       if (scene.poses[i].id == p.view.id)
         again.push_back(StudyPair(p.view.id, scene.lidar[i], d,
-                                  StudyCamera{j.intrinsics, k.covariance}, test, target));
+                                  StudyCamera{j.intrinsics, j.intrinsics_covariance}, test,
+                                  target));
   }
   extrinsic::CalibrateOptions c;
   c.leave_one_out = false;
