@@ -38,7 +38,6 @@ struct Case {
 struct Tally {
   std::vector<double> t_mm, r_deg, fx_pct, fy_pct, pp_px, seconds;
   std::vector<Eigen::Matrix<double, 6, 1>> errors, sigmas;
-  std::vector<Eigen::Matrix<double, 6, 1>> joint_sigmas;  // the joint problem's own, same sets
   std::vector<Eigen::Vector4d> k_errors, k_sigmas;
   std::vector<Eigen::Matrix<double, 1, 1>> k1_errors, k1_sigmas;  // with k1 estimated
   int failed = 0, joint_used = 0;
@@ -170,11 +169,6 @@ int main(int argc, char** argv) {
         for (int i = 0; i < 6; ++i) sg(i) = std::sqrt((*r.covariance)(i, i));
         t.errors.push_back(e);
         t.sigmas.push_back(sg);
-        if (session->joint_estimate()) {
-          for (int i = 0; i < 6; ++i)
-            sg(i) = std::sqrt(std::max(0.0, session->joint_estimate()->covariance(i, i)));
-          t.joint_sigmas.push_back(sg);
-        }
       }
       if (std::isfinite(given_t) && std::isfinite(given_joint_t)) {
         paired_t[0].push_back(given_t);
@@ -197,12 +191,6 @@ int main(int argc, char** argv) {
         std::printf("    spread / mean 1-sigma, T (wx wy wz tx ty tz):");
         for (int i = 0; i < 6; ++i)
           std::printf(" %.2f", bench::SpreadOverSigma(t.errors, t.sigmas, i));
-        std::printf("\n");
-      }
-      if (!t.joint_sigmas.empty() && t.joint_sigmas.size() == t.errors.size()) {
-        std::printf("    spread / the joint problem's own 1-sigma, T:");
-        for (int i = 0; i < 6; ++i)
-          std::printf(" %.2f", bench::SpreadOverSigma(t.errors, t.joint_sigmas, i));
         std::printf("\n");
       }
       if (!t.k_errors.empty()) {

@@ -3,14 +3,16 @@
 #include "pipeline/parameter_list.h"
 
 #include <algorithm>
+#include <iterator>
 #include <type_traits>
 
 namespace ringcal::pipeline {
 
 namespace {
 
-// joint_distortion's values, by the number of radial terms refined.
-const char* const kRadialNames[] = {"none", "k1", "k1-k2"};
+// joint_distortion's values and labels, by the number of radial terms refined.
+const ParameterChoice kRadialChoices[] = {{"none", "none"}, {"k1", "k1"}, {"k1-k2", "k1 and k2"}};
+constexpr int kRadialChoiceCount = static_cast<int>(std::size(kRadialChoices));
 
 // An entry with its key, the panel's box and label; the rest as each sets it.
 Parameter Entry(std::string key, std::string group, std::string label) {
@@ -121,13 +123,14 @@ std::vector<Parameter> MakeParameterList() {
         "bow)";
     p.type = ParameterType::kChoice;
     p.effect = ParameterEffect::kSolve;
-    p.choices = {{"none", "none"}, {"k1", "k1"}, {"k1-k2", "k1 and k2"}};
+    p.choices.assign(std::begin(kRadialChoices), std::end(kRadialChoices));
     p.get = [](const O& o) {
-      return ParameterValue(kRadialNames[std::clamp(o.joint_radial_terms, 0, 2)]);
+      return ParameterValue(
+          kRadialChoices[std::clamp(o.joint_radial_terms, 0, kRadialChoiceCount - 1)].value);
     };
     p.put = [](const ParameterValue& v, O* o) {
-      for (int i = 0; i < 3; ++i)
-        if (std::get<std::string>(v) == kRadialNames[i]) o->joint_radial_terms = i;
+      for (int i = 0; i < kRadialChoiceCount; ++i)
+        if (std::get<std::string>(v) == kRadialChoices[i].value) o->joint_radial_terms = i;
     };
     r.push_back(p);
   }
