@@ -18,6 +18,7 @@ add_library(ringcal_core STATIC
   camera/camera_detector.cpp
   camera/chessboard.cpp
   camera/chessboard_pose.cpp
+  camera/corner_calibration.cpp
   camera/circle_pose.cpp
   camera/ellipse.cpp
   camera/edge_correlation.cpp

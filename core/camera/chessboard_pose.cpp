@@ -118,8 +118,24 @@ ChessboardCameraDetection DetectChessboardPose(const cv::Mat& gray, const Intrin
                 std::to_string(pattern.height) + " inner corners found in the image";
     return d;
   }
-  for (const cv::Point2f& p : found) d.corners.emplace_back(p.x, p.y);
+  std::vector<Eigen::Vector2d> corners;
+  for (const cv::Point2f& p : found) corners.emplace_back(p.x, p.y);
+  return FitChessboardPose(corners, gray.cols, gray.rows, k, target, o);
+}
+
+ChessboardCameraDetection FitChessboardPose(const std::vector<Eigen::Vector2d>& corners,
+                                            int image_width, int image_height, const Intrinsics& k,
+                                            const TargetSpec& target,
+                                            const ChessboardPoseOptions& o) {
+  ChessboardCameraDetection d;
+  d.image_width = image_width;
+  d.image_height = image_height;
+  d.corners = corners;
   const std::vector<Eigen::Vector3d> board = ChessboardCornersOnBoard(target);
+  if (board.size() != corners.size()) {
+    d.verdict = "the corners found are not the pattern's";
+    return d;
+  }
 
   // First pose: PnP on the corners' rays (x/z, y/z), which a pinhole and a fisheye both give for a
   // board ahead of the camera.

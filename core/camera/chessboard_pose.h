@@ -52,4 +52,11 @@ ChessboardCameraDetection DetectChessboardPose(const cv::Mat& gray, const Intrin
                                                const TargetSpec& target,
                                                const ChessboardPoseOptions& options = {});
 
+// DetectChessboardPose's second half: the board's pose from its corners already found, through
+// the lens model k (for the same corners under other intrinsics: camera/corner_calibration.h).
+ChessboardCameraDetection FitChessboardPose(const std::vector<Eigen::Vector2d>& corners,
+                                            int image_width, int image_height, const Intrinsics& k,
+                                            const TargetSpec& target,
+                                            const ChessboardPoseOptions& options = {});
+
 }  // namespace ringcal

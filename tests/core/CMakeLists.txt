@@ -14,6 +14,7 @@ ringcal_test(ringcal_core_tests core
     dataset_test.cpp
     exports_test.cpp
     consistency_test.cpp
+    corner_calibration_test.cpp
     extrinsic_test.cpp
     files_test.cpp
     staged_outputs_test.cpp
