@@ -95,6 +95,7 @@ add_library(ringcal_core STATIC
   pipeline/session_accuracy.cpp
   pipeline/session_detect.cpp
   pipeline/session_intrinsics.cpp
+  pipeline/session_corners.cpp
   pipeline/session_joint.cpp
   pipeline/parameter_list.cpp
   pipeline/parameters.cpp

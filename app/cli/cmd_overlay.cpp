@@ -51,6 +51,8 @@ int RunOverlay(const OverlayCommandOptions& c) {
     if (const Status s = CheckWritable(p); !s.ok()) return BadInput(s.message());
   ProgressLine progress;
   session->Detect(nullptr, [&](const std::string& stage, double f) { progress.Update(stage, f); });
+  // A chessboard's boards as the result saw them: under its intrinsics (the corners' refit).
+  if (!d.target.IsRing() && result->intrinsics) session->FitBoardsWith(k);
   int written = 0;
   for (size_t i = 0; i < d.poses.size(); ++i) {
     const PoseEntry& pose = d.poses[i];

@@ -15,13 +15,16 @@ std::string ToString(IntrinsicsSource model) {
       return "two-focal";
     case IntrinsicsSource::kJoint:
       return "joint";
+    case IntrinsicsSource::kCorners:
+      return "corners";
   }
   return "given";
 }
 
 std::optional<IntrinsicsSource> IntrinsicsSourceFromString(const std::string& name) {
-  for (IntrinsicsSource m : {IntrinsicsSource::kGiven, IntrinsicsSource::kOneFocal,
-                             IntrinsicsSource::kTwoFocal, IntrinsicsSource::kJoint})
+  for (IntrinsicsSource m :
+       {IntrinsicsSource::kGiven, IntrinsicsSource::kOneFocal, IntrinsicsSource::kTwoFocal,
+        IntrinsicsSource::kJoint, IntrinsicsSource::kCorners})
     if (ToString(m) == name) return m;
   return std::nullopt;
 }

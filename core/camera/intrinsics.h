@@ -18,6 +18,9 @@ enum class IntrinsicsSource {
   // "joint": two-focal, then refined together with the transform on the lidar's circles, which
   // say in metres how far away each ring is (extrinsic/joint_refine.h)
   kJoint,
+  // "corners": a chessboard target's camera file refitted on the poses' own corners, when they
+  // show it is not the camera's (camera/corner_calibration.h); never asked for, only reported
+  kCorners,
 };
 std::string ToString(IntrinsicsSource model);
 std::optional<IntrinsicsSource> IntrinsicsSourceFromString(const std::string& name);

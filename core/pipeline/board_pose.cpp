@@ -57,17 +57,7 @@ void DetectBoardPose(const cv::Mat& gray, const std::vector<Scan>& scans, const 
                      const PoseEntry& entry, const Intrinsics& k, const SessionOptions& options,
                      PoseState* s) {
   const TargetSpec& target = dataset.target;
-  s->board_camera = DetectChessboardPose(gray, k, target, options.chessboard);
-  CameraDetection& c = s->camera;
-  c.usable = s->board_camera.usable;
-  c.verdict = s->board_camera.verdict;
-  c.centre = s->board_camera.centre;
-  // The pose's translation is the board centre's, perturbed in the camera frame.
-  c.centre_covariance = s->board_camera.covariance.block<3, 3>(3, 3);
-  c.normal = s->board_camera.normal;
-  c.rms_px = s->board_camera.rms_px;
-  c.image_width = gray.cols;
-  c.image_height = gray.rows;
+  TakeCameraBoard(DetectChessboardPose(gray, k, target, options.chessboard), s);
 
   // The default box holds everything.
   lidar::RegionOfInterest roi = options.lidar.roi.value_or(lidar::RegionOfInterest{});
@@ -163,16 +153,34 @@ void ChooseBoards(std::vector<PoseState>* poses) {
   }
 }
 
+void TakeCameraBoard(const ChessboardCameraDetection& board, PoseState* s) {
+  s->board_camera = board;
+  CameraDetection& c = s->camera;
+  c.usable = board.usable;
+  c.verdict = board.verdict;
+  c.centre = board.centre;
+  // The pose's translation is the board centre's, perturbed in the camera frame.
+  c.centre_covariance = board.covariance.block<3, 3>(3, 3);
+  c.normal = board.normal;
+  c.rms_px = board.rms_px;
+  c.image_width = board.image_width;
+  c.image_height = board.image_height;
+}
+
 extrinsic::PosePair BoardPair(const PoseState& pose) {
+  return BoardPair(pose, pose.board_camera);
+}
+
+extrinsic::PosePair BoardPair(const PoseState& pose, const ChessboardCameraDetection& board) {
   extrinsic::Feature lidar, camera;
   lidar.id = camera.id = "board";
   lidar.centre = pose.lidar.centre;
   lidar.normal = pose.lidar.normal;
   lidar.surface = pose.lidar.board_points;
   for (const lidar::BorderPoint& b : pose.lidar.border) lidar.edges.push_back(b.point);
-  camera.centre = pose.camera.centre;
-  camera.normal = pose.camera.normal;
-  const auto& o = pose.board_camera.outline;
+  camera.centre = board.centre;
+  camera.normal = board.normal;
+  const auto& o = board.outline;
   for (size_t i = 0; i < o.size(); ++i) camera.outline.push_back({o[i], o[(i + 1) % o.size()]});
   extrinsic::PosePair pair;
   pair.id = pose.id;

@@ -35,7 +35,12 @@ constexpr double kBoardNormalSigmas = 3.0;
 // board; with fewer the likeliest candidate stays.
 void ChooseBoards(std::vector<PoseState>* poses);
 
-// The board feature both sensors measured of a detected pose.
+// The board feature both sensors measured of a detected pose; with `camera`, the camera's board
+// that one (the same corners under other intrinsics).
 extrinsic::PosePair BoardPair(const PoseState& pose);
+extrinsic::PosePair BoardPair(const PoseState& pose, const ChessboardCameraDetection& camera);
+
+// The camera board's detection as the pose's camera side (what the views, verdicts and pairs read).
+void TakeCameraBoard(const ChessboardCameraDetection& board, PoseState* state);
 
 }  // namespace ringcal::pipeline

@@ -160,6 +160,7 @@ void Session::SetOptions(const SessionOptions& options) {
     intrinsics_ = *given_;
   estimate_.reset();
   joint_.reset();
+  corner_refit_.reset();
   for (PoseState& p : poses_) p = PoseState::Named(p.id);
 }
 
@@ -205,6 +206,10 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
     else if (given_)
       UseIntrinsics(*given_);
   }
+  // A chessboard's camera file, with the model left to ringcal, is tested on the corners of the
+  // poses this solve takes.
+  const std::string refit =
+      !dataset_.target.IsRing() && given_ && !options_.camera_model ? TestFileOnCorners() : "";
   std::vector<extrinsic::PosePair> pairs = UsablePairs();
   try {
     // The consistency gate refuses after the joint refinement, which can remove an intrinsics
@@ -263,6 +268,15 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
           "taken again with them moved)");
     }
   }
+  if (CornersRefitUsed() && out.summary.covariance) {
+    if (const auto share = CornerIntrinsicsCovariance(used, out.summary.T_camera_lidar))
+      *out.summary.covariance += *share;
+    else
+      out.summary.warnings.push_back(
+          "the 1-sigma leaves out the refitted intrinsics' uncertainty (a pose's board could not "
+          "be fitted again with them moved)");
+  }
+  if (!refit.empty()) out.summary.warnings.insert(out.summary.warnings.begin(), refit);
   // The joint problem's covariance is over the intrinsics, the transform and every pose's circle
   // at once: its transform's part holds the intrinsics' share and their correlation with the
   // poses', which the sum of the two shares above leaves out (ringcal_bench_joint: spread over
@@ -281,6 +295,11 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
   r.camera_model = UsedModel();
   if (k_covariance) r.intrinsics_sigma = k_covariance->diagonal().cwiseMax(0.0).cwiseSqrt().eval();
   if (joint_ && intrinsics_.distortion.size() >= 2) r.distortion_sigma = joint_->distortion_sigma;
+  if (CornersRefitUsed()) {
+    const Eigen::VectorXd sigma = corner_refit_->covariance.diagonal().cwiseMax(0.0).cwiseSqrt();
+    r.intrinsics_sigma = sigma.head<4>();
+    if (sigma.size() >= 6) r.distortion_sigma = sigma.segment<2>(4);
+  }
   r.residual_rms = out.summary.residual_rms;
   r.accuracy = out.summary.accuracy;
   r.parameters = ParameterSettings(options_);

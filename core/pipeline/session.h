@@ -14,6 +14,7 @@
 
 #include "camera/camera_detector.h"
 #include "camera/chessboard_pose.h"
+#include "camera/corner_calibration.h"
 #include "camera/intrinsics.h"
 #include "camera/target_intrinsics.h"
 #include "common/progress.h"
@@ -113,10 +114,20 @@ class Session {
   const std::optional<TargetIntrinsicsResult>& intrinsics_estimate() const { return estimate_; }
   // With `joint`, when the last solve refined the intrinsics with the lidar's circles.
   const std::optional<extrinsic::JointResult>& joint_estimate() const { return joint_; }
-  // Where the last solve's intrinsics came from: `joint` only when the joint refinement was used.
+  // A chessboard target's camera file tested on the accepted poses' corners at the last solve
+  // (with camera_model auto); its refit is used when the corners reject the file.
+  const std::optional<CornerRefit>& corner_refit() const { return corner_refit_; }
+  bool CornersRefitUsed() const { return corner_refit_ && corner_refit_->StartRejected(); }
+  // Where the last solve's intrinsics came from: `joint` only when the joint refinement was used,
+  // `corners` when a chessboard's corners rejected the file.
   IntrinsicsSource UsedModel() const;
   const SessionOptions& options() const { return options_; }
   const std::vector<PoseState>& poses() const { return poses_; }
+
+  // A chessboard's camera boards fitted again to their corners under k (a result's intrinsics,
+  // to draw the boards as the result saw them), k the session's intrinsics from then on; a ring's
+  // detections stay.
+  void FitBoardsWith(const Intrinsics& k);
 
   // Operator flags. Reject returns false for an unknown pose id.
   bool Reject(const std::string& id, const std::string& reason = kRejectedByOperator);
@@ -179,6 +190,16 @@ class Session {
       const std::vector<extrinsic::PosePair>& used, const Rigid3& T,
       const Eigen::Matrix4d& k_covariance) const;
 
+  // A chessboard's camera file against the corners of the accepted poses (session_corners.cpp):
+  // the intrinsics refitted on them when they reject the file, the file's otherwise, and every
+  // pose's camera board fitted again under them. Returns the warning that says so when the refit
+  // is used.
+  std::string TestFileOnCorners();
+  // What the refitted intrinsics' covariance does to the solved transform T, through the camera
+  // boards of the `used` pairs (6x6, as CalibrateSummary::covariance).
+  std::optional<Eigen::Matrix<double, 6, 6>> CornerIntrinsicsCovariance(
+      const std::vector<extrinsic::PosePair>& used, const Rigid3& T) const;
+
   Dataset dataset_;
   Intrinsics intrinsics_;
   std::optional<Intrinsics> given_;        // the intrinsics file's, when one was named
@@ -186,6 +207,7 @@ class Session {
   IntrinsicsSource model_ = IntrinsicsSource::kGiven;
   std::optional<TargetIntrinsicsResult> estimate_;
   std::optional<extrinsic::JointResult> joint_;
+  std::optional<CornerRefit> corner_refit_;
   bool joint_asked_ = false;  // `joint` named by the user, not taken by default
   SessionOptions options_;
   std::vector<PoseState> poses_;

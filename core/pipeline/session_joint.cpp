@@ -35,6 +35,7 @@ std::string Sigmas(const extrinsic::JointResult& j) {
 }  // namespace
 
 IntrinsicsSource Session::UsedModel() const {
+  if (CornersRefitUsed()) return IntrinsicsSource::kCorners;
   if (model_ != IntrinsicsSource::kJoint) return model_;
   if (joint_) return IntrinsicsSource::kJoint;
   return given_ ? IntrinsicsSource::kGiven : IntrinsicsSource::kTwoFocal;

@@ -41,6 +41,7 @@ ringcal_test(ringcal_core_tests core
     rotation_test.cpp
     scan_io_test.cpp
     second_target_test.cpp
+    session_corners_test.cpp
     session_file_test.cpp
     session_joint_test.cpp
     session_accuracy_test.cpp

@@ -44,6 +44,32 @@ TEST(RealChessboard, CalibratesTheAcfrRecordingWithEveryPoseAccountedFor) {
   }
   EXPECT_GE(used, 16);
   EXPECT_LT(out.result->residual_rms, 0.03);
+
+  // The recording's camera file does not fit its own corners (F 137 against 3.3 on this
+  // machine's build): the intrinsics are refitted on them, and the result says so.
+  ASSERT_TRUE(session->corner_refit() && session->corner_refit()->ok);
+  EXPECT_GT(session->corner_refit()->statistic, 10 * session->corner_refit()->limit);
+  EXPECT_EQ(out.result->camera_model, IntrinsicsSource::kCorners);
+  ASSERT_TRUE(out.result->intrinsics_sigma);
+  EXPECT_GT((*out.result->intrinsics_sigma)(3), 0.1);  // px: 20 views do not fix cy exactly
+  EXPECT_LT((*out.result->intrinsics_sigma)(3), 10.0);
+  ASSERT_FALSE(out.summary.warnings.empty());
+  EXPECT_NE(out.summary.warnings.front().find("camera file"), std::string::npos);
+
+  // Its two halves, each with the intrinsics refitted on its own corners: 11.3 mm / 0.31 deg
+  // apart (ringcal_bench_real_chessboard; 17.3 mm / 0.47 deg with the file as given).
+  auto half = [&](size_t from, size_t to) {
+    for (size_t i = 0; i < session->poses().size(); ++i) {
+      session->Accept(session->poses()[i].id);
+      if (i < from || i >= to) session->Reject(session->poses()[i].id, "the other half");
+    }
+    return session->Solve().result;
+  };
+  const size_t n = session->poses().size();
+  const auto first = half(0, n / 2), second = half(n / 2, n);
+  ASSERT_TRUE(first && second);
+  EXPECT_LT(TranslationDistance(first->T_camera_lidar, second->T_camera_lidar), 0.015);
+  EXPECT_LT(RotationDistance(first->T_camera_lidar, second->T_camera_lidar), 0.4 * M_PI / 180);
 }
 
 }  // namespace
