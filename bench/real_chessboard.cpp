@@ -5,6 +5,8 @@
 //   ringcal_bench_real_chessboard DATASET
 // For ../shared/realdata/acfr-vlp16 the dataset is tests/data/acfr-vlp16/dataset.yaml beside a
 // copy of its images/ and pcd/ (docs/real-data/README.md).
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -13,6 +15,7 @@
 #include "common/quiet_libraries.h"
 #include "extrinsic/matches.h"
 #include "geometry/rotation.h"
+#include "io/intrinsics_io.h"
 #include "pipeline/board_pose.h"
 #include "pipeline/session.h"
 
@@ -28,6 +31,18 @@ std::optional<CalibrationResult> SolveWithout(pipeline::Session& s, size_t from,
   const auto out = s.Solve();
   if (!out.result) return std::nullopt;
   return out.result;
+}
+
+// How the camera file fared on the corners of the poses the last solve took.
+void PrintRefit(const char* what, const pipeline::Session& s) {
+  const auto& r = s.corner_refit();
+  if (!r || !r->ok) return;
+  const Intrinsics& k = s.intrinsics();
+  std::printf(
+      "%scamera file against %d images' corners: F %.1f (at most %.1f)%s fx %.1f fy %.1f "
+      "cx %.1f cy %.1f\n",
+      what, r->views, r->statistic, r->limit, r->StartRejected() ? ", refitted:" : ", kept:", k.fx,
+      k.fy, k.cx, k.cy);
 }
 
 void PrintSigma(const char* what, const CalibrationResult& r) {
@@ -84,6 +99,7 @@ int main(int argc, char** argv) {
   std::printf("used %d of %zu poses; translation %.4f %.4f %.4f m, residual %.2f mm\n", used,
               session->poses().size(), t.x(), t.y(), t.z(), 1000 * all.result->residual_rms);
   PrintSigma("", *all.result);
+  PrintRefit("", *session);
   std::vector<extrinsic::PosePair> pairs;
   for (const pipeline::PoseState& p : session->poses())
     if (p.Usable()) pairs.push_back(pipeline::BoardPair(p));
@@ -110,10 +126,31 @@ int main(int argc, char** argv) {
   }
   const size_t n = session->poses().size(), half = n / 2;
   const auto first = SolveWithout(*session, half, n);
+  PrintRefit("first half's ", *session);
   const auto second = SolveWithout(*session, 0, half);
+  PrintRefit("second half's ", *session);
   if (!first || !second) {
     std::printf("a half could not be solved\n");
     return 3;
+  }
+  // The same halves with the camera's intrinsics refitted on all the images given to both, as a
+  // user who ran `ringcal intrinsics` on the whole recording would.
+  std::optional<CalibrationResult> first_shared, second_shared;
+  if (session->CornersRefitUsed()) {
+    for (const pipeline::PoseState& p : session->poses()) session->Accept(p.id);
+    session->Solve();
+    const std::filesystem::path file = std::filesystem::temp_directory_path() /
+                                       ("ringcal-bench-real-" + std::to_string(getpid()) + ".yaml");
+    if (WriteIntrinsicsOpenCv(session->intrinsics(), file).ok()) {
+      pipeline::SessionOptions given;
+      given.camera_model = IntrinsicsSource::kGiven;
+      auto shared = pipeline::Session::Open(argv[1], file, given, &warnings);
+      if (shared) {
+        first_shared = SolveWithout(*shared, half, n);
+        second_shared = SolveWithout(*shared, 0, half);
+      }
+      std::filesystem::remove(file);
+    }
   }
   for (const CalibrationResult* h : {&*first, &*second}) {
     const Eigen::Vector3d th = h->T_camera_lidar.translation();
@@ -127,5 +164,10 @@ int main(int argc, char** argv) {
   std::printf("halves (poses 1-%zu against %zu-%zu): %.1f mm, %.3f deg apart\n", half, half + 1, n,
               1000 * TranslationDistance(first->T_camera_lidar, second->T_camera_lidar),
               RotationDistance(first->T_camera_lidar, second->T_camera_lidar) * 180 / M_PI);
+  if (first_shared && second_shared)
+    std::printf(
+        "halves with the intrinsics refitted on all %zu images: %.1f mm, %.3f deg apart\n", n,
+        1000 * TranslationDistance(first_shared->T_camera_lidar, second_shared->T_camera_lidar),
+        RotationDistance(first_shared->T_camera_lidar, second_shared->T_camera_lidar) * 180 / M_PI);
   return 0;
 }

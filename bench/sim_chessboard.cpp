@@ -8,7 +8,10 @@
 // SCANS 0: 10 scans a pose on the paper's lidar (as the ring's benchmarks: its 4 layers see
 // little of a board in one sweep), 1 on the others (as the real recording).
 // Environment: RINGCAL_BENCH_RIGS=vlp16/pinhole,paper/fisheye,... (default all four);
-// RINGCAL_BENCH_KEEP=SEED keeps that seed's datasets to look at; RINGCAL_BENCH_VERBOSE=1.
+// RINGCAL_BENCH_KEEP=SEED keeps that seed's datasets to look at; RINGCAL_BENCH_VERBOSE=1;
+// RINGCAL_BENCH_FILE_ERROR=FX_PERCENT,CY_PX writes the camera file that far off the truth (fx and
+// fy scaled, cy moved), as a file calibrated on another day would be; RINGCAL_BENCH_GIVEN=1 solves
+// with the file as it is (`--camera-model given`), not tested on the corners.
 #include <unistd.h>
 #include <chrono>
 #include <cmath>
@@ -23,6 +26,7 @@
 #include "common/quiet_libraries.h"
 #include "extrinsic/matches.h"
 #include "geometry/rotation.h"
+#include "io/intrinsics_io.h"
 #include "pipeline/board_pose.h"
 #include "pipeline/session.h"
 #include "rig_overrides.h"
@@ -72,6 +76,24 @@ std::vector<Rig> Rigs() {
   return rigs;
 }
 
+// The dataset's camera file moved off the truth as RINGCAL_BENCH_FILE_ERROR says; false on error.
+bool MoveCameraFile(const std::filesystem::path& folder) {
+  const char* env = std::getenv("RINGCAL_BENCH_FILE_ERROR");
+  if (!env) return true;
+  double fx_percent = 0, cy_px = 0;
+  if (std::sscanf(env, "%lf,%lf", &fx_percent, &cy_px) != 2)
+    return std::fprintf(stderr, "RINGCAL_BENCH_FILE_ERROR: FX_PERCENT,CY_PX\n"), false;
+  const std::filesystem::path file = folder / "camera.yaml";
+  auto k = ReadIntrinsics(file);
+  if (!k) return std::fprintf(stderr, "%s\n", k.message().c_str()), false;
+  k->fx *= 1 + fx_percent / 100;
+  k->fy *= 1 + fx_percent / 100;
+  k->cy += cy_px;
+  const Status written = WriteIntrinsicsOpenCv(*k, file);
+  if (!written.ok()) return std::fprintf(stderr, "%s\n", written.message().c_str()), false;
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -88,7 +110,8 @@ int main(int argc, char** argv) {
     const int scans = scans_asked > 0 ? scans_asked : rig.lidar == "paper" ? 10 : 1;
     std::vector<double> t_mm, r_deg, edge_mrad;
     std::vector<Eigen::Matrix<double, 6, 1>> errors, sigmas;
-    int used = 0, offered = 0, failed = 0;
+    int used = 0, offered = 0, failed = 0, refits = 0;
+    std::vector<double> statistics;  // the camera file's test on the corners
     double seconds = 0;
     for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
       sim::SimulationOptions o;
@@ -105,13 +128,20 @@ int main(int argc, char** argv) {
       std::filesystem::remove_all(folder);
       auto sim = sim::SimulateDataset(o, folder, {}, {});
       if (!sim) return std::fprintf(stderr, "seed %d: %s\n", seed, sim.message().c_str()), 1;
+      if (!MoveCameraFile(folder)) return 1;
       const auto t0 = std::chrono::steady_clock::now();
       std::vector<std::string> warnings;
-      auto session = pipeline::Session::Open(folder / "dataset.yaml", {}, {}, &warnings);
+      pipeline::SessionOptions options;
+      if (std::getenv("RINGCAL_BENCH_GIVEN")) options.camera_model = IntrinsicsSource::kGiven;
+      auto session = pipeline::Session::Open(folder / "dataset.yaml", {}, options, &warnings);
       if (!session) return std::fprintf(stderr, "%s\n", session.message().c_str()), 1;
       session->Detect();
       const auto out = session->Solve();
       seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (const auto& refit = session->corner_refit(); refit && refit->ok) {
+        statistics.push_back(refit->statistic);
+        refits += refit->StartRejected();
+      }
       offered += poses;
       if (!out.result) {
         ++failed;
@@ -159,6 +189,9 @@ int main(int argc, char** argv) {
     if (!edge_mrad.empty())
       std::printf("  board edges %.2f mrad of their range outside the camera's outline (median)\n",
                   bench::Percentile(edge_mrad, 0.5));
+    if (!statistics.empty())
+      std::printf("  camera file refitted on the corners in %d of %zu seeds (F median %.2f)\n",
+                  refits, statistics.size(), Percentile(statistics, 0.5));
     std::printf("  detection and solve %.2f s a seed\n", seconds / seeds);
     std::fflush(stdout);
   }
