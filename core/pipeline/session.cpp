@@ -268,13 +268,27 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
           "taken again with them moved)");
     }
   }
+  corner_share_sigma_ = 0;
   if (CornersRefitUsed() && out.summary.covariance) {
-    if (const auto share = CornerIntrinsicsCovariance(used, out.summary.T_camera_lidar))
+    if (const auto share = CornerIntrinsicsCovariance(used, out.summary.T_camera_lidar)) {
+      const double poses = std::sqrt(out.summary.covariance->bottomRightCorner<3, 3>().trace());
+      corner_share_sigma_ = std::sqrt(share->bottomRightCorner<3, 3>().trace());
       *out.summary.covariance += *share;
-    else
+      if (corner_share_sigma_ > poses) {
+        char text[320];
+        std::snprintf(text, sizeof text,
+                      "the intrinsics refitted on the corners dominate the uncertainty (%.0f mm of "
+                      "translation 1-sigma from them, %.0f mm from the poses): a camera file that "
+                      "fits (ringcal intrinsics, on more views tilted and across the image) would "
+                      "sharpen the result",
+                      1000 * corner_share_sigma_, 1000 * poses);
+        out.summary.warnings.push_back(text);
+      }
+    } else {
       out.summary.warnings.push_back(
           "the 1-sigma leaves out the refitted intrinsics' uncertainty (a pose's board could not "
           "be fitted again with them moved)");
+    }
   }
   if (!refit.empty()) out.summary.warnings.insert(out.summary.warnings.begin(), refit);
   // The joint problem's covariance is over the intrinsics, the transform and every pose's circle

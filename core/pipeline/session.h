@@ -208,7 +208,8 @@ class Session {
   std::optional<TargetIntrinsicsResult> estimate_;
   std::optional<extrinsic::JointResult> joint_;
   std::optional<CornerRefit> corner_refit_;
-  bool joint_asked_ = false;  // `joint` named by the user, not taken by default
+  double corner_share_sigma_ = 0;  // m: the refit's share of the last solve's translation 1-sigma
+  bool joint_asked_ = false;       // `joint` named by the user, not taken by default
   SessionOptions options_;
   std::vector<PoseState> poses_;
   std::map<std::string, std::string> rejected_;

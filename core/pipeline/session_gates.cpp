@@ -56,12 +56,18 @@ bool Session::RefuseUncertain(extrinsic::CalibrateSummary* s) const {
   if (!(max_sigma > 0) || !s->covariance) return false;
   const double sigma = std::sqrt(s->covariance->bottomRightCorner<3, 3>().trace());
   if (sigma <= max_sigma) return false;
-  char text[400];
+  char text[500];
+  // More than half its variance from the intrinsics refitted on the corners (the camera file
+  // refuted by them): more poses would not help as a camera file that fits would.
+  const bool from_refit = corner_share_sigma_ * corner_share_sigma_ > 0.5 * sigma * sigma;
   std::snprintf(text, sizeof text,
                 "the result is too uncertain to use: its translation 1-sigma is %.1f mm (over x, "
-                "y and z), above the %.1f mm allowed (--max-sigma), so it may be %.0f mm off: add "
-                "poses, nearer and spread across the field of view, or tilted",
-                1000 * sigma, 1000 * max_sigma, 3000 * sigma);
+                "y and z), above the %.1f mm allowed (--max-sigma), so it may be %.0f mm off: %s",
+                1000 * sigma, 1000 * max_sigma, 3000 * sigma,
+                from_refit ? "most of it from the intrinsics refitted on the chessboard's corners, "
+                             "which refute the camera file; calibrate the camera again (ringcal "
+                             "intrinsics, on views tilted and across the image) and name that file"
+                           : "add poses, nearer and spread across the field of view, or tilted");
   s->outcome = extrinsic::CalibrateSummary::Outcome::kTooUncertain;
   s->message = text;
   if (s->next_pose)

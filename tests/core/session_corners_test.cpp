@@ -20,52 +20,69 @@ struct Solved {
   std::string why;  // the test's, when it could not be made
   double t_mm = NAN;
   std::optional<CalibrationResult> result;
+  extrinsic::CalibrateSummary::Outcome outcome = extrinsic::CalibrateSummary::Outcome::kNotPossible;
 };
 
 // A simulated VLP-16 + pinhole chessboard set (10 poses, seed 103: not the benchmark's seeds),
-// its camera file moved fx, fy by fx_percent and cy by cy_px, calibrated with `model`.
-Solved SimulateAndSolve(double fx_percent, double cy_px,
-                        std::optional<IntrinsicsSource> model = std::nullopt) {
-  sim::SimulationOptions o = sim::SimulationOptions::Default();
-  o.lidar = *sim::LidarPreset("vlp16");
-  o.UseChessboard(sim::SimulationOptions::RecordedChessboard());
-  o.seed = 103;
-  o.poses = 10;
-  o.scans_per_pose = 1;
+// made once a test.
+struct Simulated {
   test::TempDir dir;
+  Intrinsics camera;  // the true intrinsics
+  Rigid3 T_camera_lidar;
+};
+const Simulated& Dataset() {
+  static Simulated s;  // removed with its folder at exit
+  static const bool made = [] {
+    sim::SimulationOptions o = sim::SimulationOptions::Default();
+    o.lidar = *sim::LidarPreset("vlp16");
+    o.UseChessboard(sim::SimulationOptions::RecordedChessboard());
+    o.seed = 103;
+    o.poses = 10;
+    o.scans_per_pose = 1;
+    auto written = sim::SimulateDataset(o, s.dir / "ds", {}, {});
+    EXPECT_TRUE(written.ok()) << written.message();
+    s.camera = o.camera;
+    s.T_camera_lidar = o.T_camera_lidar;
+    return written.ok();
+  }();
+  EXPECT_TRUE(made);
+  return s;
+}
+
+// That set with its camera file moved fx, fy by fx_percent and cy by cy_px, calibrated with
+// `model`.
+Solved SimulateAndSolve(double fx_percent, double cy_px,
+                        std::optional<IntrinsicsSource> model = std::nullopt,
+                        double max_sigma = 0) {
+  const Simulated& d = Dataset();
   Solved out;
-  auto written = sim::SimulateDataset(o, dir / "ds", {}, {});
-  EXPECT_TRUE(written.ok()) << written.message();
-  if (!written) return out;
-  auto k = ReadIntrinsics(dir / "ds" / "camera.yaml");
-  EXPECT_TRUE(k.ok()) << k.message();
-  if (!k) return out;
-  k->fx *= 1 + fx_percent / 100;
-  k->fy *= 1 + fx_percent / 100;
-  k->cy += cy_px;
-  EXPECT_TRUE(WriteIntrinsicsOpenCv(*k, dir / "ds" / "camera.yaml").ok());
+  Intrinsics k = d.camera;
+  k.fx *= 1 + fx_percent / 100;
+  k.fy *= 1 + fx_percent / 100;
+  k.cy += cy_px;
+  EXPECT_TRUE(WriteIntrinsicsOpenCv(k, d.dir / "ds" / "camera.yaml").ok());
   pipeline::SessionOptions options;
   options.camera_model = model;
-  // A 640 x 480 camera refitted on 10 views is uncertain (the trust gate would refuse it at
-  // 10 mm); the test looks at the result itself.
-  options.solver.max_translation_sigma = 0;
+  // A 640 x 480 camera refitted on 10 views is uncertain (the trust gate refuses it at its
+  // default 10 mm); the tests look at the result itself unless they ask for the gate.
+  options.solver.max_translation_sigma = max_sigma;
   std::vector<std::string> warnings;
-  auto session = pipeline::Session::Open(dir / "ds" / "dataset.yaml", {}, options, &warnings);
+  auto session = pipeline::Session::Open(d.dir / "ds" / "dataset.yaml", {}, options, &warnings);
   EXPECT_TRUE(session.ok()) << session.message();
   if (!session) return out;
   const auto solved = session->Solve();
-  EXPECT_TRUE(solved.result.has_value()) << solved.summary.message;
+  out.outcome = solved.summary.outcome;
   out.refit_tested = session->corner_refit() && session->corner_refit()->ok;
   out.refitted = session->CornersRefitUsed();
   if (session->corner_refit()) out.why = session->corner_refit()->why;
   if (!solved.result) return out;
   out.result = solved.result;
-  out.t_mm = 1000 * TranslationDistance(solved.result->T_camera_lidar, o.T_camera_lidar);
+  out.t_mm = 1000 * TranslationDistance(solved.result->T_camera_lidar, d.T_camera_lidar);
   return out;
 }
 
 TEST(SessionCorners, TheCamerasOwnFileIsKept) {
-  const Solved s = SimulateAndSolve(0, 0);
+  const Solved s = SimulateAndSolve(0, 0, std::nullopt, 0.010);  // through the trust gate
   EXPECT_TRUE(s.refit_tested) << s.why;
   EXPECT_FALSE(s.refitted);
   ASSERT_TRUE(s.result);
@@ -102,6 +119,14 @@ TEST(SessionCorners, AFileTheCornersRejectIsRefittedAndItsUncertaintyReported) {
   EXPECT_GT(refit_var, 1.2 * exact_var);
   // And the refit's error lies within its 1-sigma's reach (3 sigma over x, y and z).
   EXPECT_LT(refit.t_mm, 3 * 1000 * std::sqrt(refit_var));
+}
+
+TEST(SessionCorners, ARefitTooUncertainToTrustIsRefused) {
+  // The same file through the default trust gate (10 mm): the refit's share is most of the
+  // 1-sigma, and the result is refused, not presented.
+  const Solved s = SimulateAndSolve(1.0, 15, std::nullopt, 0.010);
+  EXPECT_FALSE(s.result);
+  EXPECT_EQ(s.outcome, extrinsic::CalibrateSummary::Outcome::kTooUncertain);
 }
 
 }  // namespace
