@@ -69,13 +69,14 @@ std::string Session::TestFileOnCorners() {
     return {};
   }
   const Intrinsics& k = r.intrinsics;
-  std::snprintf(text, sizeof text,
-                "the camera file's intrinsics do not fit the chessboard's corners in %d images "
-                "(F %.0f, at most %.1f; %.3f px RMS against %.3f px refitted): the intrinsics "
-                "refitted on them are used, fx %.1f fy %.1f cx %.1f cy %.1f against the file's "
-                "%.1f %.1f %.1f %.1f (the file is left as it is; --camera-model given keeps it)",
-                r.views, r.statistic, r.limit, rms_start, rms_refit, k.fx, k.fy, k.cx, k.cy,
-                given_->fx, given_->fy, given_->cx, given_->cy);
+  std::snprintf(
+      text, sizeof text,
+      "the camera file's intrinsics do not fit the chessboard's corners in %d images "
+      "(F %.0f, at most %.1f; %.3f px RMS against %.3f px refitted): the intrinsics "
+      "refitted on them are used, fx %.1f fy %.1f cx %.1f cy %.1f against the file's "
+      "%.1f %.1f %.1f %.1f (the file is left as it is; the camera model `given` keeps it)",
+      r.views, r.statistic, r.limit, rms_start, rms_refit, k.fx, k.fy, k.cx, k.cy, given_->fx,
+      given_->fy, given_->cx, given_->cy);
   FitBoardsWith(k);
   return text;
 }
