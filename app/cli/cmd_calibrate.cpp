@@ -185,8 +185,9 @@ void AddCalibrateCommand(CLI::App& app, int* exit_code) {
       ->required();
   cmd->add_option("-o,--output", o->output, "Result file (.json or .yaml)")->capture_default_str();
   cmd->add_option("--camera-model", o->camera_model,
-                  "given (default with intrinsics), joint (default without: two-focal refined "
-                  "with the lidar's circles), two-focal or one-focal");
+                  "given (default with intrinsics; a chessboard's default tests the file on its "
+                  "corners and refits it when they refute it), joint (default without: two-focal "
+                  "refined with the lidar's circles), two-focal or one-focal");
   cmd->add_option("--intrinsics", o->intrinsics, "Camera intrinsics file (OpenCV or ROS YAML)");
   cmd->add_option(
       "--principal-point", o->principal_point,

@@ -55,8 +55,9 @@ std::vector<Parameter> MakeParameterList() {
     Parameter p = Entry("camera_model", "Camera", "Intrinsics");
     p.help =
         "Where the camera's intrinsics come from: auto (given with an intrinsics file, else "
-        "joint), given (the file's, as they are), joint (two-focal refined with the lidar's "
-        "circles), two-focal or one-focal (from the target's views alone)";
+        "joint; a chessboard's file is tested on the poses' corners and refitted on them when "
+        "they refute it), given (the file's, as they are), joint (two-focal refined with the "
+        "lidar's circles), two-focal or one-focal (from the target's views alone)";
     p.type = ParameterType::kChoice;
     p.choices = {{"auto", "given with a file, else joint"},
                  {"given", "given (intrinsics file)"},
