@@ -38,6 +38,16 @@ bool ChessboardPoseOptions::Check(std::string* why) const {
          OptionAbove(why, "min_sigma_px", min_sigma_px, 0);
 }
 
+Eigen::VectorXd CornerResiduals(const Intrinsics& k, const std::vector<Eigen::Vector3d>& board,
+                                const std::vector<Eigen::Vector2d>& pixels, const Rigid3& T) {
+  std::vector<Eigen::Vector3d> in_camera;
+  for (const Eigen::Vector3d& p : board) in_camera.push_back(T * p);
+  const std::vector<Eigen::Vector2d> projected = ProjectPoints(k, in_camera);
+  Eigen::VectorXd r(2 * pixels.size());
+  for (size_t i = 0; i < pixels.size(); ++i) r.segment<2>(2 * i) = projected[i] - pixels[i];
+  return r;
+}
+
 namespace {
 
 // Images wider than this are searched at half size first: findChessboardCornersSB costs some
@@ -68,17 +78,6 @@ bool FindCorners(const cv::Mat& gray, const cv::Size& pattern, std::vector<cv::P
   return true;
 }
 
-// Pixel residuals of the corners under the board pose T (2 per corner).
-Eigen::VectorXd Residuals(const Intrinsics& k, const std::vector<Eigen::Vector3d>& board,
-                          const std::vector<Eigen::Vector2d>& pixels, const Rigid3& T) {
-  std::vector<Eigen::Vector3d> in_camera;
-  for (const Eigen::Vector3d& p : board) in_camera.push_back(T * p);
-  const std::vector<Eigen::Vector2d> projected = ProjectPoints(k, in_camera);
-  Eigen::VectorXd r(2 * pixels.size());
-  for (size_t i = 0; i < pixels.size(); ++i) r.segment<2>(2 * i) = projected[i] - pixels[i];
-  return r;
-}
-
 // T moved by a right perturbation [w, t]: R exp([w]x), t + dt.
 Rigid3 Perturbed(const Rigid3& T, const Eigen::Matrix<double, 6, 1>& d) {
   return Rigid3(Eigen::Matrix3d(T.RotationMatrix() * MatrixFromRotationVector(d.head<3>())),
@@ -95,8 +94,8 @@ Eigen::MatrixXd Jacobian(const Intrinsics& k, const std::vector<Eigen::Vector3d>
     Eigen::Matrix<double, 6, 1> d = Eigen::Matrix<double, 6, 1>::Zero();
     const double h = kStep[j / 3];
     d(j) = h;
-    J.col(j) = (Residuals(k, board, pixels, Perturbed(T, d)) -
-                Residuals(k, board, pixels, Perturbed(T, -d))) /
+    J.col(j) = (CornerResiduals(k, board, pixels, Perturbed(T, d)) -
+                CornerResiduals(k, board, pixels, Perturbed(T, -d))) /
                (2 * h);
   }
   return J;
@@ -161,13 +160,13 @@ ChessboardCameraDetection FitChessboardPose(const std::vector<Eigen::Vector2d>& 
   // Gauss-Newton on the pixel residuals through the lens model: every corner weighs as its pixel
   // noise does (the rays' plane would weigh a fisheye's edge corners more).
   Eigen::MatrixXd J;
-  Eigen::VectorXd r = Residuals(k, board, d.corners, T);
+  Eigen::VectorXd r = CornerResiduals(k, board, d.corners, T);
   for (int iteration = 0; iteration < 10; ++iteration) {
     J = Jacobian(k, board, d.corners, T);
     const Eigen::Matrix<double, 6, 1> step = -(J.transpose() * J).ldlt().solve(J.transpose() * r);
     if (!step.allFinite()) break;
     const Rigid3 next = Perturbed(T, step);
-    const Eigen::VectorXd r_next = Residuals(k, board, d.corners, next);
+    const Eigen::VectorXd r_next = CornerResiduals(k, board, d.corners, next);
     if (r_next.squaredNorm() > r.squaredNorm()) break;
     T = next;
     r = r_next;

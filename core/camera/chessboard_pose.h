@@ -45,6 +45,11 @@ struct ChessboardCameraDetection {
 // them.
 std::vector<Eigen::Vector3d> ChessboardCornersOnBoard(const TargetSpec& target);
 
+// The corners' pixel residuals (2 per corner: projected minus found) of the board's points
+// `board` under the board pose T through the lens model k.
+Eigen::VectorXd CornerResiduals(const Intrinsics& k, const std::vector<Eigen::Vector3d>& board,
+                                const std::vector<Eigen::Vector2d>& pixels, const Rigid3& T);
+
 // The board's four corners in the board frame, in turn around it.
 std::array<Eigen::Vector3d, 4> BoardOutline(const TargetSpec& target);
 

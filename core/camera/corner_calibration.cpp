@@ -26,16 +26,6 @@ int FreedDistortion(const Intrinsics& k) {
   return n == 0 || n == 4 || n == 5 ? static_cast<int>(n) : -1;
 }
 
-Eigen::VectorXd Residuals(const Intrinsics& k, const std::vector<Eigen::Vector3d>& board,
-                          const std::vector<Eigen::Vector2d>& pixels, const Rigid3& T) {
-  std::vector<Eigen::Vector3d> in_camera;
-  for (const Eigen::Vector3d& p : board) in_camera.push_back(T * p);
-  const std::vector<Eigen::Vector2d> projected = ProjectPoints(k, in_camera);
-  Eigen::VectorXd r(2 * pixels.size());
-  for (size_t i = 0; i < pixels.size(); ++i) r.segment<2>(2 * i) = projected[i] - pixels[i];
-  return r;
-}
-
 Rigid3 Perturbed(const Rigid3& T, int j, double step) {
   Eigen::Vector3d w = Eigen::Vector3d::Zero(), t = T.translation();
   if (j < 3)
@@ -178,14 +168,16 @@ CornerRefit RefitOnCorners(const std::vector<std::vector<Eigen::Vector2d>>& view
     Eigen::Matrix<double, Eigen::Dynamic, 6> B(m, 6);
     for (int j = 0; j < p; ++j) {
       const double h = j < 4 ? kPixelStep : kDistortionStep;
-      A.col(j) = (Residuals(MovedIntrinsics(out.intrinsics, j, h), board, views[v], poses[v]) -
-                  Residuals(MovedIntrinsics(out.intrinsics, j, -h), board, views[v], poses[v])) /
-                 (2 * h);
+      A.col(j) =
+          (CornerResiduals(MovedIntrinsics(out.intrinsics, j, h), board, views[v], poses[v]) -
+           CornerResiduals(MovedIntrinsics(out.intrinsics, j, -h), board, views[v], poses[v])) /
+          (2 * h);
     }
     for (int j = 0; j < 6; ++j)
-      B.col(j) = (Residuals(out.intrinsics, board, views[v], Perturbed(poses[v], j, kPoseStep)) -
-                  Residuals(out.intrinsics, board, views[v], Perturbed(poses[v], j, -kPoseStep))) /
-                 (2 * kPoseStep);
+      B.col(j) =
+          (CornerResiduals(out.intrinsics, board, views[v], Perturbed(poses[v], j, kPoseStep)) -
+           CornerResiduals(out.intrinsics, board, views[v], Perturbed(poses[v], j, -kPoseStep))) /
+          (2 * kPoseStep);
     const Eigen::Matrix<double, 6, 6> BtB = B.transpose() * B;
     const Eigen::MatrixXd BtA = B.transpose() * A;
     S += A.transpose() * A - BtA.transpose() * BtB.ldlt().solve(BtA);

@@ -7,6 +7,7 @@
 #include "camera/corner_calibration.h"
 #include "camera/projection.h"
 #include "geometry/rotation.h"
+#include "sim/simulation_options.h"
 
 namespace ringcal {
 namespace {
@@ -14,28 +15,13 @@ namespace {
 constexpr double kDeg = M_PI / 180;
 constexpr double kNoisePx = 0.15;  // the real recording's corners: 0.14 px RMS refitted
 
-TargetSpec Board() {
-  TargetSpec t;
-  t.type = TargetType::kChessboard;
-  t.chessboard.inner_corners = {5, 7};
-  t.chessboard.square = 0.095;
-  t.board_width = 0.61;
-  t.board_height = 0.85;
-  return t;
+TargetSpec Board() {  // the real recording's
+  return sim::DatasetTarget(sim::SimulationOptions::RecordedChessboard());
 }
 
-// The real recording's camera (its camera_info.yaml).
+// The simulator's fisheye: 1280 x 800, the real recording's k1..k4.
 Intrinsics Fisheye() {
-  Intrinsics k;
-  k.lens = LensModel::kFisheye;
-  k.fx = 1176.93;
-  k.fy = 1177.72;
-  k.cx = 962.275;
-  k.cy = 612.725;
-  k.distortion = {-0.054, -0.078, 0.096, -0.052};
-  k.image_width = 1920;
-  k.image_height = 1208;
-  return k;
+  return sim::SimulationOptions::FisheyeCamera();
 }
 
 // `count` boards 2-5 m ahead, turned, tilted and spread over the image, their corners through k
