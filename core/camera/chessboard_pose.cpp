@@ -84,10 +84,12 @@ Rigid3 Perturbed(const Rigid3& T, const Eigen::Matrix<double, 6, 1>& d) {
                 Eigen::Vector3d(T.translation() + d.tail<3>()));
 }
 
-// d(residuals)/d(perturbation) by central differences: ProjectPoints is not templated, and six
-// parameters over a few dozen corners cost nothing.
-Eigen::MatrixXd Jacobian(const Intrinsics& k, const std::vector<Eigen::Vector3d>& board,
-                         const std::vector<Eigen::Vector2d>& pixels, const Rigid3& T) {
+}  // namespace
+
+// By central differences: ProjectPoints is not templated, and six parameters over a few dozen
+// corners cost nothing.
+Eigen::MatrixXd CornerPoseJacobian(const Intrinsics& k, const std::vector<Eigen::Vector3d>& board,
+                                   const std::vector<Eigen::Vector2d>& pixels, const Rigid3& T) {
   constexpr double kStep[2] = {1e-6, 1e-6};  // rad, m
   Eigen::MatrixXd J(2 * pixels.size(), 6);
   for (int j = 0; j < 6; ++j) {
@@ -100,8 +102,6 @@ Eigen::MatrixXd Jacobian(const Intrinsics& k, const std::vector<Eigen::Vector3d>
   }
   return J;
 }
-
-}  // namespace
 
 ChessboardCameraDetection DetectChessboardPose(const cv::Mat& gray, const Intrinsics& k,
                                                const TargetSpec& target,
@@ -162,7 +162,7 @@ ChessboardCameraDetection FitChessboardPose(const std::vector<Eigen::Vector2d>& 
   Eigen::MatrixXd J;
   Eigen::VectorXd r = CornerResiduals(k, board, d.corners, T);
   for (int iteration = 0; iteration < 10; ++iteration) {
-    J = Jacobian(k, board, d.corners, T);
+    J = CornerPoseJacobian(k, board, d.corners, T);
     const Eigen::Matrix<double, 6, 1> step = -(J.transpose() * J).ldlt().solve(J.transpose() * r);
     if (!step.allFinite()) break;
     const Rigid3 next = Perturbed(T, step);
@@ -172,7 +172,7 @@ ChessboardCameraDetection FitChessboardPose(const std::vector<Eigen::Vector2d>& 
     r = r_next;
     if (step.norm() < 1e-10) break;
   }
-  J = Jacobian(k, board, d.corners, T);
+  J = CornerPoseJacobian(k, board, d.corners, T);
   const double n = static_cast<double>(d.corners.size());
   d.rms_px = std::sqrt(r.squaredNorm() / n);
   if (!std::isfinite(d.rms_px) || d.rms_px > o.max_rms_px) {

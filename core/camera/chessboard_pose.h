@@ -50,6 +50,11 @@ std::vector<Eigen::Vector3d> ChessboardCornersOnBoard(const TargetSpec& target);
 Eigen::VectorXd CornerResiduals(const Intrinsics& k, const std::vector<Eigen::Vector3d>& board,
                                 const std::vector<Eigen::Vector2d>& pixels, const Rigid3& T);
 
+// d(CornerResiduals)/d(perturbation) of the board pose, the perturbation a right one [w, t]:
+// R exp([w]x), t + dt (rad, m), as the board pose's covariance is over.
+Eigen::MatrixXd CornerPoseJacobian(const Intrinsics& k, const std::vector<Eigen::Vector3d>& board,
+                                   const std::vector<Eigen::Vector2d>& pixels, const Rigid3& T);
+
 // The board's four corners in the board frame, in turn around it.
 std::array<Eigen::Vector3d, 4> BoardOutline(const TargetSpec& target);
 

@@ -7,16 +7,15 @@
 #include <opencv2/calib3d.hpp>
 
 #include "camera/projection.h"
-#include "geometry/rotation.h"
 
 namespace ringcal {
 
 namespace {
 
-// Central-difference steps of the Jacobian: px for the focal lengths and the principal point,
-// unitless for the distortion terms, rad and m for the board pose (the residuals are linear in
-// these to far below the corners' noise).
-constexpr double kPixelStep = 1e-3, kDistortionStep = 1e-6, kPoseStep = 1e-6;
+// Central-difference steps of the intrinsics' Jacobian: px for the focal lengths and the principal
+// point, unitless for the distortion terms (the residuals are linear in these to far below the
+// corners' noise).
+constexpr double kPixelStep = 1e-3, kDistortionStep = 1e-6;
 
 // How many distortion terms a refit frees: those the start has, where OpenCV's calibration can
 // free them alone (a pinhole's k1 k2 p1 p2 [k3]; a fisheye's k1..k4); -1 when it cannot.
@@ -24,15 +23,6 @@ int FreedDistortion(const Intrinsics& k) {
   const size_t n = k.distortion.size();
   if (k.lens == LensModel::kFisheye) return n == 0 || n == 4 ? static_cast<int>(n) : -1;
   return n == 0 || n == 4 || n == 5 ? static_cast<int>(n) : -1;
-}
-
-Rigid3 Perturbed(const Rigid3& T, int j, double step) {
-  Eigen::Vector3d w = Eigen::Vector3d::Zero(), t = T.translation();
-  if (j < 3)
-    w(j) = step;
-  else
-    t(j - 3) += step;
-  return Rigid3(Eigen::Matrix3d(T.RotationMatrix() * MatrixFromRotationVector(w)), t);
 }
 
 // OpenCV's calibration from the start; false with *why when it fails.
@@ -165,7 +155,7 @@ CornerRefit RefitOnCorners(const std::vector<std::vector<Eigen::Vector2d>>& view
   for (size_t v = 0; v < views.size(); ++v) {
     const size_t m = 2 * views[v].size();
     Eigen::MatrixXd A(m, p);
-    Eigen::Matrix<double, Eigen::Dynamic, 6> B(m, 6);
+    const Eigen::MatrixXd B = CornerPoseJacobian(out.intrinsics, board, views[v], poses[v]);
     for (int j = 0; j < p; ++j) {
       const double h = j < 4 ? kPixelStep : kDistortionStep;
       A.col(j) =
@@ -173,11 +163,6 @@ CornerRefit RefitOnCorners(const std::vector<std::vector<Eigen::Vector2d>>& view
            CornerResiduals(MovedIntrinsics(out.intrinsics, j, -h), board, views[v], poses[v])) /
           (2 * h);
     }
-    for (int j = 0; j < 6; ++j)
-      B.col(j) =
-          (CornerResiduals(out.intrinsics, board, views[v], Perturbed(poses[v], j, kPoseStep)) -
-           CornerResiduals(out.intrinsics, board, views[v], Perturbed(poses[v], j, -kPoseStep))) /
-          (2 * kPoseStep);
     const Eigen::Matrix<double, 6, 6> BtB = B.transpose() * B;
     const Eigen::MatrixXd BtA = B.transpose() * A;
     S += A.transpose() * A - BtA.transpose() * BtB.ldlt().solve(BtA);
