@@ -35,6 +35,7 @@ add_library(ringcal_core STATIC
   common/text_limits.cpp
   common/log.cpp
   common/quiet_libraries.cpp
+  domain/dataset.cpp
   domain/target.cpp
   extrinsic/accuracy.cpp
   extrinsic/arun.cpp

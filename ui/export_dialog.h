@@ -4,8 +4,8 @@
 
 #include <QDialog>
 
+#include "domain/result.h"
 #include "io/exports.h"
-#include "io/result.h"
 
 class QCheckBox;
 class QComboBox;

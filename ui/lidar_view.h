@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "domain/scan.h"
 #include "geometry/rigid3.h"
-#include "io/scan_io.h"
 #include "pipeline/session.h"
 
 class QCheckBox;

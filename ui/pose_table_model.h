@@ -7,8 +7,8 @@
 #include <optional>
 #include <vector>
 
-#include "io/dataset.h"
-#include "io/result.h"
+#include "domain/dataset.h"
+#include "domain/result.h"
 #include "pipeline/session.h"
 
 namespace ringcal::ui {

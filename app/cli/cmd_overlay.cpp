@@ -12,6 +12,7 @@
 #include "common/files.h"
 #include "common/staged_outputs.h"
 #include "io/image_io.h"
+#include "io/result.h"
 #include "pipeline/overlay.h"
 #include "pipeline/parameters.h"
 

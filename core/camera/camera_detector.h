@@ -13,7 +13,7 @@
 #include "camera/intrinsics.h"
 #include "camera/pinhole_view.h"
 #include "camera/ring_segmentation.h"
-#include "io/dataset.h"
+#include "domain/dataset.h"
 
 namespace ringcal {
 

@@ -8,25 +8,13 @@
 #include <vector>
 
 #include "common/status.h"
+#include "domain/scan.h"
 
 namespace ringcal {
 
 // The largest coordinate a scan point may have, m: no lidar measures 100 km, and a float64 of
 // 1e300 would become an infinite float.
 inline constexpr double kMaxScanCoordinateM = 1e5;
-
-struct ScanPoint {
-  float x = 0, y = 0, z = 0;  // metres, lidar frame
-  float intensity = 0;
-  int layer = -1;  // scan layer (ring) index; -1 when the file has no layer field
-};
-
-struct Scan {
-  std::vector<ScanPoint> points;  // finite points only
-  bool has_intensity = false;
-  bool has_layer = false;
-  size_t skipped_nan = 0;  // points with a NaN coordinate (no return), dropped
-};
 
 // Layer field names accepted in PCD and PLY files, in order of preference.
 const std::vector<std::string>& LayerFieldNames();

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "io/scan_io.h"
+#include "domain/scan.h"
 
 namespace ringcal::lidar {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "io/dataset.h"
+#include "domain/dataset.h"
 #include "lidar/beams.h"
 #include "lidar/hole_border.h"
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "io/dataset.h"
+#include "domain/dataset.h"
 #include "lidar/circle_fit.h"
 #include "lidar/lidar_detector.h"
 

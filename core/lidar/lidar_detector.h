@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "io/dataset.h"
-#include "io/scan_io.h"
+#include "domain/dataset.h"
+#include "domain/scan.h"
 #include "lidar/board_finder.h"
 #include "lidar/circle_fit.h"
 #include "lidar/hole_border.h"

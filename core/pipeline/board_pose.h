@@ -7,9 +7,9 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "domain/dataset.h"
+#include "domain/scan.h"
 #include "extrinsic/pose_pair.h"
-#include "io/dataset.h"
-#include "io/scan_io.h"
 #include "pipeline/session.h"
 
 namespace ringcal::pipeline {

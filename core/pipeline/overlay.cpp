@@ -8,6 +8,7 @@
 #include "camera/projection.h"
 #include "extrinsic/pose_pair.h"
 #include "io/image_io.h"
+#include "io/scan_io.h"
 
 namespace ringcal::pipeline {
 

@@ -10,8 +10,8 @@
 #include "camera/intrinsics.h"
 #include "camera/pinhole_view.h"
 #include "common/status.h"
+#include "domain/scan.h"
 #include "geometry/rigid3.h"
-#include "io/scan_io.h"
 #include "pipeline/session.h"
 
 namespace ringcal::pipeline {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "common/status.h"
-#include "io/result.h"
+#include "domain/result.h"
 #include "pipeline/session.h"
 
 namespace ringcal::pipeline {

@@ -4,8 +4,8 @@
 
 #include <Eigen/Core>
 
+#include "domain/dataset.h"
 #include "domain/target.h"
-#include "io/dataset.h"
 
 namespace ringcal::pipeline {
 

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "io/result.h"
+#include "domain/result.h"
 #include "pipeline/session.h"
 
 namespace ringcal::pipeline {

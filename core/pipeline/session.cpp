@@ -9,6 +9,7 @@
 #include "common/log.h"
 #include "common/version.h"
 #include "io/intrinsics_io.h"
+#include "io/result.h"
 #include "pipeline/board_pose.h"
 #include "pipeline/parameters.h"
 #include "pipeline/ring_pair.h"

@@ -19,10 +19,10 @@
 #include "camera/target_intrinsics.h"
 #include "common/progress.h"
 #include "common/status.h"
+#include "domain/result.h"
 #include "extrinsic/calibrate.h"
 #include "extrinsic/joint_refine.h"
 #include "io/dataset.h"
-#include "io/result.h"
 #include "lidar/lidar_detector.h"
 #include "lidar/plain_board.h"
 

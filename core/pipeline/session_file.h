@@ -11,8 +11,8 @@
 #include <string>
 
 #include "common/status.h"
+#include "domain/result.h"
 #include "extrinsic/calibrate.h"
-#include "io/result.h"
 #include "pipeline/session.h"
 
 namespace ringcal::pipeline {

@@ -5,8 +5,8 @@
 #include <string>
 
 #include "camera/target_intrinsics.h"
+#include "domain/result.h"
 #include "extrinsic/calibrate.h"
-#include "io/result.h"
 
 namespace ringcal::pipeline {
 

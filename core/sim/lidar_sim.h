@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "io/scan_io.h"
+#include "domain/scan.h"
 #include "sim/scene.h"
 
 namespace ringcal::sim {

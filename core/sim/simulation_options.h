@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "camera/intrinsics.h"
+#include "domain/dataset.h"
 #include "geometry/rigid3.h"
-#include "io/dataset.h"
 #include "sim/camera_sim.h"
 #include "sim/lidar_sim.h"
 #include "sim/scene.h"
