@@ -1,4 +1,8 @@
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs imgproc)
+# The engine's tests link no OpenCV image codecs: ringcal reads and writes PNG and JPEG itself
+# (io/png_jpeg.h), and imgcodecs brings GDAL and some 120 libraries whose loading took two thirds
+# of every test process's start (0.11 s against 0.04 s, measured with perf: the dynamic loader's
+# symbol lookups). Only the codecs' own tests, which compare ringcal's with OpenCV's, take them.
 find_package(nlohmann_json 3 REQUIRED)
 ringcal_test(ringcal_core_tests core
   SOURCES
@@ -18,8 +22,6 @@ ringcal_test(ringcal_core_tests core
     extrinsic_test.cpp
     files_test.cpp
     staged_outputs_test.cpp
-    image_header_test.cpp
-    png_jpeg_test.cpp
     image_io_test.cpp
     image_roi_test.cpp
     hostile_input_test.cpp
@@ -52,6 +54,10 @@ ringcal_test(ringcal_core_tests core
     summary_text_test.cpp
     target_intrinsics_test.cpp
     unreadable_pose_files_test.cpp
-  LIBS ringcal_core opencv_imgcodecs opencv_imgproc nlohmann_json::nlohmann_json)
+  LIBS ringcal_core opencv_imgproc nlohmann_json::nlohmann_json)
 target_compile_definitions(ringcal_core_tests PRIVATE RINGCAL_REAL_DATA="${RINGCAL_REAL_DATA}")
 ringcal_regex_sources(damaged_input_test.cpp)
+
+ringcal_test(ringcal_codec_tests core
+  SOURCES image_header_test.cpp png_jpeg_test.cpp
+  LIBS ringcal_core opencv_imgcodecs opencv_imgproc)

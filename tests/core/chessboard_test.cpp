@@ -5,10 +5,10 @@
 #include <filesystem>
 
 #include <Eigen/Geometry>
-#include <opencv2/imgcodecs.hpp>
 
 #include "camera/chessboard.h"
 #include "camera/projection.h"
+#include "io/image_io.h"
 #include "io/intrinsics_io.h"
 #include "test_util.h"
 
@@ -102,7 +102,7 @@ TEST(Chessboard, AFisheyeLensIsCalibratedThroughCvFisheye) {
                        .toRotationMatrix();
       T.translation() = centre - T.linear() * Eigen::Vector3d(0.1, 0.0625, 0);  // board centred
       images.push_back(dir / ("board" + std::to_string(n++) + ".png"));
-      ASSERT_TRUE(cv::imwrite(images.back().string(), RenderChessboard(truth, T)));
+      ASSERT_TRUE(WriteImage(images.back(), RenderChessboard(truth, T)).ok());
     }
   ChessboardOptions o;
   o.lens = LensModel::kFisheye;

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 
+#include "io/image_io.h"
 #include "sim/study.h"
 #include "sim/study_report.h"
 #include "test_util.h"
@@ -132,9 +132,10 @@ TEST(Study, WritesTheTableTheSummaryAndTheFigureAndKeepsAFolderInUse) {
   ASSERT_EQ(summary["cells"].size(), 4u);  // 2 tests x 1 noise x 2 methods
   EXPECT_EQ(summary["cells"][0]["solved"], 2);
   EXPECT_GT(summary["cells"][0]["translation_mm"]["median"].get<double>(), 0.0);
-  const cv::Mat png = cv::imread((out / "study.png").string());
-  EXPECT_EQ(png.cols, 1120);
-  EXPECT_GT(png.rows, 700);
+  const auto png = ReadImage(out / "study.png", ImageColor::kColor);
+  ASSERT_TRUE(png.ok()) << png.message();
+  EXPECT_EQ(png->cols, 1120);
+  EXPECT_GT(png->rows, 700);
   EXPECT_NE(sim::FormatStudyTable(sim::SummariseStudy(*r)).find("2 two-focal"), std::string::npos);
 
   const fs::path used = dir / "used";

@@ -4,11 +4,11 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 #include <regex>
 
 #include "cli_run.h"
 #include "io/exports.h"
+#include "io/image_io.h"
 #include "io/result.h"
 #include "region_scenes.h"
 #include "test_util.h"
@@ -265,9 +265,9 @@ TEST(CalibrateCli, ARegionOfInterestInTheManifestPicksTheRing) {
                         (dir / "overlay").string(),
                     dir);
   ASSERT_EQ(o.code, 0) << o.err;
-  const cv::Mat picture = cv::imread((dir / "overlay" / "p01.png").string());
-  ASSERT_FALSE(picture.empty());
-  const cv::Vec3b frame = picture.at<cv::Vec3b>(first.y - 1, first.x + 2);
+  const auto picture = ReadImage(dir / "overlay" / "p01.png", ImageColor::kColor);
+  ASSERT_TRUE(picture.ok()) << picture.message();
+  const cv::Vec3b frame = picture->at<cv::Vec3b>(first.y - 1, first.x + 2);
   EXPECT_TRUE(frame[0] > 150 && frame[1] < 130 && frame[2] > 100) << frame;
 }
 
