@@ -27,6 +27,7 @@
 
 #include "camera/projection.h"
 #include "io/scan_io.h"
+#include "pipeline/pose_regions.h"
 #include "vtk_shapes.h"
 
 namespace ringcal::ui {
@@ -220,12 +221,32 @@ std::optional<Eigen::Vector3d> LidarView::PickAt(const QPoint& point) const {
   if (!selected_points_) return std::nullopt;
   picker->AddPickList(selected_points_);  // the selected pose's points, with All poses on too
   const double ratio = widget_->devicePixelRatioF();
-  if (!picker->Pick(point.x() * ratio, window_->GetSize()[1] - 1 - point.y() * ratio, 0,
-                    renderer_) ||
-      picker->GetPointId() < 0)
-    return std::nullopt;
-  const double* p = picker->GetPickPosition();
-  return Eigen::Vector3d(p[0], p[1], p[2]);
+  const double x = point.x() * ratio, y = window_->GetSize()[1] - 1 - point.y() * ratio;
+  const bool hit = picker->Pick(x, y, 0, renderer_) && picker->GetPointId() >= 0;
+  // The point picked, or where the click's ray leaves the view (a click in a hole with nothing
+  // behind it).
+  Eigen::Vector3d behind;
+  if (hit) {
+    const double* p = picker->GetPickPosition();
+    behind = Eigen::Vector3d(p[0], p[1], p[2]);
+  } else {
+    renderer_->SetDisplayPoint(x, y, 1.0);  // the far clipping plane
+    renderer_->DisplayToWorld();
+    const double* w = renderer_->GetWorldPoint();
+    if (!(std::abs(w[3]) > 0)) return std::nullopt;
+    behind = Eigen::Vector3d(w[0], w[1], w[2]) / w[3];
+  }
+  const auto drawn = points_.find(static_cast<size_t>(selected_));
+  if (selected_ < 0 || drawn == points_.end()) return hit ? std::optional(behind) : std::nullopt;
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(drawn->second.size());
+  for (const ScanPoint& q : drawn->second) points.emplace_back(q.x, q.y, q.z);
+  double eye[3];
+  renderer_->GetActiveCamera()->GetPosition(eye);
+  const Eigen::Vector3d target = pipeline::TargetAlongRay(
+      points, Eigen::Vector3d(eye[0], eye[1], eye[2]), behind, dataset_.target);
+  if (!hit && target == behind) return std::nullopt;
+  return target;
 }
 
 bool LidarView::eventFilter(QObject* watched, QEvent* event) {

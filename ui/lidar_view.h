@@ -53,7 +53,9 @@ class LidarView : public QWidget {
   // "camera-board".
   int ActorCount(const std::string& kind) const;
   QVTKOpenGLNativeWidget* vtk_widget() const { return widget_; }
-  // The scan point drawn at `point` of the VTK widget (Qt's coordinates), if any.
+  // What a click at `point` of the VTK widget (Qt's coordinates) points at: the scan point drawn
+  // there, or the ring target in front of it when the click falls in its hole
+  // (pipeline::TargetAlongRay); nothing when no point is drawn near the click.
   std::optional<Eigen::Vector3d> PickAt(const QPoint& point) const;
   // Where `lidar` (lidar frame) is drawn in the VTK widget, in Qt's coordinates.
   QPoint WidgetPointOf(const Eigen::Vector3d& lidar) const;

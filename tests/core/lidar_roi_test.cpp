@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/dataset.h"
+#include "io/scan_io.h"
 #include "pipeline/detections_json.h"
 #include "pipeline/pose_regions.h"
 #include "pipeline/session.h"
@@ -121,6 +122,49 @@ TEST(LidarRoi, TheBoxAroundAPickedPointHoldsTheWholeBoard) {
   boxed->Detect();
   ASSERT_TRUE(boxed->poses()[0].lidar.usable) << boxed->poses()[0].lidar.verdict;
   EXPECT_LT((boxed->poses()[0].lidar.centre - found.centre).norm(), 0.005);
+}
+
+// A click in the ring's hole: the view picks what lies behind the target (here a wall 2 m behind
+// it), and the point the click means is the target's, on the ray at the board's depth. A click on
+// the board itself, or for a chessboard, is the point picked.
+TEST(LidarRoi, AClickInTheHoleMeansTheTargetNotTheWallBehind) {
+  auto session = pipeline::Session::Open(kSample, {}, {}, nullptr);
+  ASSERT_TRUE(session.ok()) << session.message();
+  session->Detect();
+  const lidar::LidarDetection& found = session->poses()[0].lidar;
+  ASSERT_TRUE(found.usable);
+  auto scan = ReadScan(kSample / session->dataset().poses[0].scans[0]);
+  ASSERT_TRUE(scan.ok()) << scan.message();
+  std::vector<Eigen::Vector3d> points;
+  for (const ScanPoint& p : scan->points) points.emplace_back(p.x, p.y, p.z);
+  const TargetSpec& target = session->dataset().target;
+  // The view's camera above and behind the lidar, looking through the hole, 3 cm off its centre.
+  const Eigen::Vector3d eye(-2, 0.5, 1.5);
+  const Eigen::Vector3d aim = found.centre + 0.03 * found.normal.unitOrthogonal();
+  const Eigen::Vector3d wall = aim + 2.0 * (aim - eye).normalized();
+  const Eigen::Vector3d meant = pipeline::TargetAlongRay(points, eye, wall, target);
+  EXPECT_LT((meant - aim).norm(), 0.05) << meant.transpose() << " against " << aim.transpose();
+  const LidarBox box = pipeline::BoxAroundTarget(target, meant);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_LT(box.min[i], found.centre[i] - target.outer_radius);
+    EXPECT_GT(box.max[i], found.centre[i] + target.outer_radius);
+  }
+
+  // On the board: nothing in front of the point picked.
+  std::optional<Eigen::Vector3d> on_board;
+  for (const Eigen::Vector3d& p : points)
+    if (std::abs((p - found.centre).norm() - 0.3) < 0.02) on_board = p;
+  ASSERT_TRUE(on_board.has_value());
+  EXPECT_EQ(pipeline::TargetAlongRay(points, eye, *on_board, target), *on_board);
+  // The ground alone, 20 cm below the point picked, which the ray does not reach before it:
+  // beside the ray, not around it.
+  std::vector<Eigen::Vector3d> ground;
+  for (double x = 0; x < 8; x += 0.05)
+    for (double y = -1; y < 3; y += 0.05) ground.emplace_back(x, y, wall.z() - 0.2);
+  EXPECT_EQ(pipeline::TargetAlongRay(ground, eye, wall, target), wall);
+  TargetSpec chessboard = target;
+  chessboard.type = TargetType::kChessboard;
+  EXPECT_EQ(pipeline::TargetAlongRay(points, eye, wall, chessboard), wall);
 }
 
 }  // namespace

@@ -199,6 +199,15 @@ TEST(LidarRegion, PickingTheTargetInThe3dViewGivesThePoseABox) {
   const auto picked = view->PickAt(click);
   ASSERT_TRUE(picked.has_value());
   EXPECT_LT((*picked - *on_board).norm(), 0.3);
+  // A click in the middle of the hole means the target, not what lies behind it: a point of the
+  // ring (at this zoom the picker's tolerance reaches it) or the target's own along the ray
+  // (pipeline::TargetAlongRay, tested on its own in LidarRoi).
+  const QPoint in_hole = view->WidgetPointOf(target);
+  ASSERT_TRUE(view->vtk_widget()->rect().contains(in_hole));
+  const auto meant = view->PickAt(in_hole);
+  ASSERT_TRUE(meant.has_value());
+  const double outer = window.session()->dataset().target.outer_radius;
+  EXPECT_LT((*meant - target).norm(), outer + 0.05) << meant->transpose();
 
   QTest::mouseClick(view->pick_button(), Qt::LeftButton);
   QTest::mouseClick(view->vtk_widget(), Qt::LeftButton, {}, click);
