@@ -142,10 +142,12 @@ class MainWindow : public QMainWindow {
   void TakeSessionRois(Dataset* dataset);  // an opening session's regions, over the dataset's
   void SaveReportDialog();
   void BuildMenus(const std::vector<class QDockWidget*>& docks);
-  // Widens `dock` to show `content` pixels of its widget's contents, up to 36 % of the window;
-  // never narrows what the user made wider. The results dock fits the widest line of `text` (the
-  // summary is a fixed-width table), the poses dock the table's columns (sized to their contents).
-  void FitDock(class QDockWidget* dock, class QAbstractScrollArea* area, int content);
+  // Widens `dock` to show `content` pixels of its widget's contents, up to max_percent of the
+  // window's width; never narrows what the user made wider. The results dock fits the widest
+  // line of `text` (the summary is a fixed-width table), the poses dock the table's columns
+  // (sized to their contents).
+  void FitDock(class QDockWidget* dock, class QAbstractScrollArea* area, int content,
+               int max_percent);
   void FitResultsDock(const QString& text);
   QWidget* BuildResultsPane();  // the summary, its warnings and the residual chart
   void ShowWarnings(const QStringList& warnings);

@@ -12,6 +12,7 @@
 #include <QPixmap>
 #include <QPlainTextEdit>
 #include <QResizeEvent>
+#include <QScrollArea>
 #include <QScrollBar>
 #include <QSlider>
 #include <QSortFilterProxyModel>
@@ -45,6 +46,13 @@ constexpr size_t kVerdictCharsNarrow = 14, kVerdictCharsWide = 24;
 // Narrower than this, pixels, the pose table (about 330 px with its thumbnails), a picture worth
 // looking at (600) and the summary (about 430) do not stand side by side.
 constexpr int kNarrowWindowPx = 1360;
+// Percent of the window's width a dock fitted to its contents may take: the pose table whole
+// (its six columns, 375 px with the thumbnails and ids of ten characters) beside a picture of
+// 600 px on a 1024 px screen; the summary in a wide window.
+constexpr int kPosesDockMaxShare = 38, kResultsDockMaxShare = 36;
+// Percent of the window's height the results take under the picture on a narrow window: the
+// picture keeps more than half.
+constexpr int kNarrowResultsShare = 42;
 }  // namespace
 
 void MainWindow::ShowView(int index) {
@@ -150,12 +158,13 @@ void MainWindow::ShowResult() {
   chart_->SetBars(bars);
 }
 
-void MainWindow::FitDock(QDockWidget* dock, QAbstractScrollArea* area, int content) {
+void MainWindow::FitDock(QDockWidget* dock, QAbstractScrollArea* area, int content,
+                         int max_percent) {
   // What the dock needs around its widget's viewport, and a vertical scroll bar that may come.
   int chrome = dock->width() - area->viewport()->width();
   if (!area->verticalScrollBar()->isVisible())
     chrome += area->verticalScrollBar()->sizeHint().width();
-  const int wanted = std::min(content + chrome, width() * 36 / 100);
+  const int wanted = std::min(content + chrome, width() * max_percent / 100);
   if (dock->width() < wanted) resizeDocks({dock}, {wanted}, Qt::Horizontal);
 }
 
@@ -186,9 +195,17 @@ QWidget* MainWindow::BuildResultsPane() {
   column->addWidget(results_, 1);
   column->addWidget(result_warnings_);
   chart_ = new ResidualChart;
+  // The chart is as tall as its poses' bars; scrolled, so that twenty or fifty poses never push
+  // the picture out of a small window.
+  auto* chart_area = new QScrollArea;
+  chart_area->setObjectName("residualChartArea");
+  chart_area->setWidget(chart_);
+  chart_area->setWidgetResizable(true);
+  chart_area->setFrameShape(QFrame::NoFrame);
+  chart_area->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   auto* split = results_split_ = new QSplitter(Qt::Vertical);
   split->addWidget(summary);
-  split->addWidget(chart_);
+  split->addWidget(chart_area);
   split->setStretchFactor(0, 3);
   split->setStretchFactor(1, 2);
   split->installEventFilter(this);
@@ -215,7 +232,7 @@ void MainWindow::FitResultsDock(const QString& text) {
     results_split_->setSizes({shown, total - shown});
     return;
   }
-  FitDock(results_dock_, results_, content);
+  FitDock(results_dock_, results_, content, kResultsDockMaxShare);
 }
 
 bool MainWindow::ArrangeDocks() {
@@ -236,7 +253,7 @@ bool MainWindow::ArrangeDocks() {
     resizeDocks({log_dock_}, {120}, Qt::Vertical);
   }
   results_split_->setOrientation(narrow ? Qt::Horizontal : Qt::Vertical);
-  if (narrow) resizeDocks({results_dock_}, {height() * 42 / 100}, Qt::Vertical);
+  if (narrow) resizeDocks({results_dock_}, {height() * kNarrowResultsShare / 100}, Qt::Vertical);
   results_dock_->raise();
   return true;
 }
@@ -272,7 +289,7 @@ void MainWindow::FitPosesDock() {
   pose_view_->resizeColumnsToContents();
   const int columns = header->length();
   header->setStretchLastSection(true);
-  FitDock(poses_dock_, pose_view_, columns);
+  FitDock(poses_dock_, pose_view_, columns, kPosesDockMaxShare);
 }
 
 void MainWindow::NamePictureControls(TargetType type) {

@@ -26,7 +26,7 @@ ResidualChart::ResidualChart(QWidget* parent) : QWidget(parent) {
 
 void ResidualChart::SetBars(std::vector<ResidualBar> bars) {
   bars_ = std::move(bars);
-  setMinimumHeight(sizeHint().height());  // every pose's bar and the axis, the text gives way
+  setMinimumHeight(sizeHint().height());  // every pose's bar and the axis; its pane scrolls
   updateGeometry();
   update();
 }

@@ -32,6 +32,10 @@ void ExpectWhole(ui::MainWindow& window, const QSize& size) {
   EXPECT_TRUE(window.residual_chart()->isVisible()) << at;
   EXPECT_TRUE(window.residual_chart()->TitleFits())
       << at << ": " << window.residual_chart()->Title().toStdString();
+  // The picture keeps its share of the height under a summary, warnings and a chart of many
+  // poses (the chart scrolls).
+  EXPECT_GT(window.image_tab()->height(), size.height() * 2 / 5)
+      << at << ": the picture is " << window.image_tab()->height() << " px tall";
   for (QCheckBox* box : window.image_tab()->findChildren<QCheckBox*>())
     EXPECT_TRUE(box->isVisible()) << at << ": '" << box->text().toStdString()
                                   << "' folded into the tool bar's menu";
@@ -51,11 +55,11 @@ TEST(Layout, NothingIsCutOnASmallOrALargeScreenAfterCalibrating) {
 }
 
 // Poses the solver left out put long reasons in the summary's verdict column and metres into the
-// chart: still nothing cut on the small screen.
+// chart, twenty poses make the chart tall: still nothing cut on the small screen.
 TEST(Layout, PosesLeftOutCutNothingOnASmallScreen) {
   test::TempDir dir;
   sim::SimulationOptions o = sim::SimulationOptions::Default();
-  o.poses = 10;
+  o.poses = 20;
   o.faults.mismatched_pairs = 1;
   ASSERT_TRUE(sim::SimulateDataset(o, dir / "ds").ok());
   ui::MainWindow window;
