@@ -192,8 +192,10 @@ double ViewAngle(const Intrinsics& k, int width, int height) {
     const double rd = std::hypot((px.x() - k.cx) / k.fx, (px.y() - k.cy) / k.fy);
     corner = std::max(corner, Invert(radius, rd, turn));
   }
-  // 10 % beyond the corners: on the pinhole's plane, as the image's own margin.
-  const double margin = fisheye ? 1.1 * corner : std::atan(1.1 * std::tan(corner));
+  // kBeyondCorners beyond the corners: on the pinhole's plane, as the image's own margin.
+  constexpr double kBeyondCorners = 1.1;
+  const double margin =
+      fisheye ? kBeyondCorners * corner : std::atan(kBeyondCorners * std::tan(corner));
   return std::min({margin, turn, M_PI});
 }
 

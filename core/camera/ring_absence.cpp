@@ -74,7 +74,10 @@ struct BandCover {
 BandCover CoverOfBand(const std::vector<std::vector<cv::Point>>& contours,
                       const std::vector<cv::Vec4i>& hierarchy, size_t index, const Ellipse& outer,
                       double ratio, const cv::Size& image) {
-  const double rim = std::max(3.0, 0.15 * outer.a);  // pixels beyond kOnEdgePx
+  // Pixels beyond kOnEdgePx read as the rim around the ring: 15 % of its outer semi-axis, and 3
+  // px at least on a small ring.
+  constexpr double kRimShare = 0.15, kMinRimPx = 3.0;
+  const double rim = std::max(kMinRimPx, kRimShare * outer.a);
   const int half = static_cast<int>(outer.a + kOnEdgePx + rim + 2);
   const cv::Rect box = (cv::boundingRect(contours[index]) |
                         cv::Rect(static_cast<int>(outer.centre.x()) - half,

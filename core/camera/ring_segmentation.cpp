@@ -159,7 +159,11 @@ std::vector<Eigen::Vector2d> FindEdgePoints(const cv::Mat& image, const EdgeGuid
       grad[static_cast<size_t>(i)] = rising ? g : -g;
       if (grad[static_cast<size_t>(i)] > best) best = grad[static_cast<size_t>(i)], best_i = i;
     }
-    if (best_i <= 0 || best_i >= n || best < 8.0) continue;  // no edge, or at the search's end
+    // Grey levels across one pixel's step below which the strongest gradient along the normal is
+    // the image's noise, not the ring's edge (the step's own test, EdgeByArea's, uses the same
+    // levels between the plateaus).
+    constexpr double kMinEdgeGradient = 8.0;
+    if (best_i <= 0 || best_i >= n || best < kMinEdgeGradient) continue;  // or at the search's end
     const double peak = -o.edge_search_px + best_i * step;
     if (const auto edge = EdgeByArea(image, q, normal, peak, rising)) {
       out.push_back(q + edge->s * normal);

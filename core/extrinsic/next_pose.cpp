@@ -31,6 +31,9 @@ constexpr double kPitchesDeg[] = {-20, 0, 20};
 constexpr double kMaxViewAngleDeg = 60;
 constexpr double kImageMarginFraction = 0.05;
 constexpr int kCirclePoints = 16;
+// m: a candidate's circle nearer the camera's plane than this is not in view (a pinhole takes
+// points ahead only, and a fisheye's board in front of it too).
+constexpr double kMinCameraDepthM = 0.1;
 
 // An orthonormal basis whose third column is the unit `z`.
 Eigen::Matrix3d BasisAlong(const Eigen::Vector3d& z) {
@@ -86,7 +89,7 @@ bool CircleInImage(const Rigid3& T, const Eigen::Vector3d& centre, const Eigen::
     const double a = 2 * M_PI * i / kCirclePoints;
     const Eigen::Vector3d p =
         T * (centre + radius * (std::cos(a) * b.col(0) + std::sin(a) * b.col(1)));
-    if (p.z() <= 0.1) return false;  // a pinhole takes points ahead; a fisheye's board too
+    if (p.z() <= kMinCameraDepthM) return false;
     const Eigen::Vector2d q = ProjectPoint(k, p);
     if (!q.allFinite() || q.x() < margin || q.y() < margin || q.x() > w - margin ||
         q.y() > h - margin)

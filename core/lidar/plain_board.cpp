@@ -41,6 +41,16 @@ constexpr size_t kInsidePoints = 300;
 // m: parts of a cluster's flat points this close are one flat thing: 1.5 times a VLP-16's layer
 // spacing (2 deg) at 5 m. Boards beyond some 7 m, or lidars with wider spacing, may fall apart.
 constexpr double kPartTolerance = 1.5 * 5.0 * 2 * M_PI / 180;
+// Azimuth steps between a board's last beam and the layer's next one beyond which a return was
+// lost there (the beam beyond the edge went unanswered): more than one step and a half, which
+// the azimuths' own jitter never makes.
+constexpr double kLostBeamSteps = 1.5;
+// deg: the azimuth step taken when the scans give none (a single beam a layer): a VLP-16's at
+// 10 Hz.
+constexpr double kFallbackAzimuthStepDeg = 0.2;
+// Up to one layer step of a board's top and bottom is not seen, and a tenth more for the range
+// noise: the board's extent the layers can show falls short of the board by that much.
+constexpr double kUnseenLayerSteps = 1.1;
 
 }  // namespace
 
@@ -60,7 +70,7 @@ std::vector<PlainBoardDetection> FindPlainBoards(const std::vector<Beam>& beams,
     layers[s] = LayersByAzimuth(beams, s);
     if (step == 0) step = EstimateAzimuthStep(layers[s]);
   }
-  if (step <= 0) step = 0.2 * M_PI / 180;
+  if (step <= 0) step = kFallbackAzimuthStepDeg * M_PI / 180;
   int layer_count = 0;
   for (const Beam& b : beams) layer_count = std::max(layer_count, b.layer + 1);
   for (int s = 0; s < scans; ++s)
@@ -185,9 +195,9 @@ std::vector<PlainBoardDetection> FindPlainBoards(const std::vector<Beam>& beams,
         const double n = static_cast<double>(d.board_points.size());
         d.normal_sigma =
             std::sqrt(scatter / std::max(1.0, n - 3) / std::max(eig.eigenvalues()(1), 1e-12));
-        // Layers sample the board: up to one layer step (and a tenth for noise) is not seen at its
-        // top and bottom, and a fan lower than the board sees a band of it only.
-        const double spacing = mean.norm() * 1.1 * widest_gap;
+        // Layers sample the board: kUnseenLayerSteps of it is not seen at its top and bottom, and a
+        // fan lower than the board sees a band of it only.
+        const double spacing = mean.norm() * kUnseenLayerSteps * widest_gap;
         const double seen = std::min(shorter, mean.norm() * fan);
         if (major > (1 + o.size_tolerance) * diagonal + spacing ||
             minor < (1 - o.size_tolerance) * seen - 2 * spacing || major < 0.5 * shorter)
@@ -213,7 +223,7 @@ std::vector<PlainBoardDetection> FindPlainBoards(const std::vector<Beam>& beams,
             double azimuth = end->azimuth + (side == 0 ? -step : step) / 2;
             if (next >= 0 && next < static_cast<long>(all.size())) {
               const Beam* beyond = all[static_cast<size_t>(next)];
-              const bool lost = std::abs(beyond->azimuth - end->azimuth) > 1.5 * step;
+              const bool lost = std::abs(beyond->azimuth - end->azimuth) > kLostBeamSteps * step;
               if (!lost && beyond->range < end->range + jump(end->range)) continue;  // hidden
               if (!lost) azimuth = (beyond->azimuth + end->azimuth) / 2;
             }

@@ -14,6 +14,10 @@ namespace ringcal::pipeline {
 
 namespace {
 
+// m: an outline with a point nearer the camera's plane than this (or behind it: a transform far
+// off) is not drawn; a projection there would throw the outline across the picture.
+constexpr double kMinDrawnDepthM = 0.05;
+
 // The range colours' key, at the picture's bottom left: the scale as a bar between its two ends
 // in metres, on a dark backing so that it reads over any image. Sized to the picture.
 void DrawRangeLegend(cv::Mat& out, const cv::Mat& lut, double lo, double hi) {
@@ -86,7 +90,7 @@ std::vector<Eigen::Vector2d> LidarCircleInImage(const lidar::LidarDetection& lid
   const std::vector<Eigen::Vector3d> circle = extrinsic::SampleCircle(c, count);
   // Part of it behind the camera (a transform far off): nothing a closed outline could show.
   for (const Eigen::Vector3d& p : circle)
-    if (!(p.z() > 0.05)) return {};
+    if (!(p.z() > kMinDrawnDepthM)) return {};
   return ProjectPoints(k, circle);
 }
 
@@ -97,7 +101,7 @@ std::vector<Eigen::Vector2d> OutlineInImage(const std::array<Eigen::Vector3d, 4>
     for (int s = 0; s < per_side; ++s) {
       const Eigen::Vector3d p =
           corners[i] + (corners[(i + 1) % corners.size()] - corners[i]) * (s / double(per_side));
-      if (!(p.z() > 0.05)) return {};
+      if (!(p.z() > kMinDrawnDepthM)) return {};
       outline.push_back(p);
     }
   return ProjectPoints(k, outline);

@@ -15,6 +15,11 @@ constexpr double kDeg = M_PI / 180.0;
 constexpr int kMaxTries = 20000;
 // deg: the hole stays this far inside a rosette's field of view (its edge is sampled thinly).
 constexpr double kRosetteMarginDeg = 1.0;
+// m: a sampled target's centre at least this far ahead of the camera, and every point of its
+// outline this far (a pinhole sees points ahead only; a fisheye's board stays in front too);
+// its face turned from the camera's ray by at most kMaxFaceAngleDeg (not grazing).
+constexpr double kMinCentreDepthM = 0.5, kMinOutlineDepthM = 0.2;
+constexpr double kMaxFaceAngleDeg = 75.0;
 
 // A board at `centre` (lidar frame) facing the lidar, then turned by yaw (about the lidar's z),
 // pitch (about the board's x) and roll (about its normal).
@@ -98,12 +103,12 @@ bool TargetInImage(const Board& target, const SimulationOptions& o) {
   const Rigid3 T_camera_board = o.T_camera_lidar * target.T_lidar_board;
   const Eigen::Vector3d c = BoardCentre(T_camera_board);
   const Eigen::Vector3d n = BoardNormal(T_camera_board);
-  if (c.z() < 0.5) return false;
-  if (n.dot(-c.normalized()) < std::cos(75.0 * kDeg)) return false;  // front face, not grazing
+  if (c.z() < kMinCentreDepthM) return false;
+  if (n.dot(-c.normalized()) < std::cos(kMaxFaceAngleDeg * kDeg)) return false;
   std::vector<Eigen::Vector3d> ring;
   for (const Eigen::Vector3d& q : TargetOutline(target.shape)) {
     const Eigen::Vector3d p = T_camera_board * q;
-    if (p.z() < 0.2) return false;  // ahead of the camera, a fisheye's too
+    if (p.z() < kMinOutlineDepthM) return false;
     ring.push_back(p);
   }
   // Inside a fisheye's field of view, by as much as the image margin.
