@@ -13,7 +13,6 @@
 #include "io/image_io.h"
 #include "io/intrinsics_io.h"
 #include "io/scan_io.h"
-#include "lidar/board_finder.h"
 
 namespace ringcal::cli {
 
@@ -67,8 +66,7 @@ int RunCheck(const CheckOptions& o) {
                 std::to_string(r.y) + "), outside the " + size + " image");
     }
     const auto& box = dataset->LidarRoiOf(pose);
-    const lidar::RegionOfInterest roi =
-        box ? lidar::RegionOfInterest::Of(*box) : lidar::RegionOfInterest{};  // everywhere
+    const std::optional<LidarBox>& roi = box;  // none: everywhere
     size_t points = 0, inside = 0;
     bool layers = true;
     for (const std::string& s : pose.scans) {
@@ -79,8 +77,7 @@ int RunCheck(const CheckOptions& o) {
       }
       points += scan->points.size();
       layers = layers && scan->has_layer;
-      for (const ScanPoint& p : scan->points)
-        inside += roi.Contains(Eigen::Vector3d(p.x, p.y, p.z));
+      for (const ScanPoint& p : scan->points) inside += !roi || roi->Contains(p.x, p.y, p.z);
     }
     if (box && points > 0 && inside == 0)
       problem("pose '" + pose.id + "': none of its " + std::to_string(points) +

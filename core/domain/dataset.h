@@ -23,6 +23,10 @@ struct CameraSpec {
 // the board only among the points inside, for a scene with other boards or holed walls.
 struct LidarBox {
   std::array<double, 3> min{}, max{};
+  // Whether (x, y, z) lies inside, its faces included.
+  bool Contains(double x, double y, double z) const {
+    return x >= min[0] && x <= max[0] && y >= min[1] && y <= max[1] && z >= min[2] && z <= max[2];
+  }
   bool operator==(const LidarBox& o) const { return min == o.min && max == o.max; }
 };
 

@@ -13,19 +13,6 @@
 
 namespace ringcal::lidar {
 
-// An axis-aligned box in the lidar frame: only points inside are considered.
-struct RegionOfInterest {
-  Eigen::Vector3d min = Eigen::Vector3d::Constant(-1e9);
-  Eigen::Vector3d max = Eigen::Vector3d::Constant(1e9);
-  static RegionOfInterest Of(const LidarBox& box) {
-    return {Eigen::Vector3d(box.min[0], box.min[1], box.min[2]),
-            Eigen::Vector3d(box.max[0], box.max[1], box.max[2])};
-  }
-  bool Contains(const Eigen::Vector3d& p) const {
-    return (p.array() >= min.array()).all() && (p.array() <= max.array()).all();
-  }
-};
-
 struct BoardFinderOptions {
   double plane_threshold = 0.06;    // m, RANSAC inlier distance (3 sigma of the range noise)
   double cluster_tolerance = 0.5;   // m, parts of the plane's inliers closer than this are one

@@ -188,7 +188,8 @@ LidarDetection DetectLidarTarget(const std::vector<Scan>& scans, const TargetSpe
   for (size_t s = 0; s < scans.size(); ++s) {
     std::string note;
     std::function<bool(const Eigen::Vector3d&)> inside;
-    if (o.roi) inside = [&](const Eigen::Vector3d& p) { return o.roi->Contains(p); };
+    if (o.roi)
+      inside = [&](const Eigen::Vector3d& p) { return o.roi->Contains(p.x(), p.y(), p.z()); };
     AppendBeams(scans[s], static_cast<int>(s), o.layers, &note, inside, &beams);
     if (!note.empty()) d.notes.push_back("scan " + std::to_string(s) + ": " + note);
   }

@@ -19,8 +19,8 @@ struct LidarDetectionOptions {
   LayerOptions layers;
   GapOptions gaps;
   BoardFinderOptions board;
-  std::optional<RegionOfInterest> roi;  // only points inside are used
-  bool correct_edge_bias = true;        // see BorderPoints()
+  std::optional<LidarBox> roi;    // lidar frame: only points inside are used
+  bool correct_edge_bias = true;  // see BorderPoints()
   // Fewer layers crossing the hole: the pose is not used. Two chords fix a circle of known radius;
   // one leaves two places for it.
   int min_layers_on_hole = 2;

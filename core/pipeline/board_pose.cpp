@@ -60,13 +60,13 @@ void DetectBoardPose(const cv::Mat& gray, const std::vector<Scan>& scans, const 
   TakeCameraBoard(DetectChessboardPose(gray, k, target, options.chessboard), s);
 
   // The default box holds everything.
-  lidar::RegionOfInterest roi = options.lidar.roi.value_or(lidar::RegionOfInterest{});
-  const bool boxed = options.lidar.roi || dataset.LidarRoiOf(entry);
-  if (const auto& box = dataset.LidarRoiOf(entry)) roi = lidar::RegionOfInterest::Of(*box);
+  std::optional<LidarBox> roi = options.lidar.roi;
+  if (const auto& box = dataset.LidarRoiOf(entry)) roi = *box;
+  const bool boxed = roi.has_value();
   std::vector<lidar::Beam> beams;
   for (size_t i = 0; i < scans.size(); ++i)
     for (lidar::Beam& b : lidar::ToBeams(scans[i], static_cast<int>(i), options.lidar.layers))
-      if (roi.Contains(b.point)) beams.push_back(b);
+      if (!roi || roi->Contains(b.point.x(), b.point.y(), b.point.z())) beams.push_back(b);
   lidar::LidarDetection& d = s->lidar;
   for (const lidar::Beam& b : beams) d.layers = std::max(d.layers, b.layer + 1);
   if (beams.empty()) {

@@ -49,7 +49,7 @@ PoseState DetectPose(const Dataset& dataset, const PoseEntry& entry, const Intri
       return state;
     }
     lidar::LidarDetectionOptions lidar = options.lidar;
-    if (const auto& box = dataset.LidarRoiOf(entry)) lidar.roi = lidar::RegionOfInterest::Of(*box);
+    if (const auto& box = dataset.LidarRoiOf(entry)) lidar.roi = *box;
     if (scans.empty())
       state.lidar.verdict = no_scan;
     else

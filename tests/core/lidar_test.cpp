@@ -169,13 +169,12 @@ TEST(LidarDetection, ARegionOfInterestKeepsOrExcludesTheTarget) {
   for (int k = 0; k < 5; ++k) scans.push_back(sim::SimulateScan((*poses)[0].scene, o.lidar, rng));
   const Eigen::Vector3d c = sim::BoardCentre((*poses)[0].scene.boards[0].T_lidar_board);
   lidar::LidarDetectionOptions around;
-  around.roi = lidar::RegionOfInterest{c - Eigen::Vector3d::Constant(1.0),
-                                       c + Eigen::Vector3d::Constant(1.0)};
+  around.roi = LidarBox{{c.x() - 1, c.y() - 1, c.z() - 1}, {c.x() + 1, c.y() + 1, c.z() + 1}};
   const auto inside = lidar::DetectLidarTarget(scans, {}, around);
   ASSERT_TRUE(inside.usable) << inside.verdict;
   EXPECT_LT((inside.centre - c).norm(), 0.015);
   lidar::LidarDetectionOptions elsewhere;
-  elsewhere.roi = lidar::RegionOfInterest{Eigen::Vector3d(0, 20, -1), Eigen::Vector3d(5, 25, 1)};
+  elsewhere.roi = LidarBox{{0, 20, -1}, {5, 25, 1}};
   const auto outside = lidar::DetectLidarTarget(scans, {}, elsewhere);
   EXPECT_FALSE(outside.usable);
   EXPECT_NE(outside.verdict.find("region of interest"), std::string::npos) << outside.verdict;
