@@ -59,7 +59,7 @@ void DetectBoardPose(const cv::Mat& gray, const std::vector<Scan>& scans, const 
   const TargetSpec& target = dataset.target;
   TakeCameraBoard(DetectChessboardPose(gray, k, target, options.chessboard), s);
 
-  // The default box holds everything.
+  // No box: every point.
   std::optional<LidarBox> roi = options.lidar.roi;
   if (const auto& box = dataset.LidarRoiOf(entry)) roi = *box;
   const bool boxed = roi.has_value();

@@ -36,8 +36,7 @@ constexpr int kPickMinPoints = 4;  // points that make a surface around the ray
 // front of `picked` whose points within the ring's outer radius of the ray surround it
 // (kPickMaxGapDeg), taken over the ring's diameter in depth from the nearest of them (a ring
 // turned up to 45 deg from the ray spans no more), and the point returned lies on the ray at
-// their mean depth. Otherwise,
-// and for a target without a hole, `picked`.
+// their mean depth. Otherwise, and for a target without a hole, `picked`.
 Eigen::Vector3d TargetAlongRay(const std::vector<Eigen::Vector3d>& points,
                                const Eigen::Vector3d& eye, const Eigen::Vector3d& picked,
                                const TargetSpec& target);

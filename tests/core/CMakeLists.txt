@@ -1,7 +1,7 @@
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs imgproc)
 # The engine's tests link no OpenCV image codecs: ringcal reads and writes PNG and JPEG itself
 # (io/png_jpeg.h), and imgcodecs brings GDAL and some 120 libraries whose loading took two thirds
-# of every test process's start (0.11 s against 0.04 s, measured with perf: the dynamic loader's
+# of every test process's start (0.11 s against 0.05 s, measured with perf: the dynamic loader's
 # symbol lookups). Only the codecs' own tests, which compare ringcal's with OpenCV's, take them.
 find_package(nlohmann_json 3 REQUIRED)
 ringcal_test(ringcal_core_tests core

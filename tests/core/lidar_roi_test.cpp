@@ -124,9 +124,9 @@ TEST(LidarRoi, TheBoxAroundAPickedPointHoldsTheWholeBoard) {
   EXPECT_LT((boxed->poses()[0].lidar.centre - found.centre).norm(), 0.005);
 }
 
-// A click in the ring's hole: the view picks what lies behind the target (here a wall 2 m behind
-// it), and the point the click means is the target's, on the ray at the board's depth. A click on
-// the board itself, or for a chessboard, is the point picked.
+// A click in the ring's hole: the view picks what lies behind the target (here a point 2 m behind
+// it along the ray, where a wall would be), and the point the click means is the target's, on the
+// ray at the board's depth. A click on the board itself, or for a chessboard, is the point picked.
 TEST(LidarRoi, AClickInTheHoleMeansTheTargetNotTheWallBehind) {
   auto session = pipeline::Session::Open(kSample, {}, {}, nullptr);
   ASSERT_TRUE(session.ok()) << session.message();
