@@ -7,6 +7,7 @@
 
 #include "camera/camera_detector.h"
 #include "extrinsic/calibrate.h"
+#include "geometry/rotation.h"
 #include "lidar/lidar_detector.h"
 #include "pipeline/ring_pair.h"
 #include "sim/camera_sim.h"
@@ -87,15 +88,28 @@ TEST_F(SimulatedRigs, RefinementMeetsTheBoundsAndBeatsArunAndIcp) {
 }
 
 TEST_F(SimulatedRigs, ReportedSigmaIsOfTheSizeOfTheErrors) {
-  // Per seed the error cannot be compared with a sigma; over the seeds, each axis' error must be
-  // within 4 sigma (the spread-over-20-seeds check is in the benchmark).
+  // Per seed the error cannot be compared with a sigma; each axis' error must be within 4 sigma,
+  // and over the 4 seeds' 24 axes the errors over their 1-sigma must not be small either: their
+  // RMS is about 1 for an honest 1-sigma (one three times too large gives 0.33; an honest one falls
+  // below 0.45 once in 600, even were the 24 errors only 12 independent ones). The spread over 20
+  // seeds is the benchmark's.
+  double sum2 = 0;
+  int axes = 0;
   for (const Rig& rig : *rigs) {
     const auto s = extrinsic::Calibrate(rig.pairs);
     ASSERT_TRUE(s.covariance.has_value());
-    const Eigen::Vector3d dt = s.T_camera_lidar.translation() - rig.truth.translation();
-    for (int k = 0; k < 3; ++k)
-      EXPECT_LT(std::abs(dt(k)), 4 * std::sqrt((*s.covariance)(3 + k, 3 + k)) + 1e-3);
+    Eigen::Matrix<double, 6, 1> e;
+    e.head<3>() = RotationVectorFromMatrix(rig.truth.RotationMatrix().transpose() *
+                                           s.T_camera_lidar.RotationMatrix());
+    e.tail<3>() = s.T_camera_lidar.translation() - rig.truth.translation();
+    for (int k = 0; k < 6; ++k) {
+      const double sigma = std::sqrt((*s.covariance)(k, k));
+      EXPECT_LT(std::abs(e(k)), 4 * sigma + (k < 3 ? 1e-5 : 1e-3)) << "axis " << k;
+      sum2 += std::pow(e(k) / sigma, 2);
+      ++axes;
+    }
   }
+  EXPECT_GT(std::sqrt(sum2 / axes), 0.45) << "the 1-sigma is larger than the errors";
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
-// The circle fit's cost functors: residuals at hand-computed points, and Ceres' GradientChecker.
-#include <ceres/gradient_checker.h>
+// The circle fit's cost functors: residuals at hand-computed points (their derivatives are Ceres'
+// automatic ones, which need no test here), and a derivative that must stay finite.
+#include <ceres/cost_function.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -55,23 +56,30 @@ TEST(CircleCost, BoardPlaneResidualIsTheDistanceAlongTheBeam) {
   EXPECT_NEAR(r[0], std::hypot(6.0, 6.0) / 6.0, 1e-12);
 }
 
-void ExpectGradientsMatch(ceres::CostFunction* raw, std::vector<const double*> parameters) {
-  std::unique_ptr<ceres::CostFunction> cost(raw);
-  ceres::NumericDiffOptions numeric;
-  const std::vector<const ceres::Manifold*>* no_manifolds = nullptr;
-  ceres::GradientChecker checker(cost.get(), no_manifolds, numeric);
-  ceres::GradientChecker::ProbeResults results;
-  // Ceres' numeric derivatives are good to some 1e-5 here (checked by hand with central
-  // differences): a tolerance of 1e-4 still catches any wrong term of the analytic Jacobian.
-  EXPECT_TRUE(checker.Probe(parameters.data(), 1e-4, &results)) << results.error_log;
+TEST(CircleCost, TheFreeRadiusResidualIsTheFixedOnesAtThatRadius) {
+  const double centre[3] = {4.9, 0.2, -0.05}, angles[2] = {0.1, 3.0};
+  const Eigen::Vector3d p(5.1, 0.4, 0.12);
+  for (const double radius : {0.2, 0.25, 0.3}) {
+    double fixed[1], free[1];
+    ASSERT_TRUE(CircleBorderCost(p, radius, 0.01)(centre, angles, fixed));
+    ASSERT_TRUE(FreeRadiusBorderCost(p, 0.01)(centre, angles, &radius, free));
+    EXPECT_DOUBLE_EQ(fixed[0], free[0]) << radius;
+  }
 }
 
-TEST(CircleCost, GradientsMatchNumericDifferentiation) {
-  const double centre[3] = {4.9, 0.2, -0.05}, angles[2] = {0.1, 3.0}, radius[1] = {0.25};
-  const Eigen::Vector3d p(5.1, 0.4, 0.12);
-  ExpectGradientsMatch(CircleBorderCost::Create(p, 0.23, 0.01), {centre, angles});
-  ExpectGradientsMatch(FreeRadiusBorderCost::Create(p, 0.01), {centre, angles, radius});
-  ExpectGradientsMatch(BoardPlaneCost::Create(p, 0.02), {centre, angles});
+// A border point on the circle's axis (a degenerate start, or a point through the hole's
+// middle): the residual's derivative stays finite, which the solver needs to move off it.
+TEST(CircleCost, TheDerivativeOnTheAxisItselfIsFinite) {
+  const double centre[3] = {5, 0, 0}, angles[2] = {0, M_PI};
+  const double* parameters[] = {centre, angles};
+  std::unique_ptr<ceres::CostFunction> cost(
+      CircleBorderCost::Create(Eigen::Vector3d(5, 0, 0), 0.23, 0.01));
+  double residual[1], d_centre[3], d_angles[2];
+  double* jacobians[] = {d_centre, d_angles};
+  ASSERT_TRUE(cost->Evaluate(parameters, residual, jacobians));
+  EXPECT_NEAR(residual[0], -0.23 / 0.01, 1e-6);
+  for (const double d : {d_centre[0], d_centre[1], d_centre[2], d_angles[0], d_angles[1]})
+    EXPECT_TRUE(std::isfinite(d));
 }
 
 }  // namespace

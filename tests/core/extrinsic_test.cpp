@@ -1,5 +1,4 @@
 // The extrinsic solver on synthetic circle pairs with known truth.
-#include <ceres/gradient_checker.h>
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -253,7 +252,7 @@ TEST(Calibrate, ACancelDuringLeaveOneOutStopsIt) {
   }
 }
 
-TEST(PointCost, ResidualAndGradientsAreRight) {
+TEST(PointCost, TheResidualIsTheWeightedDifferenceOfThePoints) {
   const double pose[7] = {0.1, -0.2, 0.05, std::sqrt(1 - 0.01 - 0.04 - 0.0025), 0.3, -0.1, 2.0};
   const Eigen::Vector3d l(5, 1, -0.2), c(1, 2, 3);
   MatchedPointCost cost(l, c, Eigen::Matrix3d::Identity(), 0.5);
@@ -262,14 +261,6 @@ TEST(PointCost, ResidualAndGradientsAreRight) {
   const Eigen::Quaterniond q(pose[3], pose[0], pose[1], pose[2]);
   const Eigen::Vector3d expected = 0.5 * (c - (q * l + Eigen::Vector3d(0.3, -0.1, 2.0)));
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(r[i], expected(i), 1e-12);
-  std::unique_ptr<ceres::CostFunction> f(
-      MatchedPointCost::Create(l, c, Eigen::Matrix3d::Identity(), 0.5));
-  ceres::NumericDiffOptions numeric;
-  const std::vector<const ceres::Manifold*>* no_manifolds = nullptr;
-  ceres::GradientChecker checker(f.get(), no_manifolds, numeric);
-  ceres::GradientChecker::ProbeResults results;
-  const double* params[] = {pose};
-  EXPECT_TRUE(checker.Probe(params, 1e-6, &results)) << results.error_log;
 }
 
 }  // namespace
