@@ -9,6 +9,9 @@
 #include "pipeline/detections_json.h"
 #include "pipeline/pose_regions.h"
 #include "pipeline/session.h"
+#include "sim/lidar_presets.h"
+#include "sim/lidar_sim.h"
+#include "sim/pose_sampler.h"
 #include "test_util.h"
 
 namespace ringcal {
@@ -165,6 +168,42 @@ TEST(LidarRoi, AClickInTheHoleMeansTheTargetNotTheWallBehind) {
   TargetSpec chessboard = target;
   chessboard.type = TargetType::kChessboard;
   EXPECT_EQ(pipeline::TargetAlongRay(points, eye, wall, chessboard), wall);
+}
+
+// The same on the dense lidars, where a click in the hole is likeliest to reach the wall behind:
+// a 128-layer sweep and the Avia's rosette, the ground 1.7 m below, the simulator's wall 15 m
+// away. The view looks from behind and above the lidar through each hole's centre; the point
+// picked is the scan point behind the board nearest that ray (the wall's, or the ground's).
+TEST(LidarRoi, AClickInTheHoleMeansTheTargetOnDenseLidars) {
+  for (const auto& [name, scans] : {std::pair<std::string, int>{"os1-128", 1}, {"livox-avia", 5}}) {
+    sim::SimulationOptions o = sim::SimulationOptions::Default();
+    o.lidar = *sim::LidarPreset(name);
+    o.ground_height = 1.7;
+    o.poses = 3;
+    std::mt19937_64 rng(o.seed);
+    auto poses = sim::SamplePoses(o, rng);
+    ASSERT_TRUE(poses.ok()) << name << ": " << poses.message();
+    const TargetSpec target = sim::DatasetTarget(o.target);
+    for (const sim::SampledPose& pose : *poses) {
+      std::vector<Eigen::Vector3d> points;
+      for (int k = 0; k < scans; ++k)
+        for (const ScanPoint& p : sim::SimulateScan(pose.scene, o.lidar, rng).points)
+          points.emplace_back(p.x, p.y, p.z);
+      const Eigen::Vector3d c = sim::BoardCentre(pose.scene.boards[0].T_lidar_board);
+      const Eigen::Vector3d eye(-1.5, 0.3, 1.0);
+      const Eigen::Vector3d d = (c - eye).normalized();
+      Eigen::Vector3d behind = c + 2.0 * d;
+      double nearest = 0.05;  // m from the ray: what the view's picker would take
+      for (const Eigen::Vector3d& p : points) {
+        const double depth = (p - eye).dot(d);
+        const double off = ((p - eye) - depth * d).norm();
+        if (depth > (c - eye).dot(d) + 0.3 && off < nearest) nearest = off, behind = p;
+      }
+      const Eigen::Vector3d meant = pipeline::TargetAlongRay(points, eye, behind, target);
+      EXPECT_LT((meant - c).norm(), 0.1) << name << " " << pose.id << ": " << meant.transpose()
+                                         << " against the hole's centre " << c.transpose();
+    }
+  }
 }
 
 }  // namespace
