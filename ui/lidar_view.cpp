@@ -89,6 +89,7 @@ LidarView::LidarView(QWidget* parent) : QWidget(parent) {
   widget_->setRenderWindow(window_);
   all_ = new QCheckBox(tr("All poses"));
   colour_ = new QComboBox;
+  colour_->setObjectName("colourBy");
   colour_->addItems({tr("Colour by layer"), tr("Colour by intensity")});
   legend_ = new QLabel(Legend(TargetType::kRing));
   legend_->setWordWrap(true);

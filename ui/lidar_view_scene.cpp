@@ -8,6 +8,8 @@
 #include <vtkTextProperty.h>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QSignalBlocker>
+#include <QStandardItemModel>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -57,10 +59,23 @@ void LidarView::AddPose(size_t index, bool selected) {
   if (selected || all_->isChecked()) {
     std::vector<Eigen::Vector3d> pts;
     std::vector<Rgb> colours;
-    const bool by_intensity = colour_->currentIndex() == 1;
     static const std::vector<ScanPoint> kNone;
     const std::vector<ScanPoint>* read = selected ? &PointsOf(index) : PointsOfOther(index);
     const std::vector<ScanPoint>& points = read ? *read : kNone;
+    // Scans without layers (a non-repetitive lidar) have none to colour by, which would paint
+    // them one colour: their intensity, which shows the black ring, is what they are drawn in,
+    // and the combo says so.
+    const bool layered =
+        std::any_of(points.begin(), points.end(), [](const ScanPoint& p) { return p.layer >= 0; });
+    if (selected && !points.empty()) {
+      if (auto* model = qobject_cast<QStandardItemModel*>(colour_->model()))
+        model->item(0)->setEnabled(layered);
+      if (!layered && colour_->currentIndex() == 0) {
+        const QSignalBlocker quiet(colour_);
+        colour_->setCurrentIndex(1);
+      }
+    }
+    const bool by_intensity = colour_->currentIndex() == 1 || !layered;
     // Beside the selected pose, each other pose of "All poses" more thinly still.
     const size_t step = selected ? 1 : points.size() / kMaxDrawnPerOtherPose + 1;
     float top = 1;

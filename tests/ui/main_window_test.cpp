@@ -5,6 +5,7 @@
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <QApplication>
+#include <QComboBox>
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QMessageBox>
@@ -28,6 +29,8 @@
 #include "main_window.h"
 #include "picture_view.h"
 #include "pose_table_model.h"
+#include "sim/lidar_presets.h"
+#include "sim/simulator.h"
 #include "test_util.h"
 #include "ui_test_util.h"
 
@@ -88,6 +91,34 @@ TEST(MainWindow, TheFirstPosesPointsAreDrawnWhileThePosesAreDetected) {
   ASSERT_NE(reset, nullptr);
   reset->click();
   EXPECT_LE((view->WidgetPointOf(centre) - framed).manhattanLength(), 1);
+}
+
+// A non-repetitive lidar's scans have no layers: the 3D view colours them by intensity (the black
+// ring shows) and offers no colouring by layer; a spinning lidar's keep it.
+TEST(MainWindow, ScansWithoutLayersAreColouredByIntensity) {
+  test::TempDir dir;
+  sim::SimulationOptions o = sim::SimulationOptions::Default();
+  o.lidar = *sim::LidarPreset("livox-mid40");
+  o.poses = 2;
+  o.scans_per_pose = 2;
+  ASSERT_TRUE(sim::SimulateDataset(o, dir / "rosette").ok());
+  ui::MainWindow window;
+  window.show();
+  QSignalSpy detected(&window, &ui::MainWindow::detectionFinished);
+  ASSERT_TRUE(window.OpenDataset(QString::fromStdString((dir / "rosette").string())));
+  ASSERT_TRUE(detected.wait(20000));
+  window.SelectPose(0);
+  window.ShowView(2);
+  QApplication::processEvents();
+  auto* colour = window.lidar_view()->findChild<QComboBox*>("colourBy");
+  ASSERT_NE(colour, nullptr);
+  EXPECT_EQ(colour->currentIndex(), 1) << colour->currentText().toStdString();
+  EXPECT_FALSE(colour->model()->flags(colour->model()->index(0, 0)) & Qt::ItemIsEnabled);
+  OpenSample(window);  // the paper's 4 layers
+  window.SelectPose(0);
+  window.ShowView(2);
+  QApplication::processEvents();
+  EXPECT_TRUE(colour->model()->flags(colour->model()->index(0, 0)) & Qt::ItemIsEnabled);
 }
 
 TEST(MainWindow, TheLidarViewHoldsThePosesPointsAndCirclesAndTheCameraAfterCalibration) {
