@@ -47,7 +47,7 @@ constexpr size_t kVerdictCharsNarrow = 14, kVerdictCharsWide = 24;
 // looking at (600) and the summary (about 430) do not stand side by side.
 constexpr int kNarrowWindowPx = 1360;
 // Percent of the window's width a dock fitted to its contents may take: the pose table whole
-// (its six columns, 375 px with the thumbnails and ids of ten characters) beside a picture of
+// (its six columns, 375 px with the thumbnails and ids like pose10) beside a picture of
 // 600 px on a 1024 px screen; the summary in a wide window.
 constexpr int kPosesDockMaxShare = 38, kResultsDockMaxShare = 36;
 // Percent of the window's height the results take under the picture on a narrow window: the
