@@ -77,6 +77,7 @@ add_library(ringcal_core STATIC
   lidar/board_finder.cpp
   lidar/board_rectangle.cpp
   lidar/circle_fit.cpp
+  lidar/dense_border.cpp
   lidar/dense_hole.cpp
   lidar/hole_border.cpp
   lidar/hole_posterior.cpp

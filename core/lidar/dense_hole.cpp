@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "lidar/circle_fit.h"
+#include "lidar/dense_border.h"
 #include "lidar/hole_posterior.h"
 #include "lidar/hole_verdicts.h"
 #include "lidar/point_grid.h"
@@ -33,11 +34,6 @@ constexpr double kMinReach = 0.5;
 constexpr double kReportedReach = 3.0;
 constexpr double kGridCell = 0.01;   // m, the occupancy grid in the board plane
 constexpr int kMaxGridCells = 1000;  // per side (10 m): a larger "board" is not one
-// Directions around the hole for its border points: 72 where the cloud is dense, fewer where it
-// is sparse, so that each holds kPointsPerSector points of the band beyond the edge on average.
-constexpr int kMaxSectors = 72;
-constexpr int kMinSectors = 12;
-constexpr double kPointsPerSector = 4.0;
 // The centre's posterior (lidar/hole_posterior.h) is taken first over kWideHalfWidth each way
 // in kWideStep steps (more than the radius: an empty place that is the hole and an unswept part
 // of the board together leaves the centre anywhere in it), then kPosteriorHalfWidth each way in
@@ -56,9 +52,12 @@ constexpr double kSideBand = 0.15;
 // The border points' scatter is refused beyond this many of their expected gaps (an exponential
 // gap less its mean has that mean as its sigma).
 constexpr double kScatterSigmas = 2.5;
-constexpr double kDensityBand = 0.08;  // m beyond the edge, inside the ring, where density is read
 constexpr double kMinEmptyFraction = 0.6;  // the empty disc found is at least this share of r
 constexpr int kBorderRounds = 2;           // border points again from the fitted centre
+// Beams through the disc that show it is a hole even where the board points beyond its edge do
+// not close round it (a rosette's tracks cross the board far apart): one track across the hole
+// gives dozens, stray returns a few. As many stopped in front of the disc show a shadow instead.
+constexpr int kMinThroughBeams = 10;
 
 PlaneFit PlaneOf(const std::vector<const Beam*>& pts) {
   std::vector<Eigen::Vector3d> p;
@@ -117,25 +116,6 @@ std::vector<std::vector<const Beam*>> BoardParts(const std::vector<Beam>& beams,
   return boards;
 }
 
-// The board's points in the plane's coordinates, each moved along its beam onto the plane.
-struct InPlane {
-  Eigen::Vector3d origin, u, v;
-  std::vector<Eigen::Vector2d> q;
-};
-
-InPlane Project(const std::vector<const Beam*>& pts, const PlaneFit& plane) {
-  InPlane in;
-  in.origin = -plane.offset * plane.normal;
-  PlaneBasis(plane.normal, &in.u, &in.v);
-  for (const Beam* b : pts) {
-    const double den = plane.normal.dot(b->point);
-    const Eigen::Vector3d p =
-        std::abs(den) > 1e-9 ? Eigen::Vector3d(b->point * (-plane.offset / den)) : b->point;
-    in.q.emplace_back((p - in.origin).dot(in.u), (p - in.origin).dot(in.v));
-  }
-  return in;
-}
-
 // The centre of the largest empty disc inside the points' hull, and its radius (m).
 std::optional<std::pair<Eigen::Vector2d, double>> EmptiestPlace(
     const std::vector<Eigen::Vector2d>& q) {
@@ -163,71 +143,27 @@ std::optional<std::pair<Eigen::Vector2d, double>> EmptiestPlace(
       best * kGridCell);
 }
 
-struct DenseBorder {
-  std::vector<BorderPoint> points;
-  double sigma = 0;  // m, RMS of the points' expected gaps
-  int sectors = 0, sectors_seen = 0;
-};
-
-// Border points around centre c (plane coordinates), see DetectDenseHole.
-DenseBorder BorderAround(const InPlane& in, const Eigen::Vector2d& c, double r) {
-  int in_band = 0;
-  for (const Eigen::Vector2d& p : in.q) {
-    const double rho = (p - c).norm();
-    if (rho >= r && rho <= r + kDensityBand) ++in_band;
-  }
-  const int sectors =
-      std::clamp(static_cast<int>(in_band / kPointsPerSector), kMinSectors, kMaxSectors);
-  const double sector = 2 * M_PI / sectors;
-  std::vector<int> nearest(static_cast<size_t>(sectors), -1);
-  std::vector<int> count(static_cast<size_t>(sectors), 0);
-  for (size_t i = 0; i < in.q.size(); ++i) {
-    const Eigen::Vector2d d = in.q[i] - c;
-    const double rho = d.norm();
-    if (rho < 0.5 * r || rho > r + kDensityBand) continue;
-    const int k =
-        std::min(sectors - 1, static_cast<int>((std::atan2(d.y(), d.x()) + M_PI) / sector));
-    if (rho >= r) ++count[static_cast<size_t>(k)];
-    const int n = nearest[static_cast<size_t>(k)];
-    if (n < 0 || rho < (in.q[static_cast<size_t>(n)] - c).norm())
-      nearest[static_cast<size_t>(k)] = static_cast<int>(i);
-  }
-  DenseBorder out;
-  out.sectors = sectors;
-  std::vector<double> gaps;
-  for (int k = 0; k < sectors; ++k) {
-    const int n = nearest[static_cast<size_t>(k)];
-    if (n < 0) continue;
-    ++out.sectors_seen;
-    // Points beyond the edge at density lambda: the first one lies 1 / (lambda r dtheta) out on
-    // average; lambda from the sector's count in the band beyond the edge.
-    const double band_area = 0.5 * sector * (std::pow(r + kDensityBand, 2) - r * r);
-    const double lambda = std::max(1, count[static_cast<size_t>(k)]) / band_area;
-    const double gap = 1.0 / (lambda * r * sector);
-    const Eigen::Vector2d d = in.q[static_cast<size_t>(n)] - c;
-    const Eigen::Vector2d b = c + d.normalized() * std::max(0.0, d.norm() - gap);
-    BorderPoint p;
-    p.point = in.origin + b.x() * in.u + b.y() * in.v;
-    p.layer = -1;
-    out.points.push_back(p);
-    gaps.push_back(gap);
-  }
-  // The RMS of the expected gaps: what the border points' scatter about the circle should be.
-  double sum2 = 0;
-  for (double g : gaps) sum2 += g * g;
-  if (!gaps.empty()) out.sigma = std::sqrt(sum2 / static_cast<double>(gaps.size()));
-  return out;
+std::string EdgeSeen(const DenseBorder& border) {
+  if (border.bracketed)
+    return "the edge is seen between board and beams through at " +
+           std::to_string(border.points.size()) + " places";
+  return "the edge is seen in " + std::to_string(border.sectors_seen) + " of " +
+         std::to_string(border.sectors) + " directions";
 }
 
-LidarDetection FitBoard(const std::vector<const Beam*>& pts, const TargetSpec& target,
-                        const LidarDetectionOptions& o) {
+LidarDetection FitBoard(const std::vector<const Beam*>& pts, const std::vector<Beam>& beams,
+                        const TargetSpec& target, const LidarDetectionOptions& o) {
   LidarDetection d;
   for (const Beam* b : pts) d.board_points.push_back(b->point);
   const double r = target.inner_radius;
   PlaneFit plane = PlaneOf(pts);
   InPlane in = Project(pts, plane);
+  BeamsAcross across = BeamsThrough(beams, plane, in);
+  std::vector<Eigen::Vector2d> through = across.through;
   const auto empty = EmptiestPlace(in.q);
-  if (!empty || empty->second < kMinEmptyFraction * r) {
+  // The beams through show where the hole is (all lie in it); without them, the empty place.
+  const bool shown = static_cast<int>(through.size()) >= kMinThroughBeams;
+  if (!shown && (!empty || empty->second < kMinEmptyFraction * r)) {
     d.verdict = "no hole in the board's points (the widest empty place is " +
                 Centimetres(empty ? 2 * empty->second : 0.0) + " across)";
     return d;
@@ -237,11 +173,17 @@ LidarDetection FitBoard(const std::vector<const Beam*>& pts, const TargetSpec& t
   fit.radius = r;
   fit.plane_sigma = AlongBeamPlaneSigma(plane_points, plane);
   fit.robust_scale = o.robust_scale;
-  Eigen::Vector2d c = empty->first;
+  // Where the points put the hole, before border points are taken about it: the empty place or
+  // the beams' mean may lie several cm off (an unswept part of the board beside the hole, beams
+  // through one side of it).
+  Eigen::Vector2d c = PosteriorOfCentre(in.q, through, shown ? Mean(through) : empty->first, r,
+                                        kWideHalfWidth, kWideStep)
+                          .mean;
   CircleFitResult result;
   DenseBorder border;
   for (int round = 0; round < kBorderRounds; ++round) {
-    border = BorderAround(in, c, r);
+    if (round > 0) through = BeamsThrough(beams, plane, in).through;
+    border = BorderAround(in, through, c, r);
     if (border.points.size() < 3) break;
     fit.border_sigma = std::max(kMinFitSigma, border.sigma);
     fit.uncertainty = round == kBorderRounds - 1;  // the last fit's is the pose's
@@ -260,10 +202,12 @@ LidarDetection FitBoard(const std::vector<const Beam*>& pts, const TargetSpec& t
   }
   // The centre from the points themselves (the sectors' border points gave the plane and the
   // radius check).
-  const CentrePosterior wide = PosteriorOfCentre(in.q, c, r, kWideHalfWidth, kWideStep);
+  across = BeamsThrough(beams, plane, in);
+  through = across.through;
+  const CentrePosterior wide = PosteriorOfCentre(in.q, through, c, r, kWideHalfWidth, kWideStep);
   const double wide_sigma = std::sqrt(wide.covariance.eigenvalues().real().maxCoeff());
   const CentrePosterior post =
-      PosteriorOfCentre(in.q, wide.mean, r, kPosteriorHalfWidth, kPosteriorStep);
+      PosteriorOfCentre(in.q, through, wide.mean, r, kPosteriorHalfWidth, kPosteriorStep);
   Eigen::Matrix<double, 3, 2> uv;
   uv << in.u, in.v;
   const Eigen::Vector3d centre = in.origin + uv * post.mean;
@@ -293,7 +237,15 @@ LidarDetection FitBoard(const std::vector<const Beam*>& pts, const TargetSpec& t
     seen[static_cast<size_t>(std::min(k, kSides - 1))] = true;
   }
   const int sides = static_cast<int>(std::count(seen.begin(), seen.end(), true));
-  if (sides < kSides - 1) {
+  const auto in_disc = [&](const std::vector<Eigen::Vector2d>& q) {
+    return std::count_if(q.begin(), q.end(),
+                         [&](const auto& p) { return (p - post.mean).norm() < r; });
+  };
+  const auto through_disc = in_disc(through), stopped_disc = in_disc(across.stopped);
+  if (stopped_disc >= kMinThroughBeams && stopped_disc > through_disc) {
+    d.verdict = "the empty place in a plane's points is the shadow of something nearer (" +
+                std::to_string(stopped_disc) + " beams stopped in front of it), not the hole";
+  } else if (sides < kSides - 1 && through_disc < kMinThroughBeams) {
     d.verdict = "an empty place in the board's points, but board points just beyond its edge on " +
                 std::to_string(sides) + " of its " + std::to_string(kSides) +
                 " sides only: not the hole, or too little integrated";
@@ -303,8 +255,7 @@ LidarDetection FitBoard(const std::vector<const Beam*>& pts, const TargetSpec& t
         "pinned down: integrate longer";
   } else if (border.points.size() < 3 || std::max(sigma, wide_sigma) > kMaxCentreSigma) {
     d.verdict = "the hole's centre is known to " + Centimetres(std::max(sigma, wide_sigma)) +
-                " only (the edge is seen in " + std::to_string(border.sectors_seen) + " of " +
-                std::to_string(border.sectors) + " directions): integrate longer";
+                " only (" + EdgeSeen(border) + "): integrate longer";
   } else if (const std::string why = CircleVerdict(
                  result, target, o, std::max(o.max_border_rms, kScatterSigmas * border.sigma));
              !why.empty()) {
@@ -330,10 +281,13 @@ LidarDetection DetectDenseHole(const std::vector<Beam>& beams, const TargetSpec&
   std::optional<LidarDetection> best;
   std::vector<Eigen::Vector3d> usable;
   for (const auto& board : boards) {
-    LidarDetection c = FitBoard(board, target, o);
+    LidarDetection c = FitBoard(board, beams, target, o);
     if (c.usable) usable.push_back(c.centre);
-    if (!best || (c.usable && !best->usable) ||
-        (c.usable == best->usable && c.border_rms < best->border_rms)) {
+    // The usable one, else the one that came nearest (a hole found, then refused) so that its
+    // reason is the pose's, else the closest fit.
+    const auto rank = [](const LidarDetection& x) { return 2 * x.usable + !x.border.empty(); };
+    if (!best || rank(c) > rank(*best) ||
+        (rank(c) == rank(*best) && c.border_rms < best->border_rms)) {
       if (best && !best->verdict.empty()) d.notes.push_back("a board: " + best->verdict);
       best = std::move(c);
     } else {

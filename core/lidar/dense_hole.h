@@ -1,7 +1,8 @@
 // The hole in a cloud without layers: the integrated scans of a non-repetitive lidar (Livox),
 // whose beams draw a rosette rather than rows. There are no gaps along layers to follow; instead
-// the board is a plane of its size among the planes of the cloud, and the hole is the empty disc
-// in the board's points, projected along their beams onto the board plane.
+// the board is a plane of its size among the planes of the cloud, and the hole is the disc that
+// holds none of the board's points (projected along their beams onto the board plane) and all the
+// beams that went through the board to what is behind it.
 #pragma once
 
 #include <vector>
@@ -11,10 +12,9 @@
 
 namespace ringcal::lidar {
 
-// The pose's verdict, as DetectLidarTarget gives it. Border points: in each of 72 directions from
-// the hole's centre, the board point nearest the edge, moved toward the centre by the gap
-// expected between the edge and the first point beyond it (for points spread at the density
-// measured just outside the edge in that direction); that gap is also its sigma.
+// The pose's verdict, as DetectLidarTarget gives it. The hole's centre is the posterior of the
+// board points outside it and the beams that went through it (lidar/hole_posterior.h); its border
+// points for the plane and the radius check are lidar/dense_border.h's.
 LidarDetection DetectDenseHole(const std::vector<Beam>& beams, const TargetSpec& target,
                                const LidarDetectionOptions& options);
 

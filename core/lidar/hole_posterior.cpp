@@ -8,8 +8,9 @@ namespace ringcal::lidar {
 namespace {
 
 // Each point's position in the plane is known to kInPlaneSigma (m: the plane's error; the range
-// noise is along the beam, which the projection follows). A point inside the hole has
-// kStrayPointChance of being a stray return rather than proof against the place. Mass beyond
+// noise is along the beam, which the projection follows). A point inside the hole (or a beam
+// through outside it) has kStrayPointChance of being a stray return rather than proof against the
+// place. Mass beyond
 // kMaxEdgeMass at the grid's edge means the grid missed part of the posterior.
 constexpr double kInPlaneSigma = 0.003;
 constexpr double kStrayPointChance = 1e-3;
@@ -17,13 +18,19 @@ constexpr double kMaxEdgeMass = 0.01;
 
 }  // namespace
 
-CentrePosterior PosteriorOfCentre(const std::vector<Eigen::Vector2d>& q, const Eigen::Vector2d& c0,
-                                  double r, double half_width, double step) {
-  std::vector<Eigen::Vector2d> near;  // the points that can fall on either side of an edge
-  for (const Eigen::Vector2d& p : q) {
-    const double rho = (p - c0).norm();
-    if (std::abs(rho - r) < half_width * std::sqrt(2.0) + 4 * kInPlaneSigma) near.push_back(p);
-  }
+CentrePosterior PosteriorOfCentre(const std::vector<Eigen::Vector2d>& q,
+                                  const std::vector<Eigen::Vector2d>& through,
+                                  const Eigen::Vector2d& c0, double r, double half_width,
+                                  double step) {
+  // The points and beams that can fall on either side of an edge somewhere on the grid.
+  const auto can_cross = [&](const Eigen::Vector2d& p) {
+    return std::abs((p - c0).norm() - r) < half_width * std::sqrt(2.0) + 4 * kInPlaneSigma;
+  };
+  std::vector<Eigen::Vector2d> near, near_through;
+  for (const Eigen::Vector2d& p : q)
+    if (can_cross(p)) near.push_back(p);
+  for (const Eigen::Vector2d& p : through)
+    if (can_cross(p)) near_through.push_back(p);
   const int n = static_cast<int>(std::lround(half_width / step));
   const int side = 2 * n + 1;
   std::vector<double> log_post(static_cast<size_t>(side * side), 0.0);
@@ -37,6 +44,12 @@ CentrePosterior PosteriorOfCentre(const std::vector<Eigen::Vector2d>& q, const E
         if (x > 4) continue;  // surely outside: a factor of 1
         const double outside = x < -4 ? 0.0 : 0.5 * std::erfc(-x / M_SQRT2);
         l += std::log(std::max(outside, kStrayPointChance));
+      }
+      for (const Eigen::Vector2d& p : near_through) {
+        const double x = ((p - c).norm() - r) / kInPlaneSigma;
+        if (x < -4) continue;  // surely inside
+        const double inside = x > 4 ? 0.0 : 0.5 * std::erfc(x / M_SQRT2);
+        l += std::log(std::max(inside, kStrayPointChance));
       }
       log_post[static_cast<size_t>(iy * side + ix)] = l;
       top = std::max(top, l);
