@@ -29,6 +29,9 @@ constexpr double kThroughMargin = 0.15;
 constexpr double kMaxBracket = 2.0;
 constexpr double kBracketBand = 0.08;
 constexpr int kMinBracketed = 6;
+// Points of each kind near the edge the pairs are looked among (all pairs are tried: a long
+// integration's tens of thousands would take minutes).
+constexpr size_t kMaxBracketPoints = 3000;
 
 // The median distance from each of `q` to its nearest other (m): the pattern's spacing along its
 // tracks.
@@ -51,11 +54,17 @@ double Spacing(const std::vector<Eigen::Vector2d>& q) {
 // gap, its sigma is the gap over sqrt(12). Empty where too few pairs are found.
 DenseBorder BracketedBorder(const InPlane& in, const std::vector<Eigen::Vector2d>& through,
                             const Eigen::Vector2d& c, double r) {
-  std::vector<Eigen::Vector2d> board, beams;
-  for (const Eigen::Vector2d& p : in.q)
-    if (std::abs((p - c).norm() - r) < kBracketBand) board.push_back(p);
-  for (const Eigen::Vector2d& p : through)
-    if (std::abs((p - c).norm() - r) < kBracketBand) beams.push_back(p);
+  const auto near_edge = [&](const std::vector<Eigen::Vector2d>& q) {
+    std::vector<Eigen::Vector2d> out;
+    for (const Eigen::Vector2d& p : q)
+      if (std::abs((p - c).norm() - r) < kBracketBand) out.push_back(p);
+    // Every k-th only of a long integration: pairs are then farther apart, and their sigma says so.
+    const size_t stride = out.size() / kMaxBracketPoints + 1;
+    for (size_t i = 0; i * stride < out.size(); ++i) out[i] = out[i * stride];
+    out.resize((out.size() + stride - 1) / stride);
+    return out;
+  };
+  const std::vector<Eigen::Vector2d> board = near_edge(in.q), beams = near_edge(through);
   DenseBorder out;
   if (board.size() < 2 || beams.empty()) return out;
   const double limit = kMaxBracket * Spacing(board);
