@@ -1,6 +1,7 @@
 // The lidar side on every simulated lidar (sim/lidar_presets.h): for each preset, the share of
 // poses used, the clean poses refused, the hole's centre and normal errors against the
-// simulator's truth, and the detection time per pose. Poses are the simulator's own (a board
+// simulator's truth, the normal's error against the least any estimate from the board points can
+// have (n/bound), and the detection time per pose. Poses are the simulator's own (a board
 // whose hole at least 2 layers cross, or wholly inside a rosette's field of view), with the
 // ground `MOUNT` metres below the lidar.
 //   ringcal_bench_lidar_models [SEEDS=20] [POSES=8] [SCANS=0: the preset's own] [PRESET|all]
@@ -31,6 +32,23 @@ using bench::Percentile;
 
 namespace {
 
+// rad: the smallest 1-sigma (root of the covariance's trace) any unbiased estimate of the board's
+// normal can have from its points (the Cramer-Rao bound of a plane fit whose noise is the range
+// noise along each beam), about the true plane.
+double NormalBound(const std::vector<Eigen::Vector3d>& board, const Eigen::Vector3d& n,
+                   double range_noise) {
+  Eigen::Vector3d u, v;
+  lidar::PlaneBasis(n, &u, &v);
+  Eigen::Matrix3d fisher = Eigen::Matrix3d::Zero();
+  for (const Eigen::Vector3d& p : board) {
+    const double along = range_noise * std::abs(n.dot(p.normalized()));  // noise across the plane
+    const Eigen::Vector3d j(p.dot(u), p.dot(v), 1.0);
+    fisher += j * j.transpose() / (along * along);
+  }
+  const Eigen::Matrix3d c = fisher.inverse();
+  return std::sqrt(c(0, 0) + c(1, 1));
+}
+
 // Scans a pose by default: the paper's 10; 3 sweeps of a spinning lidar of many layers; 5 scans
 // of 0.1 s (0.5 s) of a rosette.
 int DefaultScans(const sim::LidarModel& m) {
@@ -54,9 +72,12 @@ int main(int argc, char** argv) {
                              : 1;
   // c/sig, n/sig: the median error over the detection's own 1-sigma (the root of its
   // covariance's trace): about 0.9 for a 3-d centre, 0.8 for a normal (2 free directions) when the
-  // estimator does what the data allow and says so.
-  std::printf("%-12s %5s %6s %8s %8s %8s %9s %6s %6s %9s %9s\n", "lidar", "scans", "poses",
-              "used %", "c med mm", "c p95 mm", "n med deg", "c/sig", "n/sig", "ms/pose", "points");
+  // estimator does what the data allow and says so. n/bound: the median normal error over
+  // NormalBound's: 0.67 (one direction much worse known than the other) to 0.83 (both alike) for
+  // an estimator that draws from the board points all they can tell, more for one that does not.
+  std::printf("%-12s %5s %6s %8s %8s %8s %9s %6s %6s %7s %9s %9s\n", "lidar", "scans", "poses",
+              "used %", "c med mm", "c p95 mm", "n med deg", "c/sig", "n/sig", "n/bound", "ms/pose",
+              "points");
   for (const std::string& name : sim::LidarPresetNames()) {
     if (only != "all" && only != name) continue;
     sim::SimulationOptions o = sim::SimulationOptions::Default();
@@ -64,7 +85,7 @@ int main(int argc, char** argv) {
     o.ground_height = mount;
     o.poses = poses;
     const int scans = scans_arg > 0 ? scans_arg : DefaultScans(o.lidar);
-    std::vector<double> centre_mm, normal_deg, centre_ratio, normal_ratio;
+    std::vector<double> centre_mm, normal_deg, centre_ratio, normal_ratio, normal_bound;
     int total = 0, refused = 0;
     double seconds = 0, points = 0;
     for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
@@ -148,16 +169,19 @@ int main(int argc, char** argv) {
                              180 / M_PI);
         centre_ratio.push_back(centre_mm.back() / 1000 /
                                std::sqrt(std::max(1e-18, det.centre_covariance.trace())));
+        normal_bound.push_back(
+            normal_deg.back() * M_PI / 180 /
+            NormalBound(det.board_points, sim::BoardNormal(T), o.lidar.range_noise));
         normal_ratio.push_back(normal_deg.back() * M_PI / 180 /
                                std::sqrt(std::max(1e-18, det.normal_covariance.trace())));
       }
     }
-    std::printf("%-12s %5d %6d %8.1f %8.2f %8.2f %9.3f %6.2f %6.2f %9.1f %9.0f\n", name.c_str(),
-                scans, total, 100.0 * (total - refused) / std::max(1, total),
+    std::printf("%-12s %5d %6d %8.1f %8.2f %8.2f %9.3f %6.2f %6.2f %7.2f %9.1f %9.0f\n",
+                name.c_str(), scans, total, 100.0 * (total - refused) / std::max(1, total),
                 Percentile(centre_mm, 0.5), Percentile(centre_mm, 0.95),
                 Percentile(normal_deg, 0.5), Percentile(centre_ratio, 0.5),
-                Percentile(normal_ratio, 0.5), 1000 * seconds / std::max(1, total),
-                points / std::max(1, total * scans));
+                Percentile(normal_ratio, 0.5), Percentile(normal_bound, 0.5),
+                1000 * seconds / std::max(1, total), points / std::max(1, total * scans));
     std::fflush(stdout);
   }
   return 0;
