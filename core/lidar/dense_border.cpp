@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <opencv2/imgproc.hpp>
 
 #include "lidar/circle_fit.h"
@@ -32,6 +33,9 @@ constexpr int kMinBracketed = 6;
 // Points of each kind near the edge the pairs are looked among (all pairs are tried: a long
 // integration's tens of thousands would take minutes).
 constexpr size_t kMaxBracketPoints = 3000;
+// Returns on the wrong side of the hole's edge a radius bound leaves out: a stray return or two
+// (a mixed edge return, a speck in the hole) must not set it.
+constexpr size_t kStrayReturns = 2;
 
 // The median distance from each of `q` to its nearest other (m): the pattern's spacing along its
 // tracks.
@@ -185,6 +189,21 @@ DenseBorder BorderAround(const InPlane& in, const std::vector<Eigen::Vector2d>& 
   for (double g : gaps) sum2 += g * g;
   if (!gaps.empty()) out.sigma = std::sqrt(sum2 / static_cast<double>(gaps.size()));
   return out;
+}
+
+std::optional<std::pair<double, double>> RadiusBounds(const std::vector<Eigen::Vector2d>& board,
+                                                      const std::vector<Eigen::Vector2d>& through,
+                                                      const Eigen::Vector2d& c) {
+  if (board.size() <= kStrayReturns || through.size() <= kStrayReturns) return std::nullopt;
+  const auto distances = [&](const std::vector<Eigen::Vector2d>& q) {
+    std::vector<double> d;
+    for (const Eigen::Vector2d& p : q) d.push_back((p - c).norm());
+    return d;
+  };
+  std::vector<double> out = distances(board), in = distances(through);
+  std::nth_element(out.begin(), out.begin() + kStrayReturns, out.end());
+  std::nth_element(in.begin(), in.begin() + kStrayReturns, in.end(), std::greater<double>());
+  return std::make_pair(in[kStrayReturns], out[kStrayReturns]);
 }
 
 }  // namespace ringcal::lidar

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "lidar/beams.h"
@@ -44,5 +46,13 @@ struct DenseBorder {
 
 DenseBorder BorderAround(const InPlane& in, const std::vector<Eigen::Vector2d>& through,
                          const Eigen::Vector2d& c, double r);
+
+// The hole's radius as the beams bound it about centre c (plane coordinates): at least the
+// distance of the farthest beams through, at most that of the nearest board points, a few of each
+// left out as stray returns. Unbiased where the border points of the density model are not (they
+// sit outside the edge between a rosette's far-apart tracks). Nullopt with too few of either.
+std::optional<std::pair<double, double>> RadiusBounds(const std::vector<Eigen::Vector2d>& board,
+                                                      const std::vector<Eigen::Vector2d>& through,
+                                                      const Eigen::Vector2d& c);
 
 }  // namespace ringcal::lidar

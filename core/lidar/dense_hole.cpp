@@ -242,6 +242,17 @@ LidarDetection FitBoard(const std::vector<const Beam*>& pts, const std::vector<B
                          [&](const auto& p) { return (p - post.mean).norm() < r; });
   };
   const auto through_disc = in_disc(through), stopped_disc = in_disc(across.stopped);
+  // Where the border is the density model's (no pairs bracket the edge), its free radius is
+  // biased outward between far-apart tracks: the radius check then takes the known radius's
+  // distance to the bounds the beams through and the board points set.
+  CircleFitResult checked = result;
+  if (!border.bracketed && through_disc >= kMinThroughBeams)
+    if (const auto bounds = RadiusBounds(in.q, through, post.mean)) {
+      const auto [lo, hi] = *bounds;
+      checked.free_radius = lo <= hi ? std::clamp(r, lo, hi) : 0.5 * (lo + hi);
+      checked.free_radius_sigma = 0;
+      d.free_radius = checked.free_radius;
+    }
   if (stopped_disc >= kMinThroughBeams && stopped_disc > through_disc) {
     d.verdict = "the empty place in a plane's points is the shadow of something nearer (" +
                 std::to_string(stopped_disc) + " beams stopped in front of it), not the hole";
@@ -257,7 +268,7 @@ LidarDetection FitBoard(const std::vector<const Beam*>& pts, const std::vector<B
     d.verdict = "the hole's centre is known to " + Centimetres(std::max(sigma, wide_sigma)) +
                 " only (" + EdgeSeen(border) + "): integrate longer";
   } else if (const std::string why = CircleVerdict(
-                 result, target, o, std::max(o.max_border_rms, kScatterSigmas * border.sigma));
+                 checked, target, o, std::max(o.max_border_rms, kScatterSigmas * border.sigma));
              !why.empty()) {
     d.verdict = why;
   } else {

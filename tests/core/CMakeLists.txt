@@ -24,6 +24,7 @@ ringcal_test(ringcal_core_tests core
     staged_outputs_test.cpp
     image_io_test.cpp
     image_roi_test.cpp
+    dense_hole_test.cpp
     hostile_input_test.cpp
     intrinsics_forms_test.cpp
     intrinsics_io_test.cpp

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "lidar/hole_posterior.h"
 #include "lidar/lidar_detector.h"
 #include "lidar/point_grid.h"
 #include "sim/lidar_presets.h"
@@ -189,29 +188,6 @@ TEST(LidarModels, ARosetteFindsTheHoleAsTheEmptyDiscOfTheBoard) {
   wrong.inner_radius = 0.17;
   const auto misfit = lidar::DetectLidarTarget(Scans((*poses)[0], o.lidar, 10, rng), wrong);
   EXPECT_FALSE(misfit.usable) << misfit.verdict;
-}
-
-// A board swept on one side of its hole only leaves the centre free to slide away from that side;
-// beams through the hole along that side (a rosette's track, returning from the wall) pin it.
-TEST(HolePosterior, BeamsThroughTheHolePinTheCentreTheBoardPointsLeaveFree) {
-  const double r = 0.23;
-  const Eigen::Vector2d truth(0.01, -0.02);
-  std::vector<Eigen::Vector2d> board, through;
-  for (int a = -60; a <= 60; a += 2)  // an arc of board points on the +x side, 2 mm out
-    board.push_back(
-        truth + (r + 0.002) * Eigen::Vector2d(std::cos(a * M_PI / 180), std::sin(a * M_PI / 180)));
-  const auto alone = lidar::PosteriorOfCentre(board, {}, Eigen::Vector2d::Zero(), r, 0.06, 0.002);
-  // Nothing holds the centre from moving toward -x: the posterior fills the grid that way.
-  EXPECT_TRUE(alone.clipped);
-  EXPECT_GT(std::sqrt(alone.covariance(0, 0)), 0.01);
-  for (double y = -0.1; y <= 0.1; y += 0.007)  // a track just inside the hole's +x edge
-    through.push_back(truth + Eigen::Vector2d(std::sqrt(r * r - y * y) - 0.002, y));
-  const auto pinned =
-      lidar::PosteriorOfCentre(board, through, Eigen::Vector2d::Zero(), r, 0.06, 0.002);
-  EXPECT_FALSE(pinned.clipped);
-  EXPECT_LT((pinned.mean - truth).norm(), 0.003);
-  EXPECT_LT(std::sqrt(pinned.covariance(0, 0)), 0.003);
-  EXPECT_GT(std::sqrt(pinned.covariance(0, 0)), 0.0003);  // neither zero
 }
 
 // An Avia integrated 0.5 s: poses whose hole lies where the rosette's tracks run far apart (seed
