@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "lidar/dense_border.h"
 #include "lidar/hole_posterior.h"
+#include "lidar/lidar_detector.h"
 
 namespace ringcal {
 namespace {
@@ -50,6 +52,44 @@ TEST(RadiusBounds, LieBetweenTheFarthestBeamThroughAndTheNearestBoardPoint) {
   EXPECT_NEAR(bounds->first, 0.226, 1e-3);
   EXPECT_NEAR(bounds->second, 0.232, 1e-3);
   EXPECT_FALSE(lidar::RadiusBounds(board, {through[0], through[1]}, c).has_value());
+}
+
+// A cloud without layers: random beams over +-10 deg, each returning from the first of a disc
+// of radius `occluder` at 3 m (none when 0), a 1 m board at 5 m (with the target's hole when
+// `hole`) and a wall at 10 m, all facing the lidar.
+Scan RandomBeams(double occluder, bool hole) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> angle(-10 * M_PI / 180, 10 * M_PI / 180);
+  Scan scan;
+  for (int k = 0; k < 60000; ++k) {
+    const Eigen::Vector3d dir(1.0, std::tan(angle(rng)), std::tan(angle(rng)));
+    double x = 10.0;
+    const Eigen::Vector3d at3 = dir * 3.0, at5 = dir * 5.0;
+    const double rho5 = at5.tail<2>().norm();
+    if (occluder > 0 && at3.tail<2>().norm() < occluder)
+      x = 3.0;
+    else if (std::abs(at5.y()) < 0.5 && std::abs(at5.z()) < 0.5 && !(hole && rho5 < 0.23))
+      x = 5.0;
+    const Eigen::Vector3d p = dir * x;
+    ScanPoint q;
+    q.x = static_cast<float>(p.x()), q.y = static_cast<float>(p.y()),
+    q.z = static_cast<float>(p.z());
+    scan.points.push_back(q);
+  }
+  return scan;
+}
+
+// A plain board with something round in front of it casts a shadow of the hole's size: no board
+// points there, as in a hole, but the beams stopped nearer instead of going through.
+TEST(DenseHole, AShadowOfTheHolesSizeIsNotTakenForTheHole) {
+  TargetSpec target;  // the ring: a 23 cm hole in a board of 3 outer radii (0.99 m)
+  const auto hole = lidar::DetectLidarTarget({RandomBeams(0.0, true)}, target);
+  ASSERT_TRUE(hole.usable) << hole.verdict;
+  EXPECT_LT((hole.centre - Eigen::Vector3d(5, 0, 0)).norm(), 0.005);
+  // An occluder 0.23 x 3 / 5 m across at 3 m: its shadow on the board is the hole's disc.
+  const auto shadow = lidar::DetectLidarTarget({RandomBeams(0.23 * 3 / 5, false)}, target);
+  EXPECT_FALSE(shadow.usable);
+  EXPECT_NE(shadow.verdict.find("shadow"), std::string::npos) << shadow.verdict;
 }
 
 }  // namespace
