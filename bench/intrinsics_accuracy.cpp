@@ -74,9 +74,9 @@ int main(int argc, char** argv) {
       const TargetIntrinsicsResult r = EstimateIntrinsicsFromRings(rings, t);
       errors[m].seconds +=
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      if (!r.ok) {
+      if (!r.usable) {
         ++errors[m].failed;
-        std::fprintf(stderr, "seed %d, %s: %s\n", seed, names[m], r.why.c_str());
+        std::fprintf(stderr, "seed %d, %s: %s\n", seed, names[m], r.verdict.c_str());
         continue;
       }
       errors[m].fx_pct.push_back(Pct(r.intrinsics.fx, truth.fx));

@@ -36,7 +36,7 @@ std::optional<CalibrationResult> SolveWithout(pipeline::Session& s, size_t from,
 // How the camera file fared on the corners of the poses the last solve took.
 void PrintRefit(const char* what, const pipeline::Session& s) {
   const auto& r = s.corner_refit();
-  if (!r || !r->ok) return;
+  if (!r || !r->usable) return;
   const Intrinsics& k = s.intrinsics();
   std::printf(
       "%scamera file against %d images' corners: F %.1f (at most %.1f)%s fx %.1f fy %.1f "

@@ -138,7 +138,7 @@ int main(int argc, char** argv) {
       session->Detect();
       const auto out = session->Solve();
       seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      if (const auto& refit = session->corner_refit(); refit && refit->ok) {
+      if (const auto& refit = session->corner_refit(); refit && refit->usable) {
         statistics.push_back(refit->statistic);
         refits += refit->StartRejected();
       }

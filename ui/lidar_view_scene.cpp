@@ -141,7 +141,7 @@ void LidarView::AddBoard(const pipeline::PoseState& pose, bool selected) {
         PointCloud(d.board_points, std::vector<Rgb>(d.board_points.size(), Rgb{150, 255, 150}),
                    3.0f));
   Add("normal", Polyline({d.centre, d.centre + 0.3 * d.normal}, {255, 200, 0}, 2.0f, false));
-  if (r.ok) {
+  if (r.usable) {
     Add("rectangle", Polyline({r.corners.begin(), r.corners.end()}, {240, 240, 240},
                               selected ? 3.0f : 2.0f, true));
     Add("plane", Pane(r.corners[0], r.corners[1], r.corners[3]));

@@ -270,9 +270,9 @@ bool MainWindow::OnDetectEnded(bool cancelled) {
           : tr("detections: %1 of %2 poses usable").arg(usable).arg(session_->poses().size()));
   // Each pose's verdict and the intrinsics estimate came through the engine's log.
   if (!cancelled && session_->IntrinsicsEstimated() && session_->intrinsics_estimate() &&
-      !session_->intrinsics_estimate()->ok)
+      !session_->intrinsics_estimate()->usable)
     ReportError(tr("The camera intrinsics could not be estimated"),
-                QString::fromStdString(session_->intrinsics_estimate()->why));
+                QString::fromStdString(session_->intrinsics_estimate()->verdict));
   emit detectionFinished();
   if (solve_after_detect_ && !cancelled) {
     solve_after_detect_ = false;

@@ -274,8 +274,8 @@ void EstimateCameraPose(const Intrinsics& k, const TargetSpec& target, CameraDet
       EstimateRingPose(Normalised(pinhole, d.outer_ideal), Normalised(pinhole, d.inner_ideal),
                        NormalisedConic(d.outer.Conic(), K), NormalisedConic(d.inner.Conic(), K),
                        target.outer_radius, target.inner_radius, pinhole.fx, pinhole.fy);
-  if (!pose.ok) {
-    d.verdict = pose.why;
+  if (!pose.usable) {
+    d.verdict = pose.verdict;
     return;
   }
   const Eigen::Matrix3d R =

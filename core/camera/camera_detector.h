@@ -13,6 +13,7 @@
 #include "camera/intrinsics.h"
 #include "camera/pinhole_view.h"
 #include "camera/ring_segmentation.h"
+#include "common/verdict.h"
 #include "domain/dataset.h"
 
 namespace ringcal {
@@ -29,10 +30,9 @@ struct CameraDetectionOptions {
   bool Check(std::string* why) const;
 };
 
-struct CameraDetection {
-  bool usable = false;         // the pose in the camera frame is known
+// usable: the pose in the camera frame is known; verdict: "ok", or why the pose cannot be used.
+struct CameraDetection : Verdict {
   bool ring_measured = false;  // one ring found and its two ellipses fitted
-  std::string verdict;         // "ok", or why the pose cannot be used
   // Refused as more than one ring is in view: a region of interest around one would choose it
   // (the verdict names the manifest's image_roi; the workbench says how to draw one).
   bool needs_region = false;

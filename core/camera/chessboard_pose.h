@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "camera/intrinsics.h"
+#include "common/verdict.h"
 #include "domain/target.h"
 #include "geometry/rigid3.h"
 
@@ -27,9 +28,7 @@ struct ChessboardPoseOptions {
 
 // The board's frame: origin at the board's centre, x along board_width, y along board_height,
 // z its normal (x cross y). The pattern's centre lies at pattern_offset in it.
-struct ChessboardCameraDetection {
-  bool usable = false;
-  std::string verdict;                   // "ok", or why the pose cannot be used
+struct ChessboardCameraDetection : Verdict {  // verdict: "ok", or why the pose cannot be used
   std::vector<Eigen::Vector2d> corners;  // image pixels, rows of inner_corners[0] along the width
   Rigid3 T_camera_board;
   // Of the board pose, over [rotation vector of a right perturbation (rad), translation (m)].

@@ -141,7 +141,7 @@ RingPoseResult EstimateRingPose(const std::vector<Eigen::Vector2d>& outer,
   RingPoseResult result;
   const auto closed = ClosedFormRingPose(outer_conic, inner_conic, outer_radius, inner_radius);
   if (!closed) {
-    result.why = "the ellipses are not the image of a circle in front of the camera";
+    result.verdict = "the ellipses are not the image of a circle in front of the camera";
     return result;
   }
   result.closed_form = *closed;
@@ -174,7 +174,7 @@ RingPoseResult EstimateRingPose(const std::vector<Eigen::Vector2d>& outer,
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   if (!summary.IsSolutionUsable()) {
-    result.why = "the ring pose refinement failed: " + summary.message;
+    result.verdict = "the ring pose refinement failed: " + summary.message;
     return result;
   }
   double n[3];
@@ -223,7 +223,7 @@ RingPoseResult EstimateRingPose(const std::vector<Eigen::Vector2d>& outer,
     result.centre_covariance = scale * cc;
     result.normal_covariance = scale * J * ca * J.transpose();
   }
-  result.ok = true;
+  result.usable = true;
   return result;
 }
 

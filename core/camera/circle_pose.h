@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "common/verdict.h"
+
 namespace ringcal {
 
 struct CirclePose {
@@ -34,9 +36,7 @@ void NormalToAngles(const Eigen::Vector3d& normal, double* angles);
 // meets the circle's plane: the starting value of that edge point's parameter.
 double CircleAngleOfRay(const CirclePose& pose, const Eigen::Vector2d& x);
 
-struct RingPoseResult {
-  bool ok = false;
-  std::string why;         // when not ok
+struct RingPoseResult : Verdict {
   CirclePose closed_form;  // from the outer conic, disambiguated by the inner one
   CirclePose refined;
   Eigen::Matrix3d centre_covariance = Eigen::Matrix3d::Zero();

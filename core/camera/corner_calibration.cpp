@@ -105,20 +105,20 @@ CornerRefit RefitOnCorners(const std::vector<std::vector<Eigen::Vector2d>>& view
   const std::vector<Eigen::Vector3d> board = ChessboardCornersOnBoard(target);
   const int freed = FreedDistortion(start);
   if (freed < 0) {
-    out.why = "the intrinsics' distortion terms are not ones a chessboard calibration refits";
+    out.verdict = "the intrinsics' distortion terms are not ones a chessboard calibration refits";
     return out;
   }
   if (out.views < kMinRefitViews) {
-    out.why = "the chessboard was found in " + std::to_string(out.views) + " images, " +
-              std::to_string(kMinRefitViews) + " are needed";
+    out.verdict = "the chessboard was found in " + std::to_string(out.views) + " images, " +
+                  std::to_string(kMinRefitViews) + " are needed";
     return out;
   }
   for (const auto& v : views)
     if (v.size() != board.size()) {
-      out.why = "a view does not hold the pattern's corners";
+      out.verdict = "a view does not hold the pattern's corners";
       return out;
     }
-  if (!CalibrateWithOpenCv(views, board, start, freed, &out.intrinsics, &out.why)) return out;
+  if (!CalibrateWithOpenCv(views, board, start, freed, &out.intrinsics, &out.verdict)) return out;
 
   // Both sums from the session's own pose fit (every view's board pose free), so that they differ
   // only by the intrinsics.
@@ -131,8 +131,8 @@ CornerRefit RefitOnCorners(const std::vector<std::vector<Eigen::Vector2d>>& view
     const auto refit =
         FitChessboardPose(v, start.image_width, start.image_height, out.intrinsics, target, any);
     if (!given.usable || !refit.usable) {
-      out.why = "a board pose could not be fitted to its corners: " +
-                (given.usable ? refit.verdict : given.verdict);
+      out.verdict = "a board pose could not be fitted to its corners: " +
+                    (given.usable ? refit.verdict : given.verdict);
       return out;
     }
     const double n = static_cast<double>(v.size());
@@ -145,7 +145,7 @@ CornerRefit RefitOnCorners(const std::vector<std::vector<Eigen::Vector2d>>& view
   const int p = out.parameters;
   const int dof = out.residuals - p - 6 * out.views;
   if (dof <= 0) {
-    out.why = "the corners leave no degrees of freedom for their noise";
+    out.verdict = "the corners leave no degrees of freedom for their noise";
     return out;
   }
 
@@ -169,7 +169,7 @@ CornerRefit RefitOnCorners(const std::vector<std::vector<Eigen::Vector2d>>& view
   }
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(S);
   if (!lu.isInvertible()) {
-    out.why = "the views' corners do not fix the intrinsics (boards all alike in pose)";
+    out.verdict = "the views' corners do not fix the intrinsics (boards all alike in pose)";
     return out;
   }
   const double sigma2 = out.rss_refit / dof;
@@ -177,7 +177,7 @@ CornerRefit RefitOnCorners(const std::vector<std::vector<Eigen::Vector2d>>& view
   out.statistic = (out.rss_start - out.rss_refit) / p / sigma2;
   out.limit = boost::math::quantile(
       boost::math::complement(boost::math::fisher_f(p, dof), kIntrinsicsTestLevel));
-  out.ok = true;
+  out.usable = true;
   return out;
 }
 

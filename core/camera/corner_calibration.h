@@ -11,6 +11,7 @@
 
 #include "camera/chessboard_pose.h"
 #include "camera/intrinsics.h"
+#include "common/verdict.h"
 #include "domain/target.h"
 
 namespace ringcal {
@@ -21,10 +22,8 @@ constexpr double kIntrinsicsTestLevel = 1e-3;
 // parameters of a fisheye (or a pinhole with its distortion) a view's 6 to spare.
 constexpr int kMinRefitViews = 4;
 
-struct CornerRefit {
-  bool ok = false;
-  std::string why;        // unless ok: why the corners could not test the start
-  Intrinsics intrinsics;  // refitted: the start's lens model and distortion terms
+struct CornerRefit : Verdict {  // verdict: unless usable, why the corners could not test it
+  Intrinsics intrinsics;        // refitted: the start's lens model and distortion terms
   // Over fx, fy, cx, cy (px) and then the distortion coefficients refitted, in their order.
   Eigen::MatrixXd covariance;
   int views = 0;
@@ -37,7 +36,7 @@ struct CornerRefit {
   // with (parameters, dof) when the start is the camera's and the corners' noise is Gaussian.
   double statistic = 0;
   double limit = 0;  // its quantile at kIntrinsicsTestLevel
-  bool StartRejected() const { return ok && statistic > limit; }
+  bool StartRejected() const { return usable && statistic > limit; }
 };
 
 // Refits `start` on every view's corners (each view the pattern's full set, as

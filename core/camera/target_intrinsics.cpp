@@ -235,7 +235,7 @@ TargetIntrinsicsResult EstimateIntrinsicsFromRings(const std::vector<RingView>& 
                                                    const TargetIntrinsicsOptions& o) {
   TargetIntrinsicsResult result;
   if (o.model != IntrinsicsSource::kOneFocal && o.model != IntrinsicsSource::kTwoFocal) {
-    result.why = "intrinsics from the target need the one-focal or two-focal model";
+    result.verdict = "intrinsics from the target need the one-focal or two-focal model";
     return result;
   }
   Conditioning cond;
@@ -264,22 +264,22 @@ TargetIntrinsicsResult EstimateIntrinsicsFromRings(const std::vector<RingView>& 
     result.views_used.push_back(v.id);
   }
   if (used.size() < 3) {
-    result.why = "intrinsics from the target need 3 views of the ring or more, " +
-                 std::to_string(used.size()) + " usable";
+    result.verdict = "intrinsics from the target need 3 views of the ring or more, " +
+                     std::to_string(used.size()) + " usable";
     return result;
   }
   const ModelLayout layout{o.model == IntrinsicsSource::kOneFocal, o.principal_point.has_value()};
-  auto linear = SolveLinear(points, layout, cond, &result.why);
+  auto linear = SolveLinear(points, layout, cond, &result.verdict);
   if (!linear) return result;
   linear->image_width = o.image_width;
   linear->image_height = o.image_height;
   result.linear = *linear;
   result.intrinsics = *linear;
   if (o.refine &&
-      !Refine(used, o, &result.intrinsics, &result.covariance, &result.rms_px, &result.why))
+      !Refine(used, o, &result.intrinsics, &result.covariance, &result.rms_px, &result.verdict))
     return result;
   for (int i = 0; i < 4; ++i) result.sigma(i) = std::sqrt(std::max(0.0, result.covariance(i, i)));
-  result.ok = true;
+  result.usable = true;
   return result;
 }
 

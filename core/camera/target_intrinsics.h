@@ -15,6 +15,7 @@
 
 #include "camera/ellipse.h"
 #include "camera/intrinsics.h"
+#include "common/verdict.h"
 #include "domain/target.h"
 
 namespace ringcal {
@@ -36,9 +37,7 @@ struct TargetIntrinsicsOptions {
   double outer_radius = kDefaultRingOuterRadius, inner_radius = kDefaultRingInnerRadius;
 };
 
-struct TargetIntrinsicsResult {
-  bool ok = false;
-  std::string why;                                  // when not ok
+struct TargetIntrinsicsResult : Verdict {
   Intrinsics linear;                                // the closed-form (IAC) solution
   Intrinsics intrinsics;                            // refined (= linear when refinement is off)
   Eigen::Vector4d sigma = Eigen::Vector4d::Zero();  // 1-sigma of fx, fy, cx, cy (0 when held)

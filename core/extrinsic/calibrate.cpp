@@ -139,8 +139,8 @@ bool GateConsistency(const std::vector<PosePair>& all, const CalibrateOptions& o
       out->message = "cancelled";
       return false;
     }
-    if (!solved->ok) {
-      out->message = "the solver failed: " + solved->message;
+    if (!solved->usable) {
+      out->message = "the solver failed: " + solved->verdict;
       return false;
     }
     SetResiduals(all, *active, *solved, o, out);
@@ -221,8 +221,8 @@ CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const Calib
       out.message = "cancelled";
       return out;
     }
-    if (!solved.ok) {
-      out.message = "the solver failed: " + solved.message;
+    if (!solved.usable) {
+      out.message = "the solver failed: " + solved.verdict;
       return out;
     }
     // Poses whose circles disagree with the rest: a mismatched pair or a bad detection. The test

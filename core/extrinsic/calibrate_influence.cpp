@@ -37,7 +37,7 @@ bool LeaveOneOut(const std::vector<PosePair>& used, const std::vector<size_t>& a
       out->message = "cancelled";
       return false;
     }
-    if (!s.ok) continue;
+    if (!s.usable) continue;
     PoseVerdict& v = out->poses[active[k]];
     v.loo_translation = TranslationDistance(s.T, solved.T);
     v.loo_rotation = RotationDistance(s.T, solved.T);

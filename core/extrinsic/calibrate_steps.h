@@ -7,14 +7,13 @@
 #include <string>
 #include <vector>
 
+#include "common/verdict.h"
 #include "extrinsic/calibrate.h"
 
 namespace ringcal::extrinsic {
 
-struct Solved {
-  bool ok = false;
+struct Solved : Verdict {
   bool cancelled = false;
-  std::string message;
   Rigid3 T, initial;
   std::vector<double> rms, weight;
   int rounds = 0;

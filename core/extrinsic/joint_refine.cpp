@@ -331,21 +331,21 @@ JointResult RefineIntrinsicsWithLidar(const std::vector<JointPose>& poses,
                                       const Intrinsics& initial, const Rigid3& T0,
                                       const JointOptions& o) {
   JointResult result;
-  if (!o.Check(&result.why)) return result;
+  if (!o.Check(&result.verdict)) return result;
   if (static_cast<int>(poses.size()) < kMinJointPoses) {
-    result.why = "the joint refinement needs " + std::to_string(kMinJointPoses) +
-                 " poses or more, " + std::to_string(poses.size()) + " given";
+    result.verdict = "the joint refinement needs " + std::to_string(kMinJointPoses) +
+                     " poses or more, " + std::to_string(poses.size()) + " given";
     return result;
   }
   if (initial.HasDistortion()) {
-    result.why = "the joint refinement takes a pinhole camera without distortion";
+    result.verdict = "the joint refinement takes a pinhole camera without distortion";
     return result;
   }
   JointProblem problem(poses, o);
-  if (!problem.Start(initial, T0, &result.why)) return result;
+  if (!problem.Start(initial, T0, &result.verdict)) return result;
   for (int pass = 0; pass < kWeightPasses; ++pass) {
     const bool last = pass + 1 == kWeightPasses;
-    if (!problem.Solve(o.max_iterations, !last, last, &result.why)) return result;
+    if (!problem.Solve(o.max_iterations, !last, last, &result.verdict)) return result;
     if (!last) problem.Recentre();
   }
   const Eigen::Vector4d k = problem.K();
@@ -372,7 +372,7 @@ JointResult RefineIntrinsicsWithLidar(const std::vector<JointPose>& poses,
   result.edge_inflation = problem.edge_inflation();
   result.lidar_scale = problem.lidar_ratio();
   result.poses = static_cast<int>(poses.size());
-  result.ok = true;
+  result.usable = true;
   return result;
 }
 

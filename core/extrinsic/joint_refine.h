@@ -20,6 +20,7 @@
 
 #include "camera/intrinsics.h"
 #include "camera/target_intrinsics.h"
+#include "common/verdict.h"
 #include "domain/target.h"
 #include "geometry/rigid3.h"
 
@@ -51,9 +52,7 @@ inline constexpr int kMinJointPoses = 4;
 // The radial terms it refines at most (k1, k2).
 inline constexpr int kMaxJointRadialTerms = 2;
 
-struct JointResult {
-  bool ok = false;
-  std::string why;  // when not ok
+struct JointResult : Verdict {
   Intrinsics intrinsics;
   Rigid3 T_camera_lidar;
   // Of fx, fy, cx, cy (one-focal: fy = fx; held entries 0), pixels^2.

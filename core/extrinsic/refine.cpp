@@ -72,11 +72,11 @@ RefineSummary RefineExtrinsic(const std::vector<PosePair>& poses, const Rigid3& 
   s.T_camera_lidar = initial;
   std::string why;
   if (!o.Check(&why)) {
-    s.message = why;
+    s.verdict = why;
     return s;
   }
   if (poses.size() < 2) {
-    s.message = "the refinement needs 2 poses at least";
+    s.verdict = "the refinement needs 2 poses at least";
     return s;
   }
   Rigid3 T = initial;
@@ -86,7 +86,7 @@ RefineSummary RefineExtrinsic(const std::vector<PosePair>& poses, const Rigid3& 
   for (int round = 0; round < o.max_rounds; ++round) {
     if (cancel && cancel->load()) {
       s.cancelled = true;
-      s.message = "cancelled";
+      s.verdict = "cancelled";
       return s;
     }
     if (progress)
@@ -110,7 +110,7 @@ RefineSummary RefineExtrinsic(const std::vector<PosePair>& poses, const Rigid3& 
           nullptr, pose);
     }
     if (problem.NumResidualBlocks() < 6) {
-      s.message = "too few consistent points between the camera and lidar features";
+      s.verdict = "too few consistent points between the camera and lidar features";
       return s;
     }
     problem.SetManifold(
@@ -124,11 +124,11 @@ RefineSummary RefineExtrinsic(const std::vector<PosePair>& poses, const Rigid3& 
     ceres::Solve(options, &problem, &summary);
     if (summary.termination_type == ceres::USER_FAILURE) {
       s.cancelled = true;
-      s.message = "cancelled";
+      s.verdict = "cancelled";
       return s;
     }
     if (!summary.IsSolutionUsable()) {
-      s.message = "the refinement failed: " + summary.message;
+      s.verdict = "the refinement failed: " + summary.message;
       return s;
     }
     const Rigid3 next(Eigen::Quaterniond(pose[3], pose[0], pose[1], pose[2]),

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/progress.h"
+#include "common/verdict.h"
 #include "extrinsic/pose_pair.h"
 #include "geometry/rigid3.h"
 
@@ -27,10 +28,8 @@ struct RefineOptions {
   bool Check(std::string* why) const;
 };
 
-struct RefineSummary {
-  bool usable = false;
+struct RefineSummary : Verdict {
   bool cancelled = false;
-  std::string message;  // why not usable
   Rigid3 T_camera_lidar;
   int rounds = 0;
   double scale = 0;                 // m, final robust noise scale of the point residuals

@@ -9,12 +9,12 @@
 #include <array>
 #include <vector>
 
+#include "common/verdict.h"
 #include "lidar/hole_border.h"
 
 namespace ringcal::lidar {
 
-struct RectangleFit {
-  bool ok = false;
+struct RectangleFit : Verdict {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();       // lidar frame, in the plane
   Eigen::Vector3d axis_width = Eigen::Vector3d::Zero();   // unit, along the board's width
   Eigen::Vector3d axis_height = Eigen::Vector3d::Zero();  // unit, along its height

@@ -149,8 +149,8 @@ CircleFitResult FitKnownRadiusCircle(const std::vector<BorderPoint>& border,
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   result.iterations = static_cast<int>(summary.iterations.size());
-  result.converged = summary.IsSolutionUsable() && summary.termination_type == ceres::CONVERGENCE;
-  if (!result.converged) result.message = summary.message;
+  result.usable = summary.IsSolutionUsable() && summary.termination_type == ceres::CONVERGENCE;
+  if (!result.usable) result.verdict = summary.message;
 
   double n[3];
   CircleAxis(angles, n);

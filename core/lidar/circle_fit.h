@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "common/verdict.h"
 #include "domain/target.h"
 #include "lidar/hole_border.h"
 
@@ -48,9 +49,7 @@ struct CircleFitOptions {
   bool Check(std::string* why) const;
 };
 
-struct CircleFitResult {
-  bool converged = false;
-  std::string message;  // Ceres' report when not converged
+struct CircleFitResult : Verdict {  // usable: converged; verdict: Ceres' report when not
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();             // toward the lidar
   Eigen::Matrix3d centre_covariance = Eigen::Matrix3d::Zero();  // m^2

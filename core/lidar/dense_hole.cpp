@@ -189,11 +189,11 @@ LidarDetection FitBoard(const std::vector<const Beam*>& pts, const std::vector<B
     fit.uncertainty = round == kBorderRounds - 1;  // the last fit's is the pose's
     const Eigen::Vector3d start = in.origin + c.x() * in.u + c.y() * in.v;
     result = FitKnownRadiusCircle(border.points, plane_points, start, plane.normal, fit);
-    if (!result.converged && !fit.uncertainty) {  // the last fit after all: check its radius
+    if (!result.usable && !fit.uncertainty) {  // the last fit after all: check its radius
       fit.uncertainty = true;
       result = FitKnownRadiusCircle(border.points, plane_points, start, plane.normal, fit);
     }
-    if (!result.converged) break;
+    if (!result.usable) break;
     plane.normal = result.normal;
     plane.offset = -result.normal.dot(result.centre);
     in = Project(pts, plane);

@@ -31,7 +31,7 @@ std::string CircleVerdict(const CircleFitResult& fit, const TargetSpec& target,
   if (misfit > std::max(o.max_radius_misfit, kRadiusSigmas * fit.free_radius_sigma))
     return "radius misfit " + Centimetres(misfit) + " (the border fits a hole of radius " +
            Centimetres(fit.free_radius) + "): wrong target size?";
-  if (!fit.converged) return "the circle fit did not converge: " + fit.message;
+  if (!fit.usable) return "the circle fit did not converge: " + fit.verdict;
   if (fit.border_rms > scatter_limit)
     return "the border points scatter by " + Centimetres(fit.border_rms) +
            " about the circle: a partly hidden hole or stray points";

@@ -106,15 +106,15 @@ LidarDetection FitCandidate(const BoardCandidate& board, const TargetSpec& targe
     r = FitKnownRadiusCircle(d.border, plane_points, start, plane.normal, first, dark_points);
     // A first fit that fails is the last: it needs the free-radius check after all (a wrong
     // radius in the manifest is what keeps it from converging).
-    if (!r.converged && !first.uncertainty)
+    if (!r.usable && !first.uncertainty)
       r = FitKnownRadiusCircle(d.border, plane_points, start, plane.normal, fit, dark_points);
-    if (o.correct_edge_bias && r.converged) {
+    if (o.correct_edge_bias && r.usable) {
       plane.normal = r.normal;
       plane.offset = -r.normal.dot(r.centre);
       d.border = BorderPoints(gaps, plane, true);
       r = FitKnownRadiusCircle(d.border, plane_points, r.centre, r.normal, fit, dark_points);
     }
-    if (round == kOffBorderRounds || !r.converged) break;
+    if (round == kOffBorderRounds || !r.usable) break;
     std::vector<Gap> on_border;
     for (size_t k = 0; k < gaps.size(); ++k)
       if (std::max(r.residuals[2 * k], r.residuals[2 * k + 1]) <= off_border)
@@ -167,7 +167,7 @@ bool RefitLidarCircle(LidarDetection* d, bool spot) {
   if (!spot) fit.max_spot_shrink = 0;
   const CircleFitResult r = FitKnownRadiusCircle(d->border, PlanePointsForFit(bright), d->centre,
                                                  d->normal, fit, PlanePointsForFit(dark));
-  if (!r.converged) return false;
+  if (!r.usable) return false;
   TakeCircle(r, d);
   d->spot_fitted = spot;
   return true;

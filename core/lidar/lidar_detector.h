@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "common/verdict.h"
 #include "domain/dataset.h"
 #include "domain/scan.h"
 #include "lidar/board_finder.h"
@@ -30,9 +31,7 @@ struct LidarDetectionOptions {
   bool Check(std::string* why) const;
 };
 
-struct LidarDetection {
-  bool usable = false;
-  std::string verdict;  // "ok", or why the pose cannot be used
+struct LidarDetection : Verdict {  // verdict: "ok", or why the pose cannot be used
   // Refused as more than one target is in view: a region of interest around one would choose it
   // (the verdict names the manifest's lidar_roi; the workbench says how to draw one).
   bool needs_region = false;

@@ -244,11 +244,11 @@ std::vector<PlainBoardDetection> FindPlainBoards(const std::vector<Beam>& beams,
           inside.push_back(d.board_points[i] -
                            d.plane.Distance(d.board_points[i]) * d.plane.normal);
         d.rectangle = FitBoardRectangle(d.plane, d.edge_points, inside, width, height);
-        d.score = d.rectangle.ok ? d.rectangle.edge_rms : INFINITY;
+        d.score = d.rectangle.usable ? d.rectangle.edge_rms : INFINITY;
         if (d.layers_on_board < o.min_layers) {
           d.verdict = "only " + std::to_string(d.layers_on_board) + " layers cross the board (" +
                       std::to_string(o.min_layers) + " needed)";
-        } else if (!d.rectangle.ok) {
+        } else if (!d.rectangle.usable) {
           d.verdict = "too few edge points to place the board's rectangle";
         } else if (d.rectangle.edge_rms > o.max_edge_rms) {
           d.verdict = "its edges lie " + Centimetres(d.rectangle.edge_rms) + " RMS off a " +

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "common/verdict.h"
 #include "domain/target.h"
 #include "lidar/beams.h"
 #include "lidar/board_rectangle.h"
@@ -32,9 +33,7 @@ struct PlainBoardOptions {
   bool Check(std::string* why) const;
 };
 
-struct PlainBoardDetection {
-  bool usable = false;
-  std::string verdict;  // "ok", or why this candidate is not the board
+struct PlainBoardDetection : Verdict {  // verdict: "ok", or why this candidate is not the board
   PlaneFit plane;
   // rad: 1-sigma of the plane's normal about its worst-determined axis, from the points' scatter
   // about the plane and their spread in it. A few layers see a thin band, whose tilt is loose.

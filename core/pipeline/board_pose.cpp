@@ -17,7 +17,7 @@ void TakeCandidate(PoseState* s, int choice) {
   lidar::LidarDetection& d = s->lidar;
   d.usable = c.usable;
   d.verdict = c.verdict;
-  d.centre = c.rectangle.ok ? c.rectangle.centre : Eigen::Vector3d::Zero();
+  d.centre = c.rectangle.usable ? c.rectangle.centre : Eigen::Vector3d::Zero();
   d.normal = c.plane.normal;
   d.board_points = c.board_points;
   d.board_plane = c.plane;

@@ -112,7 +112,7 @@ std::vector<Eigen::Vector2d> LidarRectangleInImage(const PoseState& pose, const 
   if (pose.board_choice < 0) return {};
   const lidar::RectangleFit& r =
       pose.board_candidates[static_cast<size_t>(pose.board_choice)].rectangle;
-  if (!r.ok) return {};
+  if (!r.usable) return {};
   std::array<Eigen::Vector3d, 4> corners;
   for (size_t i = 0; i < corners.size(); ++i) corners[i] = T * r.corners[i];
   return OutlineInImage(corners, k);

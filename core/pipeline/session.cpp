@@ -175,7 +175,7 @@ std::vector<extrinsic::PosePair> Session::UsablePairs() const {
   if (joint_) {
     k_cov = joint_->intrinsics_covariance;
     one_focal = options_.joint_one_focal;
-  } else if (IntrinsicsEstimated() && estimate_ && estimate_->ok) {
+  } else if (IntrinsicsEstimated() && estimate_ && estimate_->usable) {
     k_cov = estimate_->covariance;
   }
   for (const PoseState& p : poses_) {
@@ -202,7 +202,7 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
   }
   if (joint_) {  // every solve starts from the same intrinsics: the rings' (or the file's)
     joint_.reset();
-    if (estimate_ && estimate_->ok)
+    if (estimate_ && estimate_->usable)
       UseIntrinsics(estimate_->intrinsics);
     else if (given_)
       UseIntrinsics(*given_);
@@ -241,7 +241,7 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
   std::optional<Eigen::Matrix4d> k_covariance;
   if (joint_)
     k_covariance = joint_->intrinsics_covariance;
-  else if (IntrinsicsEstimated() && estimate_ && estimate_->ok)
+  else if (IntrinsicsEstimated() && estimate_ && estimate_->usable)
     k_covariance = estimate_->covariance;
   if (k_covariance && out.summary.covariance) {
     // The poses' residuals cannot show an error of the intrinsics every pose shares.

@@ -51,8 +51,8 @@ std::string Session::TestFileOnCorners() {
   }
   corner_refit_ = RefitOnCorners(views, dataset_.target, start, options_.chessboard);
   const CornerRefit& r = *corner_refit_;
-  if (!r.ok) {
-    LogInfo("the camera file is not tested on the chessboard's corners: " + r.why);
+  if (!r.usable) {
+    LogInfo("the camera file is not tested on the chessboard's corners: " + r.verdict);
     FitBoardsWith(*given_);
     return {};
   }

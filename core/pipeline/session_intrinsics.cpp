@@ -50,17 +50,17 @@ void Session::EstimateIntrinsics(const ProgressFn& progress) {
   o.inner_radius = dataset_.target.inner_radius;
   estimate_ = EstimateIntrinsicsFromRings(views, o);
   joint_.reset();
-  if (estimate_->ok) {
+  if (estimate_->usable) {
     LogInfo(FormatIntrinsicsEstimate(o.model, *estimate_));
     UseIntrinsics(estimate_->intrinsics);
     return;
   }
-  LogError("camera intrinsics from the target: " + estimate_->why);
+  LogError("camera intrinsics from the target: " + estimate_->verdict);
   for (PoseState& p : poses_) {
     if (!p.load_error.empty() || !p.camera.ring_measured) continue;
     p.camera.usable = false;
     p.camera.verdict =
-        "the camera intrinsics could not be estimated from the target: " + estimate_->why;
+        "the camera intrinsics could not be estimated from the target: " + estimate_->verdict;
   }
 }
 

@@ -87,7 +87,7 @@ void Session::RefineWithLidar(SolveOutcome* out, const std::atomic<bool>* cancel
   const Intrinsics start = intrinsics_;
   const extrinsic::JointResult j =
       extrinsic::RefineIntrinsicsWithLidar(joint_poses, start, out->summary.T_camera_lidar, o);
-  if (!j.ok) return keep(j.why);
+  if (!j.usable) return keep(j.verdict);
   if (cancel && cancel->load()) return;
   auto limit = [](int dof) {
     return boost::math::quantile(
@@ -97,7 +97,7 @@ void Session::RefineWithLidar(SolveOutcome* out, const std::atomic<bool>* cancel
   std::string refuted;  // the file's intrinsics, when the lidar's circles refute them
   if (IntrinsicsEstimated()) {
     // Does the lidar agree with the rings' estimate? Hausman's test.
-    if (!estimate_ || !estimate_->ok) return keep("no estimate from the rings to start from");
+    if (!estimate_ || !estimate_->usable) return keep("no estimate from the rings to start from");
     // With the distortion refined the two estimates are of different cameras (the rings' has
     // none, so is not consistent under a distorting lens) and the test does not apply: the
     // solve's consistency gate below still refuses poses that disagree.

@@ -195,8 +195,8 @@ std::string FormatIntrinsicsEstimate(IntrinsicsSource model, const TargetIntrins
   std::ostringstream s;
   s.setf(std::ios::fixed);
   s.precision(2);
-  if (!e.ok) {
-    s << "camera intrinsics (" << ToString(model) << "): not estimated: " << e.why << "\n";
+  if (!e.usable) {
+    s << "camera intrinsics (" << ToString(model) << "): not estimated: " << e.verdict << "\n";
     return s.str();
   }
   const Intrinsics& k = e.intrinsics;

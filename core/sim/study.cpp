@@ -103,7 +103,7 @@ StatusOr<StudyCamera> StudyIntrinsicsFor(const StudyOptions& o, const std::vecto
   t.outer_radius = o.rig.target.outer_radius;
   t.inner_radius = o.rig.target.inner_radius;
   const TargetIntrinsicsResult k = EstimateIntrinsicsFromRings(views, t);
-  if (!k.ok) return Status::Error("intrinsics: " + k.why);
+  if (!k.usable) return Status::Error("intrinsics: " + k.verdict);
   return StudyCamera{k.intrinsics, k.covariance};
 }
 
@@ -127,7 +127,7 @@ std::vector<StudyRow> Unsolved(int test, double noise, int trial, const std::str
     rows[m].noise_px = noise;
     rows[m].trial = trial;
     rows[m].method = extrinsic::ToString(kMethods[m]);
-    rows[m].why = why;
+    rows[m].verdict = why;
   }
   return rows;
 }
@@ -177,8 +177,8 @@ StudyRow SolveJoint(const StudyOptions& o, const TrialScene& scene,
   jo.inner_radius = target.inner_radius;
   const extrinsic::JointResult j =
       extrinsic::RefineIntrinsicsWithLidar(joint, k.k, solved.T_camera_lidar, jo);
-  if (!j.ok) {
-    r.why = j.why;
+  if (!j.usable) {
+    r.verdict = j.verdict;
     return r;
   }
   std::vector<extrinsic::PosePair> again;
@@ -197,11 +197,11 @@ StudyRow SolveJoint(const StudyOptions& o, const TrialScene& scene,
   c.refuse_inconsistent = false;  // the study measures the error; whether to trust it is not asked
   const extrinsic::CalibrateSummary s = extrinsic::Calibrate(again, c);
   if (s.outcome != extrinsic::CalibrateSummary::Outcome::kOk) {
-    r.why = s.message;
+    r.verdict = s.message;
     return r;
   }
   const Intrinsics& truth = o.rig.camera;
-  r.ok = true;
+  r.usable = true;
   r.fx_error_percent = 100 * (j.intrinsics.fx - truth.fx) / truth.fx;
   r.fy_error_percent = 100 * (j.intrinsics.fy - truth.fy) / truth.fy;
   r.translation_mm = 1000 * TranslationDistance(s.T_camera_lidar, o.rig.T_camera_lidar);
@@ -239,10 +239,10 @@ std::vector<StudyRow> SolveTest(const StudyOptions& o, const TrialScene& scene,
     c.refuse_inconsistent = false;
     const extrinsic::CalibrateSummary s = extrinsic::Calibrate(pairs, c);
     if (s.outcome != extrinsic::CalibrateSummary::Outcome::kOk) {
-      r.why = s.message;
+      r.verdict = s.message;
       continue;
     }
-    r.ok = true;
+    r.usable = true;
     r.translation_mm = 1000 * TranslationDistance(s.T_camera_lidar, o.rig.T_camera_lidar);
     r.rotation_deg = RotationDistance(s.T_camera_lidar, o.rig.T_camera_lidar) * 180 / M_PI;
     r.poses_used = static_cast<int>(

@@ -20,6 +20,7 @@
 #include "camera/intrinsics.h"
 #include "common/progress.h"
 #include "common/status.h"
+#include "common/verdict.h"
 #include "sim/simulation_options.h"
 
 namespace ringcal::sim {
@@ -44,14 +45,12 @@ struct StudyOptions {
   bool Check(std::string* why) const;
 };
 
-// One solve: a trial of one test at one noise level by one method.
-struct StudyRow {
+// One solve: a trial of one test at one noise level by one method; verdict: why not usable.
+struct StudyRow : Verdict {
   int test = 0;
   double noise_px = 0;
   int trial = 0;
   std::string method;  // "refine", "icp" or "joint"
-  bool ok = false;
-  std::string why;  // when not ok
   double translation_mm = 0, rotation_deg = 0;
   double fx_error_percent = 0, fy_error_percent = 0;  // estimated against true intrinsics
   int poses_used = 0;

@@ -33,11 +33,11 @@ std::string Csv(const StudyResult& result) {
          "fx_error_percent,fy_error_percent,poses_used,reason\n";
   char line[256];
   for (const StudyRow& r : result.rows) {
-    std::string why = r.why;
+    std::string why = r.verdict;
     std::replace(why.begin(), why.end(), '"', '\'');
     std::snprintf(line, sizeof line, "%d,%s,%g,%d,%s,%d,%.3f,%.4f,%.4f,%.4f,%d,", r.test,
                   StudyCameraModel(r.test).c_str(), r.noise_px, r.trial + 1, r.method.c_str(),
-                  r.ok ? 1 : 0, r.translation_mm, r.rotation_deg, r.fx_error_percent,
+                  r.usable ? 1 : 0, r.translation_mm, r.rotation_deg, r.fx_error_percent,
                   r.fy_error_percent, r.poses_used);
     out << line << (why.empty() ? "" : "\"" + why + "\"") << "\n";
   }
@@ -113,12 +113,12 @@ std::vector<StudyCell> SummariseStudy(const StudyResult& result) {
       cells.push_back(c);
       it = cells.end() - 1;
     }
-    (r.ok ? it->solved : it->failed)++;
+    (r.usable ? it->solved : it->failed)++;
   }
   for (StudyCell& c : cells) {
     std::vector<double> t, rot, fx, fy;
     for (const StudyRow& r : result.rows)
-      if (r.ok && r.test == c.test && r.noise_px == c.noise_px && r.method == c.method) {
+      if (r.usable && r.test == c.test && r.noise_px == c.noise_px && r.method == c.method) {
         t.push_back(r.translation_mm);
         rot.push_back(r.rotation_deg);
         fx.push_back(r.fx_error_percent);

@@ -58,7 +58,7 @@ TEST(CornerCalibration, TheCamerasOwnFileIsNotRejected) {
   int rejected = 0;
   for (unsigned seed = 1; seed <= 20; ++seed) {
     const CornerRefit r = RefitOnCorners(Views(Fisheye(), 20, seed), Board(), Fisheye());
-    ASSERT_TRUE(r.ok) << r.why;
+    ASSERT_TRUE(r.usable) << r.verdict;
     EXPECT_EQ(r.parameters, 8);
     EXPECT_EQ(r.residuals, 20 * 35 * 2);
     EXPECT_GE(r.rss_start, r.rss_refit);
@@ -76,7 +76,7 @@ TEST(CornerCalibration, AFileOffByAFewPixelsIsRejectedAndTheRefitIsTheCameras) {
   file.fy *= 1.004;
   file.cy += 9;
   const CornerRefit r = RefitOnCorners(Views(Fisheye(), 20, 7), Board(), file);
-  ASSERT_TRUE(r.ok) << r.why;
+  ASSERT_TRUE(r.usable) << r.verdict;
   EXPECT_TRUE(r.StartRejected()) << r.statistic << " against " << r.limit;
   const Intrinsics truth = Fisheye();
   const double sigma_fx = std::sqrt(r.covariance(0, 0)), sigma_cy = std::sqrt(r.covariance(3, 3));
@@ -99,7 +99,7 @@ TEST(CornerCalibration, OneSigmaMatchesTheSpreadOverTrials) {
     for (auto& v : views)
       for (Eigen::Vector2d& p : v) p += Eigen::Vector2d(noise(rng), noise(rng));
     const CornerRefit r = RefitOnCorners(views, Board(), truth);
-    ASSERT_TRUE(r.ok) << r.why;
+    ASSERT_TRUE(r.usable) << r.verdict;
     const Eigen::Vector4d error(r.intrinsics.fx - truth.fx, r.intrinsics.fy - truth.fy,
                                 r.intrinsics.cx - truth.cx, r.intrinsics.cy - truth.cy);
     sum_sq += error.cwiseProduct(error);
@@ -114,13 +114,13 @@ TEST(CornerCalibration, OneSigmaMatchesTheSpreadOverTrials) {
 
 TEST(CornerCalibration, TooFewViewsOrTermsItCannotRefitAreSaid) {
   const CornerRefit few = RefitOnCorners(Views(Fisheye(), 3, 1), Board(), Fisheye());
-  EXPECT_FALSE(few.ok);
+  EXPECT_FALSE(few.usable);
   EXPECT_FALSE(few.StartRejected());
   Intrinsics rational = Fisheye();
   rational.lens = LensModel::kPinhole;
   rational.distortion = {0, 0, 0, 0, 0, 0, 0, 0};
   const CornerRefit eight = RefitOnCorners(Views(rational, 6, 1), Board(), rational);
-  EXPECT_FALSE(eight.ok);
+  EXPECT_FALSE(eight.usable);
 }
 
 }  // namespace

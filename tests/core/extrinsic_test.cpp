@@ -86,7 +86,7 @@ TEST(Refine, CentresAlongOneRayLeaveARotationFreeThatTheCirclesPin) {
   auto b = ArunInitialGuess(poses);
   ASSERT_TRUE(a.ok() && b.ok());
   const RefineSummary r = RefineExtrinsic(poses, *b);
-  ASSERT_TRUE(r.usable) << r.message;
+  ASSERT_TRUE(r.usable) << r.verdict;
   EXPECT_GT(RotationDistance(*a, kTruth) / kDeg, 1.0)
       << "centres alone should leave a rotation loose";
   EXPECT_LT(RotationDistance(*b, kTruth) / kDeg, 0.5);

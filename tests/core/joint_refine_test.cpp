@@ -99,7 +99,7 @@ TEST(JointRefine, TheLidarsCirclesPullWrongIntrinsicsBackToTheCamerasOwn) {
   const Rigid3 T = Truth();
   const auto poses = Poses(k, T, Rig{}, 10, 1);
   const JointResult r = RefineIntrinsicsWithLidar(poses, WrongStart(k), WrongTransform(T), {});
-  ASSERT_TRUE(r.ok) << r.why;
+  ASSERT_TRUE(r.usable) << r.verdict;
   // Started 1.2 % and 8 px off: within 3 of their 1-sigma, which is below 0.2 % and 1.5 px.
   const double e[4] = {r.intrinsics.fx - k.fx, r.intrinsics.fy - k.fy, r.intrinsics.cx - k.cx,
                        r.intrinsics.cy - k.cy};
@@ -127,7 +127,7 @@ TEST(JointRefine, OneSigmaMatchesTheSpreadOverTrials) {
   for (int trial = 0; trial < trials; ++trial) {
     const auto poses = Poses(k, T, Rig{}, 8, 100 + trial);
     const JointResult r = RefineIntrinsicsWithLidar(poses, WrongStart(k), WrongTransform(T), {});
-    ASSERT_TRUE(r.ok) << r.why;
+    ASSERT_TRUE(r.usable) << r.verdict;
     const double e[7] = {r.intrinsics.fx - k.fx,
                          r.intrinsics.fy - k.fy,
                          r.intrinsics.cx - k.cx,
@@ -161,7 +161,7 @@ TEST(JointRefine, HausmansTestPassesConsistentLidarsAndRefusesARangeBias) {
       RefineIntrinsicsWithLidar(Poses(k, T, Rig{}, 10, 3), WrongStart(k), T, {});
   const JointResult bad =
       RefineIntrinsicsWithLidar(Poses(k, T, biased, 10, 3), WrongStart(k), T, {});
-  ASSERT_TRUE(good.ok && bad.ok) << good.why << bad.why;
+  ASSERT_TRUE(good.usable && bad.usable) << good.verdict << bad.verdict;
   const double h_good =
       HausmanStatistic(k, cov_rings, good.intrinsics, good.intrinsics_covariance, &dof);
   EXPECT_EQ(dof, 4);
@@ -197,7 +197,7 @@ TEST(JointRefine, RadialTermsAreRecoveredWithAOneSigmaThatMatchesTheirSpread) {
     const auto poses = Poses(lens, T, Rig{}, 10, 300 + trial);
     const JointResult r = RefineIntrinsicsWithLidar(poses, start, WrongTransform(T), radial);
     const JointResult plain = RefineIntrinsicsWithLidar(poses, start, WrongTransform(T), {});
-    ASSERT_TRUE(r.ok && plain.ok) << r.why << plain.why;
+    ASSERT_TRUE(r.usable && plain.usable) << r.verdict << plain.verdict;
     ASSERT_EQ(r.intrinsics.distortion.size(), 4u);
     EXPECT_TRUE(plain.intrinsics.distortion.empty());
     EXPECT_GT(r.distortion_sigma(0), 0);
@@ -225,17 +225,17 @@ TEST(JointRefine, RefusesTooFewPosesAndLidarCirclesWithoutCovariance) {
   const Rigid3 T = Truth();
   auto poses = Poses(k, T, Rig{}, 3, 5);
   JointResult r = RefineIntrinsicsWithLidar(poses, k, T, {});
-  EXPECT_FALSE(r.ok);
-  EXPECT_NE(r.why.find("needs 4 poses"), std::string::npos) << r.why;
+  EXPECT_FALSE(r.usable);
+  EXPECT_NE(r.verdict.find("needs 4 poses"), std::string::npos) << r.verdict;
   poses = Poses(k, T, Rig{}, 5, 5);
   poses[2].lidar_centre_covariance.setZero();
   r = RefineIntrinsicsWithLidar(poses, k, T, {});
-  EXPECT_FALSE(r.ok);
-  EXPECT_NE(r.why.find("pose p2"), std::string::npos) << r.why;
+  EXPECT_FALSE(r.usable);
+  EXPECT_NE(r.verdict.find("pose p2"), std::string::npos) << r.verdict;
   Intrinsics distorted = k;
   distorted.distortion = {0.1, 0, 0, 0};
   r = RefineIntrinsicsWithLidar(Poses(k, T, Rig{}, 5, 5), distorted, T, {});
-  EXPECT_FALSE(r.ok);
+  EXPECT_FALSE(r.usable);
   JointOptions o;
   o.inner_radius = 0.4;  // not inside the outer edge
   std::string why;

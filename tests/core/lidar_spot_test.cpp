@@ -60,7 +60,7 @@ TEST(CircleFit, TheDarkRingReadLongKeepsItsOwnBiasAndLeavesThePlane) {
   const Eigen::Vector3d start = b.centre + Eigen::Vector3d(0.02, 0.01, -0.01);
   const auto fit = lidar::FitKnownRadiusCircle(b.border, b.bright, start,
                                                Eigen::Vector3d(-1, 0.05, 0), FitOptions(), b.dark);
-  ASSERT_TRUE(fit.converged) << fit.message;
+  ASSERT_TRUE(fit.usable) << fit.verdict;
   EXPECT_NEAR(fit.dark_bias, 0.012, 0.001);
   EXPECT_LT((fit.centre - b.centre).norm(), 0.0005);
   EXPECT_GT(std::abs(fit.normal.x()), std::cos(0.05 * M_PI / 180));
@@ -70,7 +70,7 @@ TEST(CircleFit, TheDarkRingReadLongKeepsItsOwnBiasAndLeavesThePlane) {
   all.insert(all.end(), b.dark.begin(), b.dark.end());
   const auto pulled =
       lidar::FitKnownRadiusCircle(b.border, all, start, Eigen::Vector3d(-1, 0.05, 0), FitOptions());
-  ASSERT_TRUE(pulled.converged);
+  ASSERT_TRUE(pulled.usable);
   EXPECT_GT((pulled.centre - b.centre).norm(), 0.002);
 }
 
@@ -83,7 +83,7 @@ TEST(CircleFit, TheRadiusFreedForASpotStaysWithinItsBounds) {
   o.max_spot_shrink = 0.006;
   const auto fit =
       lidar::FitKnownRadiusCircle(b.border, b.bright, b.centre, Eigen::Vector3d(-1, 0, 0), o);
-  ASSERT_TRUE(fit.converged) << fit.message;
+  ASSERT_TRUE(fit.usable) << fit.verdict;
   EXPECT_NEAR(fit.apparent_radius, kRadius - 0.006, 1e-6);
   o.max_spot_shrink = 0.02;
   const auto free =

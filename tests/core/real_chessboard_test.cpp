@@ -47,7 +47,7 @@ TEST(RealChessboard, CalibratesTheAcfrRecordingWithEveryPoseAccountedFor) {
 
   // The recording's camera file does not fit its own corners (F 137 against 3.3 on this
   // machine's build): the intrinsics are refitted on them, and the result says so.
-  ASSERT_TRUE(session->corner_refit() && session->corner_refit()->ok);
+  ASSERT_TRUE(session->corner_refit() && session->corner_refit()->usable);
   EXPECT_GT(session->corner_refit()->statistic, 10 * session->corner_refit()->limit);
   EXPECT_EQ(out.result->camera_model, IntrinsicsSource::kCorners);
   ASSERT_TRUE(out.result->intrinsics_sigma);

@@ -72,9 +72,9 @@ Solved SimulateAndSolve(double fx_percent, double cy_px,
   if (!session) return out;
   const auto solved = session->Solve();
   out.outcome = solved.summary.outcome;
-  out.refit_tested = session->corner_refit() && session->corner_refit()->ok;
+  out.refit_tested = session->corner_refit() && session->corner_refit()->usable;
   out.refitted = session->CornersRefitUsed();
-  if (session->corner_refit()) out.why = session->corner_refit()->why;
+  if (session->corner_refit()) out.why = session->corner_refit()->verdict;
   if (!solved.result) return out;
   out.result = solved.result;
   out.t_mm = 1000 * TranslationDistance(solved.result->T_camera_lidar, d.T_camera_lidar);

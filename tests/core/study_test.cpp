@@ -27,7 +27,7 @@ sim::StudyOptions Small(int trials) {
 double MedianOf(const std::vector<sim::StudyRow>& rows, int test, double sim::StudyRow::*field) {
   std::vector<double> v;
   for (const auto& r : rows)
-    if (r.ok && r.test == test && r.method == "refine") v.push_back(std::abs(r.*field));
+    if (r.usable && r.test == test && r.method == "refine") v.push_back(std::abs(r.*field));
   return test::Percentile(v, 0.5);
 }
 
@@ -42,7 +42,7 @@ TEST(Study, SolvesEveryTrialAndGivesTheSameRowsOnAnyNumberOfThreads) {
   ASSERT_EQ(one->rows.size(), 2u * 2u * 3u * 2u);  // tests x noise x trials x methods
   for (size_t i = 0; i < one->rows.size(); ++i) {
     const sim::StudyRow& a = one->rows[i];
-    EXPECT_TRUE(a.ok) << a.why;
+    EXPECT_TRUE(a.usable) << a.verdict;
     EXPECT_EQ(a.test, two->rows[i].test);
     EXPECT_EQ(a.method, two->rows[i].method);
     EXPECT_EQ(a.translation_mm, two->rows[i].translation_mm);
@@ -74,7 +74,7 @@ TEST(Study, EstimatedIntrinsicsComeFromTheContours) {
   const auto r = sim::RunStudy(o);
   ASSERT_TRUE(r.ok()) << r.message();
   ASSERT_EQ(r->rows.size(), 2u);
-  EXPECT_TRUE(r->rows[0].ok) << r->rows[0].why;
+  EXPECT_TRUE(r->rows[0].usable) << r->rows[0].verdict;
   EXPECT_NE(r->rows[0].fx_error_percent, 0.0);
   EXPECT_LT(std::abs(r->rows[0].fx_error_percent), 10.0);
 }
@@ -89,7 +89,7 @@ TEST(Study, JointRowsShowWhatTheLidarAddsToEstimatedIntrinsics) {
   ASSERT_EQ(r->rows.size(), 4u * 3u);  // trials x (refine, joint, icp)
   std::vector<double> refine, joint;
   for (const sim::StudyRow& row : r->rows) {
-    if (!row.ok) continue;
+    if (!row.usable) continue;
     if (row.method == "refine") refine.push_back(row.translation_mm);
     if (row.method == "joint") {
       joint.push_back(row.translation_mm);

@@ -96,11 +96,11 @@ TEST(TargetIntrinsics, LinearSolutionIsExactOnNoiseFreeViewsForEveryModelThatHol
     SCOPED_TRACE(pp_fixed ? "principal point fixed" : "principal point free");
     auto r = EstimateIntrinsicsFromRings(
         views_two, Options(IntrinsicsSource::kTwoFocal, two, pp_fixed, false));
-    ASSERT_TRUE(r.ok) << r.why;
+    ASSERT_TRUE(r.usable) << r.verdict;
     ExpectIntrinsics(r.linear, two, 1e-3);
     r = EstimateIntrinsicsFromRings(views_one,
                                     Options(IntrinsicsSource::kOneFocal, one, pp_fixed, false));
-    ASSERT_TRUE(r.ok) << r.why;
+    ASSERT_TRUE(r.usable) << r.verdict;
     ExpectIntrinsics(r.linear, one, 1e-3);
   }
 }
@@ -110,7 +110,7 @@ TEST(TargetIntrinsics, RefinementRecoversTheCameraFromNoisyEdges) {
   const auto views = Views(k, 10, 0.3);
   const auto r =
       EstimateIntrinsicsFromRings(views, Options(IntrinsicsSource::kTwoFocal, k, false, true));
-  ASSERT_TRUE(r.ok) << r.why;
+  ASSERT_TRUE(r.usable) << r.verdict;
   EXPECT_NEAR(r.intrinsics.fx, k.fx, 0.01 * k.fx);
   EXPECT_NEAR(r.intrinsics.fy, k.fy, 0.01 * k.fy);
   EXPECT_NEAR(r.intrinsics.cx, k.cx, 8.0);
@@ -127,7 +127,7 @@ TEST(TargetIntrinsics, OneFocalOnACameraWithTwoIsBiased) {
       EstimateIntrinsicsFromRings(views, Options(IntrinsicsSource::kTwoFocal, k, true, true));
   const auto one =
       EstimateIntrinsicsFromRings(views, Options(IntrinsicsSource::kOneFocal, k, true, true));
-  ASSERT_TRUE(two.ok && one.ok) << two.why << one.why;
+  ASSERT_TRUE(two.usable && one.usable) << two.verdict << one.verdict;
   EXPECT_NEAR(two.intrinsics.fx, k.fx, 0.5);
   EXPECT_EQ(one.intrinsics.fx, one.intrinsics.fy);
   // The single focal length is off both true ones by more than 1 %, and the edges no longer fit.
@@ -157,7 +157,7 @@ TEST(TargetIntrinsics, TwoFocalOnRenderedViewsOfTheSimulatedCamera) {
     for (bool pp_fixed : {true, false}) {
       const auto r = EstimateIntrinsicsFromRings(
           views, Options(IntrinsicsSource::kTwoFocal, o.camera, pp_fixed, true));
-      ASSERT_TRUE(r.ok) << r.why;
+      ASSERT_TRUE(r.usable) << r.verdict;
       const double tol = pp_fixed ? 0.015 : 0.03;
       EXPECT_NEAR(r.intrinsics.fx, o.camera.fx, tol * o.camera.fx) << seed << " " << pp_fixed;
       EXPECT_NEAR(r.intrinsics.fy, o.camera.fy, tol * o.camera.fy) << seed << " " << pp_fixed;
@@ -169,11 +169,11 @@ TEST(TargetIntrinsics, RefusesTooFewViewsAndTheGivenModel) {
   const Intrinsics k = Camera(820, 805);
   auto r = EstimateIntrinsicsFromRings(Views(k, 2),
                                        Options(IntrinsicsSource::kTwoFocal, k, false, true));
-  EXPECT_FALSE(r.ok);
-  EXPECT_NE(r.why.find("3 views"), std::string::npos) << r.why;
+  EXPECT_FALSE(r.usable);
+  EXPECT_NE(r.verdict.find("3 views"), std::string::npos) << r.verdict;
   r = EstimateIntrinsicsFromRings(Views(k, 4), Options(IntrinsicsSource::kGiven, k, false, true));
-  EXPECT_FALSE(r.ok);
-  EXPECT_NE(r.why.find("one-focal or two-focal"), std::string::npos) << r.why;
+  EXPECT_FALSE(r.usable);
+  EXPECT_NE(r.verdict.find("one-focal or two-focal"), std::string::npos) << r.verdict;
 }
 
 }  // namespace
