@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "domain/result.h"
 #include "extrinsic/accuracy.h"
 #include "extrinsic/arun.h"
 #include "extrinsic/consensus.h"
@@ -56,11 +57,9 @@ struct CalibrateOptions {
   bool Check(std::string* why) const;
 };
 
-struct PoseVerdict {
-  std::string id;
-  bool used = true;
-  std::string reason;
-  double residual_rms = 0;                       // m
+// A pose's outcome in the result file (id, used, residual, reason) and what the solve also knows
+// of it.
+struct PoseVerdict : PoseOutcome {
   double weight = 1;                             // mean robust weight
   double loo_translation = 0, loo_rotation = 0;  // m and rad the result moves without this pose
   bool loo_computed = false;  // false: leave-one-out off, or too few poses to leave one out

@@ -333,9 +333,7 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
       o.used = false;
       o.reason = p.Verdict();
     } else if (solved != out.summary.poses.end()) {
-      o.used = solved->used;
-      o.reason = solved->reason;
-      o.residual_rms = solved->residual_rms;
+      o = *solved;  // the solve's verdict, as the result file keeps it
     }
     r.poses.push_back(o);
   }

@@ -207,10 +207,7 @@ std::optional<extrinsic::CalibrateSummary> SavedSummary(const SessionFile& file)
   } else {
     for (const PoseOutcome& o : file.result->poses) {
       extrinsic::PoseVerdict v;
-      v.id = o.id;
-      v.used = o.used;
-      v.reason = o.reason;
-      v.residual_rms = o.residual_rms;
+      static_cast<PoseOutcome&>(v) = o;
       s.poses.push_back(v);
     }
     s.residual_rms = file.result->residual_rms;
