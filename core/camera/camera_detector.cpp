@@ -51,6 +51,9 @@ std::vector<size_t> Inliers(const Ellipse& e, const std::vector<Eigen::Vector2d>
 // An edge point further than this off its ellipse (px) is not the ellipse's: sub-pixel edges lie
 // within a few tenths of a pixel of it, an occluder's or a reflection's edge anywhere.
 constexpr double kEdgeInlierPx = 1.5;
+// The ring's measured inner radius is a misfit only beyond this many of its own sigmas too (a far
+// or oblique ring measures it loosely).
+constexpr double kInnerRadiusSigmas = 5.0;
 // The second pass keeps the points within this many robust standard deviations of the refit, but
 // never fewer than those within kTightInlierFloorPx (a sharp image's sigma can be 0.05 px) nor
 // beyond kEdgeInlierPx.
@@ -290,8 +293,8 @@ void EstimateCameraPose(const Intrinsics& k, const TargetSpec& target, CameraDet
   d.inner_radius_sigma = pose.inner_radius_sigma;
   const double misfit = std::abs(d.inner_radius_measured - target.inner_radius);
   if (o.max_inner_radius_misfit > 0 &&
-      misfit >
-          std::max(o.max_inner_radius_misfit * target.inner_radius, 5 * d.inner_radius_sigma)) {
+      misfit > std::max(o.max_inner_radius_misfit * target.inner_radius,
+                        kInnerRadiusSigmas * d.inner_radius_sigma)) {
     d.verdict = RadiusMisfitVerdict(d.inner_radius_measured, target);
     return;
   }

@@ -73,9 +73,13 @@ StatusOr<ChessboardCalibration> CalibrateFromChessboards(
     object.push_back(board);
     out.used.push_back(path.string());
   }
-  if (corners.size() < 3)
+  // Three views of a plane fix a camera's focal lengths, principal point and distortion; fewer
+  // leave them to each other.
+  constexpr size_t kMinViews = 3, kRecommendedViews = 10;
+  if (corners.size() < kMinViews)
     return Status::Error("the chessboard was found in " + std::to_string(corners.size()) +
-                         " images; 3 are needed at least (10 or more recommended)");
+                         " images; " + std::to_string(kMinViews) + " are needed at least (" +
+                         std::to_string(kRecommendedViews) + " or more recommended)");
   cv::Mat K = cv::Mat::eye(3, 3, CV_64F), D;
   std::vector<cv::Mat> rvecs, tvecs;
   const bool fisheye = o.lens == LensModel::kFisheye;

@@ -145,7 +145,8 @@ std::string WhyNoRing(const cv::Mat& gray, double radius_ratio, const RingSegmen
     std::vector<cv::Vec4i> hierarchy;
     DarkRegions(gray, level, &contours, &hierarchy);
     for (size_t i = 0; i < contours.size(); ++i) {
-      if (hierarchy[i][3] >= 0 || contours[i].size() < 20) continue;  // outer boundaries
+      if (hierarchy[i][3] >= 0 || contours[i].size() < kMinRingContourPoints)
+        continue;  // outer boundaries
       const cv::Rect box = cv::boundingRect(contours[i]);
       if (std::min(box.width, box.height) < 2 * o.min_outer_axis_px) continue;
       // The region's boundaries, and its largest hole.
@@ -165,7 +166,7 @@ std::string WhyNoRing(const cv::Mat& gray, double radius_ratio, const RingSegmen
       std::vector<std::pair<Ellipse, bool>> outers;  // and whether from the hole
       if (auto e = HullEllipse(contours[i])) outers.emplace_back(*e, false);
       std::optional<Ellipse> inner;
-      if (hole >= 0 && contours[static_cast<size_t>(hole)].size() >= 12)
+      if (hole >= 0 && contours[static_cast<size_t>(hole)].size() >= kMinHoleContourPoints)
         inner = HullEllipse(contours[static_cast<size_t>(hole)]);
       if (inner) {
         Ellipse e = *inner;

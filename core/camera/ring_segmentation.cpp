@@ -72,9 +72,22 @@ struct AreaEdge {
   double variance;  // of the edge's gradient profile about s, pixels^2 (the blur's width)
 };
 
+// px: the profile is taken kAreaHalfWidthPx each way of the gradient's peak in kAreaStepPx steps,
+// its plateaus read over the outer kAreaPlateauPx of each end (a blur of a pixel or two fits
+// inside); an edge found more than kMaxAreaShiftPx from the peak is another step's, not this one.
+constexpr double kAreaHalfWidthPx = 2.0, kAreaStepPx = 0.125, kAreaPlateauPx = 0.5;
+constexpr double kMaxAreaShiftPx = 1.0;
+// px: the gradient along each normal is sampled in these steps over the edge search band.
+constexpr double kGradientStepPx = 0.25;
+// Candidate rings are ranked by their radius ratios' misfit plus this weight (per px) of their
+// ellipses' contour RMS; two candidates whose centres lie within kSameRingShare of the outer
+// semi-minor axis are one ring.
+constexpr double kRmsScoreWeight = 0.05;
+constexpr double kSameRingShare = 0.5;
+
 std::optional<AreaEdge> EdgeByArea(const cv::Mat& image, const Eigen::Vector2d& q,
                                    const Eigen::Vector2d& normal, double peak, bool rising) {
-  const double half = 2.0, step = 0.125, plateau = 0.5;
+  const double half = kAreaHalfWidthPx, step = kAreaStepPx, plateau = kAreaPlateauPx;
   const int n = static_cast<int>(std::round(2 * half / step));
   std::vector<double> v(static_cast<size_t>(n + 1));
   // The profile is averaged over a strip one pixel wide: lines at other sub-pixel phases ripple
@@ -102,7 +115,7 @@ std::optional<AreaEdge> EdgeByArea(const cv::Mat& image, const Eigen::Vector2d& 
   for (int i = 0; i < n; ++i)
     area += 0.5 * step * (v[static_cast<size_t>(i)] + v[static_cast<size_t>(i + 1)] - 2 * lo);
   const double e = peak + half - area / (hi - lo);
-  if (std::abs(e - peak) > 1.0) return std::nullopt;
+  if (std::abs(e - peak) > kMaxAreaShiftPx) return std::nullopt;
   double second = 0;
   for (int i = 0; i < n; ++i) {
     const double d = peak - half + (i + 0.5) * step - e;
@@ -144,7 +157,7 @@ std::vector<Eigen::Vector2d> FindEdgePoints(const cv::Mat& image, const EdgeGuid
   };
   std::vector<Shift> shifts;
   std::vector<double> variances;
-  const double step = 0.25;
+  const double step = kGradientStepPx;
   const int n = static_cast<int>(std::round(2 * o.edge_search_px / step));
   std::vector<double> grad(static_cast<size_t>(n + 1));
   for (size_t k = 0; k < guide.points.size(); ++k) {
@@ -226,7 +239,7 @@ RingSearch FindRings(const cv::Mat& gray_in, double radius_ratio,
     DarkRegions(gray, level, &contours, &hierarchy);
     for (size_t i = 0; i < contours.size(); ++i) {
       if (hierarchy[i][3] >= 0 || hierarchy[i][2] < 0) continue;  // outer contours with a hole
-      if (contours[i].size() < 20) continue;
+      if (contours[i].size() < kMinRingContourPoints) continue;
       auto outer = FitEllipseAlgebraic(ToPoints(contours[i], offset));
       if (!outer || outer->b < o.min_outer_axis_px || outer->rms > kMaxContourEllipseRmsPx)
         continue;
@@ -237,7 +250,9 @@ RingSearch FindRings(const cv::Mat& gray_in, double radius_ratio,
         const double area = std::abs(cv::contourArea(contours[static_cast<size_t>(c)]));
         if (area > best_area) best_area = area, best_child = c;
       }
-      if (best_child < 0 || contours[static_cast<size_t>(best_child)].size() < 12) continue;
+      if (best_child < 0 ||
+          contours[static_cast<size_t>(best_child)].size() < kMinHoleContourPoints)
+        continue;
       auto inner = FitEllipseAlgebraic(ToPoints(contours[static_cast<size_t>(best_child)], offset));
       if (!inner || inner->rms > kMaxContourEllipseRmsPx) continue;
       const double ra = inner->a / outer->a, rb = inner->b / outer->b;
@@ -246,10 +261,10 @@ RingSearch FindRings(const cv::Mat& gray_in, double radius_ratio,
         continue;
       if ((inner->centre - outer->centre).norm() > o.max_centre_offset * outer->b) continue;
       const double score = std::abs(ra - radius_ratio) + std::abs(rb - radius_ratio) +
-                           0.05 * (outer->rms + inner->rms);
+                           kRmsScoreWeight * (outer->rms + inner->rms);
       bool merged = false;
       for (Candidate& c : found) {
-        if ((c.outer.centre - outer->centre).norm() < 0.5 * outer->b) {
+        if ((c.outer.centre - outer->centre).norm() < kSameRingShare * outer->b) {
           if (score < c.score) c = {*outer, *inner, score};
           merged = true;
         }

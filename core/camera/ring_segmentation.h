@@ -22,6 +22,11 @@ inline constexpr int kRingSearchLevels[] = {40, 55, 70, 85, 100, 120, 140, 165};
 // contour, RMS (px): a contour's pixel steps leave some 0.3-0.5 px; a corner or a notch several.
 inline constexpr double kMaxContourEllipseRmsPx = 1.5;
 
+// Contour points a region's outer boundary, and the hole in it, need to be taken for a ring's
+// edges: fewer are a speck or a letter's loop, too small for an ellipse to mean a ring.
+inline constexpr size_t kMinRingContourPoints = 20;
+inline constexpr size_t kMinHoleContourPoints = 12;
+
 // The dark regions of `gray` at one of those levels: their boundaries, and how they nest
 // (cv::RETR_CCOMP: outer boundaries, each with its holes).
 void DarkRegions(const cv::Mat& gray, int level, std::vector<std::vector<cv::Point>>* contours,

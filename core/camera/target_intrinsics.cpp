@@ -17,6 +17,11 @@ namespace ringcal {
 
 namespace {
 
+// The fewest ring views the intrinsics are estimated from: three circles' images fix the focal
+// lengths and the principal point (each view gives two constraints on the image of the absolute
+// conic).
+constexpr size_t kMinRingViews = 3;
+
 // The point p + t q of the line l (p, q spanning it) on the conic C: complex t when l misses C.
 std::optional<Eigen::Vector3cd> LineMeetsConic(const Eigen::Vector3d& l, const Eigen::Matrix3d& C) {
   const Eigen::Vector3d p = l.unitOrthogonal(), q = l.cross(p).normalized();
@@ -263,9 +268,9 @@ TargetIntrinsicsResult EstimateIntrinsicsFromRings(const std::vector<RingView>& 
     used.push_back(&v);
     result.views_used.push_back(v.id);
   }
-  if (used.size() < 3) {
-    result.verdict = "intrinsics from the target need 3 views of the ring or more, " +
-                     std::to_string(used.size()) + " usable";
+  if (used.size() < kMinRingViews) {
+    result.verdict = "intrinsics from the target need " + std::to_string(kMinRingViews) +
+                     " views of the ring or more, " + std::to_string(used.size()) + " usable";
     return result;
   }
   const ModelLayout layout{o.model == IntrinsicsSource::kOneFocal, o.principal_point.has_value()};

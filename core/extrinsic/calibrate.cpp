@@ -150,6 +150,9 @@ bool GateConsistency(const std::vector<PosePair>& all, const CalibrateOptions& o
 // Solve, judge every pose, solve again with those kept: a pose set aside or taken back changes the
 // median the next pass judges by, and the set settles in one or two passes; the last is kept.
 constexpr int kOutlierPasses = 4;
+// m: target centres whose offsets from their mean have a largest singular value below this are one
+// place seen again and again, far below any pose's noise.
+constexpr double kMinCentreSpreadM = 1e-6;
 
 // Calibrate on poses that each hold a feature both sensors measured.
 CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const CalibrateOptions& o,
@@ -209,7 +212,7 @@ CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const Calib
       centred.col(static_cast<Eigen::Index>(k)) = centres[k] - mean;
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(centred);
     const Eigen::VectorXd sv = svd.singularValues();
-    if (sv(0) < 1e-6 || sv(1) < o.min_spread_ratio * sv(0)) {
+    if (sv(0) < kMinCentreSpreadM || sv(1) < o.min_spread_ratio * sv(0)) {
       out.message =
           "the target centres lie almost on one line: add poses at other heights and "
           "distances, and across the field of view";

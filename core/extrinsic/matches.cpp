@@ -6,6 +6,10 @@ namespace ringcal::extrinsic {
 
 namespace {
 
+// Camera circle points a pose's edge offset is measured at (EdgeOffset): eight around the circle
+// find its mean offset; the offset is a bias of the whole edge, not a per-point residual.
+constexpr int kEdgeOffsetPointsPerCircle = 8;
+
 // Each lidar circle point, under T, is matched to its nearest point on the same pose's camera
 // circle. The paper matches to the nearest of m sampled camera points; the exact nearest point is
 // that scheme's limit and leaves no residual from the sampling (with m = 36 the points are 4 cm
@@ -134,7 +138,7 @@ std::vector<Match> MatchFeatures(const std::vector<PosePair>& poses, const Rigid
 }
 
 double EdgeOffset(const std::vector<PosePair>& poses, const Rigid3& T) {
-  return EdgeOffset(UnshiftedMatches(poses, T, 8), T);
+  return EdgeOffset(UnshiftedMatches(poses, T, kEdgeOffsetPointsPerCircle), T);
 }
 
 }  // namespace ringcal::extrinsic

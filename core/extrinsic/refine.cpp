@@ -22,6 +22,9 @@ bool RefineOptions::Check(std::string* why) const {
 
 namespace {
 
+// The fewest point matches a refinement solves from: the transform's 6 degrees of freedom.
+constexpr int kMinResidualBlocks = 6;
+
 class CancelCallback : public ceres::IterationCallback {
  public:
   explicit CancelCallback(const std::atomic<bool>* cancel) : cancel_(cancel) {}
@@ -109,7 +112,7 @@ RefineSummary RefineExtrinsic(const std::vector<PosePair>& poses, const Rigid3& 
                                    std::sqrt(weights[k])),
           nullptr, pose);
     }
-    if (problem.NumResidualBlocks() < 6) {
+    if (problem.NumResidualBlocks() < kMinResidualBlocks) {
       s.verdict = "too few consistent points between the camera and lidar features";
       return s;
     }

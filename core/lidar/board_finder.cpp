@@ -16,6 +16,9 @@ namespace {
 
 // m: the search region around a hole candidate reaches this far beyond the board's corners.
 constexpr double kRegionMargin = 0.2;
+// The fewest points around a hole's gaps, and the fewest of them on one plane, that are looked at
+// as a board: fewer are a post, a person's arm, a stray return.
+constexpr size_t kMinRegionPoints = 10;
 constexpr int kPlaneIterations = 500;  // RANSAC draws for the board's plane around a candidate
 // m: board points stay within the half diagonal of the hole's centre but for the range noise
 // (3 sigma of 2 cm) and the gaps' centre being a few cm off the ring's.
@@ -113,12 +116,12 @@ BoardSearch FindBoard(const std::vector<Beam>& beams, const std::vector<Gap>& ga
       region.push_back(b.point);
       region_beams.push_back(&b);
     }
-    if (region.size() < 10) {
+    if (region.size() < kMinRegionPoints) {
       search.rejected.push_back("gaps " + where + ": too few points around them");
       continue;
     }
     const auto plane = FindLargestPlane(region, o.plane_threshold, kPlaneIterations);
-    if (!plane || plane->inliers.size() < 10) {
+    if (!plane || plane->inliers.size() < kMinRegionPoints) {
       search.rejected.push_back("gaps " + where + ": no plane around them");
       continue;
     }

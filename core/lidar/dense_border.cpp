@@ -17,6 +17,9 @@ constexpr int kMaxSectors = 72;
 constexpr int kMinSectors = 12;
 constexpr double kPointsPerSector = 4.0;
 constexpr double kDensityBand = 0.08;  // m beyond the edge, inside the ring, where density is read
+// Board points nearer the centre than this share of the radius are not the edge's, however far
+// off the centre guessed (stray returns in the hole); nearer ones than that are.
+constexpr double kInnerBorderShare = 0.5;
 // m: a beam that crosses the board's plane inside the board and returns from this much farther
 // went through the hole, from this much nearer stopped in front of the board: five times the
 // worst range noise (3 cm), beyond the board's thickness; a return between is the board itself or
@@ -156,7 +159,7 @@ DenseBorder BorderAround(const InPlane& in, const std::vector<Eigen::Vector2d>& 
   for (size_t i = 0; i < in.q.size(); ++i) {
     const Eigen::Vector2d d = in.q[i] - c;
     const double rho = d.norm();
-    if (rho < 0.5 * r || rho > r + kDensityBand) continue;
+    if (rho < kInnerBorderShare * r || rho > r + kDensityBand) continue;
     const int k =
         std::min(sectors - 1, static_cast<int>((std::atan2(d.y(), d.x()) + M_PI) / sector));
     if (rho >= r) ++count[static_cast<size_t>(k)];

@@ -200,8 +200,8 @@ LidarDetection FitBoard(const std::vector<const Beam*>& pts, const std::vector<B
     c = Eigen::Vector2d((result.centre - in.origin).dot(in.u),
                         (result.centre - in.origin).dot(in.v));
   }
-  // The centre from the points themselves (the sectors' border points gave the plane and the
-  // radius check).
+  // The centre from the points and the beams themselves (the border points gave the plane and
+  // the radius check).
   across = BeamsThrough(beams, plane, in);
   through = across.through;
   const CentrePosterior wide = PosteriorOfCentre(in.q, through, c, r, kWideHalfWidth, kWideStep);

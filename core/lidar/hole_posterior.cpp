@@ -15,6 +15,9 @@ namespace {
 constexpr double kInPlaneSigma = 0.003;
 constexpr double kStrayPointChance = 1e-3;
 constexpr double kMaxEdgeMass = 0.01;
+// Sigmas of kInPlaneSigma beyond which a point is surely on its side of an edge: its chance to be
+// on the other side, 3e-5, is far below kStrayPointChance.
+constexpr double kSureSigmas = 4.0;
 
 }  // namespace
 
@@ -24,7 +27,8 @@ CentrePosterior PosteriorOfCentre(const std::vector<Eigen::Vector2d>& q,
                                   double step) {
   // The points and beams that can fall on either side of an edge somewhere on the grid.
   const auto can_cross = [&](const Eigen::Vector2d& p) {
-    return std::abs((p - c0).norm() - r) < half_width * std::sqrt(2.0) + 4 * kInPlaneSigma;
+    return std::abs((p - c0).norm() - r) <
+           half_width * std::sqrt(2.0) + kSureSigmas * kInPlaneSigma;
   };
   std::vector<Eigen::Vector2d> near, near_through;
   for (const Eigen::Vector2d& p : q)
@@ -41,14 +45,14 @@ CentrePosterior PosteriorOfCentre(const std::vector<Eigen::Vector2d>& q,
       double l = 0;
       for (const Eigen::Vector2d& p : near) {
         const double x = ((p - c).norm() - r) / kInPlaneSigma;
-        if (x > 4) continue;  // surely outside: a factor of 1
-        const double outside = x < -4 ? 0.0 : 0.5 * std::erfc(-x / M_SQRT2);
+        if (x > kSureSigmas) continue;  // surely outside: a factor of 1
+        const double outside = x < -kSureSigmas ? 0.0 : 0.5 * std::erfc(-x / M_SQRT2);
         l += std::log(std::max(outside, kStrayPointChance));
       }
       for (const Eigen::Vector2d& p : near_through) {
         const double x = ((p - c).norm() - r) / kInPlaneSigma;
-        if (x < -4) continue;  // surely inside
-        const double inside = x > 4 ? 0.0 : 0.5 * std::erfc(x / M_SQRT2);
+        if (x < -kSureSigmas) continue;  // surely inside
+        const double inside = x > kSureSigmas ? 0.0 : 0.5 * std::erfc(x / M_SQRT2);
         l += std::log(std::max(inside, kStrayPointChance));
       }
       log_post[static_cast<size_t>(iy * side + ix)] = l;

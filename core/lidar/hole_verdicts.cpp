@@ -10,12 +10,15 @@ namespace {
 // The free radius is a misfit when it is off by more than the user's tolerance and by more than
 // this many of its own sigmas (two layers near the hole's top hardly tell the radius).
 constexpr double kRadiusSigmas = 3.0;
+// A ring board's side, in outer radii, when the manifest gives no board size: the paper's board
+// (a 0.33 m ring on a board about 1 m wide).
+constexpr double kDefaultBoardSideInOuterRadii = 3.0;
 
 }  // namespace
 
 double BoardHalfDiagonal(const TargetSpec& target) {
-  return 0.5 * std::hypot(target.board_width.value_or(3 * target.outer_radius),
-                          target.board_height.value_or(3 * target.outer_radius));
+  const double side = kDefaultBoardSideInOuterRadii * target.outer_radius;
+  return 0.5 * std::hypot(target.board_width.value_or(side), target.board_height.value_or(side));
 }
 
 std::string Centimetres(double m) {

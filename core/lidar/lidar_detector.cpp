@@ -34,6 +34,9 @@ namespace {
 // within sqrt(3) sigma of the edge; one beyond 4 sigma is not sampling error. The floor (m) is for
 // what the border sigma leaves out: the plane's error and the range noise of the board beams.
 constexpr double kOffBorderSigmas = 4.0;
+// The most the lidar's spot may shrink the hole it sees, as a share of its radius: a spot that
+// large would hide the hole from any range it can be seen at.
+constexpr double kMaxSpotShrinkShare = 0.5;
 constexpr double kOffBorderFloor = 0.01;
 constexpr int kOffBorderRounds = 2;  // fits with gaps left out; one is nearly always enough
 
@@ -84,7 +87,8 @@ LidarDetection FitCandidate(const BoardCandidate& board, const TargetSpec& targe
   // The lidar's spot shrinks the hole it sees (kMaxSpotHalfAngle), never by half the radius at any
   // range a hole can be seen from. The radius is held at the target's here; lidar/lidar_spot.h
   // frees it down to this limit when the poses together show a spot.
-  const double spot_limit = std::min(kMaxSpotHalfAngle * range, 0.5 * target.inner_radius);
+  const double spot_limit =
+      std::min(kMaxSpotHalfAngle * range, kMaxSpotShrinkShare * target.inner_radius);
   const std::vector<Eigen::Vector3d> plane_points = PlanePointsForFit(bright);
   const std::vector<Eigen::Vector3d> dark_points = PlanePointsForFit(dark);
 

@@ -51,6 +51,17 @@ constexpr double kFallbackAzimuthStepDeg = 0.2;
 // Up to one layer step of a board's top and bottom is not seen, and a tenth more for the range
 // noise: the board's extent the layers can show falls short of the board by that much.
 constexpr double kUnseenLayerSteps = 1.1;
+// Azimuth steps without a return that split a layer into two runs: a few lost returns on one
+// object, as on a dark print, keep it one run.
+constexpr double kRunSplitSteps = 4.0;
+// Runs of neighbouring layers are one object where their azimuths overlap, or miss each other by
+// at most kRunOverlapSteps, and their ranges there differ by less than kRunJoinJumps range jumps
+// (a board tilted toward the layers changes range between them).
+constexpr double kRunOverlapSteps = 2.0;
+constexpr double kRunJoinJumps = 2.0;
+// A flat thing shorter along its longest side than this share of the board's shorter side is no
+// board seen whole or in part.
+constexpr double kMinMajorShare = 0.5;
 
 }  // namespace
 
@@ -79,7 +90,7 @@ std::vector<PlainBoardDetection> FindPlainBoards(const std::vector<Beam>& beams,
       for (size_t i = 0; i < line.size(); ++i) {
         const bool split = i == 0 ||
                            std::abs(line[i]->range - line[i - 1]->range) > jump(line[i]->range) ||
-                           line[i]->azimuth - line[i - 1]->azimuth > 4 * step;
+                           line[i]->azimuth - line[i - 1]->azimuth > kRunSplitSteps * step;
         if (split) runs.push_back({s, static_cast<int>(l), i, i});
         runs.back().last = i;
       }
@@ -125,9 +136,9 @@ std::vector<PlainBoardDetection> FindPlainBoards(const std::vector<Beam>& beams,
           const Run &ra = runs[a], &rb = runs[b];
           const double lo = std::max(beam(ra, ra.first)->azimuth, beam(rb, rb.first)->azimuth);
           const double hi = std::min(beam(ra, ra.last)->azimuth, beam(rb, rb.last)->azimuth);
-          if (hi < lo - 2 * step) continue;
+          if (hi < lo - kRunOverlapSteps * step) continue;
           const double mid = (lo + hi) / 2, ref = range_at(ra, mid);
-          if (std::abs(ref - range_at(rb, mid)) < 2 * jump(ref)) join.Join(a, b);
+          if (std::abs(ref - range_at(rb, mid)) < kRunJoinJumps * jump(ref)) join.Join(a, b);
         }
     }
   }
@@ -200,7 +211,7 @@ std::vector<PlainBoardDetection> FindPlainBoards(const std::vector<Beam>& beams,
         const double spacing = mean.norm() * kUnseenLayerSteps * widest_gap;
         const double seen = std::min(shorter, mean.norm() * fan);
         if (major > (1 + o.size_tolerance) * diagonal + spacing ||
-            minor < (1 - o.size_tolerance) * seen - 2 * spacing || major < 0.5 * shorter)
+            minor < (1 - o.size_tolerance) * seen - 2 * spacing || major < kMinMajorShare * shorter)
           continue;
 
         // Edge points: each layer's first and last beam on the board, when what lies beyond is

@@ -50,6 +50,9 @@ double Tolerance(const lidar::PlainBoardDetection& c) {
 
 // Two camera boards closer than this in direction fix no rotation between them (deg).
 constexpr double kMinNormalSpreadDeg = 10.0;
+// The fewest poses with board candidates among which boards are chosen together: fewer leave no
+// majority to tell the board from a wall.
+constexpr size_t kMinPosesToChoose = 3;
 
 }  // namespace
 
@@ -95,7 +98,7 @@ void ChooseBoards(std::vector<PoseState>* poses) {
   for (PoseState& p : *poses)
     if (p.detected && p.load_error.empty() && p.camera.usable && !p.board_candidates.empty())
       seen.push_back(&p);
-  if (seen.size() < 3) return;
+  if (seen.size() < kMinPosesToChoose) return;
   auto usable = [](const PoseState* p, size_t c) { return p->board_candidates[c].usable; };
   std::vector<int> best;
   size_t best_count = 0;

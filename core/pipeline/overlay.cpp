@@ -17,6 +17,9 @@ namespace {
 // m: an outline with a point nearer the camera's plane than this (or behind it: a transform far
 // off) is not drawn; a projection there would throw the outline across the picture.
 constexpr double kMinDrawnDepthM = 0.05;
+// m: lidar points and box edges nearer the camera than this are not drawn: the camera's own
+// housing and the sensor rig, not the scene.
+constexpr double kMinDrawnRangeM = 0.3;
 
 // The range colours' key, at the picture's bottom left: the scale as a bar between its two ends
 // in metres, on a dark backing so that it reads over any image. Sized to the picture.
@@ -130,7 +133,7 @@ cv::Mat DrawOverlay(const cv::Mat& image, const std::vector<Scan>& scans, const 
     for (const ScanPoint& p : s.points) {
       const Eigen::Vector3d l(p.x, p.y, p.z);
       const Eigen::Vector3d c = T * l;
-      if (!InView(c, view, 0.3)) continue;
+      if (!InView(c, view, kMinDrawnRangeM)) continue;
       cam.push_back(c);
       ranges.push_back(l.norm());
     }
@@ -209,7 +212,7 @@ void DrawRegions(cv::Mat& out, const std::optional<ImageRoi>& roi,
       };
       for (int s = 0; s <= 64; ++s) {
         const Eigen::Vector3d c = T * (from + (to - from) * (s / 64.0));
-        if (!InView(c, view, 0.3))
+        if (!InView(c, view, kMinDrawnRangeM))
           flush();
         else
           run.push_back(c);

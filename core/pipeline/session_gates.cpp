@@ -14,6 +14,11 @@ namespace ringcal::pipeline {
 
 namespace {
 
+// The share of the result's variance from the intrinsics refitted on the corners above which the
+// refit is named as what makes the result too uncertain: then more poses would help less than a
+// camera file that fits.
+constexpr double kRefitBlameShare = 0.5;
+
 size_t UsedCount(const extrinsic::CalibrateSummary& s) {
   return static_cast<size_t>(std::count_if(s.poses.begin(), s.poses.end(),
                                            [](const extrinsic::PoseVerdict& v) { return v.used; }));
@@ -59,7 +64,8 @@ bool Session::RefuseUncertain(extrinsic::CalibrateSummary* s) const {
   char text[500];
   // More than half its variance from the intrinsics refitted on the corners (the camera file
   // refuted by them): more poses would not help as a camera file that fits would.
-  const bool from_refit = corner_share_sigma_ * corner_share_sigma_ > 0.5 * sigma * sigma;
+  const bool from_refit =
+      corner_share_sigma_ * corner_share_sigma_ > kRefitBlameShare * sigma * sigma;
   std::snprintf(text, sizeof text,
                 "the result is too uncertain to use: its translation 1-sigma is %.1f mm (over x, "
                 "y and z), above the %.1f mm allowed (--max-sigma), so it may be %.0f mm off: %s",
