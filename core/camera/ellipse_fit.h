@@ -15,8 +15,8 @@ namespace ringcal {
 std::optional<Ellipse> FitEllipseAlgebraic(const std::vector<Eigen::Vector2d>& points);
 
 struct EllipseFitOptions {
-  int max_iterations = 50;
-  double huber_px = 0;  // > 0: Huber loss of this scale (pixels) against stray points
+  int max_iterations = 50;  // Ceres' iterations at most: a cap on a fit that does not settle
+  double huber_px = 0;      // > 0: Huber loss of this scale (pixels) against stray points
   // Semi-axes at most this times the diagonal of the points' bounding box (0 = unbounded). Points
   // covering a third of an ellipse or more span a box whose diagonal is at least 1.5 times its
   // semi-major axis, so 0.75 holds for them; on shorter arcs it would bias the fit.

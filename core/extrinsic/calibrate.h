@@ -33,8 +33,8 @@ struct CalibrateOptions {
   // residual, the median plus outlier_mads robust deviations, and outlier_floor.
   double outlier_factor = 3.0;
   double outlier_mads = 5.0;
-  double outlier_floor = 0.02;  // m
-  int min_poses = 3;
+  double outlier_floor = 0.02;     // m
+  int min_poses = 3;               // the fewest a transform is solved from (three circles)
   int recommended_poses = 6;       // the paper asks for 6
   double min_spread_ratio = 0.02;  // second over first singular value of the lidar centres
   bool leave_one_out = true;

@@ -7,6 +7,19 @@
 
 namespace ringcal::extrinsic {
 
+namespace {
+
+// PCL's ICP run to convergence: its iterations at most, and its stops on the transform's change
+// and on the fitness's, far below the circles' noise. kIcpMaxCorrespondenceM (m) is the farthest
+// correspondence it keeps, more than the ring's outer diameter (0.66 m). Its transform, estimated
+// from single-precision points (pcl::PointXYZ), is taken when orthonormal to kIcpOrthonormality.
+constexpr int kIcpIterations = 200;
+constexpr double kIcpEpsilon = 1e-12;
+constexpr double kIcpMaxCorrespondenceM = 1.0;
+constexpr double kIcpOrthonormality = 1e-4;
+
+}  // namespace
+
 StatusOr<Rigid3> IcpReference(const std::vector<PosePair>& poses, const Rigid3& initial,
                               int points_per_circle) {
   QuietThirdPartyLogging();  // "not enough correspondences": the status below says it
@@ -26,15 +39,15 @@ StatusOr<Rigid3> IcpReference(const std::vector<PosePair>& poses, const Rigid3& 
   pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ, double> icp;
   icp.setInputSource(source);
   icp.setInputTarget(target);
-  icp.setMaximumIterations(200);
-  icp.setTransformationEpsilon(1e-12);
-  icp.setEuclideanFitnessEpsilon(1e-12);
-  icp.setMaxCorrespondenceDistance(1.0);
+  icp.setMaximumIterations(kIcpIterations);
+  icp.setTransformationEpsilon(kIcpEpsilon);
+  icp.setEuclideanFitnessEpsilon(kIcpEpsilon);
+  icp.setMaxCorrespondenceDistance(kIcpMaxCorrespondenceM);
   pcl::PointCloud<pcl::PointXYZ> aligned;
   icp.align(aligned, initial.Matrix());
   if (!icp.hasConverged()) return Status::Error("PCL's ICP did not converge");
   const Eigen::Matrix4d m = icp.getFinalTransformation();
-  return Rigid3::FromMatrix(m, 1e-4);
+  return Rigid3::FromMatrix(m, kIcpOrthonormality);
 }
 
 }  // namespace ringcal::extrinsic

@@ -10,7 +10,9 @@
 
 namespace ringcal::extrinsic {
 
+// points_per_circle: the camera circle's samples the lidar's are matched to (the solve passes its
+// RefineOptions' m).
 StatusOr<Rigid3> IcpReference(const std::vector<PosePair>& poses, const Rigid3& initial,
-                              int points_per_circle = 36);
+                              int points_per_circle);
 
 }  // namespace ringcal::extrinsic

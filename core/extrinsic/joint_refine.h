@@ -42,7 +42,7 @@ struct JointOptions {
   int radial_terms = 0;
   double outer_radius = kDefaultRingOuterRadius;  // m, the ring's edges
   double inner_radius = kDefaultRingInnerRadius;
-  int max_iterations = 100;
+  int max_iterations = 100;  // Ceres' iterations at most over the whole joint problem
   bool Check(std::string* why) const;
 };
 

@@ -18,6 +18,12 @@
 
 namespace ringcal {
 
+// How far a transform read from a file may be from an exact one: its rotation from orthonormal
+// (largest entry of R^T R - I), a quaternion from unit norm, and a file's redundant copies
+// (translation in m, rotation in rad) from each other. A file written with 7 significant digits,
+// as some tools write, is within it.
+inline constexpr double kReadTolerance = 1e-6;
+
 class Rigid3 {
  public:
   Rigid3() = default;  // identity
@@ -28,7 +34,7 @@ class Rigid3 {
   // From a 4x4 homogeneous matrix. The rotation block must be orthonormal with det +1 to within
   // `tolerance` (max abs entry of R^T R - I); it is then re-orthonormalised exactly. The last row
   // must be [0 0 0 1].
-  static StatusOr<Rigid3> FromMatrix(const Eigen::Matrix4d& m, double tolerance = 1e-6);
+  static StatusOr<Rigid3> FromMatrix(const Eigen::Matrix4d& m, double tolerance = kReadTolerance);
 
   const Eigen::Quaterniond& rotation() const { return rotation_; }
   const Eigen::Vector3d& translation() const { return translation_; }

@@ -111,7 +111,8 @@ StatusOr<Rigid3> ParseRos(const std::string& text, const ExportOptions& o) {
     if (!flags.count("frame-id") || !flags.count("child-frame-id"))
       return Status::Error("no --frame-id or --child-frame-id");
     const Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);
-    if (std::abs(q.norm() - 1.0) > 1e-6) return Status::Error("the quaternion is not unit");
+    if (std::abs(q.norm() - 1.0) > kReadTolerance)
+      return Status::Error("the quaternion is not unit");
     return ToCameraLidar(Rigid3(q, Eigen::Vector3d(v[0], v[1], v[2])), flags["frame-id"],
                          flags["child-frame-id"], o);
   }

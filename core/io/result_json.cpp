@@ -225,7 +225,7 @@ std::optional<CalibrationResult> ResultFromTree(const json& j, std::string* erro
   }
   Eigen::Matrix4d m;
   if (!ReadMatrix<4, 4>(j["T_camera_lidar"], "T_camera_lidar", &m, error)) return std::nullopt;
-  auto T = Rigid3::FromMatrix(m, 1e-6);
+  auto T = Rigid3::FromMatrix(m, kReadTolerance);
   if (!T) {
     *error = "'T_camera_lidar': " + T.message();
     return std::nullopt;
@@ -244,7 +244,7 @@ std::optional<CalibrationResult> ResultFromTree(const json& j, std::string* erro
     Eigen::Matrix<double, 1, 3> tr;
     if (!ReadMatrix<1, 3>(json::array({j["translation"]}), "translation", &tr, error))
       return std::nullopt;
-    if ((tr.transpose() - r.T_camera_lidar.translation()).norm() > 1e-6) {
+    if ((tr.transpose() - r.T_camera_lidar.translation()).norm() > kReadTolerance) {
       *error = "'translation' disagrees with the last column of 'T_camera_lidar'";
       return std::nullopt;
     }
@@ -254,8 +254,8 @@ std::optional<CalibrationResult> ResultFromTree(const json& j, std::string* erro
     if (!ReadMatrix<1, 4>(json::array({j["quaternion_xyzw"]}), "quaternion_xyzw", &qv, error))
       return std::nullopt;
     const Eigen::Quaterniond q(qv(3), qv(0), qv(1), qv(2));
-    if (std::abs(q.norm() - 1.0) > 1e-6 ||
-        q.normalized().angularDistance(r.T_camera_lidar.rotation()) > 1e-6) {
+    if (std::abs(q.norm() - 1.0) > kReadTolerance ||
+        q.normalized().angularDistance(r.T_camera_lidar.rotation()) > kReadTolerance) {
       *error = "'quaternion_xyzw' disagrees with the rotation of 'T_camera_lidar'";
       return std::nullopt;
     }

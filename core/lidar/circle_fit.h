@@ -41,7 +41,7 @@ struct CircleFitOptions {
   // m: how much smaller than `radius` the hole may look (kMaxSpotHalfAngle times the range); the
   // border then fits the apparent radius in [radius - max_spot_shrink, radius]. 0 holds it.
   double max_spot_shrink = 0;
-  int max_iterations = 100;
+  int max_iterations = 100;  // Ceres' iterations at most: a cap on a fit that does not settle
   // The covariance and the free-radius check: what the last fit of a pose needs, not the fits
   // before it. Without them the covariances stay zero, the free radius is the known one and its
   // sigma infinite (no evidence of a misfit).

@@ -20,6 +20,9 @@ constexpr double kMinDrawnDepthM = 0.05;
 // m: lidar points and box edges nearer the camera than this are not drawn: the camera's own
 // housing and the sensor rig, not the scene.
 constexpr double kMinDrawnRangeM = 0.3;
+// Without a range scale given, the colours span the drawn points' ranges less this share at each
+// end (2 %: a stray far return does not squeeze the scene into one colour).
+constexpr size_t kRangeClipDivisor = 50;
 
 // The range colours' key, at the picture's bottom left: the scale as a bar between its two ends
 // in metres, on a dark backing so that it reads over any image. Sized to the picture.
@@ -141,8 +144,8 @@ cv::Mat DrawOverlay(const cv::Mat& image, const std::vector<Scan>& scans, const 
   if (!(hi > lo) && !ranges.empty()) {
     std::vector<double> sorted = ranges;
     std::sort(sorted.begin(), sorted.end());
-    lo = sorted[sorted.size() / 50];
-    hi = sorted[sorted.size() - 1 - sorted.size() / 50];
+    lo = sorted[sorted.size() / kRangeClipDivisor];
+    hi = sorted[sorted.size() - 1 - sorted.size() / kRangeClipDivisor];
     if (!(hi > lo)) hi = lo + 1;
   }
   cv::Mat layer = out.clone();
