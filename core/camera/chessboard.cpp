@@ -67,8 +67,13 @@ StatusOr<ChessboardCalibration> CalibrateFromChessboards(
       continue;
     }
     const int half = SubPixelHalfWindow(found, o.columns);
+    // cornerSubPix stops when a corner moves less than kSubPixelEpsilonPx in a step, or after
+    // kSubPixelIterations steps.
+    constexpr int kSubPixelIterations = 30;
+    constexpr double kSubPixelEpsilonPx = 0.01;
     cv::cornerSubPix(*image, found, cv::Size(half, half), cv::Size(-1, -1),
-                     cv::TermCriteria(cv::TermCriteria::EPS | cv::TermCriteria::COUNT, 30, 0.01));
+                     cv::TermCriteria(cv::TermCriteria::EPS | cv::TermCriteria::COUNT,
+                                      kSubPixelIterations, kSubPixelEpsilonPx));
     corners.push_back(found);
     object.push_back(board);
     out.used.push_back(path.string());
@@ -86,9 +91,10 @@ StatusOr<ChessboardCalibration> CalibrateFromChessboards(
   try {
     if (fisheye) {
       const int flags = cv::fisheye::CALIB_RECOMPUTE_EXTRINSIC | cv::fisheye::CALIB_FIX_SKEW;
-      out.rms_px = cv::fisheye::calibrate(
-          object, corners, size, K, D, rvecs, tvecs, flags,
-          cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-10));
+      out.rms_px =
+          cv::fisheye::calibrate(object, corners, size, K, D, rvecs, tvecs, flags,
+                                 cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS,
+                                                  kCalibrationIterations, kCalibrationEpsilon));
     } else {
       int flags = o.fix_aspect_ratio ? cv::CALIB_FIX_ASPECT_RATIO : 0;
       if (o.distortion_coefficients == 4) flags |= cv::CALIB_FIX_K3;

@@ -33,6 +33,12 @@ struct ChessboardCalibration {
 // along a row or a column of `columns` corners).
 int SubPixelHalfWindow(const std::vector<cv::Point2f>& corners, int columns);
 
+// OpenCV's camera calibration from corners runs until its step is below kCalibrationEpsilon or
+// for kCalibrationIterations: far below the corners' noise, and more iterations than a start
+// from a close guess needs.
+constexpr int kCalibrationIterations = 100;
+constexpr double kCalibrationEpsilon = 1e-10;
+
 StatusOr<ChessboardCalibration> CalibrateFromChessboards(
     const std::vector<std::filesystem::path>& images, const ChessboardOptions& options);
 

@@ -50,6 +50,16 @@ Eigen::VectorXd CornerResiduals(const Intrinsics& k, const std::vector<Eigen::Ve
 
 namespace {
 
+// cornerSubPix on the target's corners stops at a step below kSubPixelEpsilonPx or after
+// kSubPixelIterations steps: finer than for `ringcal intrinsics` (chessboard.cpp), as the board
+// pose is fitted to these corners.
+constexpr int kSubPixelIterations = 40;
+constexpr double kSubPixelEpsilonPx = 0.001;
+// The board pose's Gauss-Newton from PnP's start: at most kPoseIterations steps, until a step
+// (rad and m together) below kPoseStepTolerance.
+constexpr int kPoseIterations = 10;
+constexpr double kPoseStepTolerance = 1e-10;
+
 // Images wider than this are searched at half size first: findChessboardCornersSB costs some
 // 0.5 s on a 2-megapixel image and 0.07 s at half size, where it finds as many boards (20 of 20
 // on the ACFR recording, against 20 of 20 at full size).
@@ -74,7 +84,8 @@ bool FindCorners(const cv::Mat& gray, const cv::Size& pattern, std::vector<cv::P
   if (!found) return false;
   const int half_window = SubPixelHalfWindow(*corners, pattern.width);
   cv::cornerSubPix(gray, *corners, cv::Size(half_window, half_window), cv::Size(-1, -1),
-                   cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 40, 0.001));
+                   cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT,
+                                    kSubPixelIterations, kSubPixelEpsilonPx));
   return true;
 }
 
@@ -161,7 +172,7 @@ ChessboardCameraDetection FitChessboardPose(const std::vector<Eigen::Vector2d>& 
   // noise does (the rays' plane would weigh a fisheye's edge corners more).
   Eigen::MatrixXd J;
   Eigen::VectorXd r = CornerResiduals(k, board, d.corners, T);
-  for (int iteration = 0; iteration < 10; ++iteration) {
+  for (int iteration = 0; iteration < kPoseIterations; ++iteration) {
     J = CornerPoseJacobian(k, board, d.corners, T);
     const Eigen::Matrix<double, 6, 1> step = -(J.transpose() * J).ldlt().solve(J.transpose() * r);
     if (!step.allFinite()) break;
@@ -170,7 +181,7 @@ ChessboardCameraDetection FitChessboardPose(const std::vector<Eigen::Vector2d>& 
     if (r_next.squaredNorm() > r.squaredNorm()) break;
     T = next;
     r = r_next;
-    if (step.norm() < 1e-10) break;
+    if (step.norm() < kPoseStepTolerance) break;
   }
   J = CornerPoseJacobian(k, board, d.corners, T);
   const double n = static_cast<double>(d.corners.size());

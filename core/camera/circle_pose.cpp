@@ -170,7 +170,7 @@ RingPoseResult EstimateRingPose(const std::vector<Eigen::Vector2d>& outer,
   }
   ordering->AddElementToGroup(c, 1);
   ordering->AddElementToGroup(angles, 1);
-  const ceres::Solver::Options options = PointParameterSolverOptions(ordering, 100);
+  const ceres::Solver::Options options = PointParameterSolverOptions(ordering, kPointFitIterations);
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   if (!summary.IsSolutionUsable()) {

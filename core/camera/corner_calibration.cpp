@@ -6,6 +6,7 @@
 #include <cmath>
 #include <opencv2/calib3d.hpp>
 
+#include "camera/chessboard.h"
 #include "camera/projection.h"
 
 namespace ringcal {
@@ -42,7 +43,8 @@ bool CalibrateWithOpenCv(const std::vector<std::vector<Eigen::Vector2d>>& views,
     D.at<double>(0, static_cast<int>(i)) = start.distortion[i];
   const cv::Size size(start.image_width, start.image_height);
   std::vector<cv::Mat> rvecs, tvecs;
-  const cv::TermCriteria stop(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-10);
+  const cv::TermCriteria stop(cv::TermCriteria::COUNT | cv::TermCriteria::EPS,
+                              kCalibrationIterations, kCalibrationEpsilon);
   try {
     if (fisheye) {
       int flags = cv::fisheye::CALIB_USE_INTRINSIC_GUESS | cv::fisheye::CALIB_RECOMPUTE_EXTRINSIC |

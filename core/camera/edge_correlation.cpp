@@ -4,12 +4,22 @@
 
 namespace ringcal {
 
+namespace {
+
+// Sequences shorter than kMinSequence say nothing of their correlation; lags beyond kMaxLag
+// (points along an edge) are not summed, and the sum stops before at the first lag that shows
+// none.
+constexpr size_t kMinSequence = 3;
+constexpr size_t kMaxLag = 50;
+
+}  // namespace
+
 double CorrelatedNoiseInflation(const std::vector<std::vector<double>>& sequences) {
   std::vector<std::vector<double>> centred;
   double variance = 0;
   size_t longest = 0;
   for (const std::vector<double>& s : sequences) {
-    if (s.size() < 3) continue;
+    if (s.size() < kMinSequence) continue;
     double mean = 0;
     for (double v : s) mean += v / static_cast<double>(s.size());
     std::vector<double> c;
@@ -19,7 +29,7 @@ double CorrelatedNoiseInflation(const std::vector<std::vector<double>>& sequence
   }
   if (!(variance > 0)) return 1.0;
   double inflation = 1.0;
-  for (size_t lag = 1; lag <= 50 && lag < longest; ++lag) {
+  for (size_t lag = 1; lag <= kMaxLag && lag < longest; ++lag) {
     double sum = 0;
     for (const std::vector<double>& c : centred)
       for (size_t i = 0; i + lag < c.size(); ++i) sum += c[i] * c[i + lag];

@@ -25,12 +25,15 @@ Eigen::Matrix3d Ellipse::Conic() const {
 }
 
 double Ellipse::Distance(const Eigen::Vector2d& p, double* phi_out) const {
-  // Nearest point by Newton on the parameter, from the point's own angle.
+  // Nearest point by Newton on the parameter, from the point's own angle: at most
+  // kNearestIterations steps, until a step (rad) below kNearestStep.
+  constexpr int kNearestIterations = 20;
+  constexpr double kNearestStep = 1e-12;
   const double c = std::cos(angle), s = std::sin(angle);
   const Eigen::Vector2d d = p - centre;
   const double x = c * d.x() + s * d.y(), y = -s * d.x() + c * d.y();
   double phi = std::atan2(a * y, b * x);
-  for (int it = 0; it < 20; ++it) {
+  for (int it = 0; it < kNearestIterations; ++it) {
     const double cp = std::cos(phi), sp = std::sin(phi);
     const double ex = a * cp - x, ey = b * sp - y;
     const double f = -ex * a * sp + ey * b * cp;  // d/dphi of half the squared distance
@@ -38,7 +41,7 @@ double Ellipse::Distance(const Eigen::Vector2d& p, double* phi_out) const {
     if (std::abs(df) < 1e-15) break;
     const double step = f / df;
     phi -= step;
-    if (std::abs(step) < 1e-12) break;
+    if (std::abs(step) < kNearestStep) break;
   }
   if (phi_out) *phi_out = phi;
   return std::hypot(a * std::cos(phi) - x, b * std::sin(phi) - y);

@@ -7,6 +7,12 @@
 
 namespace ringcal {
 
+// Ceres' relative tolerances on the cost's and the parameters' change for these fits.
+inline constexpr double kPointFitTolerance = 1e-12;
+// Ceres' iterations at most for the ring pose and the intrinsics from the target (a cap on a fit
+// that does not settle; the ellipse fit has its own in EllipseFitOptions).
+inline constexpr int kPointFitIterations = 100;
+
 // Takes ownership of `ordering`.
 inline ceres::Solver::Options PointParameterSolverOptions(ceres::ParameterBlockOrdering* ordering,
                                                           int max_iterations) {
@@ -14,8 +20,8 @@ inline ceres::Solver::Options PointParameterSolverOptions(ceres::ParameterBlockO
   options.linear_solver_type = ceres::DENSE_SCHUR;
   options.linear_solver_ordering.reset(ordering);
   options.max_num_iterations = max_iterations;
-  options.function_tolerance = 1e-12;
-  options.parameter_tolerance = 1e-12;
+  options.function_tolerance = kPointFitTolerance;
+  options.parameter_tolerance = kPointFitTolerance;
   return options;
 }
 

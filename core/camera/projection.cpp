@@ -9,6 +9,21 @@ namespace ringcal {
 
 namespace {
 
+// Halvings of the bisection that inverts a lens's radial map: 64 take any interval below a
+// double's precision.
+constexpr int kBisections = 64;
+// The fisheye's inverse by Newton: at most kNewtonIterations steps, until a step (rad) below
+// kNewtonStep.
+constexpr int kNewtonIterations = 20;
+constexpr double kNewtonStep = 1e-15;
+// OpenCV's undistortPoints iterates at most this often, until its change is below
+// kUndistortEpsilon (normalised image units).
+constexpr int kUndistortIterations = 50;
+constexpr double kUndistortEpsilon = 1e-12;
+// A pinhole's image plane ends at 90 deg; its map is searched out to this radius on the normalised
+// plane (84 deg off the axis).
+constexpr double kPinholeSearchRadius = 10.0;
+
 cv::Mat CameraMatrix(const Intrinsics& k) {
   return (cv::Mat_<double>(3, 3) << k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
 }
@@ -53,7 +68,7 @@ template <typename Map>
 double Invert(const Map& map, double value, double turn) {
   if (!(value < map(turn))) return turn;
   double lo = 0, hi = turn;
-  for (int i = 0; i < 64; ++i) (map(0.5 * (lo + hi)) < value ? lo : hi) = 0.5 * (lo + hi);
+  for (int i = 0; i < kBisections; ++i) (map(0.5 * (lo + hi)) < value ? lo : hi) = 0.5 * (lo + hi);
   return 0.5 * (lo + hi);
 }
 
@@ -63,7 +78,7 @@ double Invert(const Map& map, double value, double turn) {
 double FisheyeTheta(const Intrinsics& k, double theta_d, double turn) {
   if (!(theta_d < FisheyeRadius(k, turn))) return -1;  // never reached
   double theta = std::min(theta_d, turn);
-  for (int i = 0; i < 20; ++i) {
+  for (int i = 0; i < kNewtonIterations; ++i) {
     const double t2 = theta * theta;
     const double f = FisheyeRadius(k, theta) - theta_d;
     const double df = 1 + t2 * (3 * Coefficient(k, 0) +
@@ -72,7 +87,7 @@ double FisheyeTheta(const Intrinsics& k, double theta_d, double turn) {
     if (!(df > 0)) break;
     const double step = f / df;
     theta = std::clamp(theta - step, 0.0, turn);
-    if (std::abs(step) < 1e-15) return theta;
+    if (std::abs(step) < kNewtonStep) return theta;
   }
   // Newton left the growing part: bisection, which cannot.
   return Invert([&](double t) { return FisheyeRadius(k, t); }, theta_d, turn);
@@ -171,7 +186,8 @@ std::vector<Eigen::Vector2d> UndistortPixels(const Intrinsics& k,
   in.reserve(pixels.size());
   for (const Eigen::Vector2d& q : pixels) in.emplace_back(q.x(), q.y());
   cv::undistortPoints(in, norm, CameraMatrix(k), Distortion(k), cv::noArray(), cv::noArray(),
-                      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 50, 1e-12));
+                      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS,
+                                       kUndistortIterations, kUndistortEpsilon));
   for (const cv::Point2d& n : norm) out.emplace_back(n.x, n.y);
   return out;
 }
@@ -184,8 +200,7 @@ double ViewAngle(const Intrinsics& k, int width, int height) {
   auto radius = [&](double theta) {
     return fisheye ? FisheyeRadius(k, theta) : PinholeRadius(k, std::tan(theta));
   };
-  // A pinhole's plane ends at 90 deg; its map is searched out to r = 10 (84 deg off the axis).
-  const double turn = Turn(radius, fisheye ? M_PI : std::atan(10.0));
+  const double turn = Turn(radius, fisheye ? M_PI : std::atan(kPinholeSearchRadius));
   double corner = 0;
   for (const Eigen::Vector2d& px : std::vector<Eigen::Vector2d>{
            {-0.5, -0.5}, {width - 0.5, -0.5}, {-0.5, height - 0.5}, {width - 0.5, height - 0.5}}) {

@@ -21,6 +21,11 @@ namespace {
 // lengths and the principal point (each view gives two constraints on the image of the absolute
 // conic).
 constexpr size_t kMinRingViews = 3;
+// The circle centre's eigenvalue is real when its imaginary part is below this share of its size
+// (the round-off of a 3 x 3 eigen-decomposition).
+constexpr double kRealEigenvalueShare = 1e-9;
+// px: the conditioning's scale when the image's width is not known: a VGA-to-HD image's size.
+constexpr double kDefaultConditioningScalePx = 1000.0;
 
 // The point p + t q of the line l (p, q spanning it) on the conic C: complex t when l misses C.
 std::optional<Eigen::Vector3cd> LineMeetsConic(const Eigen::Vector3d& l, const Eigen::Matrix3d& C) {
@@ -179,7 +184,7 @@ bool Refine(const std::vector<const RingView*>& views, const TargetIntrinsicsOpt
   if (o.principal_point) held.insert(held.end(), {2, 3});
   if (!held.empty()) problem.SetManifold(kp, new ceres::SubsetManifold(4, held));
 
-  const ceres::Solver::Options options = PointParameterSolverOptions(ordering, 100);
+  const ceres::Solver::Options options = PointParameterSolverOptions(ordering, kPointFitIterations);
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   if (!summary.IsSolutionUsable() || !(kp[0] > 0) || !((one_focal ? kp[0] : kp[1]) > 0)) {
@@ -226,7 +231,7 @@ std::vector<Eigen::Vector3cd> ImagedCircularPoints(const Eigen::Matrix3d& outer,
                                 std::abs(values(i) - values((i + 2) % 3)));
     if (gap > best_gap) best_gap = gap, apart = i;
   }
-  if (std::abs(values(apart).imag()) > 1e-9 * std::abs(values(apart))) return {};
+  if (std::abs(values(apart).imag()) > kRealEigenvalueShare * std::abs(values(apart))) return {};
   const Eigen::Vector3d centre = eig.eigenvectors().col(apart).real();
   const Eigen::Vector3d line = outer * centre;
   std::vector<Eigen::Vector3cd> points;
@@ -251,7 +256,7 @@ TargetIntrinsicsResult EstimateIntrinsicsFromRings(const std::vector<RingView>& 
   } else {
     for (const RingView& v : views) cond.u0 += v.outer.centre / views.size();
   }
-  cond.s = o.image_width > 0 ? o.image_width : 1000.0;
+  cond.s = o.image_width > 0 ? o.image_width : kDefaultConditioningScalePx;
   const Eigen::Matrix3d H = cond.H();
 
   std::vector<Eigen::Vector3cd> points;

@@ -10,6 +10,10 @@ namespace ringcal::extrinsic {
 
 namespace {
 
+// The projection's numeric Jacobian steps this share of the point's distance (1 mm at 1 km):
+// far inside the lens's smooth range, far above the round-off.
+constexpr double kJacobianStepShare = 1e-6;
+
 // The field of view is sampled on this many pixels a side, from 10 % to 90 % of the image: the
 // part of it where users look at overlays (the corners of a fisheye reach rays the lens model
 // hardly holds).
@@ -35,7 +39,7 @@ std::vector<Eigen::Vector3d> FieldRays(const Intrinsics& k) {
 // d(pixel)/d(point) of the lens model at camera-frame point p, by central differences.
 Eigen::Matrix<double, 2, 3> ProjectionJacobian(const Intrinsics& k, const Eigen::Vector3d& p) {
   Eigen::Matrix<double, 2, 3> j;
-  const double step = 1e-6 * std::max(1.0, p.norm());
+  const double step = kJacobianStepShare * std::max(1.0, p.norm());
   for (int a = 0; a < 3; ++a) {
     Eigen::Vector3d plus = p, minus = p;
     plus(a) += step;

@@ -7,6 +7,9 @@
 
 namespace ringcal {
 
+// sin(pitch) this close to +-1 is gimbal lock: roll and yaw are then one angle.
+constexpr double kGimbalLock = 1e-12;
+
 Eigen::Matrix3d RotationX(double angle) {
   return Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitX()).toRotationMatrix();
 }
@@ -26,7 +29,7 @@ Eigen::Vector3d RollPitchYawFromMatrix(const Eigen::Matrix3d& r) {
   // r(1,0) = sin(y) cos(p), r(0,0) = cos(y) cos(p).
   const double sp = std::clamp(-r(2, 0), -1.0, 1.0);
   const double pitch = std::asin(sp);
-  if (std::abs(sp) > 1.0 - 1e-12) {
+  if (std::abs(sp) > 1.0 - kGimbalLock) {
     // Gimbal lock: only yaw - sign(p) * roll is defined; put it all in yaw.
     const double yaw = std::atan2(-r(0, 1), r(1, 1));
     return {0.0, pitch, yaw};

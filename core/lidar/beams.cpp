@@ -79,12 +79,16 @@ std::vector<std::vector<const Beam*>> LayersByAzimuth(const std::vector<Beam>& b
   return out;
 }
 
+// rad: neighbours along a layer closer in azimuth than this are one beam's returns (a dual-return
+// lidar's, or a scan's duplicate), not a step.
+constexpr double kSameAzimuthRad = 1e-7;
+
 double EstimateAzimuthStep(const std::vector<std::vector<const Beam*>>& layers) {
   std::vector<double> steps;
   for (const auto& layer : layers)
     for (size_t i = 1; i < layer.size(); ++i) {
       const double d = layer[i]->azimuth - layer[i - 1]->azimuth;
-      if (d > 1e-7) steps.push_back(d);
+      if (d > kSameAzimuthRad) steps.push_back(d);
     }
   if (steps.empty()) return 0.0;
   std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());

@@ -9,6 +9,13 @@ namespace ringcal::lidar {
 
 namespace {
 
+// The fewest edge points and board points inside that a rectangle is fitted to; the starts of its
+// turn tried, kTurnStarts over half a turn (a rectangle is the same turned by half a turn); Ceres'
+// iterations at most for each.
+constexpr size_t kMinEdgePoints = 4, kMinInsidePoints = 3;
+constexpr int kTurnStarts = 8;
+constexpr int kRectangleIterations = 50;
+
 // How far the plane point (u, v) lies beyond the half sides of a w x h rectangle centred at
 // (p[0], p[1]) and turned by p[2], along its width (*x) and its height (*y): negative inside.
 template <typename T>
@@ -69,7 +76,7 @@ RectangleFit FitBoardRectangle(const PlaneFit& plane, const std::vector<Eigen::V
                                const std::vector<Eigen::Vector3d>& inside, double width,
                                double height) {
   RectangleFit f;
-  if (edges.size() < 4 || inside.size() < 3) return f;
+  if (edges.size() < kMinEdgePoints || inside.size() < kMinInsidePoints) return f;
   const Eigen::Vector3d n = plane.normal.normalized();
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const Eigen::Vector3d& p : inside) mean += p / static_cast<double>(inside.size());
@@ -96,8 +103,8 @@ RectangleFit FitBoardRectangle(const PlaneFit& plane, const std::vector<Eigen::V
   double best[3] = {0, 0, 0};
   // The major axis is the height's (it is the longer side when height > width) or, seen partly,
   // either: both starts, and a few turns between, each fitted.
-  for (int start = 0; start < 8; ++start) {
-    double p[3] = {0, 0, (height >= width ? M_PI / 2 : 0.0) + start * M_PI / 8};
+  for (int start = 0; start < kTurnStarts; ++start) {
+    double p[3] = {0, 0, (height >= width ? M_PI / 2 : 0.0) + start * M_PI / kTurnStarts};
     ceres::Problem problem;
     for (const Eigen::Vector2d& q : e)
       problem.AddResidualBlock(new ceres::AutoDiffCostFunction<EdgeCost, 1, 3>(
@@ -109,7 +116,7 @@ RectangleFit FitBoardRectangle(const PlaneFit& plane, const std::vector<Eigen::V
                                nullptr, p);
     ceres::Solver::Options options;
     options.linear_solver_type = ceres::DENSE_QR;
-    options.max_num_iterations = 50;
+    options.max_num_iterations = kRectangleIterations;
     ceres::Solver::Summary summary;
     ceres::Solve(options, &problem, &summary);
     if (summary.IsSolutionUsable() && summary.final_cost < best_cost) {

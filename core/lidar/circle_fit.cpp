@@ -22,6 +22,9 @@ bool CircleFitOptions::Check(std::string* why) const {
 
 namespace {
 
+// Ceres' relative tolerances on the cost's and the parameters' change for a pose's circle fit.
+constexpr double kFitTolerance = 1e-10;
+
 // m: a board point counts as inside a candidate hole when this far inside its edge; a board
 // beam's position in the plane moves by its range noise times the tangent of the incidence
 // (2 cm x tan 35 deg = 1.4 cm), so nearer points prove nothing.
@@ -144,8 +147,8 @@ CircleFitResult FitKnownRadiusCircle(const std::vector<BorderPoint>& border,
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
   options.max_num_iterations = o.max_iterations;
-  options.function_tolerance = 1e-10;
-  options.parameter_tolerance = 1e-10;
+  options.function_tolerance = kFitTolerance;
+  options.parameter_tolerance = kFitTolerance;
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   result.iterations = static_cast<int>(summary.iterations.size());
