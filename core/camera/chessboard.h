@@ -33,9 +33,8 @@ struct ChessboardCalibration {
 // along a row or a column of `columns` corners).
 int SubPixelHalfWindow(const std::vector<cv::Point2f>& corners, int columns);
 
-// OpenCV's camera calibration from corners runs until its step is below kCalibrationEpsilon or
-// for kCalibrationIterations: far below the corners' noise, and more iterations than a start
-// from a close guess needs.
+// OpenCV's camera calibration from corners stops at a change below kCalibrationEpsilon (far below
+// the corners' noise) or after kCalibrationIterations.
 constexpr int kCalibrationIterations = 100;
 constexpr double kCalibrationEpsilon = 1e-10;
 
