@@ -34,8 +34,9 @@ struct Faults {
   int second_board = 0;      // poses with a second, hole-less board in view
   int few_layers = 0;        // poses where one layer only crosses the hole
   int second_target = 0;     // poses with a second target (ring and hole) beside the first
-  int Total() const {
-    return 2 * mismatched_pairs + occluded + second_board + few_layers + second_target;
+  // Summed in 64 bits: counts read from a command line may each be near INT_MAX.
+  int64_t Total() const {
+    return 2 * int64_t{mismatched_pairs} + occluded + second_board + few_layers + second_target;
   }
 };
 

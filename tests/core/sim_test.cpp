@@ -341,6 +341,15 @@ TEST(Simulator, RefusesToOverwriteAFolderAndBadOptions) {
   bad.faults.mismatched_pairs = 3;
   EXPECT_FALSE(sim::SimulateDataset(bad, dir / "other").ok());
   EXPECT_FALSE(fs::exists(dir / "other"));
+  // Counts whose int sum wraps negative (as `--fault occluded=2000000000` twice made it) are
+  // refused, not taken as fewer faults than poses.
+  bad = SmallOptions(1);
+  bad.faults.occluded = bad.faults.second_board = 2000000000;
+  std::string why;
+  EXPECT_FALSE(bad.Check(&why));
+  EXPECT_EQ(bad.faults.Total(), 4000000000LL);
+  EXPECT_FALSE(sim::SimulateDataset(bad, dir / "other").ok());
+  EXPECT_FALSE(fs::exists(dir / "other"));
 }
 
 TEST(Simulator, ContourModeGivesProjectedRingContoursWithTheRequestedNoise) {
