@@ -62,6 +62,7 @@ add_library(ringcal_core STATIC
   io/png_jpeg.cpp
   io/intrinsics_forms.cpp
   io/intrinsics_io.cpp
+  io/opencv_matrix.cpp
   io/result_io.cpp
   io/result_json.cpp
   io/scan_io.cpp

@@ -5,6 +5,7 @@
 
 #include "io/exports.h"
 #include "io/intrinsics_forms.h"
+#include "io/opencv_matrix.h"
 
 namespace ringcal::exports {
 
@@ -34,12 +35,18 @@ void WriteCamera(cv::FileStorage& fs, const CalibrationResult& r, const char* k_
   if (model_key && !model.empty()) fs << model_key << model;
 }
 
+// A rigid transform's homogeneous matrix: 4 x 4 values.
+constexpr int kHomogeneousValues = 16;
+
 StatusOr<Rigid3> ReadMatrix4(const std::string& text, const char* key) {
   try {
     cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
     if (!fs.isOpened()) return Status::Error("OpenCV cannot parse the text");
+    const cv::FileNode node = fs[key];
+    if (const std::string bad = CheckOpenCvMatrix(node, key, kHomogeneousValues); !bad.empty())
+      return Status::Error(bad);
     cv::Mat m;
-    fs[key] >> m;
+    node >> m;
     if (m.rows != 4 || m.cols != 4)
       return Status::Error(std::string("'") + key + "' should be a 4x4 matrix");
     m.convertTo(m, CV_64F);

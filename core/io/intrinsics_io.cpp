@@ -8,6 +8,7 @@
 
 #include "common/files.h"
 #include "io/intrinsics_forms.h"
+#include "io/opencv_matrix.h"
 #include "io/yaml_util.h"
 
 namespace ringcal {
@@ -26,24 +27,6 @@ StatusOr<Intrinsics> Finish(Intrinsics k, const fs::path& path) {
 // coefficients at most in OpenCV's rational + thin-prism + tilted model).
 constexpr int kMaxMatrixValues = 14;
 
-// "" when `node` is an OpenCV matrix (rows, cols, data) of at most kMaxMatrixValues values, as
-// many as rows x cols. OpenCV allocates rows x cols from the file before it reads the data, so a
-// file claiming a billion columns would ask for gigabytes: checked here, first.
-std::string CheckOpenCvMatrix(const cv::FileNode& node, const std::string& key) {
-  if (!node.isMap())
-    return "'" + key + "' should be an OpenCV matrix (!!opencv-matrix with rows, cols, dt, data)";
-  const cv::FileNode rows = node["rows"], cols = node["cols"], data = node["data"];
-  if (!rows.isInt() || !cols.isInt())
-    return "'" + key + "': 'rows' and 'cols' should be whole numbers";
-  const int r = static_cast<int>(rows), c = static_cast<int>(cols);
-  if (r < 1 || c < 1 || r > kMaxMatrixValues || c > kMaxMatrixValues || r * c > kMaxMatrixValues)
-    return "'" + key + "' claims " + std::to_string(r) + "x" + std::to_string(c) +
-           " values, more than an intrinsics matrix holds";
-  if (!data.isSeq() || static_cast<int>(data.size()) != r * c)
-    return "'" + key + "': 'data' should hold rows x cols = " + std::to_string(r * c) + " values";
-  return "";
-}
-
 StatusOr<Intrinsics> ReadOpenCv(const std::string& text, const fs::path& path) {
   auto error = [&](const std::string& reason) { return Status::Error(FileError(path, reason)); };
   Intrinsics k;
@@ -52,7 +35,8 @@ StatusOr<Intrinsics> ReadOpenCv(const std::string& text, const fs::path& path) {
     if (!fs.isOpened()) return error("OpenCV cannot parse the file");
     const cv::FileNode km = fs["camera_matrix"];
     if (km.empty()) return error("key 'camera_matrix' is missing");
-    if (const std::string bad = CheckOpenCvMatrix(km, "camera_matrix"); !bad.empty())
+    if (const std::string bad = CheckOpenCvMatrix(km, "camera_matrix", kMaxMatrixValues);
+        !bad.empty())
       return error(bad);
     cv::Mat m;
     km >> m;
@@ -69,7 +53,9 @@ StatusOr<Intrinsics> ReadOpenCv(const std::string& text, const fs::path& path) {
     k.cy = m.at<double>(1, 2);
     const cv::FileNode dn = fs["distortion_coefficients"];
     if (!dn.empty()) {
-      if (const std::string bad = CheckOpenCvMatrix(dn, "distortion_coefficients"); !bad.empty())
+      if (const std::string bad =
+              CheckOpenCvMatrix(dn, "distortion_coefficients", kMaxMatrixValues);
+          !bad.empty())
         return error(bad);
       cv::Mat d;
       dn >> d;

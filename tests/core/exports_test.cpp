@@ -90,6 +90,21 @@ TEST(Exports, AutowareHoldsTheInverseTransform) {
   EXPECT_EQ(k.at<double>(1, 1), r.intrinsics->fy);
 }
 
+// A text claiming a matrix of 10^10 values is refused before OpenCV allocates it (it would ask for
+// 80 GB), and one of another shape is refused by name.
+TEST(Exports, AnOpenCvTextClaimingAHugeMatrixIsRefusedBeforeItIsRead) {
+  const std::string huge =
+      "%YAML:1.0\nT_camera_lidar: !!opencv-matrix\n  rows: 100000\n  cols: 100000\n  dt: d\n"
+      "  data: [ 1. ]\n";
+  auto T = TransformFromExport(ExportFormat::kOpenCv, huge);
+  ASSERT_FALSE(T.ok());
+  EXPECT_NE(T.message().find("T_camera_lidar"), std::string::npos) << T.message();
+  const std::string small =
+      "%YAML:1.0\nT_camera_lidar: !!opencv-matrix\n  rows: 2\n  cols: 2\n  dt: d\n"
+      "  data: [ 1., 0., 0., 1. ]\n";
+  EXPECT_FALSE(TransformFromExport(ExportFormat::kOpenCv, small).ok());
+}
+
 TEST(Exports, KittiHasNineRotationAndThreeTranslationValues) {
   auto text = ExportToText(ExportFormat::kKitti, test::SampleResult());
   ASSERT_TRUE(text.ok());
