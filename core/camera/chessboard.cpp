@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "common/files.h"
+#include "domain/target.h"
 #include "io/image_io.h"
 
 namespace ringcal {
@@ -29,14 +30,14 @@ bool ChessboardOptions::Check(std::string* why) const {
     if (why) *why = "cv::fisheye's calibration cannot hold fx = fy (no --fix-aspect-ratio)";
     return false;
   }
-  if (columns >= 2 && rows >= 2 && square > 0 &&
+  if (columns >= 2 && rows >= 2 && columns <= kMaxInnerCorners && rows <= kMaxInnerCorners &&
+      square > 0 &&
       (distortion_coefficients == 4 || distortion_coefficients == 5 ||
        distortion_coefficients == 8))
     return true;
   if (why)
-    *why =
-        "the chessboard needs 2x2 inner corners or more, a positive square size, and 4, 5 or 8 "
-        "distortion coefficients";
+    *why = "the chessboard needs 2 to " + std::to_string(kMaxInnerCorners) +
+           " inner corners a side, a positive square size, and 4, 5 or 8 distortion coefficients";
   return false;
 }
 

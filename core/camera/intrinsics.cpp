@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "common/input_limits.h"
+
 namespace ringcal {
 
 std::string ToString(IntrinsicsSource model) {
@@ -76,6 +78,8 @@ bool Intrinsics::Check(std::string* why) const {
                 (lens == LensModel::kFisheye ? "a fisheye lens takes 4 (k1..k4)"
                                              : "a pinhole lens takes 4, 5, 8, 12 or 14 (OpenCV)"));
   if (image_width < 0 || image_height < 0) return fail("the image size is negative");
+  if (image_width > kMaxImageSidePx || image_height > kMaxImageSidePx)
+    return fail("the image size is above " + std::to_string(kMaxImageSidePx) + " px a side");
   return true;
 }
 

@@ -4,6 +4,8 @@
 #include <cctype>
 #include <cmath>
 
+#include "common/input_limits.h"
+
 namespace ringcal {
 
 const PoseEntry* Dataset::FindPose(const std::string& id) const {
@@ -34,8 +36,9 @@ bool ParseImageRoi(const std::vector<double>& v, ImageRoi* roi, std::string* why
     return false;
   }
   for (size_t i = 0; i < 4; ++i)
-    if (!(v[i] >= (i < 2 ? 0 : 1)) || v[i] > 1e6 || v[i] != std::floor(v[i])) {
-      *why = std::string(shape) + ", x and y from 0, width and height from 1";
+    if (!(v[i] >= (i < 2 ? 0 : 1)) || v[i] > kMaxImageSidePx || v[i] != std::floor(v[i])) {
+      *why = std::string(shape) + ", x and y from 0, width and height from 1, at most " +
+             std::to_string(kMaxImageSidePx);
       return false;
     }
   *roi = {static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2]),

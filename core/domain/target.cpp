@@ -45,9 +45,6 @@ bool CheckRing(const TargetSpec& t, std::string* why) {
   return true;
 }
 
-// No chessboard anyone prints has more corners along a side; it also bounds the detector's work.
-constexpr int kMaxInnerCorners = 100;
-
 bool CheckChessboard(const TargetSpec& t, std::string* why) {
   auto fail = [&](const std::string& reason) {
     if (why) *why = reason;

@@ -23,6 +23,10 @@ enum class TargetType { kRing, kChessboard };  // "ring", "chessboard"
 std::string ToString(TargetType type);
 std::optional<TargetType> TargetTypeFromString(const std::string& name);
 
+// No chessboard anyone prints has more inner corners along a side; it also bounds the corner
+// finder's work. The manifest's target, `ringcal simulate` and `ringcal intrinsics` share it.
+constexpr int kMaxInnerCorners = 100;
+
 // A chessboard pattern printed on a rectangular board. The pattern's corners count along the
 // board's width first: inner_corners = [5, 7] has 5 corners a row along board_width.
 struct ChessboardSpec {

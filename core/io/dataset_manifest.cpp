@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "common/files.h"
+#include "common/input_limits.h"
 #include "io/dataset.h"
 #include "io/target_yaml.h"
 #include "io/yaml_util.h"
@@ -141,7 +142,8 @@ StatusOr<Dataset> ParseManifest(const YAML::Node& doc, const fs::path& manifest,
       d.lidar.roi = ParseLidarBox(lidar["roi"], "lidar.roi", &err);
       if (!d.lidar.roi) return error(err);
     }
-    if (d.lidar.layers && *d.lidar.layers <= 0) return error("lidar.layers must be positive");
+    if (d.lidar.layers && (*d.lidar.layers <= 0 || *d.lidar.layers > kMaxLidarLayers))
+      return error("lidar.layers must be 1 to " + std::to_string(kMaxLidarLayers));
   }
 
   const YAML::Node poses = doc["poses"];

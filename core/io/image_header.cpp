@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <cstdlib>
 
+#include "common/input_limits.h"
+
 namespace ringcal {
 
 namespace {
@@ -139,6 +141,11 @@ std::string CheckImageHeader(const std::string& bytes) {
   if (h.format.empty()) return "not an image ringcal reads (PNG, JPEG, BMP, TIFF, PGM/PPM/PBM)";
   if (h.width == 0 || h.height == 0)
     return "the " + h.format + " header is cut short or gives no image size";
+  if (h.width > static_cast<size_t>(kMaxImageSidePx) ||
+      h.height > static_cast<size_t>(kMaxImageSidePx))
+    return "the " + h.format + " header claims " + std::to_string(h.width) + " x " +
+           std::to_string(h.height) + " pixels, wider or taller than the " +
+           std::to_string(kMaxImageSidePx) + " ringcal reads";
   if (h.width > kMaxImagePixels / h.height)
     return "the " + h.format + " header claims " + std::to_string(h.width) + " x " +
            std::to_string(h.height) + " pixels, more than the " +

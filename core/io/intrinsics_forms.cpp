@@ -1,5 +1,6 @@
 #include "io/intrinsics_forms.h"
 
+#include "common/input_limits.h"
 #include "io/yaml_util.h"
 
 namespace ringcal::intrinsics_forms {
@@ -204,9 +205,12 @@ std::optional<Intrinsics> FromKalibrCamchain(const YAML::Node& doc, std::string*
   if ((*cam)["resolution"].IsDefined()) {
     std::vector<double> size;
     if (!Numbers((*cam)["resolution"], at + "resolution", &size, error)) return {};
-    auto whole = [](double v) { return v >= 0 && v <= 1e6 && v == static_cast<int>(v); };
+    auto whole = [](double v) {
+      return v >= 0 && v <= kMaxImageSidePx && v == static_cast<int>(v);
+    };
     if (size.size() != 2 || !whole(size[0]) || !whole(size[1])) {
-      *error = "key '" + at + "resolution' should be [width, height] in whole pixels";
+      *error = "key '" + at + "resolution' should be [width, height] in whole pixels, at most " +
+               std::to_string(kMaxImageSidePx);
       return {};
     }
     k.image_width = static_cast<int>(size[0]);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/files.h"
+#include "common/input_limits.h"
 #include "common/quiet_libraries.h"
 #include "common/staged_outputs.h"
 #include "io/ply_header.h"
@@ -256,9 +257,10 @@ StatusOr<Scan> Extract(const pcl::PCLPointCloud2& cloud, const fs::path& path) {
     }
     if (layer) {
       const double value = ReadValue(rec + layer->offset, layer->datatype);
-      if (!std::isfinite(value) || value < 0 || value > 100000 || value != std::floor(value))
+      if (!std::isfinite(value) || value < 0 || value >= kMaxLidarLayers ||
+          value != std::floor(value))
         return error("point " + std::to_string(i) + " has layer index " + std::to_string(value) +
-                     "; layers are whole numbers from 0");
+                     "; layers are whole numbers from 0 to " + std::to_string(kMaxLidarLayers - 1));
       p.layer = static_cast<int>(value);
     }
     scan.points.push_back(p);

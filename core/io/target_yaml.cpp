@@ -68,8 +68,10 @@ bool ParseTarget(const YAML::Node& node, TargetSpec* t, std::vector<std::string>
       return false;
     }
     if (!GetPair(node["inner_corners"], "inner_corners", true, pair, why)) return false;
-    // Whole numbers beyond int's range are refused by TargetSpec::Check's bound.
-    for (int a = 0; a < 2; ++a) c.inner_corners[a] = std::abs(pair[a]) < 1e6 ? int(pair[a]) : -1;
+    // Counts beyond kMaxInnerCorners (and int's range) become -1, which TargetSpec::Check refuses
+    // with its bound.
+    for (int a = 0; a < 2; ++a)
+      c.inner_corners[a] = std::abs(pair[a]) <= kMaxInnerCorners ? int(pair[a]) : -1;
     if (auto v = yaml::Get<double>(node["square"], "target.square", num, &err)) c.square = *v;
     if (err.empty() && !node["square"].IsDefined()) {
       *why = "key 'target.square' is missing (a square's side in metres)";
