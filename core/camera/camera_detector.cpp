@@ -16,7 +16,7 @@ namespace ringcal {
 
 bool CameraDetectionOptions::Check(std::string* why) const {
   return segmentation.Check(why) && OptionIn(why, "min_edge_coverage", min_edge_coverage, 0, 1) &&
-         OptionAbove(why, "max_edge_rms_px", max_edge_rms_px, 0) &&
+         OptionIn(why, "max_edge_rms_px", max_edge_rms_px, kMinEdgeRmsPx, kMaxEdgeRmsPx) &&
          OptionIn(why, "max_inner_radius_misfit", max_inner_radius_misfit, 0, 1);
 }
 

@@ -18,6 +18,11 @@
 
 namespace ringcal {
 
+// px: the range of CameraDetectionOptions::max_edge_rms_px. Below a tenth of a pixel no real
+// edge fits its ellipse; beyond 50 px the points are no ellipse's.
+constexpr double kMinEdgeRmsPx = 0.1;
+constexpr double kMaxEdgeRmsPx = 50;
+
 struct CameraDetectionOptions {
   RingSegmentationOptions segmentation;
   double min_edge_coverage = 0.7;  // fraction of each boundary's normals with an edge on the fit

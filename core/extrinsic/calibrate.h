@@ -24,6 +24,10 @@ enum class Method { kRefine, kArun, kIcp };  // "refine", "arun", "icp"
 std::string ToString(Method method);
 std::optional<Method> MethodFromString(const std::string& name);
 
+// m: the largest max_translation_sigma may be set to; a 10 m limit on a rig's 1-sigma limits
+// nothing (0 is the way to say no limit).
+constexpr double kMaxTranslationSigmaLimit = 10;
+
 struct CalibrateOptions {
   Method method = Method::kRefine;
   ArunOptions arun;
@@ -48,7 +52,7 @@ struct CalibrateOptions {
   // The precision gate (pipeline::Session::Solve): a result whose translation 1-sigma (the norm
   // over x, y, z) is above this is refused, not presented (m; 0: no limit). 10 mm keeps a result's
   // 3-sigma within 3 cm, what a lidar point misplaced by it costs at 20 m: 0.1 deg of bearing.
-  double max_translation_sigma = 0.010;
+  double max_translation_sigma = 0.010;  // at most kMaxTranslationSigmaLimit
   // Whether Calibrate refuses poses that fail the consistency gate as a whole (kInconsistent).
   // The session turns it off and decides after refining the intrinsics with the lidar, which can
   // remove the error every pose shares.

@@ -12,12 +12,13 @@ bool CalibrateOptions::Check(std::string* why) const {
   return arun.Check(why) && consensus.Check(why) && refine.Check(why) &&
          OptionAtLeast(why, "outlier_factor", outlier_factor, kFewestOutlierFactor) &&
          OptionAtLeast(why, "outlier_mads", outlier_mads, 0) &&
-         OptionAtLeast(why, "outlier_floor", outlier_floor, 0) &&
+         OptionIn(why, "outlier_floor", outlier_floor, kMinToleranceM, kMaxToleranceM) &&
          OptionAtLeast(why, "min_poses", min_poses, kFewestPoses) &&
          OptionAtLeast(why, "recommended_poses", recommended_poses, min_poses) &&
          OptionIn(why, "min_spread_ratio", min_spread_ratio, 0, 1) &&
          OptionAtLeast(why, "camera_scale_sigma", camera_scale_sigma, 0) &&
-         OptionAtLeast(why, "max_translation_sigma", max_translation_sigma, 0);
+         OptionIn(why, "max_translation_sigma", max_translation_sigma, 0,
+                  kMaxTranslationSigmaLimit);
 }
 
 }  // namespace ringcal::extrinsic

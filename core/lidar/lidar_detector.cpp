@@ -1,5 +1,8 @@
 #include "lidar/lidar_detector.h"
 
+#include "common/input_limits.h"
+#include "common/option_check.h"
+
 #include "lidar/dark_returns.h"
 #include "lidar/dense_hole.h"
 #include "lidar/hole_verdicts.h"
@@ -14,18 +17,15 @@
 namespace ringcal::lidar {
 
 bool LidarDetectionOptions::Check(std::string* why) const {
-  auto fail = [&](const char* reason) {
-    if (why) *why = reason;
-    return false;
-  };
-  if (!(gaps.depth_jump > 0) || !(gaps.max_chord > 0))
-    return fail("gap thresholds must be positive");
-  if (!(board.plane_threshold > 0) || !(board.cluster_tolerance > 0))
-    return fail("board thresholds must be positive");
-  if (min_layers_on_hole < 1) return fail("at least one layer must cross the hole");
-  if (!(max_radius_misfit > 0) || !(max_border_rms > 0) || !(robust_scale > 0))
-    return fail("fit limits must be positive");
-  return true;
+  return OptionAbove(why, "depth_jump", gaps.depth_jump, 0) &&
+         OptionAbove(why, "max_chord", gaps.max_chord, 0) &&
+         OptionAbove(why, "plane_threshold", board.plane_threshold, 0) &&
+         OptionAbove(why, "cluster_tolerance", board.cluster_tolerance, 0) &&
+         OptionIn(why, "min_layers_on_hole", min_layers_on_hole, kFewestLayersOnHole,
+                  kMaxLidarLayers) &&
+         OptionIn(why, "max_radius_misfit", max_radius_misfit, kMinToleranceM, kMaxToleranceM) &&
+         OptionIn(why, "max_border_rms", max_border_rms, kMinToleranceM, kMaxToleranceM) &&
+         OptionAbove(why, "robust_scale", robust_scale, 0);
 }
 
 namespace {

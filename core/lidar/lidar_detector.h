@@ -16,6 +16,10 @@
 
 namespace ringcal::lidar {
 
+// The least LidarDetectionOptions::min_layers_on_hole may be: one chord leaves two places for a
+// circle of known radius.
+constexpr int kFewestLayersOnHole = 2;
+
 struct LidarDetectionOptions {
   LayerOptions layers;
   GapOptions gaps;
@@ -23,7 +27,7 @@ struct LidarDetectionOptions {
   std::optional<LidarBox> roi;    // lidar frame: only points inside are used
   bool correct_edge_bias = true;  // see BorderPoints()
   // Fewer layers crossing the hole: the pose is not used. Two chords fix a circle of known radius;
-  // one leaves two places for it.
+  // one leaves two places for it (kFewestLayersOnHole, the least it may be set to).
   int min_layers_on_hole = 2;
   double max_radius_misfit = 0.02;  // m, |fitted free radius - known radius|
   double max_border_rms = 0.03;     // m

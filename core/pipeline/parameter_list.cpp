@@ -6,6 +6,9 @@
 #include <iterator>
 #include <type_traits>
 
+#include "common/input_limits.h"
+#include "common/option_check.h"
+
 namespace ringcal::pipeline {
 
 namespace {
@@ -135,15 +138,13 @@ std::vector<Parameter> MakeParameterList() {
     };
     r.push_back(p);
   }
-  // Pixel coordinates: any image ringcal reads is narrower than this (io/image_header.h).
-  constexpr double kMaxPixelCoordinate = 100000;
   for (int axis = 0; axis < 2; ++axis) {
     Parameter p = Entry(axis == 0 ? "principal_point_x" : "principal_point_y", "Camera",
                         axis == 0 ? "Principal point x" : "Principal point y");
     p.help = "The principal point held with principal_point = value, px";
     p.unit = "px";
     p.min = 0;
-    p.max = kMaxPixelCoordinate;
+    p.max = kMaxImageSidePx;
     p.display_unit = "px";
     p.decimals = 1;
     p.step = 1;
@@ -169,8 +170,8 @@ std::vector<Parameter> MakeParameterList() {
     Parameter p = Entry("max_edge_rms_px", "Camera", "Max. edge RMS");
     p.help = "How far the ring's edge points may lie from their fitted ellipse, RMS, px";
     p.unit = "px";
-    p.min = 0.1;
-    p.max = 50;
+    p.min = kMinEdgeRmsPx;
+    p.max = kMaxEdgeRmsPx;
     p.display_unit = "px";
     Bind(
         &p, [](auto& o) -> auto& { return o.camera.max_edge_rms_px; });
@@ -199,15 +200,16 @@ std::vector<Parameter> MakeParameterList() {
         "How many of the lidar's layers must cross the target's hole (one chord leaves the "
         "circle two places); scans without layers (Livox) are judged by their border points";
     p.type = ParameterType::kInteger;
-    p.min = 2;
-    p.max = 1000;
+    p.min = lidar::kFewestLayersOnHole;
+    p.max = kMaxLidarLayers;
     p.step = 1;
     Bind(
         &p, [](auto& o) -> auto& { return o.lidar.min_layers_on_hole; });
     r.push_back(p);
   }
   {
-    Parameter p = Metres("max_radius_misfit", "Lidar", "Max. radius misfit", 0.001, 1);
+    Parameter p =
+        Metres("max_radius_misfit", "Lidar", "Max. radius misfit", kMinToleranceM, kMaxToleranceM);
     p.help =
         "How far the hole's radius fitted free from the lidar's border points may be from the "
         "manifest's before the pose is refused, m";
@@ -216,7 +218,8 @@ std::vector<Parameter> MakeParameterList() {
     r.push_back(p);
   }
   {
-    Parameter p = Metres("max_border_rms", "Lidar", "Max. border RMS", 0.001, 1);
+    Parameter p =
+        Metres("max_border_rms", "Lidar", "Max. border RMS", kMinToleranceM, kMaxToleranceM);
     p.help = "How far the hole's border points may scatter about the fitted circle, RMS, m";
     Bind(
         &p, [](auto& o) -> auto& { return o.lidar.max_border_rms; });
@@ -239,7 +242,8 @@ std::vector<Parameter> MakeParameterList() {
     r.push_back(p);
   }
   {
-    Parameter p = Metres("outlier_floor", "Solver", "Outlier floor", 0.001, 1);
+    Parameter p =
+        Metres("outlier_floor", "Solver", "Outlier floor", kMinToleranceM, kMaxToleranceM);
     p.effect = ParameterEffect::kSolve;
     p.help =
         "A pose is set aside as an outlier only when its residual is above this too (besides 3 "
@@ -250,7 +254,8 @@ std::vector<Parameter> MakeParameterList() {
     r.push_back(p);
   }
   {
-    Parameter p = Metres("max_translation_sigma", "Solver", "Max. translation 1-sigma", 0, 10);
+    Parameter p = Metres("max_translation_sigma", "Solver", "Max. translation 1-sigma", 0,
+                         extrinsic::kMaxTranslationSigmaLimit);
     p.effect = ParameterEffect::kSolve;
     p.zero_means = "no limit";
     p.help =

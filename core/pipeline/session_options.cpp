@@ -2,6 +2,7 @@
 // hands on checked by its own.
 #include <cmath>
 
+#include "common/input_limits.h"
 #include "common/option_check.h"
 #include "pipeline/session.h"
 
@@ -24,11 +25,11 @@ std::string ToString(PrincipalPoint p) {
 }
 
 bool SessionOptions::Check(std::string* why) const {
-  if (principal_point == PrincipalPoint::kValue && !principal_point_value.allFinite()) {
-    if (why) *why = "principal_point_value is not a finite point";
-    return false;
-  }
-  return OptionIn(why, "joint_radial_terms", joint_radial_terms, 0,
+  // Stored whatever principal_point says (the session and result files keep it), so always a
+  // pixel of some image.
+  return OptionIn(why, "principal_point_x", principal_point_value.x(), 0, kMaxImageSidePx) &&
+         OptionIn(why, "principal_point_y", principal_point_value.y(), 0, kMaxImageSidePx) &&
+         OptionIn(why, "joint_radial_terms", joint_radial_terms, 0,
                   extrinsic::kMaxJointRadialTerms) &&
          lidar.Check(why) && camera.Check(why) && chessboard.Check(why) && plain_board.Check(why) &&
          solver.Check(why);

@@ -141,8 +141,7 @@ TEST(Consistency, TwoGoodAndTwoMismatchedPosesAreRefused) {
 // only as rarely as the test's level says (1 in 1000: 10 seeds, none expected).
 TEST(Consistency, TheGateSetsAsideAMismatchedPoseTheRelativeTestMissed) {
   CalibrateOptions o;
-  o.outlier_factor = 1e9;
-  o.outlier_floor = 1e9;
+  o.outlier_factor = 1e9;  // a pose is an outlier only above all three bounds
   int solved = 0;
   for (uint64_t seed = 1; seed <= 10; ++seed) {
     std::mt19937_64 rng(seed);

@@ -4,11 +4,13 @@
 
 #include <cmath>
 #include <functional>
+#include <variant>
 
 #include "camera/camera_detector.h"
 #include "camera/chessboard_pose.h"
 #include "camera/ellipse_fit.h"
 #include "extrinsic/calibrate.h"
+#include "pipeline/parameters.h"
 #include "pipeline/session.h"
 #include "test_util.h"
 
@@ -74,6 +76,35 @@ TEST(OptionsCheck, TheSolverAndTheSessionRefuseOptionsOutOfRange) {
       pipeline::Session::Open(test::DataDir() / "../../resources/sample", {}, session, &warnings);
   ASSERT_FALSE(opened.ok());
   EXPECT_NE(opened.message().find("outlier_factor is -1"), std::string::npos) << opened.message();
+}
+
+// The registry's range of each number is the engine's: both ends pass the options' own Check (as
+// the session, the solver and the detectors run it for callers of the library), and a step past
+// either end is refused there too, not only by the registry's Set.
+TEST(OptionsCheck, EachParametersRangeIsTheOneTheOptionsCheckHolds) {
+  int numbers = 0;
+  for (const pipeline::Parameter& p : pipeline::Parameters()) {
+    if (p.type != pipeline::ParameterType::kReal && p.type != pipeline::ParameterType::kInteger)
+      continue;
+    ++numbers;
+    const bool integer = p.type == pipeline::ParameterType::kInteger;
+    auto value = [](double v) { return ParameterValue(v); };  // integers too, whole
+    const double step = integer ? 1 : 1e-6 * std::max(1.0, std::max(std::abs(p.min), p.max));
+    for (double end : {p.min, p.max}) {
+      pipeline::SessionOptions o;
+      ASSERT_TRUE(p.Set(value(end), &o).ok()) << p.key << " = " << end;
+      std::string why;
+      EXPECT_TRUE(o.Check(&why)) << p.key << " = " << end << ": " << why;
+    }
+    for (double past : {p.min - step, p.max + step}) {
+      pipeline::SessionOptions o;
+      EXPECT_FALSE(p.Set(value(past), &o).ok()) << p.key << " = " << past;
+      p.put(value(past), &o);  // as a library caller may set the field
+      std::string why;
+      EXPECT_FALSE(o.Check(&why)) << p.key << " = " << past << " passes the options' Check";
+    }
+  }
+  EXPECT_GE(numbers, 10);
 }
 
 }  // namespace
