@@ -7,7 +7,9 @@
 
 #include "cli/cli_app.h"
 #include "cli/progress.h"
+#include "domain/target.h"
 #include "sim/lidar_presets.h"
+#include "sim/number_text.h"
 #include "sim/simulator.h"
 
 namespace ringcal::cli {
@@ -94,8 +96,10 @@ std::string ApplyChessboard(const SimulateCommandOptions& c, sim::SimulationOpti
   if (!c.inner_corners.empty()) {
     std::vector<double> n;
     if (!ParseNumbers(c.inner_corners, &n) || n.size() != 2 || n[0] != std::floor(n[0]) ||
-        n[1] != std::floor(n[1]) || std::abs(n[0]) > 1000 || std::abs(n[1]) > 1000)
-      return "--inner-corners '" + c.inner_corners + "' should be two whole numbers, as 5,7";
+        n[1] != std::floor(n[1]) || std::abs(n[0]) > kMaxInnerCorners ||
+        std::abs(n[1]) > kMaxInnerCorners)
+      return "--inner-corners '" + c.inner_corners + "' should be two whole numbers up to " +
+             std::to_string(kMaxInnerCorners) + ", as 5,7";
     board.chessboard->inner_corners = {static_cast<int>(n[0]), static_cast<int>(n[1])};
   }
   if (c.square) board.chessboard->square = *c.square;
@@ -175,6 +179,19 @@ int RunSimulate(const SimulateCommandOptions& c) {
 
 void AddSimulateCommand(CLI::App& app, int* exit_code) {
   auto o = std::make_shared<SimulateCommandOptions>();
+  // The defaults the help states, from where they are set: the two presets, the paper lidar
+  // (--lidar's default), a rosette's scan, the fisheye, and the recorded chessboard as
+  // UseChessboard holds it.
+  using sim::NumberText;
+  const sim::SimulationOptions preset = sim::SimulationOptions::Default();
+  const sim::SimulationOptions paper = sim::SimulationOptions::Paper();
+  const sim::LidarModel paper_lidar{};
+  const Intrinsics fisheye = sim::SimulationOptions::FisheyeCamera();
+  sim::SimulationOptions held = preset;
+  held.UseChessboard(sim::SimulationOptions::RecordedChessboard());
+  const sim::BoardShape& board = held.target;
+  const std::string corners = std::to_string(board.chessboard->inner_corners[0]) + "," +
+                              std::to_string(board.chessboard->inner_corners[1]);
   CLI::App* cmd = app.add_subcommand(
       "simulate", "Write a synthetic dataset (lidar scans, camera images) with its ground truth");
   cmd->add_option("OUTDIR", o->out_dir, "Folder to create (must not exist, or be empty)")
@@ -182,37 +199,54 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--preset", o->preset, "default (bumper lidar, windshield camera) or paper")
       ->check(CLI::IsMember({"default", "paper"}))
       ->capture_default_str();
-  cmd->add_option("--poses", o->poses, "Number of target poses (default 8; paper 7)");
-  cmd->add_option("--scans", o->scans, "Scans per pose (default 10; paper 20)");
+  cmd->add_option("--poses", o->poses,
+                  "Number of target poses (default " + std::to_string(preset.poses) + "; paper " +
+                      std::to_string(paper.poses) + ")");
+  cmd->add_option("--scans", o->scans,
+                  "Scans per pose (default " + std::to_string(preset.scans_per_pose) + "; paper " +
+                      std::to_string(paper.scans_per_pose) + ")");
   cmd->add_option("--seed", o->seed, "Random seed; the same seed gives the same bytes")
       ->capture_default_str();
   cmd->add_option("--pixel-noise", o->pixel_noise,
                   "Also write ring contours with this much Gaussian noise, pixels (the paper's "
                   "sigma_b; 0 = no contour file)")
       ->capture_default_str();
-  cmd->add_option("--lidar-noise", o->lidar_noise, "Range noise along the beam, m (default 0.02)");
+  cmd->add_option(
+      "--lidar-noise", o->lidar_noise,
+      "Range noise along the beam, m (default " + NumberText(paper_lidar.range_noise) + ")");
   cmd->add_option("--image-noise", o->image_noise,
-                  "Image intensity noise, grey levels (default 2)");
+                  "Image intensity noise, grey levels (default " +
+                      NumberText(preset.render.noise_levels) + ")");
   std::string lidars;
   for (const std::string& n : sim::LidarPresetNames()) lidars += (lidars.empty() ? "" : ", ") + n;
   cmd->add_option("--lidar", o->lidar,
                   "Lidar model: " + lidars +
                       " (docs/simulator.md lists their layers, columns and fields of view)")
       ->capture_default_str();
-  cmd->add_option("--layers", o->layers, "Layers of the paper lidar (default 4, 0.8 deg apart)");
+  cmd->add_option("--layers", o->layers,
+                  "Layers of the paper lidar (default " + std::to_string(paper_lidar.layers) +
+                      ", " + NumberText(paper_lidar.layer_spacing_deg) + " deg apart)");
   cmd->add_option("--min-layers", o->min_layers,
                   "Layers that must cross each pose's hole (default: every layer of the paper "
                   "lidar, 2 of the others)");
   cmd->add_option("--scan-time", o->scan_time,
-                  "Integration time of one scan of a non-repetitive lidar, s (default 0.1)");
-  cmd->add_option("--mount-height", o->mount_height,
-                  "Height of the lidar over the ground, m (default 0.5)");
+                  "Integration time of one scan of a non-repetitive lidar, s (default " +
+                      NumberText(sim::RosetteModel{}.scan_time_s) + ")");
+  cmd->add_option(
+      "--mount-height", o->mount_height,
+      "Height of the lidar over the ground, m (default " + NumberText(preset.ground_height) + ")");
   cmd->add_flag("--no-ring-field", o->no_ring_field,
                 "Write the scans without their layer (ring) field");
-  cmd->add_option("--distance-min", o->distance_min, "Nearest target distance, m (default 3)");
-  cmd->add_option("--distance-max", o->distance_max, "Farthest target distance, m (default 8)");
+  cmd->add_option("--distance-min", o->distance_min,
+                  "Nearest target distance, m (default " + NumberText(preset.distance_min) + ")");
+  cmd->add_option("--distance-max", o->distance_max,
+                  "Farthest target distance, m (default " + NumberText(preset.distance_max) + ")");
   cmd->add_option("--lens", o->lens,
-                  "pinhole (640x480) or fisheye (1280x800, fx 820, the real recording's k1..k4)")
+                  "pinhole (" + std::to_string(preset.camera.image_width) + "x" +
+                      std::to_string(preset.camera.image_height) + ") or fisheye (" +
+                      std::to_string(fisheye.image_width) + "x" +
+                      std::to_string(fisheye.image_height) + ", fx " + NumberText(fisheye.fx) +
+                      ", the real recording's k1..k4)")
       ->check(CLI::IsMember({"pinhole", "fisheye"}))
       ->capture_default_str();
   cmd->add_option("--distortion", o->distortion,
@@ -231,15 +265,22 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
                 "Leave camera.yaml out of the dataset (intrinsics to be estimated)");
   cmd->add_flag("--no-ground", o->no_ground, "No ground plane");
   cmd->add_option("--target", o->target,
-                  "ring (the paper's) or chessboard (the real recording's board: 5,7 inner "
-                  "corners of 0.095 m on 0.61 x 0.85 m, 1.5 to 4 m away, turned up to 45 deg)")
+                  "ring (the paper's) or chessboard (the real recording's board: " + corners +
+                      " inner corners of " + NumberText(board.chessboard->square) + " m on " +
+                      NumberText(board.width) + " x " + NumberText(board.height) + " m, " +
+                      NumberText(held.distance_min) + " to " + NumberText(held.distance_max) +
+                      " m away, turned up to " + NumberText(held.roll_max_deg) + " deg)")
       ->check(CLI::IsMember({"ring", "chessboard"}))
       ->capture_default_str();
-  cmd->add_option("--inner-corners", o->inner_corners,
-                  "Chessboard inner corners along the board's width, along its height (5,7)");
-  cmd->add_option("--square", o->square, "Chessboard square side, m (0.095)");
-  cmd->add_option("--board-width", o->board_width, "Chessboard board width, m (0.61)");
-  cmd->add_option("--board-height", o->board_height, "Chessboard board height, m (0.85)");
+  cmd->add_option(
+      "--inner-corners", o->inner_corners,
+      "Chessboard inner corners along the board's width, along its height (" + corners + ")");
+  cmd->add_option("--square", o->square,
+                  "Chessboard square side, m (" + NumberText(board.chessboard->square) + ")");
+  cmd->add_option("--board-width", o->board_width,
+                  "Chessboard board width, m (" + NumberText(board.width) + ")");
+  cmd->add_option("--board-height", o->board_height,
+                  "Chessboard board height, m (" + NumberText(board.height) + ")");
   cmd->add_option("--ground-truth", o->ground_truth,
                   "Where to write the ground truth (default OUTDIR/ground_truth.json)");
   cmd->callback([o, exit_code] { *exit_code = RunSimulate(*o); });

@@ -7,14 +7,23 @@
 
 namespace ringcal::sim {
 
+namespace {
+
+// Rays per pixel along each axis, bounded for the render's work: at most 16 (256 rays for every
+// pixel), and at most 64 where an edge crosses a pixel (4096 rays for each such pixel).
+constexpr int kMaxSupersampling = 16, kMaxEdgeSupersampling = 64;
+
+}  // namespace
+
 bool CameraRenderOptions::Check(std::string* why) const {
-  auto fail = [&](const char* reason) {
+  auto fail = [&](const std::string& reason) {
     if (why) *why = reason;
     return false;
   };
-  if (supersampling < 1 || supersampling > 16) return fail("supersampling must be 1 to 16");
-  if (edge_supersampling < 0 || edge_supersampling > 64)
-    return fail("edge supersampling must be 0 to 64");
+  if (supersampling < 1 || supersampling > kMaxSupersampling)
+    return fail("supersampling must be 1 to " + std::to_string(kMaxSupersampling));
+  if (edge_supersampling < 0 || edge_supersampling > kMaxEdgeSupersampling)
+    return fail("edge supersampling must be 0 to " + std::to_string(kMaxEdgeSupersampling));
   if (!(blur_sigma_px >= 0)) return fail("the blur must not be negative");
   if (!(noise_levels >= 0)) return fail("the image noise must not be negative");
   if (!(field_of_view_deg >= 0 && field_of_view_deg <= 360))

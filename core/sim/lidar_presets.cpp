@@ -4,6 +4,13 @@ namespace ringcal::sim {
 
 namespace {
 
+// Real sensors lose a return now and then, and more of them on a matte black print: the
+// probability of a lost return anywhere, and the further one on the print, of every preset but
+// the paper's (which loses none).
+constexpr double kTypicalDropout = 0.005, kTypicalDarkDropout = 0.03;
+// m: the blind zone nearer than which a spinning preset, and a rosette preset, return nothing.
+constexpr double kSpinningMinRangeM = 0.5, kRosetteMinRangeM = 1.0;
+
 // Layer elevations from `lowest` in `count` equal steps up to `highest`, deg.
 std::vector<double> Uniform(int count, double lowest, double highest) {
   std::vector<double> e;
@@ -27,10 +34,9 @@ LidarModel Spinning(const std::string& name, std::vector<double> elevations, int
   AllAround(&m, columns);
   m.range_noise = range_noise;
   m.max_range = max_range;
-  // Real sensors lose a return now and then, and more of them on a matte black print.
-  m.dropout = 0.005;
-  m.dark_dropout = 0.03;
-  m.min_range = 0.5;
+  m.dropout = kTypicalDropout;
+  m.dark_dropout = kTypicalDarkDropout;
+  m.min_range = kSpinningMinRangeM;
   return m;
 }
 
@@ -46,9 +52,9 @@ LidarModel Rosette(const std::string& name, double fov_x_deg, double fov_y_deg,
   m.rosette.scan_time_s = 0.1;
   m.range_noise = 0.02;
   m.max_range = 200.0;
-  m.dropout = 0.005;
-  m.dark_dropout = 0.03;
-  m.min_range = 1.0;
+  m.dropout = kTypicalDropout;
+  m.dark_dropout = kTypicalDarkDropout;
+  m.min_range = kRosetteMinRangeM;
   m.azimuth_min_deg = -0.5 * fov_x_deg;
   m.azimuth_max_deg = 0.5 * fov_x_deg;
   return m;

@@ -4,23 +4,74 @@
 #include <array>
 #include <cmath>
 
+#include "common/input_limits.h"
+#include "sim/number_text.h"
+
 namespace ringcal::sim {
 
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
+// The lidar reflectivity of each surface, on the scans' intensity scale [0, 100]: white board,
+// black print (ring, squares), wall, ground. It scores a spot's returns (StrongestReturn), so it
+// decides which surface a divergent spot returns from, and it is the points' intensity.
+constexpr float kBoardReflectivity = 80.0f, kPrintReflectivity = 10.0f;
+constexpr float kWallReflectivity = 40.0f, kGroundReflectivity = 20.0f;
+
+// LidarModel::Check's limits. m: a weak return reads long by millimetres, never by a metre.
+constexpr double kMaxDarkRangeBiasM = 1.0;
+// mrad: beyond some 6 deg of full angle a spot of kSpotRays rays is no model of a beam.
+constexpr double kMaxBeamDivergenceMrad = 100;
+// deg: a Risley-prism scanner sees forward, a half space at most, across and up-down.
+constexpr double kMaxRosetteFovDeg = 180;
+// points/s: real solid-state lidars draw 100,000 to 240,000; the top bounds a scan's beams
+// (with kMaxScanTimeS, 2e7 of them, each cast kSpotRays times).
+constexpr double kMinRosettePointRate = 1000, kMaxRosettePointRate = 2e6;
+// s: a rosette scan's integration time; with the point rate it bounds the work per scan.
+constexpr double kMinScanTimeS = 0.01, kMaxScanTimeS = 10;
+// deg: the azimuth step stays above this; it bounds a sweep's columns (360,000 a layer).
+constexpr double kMinAzimuthStepDeg = 0.001;
+// deg: an azimuth field may be a whole turn wide, and wider by kFieldOverTurnToleranceDeg of
+// rounding only. SeesAllAround (lidar_sim.h's kAllAroundSweepDeg) takes 1e-3 deg short of a turn
+// as all around, a far looser tolerance than this one.
+constexpr double kFullTurnDeg = 360.0, kFieldOverTurnToleranceDeg = 1e-9;
+
+// Margins of the azimuth window in which a board's beams are counted (AzimuthWindow): m added to
+// the reach, deg added each side, room for a yawed board. Too small a window counts too few beams
+// and rejects good poses without a word.
+constexpr double kBeamWindowReachMarginM = 0.05, kBeamWindowMarginDeg = 1.0;
+// m: the window's half width is taken at least this far out horizontally, so that a board
+// straight above the lidar does not divide by zero.
+constexpr double kMinHorizontalRangeM = 1e-3;
+// deg: a window wider than any field of view, -kWholeFieldDeg to kWholeFieldDeg: every beam.
+constexpr double kWholeFieldDeg = 1e9;
+// s: a rosette scan starts at a random time within this window, so that no two scans share their
+// beams.
+constexpr double kRosetteStartWindowS = 1000.0;
+// Points of a hole's rim that must lie inside the field of view (HoleInFieldOfView): one every
+// 10 deg of the rim.
+constexpr int kHoleRimSamples = 36;
+
+// A whole number with its thousands grouped, as the point rate's message writes its top:
+// "2,000,000".
+std::string GroupedThousands(double whole) {
+  std::string digits = NumberText(whole);
+  for (size_t end = digits.size(); end > 3; end -= 3) digits.insert(end - 3, ",");
+  return digits;
+}
+
 float Reflectivity(Surface s) {
   switch (s) {
     case Surface::kBoard:
-      return 80.0f;
+      return kBoardReflectivity;
     case Surface::kRing:
     case Surface::kSquare:
-      return 10.0f;
+      return kPrintReflectivity;
     case Surface::kWall:
-      return 40.0f;
+      return kWallReflectivity;
     case Surface::kGround:
-      return 20.0f;
+      return kGroundReflectivity;
     case Surface::kNone:
       break;
   }
@@ -82,8 +133,9 @@ void ForEachRosetteBeam(const LidarModel& lidar, double start_time, Visit visit)
 void AzimuthWindow(const Board& b, double reach, double* from_deg, double* to_deg) {
   const Eigen::Vector3d c = b.T_lidar_board.translation();
   const double az = std::atan2(c.y(), c.x()) / kDeg;
-  const double d = std::max(c.head<2>().norm(), 1e-3);
-  const double half = std::atan((reach + 0.05) / d) / kDeg + 1.0;
+  const double d = std::max(c.head<2>().norm(), kMinHorizontalRangeM);
+  const double half =
+      std::atan((reach + kBeamWindowReachMarginM) / d) / kDeg + kBeamWindowMarginDeg;
   *from_deg = az - half;
   *to_deg = az + half;
 }
@@ -97,12 +149,12 @@ std::vector<int> CountBeams(const Scene& scene, const LidarModel& lidar, int boa
   std::vector<int> count(static_cast<size_t>(lidar.layers), 0);
   const Board& b = scene.boards.at(static_cast<size_t>(board));
   const Rigid3 T_board_lidar = b.T_lidar_board.Inverse();
-  double from = -1e9, to = 1e9;
+  double from = -kWholeFieldDeg, to = kWholeFieldDeg;
   AzimuthWindow(b, reach, &from, &to);
   auto visit = [&](int layer, const Eigen::Vector3d& dir) {
     const Eigen::Vector3d o = T_board_lidar.translation();
     const Eigen::Vector3d d = T_board_lidar.rotation() * dir;
-    if (std::abs(d.z()) < 1e-12) return;
+    if (std::abs(d.z()) < kParallelRayEpsilon) return;
     const double s = -o.z() / d.z();
     if (s <= 0) return;
     if (inside(o.x() + s * d.x(), o.y() + s * d.y())) ++count[static_cast<size_t>(layer)];
@@ -158,7 +210,7 @@ RayHit StrongestReturn(const SceneInFrame& world, const Eigen::Vector3d& dir,
 }  // namespace
 
 bool LidarModel::Check(std::string* why) const {
-  auto fail = [&](const char* reason) {
+  auto fail = [&](const std::string& reason) {
     if (why) *why = reason;
     return false;
   };
@@ -167,20 +219,27 @@ bool LidarModel::Check(std::string* why) const {
     return fail("the dropout must be in [0, 1)");
   if (!(max_range > 0) || !(min_range >= 0 && min_range < max_range))
     return fail("the range limits must satisfy 0 <= minimum < maximum");
-  if (!(std::abs(dark_range_bias) <= 1.0)) return fail("the dark range bias must be within 1 m");
-  if (!(beam_divergence_mrad >= 0 && beam_divergence_mrad <= 100))
-    return fail("the beam divergence must be 0 to 100 mrad");
+  if (!(std::abs(dark_range_bias) <= kMaxDarkRangeBiasM))
+    return fail("the dark range bias must be within " + NumberText(kMaxDarkRangeBiasM) + " m");
+  if (!(beam_divergence_mrad >= 0 && beam_divergence_mrad <= kMaxBeamDivergenceMrad))
+    return fail("the beam divergence must be 0 to " + NumberText(kMaxBeamDivergenceMrad) + " mrad");
   if (pattern == ScanPattern::kRosette) {
     const RosetteModel& r = rosette;
-    if (!(r.fov_x_deg > 0 && r.fov_x_deg <= 180 && r.fov_y_deg > 0 && r.fov_y_deg <= 180))
-      return fail("the rosette's field of view must be in (0, 180] deg");
-    if (!(r.points_per_second >= 1000 && r.points_per_second <= 2e6))
-      return fail("the rosette's point rate must be 1000 to 2,000,000 per second");
-    if (!(r.scan_time_s >= 0.01 && r.scan_time_s <= 10))
-      return fail("the integration time of a scan must be 0.01 to 10 s");
+    if (!(r.fov_x_deg > 0 && r.fov_x_deg <= kMaxRosetteFovDeg && r.fov_y_deg > 0 &&
+          r.fov_y_deg <= kMaxRosetteFovDeg))
+      return fail("the rosette's field of view must be in (0, " + NumberText(kMaxRosetteFovDeg) +
+                  "] deg");
+    if (!(r.points_per_second >= kMinRosettePointRate &&
+          r.points_per_second <= kMaxRosettePointRate))
+      return fail("the rosette's point rate must be " + NumberText(kMinRosettePointRate) + " to " +
+                  GroupedThousands(kMaxRosettePointRate) + " per second");
+    if (!(r.scan_time_s >= kMinScanTimeS && r.scan_time_s <= kMaxScanTimeS))
+      return fail("the integration time of a scan must be " + NumberText(kMinScanTimeS) + " to " +
+                  NumberText(kMaxScanTimeS) + " s");
     return true;
   }
-  if (layers < 1 || layers > 512) return fail("the lidar needs 1 to 512 layers");
+  if (layers < 1 || layers > kMaxLidarLayers)
+    return fail("the lidar needs 1 to " + std::to_string(kMaxLidarLayers) + " layers");
   if (!elevation_table_deg.empty()) {
     if (static_cast<int>(elevation_table_deg.size()) != layers)
       return fail("the elevation table must hold one elevation a layer");
@@ -189,10 +248,11 @@ bool LidarModel::Check(std::string* why) const {
   } else if (!(layer_spacing_deg > 0)) {
     return fail("the layer spacing must be positive");
   }
-  if (!(azimuth_step_deg > 0.001)) return fail("the azimuth step must be above 0.001 deg");
+  if (!(azimuth_step_deg > kMinAzimuthStepDeg))
+    return fail("the azimuth step must be above " + NumberText(kMinAzimuthStepDeg) + " deg");
   if (!(azimuth_max_deg > azimuth_min_deg)) return fail("the azimuth field of view is empty");
-  if (azimuth_max_deg - azimuth_min_deg > 360.0 + 1e-9)
-    return fail("the azimuth field of view is more than 360 deg");
+  if (azimuth_max_deg - azimuth_min_deg > kFullTurnDeg + kFieldOverTurnToleranceDeg)
+    return fail("the azimuth field of view is more than " + NumberText(kFullTurnDeg) + " deg");
   return true;
 }
 
@@ -239,11 +299,10 @@ Scan SimulateScan(const Scene& scene, const LidarModel& lidar, std::mt19937_64& 
                            scan.has_layer ? lidar.RingIndex(layer) : -1});
   };
   if (lidar.pattern == ScanPattern::kRosette) {
-    // A start anywhere in the first 1000 s: no two scans share their beams.
-    ForEachRosetteBeam(lidar, 1000.0 * unit(rng), beam);
+    ForEachRosetteBeam(lidar, kRosetteStartWindowS * unit(rng), beam);
   } else {
     const double offset = lidar.azimuth_step_deg * unit(rng);
-    ForEachSpinningBeam(lidar, offset, -1e9, 1e9, beam);
+    ForEachSpinningBeam(lidar, offset, -kWholeFieldDeg, kWholeFieldDeg, beam);
   }
   return scan;
 }
@@ -264,7 +323,7 @@ Scan SimulateIdealScan(const Scene& scene, const LidarModel& lidar, double azimu
   if (lidar.pattern == ScanPattern::kRosette)
     ForEachRosetteBeam(lidar, 0.0, beam);
   else
-    ForEachSpinningBeam(lidar, azimuth_offset_deg, -1e9, 1e9, beam);
+    ForEachSpinningBeam(lidar, azimuth_offset_deg, -kWholeFieldDeg, kWholeFieldDeg, beam);
   return scan;
 }
 
@@ -285,8 +344,8 @@ std::vector<int> BeamsOnBoard(const Scene& scene, const LidarModel& lidar, int b
 
 bool HoleInFieldOfView(const Scene& scene, const LidarModel& lidar, double margin, int board) {
   const Board& b = scene.boards.at(static_cast<size_t>(board));
-  for (int k = 0; k < 36; ++k) {
-    const double a = 2 * M_PI * k / 36;
+  for (int k = 0; k < kHoleRimSamples; ++k) {
+    const double a = 2 * M_PI * k / kHoleRimSamples;
     const Eigen::Vector3d p =
         b.T_lidar_board *
         Eigen::Vector3d(b.shape.inner_radius * std::cos(a), b.shape.inner_radius * std::sin(a), 0);

@@ -17,6 +17,12 @@ namespace ringcal::sim {
 
 enum class ScanPattern { kSpinning, kRosette };
 
+// deg: an azimuth field at least this wide is a whole turn (SeesAllAround: the room's walls, the
+// sweep's seam). It is 1e-3 deg short of 360, far looser than LidarModel::Check's 1e-9 deg
+// tolerance over 360 (lidar_sim.cpp's kFieldOverTurnToleranceDeg): a field 359.9995 deg wide is
+// taken as all around though it is not a whole turn.
+inline constexpr double kAllAroundSweepDeg = 359.999;
+
 // A non-repetitive scanner: two prisms turning at rates whose ratio is not rational deflect one
 // beam by up to `fov/2` along a rose curve that never closes, so the covered part of the field of
 // view grows with the integration time.
@@ -65,7 +71,7 @@ struct LidarModel {
   double LowestElevation() const;   // rad, of the lowest beam (either pattern)
   double HighestElevation() const;  // rad
   int RingIndex(int layer) const { return ring_from_top ? layers - 1 - layer : layer; }
-  bool SeesAllAround() const { return azimuth_max_deg - azimuth_min_deg >= 359.999; }
+  bool SeesAllAround() const { return azimuth_max_deg - azimuth_min_deg >= kAllAroundSweepDeg; }
 };
 
 // One scan. Spinning: the azimuths start at a random offset in [0, step) (rotating scanners do not

@@ -13,8 +13,37 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 constexpr int kMaxTries = 20000;
-// deg: the hole stays this far inside a rosette's field of view (its edge is sampled thinly).
+// How far inside the lidar's field of view the sampled boards stay. deg: a target's centre in
+// azimuth (the sampled azimuths); deg: a rosette's hole all round (the field's edge is sampled
+// thinly); rad, unlike the two before it (about 2.9 deg): a distractor's centre in azimuth. That
+// one is compared with azimuths in rad, no round number of degrees converts to exactly 0.05 rad,
+// and the sampled poses depend on every bit of it.
+constexpr double kTargetAzimuthMarginDeg = 4.0;
 constexpr double kRosetteMarginDeg = 1.0;
+constexpr double kDistractorAzimuthMarginRad = 0.05;
+// deg: the clear gap in azimuth between the target's and a distractor's extents is drawn from
+// this range: never over the hole, near enough to tempt the detector.
+constexpr double kDistractorGapMinDeg = 1.0, kDistractorGapMaxDeg = 4.0;
+// m: a distractor stands within this much of the target's distance, so that depth alone does not
+// tell them apart.
+constexpr double kDistractorDistanceJitterM = 0.5;
+// m: the ring centre's height varies by at least this much about the layers' fan, even when the
+// fan barely fits in the hole.
+constexpr double kMinCentreHeightSpreadM = 0.02;
+// A few-layers fault off a uniform fan: the centre stands the hole's radius plus this share of
+// the fan's half-height off the fan's middle, where one layer alone may cross the hole (the draws
+// where exactly one does are kept).
+constexpr double kFewLayersFanShare = 0.3;
+// A few-layers fault at the top or bottom edge of the vertical field (a lidar with an elevation
+// table, or --min-layers given): the centre's height varies by up to this share of the hole's
+// radius either way.
+constexpr double kFewLayersJitterShare = 0.5;
+// A fan of many layers crosses a chessboard within this share of its shorter side from the
+// centre: the board's middle.
+constexpr double kChessboardFanReachShare = 0.25;
+// Points of the ring's outer circle the in-image test projects: dense enough that no arc leaves
+// the image between two of them (a chessboard's outline: kPerSide on each side, 72 in all).
+constexpr int kRingOutlinePoints = 72;
 // m: a sampled target's centre at least this far ahead of the camera, and every point of its
 // outline this far (a pinhole sees points ahead only; a fisheye's board stays in front too);
 // its face turned from the camera's ray by at most kMaxFaceAngleDeg (not grazing).
@@ -61,8 +90,8 @@ std::vector<Eigen::Vector3d> TargetOutline(const BoardShape& shape) {
     }
     return out;
   }
-  for (int k = 0; k < 72; ++k) {
-    const double a = 2 * M_PI * k / 72;
+  for (int k = 0; k < kRingOutlinePoints; ++k) {
+    const double a = 2 * M_PI * k / kRingOutlinePoints;
     out.emplace_back(shape.outer_radius * std::cos(a), shape.outer_radius * std::sin(a), 0);
   }
   return out;
@@ -150,11 +179,12 @@ StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& o, std::
   for (int k = 0; k < o.faults.few_layers; ++k)
     faults[static_cast<size_t>(order[next++])].few_layers = true;
 
-  const double az_margin = 4.0;  // deg inside the lidar's field of view
   // The camera looks forward: targets stay within target_azimuth_max_deg of the lidar's x axis
   // even when the lidar sees all around.
-  const double az_min = std::max(o.lidar.azimuth_min_deg + az_margin, -o.target_azimuth_max_deg);
-  const double az_max = std::min(o.lidar.azimuth_max_deg - az_margin, o.target_azimuth_max_deg);
+  const double az_min =
+      std::max(o.lidar.azimuth_min_deg + kTargetAzimuthMarginDeg, -o.target_azimuth_max_deg);
+  const double az_max =
+      std::min(o.lidar.azimuth_max_deg - kTargetAzimuthMarginDeg, o.target_azimuth_max_deg);
   const double fan = 0.5 * (o.lidar.layers - 1) * o.lidar.layer_spacing_deg * kDeg;
   const bool rosette = o.lidar.pattern == ScanPattern::kRosette;
   // The paper's rule (every layer crosses the hole) for a uniform fan unless told otherwise;
@@ -164,12 +194,12 @@ StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& o, std::
   const int wanted = every_layer ? o.lidar.layers : std::max(2, o.min_layers_crossing);
   // How far from the target's centre the layers may cross it, m: the hole's radius. A few
   // layers anywhere across a chessboard's board (half its shorter side; the check on the beams
-  // below keeps every layer on it); a fan of many layers holds its middle (a quarter of it).
+  // below keeps every layer on it); a fan of many layers holds its middle.
   const bool chessboard = o.target.IsChessboard();
   const double shorter = std::min(o.target.width, o.target.height);
   const double reach = !chessboard   ? o.target.inner_radius
                        : every_layer ? 0.5 * shorter
-                                     : 0.25 * shorter;
+                                     : kChessboardFanReachShare * shorter;
   std::vector<SampledPose> poses;
   for (int i = 0; i < o.poses; ++i) {
     const PoseFaults& f = faults[static_cast<size_t>(i)];
@@ -183,9 +213,10 @@ StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& o, std::
       double z = 0;
       if (every_layer) {
         const double spread = reach - d * std::tan(fan);
-        z = mid + uniform(-1.0, 1.0) * std::max(0.02, spread);
+        z = mid + uniform(-1.0, 1.0) * std::max(kMinCentreHeightSpreadM, spread);
         if (f.few_layers)
-          z = mid + (unit(rng) < 0.5 ? -1 : 1) * (o.target.inner_radius + d * std::tan(fan) * 0.3);
+          z = mid + (unit(rng) < 0.5 ? -1 : 1) *
+                        (o.target.inner_radius + d * std::tan(fan) * kFewLayersFanShare);
       } else {
         // Anywhere in the vertical field of view; a few-layers fault at its top or bottom edge,
         // where only the outermost layers reach the hole.
@@ -197,7 +228,7 @@ StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& o, std::
         if (f.few_layers)
           z = (unit(rng) < 0.5 ? d * std::tan(low) - o.target.inner_radius
                                : d * std::tan(high) + o.target.inner_radius) +
-              uniform(-0.5, 0.5) * o.target.inner_radius;
+              uniform(-kFewLayersJitterShare, kFewLayersJitterShare) * o.target.inner_radius;
       }
       const Eigen::Vector3d centre(d * std::cos(az), d * std::sin(az), z);
       Board target{PlaceBoard(centre, uniform(-1, 1) * o.yaw_max_deg * kDeg,
@@ -230,7 +261,7 @@ StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& o, std::
         // height, facing the lidar. Placed clear of the target in azimuth, so that it never hides
         // the hole; a second target also in the image, where its ring is a second ring in view.
         const double side = unit(rng) < 0.5 ? -1.0 : 1.0;
-        const double d2 = d + uniform(-0.5, 0.5);
+        const double d2 = d + uniform(-kDistractorDistanceJitterM, kDistractorDistanceJitterM);
         auto half_width = [](const BoardShape& b, double dist) {
           return std::atan(0.5 * std::hypot(b.width, b.height) / dist);
         };
@@ -238,9 +269,9 @@ StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& o, std::
         plain.has_hole = plain.has_ring = f.second_target;
         if (!f.second_target) plain.chessboard.reset();
         const double az2 = az + side * (half_width(o.target, d) + half_width(plain, d2) +
-                                        uniform(1.0, 4.0) * kDeg);
-        if (az2 < o.lidar.azimuth_min_deg * kDeg + 0.05 ||
-            az2 > o.lidar.azimuth_max_deg * kDeg - 0.05)
+                                        uniform(kDistractorGapMinDeg, kDistractorGapMaxDeg) * kDeg);
+        if (az2 < o.lidar.azimuth_min_deg * kDeg + kDistractorAzimuthMarginRad ||
+            az2 > o.lidar.azimuth_max_deg * kDeg - kDistractorAzimuthMarginRad)
           continue;
         const Board other{
             PlaceBoard(Eigen::Vector3d(d2 * std::cos(az2), d2 * std::sin(az2), mid), 0, 0, 0),

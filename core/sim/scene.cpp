@@ -4,6 +4,14 @@
 
 namespace ringcal::sim {
 
+namespace {
+
+// m: hits nearer than this along a ray are the ray's own origin (a point on a surface cast from
+// again), not a surface in its way.
+constexpr double kMinHitDistanceM = 1e-9;
+
+}  // namespace
+
 bool BoardShape::DarkSquareAt(double x, double y) const {
   if (!chessboard) return false;
   const double u = x + 0.5 * chessboard->PatternSize(0), v = y + 0.5 * chessboard->PatternSize(1);
@@ -42,9 +50,9 @@ RayHit SceneInFrame::Cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& 
     const FramedBoard& b = boards_[i];
     const Eigen::Vector3d o = b.R_board_frame * origin + b.t_board_frame;
     const Eigen::Vector3d d = b.R_board_frame * direction;
-    if (std::abs(d.z()) < 1e-12) continue;
+    if (std::abs(d.z()) < kParallelRayEpsilon) continue;
     const double s = -o.z() / d.z();
-    if (s <= 1e-9 || s >= best.distance) continue;
+    if (s <= kMinHitDistanceM || s >= best.distance) continue;
     const double x = o.x() + s * d.x(), y = o.y() + s * d.y();
     if (std::abs(x) > b.shape.width / 2 || std::abs(y) > b.shape.height / 2) continue;
     const double rho2 = x * x + y * y;
@@ -59,9 +67,9 @@ RayHit SceneInFrame::Cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& 
   }
   for (const Plane& p : planes_) {
     const double den = p.normal.dot(direction);
-    if (std::abs(den) < 1e-12) continue;
+    if (std::abs(den) < kParallelRayEpsilon) continue;
     const double s = (p.offset - p.normal.dot(origin)) / den;
-    if (s <= 1e-9 || s >= best.distance) continue;
+    if (s <= kMinHitDistanceM || s >= best.distance) continue;
     best = {p.surface, s, -1};
   }
   if (!std::isfinite(best.distance)) return {};

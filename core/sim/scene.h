@@ -21,6 +21,11 @@ namespace ringcal::sim {
 // kRing is the black ring, kSquare a chessboard's black square: both dark to camera and lidar.
 enum class Surface { kNone, kBoard, kRing, kSquare, kWall, kGround };
 
+// A ray whose direction's dot product with a plane's unit normal is smaller than this in size runs
+// parallel to the plane and never meets it (unitless; the ray casts of the scene and of the lidar's
+// beam counts).
+inline constexpr double kParallelRayEpsilon = 1e-12;
+
 struct BoardShape {
   double outer_radius = kDefaultRingOuterRadius;  // m, outer edge of the printed ring
   double inner_radius = kDefaultRingInnerRadius;  // m, inner edge of the ring = border of the hole

@@ -3,8 +3,39 @@
 #include <cmath>
 
 #include "geometry/rotation.h"
+#include "sim/number_text.h"
 
 namespace ringcal::sim {
+
+namespace {
+
+// Poses a dataset may hold: it bounds the rejection sampling (up to pose_sampler.cpp's kMaxTries
+// draws a pose) and the files written. The ids run p01 to p1000 ("p%02d"), so from p100 on they
+// no longer sort by name.
+constexpr int kMaxSimPoses = 1000;
+// Scans a pose may hold: its files are scan_000.pcd to scan_999.pcd (simulator.cpp's "%03d"), so
+// this limit and that format change together.
+constexpr int kMaxSimScansPerPose = 1000;
+// m: a placed board stands within 1 km of the lidar; a farther one is a typo, not a pose.
+constexpr double kMaxPlacedBoardDistanceM = 1e3;
+// m: targets stand farther than this from the lidar; a nearer board would fill the camera's
+// image.
+constexpr double kMinTargetDistanceM = 0.5;
+// deg: yaw and pitch limits stay below this; a board turned further is seen edge-on by both
+// sensors.
+constexpr double kMaxBoardTurnDeg = 80;
+// px: the smallest image side; below it no ring fits inside the image with its margin.
+constexpr int kMinSimImageSidePx = 16;
+// m: the wall stands at least this far behind the farthest target, so that the lidar sees the
+// hole's depth jump.
+constexpr double kMinWallGapM = 1.0;
+// The chessboard scenario, as the real recording holds its board: nearest and farthest distance
+// (m) and the largest roll in the board's plane (deg, a diamond). ringcal simulate's help states
+// them from UseChessboard's result.
+constexpr double kChessboardDistanceMinM = 1.5, kChessboardDistanceMaxM = 4.0;
+constexpr double kChessboardRollMaxDeg = 45.0;
+
+}  // namespace
 
 Rigid3 ExtrinsicFromAngles(double alpha_deg, double beta_deg, double rho_deg,
                            const Eigen::Vector3d& delta) {
@@ -57,10 +88,10 @@ BoardShape SimulationOptions::RecordedChessboard() {
 
 void SimulationOptions::UseChessboard(const BoardShape& board) {
   target = board;
-  // As the recording holds it: 1.5 to 2.5 m away, turned up to a diamond in its plane.
-  distance_min = 1.5;
-  distance_max = 4.0;
-  roll_max_deg = 45.0;
+  // As the recording holds it: nearer than a ring target, and turned up to a diamond in its plane.
+  distance_min = kChessboardDistanceMinM;
+  distance_max = kChessboardDistanceMaxM;
+  roll_max_deg = kChessboardRollMaxDeg;
 }
 
 SimulationOptions SimulationOptions::Paper() {
@@ -76,15 +107,20 @@ bool SimulationOptions::Check(std::string* why) const {
     if (why) *why = reason;
     return false;
   };
-  if (poses < 1 || poses > 1000) return fail("--poses must be 1 to 1000");
-  if (scans_per_pose < 1 || scans_per_pose > 1000) return fail("--scans must be 1 to 1000");
+  if (poses < 1 || poses > kMaxSimPoses)
+    return fail("--poses must be 1 to " + std::to_string(kMaxSimPoses));
+  if (scans_per_pose < 1 || scans_per_pose > kMaxSimScansPerPose)
+    return fail("--scans must be 1 to " + std::to_string(kMaxSimScansPerPose));
   for (const Rigid3& b : placed_boards)
-    if (!b.IsFinite() || b.translation().norm() > 1e3)
-      return fail("a placed board must be a finite pose within 1 km of the lidar");
-  if (!(distance_min > 0.5) || !(distance_max >= distance_min))
-    return fail("the target distances must satisfy 0.5 m < min <= max");
-  if (!(yaw_max_deg >= 0 && yaw_max_deg < 80 && pitch_max_deg >= 0 && pitch_max_deg < 80))
-    return fail("yaw and pitch limits must be in [0, 80) deg");
+    if (!b.IsFinite() || b.translation().norm() > kMaxPlacedBoardDistanceM)
+      return fail("a placed board must be a finite pose within " +
+                  NumberText(kMaxPlacedBoardDistanceM / 1000) + " km of the lidar");
+  if (!(distance_min > kMinTargetDistanceM) || !(distance_max >= distance_min))
+    return fail("the target distances must satisfy " + NumberText(kMinTargetDistanceM) +
+                " m < min <= max");
+  if (!(yaw_max_deg >= 0 && yaw_max_deg < kMaxBoardTurnDeg && pitch_max_deg >= 0 &&
+        pitch_max_deg < kMaxBoardTurnDeg))
+    return fail("yaw and pitch limits must be in [0, " + NumberText(kMaxBoardTurnDeg) + ") deg");
   if (!(target_azimuth_max_deg > 0 && target_azimuth_max_deg <= 180))
     return fail("the targets' azimuth limit must be in (0, 180] deg");
   std::string reason;
@@ -109,11 +145,13 @@ bool SimulationOptions::Check(std::string* why) const {
     return fail("--min-layers must be 0 to the lidar's " + std::to_string(lidar.layers) +
                 " layers");
   if (!camera.Check(&reason)) return fail("camera: " + reason);
-  if (camera.image_width < 16 || camera.image_height < 16)
-    return fail("the camera image must be at least 16x16 pixels");
+  if (camera.image_width < kMinSimImageSidePx || camera.image_height < kMinSimImageSidePx)
+    return fail("the camera image must be at least " + std::to_string(kMinSimImageSidePx) + "x" +
+                std::to_string(kMinSimImageSidePx) + " pixels");
   if (!render.Check(&reason)) return fail(reason);
-  if (!(wall_distance > distance_max + 1.0))
-    return fail("the wall must stand at least 1 m behind the farthest target");
+  if (!(wall_distance > distance_max + kMinWallGapM))
+    return fail("the wall must stand at least " + NumberText(kMinWallGapM) +
+                " m behind the farthest target");
   if (faults.mismatched_pairs < 0 || faults.occluded < 0 || faults.second_board < 0 ||
       faults.few_layers < 0 || faults.second_target < 0)
     return fail("fault counts must not be negative");

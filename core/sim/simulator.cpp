@@ -30,6 +30,27 @@ namespace {
 // Simulated files carry no wall-clock time, so that a seed always gives the same bytes.
 constexpr const char* kSimulatedTime = "1970-01-01T00:00:00Z";
 
+// SeededRng purposes of a pose's random streams: its image's noise, its scans, its contours. The
+// numbers are part of what a seed gives (`study` numbers its streams its own way): a new stream
+// takes a new number, and an old one never changes.
+enum PoseRngPurpose : int { kImageRng = 1, kScanRng = 2, kContourRng = 3 };
+
+// Points per circle of the noisy ring contours written to contours.json (--pixel-noise). `study`
+// draws its own contours with StudyOptions::contour_points, 360 by default: the two differ.
+constexpr int kContourFilePoints = 180;
+
+// The post of the `occluded` fault, in ring radii as the image shows the ring: its left and right
+// edges right of the ring's centre and its half height; and its grey level. It hides part of the
+// ring's right side; whether the detector notices depends on its min_edge_coverage.
+constexpr double kOccluderLeftShare = 0.35, kOccluderRightShare = 0.75;
+constexpr double kOccluderHalfHeightShare = 2.0;
+constexpr double kOccluderGrey = 70;
+
+// Where on the progress bar (0 to 1) rendering and scanning start, and how much of it each takes;
+// placing the poses comes before them, writing the files after.
+constexpr double kRenderProgressStart = 0.1, kRenderProgressSpan = 0.5;
+constexpr double kScanProgressStart = 0.6, kScanProgressSpan = 0.35;
+
 ordered_json Vec(const Eigen::Vector3d& v) {
   return {v.x(), v.y(), v.z()};
 }
@@ -47,10 +68,11 @@ void Occlude(cv::Mat& ideal, const Board& target, const SimulationOptions& o) {
   const Eigen::Vector2d e =
       ProjectPoint(o.camera, T_camera_board * Eigen::Vector3d(target.shape.outer_radius, 0, 0));
   const double r = (e - c).norm();
-  const cv::Rect post(
-      cv::Point(static_cast<int>(c.x() + 0.35 * r), static_cast<int>(c.y() - 2 * r)),
-      cv::Point(static_cast<int>(c.x() + 0.75 * r), static_cast<int>(c.y() + 2 * r)));
-  cv::rectangle(ideal, post, cv::Scalar(70), cv::FILLED);
+  const cv::Rect post(cv::Point(static_cast<int>(c.x() + kOccluderLeftShare * r),
+                                static_cast<int>(c.y() - kOccluderHalfHeightShare * r)),
+                      cv::Point(static_cast<int>(c.x() + kOccluderRightShare * r),
+                                static_cast<int>(c.y() + kOccluderHalfHeightShare * r)));
+  cv::rectangle(ideal, post, cv::Scalar(kOccluderGrey), cv::FILLED);
 }
 
 Status WriteJson(const fs::path& path, const ordered_json& j) {
@@ -88,10 +110,10 @@ StatusOr<SimulationSummary> SimulateDataset(const SimulationOptions& o, const fs
   std::vector<cv::Mat> images;
   for (size_t i = 0; i < poses.size(); ++i) {
     report("rendering pose " + std::to_string(i + 1) + "/" + std::to_string(poses.size()),
-           0.1 + 0.5 * i / poses.size());
+           kRenderProgressStart + kRenderProgressSpan * i / poses.size());
     cv::Mat ideal = renderer.RenderIdeal(poses[i].scene, o.T_camera_lidar);
     if (poses[i].faults.occluded) Occlude(ideal, poses[i].scene.boards[0], o);
-    std::mt19937_64 image_rng = SeededRng(o.seed, static_cast<int>(i), 1);
+    std::mt19937_64 image_rng = SeededRng(o.seed, static_cast<int>(i), kImageRng);
     images.push_back(renderer.Finish(ideal, image_rng));
   }
 
@@ -129,7 +151,7 @@ StatusOr<SimulationSummary> SimulateDataset(const SimulationOptions& o, const fs
   for (size_t i = 0; i < poses.size(); ++i) {
     const SampledPose& pose = poses[i];
     report("scanning pose " + std::to_string(i + 1) + "/" + std::to_string(poses.size()),
-           0.6 + 0.35 * i / poses.size());
+           kScanProgressStart + kScanProgressSpan * i / poses.size());
     fs::create_directories(tmp / pose.id, ec);
     PoseEntry entry;
     entry.id = pose.id;
@@ -138,7 +160,7 @@ StatusOr<SimulationSummary> SimulateDataset(const SimulationOptions& o, const fs
         pose.faults.swapped_with >= 0 ? pose.faults.swapped_with : static_cast<int>(i);
     Status s = WriteImage(tmp / entry.image, images[static_cast<size_t>(image_index)]);
     if (!s.ok()) return folder.Unstaged(s);
-    std::mt19937_64 scan_rng = SeededRng(o.seed, static_cast<int>(i), 2);
+    std::mt19937_64 scan_rng = SeededRng(o.seed, static_cast<int>(i), kScanRng);
     for (int k = 0; k < o.scans_per_pose; ++k) {
       char name[32];
       std::snprintf(name, sizeof(name), "/scan_%03d.pcd", k);
@@ -177,14 +199,15 @@ StatusOr<SimulationSummary> SimulateDataset(const SimulationOptions& o, const fs
     gt.poses.push_back(outcome);
 
     if (o.contour_noise_px > 0) {
-      std::mt19937_64 contour_rng = SeededRng(o.seed, static_cast<int>(i), 3);
+      std::mt19937_64 contour_rng = SeededRng(o.seed, static_cast<int>(i), kContourRng);
       ordered_json c;
       c["id"] = pose.id;
       for (const auto& [key, radius] :
            {std::pair{"outer", o.target.outer_radius}, std::pair{"inner", o.target.inner_radius}}) {
         ordered_json pts = ordered_json::array();
-        for (const Eigen::Vector2d& q : RingContour(target, o.T_camera_lidar, o.camera, radius, 180,
-                                                    o.contour_noise_px, contour_rng))
+        for (const Eigen::Vector2d& q :
+             RingContour(target, o.T_camera_lidar, o.camera, radius, kContourFilePoints,
+                         o.contour_noise_px, contour_rng))
           pts.push_back({q.x(), q.y()});
         c[key] = pts;
       }

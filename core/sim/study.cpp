@@ -17,6 +17,7 @@
 #include "pipeline/ring_pair.h"
 #include "sim/contours.h"
 #include "sim/lidar_sim.h"
+#include "sim/number_text.h"
 #include "sim/pose_sampler.h"
 
 namespace ringcal::sim {
@@ -28,7 +29,23 @@ constexpr size_t kMethodCount = std::size(kMethods);
 
 // Each trial draws from generators of its own per purpose (and noise level), SeededRng(seed,
 // trial, purpose), so that every test sees the same poses, scans and contours of a trial: the
-// tests differ by the camera model only.
+// tests differ by the camera model only. The contours and the perturbed intrinsics take one
+// stream per noise level, purpose kContourRng + n and kIntrinsicsRng + n for level n. The numbers
+// are part of what a seed gives: a new stream takes a new number, an old one never changes.
+enum TrialRngPurpose : int { kPoseRng = 0, kScanRng = 1, kContourRng = 2, kIntrinsicsRng = 100 };
+// Noise levels a study may take: the contours' streams of the last level stay below the
+// intrinsics' first (98 levels, purposes 2 to 99).
+constexpr size_t kMaxNoiseLevels = kIntrinsicsRng - kContourRng;
+
+// StudyOptions::Check's limits. Trials: they bound a study's run time and its rows in memory.
+constexpr int kMaxStudyTrials = 100000;
+// px: the largest contour noise; beyond it a ring's contour is no ellipse.
+constexpr double kMaxContourNoisePx = 50;
+// Contour points per circle: an ellipse has 5 unknowns, 8 points leave some to spare.
+constexpr int kMinContourPoints = 8;
+// The perturbed intrinsics' noise stays below these: relative focal noise (50 % is no camera
+// model) and principal point noise, px (the perturbed point stays near the image's middle).
+constexpr double kMaxFocalNoise = 0.5, kMaxCentreNoisePx = 100;
 
 // What a trial shares across tests and noise levels: the poses and their lidar circles.
 struct TrialScene {
@@ -39,12 +56,12 @@ struct TrialScene {
 StatusOr<TrialScene> MakeScene(const StudyOptions& o, int trial) {
   SimulationOptions rig = o.rig;
   rig.seed = o.seed + static_cast<uint64_t>(trial);
-  std::mt19937_64 pose_rng = SeededRng(o.seed, trial, 0);
+  std::mt19937_64 pose_rng = SeededRng(o.seed, trial, kPoseRng);
   auto poses = SamplePoses(rig, pose_rng);
   if (!poses) return poses.status();
   TrialScene scene;
   scene.poses = std::move(*poses);
-  std::mt19937_64 scan_rng = SeededRng(o.seed, trial, 1);
+  std::mt19937_64 scan_rng = SeededRng(o.seed, trial, kScanRng);
   for (const SampledPose& pose : scene.poses) {
     std::vector<Scan> scans;
     for (int k = 0; k < rig.scans_per_pose; ++k)
@@ -57,7 +74,7 @@ StatusOr<TrialScene> MakeScene(const StudyOptions& o, int trial) {
 // The two noisy contours of every pose, with their fitted ellipses.
 std::vector<RingView> ContourViews(const StudyOptions& o, const TrialScene& scene, double noise,
                                    int trial, int noise_index) {
-  std::mt19937_64 rng = SeededRng(o.seed, trial, 2 + noise_index);
+  std::mt19937_64 rng = SeededRng(o.seed, trial, kContourRng + noise_index);
   std::vector<RingView> views;
   for (const SampledPose& pose : scene.poses) {
     RingView v;
@@ -90,7 +107,7 @@ StatusOr<StudyCamera> StudyIntrinsicsFor(const StudyOptions& o, const std::vecto
   const Intrinsics& truth = o.rig.camera;
   if (o.intrinsics == StudyIntrinsics::kPerturbed) {
     // The same draw for both tests: they differ by the model only.
-    std::mt19937_64 rng = SeededRng(o.seed, trial, 100 + noise_index);
+    std::mt19937_64 rng = SeededRng(o.seed, trial, kIntrinsicsRng + noise_index);
     Intrinsics k = PerturbIntrinsics(truth, o.focal_noise, o.centre_noise_px, rng);
     if (test == 1) k.fx = k.fy = 0.5 * (k.fx + k.fy);
     return StudyCamera{k, std::nullopt};
@@ -297,18 +314,25 @@ bool StudyOptions::Check(std::string* why) const {
   if (tests.empty()) return fail("no test chosen");
   for (int t : tests)
     if (t != 1 && t != 2) return fail("--test must be 1, 2 or all");
-  if (trials < 1 || trials > 100000) return fail("--trials must be 1 to 100000");
+  if (trials < 1 || trials > kMaxStudyTrials)
+    return fail("--trials must be 1 to " + std::to_string(kMaxStudyTrials));
   if (noise_px.empty()) return fail("no noise level");
+  if (noise_px.size() > kMaxNoiseLevels)
+    return fail("--noise lists " + std::to_string(noise_px.size()) + " levels; at most " +
+                std::to_string(kMaxNoiseLevels));
   for (size_t i = 0; i < noise_px.size(); ++i) {
-    if (!(noise_px[i] >= 0 && noise_px[i] <= 50)) return fail("noise levels must be 0 to 50 px");
+    if (!(noise_px[i] >= 0 && noise_px[i] <= kMaxContourNoisePx))
+      return fail("noise levels must be 0 to " + NumberText(kMaxContourNoisePx) + " px");
     for (size_t j = 0; j < i; ++j)
       if (noise_px[j] == noise_px[i]) return fail("--noise lists a level twice");
   }
-  if (contour_points < 8) return fail("at least 8 contour points per circle");
+  if (contour_points < kMinContourPoints)
+    return fail("at least " + std::to_string(kMinContourPoints) + " contour points per circle");
   if (threads < 0) return fail("threads must not be negative");
-  if (!(focal_noise >= 0 && focal_noise < 0.5)) return fail("--focal-noise must be 0 to 50 %");
-  if (!(centre_noise_px >= 0 && centre_noise_px < 100))
-    return fail("--centre-noise must be 0 to 100 px");
+  if (!(focal_noise >= 0 && focal_noise < kMaxFocalNoise))
+    return fail("--focal-noise must be 0 to " + NumberText(100 * kMaxFocalNoise) + " %");
+  if (!(centre_noise_px >= 0 && centre_noise_px < kMaxCentreNoisePx))
+    return fail("--centre-noise must be 0 to " + NumberText(kMaxCentreNoisePx) + " px");
   return rig.Check(why);
 }
 
@@ -318,8 +342,8 @@ StatusOr<StudyResult> RunStudy(const StudyOptions& o, const ProgressFn& progress
   std::string why;
   if (!o.Check(&why)) return Status::Error("study options: " + why);
   {
-    // The rig must be able to hold the poses at all before the trials start.
-    std::mt19937_64 rng = SeededRng(o.seed, 0, 0);
+    // The rig must be able to hold the poses at all before the trials start (trial 0's poses).
+    std::mt19937_64 rng = SeededRng(o.seed, 0, kPoseRng);
     auto poses = SamplePoses(o.rig, rng);
     if (!poses) return Status::Error("study rig: " + poses.message());
   }
