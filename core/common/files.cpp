@@ -30,6 +30,11 @@ Status CheckRegularFile(const fs::path& path) {
   if (!fs::is_regular_file(status))
     return Status::Error(FileError(
         path, "is not a regular file (a pipe, a device or a socket): ringcal reads only files"));
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > kMaxInputFileBytes)
+    return Status::Error(
+        FileError(path, "is " + std::to_string(size >> 20) + " MiB, larger than the " +
+                            std::to_string(kMaxInputFileBytes >> 20) + " MiB ringcal reads"));
   return Status::Ok();
 }
 

@@ -1,6 +1,7 @@
 // Small file helpers shared by the readers and writers of core/io.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -9,9 +10,14 @@
 
 namespace ringcal {
 
-// Whether `path` is a file ringcal may read: it exists and is a regular file (after symbolic
-// links). A pipe, a device or a socket would block a reader forever or never end: refused, the
-// message naming the file.
+// Bytes: the largest file ringcal reads. A pose's largest, a cloud of some 150 accumulated sweeps
+// of a 128-layer lidar, is under it; a reader holds a file two or three times over while it
+// converts it, so a larger one would take memory a laptop does not have.
+constexpr std::uintmax_t kMaxInputFileBytes = std::uintmax_t{2} << 30;
+
+// Whether `path` is a file ringcal may read: it exists, is a regular file (after symbolic links)
+// and is at most kMaxInputFileBytes. A pipe, a device or a socket would block a reader forever or
+// never end: refused, the message naming the file.
 Status CheckRegularFile(const std::filesystem::path& path);
 
 // The whole file as bytes (a regular file: CheckRegularFile), or an error naming the file ("does

@@ -35,6 +35,22 @@ TEST(Files, ReadMissingFileNamesIt) {
   EXPECT_NE(r.message().find("does not exist"), std::string::npos);
 }
 
+// A file larger than ringcal reads is refused by its size before a byte is read (a sparse file:
+// the test writes nothing).
+TEST(Files, AFileLargerThanRingcalReadsIsRefusedNamingItAndItsSize) {
+  test::TempDir dir;
+  const std::filesystem::path big = dir / "huge.pcd";
+  test::WriteText(big, "x");
+  std::filesystem::resize_file(big, kMaxInputFileBytes + 1);
+  const Status s = CheckRegularFile(big);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("huge.pcd"), std::string::npos) << s.message();
+  EXPECT_NE(s.message().find(std::to_string(kMaxInputFileBytes >> 20)), std::string::npos);
+  EXPECT_FALSE(ReadFileBytes(big).ok());
+  std::filesystem::resize_file(big, 1000);
+  EXPECT_TRUE(CheckRegularFile(big).ok());
+}
+
 TEST(Files, LowerExtension) {
   EXPECT_EQ(LowerExtension("a/B.PCD"), ".pcd");
   EXPECT_EQ(LowerExtension("noext"), "");

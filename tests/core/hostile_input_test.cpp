@@ -39,6 +39,25 @@ TEST(HostileInput, APipeIsNeverOpenedAsAScanAnImageOrAnIntrinsicsFile) {
   }
 }
 
+// Files larger than ringcal reads (sparse here: nothing is written) are refused by their size, by
+// every reader, before a byte is read: a valid PCD header in front of 2 GiB of points too.
+TEST(HostileInput, AFileLargerThanRingcalReadsIsRefusedByEveryReaderBeforeItIsRead) {
+  test::TempDir dir;
+  for (const char* name : {"scan.pcd", "scan.bin", "image.png", "camera.yaml", "dataset.yaml"}) {
+    SCOPED_TRACE(name);
+    const auto path = dir / name;
+    test::WriteText(path, std::string(kHeader) + "WIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA binary\n");
+    std::filesystem::resize_file(path, kMaxInputFileBytes + 4096);
+    const std::string n = name;
+    const std::string message = n == "image.png"      ? ReadImage(path).message()
+                                : n == "camera.yaml"  ? ReadIntrinsics(path).message()
+                                : n == "dataset.yaml" ? ReadDatasetManifest(path).message()
+                                                      : ReadScan(path).message();
+    EXPECT_NE(message.find(name), std::string::npos) << message;
+    EXPECT_NE(message.find("larger than"), std::string::npos) << message;
+  }
+}
+
 TEST(HostileInput, APcdClaimingMorePointsThanItsBodyHoldsIsRefusedBeforePclReadsIt) {
   test::TempDir dir;
   // 300 million points claimed by a file of a few hundred bytes (PCL would allocate 3.6 GB).
