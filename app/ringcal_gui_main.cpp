@@ -9,10 +9,19 @@
 #include <QTimer>
 #include <cstdio>
 
+#include "cli/cli_app.h"
 #include "common/quiet_libraries.h"
 #include "common/version.h"
 #include "lidar_view.h"
 #include "main_window.h"
+
+namespace {
+
+// --size: from a phone's screen to a wall's (px); the window manager clips it to the screen anyway.
+const QSize kMinWindow(320, 240);
+constexpr int kMaxWindowSide = 16384;
+
+}  // namespace
 
 int main(int argc, char** argv) {
   ringcal::QuietThirdPartyLogging();  // the log dock and dialogs say what went wrong
@@ -48,20 +57,21 @@ int main(int argc, char** argv) {
     const QStringList wh = parser.value(size).split('x');
     bool w_ok = false, h_ok = false;
     if (wh.size() == 2) window_size = QSize(wh[0].toInt(&w_ok), wh[1].toInt(&h_ok));
-    // From a phone's screen to a wall's: the window manager clips it to the screen anyway.
-    if (!w_ok || !h_ok || window_size.width() < 320 || window_size.height() < 240 ||
-        window_size.width() > 16384 || window_size.height() > 16384) {
+    if (!w_ok || !h_ok || window_size.width() < kMinWindow.width() ||
+        window_size.height() < kMinWindow.height() || window_size.width() > kMaxWindowSide ||
+        window_size.height() > kMaxWindowSide) {
       std::fprintf(stderr,
-                   "ringcal-gui: --size %s: expected WIDTHxHEIGHT in pixels, from 320x240\n",
-                   qPrintable(parser.value(size)));
-      return 2;
+                   "ringcal-gui: --size %s: expected WIDTHxHEIGHT in pixels, from %dx%d to %dx%d\n",
+                   qPrintable(parser.value(size)), kMinWindow.width(), kMinWindow.height(),
+                   kMaxWindowSide, kMaxWindowSide);
+      return ringcal::cli::kExitBadInput;
     }
   }
   const QString view = parser.value(tab);
   if (parser.isSet(tab) && !QStringList{"image", "overlay", "3d", "parameters"}.contains(view)) {
     std::fprintf(stderr, "ringcal-gui: --tab %s: no such view (image, overlay, 3d, parameters)\n",
                  qPrintable(view));
-    return 2;
+    return ringcal::cli::kExitBadInput;
   }
 
   ringcal::ui::MainWindow window;

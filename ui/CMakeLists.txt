@@ -55,5 +55,7 @@ add_executable(ringcal-gui ${PROJECT_SOURCE_DIR}/app/ringcal_gui_main.cpp
   ${PROJECT_SOURCE_DIR}/resources/ringcal.qrc)
 set_target_properties(ringcal-gui PROPERTIES AUTORCC ON)
 target_link_libraries(ringcal-gui PRIVATE ringcal_ui)
+# The command line's exit statuses (app/cli/cli_app.h, a header of constants only).
+target_include_directories(ringcal-gui PRIVATE ${PROJECT_SOURCE_DIR}/app)
 ringcal_warnings(ringcal-gui)
 install(TARGETS ringcal-gui RUNTIME DESTINATION bin)

@@ -17,7 +17,7 @@ namespace {
 
 struct IntrinsicsCommandOptions {
   std::string chessboard;
-  double square = 0.025;
+  double square = ChessboardOptions{}.square;  // m
   std::vector<std::string> images;
   std::string output = "camera.yaml";
   bool fix_aspect = false;

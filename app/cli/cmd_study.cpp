@@ -14,14 +14,16 @@ namespace ringcal::cli {
 
 namespace {
 
+// The defaults are the study's own (sim::StudyOptions), the focal noise shown in percent.
 struct StudyCommandOptions {
   std::string test = "all";
-  int trials = 50;
+  int trials = sim::StudyOptions{}.trials;
   std::string out_dir;
-  uint64_t seed = 1;
-  std::vector<double> noise = {1.0, 2.0, 3.0};
+  uint64_t seed = sim::StudyOptions{}.seed;
+  std::vector<double> noise = sim::StudyOptions{}.noise_px;
   std::string intrinsics = "perturbed";
-  double focal_noise_percent = 0.2, centre_noise_px = 1.0;
+  double focal_noise_percent = 100 * sim::StudyOptions{}.focal_noise;
+  double centre_noise_px = sim::StudyOptions{}.centre_noise_px;
 };
 
 int RunStudyCommand(const StudyCommandOptions& c) {

@@ -50,4 +50,10 @@ std::string CheckTextNesting(const std::string& text) {
          std::to_string(kMaxTextNesting) + " are read)";
 }
 
+std::string ShownText(const std::string& text) {
+  std::string shown;
+  for (char c : text.substr(0, kShownTextChars)) shown += c >= 32 && c < 127 ? c : '?';
+  return text.size() > kShownTextChars ? shown + "..." : shown;
+}
+
 }  // namespace ringcal

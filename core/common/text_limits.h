@@ -8,6 +8,14 @@
 
 namespace ringcal {
 
+// Characters of a file's text a message quotes back (a pose id, a frame name, a header word):
+// enough to recognise it, never a whole hostile line.
+constexpr size_t kShownTextChars = 40;
+
+// `text` as a message quotes it: its first kShownTextChars characters, any byte outside
+// printable ASCII shown as '?', and "..." when it was cut.
+std::string ShownText(const std::string& text);
+
 // Levels of brackets ([ and {) a YAML or JSON file may nest: ringcal's own files nest four.
 constexpr size_t kMaxTextNesting = 64;
 

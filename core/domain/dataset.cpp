@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "common/input_limits.h"
+#include "common/text_limits.h"
 
 namespace ringcal {
 
@@ -20,11 +21,9 @@ bool IsValidPoseId(const std::string& id, std::string* why) {
   for (char c : id)
     ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-');
   if (!ok && why) {
-    std::string shown;  // printable ASCII only, cut short
-    for (char c : id.substr(0, 40)) shown += c >= 32 && c < 127 ? c : '?';
-    *why = "pose id '" + shown + (id.size() > 40 ? "...'" : "'") +
-           " must be 1 to 64 characters of A-Z, a-z, 0-9, '.', '_' and '-', not starting with "
-           "'.' (ids name output files)";
+    *why = "pose id '" + ShownText(id) + "' must be 1 to " + std::to_string(kMaxPoseId) +
+           " characters of A-Z, a-z, 0-9, '.', '_' and '-', not starting with '.' (ids name "
+           "output files)";
   }
   return ok;
 }

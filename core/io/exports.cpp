@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "common/files.h"
+#include "common/text_limits.h"
 
 namespace ringcal {
 
@@ -88,9 +89,8 @@ bool ExportOptions::Check(std::string* why) const {
   };
   for (const std::string* f : {&camera_frame, &lidar_frame}) {
     if (!is_frame(*f)) {
-      const std::string shown = f->size() > 40 ? f->substr(0, 40) + "..." : *f;
       if (why)
-        *why = "frame name '" + shown + "' must be letters, digits, '_' or '/' (up to " +
+        *why = "frame name '" + ShownText(*f) + "' must be letters, digits, '_' or '/' (up to " +
                std::to_string(kMaxFrameName) + " characters)";
       return false;
     }

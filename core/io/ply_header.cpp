@@ -13,8 +13,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr size_t kMaxHeaderBytes = 1 << 20;  // header lines, comments included
-constexpr size_t kMaxProperties = 1024;      // per element: far past any scanner's fields
+constexpr size_t kMaxProperties = 1024;  // per element: far past any scanner's fields
 
 // Bytes of a PLY scalar type, 0 for a name that is not one.
 size_t TypeBytes(const std::string& type) {
@@ -34,7 +33,7 @@ struct Element {
 }  // namespace
 
 std::string CheckPlyClaim(const fs::path& path) {
-  const std::string head = ReadFileHead(path, kMaxHeaderBytes);
+  const std::string head = ReadFileHead(path, kMaxCloudHeaderBytes);
   std::istringstream in(head);
   std::string line, format;
   size_t read = 0;
@@ -85,7 +84,8 @@ std::string CheckPlyClaim(const fs::path& path) {
   for (const Element& e : elements)
     // A record without properties still takes a line of ASCII, and a byte (PCL loops over it
     // all the same: four billion empty records are minutes of work).
-    need += e.count * static_cast<double>(format == "ascii" ? 2 * std::max<size_t>(1, e.properties)
+    need += e.count * static_cast<double>(format == "ascii" ? kMinAsciiValueBytes *
+                                                                  std::max<size_t>(1, e.properties)
                                                             : std::max<size_t>(1, e.binary_bytes));
   if (need > body + 1)
     return "the PLY header claims more records than its " +

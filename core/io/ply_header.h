@@ -3,10 +3,18 @@
 // a byte of the body, so the counts are bounded here by what the body can hold.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 
 namespace ringcal {
+
+// The bounds both point cloud readers (PLY here, PCD in scan_pcd.cpp) check a header's claims
+// with. Bytes of header read before the body, comments included:
+constexpr size_t kMaxCloudHeaderBytes = size_t{1} << 20;
+// The fewest bytes an ASCII value takes (a digit and a separator); the last value of a body may
+// end without its separator, one byte of slack.
+constexpr double kMinAsciiValueBytes = 2;
 
 // "" when the header is whole (ply, format, elements and their properties, end_header in the
 // first megabyte) and every element's records fit in the bytes after it: a binary record takes

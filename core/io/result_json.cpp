@@ -83,7 +83,8 @@ bool AccuracyFromTree(const json& j, extrinsic::Accuracy* a, std::string* error)
   auto number = [&](const json& o, const char* key, double* out) {
     if (!ReadNumber(o, key, out, error)) return false;
     if (*out < 0 || *out > kMaxAccuracyValue) {
-      *error = std::string("'accuracy.") + key + "' should be between 0 and 1e6";
+      *error = std::string("'accuracy.") + key + "' should be between 0 and " +
+               std::to_string(static_cast<long>(kMaxAccuracyValue));
       return false;
     }
     return true;
@@ -95,7 +96,8 @@ bool AccuracyFromTree(const json& j, extrinsic::Accuracy* a, std::string* error)
   a->predicted_poses = static_cast<int>(poses);
   if (!j.contains("at_range")) return true;
   if (!j["at_range"].is_array() || j["at_range"].size() > extrinsic::kAccuracyRanges.size()) {
-    *error = "'accuracy.at_range' should be a list of at most 4 ranges";
+    *error = "'accuracy.at_range' should be a list of at most " +
+             std::to_string(extrinsic::kAccuracyRanges.size()) + " ranges";
     return false;
   }
   for (const json& r : j["at_range"]) {

@@ -14,6 +14,7 @@
 #include "common/input_limits.h"
 #include "common/quiet_libraries.h"
 #include "common/staged_outputs.h"
+#include "common/text_limits.h"
 #include "io/ply_header.h"
 #include "io/scan_io.h"
 
@@ -81,11 +82,10 @@ const pcl::PCLPointField* FindField(const pcl::PCLPointCloud2& cloud, const std:
 // 300 million points cost it 10 GB. What the body can hold bounds the claim: an ASCII value takes
 // two bytes at least (a digit and a separator), a binary point its bytes, and LZF (binary_
 // compressed) expands a 3-byte back-reference to 264 bytes at most.
-constexpr size_t kMaxHeaderBytes = 1 << 20;  // header lines, comments included
-constexpr size_t kMaxLzfExpansion = 88;      // 264 / 3
+constexpr size_t kMaxLzfExpansion = 88;  // 264 / 3
 
 std::string CheckPcdClaim(const fs::path& path) {
-  const std::string head = ReadFileHead(path, kMaxHeaderBytes);
+  const std::string head = ReadFileHead(path, kMaxCloudHeaderBytes);
   std::istringstream in(head);
   std::string line;
   size_t read = 0, width = 0, height = 1;
@@ -104,7 +104,7 @@ std::string CheckPcdClaim(const fs::path& path) {
       for (std::string word; words >> word;) {
         if (word.size() > 7 || word.find_first_not_of("0123456789") != std::string::npos ||
             std::stoul(word) == 0 || std::stoul(word) > (1u << 20))
-          return "not a readable PCD file (bad " + key + " '" + word.substr(0, 16) +
+          return "not a readable PCD file (bad " + key + " '" + ShownText(word) +
                  "' in the header)";
         numbers.push_back(std::stoul(word));
       }
@@ -132,7 +132,7 @@ std::string CheckPcdClaim(const fs::path& path) {
   const double points = static_cast<double>(width) * static_cast<double>(height);
   double room = 0;  // the most points the body can hold
   if (data == "ascii") {
-    room = (static_cast<double>(body) + 1) / (2.0 * std::max<size_t>(1, values));
+    room = (static_cast<double>(body) + 1) / (kMinAsciiValueBytes * std::max<size_t>(1, values));
   } else if (data == "binary") {
     room = static_cast<double>(body) / std::max<size_t>(1, point_bytes);
   } else if (data == "binary_compressed") {
