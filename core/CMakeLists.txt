@@ -30,6 +30,7 @@ add_library(ringcal_core STATIC
   camera/ring_segmentation.cpp
   camera/target_intrinsics.cpp
   common/files.cpp
+  common/reason.cpp
   common/option_check.cpp
   common/staged_outputs.cpp
   common/text_limits.cpp

@@ -5,7 +5,6 @@
 #include <QStringList>
 #include <cmath>
 
-#include "camera/camera_verdicts.h"
 
 namespace ringcal::ui {
 
@@ -58,11 +57,13 @@ void PoseTableModel::SetDetections(const std::vector<pipeline::PoseState>& poses
     const pipeline::PoseState& p = poses[i];
     rows_[i].detected = p.detected;
     if (!p.detected) continue;
+    rows_[i].camera_ok = p.load_error.empty() && p.camera.code == ReasonCode::kOk;
+    rows_[i].lidar_ok = p.load_error.empty() && p.lidar.code == ReasonCode::kOk;
     if (!p.load_error.empty()) {
       rows_[i].camera = rows_[i].lidar = p.load_error;
     } else {
       rows_[i].camera = p.camera.verdict;
-      rows_[i].camera_waiting = p.camera.verdict == kRingWaitsForIntrinsics;
+      rows_[i].camera_waiting = p.camera.code == ReasonCode::kWaitsForIntrinsics;
       rows_[i].camera_needs_region = p.camera.needs_region;
       rows_[i].lidar = p.lidar.verdict;
       rows_[i].lidar_needs_region = p.lidar.needs_region;
@@ -117,9 +118,9 @@ int PoseTableModel::columnCount(const QModelIndex& parent) const {
 QVariant PoseTableModel::data(const QModelIndex& index, int role) const {
   if (!index.isValid() || index.row() >= rowCount()) return {};
   const PoseRow& r = rows_[static_cast<size_t>(index.row())];
-  auto short_verdict = [&](const std::string& v) {
+  auto short_verdict = [&](bool ok) {
     if (!r.detected) return QString("…");
-    return v == "ok" ? QString("ok") : QString("failed");
+    return ok ? QString("ok") : QString("failed");
   };
   if (role == Qt::CheckStateRole && index.column() == kUse)
     return r.rejected ? Qt::Unchecked : Qt::Checked;
@@ -128,9 +129,9 @@ QVariant PoseTableModel::data(const QModelIndex& index, int role) const {
       case kId:
         return QString::fromStdString(r.id);
       case kCamera:
-        return r.detected && r.camera_waiting ? tr("waiting") : short_verdict(r.camera);
+        return r.detected && r.camera_waiting ? tr("waiting") : short_verdict(r.camera_ok);
       case kLidar:
-        return short_verdict(r.lidar);
+        return short_verdict(r.lidar_ok);
       case kResidual:
         if (r.outcome && r.outcome->residual_rms > 0)
           return QString::number(1000 * r.outcome->residual_rms, 'f', 1);
@@ -180,7 +181,7 @@ QVariant PoseTableModel::data(const QModelIndex& index, int role) const {
       QString tip = QString::fromStdString(r.lidar);
       if (r.lidar_needs_region)
         tip += "\n" + tr("Here: Pick target in the 3D view, then click a point on the target.");
-      if (r.lidar != "ok")
+      if (!r.lidar_ok)
         for (const std::string& note : r.lidar_notes) tip += "\n- " + QString::fromStdString(note);
       for (const std::string& why : r.unread_scans)
         tip += "\n- " + tr("left out: %1").arg(QString::fromStdString(why));
@@ -202,10 +203,10 @@ QVariant PoseTableModel::data(const QModelIndex& index, int role) const {
   if (role == Qt::ToolTipRole && index.column() == kResidual && r.rejected && r.last_residual > 0)
     return tr("%1 mm when it was last used; rejected since").arg(1000 * r.last_residual, 0, 'f', 2);
   if (role == Qt::ForegroundRole && (index.column() == kCamera || index.column() == kLidar)) {
-    const std::string& v = index.column() == kCamera ? r.camera : r.lidar;
+    const bool ok = index.column() == kCamera ? r.camera_ok : r.lidar_ok;
     if (r.detected && index.column() == kCamera && r.camera_waiting)
       return QBrush(QColor(120, 120, 120));  // a step not taken yet, not a failure
-    if (r.detected && v != "ok") return QBrush(QColor(190, 30, 30));
+    if (r.detected && !ok) return QBrush(QColor(190, 30, 30));
     // A lidar side found without some of its scans: amber, the tooltip says which.
     if (r.detected && index.column() == kLidar && !r.unread_scans.empty())
       return QBrush(QColor(180, 110, 0));
@@ -214,7 +215,7 @@ QVariant PoseTableModel::data(const QModelIndex& index, int role) const {
 }
 
 bool PoseTableModel::LeftOutBySolver(const PoseRow& r) {
-  return !r.rejected && r.outcome && !r.outcome->used && r.camera == "ok" && r.lidar == "ok";
+  return !r.rejected && r.outcome && !r.outcome->used && r.camera_ok && r.lidar_ok;
 }
 
 bool PoseTableModel::setData(const QModelIndex& index, const QVariant& value, int role) {

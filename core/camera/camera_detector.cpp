@@ -112,7 +112,7 @@ void FitRing(const RingEdges& ring, std::vector<Eigen::Vector2d> outer_ideal,
   auto outer = FitEllipseGeometric(outer_ideal, std::nullopt, fit);
   auto inner = FitEllipseGeometric(inner_ideal, std::nullopt, fit);
   if (!outer || !inner) {
-    d.verdict = "the ring's edges do not fit an ellipse";
+    d.Refuse(ReasonCode::kPoorFit, "the ring's edges do not fit an ellipse");
     return;
   }
   // Edge points off the ellipse (an occluder, a reflection) are dropped and the fit redone,
@@ -128,9 +128,10 @@ void FitRing(const RingEdges& ring, std::vector<Eigen::Vector2d> outer_ideal,
     const double coverage = std::min(static_cast<double>(outer_ideal.size()) / ring.outer_samples,
                                      static_cast<double>(inner_ideal.size()) / ring.inner_samples);
     if (coverage < o.min_edge_coverage) {
-      d.verdict = "the ring is partly hidden or unclear: only " + Percent(coverage) +
-                  (pass == 0 ? " of its edge was found (" : " of its edge lies on one ellipse (") +
-                  Percent(o.min_edge_coverage) + " needed)";
+      d.Refuse(ReasonCode::kOccluded,
+               "the ring is partly hidden or unclear: only " + Percent(coverage) +
+                   (pass == 0 ? " of its edge was found (" : " of its edge lies on one ellipse (") +
+                   Percent(o.min_edge_coverage) + " needed)");
       d.outer = *outer;
       d.inner = *inner;
       return;
@@ -138,7 +139,7 @@ void FitRing(const RingEdges& ring, std::vector<Eigen::Vector2d> outer_ideal,
     outer = FitEllipseGeometric(outer_ideal, outer, fit);
     inner = FitEllipseGeometric(inner_ideal, inner, fit);
     if (!outer || !inner) {
-      d.verdict = "the ring's edges do not fit an ellipse";
+      d.Refuse(ReasonCode::kPoorFit, "the ring's edges do not fit an ellipse");
       return;
     }
   }
@@ -149,13 +150,13 @@ void FitRing(const RingEdges& ring, std::vector<Eigen::Vector2d> outer_ideal,
     s.precision(2);
     s << "the ring's edges scatter by " << std::max(outer->rms, inner->rms)
       << " px about their ellipses (blur, or not a ring)";
-    d.verdict = s.str();
+    d.Refuse(ReasonCode::kPoorFit, s.str());
     return;
   }
   d.outer_ideal = std::move(outer_ideal);
   d.inner_ideal = std::move(inner_ideal);
   d.ring_measured = true;
-  d.verdict = kRingWaitsForIntrinsics;
+  d.Refuse(ReasonCode::kWaitsForIntrinsics, kRingWaitsForIntrinsics);
 }
 
 }  // namespace
@@ -167,18 +168,18 @@ CameraDetection MeasureCameraRing(const cv::Mat& gray, const Intrinsics* k,
   d.image_height = gray.rows;
   std::string why;
   if (k && !k->Check(&why)) {
-    d.verdict = "camera intrinsics: " + why;
+    d.Refuse(ReasonCode::kBadIntrinsics, "camera intrinsics: " + why);
     return d;
   }
   if (gray.empty() || gray.type() != CV_8UC1) {
-    d.verdict = "the image is empty or not 8-bit grey";
+    d.Refuse(ReasonCode::kBadImage, "the image is empty or not 8-bit grey");
     return d;
   }
   const double ratio = target.inner_radius / target.outer_radius;
   const RingSearch search = FindRings(gray, ratio, o.segmentation);
   d.rings_found = static_cast<int>(search.rings.size());
   if (search.rings.empty()) {
-    d.verdict = search.why_none;
+    d.RefuseAs(search.none);
     return d;
   }
   const RingEdges& ring = search.rings.front();
@@ -189,9 +190,10 @@ CameraDetection MeasureCameraRing(const cv::Mat& gray, const Intrinsics* k,
   if (search.rings.size() > 1) {
     for (const RingEdges& r : search.rings) d.rings_in_view.push_back(r.outer_guess);
     d.needs_region = true;
-    d.verdict = std::to_string(search.rings.size()) +
-                " rings in view: give a region of interest around the target (image_roi in "
-                "dataset.yaml)";
+    d.Refuse(ReasonCode::kSeveralTargets,
+             std::to_string(search.rings.size()) +
+                 " rings in view: give a region of interest around the target (image_roi in "
+                 "dataset.yaml)");
     return d;
   }
   if (!k || k->lens != LensModel::kFisheye) {
@@ -205,10 +207,10 @@ CameraDetection MeasureCameraRing(const cv::Mat& gray, const Intrinsics* k,
   in_view.roi.reset();
   const RingSearch again = FindRings(ResampleView(gray, *k, view), ratio, in_view);
   if (again.rings.empty()) {
-    d.verdict =
-        "the ring, found in the fisheye image, is not found again in a pinhole view "
-        "turned toward it: " +
-        again.why_none;
+    d.Refuse(again.none.code,
+             "the ring, found in the fisheye image, is not found again in a pinhole view "
+             "turned toward it: " +
+                 again.none.verdict);
     return d;
   }
   // The ring nearest the view's axis (another one at its edge would be a ring of its own in the
@@ -263,11 +265,12 @@ void EstimateCameraPose(const Intrinsics& k, const TargetSpec& target, CameraDet
   if (!d.ring_measured) return;
   std::string why;
   if (!k.Check(&why)) {
-    d.verdict = "camera intrinsics: " + why;
+    d.Refuse(ReasonCode::kBadIntrinsics, "camera intrinsics: " + why);
     return;
   }
   if (!d.view && k.lens == LensModel::kFisheye) {
-    d.verdict = "the ring was measured without its fisheye lens: detect it again with the lens";
+    d.Refuse(ReasonCode::kLensMismatch,
+             "the ring was measured without its fisheye lens: detect it again with the lens");
     return;
   }
   // The ellipses' pixels: the pinhole's ideal ones, or a fisheye's view's, whose frame is turned.
@@ -278,7 +281,7 @@ void EstimateCameraPose(const Intrinsics& k, const TargetSpec& target, CameraDet
                        NormalisedConic(d.outer.Conic(), K), NormalisedConic(d.inner.Conic(), K),
                        target.outer_radius, target.inner_radius, pinhole.fx, pinhole.fy);
   if (!pose.usable) {
-    d.verdict = pose.verdict;
+    d.RefuseAs(pose);
     return;
   }
   const Eigen::Matrix3d R =
@@ -295,11 +298,10 @@ void EstimateCameraPose(const Intrinsics& k, const TargetSpec& target, CameraDet
   if (o.max_inner_radius_misfit > 0 &&
       misfit > std::max(o.max_inner_radius_misfit * target.inner_radius,
                         kInnerRadiusSigmas * d.inner_radius_sigma)) {
-    d.verdict = RadiusMisfitVerdict(d.inner_radius_measured, target);
+    d.Refuse(ReasonCode::kSizeMisfit, RadiusMisfitVerdict(d.inner_radius_measured, target));
     return;
   }
-  d.usable = true;
-  d.verdict = "ok";
+  d.Accept();
 }
 
 CameraDetection DetectCameraTarget(const cv::Mat& gray, const Intrinsics& k,

@@ -124,8 +124,9 @@ ChessboardCameraDetection DetectChessboardPose(const cv::Mat& gray, const Intrin
   const cv::Size pattern(spec.inner_corners[0], spec.inner_corners[1]);
   std::vector<cv::Point2f> found;
   if (!FindCorners(gray, pattern, &found)) {
-    d.verdict = "no chessboard of " + std::to_string(pattern.width) + " x " +
-                std::to_string(pattern.height) + " inner corners found in the image";
+    d.Refuse(ReasonCode::kNoTarget, "no chessboard of " + std::to_string(pattern.width) + " x " +
+                                        std::to_string(pattern.height) +
+                                        " inner corners found in the image");
     return d;
   }
   std::vector<Eigen::Vector2d> corners;
@@ -143,7 +144,7 @@ ChessboardCameraDetection FitChessboardPose(const std::vector<Eigen::Vector2d>& 
   d.corners = corners;
   const std::vector<Eigen::Vector3d> board = ChessboardCornersOnBoard(target);
   if (board.size() != corners.size()) {
-    d.verdict = "the corners found are not the pattern's";
+    d.Refuse(ReasonCode::kPoorFit, "the corners found are not the pattern's");
     return d;
   }
 
@@ -152,7 +153,8 @@ ChessboardCameraDetection FitChessboardPose(const std::vector<Eigen::Vector2d>& 
   std::vector<cv::Point2d> normalised;
   for (const Eigen::Vector3d& ray : PixelRays(k, d.corners)) {
     if (ray.z() <= 1e-6) {
-      d.verdict = "a chessboard corner lies 90 deg or more off the camera's axis";
+      d.Refuse(ReasonCode::kCutByBorder,
+               "a chessboard corner lies 90 deg or more off the camera's axis");
       return d;
     }
     normalised.emplace_back(ray.x() / ray.z(), ray.y() / ray.z());
@@ -162,7 +164,8 @@ ChessboardCameraDetection FitChessboardPose(const std::vector<Eigen::Vector2d>& 
   cv::Vec3d rvec, tvec;
   if (!cv::solvePnP(object, normalised, cv::Matx33d::eye(), cv::noArray(), rvec, tvec, false,
                     cv::SOLVEPNP_IPPE)) {
-    d.verdict = "the chessboard's pose could not be solved from its corners";
+    d.Refuse(ReasonCode::kNotConverged,
+             "the chessboard's pose could not be solved from its corners");
     return d;
   }
   Rigid3 T(MatrixFromRotationVector(Eigen::Vector3d(rvec[0], rvec[1], rvec[2])),
@@ -192,7 +195,7 @@ ChessboardCameraDetection FitChessboardPose(const std::vector<Eigen::Vector2d>& 
     s << std::fixed << "the chessboard's corners lie " << d.rms_px
       << " px RMS off a flat board of the given squares (at most " << o.max_rms_px
       << "): a wrong pattern size or square, or intrinsics that are not this camera's";
-    d.verdict = s.str();
+    d.Refuse(ReasonCode::kPoorFit, s.str());
     return d;
   }
   // Residual variance per coordinate, over 2n residuals less the pose's 6.
@@ -200,7 +203,7 @@ ChessboardCameraDetection FitChessboardPose(const std::vector<Eigen::Vector2d>& 
       std::max(r.squaredNorm() / std::max(1.0, 2 * n - 6), o.min_sigma_px * o.min_sigma_px);
   const Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(J.transpose() * J);
   if (!lu.isInvertible()) {
-    d.verdict = "the chessboard's corners do not fix its pose";
+    d.Refuse(ReasonCode::kDegenerate, "the chessboard's corners do not fix its pose");
     return d;
   }
   d.covariance = sigma2 * lu.inverse();
@@ -210,8 +213,7 @@ ChessboardCameraDetection FitChessboardPose(const std::vector<Eigen::Vector2d>& 
   if (d.normal.dot(d.centre) > 0) d.normal = -d.normal;
   const std::array<Eigen::Vector3d, 4> outline = BoardOutline(target);
   for (int i = 0; i < 4; ++i) d.outline[i] = T * outline[i];
-  d.usable = true;
-  d.verdict = "ok";
+  d.Accept();
   return d;
 }
 

@@ -141,7 +141,8 @@ RingPoseResult EstimateRingPose(const std::vector<Eigen::Vector2d>& outer,
   RingPoseResult result;
   const auto closed = ClosedFormRingPose(outer_conic, inner_conic, outer_radius, inner_radius);
   if (!closed) {
-    result.verdict = "the ellipses are not the image of a circle in front of the camera";
+    result.Refuse(ReasonCode::kPoorFit,
+                  "the ellipses are not the image of a circle in front of the camera");
     return result;
   }
   result.closed_form = *closed;
@@ -174,7 +175,7 @@ RingPoseResult EstimateRingPose(const std::vector<Eigen::Vector2d>& outer,
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   if (!summary.IsSolutionUsable()) {
-    result.verdict = "the ring pose refinement failed: " + summary.message;
+    result.Refuse(ReasonCode::kNotConverged, "the ring pose refinement failed: " + summary.message);
     return result;
   }
   double n[3];
@@ -224,6 +225,7 @@ RingPoseResult EstimateRingPose(const std::vector<Eigen::Vector2d>& outer,
     result.normal_covariance = scale * J * ca * J.transpose();
   }
   result.usable = true;
+  result.code = ReasonCode::kOk;
   return result;
 }
 

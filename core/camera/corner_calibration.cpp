@@ -108,19 +108,25 @@ CornerRefit RefitOnCorners(const std::vector<std::vector<Eigen::Vector2d>>& view
   const int freed = FreedDistortion(start);
   if (freed < 0) {
     out.verdict = "the intrinsics' distortion terms are not ones a chessboard calibration refits";
+    out.code = ReasonCode::kUnsupported;
     return out;
   }
   if (out.views < kMinRefitViews) {
     out.verdict = "the chessboard was found in " + std::to_string(out.views) + " images, " +
                   std::to_string(kMinRefitViews) + " are needed";
+    out.code = ReasonCode::kTooFewPoses;
     return out;
   }
   for (const auto& v : views)
     if (v.size() != board.size()) {
       out.verdict = "a view does not hold the pattern's corners";
+      out.code = ReasonCode::kPoorFit;
       return out;
     }
-  if (!CalibrateWithOpenCv(views, board, start, freed, &out.intrinsics, &out.verdict)) return out;
+  if (!CalibrateWithOpenCv(views, board, start, freed, &out.intrinsics, &out.verdict)) {
+    out.code = ReasonCode::kNotConverged;
+    return out;
+  }
 
   // Both sums from the session's own pose fit (every view's board pose free), so that they differ
   // only by the intrinsics.
@@ -135,6 +141,7 @@ CornerRefit RefitOnCorners(const std::vector<std::vector<Eigen::Vector2d>>& view
     if (!given.usable || !refit.usable) {
       out.verdict = "a board pose could not be fitted to its corners: " +
                     (given.usable ? refit.verdict : given.verdict);
+      out.code = ReasonCode::kPoorFit;
       return out;
     }
     const double n = static_cast<double>(v.size());
@@ -148,6 +155,7 @@ CornerRefit RefitOnCorners(const std::vector<std::vector<Eigen::Vector2d>>& view
   const int dof = out.residuals - p - 6 * out.views;
   if (dof <= 0) {
     out.verdict = "the corners leave no degrees of freedom for their noise";
+    out.code = ReasonCode::kTooFewPoses;
     return out;
   }
 
@@ -172,6 +180,7 @@ CornerRefit RefitOnCorners(const std::vector<std::vector<Eigen::Vector2d>>& view
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(S);
   if (!lu.isInvertible()) {
     out.verdict = "the views' corners do not fix the intrinsics (boards all alike in pose)";
+    out.code = ReasonCode::kDegenerate;
     return out;
   }
   const double sigma2 = out.rss_refit / dof;
@@ -180,6 +189,7 @@ CornerRefit RefitOnCorners(const std::vector<std::vector<Eigen::Vector2d>>& view
   out.limit = boost::math::quantile(
       boost::math::complement(boost::math::fisher_f(p, dof), kIntrinsicsTestLevel));
   out.usable = true;
+  out.code = ReasonCode::kOk;
   return out;
 }
 

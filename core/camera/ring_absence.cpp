@@ -136,7 +136,8 @@ constexpr double kMinPieceAxisPx = 20;
 
 }  // namespace
 
-std::string WhyNoRing(const cv::Mat& gray, double radius_ratio, const RingSegmentationOptions& o) {
+Verdict WhyNoRing(const cv::Mat& gray, double radius_ratio, const RingSegmentationOptions& o) {
+  Verdict none;
   const std::string where = o.roi ? " inside the region of interest" : "";
   bool hidden = false, cut = false;
   double other_ratio = 0;
@@ -202,26 +203,33 @@ std::string WhyNoRing(const cv::Mat& gray, double radius_ratio, const RingSegmen
       }
     }
   }
-  if (cut)
-    return "the ring looks cut by the image's border" + where +
-           ": a piece of a ring runs off the image";
-  if (hidden)
-    return "the ring looks partly hidden" + where +
-           ": pieces of both its edges are there, not the whole of them (something in front of "
-           "the ring?)";
+  if (cut) {
+    none.Refuse(ReasonCode::kCutByBorder, "the ring looks cut by the image's border" + where +
+                                              ": a piece of a ring runs off the image");
+    return none;
+  }
+  if (hidden) {
+    none.Refuse(ReasonCode::kOccluded,
+                "the ring looks partly hidden" + where +
+                    ": pieces of both its edges are there, not the whole of them (something in "
+                    "front of the ring?)");
+    return none;
+  }
   char text[200];
   if (other_ratio > 0) {
     std::snprintf(text, sizeof text,
                   "no ring of the target's ratio%s: a ring whose hole is %.2f of its outer edge "
                   "is there, not %.2f (another target, or wrong radii in the manifest?)",
                   where.c_str(), other_ratio, radius_ratio);
-    return text;
+    none.Refuse(ReasonCode::kSizeMisfit, text);
+    return none;
   }
   std::snprintf(text, sizeof text,
                 "no ring found: no dark region with a concentric hole in the ratio %.2f of the "
                 "ring's radii%s",
                 radius_ratio, where.c_str());
-  return text;
+  none.Refuse(o.roi ? ReasonCode::kRegionEmpty : ReasonCode::kNoTarget, text);
+  return none;
 }
 
 }  // namespace ringcal

@@ -11,6 +11,6 @@
 namespace ringcal {
 
 // `gray` the part of the image searched (the region of interest's, if any).
-std::string WhyNoRing(const cv::Mat& gray, double radius_ratio, const RingSegmentationOptions& o);
+Verdict WhyNoRing(const cv::Mat& gray, double radius_ratio, const RingSegmentationOptions& o);
 
 }  // namespace ringcal

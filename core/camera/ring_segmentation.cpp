@@ -218,11 +218,12 @@ RingSearch FindRings(const cv::Mat& gray_in, double radius_ratio,
   if (o.roi) {
     const cv::Rect r = *o.roi & cv::Rect(0, 0, gray_in.cols, gray_in.rows);
     if (r.area() == 0) {
-      search.why_none = "the region of interest (" + std::to_string(o.roi->x) + ", " +
-                        std::to_string(o.roi->y) + ", " + std::to_string(o.roi->width) + " x " +
-                        std::to_string(o.roi->height) + ") lies outside the " +
-                        std::to_string(gray_in.cols) + " x " + std::to_string(gray_in.rows) +
-                        " image";
+      search.none.Refuse(ReasonCode::kRegionEmpty,
+                         "the region of interest (" + std::to_string(o.roi->x) + ", " +
+                             std::to_string(o.roi->y) + ", " + std::to_string(o.roi->width) +
+                             " x " + std::to_string(o.roi->height) + ") lies outside the " +
+                             std::to_string(gray_in.cols) + " x " + std::to_string(gray_in.rows) +
+                             " image");
       return search;
     }
     gray = gray_in(r);
@@ -273,7 +274,7 @@ RingSearch FindRings(const cv::Mat& gray_in, double radius_ratio,
     }
   }
   if (found.empty()) {
-    search.why_none = WhyNoRing(gray, radius_ratio, o);
+    search.none = WhyNoRing(gray, radius_ratio, o);
     return search;
   }
   std::sort(found.begin(), found.end(),

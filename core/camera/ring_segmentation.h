@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "camera/ellipse.h"
+#include "common/verdict.h"
 
 namespace ringcal {
 
@@ -50,7 +51,7 @@ struct RingEdges {
 
 struct RingSearch {
   std::vector<RingEdges> rings;  // every ring found, best first
-  std::string why_none;          // when none
+  Verdict none;                  // when none: why (never usable)
 };
 
 // A closed curve near an edge, sampled: where to look for the edge (image pixels), outward unit

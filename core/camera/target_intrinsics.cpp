@@ -245,7 +245,8 @@ TargetIntrinsicsResult EstimateIntrinsicsFromRings(const std::vector<RingView>& 
                                                    const TargetIntrinsicsOptions& o) {
   TargetIntrinsicsResult result;
   if (o.model != IntrinsicsSource::kOneFocal && o.model != IntrinsicsSource::kTwoFocal) {
-    result.verdict = "intrinsics from the target need the one-focal or two-focal model";
+    result.Refuse(ReasonCode::kUnsupported,
+                  "intrinsics from the target need the one-focal or two-focal model");
     return result;
   }
   Conditioning cond;
@@ -274,22 +275,29 @@ TargetIntrinsicsResult EstimateIntrinsicsFromRings(const std::vector<RingView>& 
     result.views_used.push_back(v.id);
   }
   if (used.size() < kMinRingViews) {
-    result.verdict = "intrinsics from the target need " + std::to_string(kMinRingViews) +
-                     " views of the ring or more, " + std::to_string(used.size()) + " usable";
+    result.Refuse(ReasonCode::kTooFewPoses,
+                  "intrinsics from the target need " + std::to_string(kMinRingViews) +
+                      " views of the ring or more, " + std::to_string(used.size()) + " usable");
     return result;
   }
   const ModelLayout layout{o.model == IntrinsicsSource::kOneFocal, o.principal_point.has_value()};
   auto linear = SolveLinear(points, layout, cond, &result.verdict);
-  if (!linear) return result;
+  if (!linear) {
+    result.code = ReasonCode::kDegenerate;
+    return result;
+  }
   linear->image_width = o.image_width;
   linear->image_height = o.image_height;
   result.linear = *linear;
   result.intrinsics = *linear;
   if (o.refine &&
-      !Refine(used, o, &result.intrinsics, &result.covariance, &result.rms_px, &result.verdict))
+      !Refine(used, o, &result.intrinsics, &result.covariance, &result.rms_px, &result.verdict)) {
+    result.code = ReasonCode::kNotConverged;
     return result;
+  }
   for (int i = 0; i < 4; ++i) result.sigma(i) = std::sqrt(std::max(0.0, result.covariance(i, i)));
   result.usable = true;
+  result.code = ReasonCode::kOk;
   return result;
 }
 

@@ -6,10 +6,12 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
 #include "camera/intrinsics.h"
+#include "common/reason.h"
 #include "extrinsic/accuracy.h"
 #include "geometry/rigid3.h"
 
@@ -24,6 +26,17 @@ struct PoseOutcome {
   bool used = true;
   double residual_rms = 0;  // m
   std::string reason;       // why not used (empty when used)
+  // The same as a code, and which side gave it ("camera", "lidar"; empty for the solve's own, the
+  // operator's or a file's); kOk when used.
+  ReasonCode code = ReasonCode::kOk;
+  std::string side;
+  // Not used, for this reason: the code and the words set together.
+  void Refuse(ReasonCode why_code, std::string why, std::string by = "") {
+    used = false;
+    code = why_code;
+    reason = std::move(why);
+    side = std::move(by);
+  }
 };
 
 // A value a result was computed with (pipeline/parameters.h says what each key is): a number,

@@ -124,6 +124,7 @@ bool GateConsistency(const std::vector<PosePair>& all, const CalibrateOptions& o
     PoseVerdict& v = out->poses[worst];
     v.used = false;
     v.inconsistent = true;
+    v.code = ReasonCode::kDisagrees;
     v.reason =
         "its targets disagree with the other poses' beyond the detections' uncertainty "
         "(chi-square " +
@@ -265,6 +266,7 @@ CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const Calib
       v.weight = weight[i];
       v.used = in[i];  // the poses of the last solve (those within the limit once settled)
       v.reason.clear();
+      v.code = in[i] ? ReasonCode::kOk : ReasonCode::kDisagrees;
       if (!in[i])
         v.reason = "camera and lidar targets disagree by " + Cm(rms[i]) + " (median pose " +
                    Cm(med) + "): a mismatched image/scan pair or a bad detection";
@@ -347,8 +349,8 @@ CalibrateSummary Calibrate(const std::vector<PosePair>& all, const CalibrateOpti
     }
     PoseVerdict v;
     v.id = p.id;
-    v.used = false;
-    v.reason = "the lidar and the camera measured no feature of the target in common";
+    v.Refuse(ReasonCode::kNoCommonFeature,
+             "the lidar and the camera measured no feature of the target in common");
     verdicts.push_back(v);
   }
   out.poses = std::move(verdicts);

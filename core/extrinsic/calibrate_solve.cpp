@@ -12,7 +12,7 @@ Solved Solve(const std::vector<PosePair>& poses, const CalibrateOptions& o,
   Solved s;
   auto guess = RobustInitialGuess(poses, o.arun, o.consensus);
   if (!guess) {
-    s.verdict = guess.message();
+    s.Refuse(ReasonCode::kDisagrees, guess.message());
     return s;
   }
   s.initial = *guess;
@@ -24,7 +24,7 @@ Solved Solve(const std::vector<PosePair>& poses, const CalibrateOptions& o,
     case Method::kIcp: {
       auto icp = IcpReference(poses, *guess, o.refine.points_per_circle);
       if (!icp) {
-        s.verdict = icp.message();
+        s.Refuse(ReasonCode::kNotConverged, icp.message());
         return s;
       }
       s.T = *icp;
@@ -34,7 +34,7 @@ Solved Solve(const std::vector<PosePair>& poses, const CalibrateOptions& o,
       const RefineSummary r = RefineExtrinsic(poses, *guess, o.refine, cancel, progress);
       if (!r.usable) {
         s.cancelled = r.cancelled;
-        s.verdict = r.verdict;
+        s.RefuseAs(r);
         return s;
       }
       s.T = r.T_camera_lidar;
@@ -48,7 +48,7 @@ Solved Solve(const std::vector<PosePair>& poses, const CalibrateOptions& o,
     }
   }
   if (s.rms.empty()) s.rms = PoseResiduals(poses, s.T, o.refine.points_per_circle);
-  s.usable = true;
+  s.Accept();
   return s;
 }
 

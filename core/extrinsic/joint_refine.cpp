@@ -331,14 +331,19 @@ JointResult RefineIntrinsicsWithLidar(const std::vector<JointPose>& poses,
                                       const Intrinsics& initial, const Rigid3& T0,
                                       const JointOptions& o) {
   JointResult result;
-  if (!o.Check(&result.verdict)) return result;
+  if (!o.Check(&result.verdict)) {
+    result.code = ReasonCode::kBadOptions;
+    return result;
+  }
   if (static_cast<int>(poses.size()) < kMinJointPoses) {
-    result.verdict = "the joint refinement needs " + std::to_string(kMinJointPoses) +
-                     " poses or more, " + std::to_string(poses.size()) + " given";
+    result.Refuse(ReasonCode::kTooFewPoses,
+                  "the joint refinement needs " + std::to_string(kMinJointPoses) +
+                      " poses or more, " + std::to_string(poses.size()) + " given");
     return result;
   }
   if (initial.HasDistortion()) {
-    result.verdict = "the joint refinement takes a pinhole camera without distortion";
+    result.Refuse(ReasonCode::kUnsupported,
+                  "the joint refinement takes a pinhole camera without distortion");
     return result;
   }
   JointProblem problem(poses, o);
@@ -372,7 +377,7 @@ JointResult RefineIntrinsicsWithLidar(const std::vector<JointPose>& poses,
   result.edge_inflation = problem.edge_inflation();
   result.lidar_scale = problem.lidar_ratio();
   result.poses = static_cast<int>(poses.size());
-  result.usable = true;
+  result.Accept();
   return result;
 }
 

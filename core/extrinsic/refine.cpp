@@ -76,10 +76,12 @@ RefineSummary RefineExtrinsic(const std::vector<PosePair>& poses, const Rigid3& 
   std::string why;
   if (!o.Check(&why)) {
     s.verdict = why;
+    s.code = ReasonCode::kBadOptions;
     return s;
   }
   if (poses.size() < 2) {
     s.verdict = "the refinement needs 2 poses at least";
+    s.code = ReasonCode::kTooFewPoses;
     return s;
   }
   Rigid3 T = initial;
@@ -114,6 +116,7 @@ RefineSummary RefineExtrinsic(const std::vector<PosePair>& poses, const Rigid3& 
     }
     if (problem.NumResidualBlocks() < kMinResidualBlocks) {
       s.verdict = "too few consistent points between the camera and lidar features";
+      s.code = ReasonCode::kNoCommonFeature;
       return s;
     }
     problem.SetManifold(
@@ -131,6 +134,7 @@ RefineSummary RefineExtrinsic(const std::vector<PosePair>& poses, const Rigid3& 
       return s;
     }
     if (!summary.IsSolutionUsable()) {
+      s.code = ReasonCode::kNotConverged;
       s.verdict = "the refinement failed: " + summary.message;
       return s;
     }
@@ -156,7 +160,7 @@ RefineSummary RefineExtrinsic(const std::vector<PosePair>& poses, const Rigid3& 
     ++count[m.pose];
   }
   for (size_t i = 0; i < poses.size(); ++i) s.pose_weight[i] /= std::max(1, count[i]);
-  s.usable = true;
+  s.Accept();
   return s;
 }
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "common/reason.h"
+#include "common/text_limits.h"
 #include "common/version.h"
 #include "geometry/rotation.h"
 
@@ -195,6 +197,10 @@ ordered_json ResultToTree(const CalibrationResult& r) {
     pj["used"] = p.used;
     pj["residual_rms"] = p.residual_rms;
     if (!p.reason.empty()) pj["reason"] = p.reason;
+    if (!p.used) {
+      pj["reason_code"] = ReasonName(p.code);
+      if (!p.side.empty()) pj["reason_side"] = p.side;
+    }
     poses.push_back(pj);
   }
   j["poses"] = poses;
@@ -374,6 +380,14 @@ std::optional<CalibrationResult> ResultFromTree(const json& j, std::string* erro
       }
       if (pj.contains("reason") && pj["reason"].is_string())
         p.reason = pj["reason"].get<std::string>();
+      // Codes came after the words: a file without one, or with one this version does not
+      // know, reads as unspecified rather than refused.
+      p.code = p.used ? ReasonCode::kOk : ReasonCode::kUnspecified;
+      if (!p.used && pj.contains("reason_code") && pj["reason_code"].is_string())
+        p.code =
+            ReasonFromName(pj["reason_code"].get<std::string>()).value_or(ReasonCode::kUnspecified);
+      if (!p.used && pj.contains("reason_side") && pj["reason_side"].is_string())
+        p.side = ShownText(pj["reason_side"].get<std::string>());
       r.poses.push_back(p);
     }
   }

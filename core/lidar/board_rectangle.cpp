@@ -143,7 +143,7 @@ RectangleFit FitBoardRectangle(const PlaneFit& plane, const std::vector<Eigen::V
     sum2 += r * r;
   }
   f.edge_rms = std::sqrt(sum2 / static_cast<double>(e.size()));
-  f.usable = true;
+  f.Accept();
   return f;
 }
 

@@ -153,6 +153,7 @@ CircleFitResult FitKnownRadiusCircle(const std::vector<BorderPoint>& border,
   ceres::Solve(options, &problem, &summary);
   result.iterations = static_cast<int>(summary.iterations.size());
   result.usable = summary.IsSolutionUsable() && summary.termination_type == ceres::CONVERGENCE;
+  result.code = result.usable ? ReasonCode::kOk : ReasonCode::kNotConverged;
   if (!result.usable) result.verdict = summary.message;
 
   double n[3];

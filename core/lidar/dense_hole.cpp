@@ -164,8 +164,8 @@ LidarDetection FitBoard(const std::vector<const Beam*>& pts, const std::vector<B
   // The beams through show where the hole is (all lie in it); without them, the empty place.
   const bool shown = static_cast<int>(through.size()) >= kMinThroughBeams;
   if (!shown && (!empty || empty->second < kMinEmptyFraction * r)) {
-    d.verdict = "no hole in the board's points (the widest empty place is " +
-                Centimetres(empty ? 2 * empty->second : 0.0) + " across)";
+    d.Refuse(ReasonCode::kNoTarget, "no hole in the board's points (the widest empty place is " +
+                                        Centimetres(empty ? 2 * empty->second : 0.0) + " across)");
     return d;
   }
   const std::vector<Eigen::Vector3d> plane_points = PlanePointsForFit(d.board_points);
@@ -254,26 +254,28 @@ LidarDetection FitBoard(const std::vector<const Beam*>& pts, const std::vector<B
       d.free_radius = checked.free_radius;
     }
   if (stopped_disc >= kMinThroughBeams && stopped_disc > through_disc) {
-    d.verdict = "the empty place in a plane's points is the shadow of something nearer (" +
-                std::to_string(stopped_disc) + " beams stopped in front of it), not the hole";
+    d.Refuse(ReasonCode::kOccluded,
+             "the empty place in a plane's points is the shadow of something nearer (" +
+                 std::to_string(stopped_disc) + " beams stopped in front of it), not the hole");
   } else if (sides < kSides - 1 && through_disc < kMinThroughBeams) {
-    d.verdict = "an empty place in the board's points, but board points just beyond its edge on " +
-                std::to_string(sides) + " of its " + std::to_string(kSides) +
-                " sides only: not the hole, or too little integrated";
+    d.Refuse(ReasonCode::kNoTarget,
+             "an empty place in the board's points, but board points just beyond its edge on " +
+                 std::to_string(sides) + " of its " + std::to_string(kSides) +
+                 " sides only: not the hole, or too little integrated");
   } else if (wide.clipped || post.clipped) {
-    d.verdict =
-        "the empty place in the board's points is wider than the hole, so its centre is not "
-        "pinned down: integrate longer";
+    d.Refuse(ReasonCode::kTooUncertain,
+             "the empty place in the board's points is wider than the hole, so its centre is "
+             "not pinned down: integrate longer");
   } else if (border.points.size() < 3 || std::max(sigma, wide_sigma) > kMaxCentreSigma) {
-    d.verdict = "the hole's centre is known to " + Centimetres(std::max(sigma, wide_sigma)) +
-                " only (" + EdgeSeen(border) + "): integrate longer";
-  } else if (const std::string why = CircleVerdict(
+    d.Refuse(ReasonCode::kTooUncertain, "the hole's centre is known to " +
+                                            Centimetres(std::max(sigma, wide_sigma)) + " only (" +
+                                            EdgeSeen(border) + "): integrate longer");
+  } else if (const Verdict circle = CircleVerdict(
                  checked, target, o, std::max(o.max_border_rms, kScatterSigmas * border.sigma));
-             !why.empty()) {
-    d.verdict = why;
+             !circle.usable) {
+    d.RefuseAs(circle);
   } else {
-    d.usable = true;
-    d.verdict = "ok";
+    d.Accept();
   }
   return d;
 }
@@ -306,8 +308,9 @@ LidarDetection DetectDenseHole(const std::vector<Beam>& beams, const TargetSpec&
     }
   }
   if (!best) {
-    d.verdict =
-        "no board with a hole found" + (rejected.empty() ? std::string() : ": " + rejected.front());
+    d.Refuse(ReasonCode::kNoTarget,
+             "no board with a hole found" +
+                 (rejected.empty() ? std::string() : ": " + rejected.front()));
     return d;
   }
   best->notes.insert(best->notes.begin(), d.notes.begin(), d.notes.end());

@@ -28,17 +28,22 @@ std::string Centimetres(double m) {
   return s.str();
 }
 
-std::string CircleVerdict(const CircleFitResult& fit, const TargetSpec& target,
-                          const LidarDetectionOptions& o, double scatter_limit) {
+Verdict CircleVerdict(const CircleFitResult& fit, const TargetSpec& target,
+                      const LidarDetectionOptions& o, double scatter_limit) {
+  Verdict v;
   const double misfit = std::abs(fit.free_radius - target.inner_radius);
   if (misfit > std::max(o.max_radius_misfit, kRadiusSigmas * fit.free_radius_sigma))
-    return "radius misfit " + Centimetres(misfit) + " (the border fits a hole of radius " +
-           Centimetres(fit.free_radius) + "): wrong target size?";
-  if (!fit.usable) return "the circle fit did not converge: " + fit.verdict;
-  if (fit.border_rms > scatter_limit)
-    return "the border points scatter by " + Centimetres(fit.border_rms) +
-           " about the circle: a partly hidden hole or stray points";
-  return "";
+    v.Refuse(ReasonCode::kSizeMisfit, "radius misfit " + Centimetres(misfit) +
+                                          " (the border fits a hole of radius " +
+                                          Centimetres(fit.free_radius) + "): wrong target size?");
+  else if (!fit.usable)
+    v.Refuse(ReasonCode::kNotConverged, "the circle fit did not converge: " + fit.verdict);
+  else if (fit.border_rms > scatter_limit)
+    v.Refuse(ReasonCode::kPoorFit, "the border points scatter by " + Centimetres(fit.border_rms) +
+                                       " about the circle: a partly hidden hole or stray points");
+  else
+    v.Accept();
+  return v;
 }
 
 void RefuseASecondHole(const std::vector<Eigen::Vector3d>& usable, const TargetSpec& target,
@@ -47,8 +52,9 @@ void RefuseASecondHole(const std::vector<Eigen::Vector3d>& usable, const TargetS
   for (const Eigen::Vector3d& c : usable)
     if ((c - best->centre).norm() > 2 * target.outer_radius) others.push_back(c);
   if (!best->usable || others.empty()) return;
-  best->usable = false;
   best->needs_region = true;
+  best->code = ReasonCode::kSeveralTargets;
+  best->usable = false;
   best->verdict = std::to_string(others.size() + 1) + " boards with a hole of the target's " +
                   "radius in view (at " + FormatPoint(best->centre);
   for (const Eigen::Vector3d& c : others) best->verdict += " and " + FormatPoint(c);

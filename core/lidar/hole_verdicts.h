@@ -19,11 +19,11 @@ double BoardHalfDiagonal(const TargetSpec& target);
 // "1.23 cm", for messages.
 std::string Centimetres(double m);
 
-// Why the fitted circle cannot be the target's hole, or "" when it can: a radius misfit (beyond
-// the user's tolerance and 3 of the free radius's own sigmas), a fit that did not converge, or
-// border points that scatter by more than scatter_limit (m).
-std::string CircleVerdict(const CircleFitResult& fit, const TargetSpec& target,
-                          const LidarDetectionOptions& options, double scatter_limit);
+// Why the fitted circle cannot be the target's hole (kSizeMisfit: a radius misfit beyond the
+// user's tolerance and 3 of the free radius's own sigmas; kNotConverged: a fit that did not
+// converge; kPoorFit: border points that scatter by more than scatter_limit, m), or usable.
+Verdict CircleVerdict(const CircleFitResult& fit, const TargetSpec& target,
+                      const LidarDetectionOptions& options, double scatter_limit);
 
 // Two holes of the target's radius on two boards (`usable`: the centres of every candidate that
 // passed): which one is the target, the lidar cannot tell, and a wrong guess pairs the camera's

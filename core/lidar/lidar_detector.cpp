@@ -147,15 +147,15 @@ LidarDetection FitCandidate(const BoardCandidate& board, const TargetSpec& targe
   d.circle_fit.max_spot_shrink = spot_limit;
 
   if (d.layers_on_hole < o.min_layers_on_hole) {
-    d.verdict = "only " + std::to_string(d.layers_on_hole) + " layer" +
-                (d.layers_on_hole == 1 ? " crosses" : "s cross") + " the hole (" +
-                std::to_string(o.min_layers_on_hole) +
-                " needed): move or tilt the target so that more layers pass through the hole";
-  } else if (const std::string why = CircleVerdict(r, target, o, o.max_border_rms); !why.empty()) {
-    d.verdict = why;
+    d.Refuse(ReasonCode::kTooFewLayers,
+             "only " + std::to_string(d.layers_on_hole) + " layer" +
+                 (d.layers_on_hole == 1 ? " crosses" : "s cross") + " the hole (" +
+                 std::to_string(o.min_layers_on_hole) +
+                 " needed): move or tilt the target so that more layers pass through the hole");
+  } else if (const Verdict circle = CircleVerdict(r, target, o, o.max_border_rms); !circle.usable) {
+    d.RefuseAs(circle);
   } else {
-    d.usable = true;
-    d.verdict = "ok";
+    d.Accept();
   }
   return d;
 }
@@ -182,7 +182,7 @@ LidarDetection DetectLidarTarget(const std::vector<Scan>& scans, const TargetSpe
   LidarDetection d;
   std::string why;
   if (!o.Check(&why)) {
-    d.verdict = "detection options: " + why;
+    d.Refuse(ReasonCode::kBadOptions, "detection options: " + why);
     return d;
   }
   std::vector<Beam> beams;
@@ -199,7 +199,10 @@ LidarDetection DetectLidarTarget(const std::vector<Scan>& scans, const TargetSpe
   }
   for (const Beam& b : beams) d.layers = std::max(d.layers, b.layer + 1);
   if (beams.empty()) {
-    d.verdict = o.roi ? "no lidar point inside the region of interest" : "the scans hold no point";
+    if (o.roi)
+      d.Refuse(ReasonCode::kRegionEmpty, "no lidar point inside the region of interest");
+    else
+      d.Refuse(ReasonCode::kTooFewPoints, "the scans hold no point");
     return d;
   }
   const bool layerless =
@@ -218,17 +221,18 @@ LidarDetection DetectLidarTarget(const std::vector<Scan>& scans, const TargetSpe
   gap_options.max_chord = std::min(gap_options.max_chord, kMaxChordPerRadius * target.inner_radius);
   const std::vector<Gap> gaps = FindGaps(beams, static_cast<int>(scans.size()), gap_options);
   if (gaps.empty()) {
-    d.verdict =
-        "no hole found: no layer has a gap where beams pass through a board (is the "
-        "target in the lidar's view?)";
+    d.Refuse(ReasonCode::kNoTarget,
+             "no hole found: no layer has a gap where beams pass through a board (is the "
+             "target in the lidar's view?)");
     return d;
   }
   const double half_diagonal = BoardHalfDiagonal(target);
   BoardSearch search = FindBoard(beams, gaps, target.outer_radius, half_diagonal, o.board);
   d.notes.insert(d.notes.end(), search.rejected.begin(), search.rejected.end());
   if (search.candidates.empty()) {
-    d.verdict = "no board with a hole found" +
-                (search.rejected.empty() ? std::string() : ": " + search.rejected.front());
+    d.Refuse(ReasonCode::kNoTarget,
+             "no board with a hole found" +
+                 (search.rejected.empty() ? std::string() : ": " + search.rejected.front()));
     return d;
   }
   // Each candidate gets its circle; the target is the usable one whose border fits a hole of the

@@ -257,17 +257,18 @@ std::vector<PlainBoardDetection> FindPlainBoards(const std::vector<Beam>& beams,
         d.rectangle = FitBoardRectangle(d.plane, d.edge_points, inside, width, height);
         d.score = d.rectangle.usable ? d.rectangle.edge_rms : INFINITY;
         if (d.layers_on_board < o.min_layers) {
-          d.verdict = "only " + std::to_string(d.layers_on_board) + " layers cross the board (" +
-                      std::to_string(o.min_layers) + " needed)";
+          d.Refuse(ReasonCode::kTooFewLayers, "only " + std::to_string(d.layers_on_board) +
+                                                  " layers cross the board (" +
+                                                  std::to_string(o.min_layers) + " needed)");
         } else if (!d.rectangle.usable) {
-          d.verdict = "too few edge points to place the board's rectangle";
+          d.Refuse(ReasonCode::kTooFewPoints, "too few edge points to place the board's rectangle");
         } else if (d.rectangle.edge_rms > o.max_edge_rms) {
-          d.verdict = "its edges lie " + Centimetres(d.rectangle.edge_rms) + " RMS off a " +
-                      Centimetres(width) + " x " + Centimetres(height) + " rectangle (at most " +
-                      Centimetres(o.max_edge_rms) + ")";
+          d.Refuse(ReasonCode::kSizeMisfit, "its edges lie " + Centimetres(d.rectangle.edge_rms) +
+                                                " RMS off a " + Centimetres(width) + " x " +
+                                                Centimetres(height) + " rectangle (at most " +
+                                                Centimetres(o.max_edge_rms) + ")");
         } else {
-          d.usable = true;
-          d.verdict = "ok";
+          d.Accept();
         }
         out.push_back(std::move(d));
       }

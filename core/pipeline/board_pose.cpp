@@ -17,6 +17,7 @@ void TakeCandidate(PoseState* s, int choice) {
   lidar::LidarDetection& d = s->lidar;
   d.usable = c.usable;
   d.verdict = c.verdict;
+  d.code = c.code;
   d.centre = c.rectangle.usable ? c.rectangle.centre : Eigen::Vector3d::Zero();
   d.normal = c.plane.normal;
   d.board_points = c.board_points;
@@ -73,21 +74,24 @@ void DetectBoardPose(const cv::Mat& gray, const std::vector<Scan>& scans, const 
   lidar::LidarDetection& d = s->lidar;
   for (const lidar::Beam& b : beams) d.layers = std::max(d.layers, b.layer + 1);
   if (beams.empty()) {
-    d.verdict = boxed ? "no lidar point inside the region of interest" : "the scans hold no point";
+    if (boxed)
+      d.Refuse(ReasonCode::kRegionEmpty, "no lidar point inside the region of interest");
+    else
+      d.Refuse(ReasonCode::kTooFewPoints, "the scans hold no point");
     return;
   }
   if (std::any_of(beams.begin(), beams.end(), [](const lidar::Beam& b) { return b.layer < 0; })) {
-    d.verdict =
-        "the scans have no layers (a non-repetitive lidar): ringcal finds a chessboard's board "
-        "in the layers of a spinning lidar only, so far";
+    d.Refuse(ReasonCode::kUnsupported,
+             "the scans have no layers (a non-repetitive lidar): ringcal finds a chessboard's "
+             "board in the layers of a spinning lidar only, so far");
     return;
   }
   s->board_candidates =
       lidar::FindPlainBoards(beams, static_cast<int>(scans.size()), target, options.plain_board);
   if (s->board_candidates.empty()) {
-    d.verdict =
-        "no flat object of the board's size in the scan (is the board in the lidar's view, "
-        "clear of the wall behind it?)";
+    d.Refuse(ReasonCode::kNoTarget,
+             "no flat object of the board's size in the scan (is the board in the lidar's view, "
+             "clear of the wall behind it?)");
     return;
   }
   TakeCandidate(s, 0);
@@ -146,6 +150,7 @@ void ChooseBoards(std::vector<PoseState>* poses) {
     }
     if (!seen[p]->lidar.usable) continue;  // no usable candidate: its own verdict stands
     seen[p]->lidar.usable = false;
+    seen[p]->lidar.code = ReasonCode::kDisagrees;
     seen[p]->lidar.verdict =
         "none of the " + std::to_string(seen[p]->board_candidates.size()) +
         " board-sized flat objects in the scan turns with the camera's board (their normals "
@@ -161,6 +166,7 @@ void TakeCameraBoard(const ChessboardCameraDetection& board, PoseState* s) {
   CameraDetection& c = s->camera;
   c.usable = board.usable;
   c.verdict = board.verdict;
+  c.code = board.code;
   c.centre = board.centre;
   // The pose's translation is the board centre's, perturbed in the camera frame.
   c.centre_covariance = board.covariance.block<3, 3>(3, 3);

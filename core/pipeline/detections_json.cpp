@@ -3,6 +3,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "common/reason.h"
 #include "common/version.h"
 
 namespace ringcal::pipeline {
@@ -44,10 +45,12 @@ std::string DetectionsToJson(const Session& session) {
     j["id"] = p.id;
     j["usable"] = p.Usable();
     j["verdict"] = p.Verdict();
+    j["code"] = ReasonName(p.Code());
     if (p.detected && p.load_error.empty()) {
       ordered_json l;
       l["usable"] = p.lidar.usable;
       l["verdict"] = p.lidar.verdict;
+      l["code"] = ReasonName(p.lidar.code);
       l["centre"] = Vec(p.lidar.centre);
       l["normal"] = Vec(p.lidar.normal);
       l["centre_sigma"] = Sigma(p.lidar.centre_covariance);
@@ -64,6 +67,7 @@ std::string DetectionsToJson(const Session& session) {
       ordered_json c;
       c["usable"] = p.camera.usable;
       c["verdict"] = p.camera.verdict;
+      c["code"] = ReasonName(p.camera.code);
       c["centre"] = Vec(p.camera.centre);
       c["normal"] = Vec(p.camera.normal);
       c["centre_sigma"] = Sigma(p.camera.centre_covariance);

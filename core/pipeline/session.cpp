@@ -38,6 +38,21 @@ std::string PoseState::Verdict() const {
   return "ok";
 }
 
+ReasonCode PoseState::Code() const {
+  if (!detected) return ReasonCode::kNotDetected;
+  if (!load_error.empty()) return ReasonCode::kUnreadable;
+  if (!lidar.usable) return lidar.code;
+  if (!camera.usable) return camera.code;
+  return ReasonCode::kOk;
+}
+
+std::string PoseState::Side() const {
+  if (!detected || !load_error.empty()) return "";
+  if (!lidar.usable) return "lidar";
+  if (!camera.usable) return "camera";
+  return "";
+}
+
 StatusOr<Session> Session::Open(const std::filesystem::path& path,
                                 const std::filesystem::path& intrinsics_file,
                                 const SessionOptions& options, std::vector<std::string>* warnings) {
@@ -327,11 +342,9 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
     const auto solved = std::find_if(out.summary.poses.begin(), out.summary.poses.end(),
                                      [&](const extrinsic::PoseVerdict& v) { return v.id == p.id; });
     if (rejected != rejected_.end()) {
-      o.used = false;
-      o.reason = rejected->second;
+      o.Refuse(ReasonCode::kRejectedByOperator, rejected->second);
     } else if (!p.Usable()) {
-      o.used = false;
-      o.reason = p.Verdict();
+      o.Refuse(p.Code(), p.Verdict(), p.Side());
     } else if (solved != out.summary.poses.end()) {
       o = *solved;  // the solve's verdict, as the result file keeps it
     }

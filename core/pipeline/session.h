@@ -49,6 +49,8 @@ struct PoseState {
   int board_choice = -1;  // which candidate is the board (ChooseBoards), -1: none
   bool Usable() const { return detected && load_error.empty() && lidar.usable && camera.usable; }
   std::string Verdict() const;  // "ok", or the first reason the pose cannot be used
+  ReasonCode Code() const;      // the same as a code
+  std::string Side() const;     // which sensor gave it: "camera", "lidar", or ""
 };
 
 // With intrinsics estimated from the target: where the principal point comes from.

@@ -40,22 +40,23 @@ PoseState DetectPose(const Dataset& dataset, const PoseEntry& entry, const Intri
                   state.unread_scans.front();
     if (!dataset.target.IsRing()) {
       // DetectBoardPose needs both; Session::FromDataset has made sure the intrinsics are given.
-      if (!image) state.camera.verdict = image.message();
-      if (scans.empty()) state.lidar.verdict = no_scan;
+      if (!image) state.camera.Refuse(ReasonCode::kUnreadable, image.message());
+      if (scans.empty()) state.lidar.Refuse(ReasonCode::kUnreadable, no_scan);
       if (image && !scans.empty() && k)
         DetectBoardPose(*image, scans, dataset, entry, *k, options, &state);
       else if (!image && !scans.empty())
-        state.lidar.verdict = "not looked for: the board is found with the camera's help";
+        state.lidar.Refuse(ReasonCode::kNotDetected,
+                           "not looked for: the board is found with the camera's help");
       return state;
     }
     lidar::LidarDetectionOptions lidar = options.lidar;
     if (const auto& box = dataset.LidarRoiOf(entry)) lidar.roi = *box;
     if (scans.empty())
-      state.lidar.verdict = no_scan;
+      state.lidar.Refuse(ReasonCode::kUnreadable, no_scan);
     else
       state.lidar = lidar::DetectLidarTarget(scans, dataset.target, lidar);
     if (!image) {
-      state.camera.verdict = image.message();
+      state.camera.Refuse(ReasonCode::kUnreadable, image.message());
       return state;
     }
     CameraDetectionOptions camera = options.camera;

@@ -58,9 +58,9 @@ void Session::EstimateIntrinsics(const ProgressFn& progress) {
   LogError("camera intrinsics from the target: " + estimate_->verdict);
   for (PoseState& p : poses_) {
     if (!p.load_error.empty() || !p.camera.ring_measured) continue;
-    p.camera.usable = false;
-    p.camera.verdict =
-        "the camera intrinsics could not be estimated from the target: " + estimate_->verdict;
+    p.camera.Refuse(
+        estimate_->code == ReasonCode::kUnspecified ? ReasonCode::kTooFewPoses : estimate_->code,
+        "the camera intrinsics could not be estimated from the target: " + estimate_->verdict);
   }
 }
 

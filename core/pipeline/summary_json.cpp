@@ -105,6 +105,7 @@ ordered_json SummaryToTree(const extrinsic::CalibrateSummary& s) {
     p["id"] = v.id;
     p["used"] = v.used;
     if (!v.reason.empty()) p["reason"] = v.reason;
+    if (!v.used) p["reason_code"] = ReasonName(v.code);
     p["residual_rms"] = v.residual_rms;
     p["weight"] = v.weight;
     if (v.loo_computed) {
@@ -155,6 +156,10 @@ std::optional<extrinsic::CalibrateSummary> SummaryFromTree(const json& j, std::s
         *why = "pose '" + v.id + "': " + *why;
         return std::nullopt;
       }
+      v.code = v.used ? ReasonCode::kOk : ReasonCode::kUnspecified;  // older files have none
+      if (!v.used && p.contains("reason_code") && p["reason_code"].is_string())
+        v.code =
+            ReasonFromName(p["reason_code"].get<std::string>()).value_or(ReasonCode::kUnspecified);
       if (p.contains("loo_predicted") && p.contains("measured")) {
         extrinsic::Prediction pr;
         if (!Vector(p, "loo_predicted", &pr.predicted, why) ||

@@ -195,7 +195,8 @@ StatusOr<SimulationSummary> SimulateDataset(const SimulationOptions& o, const fs
     outcome.id = pose.id;
     const PoseFaults& f = pose.faults;
     outcome.used = f.swapped_with < 0 && !f.occluded && !f.few_layers && !f.second_target;
-    if (!outcome.used) outcome.reason = "simulated fault: " + f.Describe();
+    // A fault the simulator put in, not a detector's finding: no code says which one.
+    if (!outcome.used) outcome.Refuse(ReasonCode::kUnspecified, "simulated fault: " + f.Describe());
     gt.poses.push_back(outcome);
 
     if (o.contour_noise_px > 0) {

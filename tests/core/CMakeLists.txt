@@ -39,6 +39,7 @@ ringcal_test(ringcal_core_tests core
     overlay_test.cpp
     projection_test.cpp
     real_chessboard_test.cpp
+    reason_code_test.cpp
     result_io_test.cpp
     rigid3_test.cpp
     rotation_test.cpp

@@ -39,6 +39,9 @@ void ExpectImageRefused(const cv::Mat& image, const std::string& what) {
   EXPECT_FALSE(d.usable);
   EXPECT_FALSE(d.verdict.empty());
   EXPECT_NE(d.verdict, "ok");
+  // A refusal carries a code, not only words.
+  EXPECT_NE(d.code, ReasonCode::kOk);
+  EXPECT_NE(d.code, ReasonCode::kUnspecified) << d.verdict;
   // Measured without intrinsics, as when they are to be estimated from the rings.
   ASSERT_NO_THROW(d = MeasureCameraRing(image, nullptr, TargetSpec{}));
   EXPECT_FALSE(d.ring_measured);
@@ -81,7 +84,7 @@ TEST(OddData, ABullsEyeIsRefusedForItsRadiiOnceTheIntrinsicsAreKnown) {
   ASSERT_NO_THROW(d = DetectCameraTarget(bullseye, Camera640(), TargetSpec{}));
   EXPECT_TRUE(d.ring_measured);
   EXPECT_FALSE(d.usable);
-  EXPECT_NE(d.verdict.find("radii misfit"), std::string::npos) << d.verdict;
+  EXPECT_EQ(d.code, ReasonCode::kSizeMisfit) << d.verdict;
   EXPECT_NEAR(d.inner_radius_measured / TargetSpec{}.outer_radius, 0.75, 0.02);
   // Without intrinsics the ring is measured; its ratio is judged once they are estimated.
   ASSERT_NO_THROW(d = MeasureCameraRing(bullseye, nullptr, TargetSpec{}));
@@ -103,6 +106,8 @@ void ExpectScansRefused(const std::vector<Scan>& scans, const std::string& what)
   EXPECT_FALSE(d.usable);
   EXPECT_FALSE(d.verdict.empty());
   EXPECT_NE(d.verdict, "ok");
+  EXPECT_NE(d.code, ReasonCode::kOk);
+  EXPECT_NE(d.code, ReasonCode::kUnspecified) << d.verdict;
 }
 
 TEST(OddData, LidarDetectorRefusesScansWithoutTheBoardAndItsHole) {
@@ -180,6 +185,11 @@ TEST(OddData, DamagedSamplePosesAlwaysGetAVerdict) {
       EXPECT_FALSE(l.verdict.empty());
       EXPECT_EQ(c.usable, c.verdict == "ok") << c.verdict;
       EXPECT_EQ(l.usable, l.verdict == "ok") << l.verdict;
+      // The code says the same as the words, and every refusal has one.
+      EXPECT_EQ(c.usable, c.code == ReasonCode::kOk) << c.verdict;
+      EXPECT_EQ(l.usable, l.code == ReasonCode::kOk) << l.verdict;
+      EXPECT_NE(c.code, ReasonCode::kUnspecified) << c.verdict;
+      EXPECT_NE(l.code, ReasonCode::kUnspecified) << l.verdict;
       usable += c.usable;
       // What is still called usable is still right: the damage left the ring's edges alone.
       if (c.usable) {

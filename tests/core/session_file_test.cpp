@@ -76,7 +76,8 @@ TEST(SessionFile, TheSummaryRoundTripsAndADamagedOneIsRefused) {
   SessionFile f;
   f.dataset = dir / "ds";
   f.result = CalibrationResult{};
-  f.result->poses = {{"p01", true, 0.002, ""}, {"p02", false, 3.1, "its residual is 1500 sigma"}};
+  f.result->poses = {{"p01", true, 0.002, "", ReasonCode::kOk, ""},
+                     {"p02", false, 3.1, "its residual is 1500 sigma", ReasonCode::kDisagrees, ""}};
   extrinsic::CalibrateSummary s;
   extrinsic::PoseVerdict a, b;
   a.id = "p01";

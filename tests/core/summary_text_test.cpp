@@ -48,8 +48,9 @@ TEST(SummaryText, APoseWithoutAResidualOrALeaveOneOutShowsADash) {
   unchecked.loo_computed = false;
   s.poses = {judged, unchecked};
   CalibrationResult r;
-  r.poses = {
-      {"p01", true, 0.0042, ""}, {"p02", true, 0.0042, ""}, {"p03", false, 0, "lidar: no board"}};
+  r.poses = {{"p01", true, 0.0042, "", ReasonCode::kOk, ""},
+             {"p02", true, 0.0042, "", ReasonCode::kOk, ""},
+             {"p03", false, 0, "lidar: no board", ReasonCode::kDisagrees, ""}};
   const std::string text = FormatSummary(s, r);
 
   std::istringstream p01(PoseLine(text, "p01"));

@@ -72,7 +72,8 @@ CalibrationResult SampleResult() {
   r.camera_model = IntrinsicsSource::kTwoFocal;
   r.intrinsics_sigma = Eigen::Vector4d(4.75, 4.5, 0.0, 3.125);  // cx held
   r.distortion_sigma = Eigen::Vector2d(0.0125, 0.0);            // k2 held
-  r.poses = {{"p01", true, 0.0042, ""}, {"p02", false, 0.21, "mismatched pair: residual 21 cm"}};
+  r.poses = {{"p01", true, 0.0042, "", ReasonCode::kOk, ""},
+             {"p02", false, 0.21, "mismatched pair: residual 21 cm", ReasonCode::kDisagrees, ""}};
   r.residual_rms = 0.0051;
   r.created = "2026-12-13T11:00:00Z";
   r.software = "ringcal test";

@@ -26,7 +26,8 @@ std::vector<pipeline::PoseState> DetectedOk(const Dataset& dataset) {
   for (size_t i = 0; i < poses.size(); ++i) {
     poses[i].id = dataset.poses[i].id;
     poses[i].detected = true;
-    poses[i].camera.verdict = poses[i].lidar.verdict = "ok";
+    poses[i].camera.Accept();
+    poses[i].lidar.Accept();
   }
   return poses;
 }
@@ -48,8 +49,8 @@ TEST(PoseTable, TheLidarTooltipAddsWhatTheDetectorSawWhenThePoseIsNotUsable) {
     poses[i].detected = true;
     poses[i].lidar.notes = {"a hole candidate at (5.0, 0.1, 0.2) m: radius misfit 4 cm"};
   }
-  poses[0].lidar.verdict = "no board with a hole found";
-  poses[1].lidar.verdict = "ok";
+  poses[0].lidar.Refuse(ReasonCode::kNoTarget, "no board with a hole found");
+  poses[1].lidar.Accept();
   model.SetDetections(poses);
   const auto tip = [&](int row) {
     return model.index(row, ui::PoseTableModel::kLidar).data(Qt::ToolTipRole).toString();
@@ -68,8 +69,8 @@ TEST(PoseTable, ARingWaitingForTheIntrinsicsIsNotAFailure) {
   model.SetDataset(dataset);
   std::vector<pipeline::PoseState> poses = DetectedOk(dataset);
   poses[0].camera.ring_measured = true;
-  poses[0].camera.verdict = kRingWaitsForIntrinsics;
-  poses[1].camera.verdict = "no ring found";
+  poses[0].camera.Refuse(ReasonCode::kWaitsForIntrinsics, kRingWaitsForIntrinsics);
+  poses[1].camera.Refuse(ReasonCode::kNoTarget, "no ring found");
   model.SetDetections(poses);
   const auto cell = [&](int row, int role) {
     return model.index(row, ui::PoseTableModel::kCamera).data(role);
@@ -89,11 +90,12 @@ TEST(PoseTable, PosesLeftOutStandOutAndRejectedOnesKeepTheirLastResidual) {
   model.SetDataset(dataset);
   model.SetDetections(DetectedOk(dataset));
   CalibrationResult first;
-  first.poses = {{"p01", true, 0.0021, ""},
+  first.poses = {{"p01", true, 0.0021, "", ReasonCode::kOk, ""},
                  {"p02", false, 1.2,
                   "camera and lidar targets disagree by 120 cm (median pose 0.2 cm): a "
-                  "mismatched pair?"},
-                 {"p03", true, 0.0013, ""}};
+                  "mismatched pair?",
+                  ReasonCode::kDisagrees, ""},
+                 {"p03", true, 0.0013, "", ReasonCode::kOk, ""}};
   model.SetResult(first);
   const auto cell = [&](int row, int column, int role = Qt::DisplayRole) {
     return model.index(row, column).data(role);
@@ -110,7 +112,7 @@ TEST(PoseTable, PosesLeftOutStandOutAndRejectedOnesKeepTheirLastResidual) {
   // p01 rejected and solved again without it: its 2.1 mm stays, greyed, with a tooltip.
   model.SetRejected("p01", true);
   CalibrationResult second = first;
-  second.poses[0] = {"p01", false, 0, "rejected by the operator"};
+  second.poses[0] = {"p01", false, 0, "rejected by the operator", ReasonCode::kDisagrees, ""};
   model.SetResult(second);
   EXPECT_EQ(cell(0, ui::PoseTableModel::kStatus).toString().toStdString(), "rejected");
   EXPECT_EQ(cell(0, ui::PoseTableModel::kResidual).toString().toStdString(), "2.1");

@@ -1,0 +1,57 @@
+#include "common/reason.h"
+
+#include <iterator>
+
+namespace ringcal {
+
+namespace {
+
+struct Named {
+  ReasonCode code;
+  const char* name;
+};
+
+constexpr Named kNames[] = {
+    {ReasonCode::kUnspecified, "unspecified"},
+    {ReasonCode::kOk, "ok"},
+    {ReasonCode::kNotDetected, "not_detected"},
+    {ReasonCode::kUnreadable, "unreadable"},
+    {ReasonCode::kWaitsForIntrinsics, "waits_for_intrinsics"},
+    {ReasonCode::kBadIntrinsics, "bad_intrinsics"},
+    {ReasonCode::kBadOptions, "bad_options"},
+    {ReasonCode::kLensMismatch, "lens_mismatch"},
+    {ReasonCode::kUnsupported, "unsupported"},
+    {ReasonCode::kBadImage, "bad_image"},
+    {ReasonCode::kRegionEmpty, "region_empty"},
+    {ReasonCode::kNoTarget, "no_target"},
+    {ReasonCode::kSeveralTargets, "several_targets"},
+    {ReasonCode::kOccluded, "occluded"},
+    {ReasonCode::kCutByBorder, "cut_by_border"},
+    {ReasonCode::kTooFewLayers, "too_few_layers"},
+    {ReasonCode::kTooFewPoints, "too_few_points"},
+    {ReasonCode::kPoorFit, "poor_fit"},
+    {ReasonCode::kSizeMisfit, "size_misfit"},
+    {ReasonCode::kDisagrees, "disagrees"},
+    {ReasonCode::kNoCommonFeature, "no_common_feature"},
+    {ReasonCode::kRejectedByOperator, "rejected_by_operator"},
+    {ReasonCode::kTooFewPoses, "too_few_poses"},
+    {ReasonCode::kDegenerate, "degenerate"},
+    {ReasonCode::kNotConverged, "not_converged"},
+    {ReasonCode::kTooUncertain, "too_uncertain"},
+};
+
+}  // namespace
+
+const char* ReasonName(ReasonCode code) {
+  for (const Named& n : kNames)
+    if (n.code == code) return n.name;
+  return "unspecified";
+}
+
+std::optional<ReasonCode> ReasonFromName(const std::string& name) {
+  for (const Named& n : kNames)
+    if (name == n.name) return n.code;
+  return std::nullopt;
+}
+
+}  // namespace ringcal
