@@ -104,7 +104,7 @@ TEST(FisheyeRing, APoseFromAFisheyeRingMeasuredWithoutItsLensIsRefused) {
   ASSERT_TRUE(d.ring_measured) << d.verdict;
   EstimateCameraPose(o.camera, TargetSpec{}, &d);
   EXPECT_FALSE(d.usable);
-  EXPECT_NE(d.verdict.find("without its fisheye lens"), std::string::npos) << d.verdict;
+  EXPECT_EQ(d.code, ReasonCode::kLensMismatch) << d.verdict;
 }
 
 TEST(FisheyeRing, NoLightOutsideTheFieldOfView) {

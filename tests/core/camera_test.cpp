@@ -127,8 +127,7 @@ TEST(CameraDetection, AManifestWithAWrongRadiusIsToldByTheInnerEdge) {
     for (const TargetSpec& wrong : {inner_off, outer_off}) {
       const CameraDetection d = DetectCameraTarget(image, o.camera, wrong);
       EXPECT_FALSE(d.usable);
-      EXPECT_NE(d.verdict.find("radii misfit"), std::string::npos) << d.verdict;
-      EXPECT_NE(d.verdict.find("check the target's radii"), std::string::npos) << d.verdict;
+      EXPECT_EQ(d.code, ReasonCode::kSizeMisfit) << d.verdict;
       EXPECT_NEAR(d.inner_radius_measured / wrong.outer_radius,
                   board.inner_radius / board.outer_radius, 0.002);
     }
@@ -154,7 +153,7 @@ TEST(CameraDetection, VerdictsForNoRingTwoRingsAndAnOccludedOrCutRing) {
   const CameraDetection none =
       DetectCameraTarget(renderer.Render(empty, o.T_camera_lidar, rng), o.camera, TargetSpec{});
   EXPECT_FALSE(none.usable);
-  EXPECT_NE(none.verdict.find("no ring"), std::string::npos) << none.verdict;
+  EXPECT_EQ(none.code, ReasonCode::kNoTarget) << none.verdict;
 
   // A second ringed board beside the first one (on whichever side stays in the image), in view.
   bool placed = false;
@@ -169,7 +168,7 @@ TEST(CameraDetection, VerdictsForNoRingTwoRingsAndAnOccludedOrCutRing) {
     const CameraDetection d =
         DetectCameraTarget(renderer.Render(two, o.T_camera_lidar, rng), o.camera, TargetSpec{});
     EXPECT_FALSE(d.usable);
-    EXPECT_NE(d.verdict.find("2 rings"), std::string::npos) << d.verdict;
+    EXPECT_EQ(d.code, ReasonCode::kSeveralTargets) << d.verdict;
     placed = true;
     break;
   }
@@ -189,7 +188,7 @@ TEST(CameraDetection, VerdictsForNoRingTwoRingsAndAnOccludedOrCutRing) {
       DetectCameraTarget(renderer.Finish(ideal, rng), o.camera, TargetSpec{});
   EXPECT_FALSE(hidden.usable);
   // Said as such (issue 22, defect 14: "no ring found ... ratio 0.69" sent the user to the radii).
-  EXPECT_NE(hidden.verdict.find("partly hidden"), std::string::npos) << hidden.verdict;
+  EXPECT_EQ(hidden.code, ReasonCode::kOccluded) << hidden.verdict;
 
   // Other things in front of the ring than the simulator's post: a dark disc over its edge (a
   // hand, a head), a light bar across it (a cable, a leg in a light coat).
@@ -204,14 +203,14 @@ TEST(CameraDetection, VerdictsForNoRingTwoRingsAndAnOccludedOrCutRing) {
     const CameraDetection d =
         DetectCameraTarget(renderer.Finish(picture, rng), o.camera, TargetSpec{});
     EXPECT_FALSE(d.usable) << name;
-    EXPECT_NE(d.verdict.find("partly hidden"), std::string::npos) << name << ": " << d.verdict;
+    EXPECT_EQ(d.code, ReasonCode::kOccluded) << name << ": " << d.verdict;
   }
   // The image's border through the ring: the picture cut at its centre.
   const cv::Mat image = renderer.Finish(clean.clone(), rng);
   const cv::Mat cut = image(cv::Rect(centre.x, 0, image.cols - centre.x, image.rows)).clone();
   const CameraDetection off = MeasureCameraRing(cut, nullptr, TargetSpec{});
   EXPECT_FALSE(off.ring_measured);
-  EXPECT_NE(off.verdict.find("cut by the image's border"), std::string::npos) << off.verdict;
+  EXPECT_EQ(off.code, ReasonCode::kCutByBorder) << off.verdict;
 }
 
 }  // namespace

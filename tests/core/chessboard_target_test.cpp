@@ -168,6 +168,8 @@ TEST(ChessboardTarget, NoBoardInTheImageIsAVerdict) {
   const cv::Mat blank(480, 640, CV_8UC1, cv::Scalar(128));
   const ChessboardCameraDetection d = DetectChessboardPose(blank, k, Board());
   EXPECT_FALSE(d.usable);
+  EXPECT_EQ(d.code, ReasonCode::kNoTarget) << d.verdict;
+  // The pattern looked for, named for the user.
   EXPECT_NE(d.verdict.find("5 x 7"), std::string::npos) << d.verdict;
 }
 

@@ -89,7 +89,7 @@ TEST(DenseHole, AShadowOfTheHolesSizeIsNotTakenForTheHole) {
   // An occluder 0.23 x 3 / 5 m across at 3 m: its shadow on the board is the hole's disc.
   const auto shadow = lidar::DetectLidarTarget({RandomBeams(0.23 * 3 / 5, false)}, target);
   EXPECT_FALSE(shadow.usable);
-  EXPECT_NE(shadow.verdict.find("shadow"), std::string::npos) << shadow.verdict;
+  EXPECT_EQ(shadow.code, ReasonCode::kOccluded) << shadow.verdict;
 }
 
 }  // namespace

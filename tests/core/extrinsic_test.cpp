@@ -103,7 +103,7 @@ TEST(Calibrate, FlagsExchangedCameraCirclesAndStillMeetsTheBounds) {
     const bool faulty = i == 2 || i == 7;
     EXPECT_EQ(s.poses[i].used, !faulty) << poses[i].id;
     if (faulty) {
-      EXPECT_NE(s.poses[i].reason.find("disagree"), std::string::npos);
+      EXPECT_EQ(s.poses[i].code, ReasonCode::kDisagrees) << s.poses[i].reason;
     }
   }
   // The acceptance's 90th-percentile bounds.
@@ -133,7 +133,7 @@ TEST(Calibrate, APoseWithNoSharedFeatureIsSetAsideByName) {
   ASSERT_EQ(s.poses.size(), poses.size());
   EXPECT_EQ(s.poses[3].id, "unpaired");
   EXPECT_FALSE(s.poses[3].used);
-  EXPECT_NE(s.poses[3].reason.find("no feature of the target in common"), std::string::npos);
+  EXPECT_EQ(s.poses[3].code, ReasonCode::kNoCommonFeature) << s.poses[3].reason;
   EXPECT_EQ(s.poses[4].id, poses[4].id);  // the verdicts stay in the input's order
   EXPECT_LT(TranslationDistance(s.T_camera_lidar, before.T_camera_lidar), 1e-9);
   EXPECT_FALSE(s.edge_offset.has_value());  // circles have no board edges
@@ -152,7 +152,7 @@ TEST(Calibrate, FindsTheGoodHalfWhenHalfThePosesAreExchangedPairs) {
     const bool faulty = i == 1 || i == 4 || i == 2 || i == 6;
     EXPECT_EQ(s.poses[i].used, !faulty) << poses[i].id;
     if (faulty) {
-      EXPECT_NE(s.poses[i].reason.find("disagree"), std::string::npos);
+      EXPECT_EQ(s.poses[i].code, ReasonCode::kDisagrees) << s.poses[i].reason;
       EXPECT_GT(s.poses[i].residual_rms, 0.1) << poses[i].id;
     }
   }

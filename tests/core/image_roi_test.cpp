@@ -32,8 +32,8 @@ TEST(ImageRoi, PicksOneOfTwoRingsInView) {
   ASSERT_TRUE(session.ok()) << session.message();
   session->Detect();
   const std::string two = session->poses()[0].Verdict();
-  EXPECT_NE(two.find("2 rings in view"), std::string::npos) << two;
-  EXPECT_NE(two.find("region of interest"), std::string::npos) << two;
+  EXPECT_EQ(session->poses()[0].Code(), ReasonCode::kSeveralTargets) << two;
+  EXPECT_EQ(session->poses()[0].Side(), "camera") << two;
   // Both rings are given, for the workbench to outline.
   const auto& rings = session->poses()[0].camera.rings_in_view;
   ASSERT_EQ(rings.size(), 2u);
@@ -65,6 +65,9 @@ TEST(ImageRoi, PicksOneOfTwoRingsInView) {
   ASSERT_TRUE(session->SetImageRoi("p01", ImageRoi{700, 10, 50, 50}));
   session->Detect();
   const std::string off = session->poses()[0].Verdict();
+  EXPECT_EQ(session->poses()[0].Code(), ReasonCode::kRegionEmpty) << off;
+  EXPECT_EQ(session->poses()[0].Side(), "camera") << off;
+  // Which of kRegionEmpty's cases, and the image's size, in the words only.
   EXPECT_NE(off.find("outside the 640 x 480 image"), std::string::npos) << off;
 
   EXPECT_FALSE(session->SetImageRoi("p99", ImageRoi{0, 0, 10, 10}));

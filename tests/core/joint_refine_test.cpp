@@ -226,7 +226,7 @@ TEST(JointRefine, RefusesTooFewPosesAndLidarCirclesWithoutCovariance) {
   auto poses = Poses(k, T, Rig{}, 3, 5);
   JointResult r = RefineIntrinsicsWithLidar(poses, k, T, {});
   EXPECT_FALSE(r.usable);
-  EXPECT_NE(r.verdict.find("needs 4 poses"), std::string::npos) << r.verdict;
+  EXPECT_EQ(r.code, ReasonCode::kTooFewPoses) << r.verdict;
   poses = Poses(k, T, Rig{}, 5, 5);
   poses[2].lidar_centre_covariance.setZero();
   r = RefineIntrinsicsWithLidar(poses, k, T, {});

@@ -152,6 +152,8 @@ TEST(LidarModels, TwoLayersAcrossTheHoleAreEnoughAndOneIsRefused) {
     const auto d =
         lidar::DetectLidarTarget(Scans(pose, o.lidar, 3, rng), sim::DatasetTarget(o.target));
     EXPECT_FALSE(d.usable);
+    EXPECT_EQ(d.code, ReasonCode::kTooFewLayers) << d.verdict;
+    // The layer counted, as the user reads it.
     EXPECT_NE(d.verdict.find("1 layer crosses the hole"), std::string::npos) << d.verdict;
   }
 }

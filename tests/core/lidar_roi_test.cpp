@@ -56,7 +56,8 @@ TEST(LidarRoi, ABoxAroundTheBoardKeepsItsCircleAndOneElsewhereSaysSo) {
   ASSERT_TRUE(p01.lidar.usable) << p01.Verdict();
   EXPECT_LT((p01.lidar.centre - centre).norm(), 0.005);
   for (size_t i = 1; i < session->poses().size(); ++i)
-    EXPECT_EQ(session->poses()[i].lidar.verdict, "no lidar point inside the region of interest");
+    EXPECT_EQ(session->poses()[i].lidar.code, ReasonCode::kRegionEmpty)
+        << session->poses()[i].lidar.verdict;
 
   // A pose's box changed in the session: only that pose is detected again, inside the new box.
   ASSERT_TRUE(session->SetLidarRoi("p02", Around(clean->poses()[1].lidar.centre, 1.0)));

@@ -137,8 +137,8 @@ TEST(LidarDetection, VerdictsSayWhyAPoseCannotBeUsed) {
     const auto det = lidar::DetectLidarTarget(scans, {});
     if (pose.faults.few_layers) {
       EXPECT_FALSE(det.usable);
-      EXPECT_NE(det.verdict.find("layer"), std::string::npos) << det.verdict;
-      EXPECT_NE(det.verdict.find("crosses the hole"), std::string::npos) << det.verdict;
+      EXPECT_EQ(det.code, ReasonCode::kTooFewLayers) << det.verdict;
+      EXPECT_EQ(det.layers_on_hole, 1) << det.verdict;  // the fault lets one layer through
     } else {
       EXPECT_TRUE(det.usable) << det.verdict;
       // A wrong target size in the manifest is told apart.
@@ -146,7 +146,7 @@ TEST(LidarDetection, VerdictsSayWhyAPoseCannotBeUsed) {
       wrong.inner_radius = 0.19;
       const auto misfit = lidar::DetectLidarTarget(scans, wrong);
       EXPECT_FALSE(misfit.usable);
-      EXPECT_NE(misfit.verdict.find("radius misfit"), std::string::npos) << misfit.verdict;
+      EXPECT_EQ(misfit.code, ReasonCode::kSizeMisfit) << misfit.verdict;
     }
   }
   // No target at all: only the wall.
@@ -154,7 +154,7 @@ TEST(LidarDetection, VerdictsSayWhyAPoseCannotBeUsed) {
   std::vector<Scan> scans = {sim::SimulateScan(empty, o.lidar, rng)};
   const auto none = lidar::DetectLidarTarget(scans, {});
   EXPECT_FALSE(none.usable);
-  EXPECT_NE(none.verdict.find("no hole"), std::string::npos) << none.verdict;
+  EXPECT_EQ(none.code, ReasonCode::kNoTarget) << none.verdict;
   const auto nothing = lidar::DetectLidarTarget({}, {});
   EXPECT_FALSE(nothing.usable);
 }
@@ -177,7 +177,7 @@ TEST(LidarDetection, ARegionOfInterestKeepsOrExcludesTheTarget) {
   elsewhere.roi = LidarBox{{0, 20, -1}, {5, 25, 1}};
   const auto outside = lidar::DetectLidarTarget(scans, {}, elsewhere);
   EXPECT_FALSE(outside.usable);
-  EXPECT_NE(outside.verdict.find("region of interest"), std::string::npos) << outside.verdict;
+  EXPECT_EQ(outside.code, ReasonCode::kRegionEmpty) << outside.verdict;
 }
 
 TEST(LidarDetection, ReportsBorderPointsWithResidualsAndWeights) {

@@ -37,9 +37,11 @@ TEST(SecondTarget, NeitherSensorGuessesAndRegionsAroundTheTargetBringThePoseBack
     // The camera sees both rings; the lidar, both holes where enough layers cross each.
     // Each refusal says a region would choose, naming the manifest's key for it.
     EXPECT_TRUE(p.camera.needs_region) << p.camera.verdict;
+    EXPECT_EQ(p.camera.code, ReasonCode::kSeveralTargets) << p.camera.verdict;
     EXPECT_NE(p.camera.verdict.find("image_roi"), std::string::npos) << p.camera.verdict;
     if (!p.lidar.usable) {
       EXPECT_TRUE(p.lidar.needs_region) << p.lidar.verdict;
+      EXPECT_EQ(p.lidar.code, ReasonCode::kSeveralTargets) << p.lidar.verdict;
       EXPECT_NE(p.lidar.verdict.find("lidar_roi"), std::string::npos) << p.lidar.verdict;
       ++lidar_refused;
     }

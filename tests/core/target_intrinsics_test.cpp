@@ -170,10 +170,10 @@ TEST(TargetIntrinsics, RefusesTooFewViewsAndTheGivenModel) {
   auto r = EstimateIntrinsicsFromRings(Views(k, 2),
                                        Options(IntrinsicsSource::kTwoFocal, k, false, true));
   EXPECT_FALSE(r.usable);
-  EXPECT_NE(r.verdict.find("3 views"), std::string::npos) << r.verdict;
+  EXPECT_EQ(r.code, ReasonCode::kTooFewPoses) << r.verdict;
   r = EstimateIntrinsicsFromRings(Views(k, 4), Options(IntrinsicsSource::kGiven, k, false, true));
   EXPECT_FALSE(r.usable);
-  EXPECT_NE(r.verdict.find("one-focal or two-focal"), std::string::npos) << r.verdict;
+  EXPECT_EQ(r.code, ReasonCode::kUnsupported) << r.verdict;
 }
 
 }  // namespace

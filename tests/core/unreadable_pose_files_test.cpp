@@ -53,8 +53,7 @@ TEST(UnreadablePoseFiles, CostOnlyTheirOwnSensorAndTheRestCalibrates) {
   // p07: no scan at all, so no lidar side, and the verdict says none could be read.
   const pipeline::PoseState& p07 = poses[6];
   EXPECT_FALSE(p07.lidar.usable);
-  EXPECT_NE(p07.lidar.verdict.find("none of its scans can be read"), std::string::npos)
-      << p07.lidar.verdict;
+  EXPECT_EQ(p07.lidar.code, ReasonCode::kUnreadable) << p07.lidar.verdict;
   EXPECT_TRUE(p07.camera.usable) << p07.camera.verdict;
 
   const auto outcome = session->Solve();
