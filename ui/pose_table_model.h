@@ -17,9 +17,9 @@ struct PoseRow {
   std::string id, image;
   int scans = 0;
   bool detected = false;
-  std::string camera, lidar;    // verdicts ("ok" or the reason)
+  std::string camera, lidar;                 // verdicts ("ok" or the reason)
   bool camera_ok = false, lidar_ok = false;  // whether each side is usable (their codes say)
-  bool camera_waiting = false;  // its ring measured, its pose waiting for intrinsics
+  bool camera_waiting = false;               // its ring measured, its pose waiting for intrinsics
   // Refused as more than one target is in view: the tooltip says how to draw a region here.
   bool camera_needs_region = false, lidar_needs_region = false;
   std::vector<std::string> lidar_notes;   // what else the lidar detector saw (candidates, layers)
