@@ -20,6 +20,8 @@ namespace {
 // --size: from a phone's screen to a wall's (px); the window manager clips it to the screen anyway.
 const QSize kMinWindow(320, 240);
 constexpr int kMaxWindowSide = 16384;
+// ms: --screenshot waits this long after the window is ready, for the 3D view's first frame.
+constexpr int kScreenshotDelayMs = 500;
 
 }  // namespace
 
@@ -94,7 +96,7 @@ int main(int argc, char** argv) {
   if (parser.isSet(screenshot)) {
     const QString file = parser.value(screenshot);
     auto take = [&window, file] {
-      QTimer::singleShot(500, &window, [&window, file] {
+      QTimer::singleShot(kScreenshotDelayMs, &window, [&window, file] {
         const bool saved = window.grab().save(file);
         QApplication::exit(saved ? 0 : 1);
       });

@@ -18,6 +18,9 @@ namespace {
 // refit is named as what makes the result too uncertain: then more poses would help less than a
 // camera file that fits.
 constexpr double kRefitBlameShare = 0.5;
+// How far a refused result "may be off", in its 1-sigma: 3, which a normal error exceeds once in
+// 370 tries.
+constexpr double kMayBeOffSigmas = 3;
 
 size_t UsedCount(const extrinsic::CalibrateSummary& s) {
   return static_cast<size_t>(std::count_if(s.poses.begin(), s.poses.end(),
@@ -69,7 +72,7 @@ bool Session::RefuseUncertain(extrinsic::CalibrateSummary* s) const {
   std::snprintf(text, sizeof text,
                 "the result is too uncertain to use: its translation 1-sigma is %.1f mm (over x, "
                 "y and z), above the %.1f mm allowed (--max-sigma), so it may be %.0f mm off: %s",
-                1000 * sigma, 1000 * max_sigma, 3000 * sigma,
+                1000 * sigma, 1000 * max_sigma, 1000 * kMayBeOffSigmas * sigma,
                 from_refit ? "most of it from the intrinsics refitted on the chessboard's corners, "
                              "which refute the camera file; calibrate the camera again (ringcal "
                              "intrinsics, on views tilted and across the image) and name that file"

@@ -23,6 +23,11 @@ void Append(std::string* out, const char* fmt, ...) {
 
 constexpr double kToDeg = 180 / M_PI;
 
+// m: the ranges at which the summary restates the lidar's spot as a length: a chessboard's (the
+// recording's boards stand 1.5 to 4 m off) and a ring target's (the paper's, 3 to 8 m).
+constexpr double kNearBoardRangeM = 2;
+constexpr double kRingRangeM = 5;
+
 // How the hinted board is turned about the vertical and tipped about its horizontal axis.
 std::string Turn(const extrinsic::NextPoseHint& h) {
   if (std::abs(h.yaw) < 1e-9) return "facing the lidar";
@@ -141,12 +146,12 @@ std::string FormatSummary(const extrinsic::CalibrateSummary& s, const Calibratio
   Append(&out, "residual RMS: %.2f mm over the used poses\n", 1000 * r.residual_rms);
   // The lidar sees a board larger by its beam's spot: as an angle, and at a board's range.
   if (s.edge_offset)
-    Append(&out, "edges: lidar %.2f mrad out, %.1f mm at 2 m\n", 1000 * *s.edge_offset,
-           2000 * *s.edge_offset);
+    Append(&out, "edges: lidar %.2f mrad out, %.1f mm at %.0f m\n", 1000 * *s.edge_offset,
+           1000 * kNearBoardRangeM * *s.edge_offset, kNearBoardRangeM);
   // The hole looks smaller by the same spot (lidar/lidar_spot.h).
   if (s.hole_shrink)
-    Append(&out, "hole: lidar %.2f mrad in, %.1f mm at 5 m\n", 1000 * *s.hole_shrink,
-           5000 * *s.hole_shrink);
+    Append(&out, "hole: lidar %.2f mrad in, %.1f mm at %.0f m\n", 1000 * *s.hole_shrink,
+           1000 * kRingRangeM * *s.hole_shrink, kRingRangeM);
   AppendAccuracy(&out, s, r);
   out += "\n";
   Append(&out, "%-8s %-5s %9s %9s %9s  %s\n", "pose", "used", "rms[mm]", "loo[mm]", "loo[deg]",
