@@ -133,8 +133,9 @@ int RunCalibrate(const CalibrateCommandOptions& c) {
         stdout);
   if (!outcome.result) {
     const bool refused = outcome.summary.Refused();
-    std::cerr << "ringcal: calibration " << (refused ? "refused: " : "not possible: ")
-              << outcome.summary.message << "\n";
+    // The reason's code in brackets, for scripts: nothing is written, so stderr is all they get.
+    std::cerr << "ringcal: calibration " << (refused ? "refused" : "not possible") << " ["
+              << ReasonName(outcome.summary.code) << "]: " << outcome.summary.message << "\n";
     return kExitCannotCalibrate;
   }
   // Every output is written whole first, then all are renamed into place together: a run that

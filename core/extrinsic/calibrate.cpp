@@ -116,6 +116,7 @@ bool GateConsistency(const std::vector<PosePair>& all, const CalibrateOptions& o
       // 1-sigma scaled by the excess (InconsistencyMatters) is too large.
       if (!o.refuse_inconsistent || static_cast<int>(active->size()) > o.min_poses) return true;
       out->outcome = CalibrateSummary::Outcome::kInconsistent;
+      out->code = ReasonCode::kDisagrees;
       out->message = out->inconsistency;
       for (size_t i : *active) out->poses[i].used = false;
       return false;
@@ -141,6 +142,7 @@ bool GateConsistency(const std::vector<PosePair>& all, const CalibrateOptions& o
       return false;
     }
     if (!solved->usable) {
+      out->code = solved->code;
       out->message = "the solver failed: " + solved->verdict;
       return false;
     }
@@ -165,6 +167,7 @@ CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const Calib
     out.poses.push_back(v);
   }
   if (std::string why; !o.Check(&why)) {
+    out.code = ReasonCode::kBadOptions;
     out.message = "the solver's options: " + why;
     return out;  // kNotPossible
   }
@@ -184,6 +187,7 @@ CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const Calib
         for (size_t i = 0; i < all.size(); ++i)
           if (std::find(active.begin(), active.end(), i) == active.end()) aside.push_back(i);
         out.outcome = CalibrateSummary::Outcome::kInconsistent;
+        out.code = ReasonCode::kDisagrees;
         out.message = "the poses disagree: " + std::to_string(aside.size()) + " of " +
                       std::to_string(all.size()) + " (" + Ids(all, aside) +
                       ") stand out from the others by their targets' disagreement; no "
@@ -194,6 +198,7 @@ CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const Calib
         for (PoseVerdict& v : out.poses) v.used = false;
         return out;
       }
+      out.code = ReasonCode::kTooFewPoses;
       out.message = "only " + std::to_string(active.size()) + " usable pose" +
                     (active.size() == 1 ? "" : "s") + " (" + std::to_string(o.min_poses) +
                     " needed, " + std::to_string(o.recommended_poses) +
@@ -214,6 +219,7 @@ CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const Calib
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(centred);
     const Eigen::VectorXd sv = svd.singularValues();
     if (sv(0) < kMinCentreSpreadM || sv(1) < o.min_spread_ratio * sv(0)) {
+      out.code = ReasonCode::kDegenerate;
       out.message =
           "the target centres lie almost on one line: add poses at other heights and "
           "distances, and across the field of view";
@@ -226,6 +232,7 @@ CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const Calib
       return out;
     }
     if (!solved.usable) {
+      out.code = solved.code;
       out.message = "the solver failed: " + solved.verdict;
       return out;
     }
@@ -286,6 +293,7 @@ CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const Calib
   if (!out.consistency.consistent) {
     if (o.refuse_inconsistent && InconsistencyMatters(out, o)) {
       out.outcome = CalibrateSummary::Outcome::kInconsistent;
+      out.code = ReasonCode::kDisagrees;
       out.message = out.inconsistency;
       for (PoseVerdict& v : out.poses) v.used = false;
       return out;
@@ -320,6 +328,7 @@ CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const Calib
 
   if (!LeaveOneOut(used, active, solved, o, cancel, progress, &out)) return out;  // cancelled
   out.outcome = CalibrateSummary::Outcome::kOk;
+  out.code = ReasonCode::kOk;
   return out;
 }
 

@@ -87,6 +87,8 @@ struct CalibrateSummary {
   }
   Outcome outcome = Outcome::kNotPossible;
   std::string message;  // unless kOk: what the user can do
+  // The message's reason as a code (kOk when solved; a cancelled solve keeps kUnspecified).
+  ReasonCode code = ReasonCode::kUnspecified;
   Rigid3 T_camera_lidar;
   Rigid3 initial_guess;  // Arun's
   std::optional<Eigen::Matrix<double, 6, 6>> covariance;

@@ -238,6 +238,7 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
       RefineWithLidar(&out, cancel, progress);
   } catch (const std::exception& e) {
     out.summary.outcome = extrinsic::CalibrateSummary::Outcome::kNotPossible;
+    out.summary.code = ReasonCode::kNotConverged;
     out.summary.message = std::string("internal error in the solver: ") + e.what();
   }
   out.summary.hole_shrink = hole_shrink_;

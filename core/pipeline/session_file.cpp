@@ -213,6 +213,7 @@ std::optional<extrinsic::CalibrateSummary> SavedSummary(const SessionFile& file)
     s.residual_rms = file.result->residual_rms;
   }
   s.outcome = extrinsic::CalibrateSummary::Outcome::kOk;
+  s.code = ReasonCode::kOk;
   s.T_camera_lidar = file.result->T_camera_lidar;
   s.covariance = file.result->covariance;
   return s;

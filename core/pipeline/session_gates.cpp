@@ -51,6 +51,7 @@ bool Session::RefuseInconsistent(extrinsic::CalibrateSummary* s) const {
         "; if the intrinsics file may be wrong, the joint camera model (--camera-model joint) "
         "checks it against the lidar";
   s->outcome = extrinsic::CalibrateSummary::Outcome::kInconsistent;
+  s->code = ReasonCode::kDisagrees;
   s->message = why;
   for (extrinsic::PoseVerdict& v : s->poses) v.used = false;
   LogWarning("calibration refused: " + why);
@@ -78,6 +79,7 @@ bool Session::RefuseUncertain(extrinsic::CalibrateSummary* s) const {
                              "intrinsics, on views tilted and across the image) and name that file"
                            : "add poses, nearer and spread across the field of view, or tilted");
   s->outcome = extrinsic::CalibrateSummary::Outcome::kTooUncertain;
+  s->code = ReasonCode::kTooUncertain;
   s->message = text;
   if (s->next_pose)
     s->message += "; the pose that would help most: " + DescribeNextPose(*s->next_pose);

@@ -135,6 +135,7 @@ std::optional<extrinsic::CalibrateSummary> SummaryFromTree(const json& j, std::s
   }
   extrinsic::CalibrateSummary s;
   s.outcome = extrinsic::CalibrateSummary::Outcome::kOk;
+  s.code = ReasonCode::kOk;
   if (j.contains("poses")) {
     if (!j["poses"].is_array()) {
       *why = "'poses' should be a list";

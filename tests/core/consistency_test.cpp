@@ -131,6 +131,7 @@ TEST(Consistency, TwoGoodAndTwoMismatchedPosesAreRefused) {
     const auto poses = MakePoses(4, 2, rng);
     const CalibrateSummary s = Calibrate(poses);
     EXPECT_EQ(s.outcome, CalibrateSummary::Outcome::kInconsistent) << "seed " << seed;
+    EXPECT_EQ(s.code, ReasonCode::kDisagrees) << "seed " << seed;
     EXPECT_TRUE(s.Refused());
     for (const PoseVerdict& v : s.poses) EXPECT_FALSE(v.used) << v.id;
   }

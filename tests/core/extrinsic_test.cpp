@@ -169,7 +169,8 @@ TEST(Calibrate, DegenerateInputIsNotPossibleWithAReason) {
   auto two = MakePoses(kTruth, 2, 0.2, 0.002, 0.2, rng);
   const auto s2 = Calibrate(two);
   EXPECT_EQ(s2.outcome, CalibrateSummary::Outcome::kNotPossible);
-  EXPECT_NE(s2.message.find("3 needed"), std::string::npos) << s2.message;
+  EXPECT_EQ(s2.code, ReasonCode::kTooFewPoses) << s2.message;
+  EXPECT_NE(s2.message.find("3 needed"), std::string::npos) << s2.message;  // the count needed
 
   auto line = MakePoses(kTruth, 6, 0.0, 0, 0, rng);
   for (size_t i = 0; i < line.size(); ++i) {  // centres along one ray from the lidar
@@ -179,10 +180,11 @@ TEST(Calibrate, DegenerateInputIsNotPossibleWithAReason) {
   }
   const auto sl = Calibrate(line);
   EXPECT_EQ(sl.outcome, CalibrateSummary::Outcome::kNotPossible);
-  EXPECT_NE(sl.message.find("line"), std::string::npos) << sl.message;
+  EXPECT_EQ(sl.code, ReasonCode::kDegenerate) << sl.message;
 
   const auto few = Calibrate(MakePoses(kTruth, 4, 0.2, 0.002, 0.2, rng));
   ASSERT_EQ(few.outcome, CalibrateSummary::Outcome::kOk) << few.message;
+  EXPECT_EQ(few.code, ReasonCode::kOk);
   ASSERT_FALSE(few.warnings.empty());
   EXPECT_NE(few.warnings[0].find("6 or more"), std::string::npos);
 }

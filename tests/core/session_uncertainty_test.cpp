@@ -96,6 +96,7 @@ TEST(SessionUncertainty, AResultTooUncertainIsRefusedUnlessTheLimitAllowsIt) {
   ASSERT_GT(sigma, extrinsic::CalibrateOptions{}.max_translation_sigma);
   EXPECT_FALSE(refused.result);
   EXPECT_EQ(refused.summary.outcome, extrinsic::CalibrateSummary::Outcome::kTooUncertain);
+  EXPECT_EQ(refused.summary.code, ReasonCode::kTooUncertain);
   EXPECT_TRUE(refused.summary.Refused());
   char expected[40];
   std::snprintf(expected, sizeof expected, "%.1f mm", 1000 * sigma);

@@ -118,7 +118,7 @@ TEST(CalibrateCli, IntrinsicsFromTheTargetWhenNoneAreGiven) {
                     dir);
   EXPECT_EQ(c.code, 3) << c.err;
   EXPECT_NE(c.out.find("cx 319.50 (held)"), std::string::npos) << c.out;
-  EXPECT_NE(c.err.find("calibration refused: the poses disagree"), std::string::npos) << c.err;
+  EXPECT_NE(c.err.find("calibration refused [disagrees]: "), std::string::npos) << c.err;
   EXPECT_FALSE(fs::exists(result));
 
   // Bad principal points and a given model without a file are refused before any work.

@@ -47,7 +47,7 @@ TEST(TrustCli, TwoGoodAndTwoMismatchedPosesAreRefusedAndNothingIsWritten) {
                         " -o " + result.string() + " --export kitti:" + kitti.string(),
                     set.dir);
   EXPECT_EQ(c.code, 3) << c.out << c.err;
-  EXPECT_NE(c.err.find("calibration refused: the poses disagree"), std::string::npos) << c.err;
+  EXPECT_NE(c.err.find("calibration refused [disagrees]: "), std::string::npos) << c.err;
   EXPECT_NE(c.err.find("no consistent set of 3"), std::string::npos) << c.err;
   EXPECT_FALSE(fs::exists(result));
   EXPECT_FALSE(fs::exists(kitti));
@@ -74,7 +74,7 @@ TEST(TrustCli, AConsistentMajorityIsUsedAndTheLimitDecidesWhetherItIsPresented) 
   const test::CliRun strict =
       test::Ringcal(base + " --max-sigma " + std::to_string(0.9 * sigma_mm), set.dir);
   EXPECT_EQ(strict.code, 3) << strict.out;
-  EXPECT_NE(strict.err.find("calibration refused: the result is too uncertain"), std::string::npos)
+  EXPECT_NE(strict.err.find("calibration refused [too_uncertain]: "), std::string::npos)
       << strict.err;
   // It says which pose would help most.
   EXPECT_NE(strict.err.find("the pose that would help most: a board at"), std::string::npos)
