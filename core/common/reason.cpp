@@ -1,7 +1,5 @@
 #include "common/reason.h"
 
-#include <iterator>
-
 namespace ringcal {
 
 namespace {

@@ -12,7 +12,7 @@ Solved Solve(const std::vector<PosePair>& poses, const CalibrateOptions& o,
   Solved s;
   auto guess = RobustInitialGuess(poses, o.arun, o.consensus);
   if (!guess) {
-    s.Refuse(ReasonCode::kDisagrees, guess.message());
+    s.Refuse(ReasonCode::kDegenerate, guess.message());  // the closed form found no transform
     return s;
   }
   s.initial = *guess;
