@@ -35,6 +35,10 @@ constexpr Named kNames[] = {
     {ReasonCode::kTooFewPoses, "too_few_poses"},
     {ReasonCode::kDegenerate, "degenerate"},
     {ReasonCode::kNotConverged, "not_converged"},
+    {ReasonCode::kIntrinsicsDominate, "intrinsics_dominate"},
+    {ReasonCode::kUncertaintyIncomplete, "uncertainty_incomplete"},
+    {ReasonCode::kIntrinsicsNotRefined, "intrinsics_not_refined"},
+    {ReasonCode::kIntrinsicsFileRefuted, "intrinsics_file_refuted"},
     {ReasonCode::kTooUncertain, "too_uncertain"},
 };
 

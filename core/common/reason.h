@@ -1,7 +1,7 @@
-// Why an estimate cannot be used, as a code a script or a test can compare: the same reasons the
-// verdicts give in words, a few words each. The names (ReasonName) are what the result, session
-// and detections files write; they are a contract and never change meaning. A verdict's prose
-// stays for people; the code is for machines.
+// Why an estimate cannot be used, or why a result is to be doubted (its warnings), as a code a
+// script or a test can compare: the same reasons the verdicts and warnings give in words. The names
+// (ReasonName) are what the result, session and detections files write; they are a contract and
+// never change meaning. A verdict's prose stays for people; the code is for machines.
 #pragma once
 
 #include <optional>
@@ -37,7 +37,12 @@ enum class ReasonCode {
   kTooFewPoses,         // too few poses for the estimate
   kDegenerate,          // the poses leave the estimate undetermined
   kNotConverged,        // the solver did not converge
-  kTooUncertain,        // estimated, but too uncertain to present
+  // Warnings on a result that is presented:
+  kIntrinsicsDominate,     // the estimated or refitted intrinsics hold most of its 1-sigma
+  kUncertaintyIncomplete,  // its 1-sigma leaves out a part (the intrinsics' share)
+  kIntrinsicsNotRefined,   // the joint refinement asked for was not used
+  kIntrinsicsFileRefuted,  // the camera file was refuted (by the lidar's circles or the corners)
+  kTooUncertain,           // estimated, but too uncertain to present
 };
 
 // The code's name in files: "several_targets".

@@ -299,14 +299,15 @@ CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const Calib
       return out;
     }
     const ConsistencyTest& t = out.consistency;
-    out.warnings.push_back(
+    out.Warn(
+        ReasonCode::kDisagrees,
         "the poses' residuals are beyond what their detections' uncertainty explains "
         "(chi-square " +
-        Fixed(t.chi2, 1) + " over " + std::to_string(t.dof) + " degrees of freedom, at most " +
-        Fixed(t.limit, 1) +
-        "), with no pose standing out: the 1-sigma is widened for it (the centres' and the "
-        "normals' covariances each scaled by their residuals); an error they all share may be "
-        "the cause (intrinsics that are not the camera's, a lidar range bias)");
+            Fixed(t.chi2, 1) + " over " + std::to_string(t.dof) + " degrees of freedom, at most " +
+            Fixed(t.limit, 1) +
+            "), with no pose standing out: the 1-sigma is widened for it (the centres' and the "
+            "normals' covariances each scaled by their residuals); an error they all share may be "
+            "the cause (intrinsics that are not the camera's, a lidar range bias)");
   }
   bool edges = false;
   for (const PosePair& p : used)
@@ -323,7 +324,7 @@ CalibrateSummary CalibrateMeasured(const std::vector<PosePair>& all, const Calib
     if (o.leave_one_out && used.size() <= static_cast<size_t>(o.min_poses))
       w += "; no pose's influence could be checked (leaving one out needs " +
            std::to_string(o.min_poses + 1) + " poses)";
-    out.warnings.push_back(w);
+    out.Warn(ReasonCode::kTooFewPoses, w);
   }
 
   if (!LeaveOneOut(used, active, solved, o, cancel, progress, &out)) return out;  // cancelled

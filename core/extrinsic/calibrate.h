@@ -4,9 +4,11 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <atomic>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "domain/result.h"
@@ -95,7 +97,16 @@ struct CalibrateSummary {
   std::vector<PoseVerdict> poses;  // in the input order
   ConsistencyTest consistency;     // of the poses used, under the result
   std::string inconsistency;       // when that failed: why, what to check (the refusal's message)
+  // What to doubt in a result presented, in words and, one for one, as codes: set through Warn.
   std::vector<std::string> warnings;
+  std::vector<ReasonCode> warning_codes;
+  void Warn(ReasonCode code, std::string text, bool first = false) {
+    warnings.insert(first ? warnings.begin() : warnings.end(), std::move(text));
+    warning_codes.insert(first ? warning_codes.begin() : warning_codes.end(), code);
+  }
+  bool Warned(ReasonCode code) const {
+    return std::find(warning_codes.begin(), warning_codes.end(), code) != warning_codes.end();
+  }
   double residual_rms = 0;  // m, over the used poses
   int rounds = 0;
   // With board edges: how far out of the camera's board outline the lidar's edge points lie,

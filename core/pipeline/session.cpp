@@ -277,10 +277,11 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
             "translation 1-sigma from them, %.0f mm from the poses): a camera file "
             "(ringcal intrinsics --chessboard) would sharpen the result",
             intrinsics_mm, poses_mm);
-        out.summary.warnings.push_back(text);
+        out.summary.Warn(ReasonCode::kIntrinsicsDominate, text);
       }
     } else if (!joint_) {
-      out.summary.warnings.push_back(
+      out.summary.Warn(
+          ReasonCode::kUncertaintyIncomplete,
           "the 1-sigma leaves out the estimated intrinsics' uncertainty (a pose could not be "
           "taken again with them moved)");
     }
@@ -299,15 +300,16 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
                       "fits (ringcal intrinsics, on more views tilted and across the image) would "
                       "sharpen the result",
                       1000 * corner_share_sigma_, 1000 * poses);
-        out.summary.warnings.push_back(text);
+        out.summary.Warn(ReasonCode::kIntrinsicsDominate, text);
       }
     } else {
-      out.summary.warnings.push_back(
+      out.summary.Warn(
+          ReasonCode::kUncertaintyIncomplete,
           "the 1-sigma leaves out the refitted intrinsics' uncertainty (a pose's board could not "
           "be fitted again with them moved)");
     }
   }
-  if (!refit.empty()) out.summary.warnings.insert(out.summary.warnings.begin(), refit);
+  if (!refit.empty()) out.summary.Warn(ReasonCode::kIntrinsicsFileRefuted, refit, true);
   // The joint problem's covariance is over the intrinsics, the transform and every pose's circle
   // at once: its transform's part holds the intrinsics' share and their correlation with the
   // poses', which the sum of the two shares above leaves out (ringcal_bench_joint: spread over

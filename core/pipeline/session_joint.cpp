@@ -48,7 +48,7 @@ void Session::RefineWithLidar(SolveOutcome* out, const std::atomic<bool>* cancel
   auto keep = [&](const std::string& why) {
     const std::string text = "the intrinsics were not refined with the lidar's circles: " + why;
     if (joint_asked_)
-      out->summary.warnings.push_back(text);
+      out->summary.Warn(ReasonCode::kIntrinsicsNotRefined, text);
     else
       LogInfo(text);
   };
@@ -169,7 +169,7 @@ void Session::RefineWithLidar(SolveOutcome* out, const std::atomic<bool>* cancel
   }
   solved.residual_rms = std::sqrt(sum2 / std::max(1, used));
   out->summary = std::move(solved);
-  if (!refuted.empty()) out->summary.warnings.insert(out->summary.warnings.begin(), refuted);
+  if (!refuted.empty()) out->summary.Warn(ReasonCode::kIntrinsicsFileRefuted, refuted, true);
   std::snprintf(text, sizeof text,
                 "camera intrinsics refined with the lidar's circles of %d poses: %s (edge RMS "
                 "%.2f px, the lidar's residuals %.2f times its fit's 1-sigma)",

@@ -120,6 +120,9 @@ ordered_json SummaryToTree(const extrinsic::CalibrateSummary& s) {
   }
   j["poses"] = poses;
   j["warnings"] = s.warnings;
+  std::vector<std::string> codes;
+  for (ReasonCode c : s.warning_codes) codes.push_back(ReasonName(c));
+  j["warning_codes"] = codes;
   j["residual_rms"] = s.residual_rms;
   j["rounds"] = s.rounds;
   if (s.edge_offset) j["edge_offset"] = *s.edge_offset;
@@ -184,6 +187,17 @@ std::optional<extrinsic::CalibrateSummary> SummaryFromTree(const json& j, std::s
         return std::nullopt;
       }
       s.warnings.push_back(w.get<std::string>());
+    }
+    // One code a warning; a file from before codes (or with a name this version does not know)
+    // reads as unspecified.
+    const bool coded = j.contains("warning_codes") && j["warning_codes"].is_array() &&
+                       j["warning_codes"].size() == s.warnings.size();
+    for (size_t i = 0; i < s.warnings.size(); ++i) {
+      const json* c = coded ? &j["warning_codes"][i] : nullptr;
+      s.warning_codes.push_back(
+          c && c->is_string()
+              ? ReasonFromName(c->get<std::string>()).value_or(ReasonCode::kUnspecified)
+              : ReasonCode::kUnspecified);
     }
   }
   double rounds = 0, edge = NAN, hole = NAN;

@@ -186,7 +186,8 @@ TEST(Calibrate, DegenerateInputIsNotPossibleWithAReason) {
   ASSERT_EQ(few.outcome, CalibrateSummary::Outcome::kOk) << few.message;
   EXPECT_EQ(few.code, ReasonCode::kOk);
   ASSERT_FALSE(few.warnings.empty());
-  EXPECT_NE(few.warnings[0].find("6 or more"), std::string::npos);
+  EXPECT_EQ(few.warning_codes[0], ReasonCode::kTooFewPoses) << few.warnings[0];
+  EXPECT_NE(few.warnings[0].find("6 or more"), std::string::npos);  // the count recommended
 }
 
 TEST(Calibrate, FewPosesSolveWithAWarningAndLeaveOneOutOnlyFromFour) {

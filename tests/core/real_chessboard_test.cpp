@@ -54,7 +54,8 @@ TEST(RealChessboard, CalibratesTheAcfrRecordingWithEveryPoseAccountedFor) {
   EXPECT_GT((*out.result->intrinsics_sigma)(3), 0.1);  // px: 20 views do not fix cy exactly
   EXPECT_LT((*out.result->intrinsics_sigma)(3), 10.0);
   ASSERT_FALSE(out.summary.warnings.empty());
-  EXPECT_NE(out.summary.warnings.front().find("camera file"), std::string::npos);
+  EXPECT_EQ(out.summary.warning_codes.front(), ReasonCode::kIntrinsicsFileRefuted)
+      << out.summary.warnings.front();
 
   // Its two halves, each with the intrinsics refitted on its own corners: 11.3 mm / 0.31 deg
   // apart (ringcal_bench_real_chessboard; 17.3 mm / 0.47 deg with the file as given).

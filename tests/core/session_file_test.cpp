@@ -103,7 +103,7 @@ TEST(SessionFile, TheSummaryRoundTripsAndADamagedOneIsRefused) {
   hint.yaw = -0.26;
   hint.pitch = 0.35;
   s.next_pose = hint;
-  s.warnings = {"only 2 poses: the result rests on each of them"};
+  s.Warn(ReasonCode::kTooFewPoses, "only 2 poses: the result rests on each of them");
   s.residual_rms = 0.002;
   s.rounds = 3;
   s.hole_shrink = 0.0017;
@@ -122,6 +122,7 @@ TEST(SessionFile, TheSummaryRoundTripsAndADamagedOneIsRefused) {
   EXPECT_FALSE(back.poses[1].loo_computed);
   EXPECT_EQ(back.poses[1].reason, "its residual is 1500 sigma");
   EXPECT_EQ(back.warnings, s.warnings);
+  EXPECT_EQ(back.warning_codes, s.warning_codes);
   EXPECT_EQ(back.rounds, 3);
   EXPECT_FALSE(back.edge_offset.has_value());
   ASSERT_TRUE(back.hole_shrink.has_value());
@@ -218,7 +219,7 @@ TEST(SessionFile, TheSummaryIsTheSavedOneOrRebuiltFromTheResult) {
   EXPECT_EQ((*s->covariance)(2, 2), 1e-6);
 
   extrinsic::CalibrateSummary kept;
-  kept.warnings = {"only 3 poses"};
+  kept.Warn(ReasonCode::kTooFewPoses, "only 3 poses");
   kept.residual_rms = 0.005;
   f.summary = kept;
   s = SavedSummary(f);

@@ -131,8 +131,7 @@ TEST(SessionJoint, AFileTheLidarAgreesWithIsKept) {
   EXPECT_FALSE(b->joint_estimate());
   EXPECT_EQ(rb.result->intrinsics->fx, ra.result->intrinsics->fx);
   EXPECT_LT(TranslationDistance(rb.result->T_camera_lidar, ra.result->T_camera_lidar), 1e-9);
-  for (const std::string& w : rb.summary.warnings)
-    EXPECT_EQ(w.find("disagrees"), std::string::npos);
+  EXPECT_FALSE(rb.summary.Warned(ReasonCode::kIntrinsicsFileRefuted));
 }
 
 TEST(SessionJoint, AFileTheLidarRefutesIsReplacedWithAWarning) {
@@ -153,7 +152,7 @@ TEST(SessionJoint, AFileTheLidarRefutesIsReplacedWithAWarning) {
   EXPECT_NEAR(out.result->intrinsics->fx, truth.intrinsics->fx, 0.003 * truth.intrinsics->fx);
   EXPECT_LT(TranslationDistance(out.result->T_camera_lidar, truth.T_camera_lidar), 0.025);
   ASSERT_FALSE(out.summary.warnings.empty());
-  EXPECT_NE(out.summary.warnings.front().find("the intrinsics file disagrees"), std::string::npos)
+  EXPECT_EQ(out.summary.warning_codes.front(), ReasonCode::kIntrinsicsFileRefuted)
       << out.summary.warnings.front();
 }
 

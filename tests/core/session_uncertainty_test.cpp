@@ -51,13 +51,11 @@ TEST(SessionUncertainty, EstimatedIntrinsicsWidenTheOneSigmaToCoverTheirError) {
   // 56 mm off on this sample (the principal point 6 px off), against about 7 mm of 1-sigma from
   // the poses alone.
   EXPECT_LT(error.norm(), 3 * se.norm()) << error.transpose() << " vs " << se.transpose();
-  bool told = false;
-  for (const std::string& w : e.summary.warnings) told |= w.find("dominate") != std::string::npos;
-  EXPECT_TRUE(told);
+  EXPECT_TRUE(e.summary.Warned(ReasonCode::kIntrinsicsDominate));
   EXPECT_TRUE(std::any_of(logged.begin(), logged.end(), [](const std::string& l) {
     return l.find("dominate") != std::string::npos;
   }));
-  for (const std::string& w : g.summary.warnings) EXPECT_EQ(w.find("dominate"), std::string::npos);
+  EXPECT_FALSE(g.summary.Warned(ReasonCode::kIntrinsicsDominate));
 }
 
 TEST(EdgeCorrelation, WhiteNoiseIsNotInflatedAndAnAr1SequenceIsByItsKnownFactor) {
