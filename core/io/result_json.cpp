@@ -212,6 +212,11 @@ ordered_json ResultToTree(const CalibrationResult& r) {
   return j;
 }
 
+ReasonCode ReasonCodeFromTree(const json& value) {
+  if (!value.is_string()) return ReasonCode::kUnspecified;
+  return ReasonFromName(value.get<std::string>()).value_or(ReasonCode::kUnspecified);
+}
+
 std::optional<CalibrationResult> ResultFromTree(const json& j, std::string* error) {
   if (!j.is_object()) {
     *error = "not a ringcal result (the top level is not a mapping)";
@@ -383,9 +388,7 @@ std::optional<CalibrationResult> ResultFromTree(const json& j, std::string* erro
       // Codes came after the words: a file without one, or with one this version does not
       // know, reads as unspecified rather than refused.
       p.code = p.used ? ReasonCode::kOk : ReasonCode::kUnspecified;
-      if (!p.used && pj.contains("reason_code") && pj["reason_code"].is_string())
-        p.code =
-            ReasonFromName(pj["reason_code"].get<std::string>()).value_or(ReasonCode::kUnspecified);
+      if (!p.used) p.code = ReasonCodeFromTree(pj.value("reason_code", json()));
       if (!p.used && pj.contains("reason_side") && pj["reason_side"].is_string())
         p.side = ShownText(pj["reason_side"].get<std::string>());
       r.poses.push_back(p);

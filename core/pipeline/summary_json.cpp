@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "io/result_json.h"
+
 namespace ringcal::pipeline {
 
 using nlohmann::json;
@@ -161,9 +163,7 @@ std::optional<extrinsic::CalibrateSummary> SummaryFromTree(const json& j, std::s
         return std::nullopt;
       }
       v.code = v.used ? ReasonCode::kOk : ReasonCode::kUnspecified;  // older files have none
-      if (!v.used && p.contains("reason_code") && p["reason_code"].is_string())
-        v.code =
-            ReasonFromName(p["reason_code"].get<std::string>()).value_or(ReasonCode::kUnspecified);
+      if (!v.used) v.code = ReasonCodeFromTree(p.value("reason_code", json()));
       if (p.contains("loo_predicted") && p.contains("measured")) {
         extrinsic::Prediction pr;
         if (!Vector(p, "loo_predicted", &pr.predicted, why) ||
@@ -192,13 +192,9 @@ std::optional<extrinsic::CalibrateSummary> SummaryFromTree(const json& j, std::s
     // reads as unspecified.
     const bool coded = j.contains("warning_codes") && j["warning_codes"].is_array() &&
                        j["warning_codes"].size() == s.warnings.size();
-    for (size_t i = 0; i < s.warnings.size(); ++i) {
-      const json* c = coded ? &j["warning_codes"][i] : nullptr;
-      s.warning_codes.push_back(
-          c && c->is_string()
-              ? ReasonFromName(c->get<std::string>()).value_or(ReasonCode::kUnspecified)
-              : ReasonCode::kUnspecified);
-    }
+    for (size_t i = 0; i < s.warnings.size(); ++i)
+      s.warning_codes.push_back(coded ? ReasonCodeFromTree(j["warning_codes"][i])
+                                      : ReasonCode::kUnspecified);
   }
   double rounds = 0, edge = NAN, hole = NAN;
   if (!Number(j, "residual_rms", &s.residual_rms, why) || !Number(j, "rounds", &rounds, why) ||
