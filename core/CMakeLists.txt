@@ -31,6 +31,7 @@ add_library(ringcal_core STATIC
   camera/target_intrinsics.cpp
   common/files.cpp
   common/reason.cpp
+  common/status.cpp
   common/option_check.cpp
   common/staged_outputs.cpp
   common/text_limits.cpp

@@ -17,9 +17,14 @@ void WarnUnreadScans(const std::string& pose_id, const std::vector<std::string>&
     std::cerr << "ringcal: warning: pose '" << pose_id << "': a scan is left out: " << why << "\n";
 }
 
-int BadInput(const std::string& message) {
-  std::cerr << "ringcal: error: " << message << "\n";
+int BadInput(const Status& status) {
+  std::cerr << "ringcal: error [" << StatusCodeName(status.code()) << "]: " << status.message()
+            << "\n";
   return kExitBadInput;
+}
+
+int BadInput(StatusCode code, const std::string& message) {
+  return BadInput(Status::Error(code, message));
 }
 
 int Run(int argc, char** argv) {
@@ -35,8 +40,8 @@ int Run(int argc, char** argv) {
     app.set_version_flag("--version", std::string(kSoftware));
     app.require_subcommand(1);
     app.footer(
-        "Exit status: 0 success, 2 bad input (the file and the reason on stderr), 3 calibration "
-        "not possible.\nFile formats: docs/formats.md.");
+        "Exit status: 0 success, 2 bad input (the file, the reason and its kind on stderr), 3 "
+        "calibration not possible.\nFile formats: docs/formats.md.");
     bool verbose = false;
     app.add_flag("-v,--verbose", verbose, "Log debug messages");
 

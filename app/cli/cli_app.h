@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "common/status.h"
+
 namespace CLI {
 class App;
 }
@@ -18,8 +20,14 @@ inline constexpr int kExitCannotCalibrate = 3;  // too few usable poses, degener
 // Parses argv, runs the subcommand, returns the exit status. Never throws.
 int Run(int argc, char** argv);
 
-// "ringcal: error: <message>" on stderr; returns kExitBadInput.
-int BadInput(const std::string& message);
+// "ringcal: error [<kind>]: <message>" on stderr, the kind being the status code's name (what a
+// script compares; docs/formats.md lists them); returns kExitBadInput.
+int BadInput(const Status& status);
+int BadInput(StatusCode code, const std::string& message);
+template <typename T>
+int BadInput(const StatusOr<T>& failed) {
+  return BadInput(failed.status());
+}
 
 // "ringcal: warning: pose 'ID': a scan is left out: <why>" for each scan of the pose that could
 // not be read: the pose goes on with the others, but the user hears which file and why.

@@ -46,7 +46,7 @@ struct CalibrateCommandOptions {
 Status NamedOptions(const CalibrateCommandOptions& c, pipeline::SessionOptions* options) {
   auto set = [&](const char* flag, const char* key, const ParameterValue& v) {
     const Status s = pipeline::FindParameter(key)->Set(v, options);
-    return s.ok() ? s : Status::Error(std::string(flag) + ": " + s.message());
+    return s.Prefixed(std::string(flag) + ": ");
   };
   if (!c.camera_model.empty())
     if (Status s = set("--camera-model", "camera_model", c.camera_model); !s.ok()) return s;
@@ -66,8 +66,9 @@ Status NamedOptions(const CalibrateCommandOptions& c, pipeline::SessionOptions* 
       for (auto [key, v] : {std::pair{"principal_point_x", x}, {"principal_point_y", y}})
         if (Status s = set("--principal-point", key, v); !s.ok()) return s;
     } else {
-      return Status::Error("--principal-point must be free, centre, given or X,Y in pixels, not '" +
-                           p + "'");
+      return Status::Error(
+          StatusCode::kBadValue,
+          "--principal-point must be free, centre, given or X,Y in pixels, not '" + p + "'");
     }
   }
   if (c.method_given)
@@ -83,39 +84,41 @@ int RunCalibrate(const CalibrateCommandOptions& c) {
   std::vector<ExportRequest> exports;
   for (const std::string& spec : c.exports) {
     auto request = ParseExportRequest(spec);
-    if (!request) return BadInput(request.message());
+    if (!request) return BadInput(request);
     exports.push_back(*request);
   }
   const std::string ext = std::filesystem::path(c.output).extension().string();
   if (ext != ".json" && ext != ".yaml" && ext != ".yml")
-    return BadInput("-o '" + c.output + "': the result file must end in .json, .yaml or .yml");
+    return BadInput(StatusCode::kBadValue,
+                    "-o '" + c.output + "': the result file must end in .json, .yaml or .yml");
 
   if (!c.report.empty()) {
     const std::filesystem::path report(c.report), folder = report.parent_path();
     const std::string rext = report.extension().string();
     if (rext != ".html" && rext != ".htm")
-      return BadInput("--report '" + c.report + "': the report file must end in .html");
+      return BadInput(StatusCode::kBadValue,
+                      "--report '" + c.report + "': the report file must end in .html");
     if (!folder.empty() && !std::filesystem::is_directory(folder))
-      return BadInput("--report '" + c.report + "': the folder '" + folder.string() +
-                      "' does not exist");
+      return BadInput(StatusCode::kNotFound, "--report '" + c.report + "': the folder '" +
+                                                 folder.string() + "' does not exist");
   }
 
   auto session =
       OpenDatasetArgument(c.dataset, c.intrinsics, c.sets,
                           [&](pipeline::SessionOptions* o) { return NamedOptions(c, o); });
-  if (!session) return BadInput(session.message());
+  if (!session) return BadInput(session);
   std::vector<std::filesystem::path> outputs{c.output};
   for (const ExportRequest& e : exports) outputs.push_back(e.path);
   if (!c.report.empty()) outputs.push_back(c.report);
   if (const Status clash = CheckOutputs(outputs, session->InputFiles()); !clash.ok())
-    return BadInput(clash.message());
+    return BadInput(clash);
   for (const std::filesystem::path& out : outputs)  // before minutes of solving, not after
-    if (const Status s = CheckWritable(out); !s.ok()) return BadInput(s.message());
+    if (const Status s = CheckWritable(out); !s.ok()) return BadInput(s);
   std::stringstream ids(c.reject);
   std::string id;
   while (std::getline(ids, id, ','))
     if (!id.empty() && !session->Reject(id))
-      return BadInput("--reject: no pose '" + id + "' in the dataset");
+      return BadInput(StatusCode::kNotFound, "--reject: no pose '" + id + "' in the dataset");
 
   ProgressLine progress;
   auto outcome = session->Solve(
@@ -142,12 +145,12 @@ int RunCalibrate(const CalibrateCommandOptions& c) {
   // fails here leaves none of them, and no earlier file half-replaced.
   StagedFiles files;
   auto result_text = ResultFileText(*outcome.result, c.output);
-  if (!result_text) return BadInput(result_text.message());
-  if (const Status s = files.Add(c.output, *result_text); !s.ok()) return BadInput(s.message());
+  if (!result_text) return BadInput(result_text);
+  if (const Status s = files.Add(c.output, *result_text); !s.ok()) return BadInput(s);
   for (const ExportRequest& e : exports) {
     auto text = ExportToText(e.format, *outcome.result);
-    if (!text) return BadInput(FileError(e.path, "not written: " + text.message()));
-    if (const Status s = files.Add(e.path, *text); !s.ok()) return BadInput(s.message());
+    if (!text) return BadInput(text.code(), FileError(e.path, "not written: " + text.message()));
+    if (const Status s = files.Add(e.path, *text); !s.ok()) return BadInput(s);
   }
   const std::string summary = pipeline::FormatSummary(outcome.summary, *outcome.result);
   if (!c.report.empty()) {
@@ -157,9 +160,9 @@ int RunCalibrate(const CalibrateCommandOptions& c) {
                       *session, *outcome.result, summary,
                       [&](const std::string& stage, double f) { drawing.Update(stage, f); }));
     drawing.Done();
-    if (!s.ok()) return BadInput(s.message());
+    if (!s.ok()) return BadInput(s);
   }
-  if (const Status s = files.Commit(); !s.ok()) return BadInput(s.message());
+  if (const Status s = files.Commit(); !s.ok()) return BadInput(s);
   std::fputs(summary.c_str(), stdout);
   std::printf("\nresult written to %s\n", c.output.c_str());
   if (!c.report.empty()) std::printf("report written to %s\n", c.report.c_str());

@@ -27,22 +27,22 @@ int RunCheck(const CheckOptions& o) {
   std::vector<std::string> warnings;
   auto dataset = OpenDataset(o.dataset, &warnings);
   for (const std::string& w : warnings) std::cerr << "ringcal: warning: " << w << "\n";
-  if (!dataset) return BadInput(dataset.message());
+  if (!dataset) return BadInput(dataset);
   if (!o.write_manifest.empty()) {
     if (const Status clash = CheckOutputs({o.write_manifest}, dataset->Files()); !clash.ok())
-      return BadInput(clash.message());
-    if (const Status s = CheckWritable(o.write_manifest); !s.ok()) return BadInput(s.message());
+      return BadInput(clash);
+    if (const Status s = CheckWritable(o.write_manifest); !s.ok()) return BadInput(s);
   }
 
   int problems = 0;
-  auto problem = [&](const std::string& message) {
-    std::cerr << "ringcal: error: " << message << "\n";
+  auto problem = [&](const Status& s) {
+    BadInput(s);  // printed like any bad input; the exit status comes once all are listed
     ++problems;
   };
   if (!dataset->camera.intrinsics.empty()) {
     auto k = ReadIntrinsics(dataset->Resolve(dataset->camera.intrinsics));
     if (!k)
-      problem(k.message());
+      problem(k.status());
     else
       std::cout << "intrinsics: fx " << k->fx << ", fy " << k->fy << ", cx " << k->cx << ", cy "
                 << k->cy << ", " << k->distortion.size() << " distortion coefficients\n";
@@ -56,14 +56,16 @@ int RunCheck(const CheckOptions& o) {
     std::string size = "-";
     auto image = ReadImage(dataset->Resolve(pose.image));
     if (!image)
-      problem("pose '" + pose.id + "': " + image.message());
+      problem(image.status().Prefixed("pose '" + pose.id + "': "));
     else
       size = std::to_string(image->cols) + "x" + std::to_string(image->rows);
     if (image && pose.image_roi) {
       const ImageRoi& r = *pose.image_roi;
       if (r.x >= image->cols || r.y >= image->rows)
-        problem("pose '" + pose.id + "': its image_roi starts at (" + std::to_string(r.x) + ", " +
-                std::to_string(r.y) + "), outside the " + size + " image");
+        problem(Status::Error(StatusCode::kInconsistent,
+                              "pose '" + pose.id + "': its image_roi starts at (" +
+                                  std::to_string(r.x) + ", " + std::to_string(r.y) +
+                                  "), outside the " + size + " image"));
     }
     const auto& box = dataset->LidarRoiOf(pose);
     const std::optional<LidarBox>& roi = box;  // none: everywhere
@@ -72,7 +74,7 @@ int RunCheck(const CheckOptions& o) {
     for (const std::string& s : pose.scans) {
       auto scan = ReadScan(dataset->Resolve(s));
       if (!scan) {
-        problem("pose '" + pose.id + "': " + scan.message());
+        problem(scan.status().Prefixed("pose '" + pose.id + "': "));
         continue;
       }
       points += scan->points.size();
@@ -80,16 +82,17 @@ int RunCheck(const CheckOptions& o) {
       for (const ScanPoint& p : scan->points) inside += !roi || roi->Contains(p.x, p.y, p.z);
     }
     if (box && points > 0 && inside == 0)
-      problem("pose '" + pose.id + "': none of its " + std::to_string(points) +
-              " scan points lies inside its lidar region of interest (" +
-              (pose.lidar_roi ? "lidar_roi" : "lidar.roi") + ")");
+      problem(Status::Error(StatusCode::kInconsistent,
+                            "pose '" + pose.id + "': none of its " + std::to_string(points) +
+                                " scan points lies inside its lidar region of interest (" +
+                                (pose.lidar_roi ? "lidar_roi" : "lidar.roi") + ")"));
     std::cout << std::setw(12) << pose.id << std::setw(12) << size << std::setw(7)
               << pose.scans.size() << std::setw(10) << points
               << (layers ? "from file" : "from elevation") << "\n";
   }
   if (!o.write_manifest.empty()) {
     const Status written = WriteDatasetManifest(*dataset, o.write_manifest);
-    if (!written.ok()) return BadInput(written.message());
+    if (!written.ok()) return BadInput(written);
     std::cout << "manifest written to " << o.write_manifest << "\n";
   }
   if (problems > 0) {

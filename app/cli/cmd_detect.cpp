@@ -23,15 +23,15 @@ struct DetectCommandOptions {
 
 int RunDetect(const DetectCommandOptions& c) {
   auto session = OpenDatasetArgument(c.dataset, c.intrinsics, c.sets);
-  if (!session) return BadInput(session.message());
+  if (!session) return BadInput(session);
   if (const Status clash = CheckOutputs({c.output}, session->InputFiles()); !clash.ok())
-    return BadInput(clash.message());
-  if (const Status s = CheckWritable(c.output); !s.ok()) return BadInput(s.message());
+    return BadInput(clash);
+  if (const Status s = CheckWritable(c.output); !s.ok()) return BadInput(s);
   ProgressLine progress;
   session->Detect(nullptr, [&](const std::string& stage, double f) { progress.Update(stage, f); });
   progress.Done();
   const Status s = WriteFileAtomically(c.output, pipeline::DetectionsToJson(*session));
-  if (!s.ok()) return BadInput(s.message());
+  if (!s.ok()) return BadInput(s);
   int usable = 0;
   std::printf("%-8s %-7s %-7s  %s\n", "pose", "lidar", "camera", "verdict");
   for (const pipeline::PoseState& p : session->poses()) {

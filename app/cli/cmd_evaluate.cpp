@@ -20,9 +20,9 @@ struct EvaluateOptions {
 
 int RunEvaluate(const EvaluateOptions& o) {
   auto result = ReadResult(o.result);
-  if (!result) return BadInput(result.message());
+  if (!result) return BadInput(result);
   auto truth = ReadResult(o.truth);
-  if (!truth) return BadInput(truth.message());
+  if (!truth) return BadInput(truth);
 
   const Rigid3& T = result->T_camera_lidar;
   const Rigid3& G = truth->T_camera_lidar;

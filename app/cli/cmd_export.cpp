@@ -21,38 +21,39 @@ struct ExportCommandOptions {
 
 int RunExport(const ExportCommandOptions& o) {
   if (o.exports.empty() && o.print.empty())
-    return BadInput("nothing to do: give --export FORMAT:FILE or --print FORMAT");
+    return BadInput(StatusCode::kBadValue,
+                    "nothing to do: give --export FORMAT:FILE or --print FORMAT");
   std::string why;
-  if (!o.frames.Check(&why)) return BadInput(why);
+  StatusCode code = StatusCode::kBadValue;
+  if (!o.frames.Check(&why, &code)) return BadInput(code, why);
   std::vector<ExportRequest> requests;
   for (const std::string& spec : o.exports) {
     auto request = ParseExportRequest(spec);
-    if (!request) return BadInput(request.message());
+    if (!request) return BadInput(request);
     requests.push_back(*request);
   }
   std::optional<ExportFormat> print;
   if (!o.print.empty()) {
     print = ExportFormatFromString(o.print);
-    if (!print) return BadInput("--print: unknown format '" + o.print + "'");
+    if (!print) return BadInput(StatusCode::kBadValue, "--print: unknown format '" + o.print + "'");
   }
   auto result = ReadResult(o.result);
-  if (!result) return BadInput(result.message());
+  if (!result) return BadInput(result);
   std::vector<std::filesystem::path> outputs;
   for (const ExportRequest& r : requests) outputs.push_back(r.path);
-  if (const Status clash = CheckOutputs(outputs, {o.result}); !clash.ok())
-    return BadInput(clash.message());
+  if (const Status clash = CheckOutputs(outputs, {o.result}); !clash.ok()) return BadInput(clash);
   StagedFiles files;  // every export whole, then all renamed into place: none on a failure
   for (const ExportRequest& r : requests) {
     auto text = ExportToText(r.format, *result, o.frames);
-    if (!text) return BadInput(FileError(r.path, "not written: " + text.message()));
-    if (const Status s = files.Add(r.path, *text); !s.ok()) return BadInput(s.message());
+    if (!text) return BadInput(text.code(), FileError(r.path, "not written: " + text.message()));
+    if (const Status s = files.Add(r.path, *text); !s.ok()) return BadInput(s);
   }
-  if (const Status s = files.Commit(); !s.ok()) return BadInput(s.message());
+  if (const Status s = files.Commit(); !s.ok()) return BadInput(s);
   for (const ExportRequest& r : requests)
     std::cerr << "ringcal: wrote " << ToString(r.format) << " to " << r.path.string() << "\n";
   if (print) {
     auto text = ExportToText(*print, *result, o.frames);
-    if (!text) return BadInput(text.message());
+    if (!text) return BadInput(text);
     std::cout << *text;
   }
   return kExitOk;

@@ -27,20 +27,19 @@ struct IntrinsicsCommandOptions {
 int RunIntrinsics(const IntrinsicsCommandOptions& c) {
   ChessboardOptions o;
   if (std::sscanf(c.chessboard.c_str(), "%dx%d", &o.columns, &o.rows) != 2)
-    return BadInput("--chessboard '" + c.chessboard +
-                    "' should be COLSxROWS inner corners, e.g. 9x6");
+    return BadInput(StatusCode::kBadValue, "--chessboard '" + c.chessboard +
+                                               "' should be COLSxROWS inner corners, e.g. 9x6");
   o.square = c.square;
   o.fix_aspect_ratio = c.fix_aspect;
   o.lens = c.lens == "fisheye" ? LensModel::kFisheye : LensModel::kPinhole;
   std::vector<std::filesystem::path> images(c.images.begin(), c.images.end());
-  if (const Status clash = CheckOutputs({c.output}, images); !clash.ok())
-    return BadInput(clash.message());
-  if (const Status s = CheckWritable(c.output); !s.ok()) return BadInput(s.message());
+  if (const Status clash = CheckOutputs({c.output}, images); !clash.ok()) return BadInput(clash);
+  if (const Status s = CheckWritable(c.output); !s.ok()) return BadInput(s);
   auto calib = CalibrateFromChessboards(images, o);
-  if (!calib) return BadInput(calib.message());
+  if (!calib) return BadInput(calib);
   for (const std::string& s : calib->skipped) std::cerr << "ringcal: warning: " << s << "\n";
   const Status s = WriteIntrinsicsOpenCv(calib->intrinsics, c.output);
-  if (!s.ok()) return BadInput(s.message());
+  if (!s.ok()) return BadInput(s);
   const Intrinsics& k = calib->intrinsics;
   std::printf(
       "%s  fx %.3f  fy %.3f  cx %.3f  cy %.3f  (%zu of %zu images, RMS %.3f px)\nwritten to %s\n",

@@ -26,15 +26,15 @@ struct OverlayCommandOptions {
 
 int RunOverlay(const OverlayCommandOptions& c) {
   auto result = ReadResult(c.result);
-  if (!result) return BadInput(result.message());
+  if (!result) return BadInput(result);
   std::vector<std::string> warnings;
   // Detected again as they were for the result (a file from before the result kept them: the
   // defaults).
   pipeline::SessionOptions options;
   if (const Status s = pipeline::ApplyParameterSettings(result->parameters, &options); !s.ok())
-    return BadInput(FileError(c.result, "its parameters: " + s.message()));
+    return BadInput(s.code(), FileError(c.result, "its parameters: " + s.message()));
   auto session = pipeline::Session::Open(c.dataset, {}, options, &warnings);
-  if (!session) return BadInput(session.message());
+  if (!session) return BadInput(session);
   const Intrinsics k = result->intrinsics ? *result->intrinsics : session->intrinsics();
   const Dataset& d = session->dataset();
   // One picture per pose, none of them an input (the folder may be the dataset's own), all
@@ -44,12 +44,11 @@ int RunOverlay(const OverlayCommandOptions& c) {
   std::vector<std::filesystem::path> pictures, inputs = session->InputFiles();
   for (const PoseEntry& pose : d.poses) pictures.push_back(out_dir / (pose.id + ".png"));
   inputs.push_back(c.result);
-  if (const Status clash = CheckOutputs(pictures, inputs); !clash.ok())
-    return BadInput(clash.message());
+  if (const Status clash = CheckOutputs(pictures, inputs); !clash.ok()) return BadInput(clash);
   StagedFiles files;
-  if (const Status s = files.MakeFolder(out_dir); !s.ok()) return BadInput(s.message());
+  if (const Status s = files.MakeFolder(out_dir); !s.ok()) return BadInput(s);
   for (const std::filesystem::path& p : pictures)
-    if (const Status s = CheckWritable(p); !s.ok()) return BadInput(s.message());
+    if (const Status s = CheckWritable(p); !s.ok()) return BadInput(s);
   ProgressLine progress;
   session->Detect(nullptr, [&](const std::string& stage, double f) { progress.Update(stage, f); });
   // A chessboard's boards as the result saw them: under its intrinsics (the corners' refit).
@@ -69,12 +68,12 @@ int RunOverlay(const OverlayCommandOptions& c) {
     cv::putText(picture, pose.id, cv::Point(8, 22), cv::FONT_HERSHEY_SIMPLEX, 0.6,
                 cv::Scalar(255, 255, 255), 2, cv::LINE_AA);
     auto bytes = EncodeImage(pictures[i], picture);
-    if (!bytes) return BadInput(bytes.message());
-    if (const Status s = files.Add(pictures[i], *bytes); !s.ok()) return BadInput(s.message());
+    if (!bytes) return BadInput(bytes);
+    if (const Status s = files.Add(pictures[i], *bytes); !s.ok()) return BadInput(s);
     ++written;
   }
   progress.Done();
-  if (const Status s = files.Commit(); !s.ok()) return BadInput(s.message());
+  if (const Status s = files.Commit(); !s.ok()) return BadInput(s);
   std::cout << written << " overlay images written to " << c.out_dir << "\n";
   return kExitOk;
 }

@@ -113,18 +113,21 @@ int RunSimulate(const SimulateCommandOptions& c) {
   sim::SimulationOptions o =
       c.preset == "paper" ? sim::SimulationOptions::Paper() : sim::SimulationOptions::Default();
   o.seed = c.seed;
-  if (const std::string bad = ApplyChessboard(c, &o); !bad.empty()) return BadInput(bad);
+  if (const std::string bad = ApplyChessboard(c, &o); !bad.empty())
+    return BadInput(StatusCode::kBadValue, bad);
   auto lidar = sim::LidarPreset(c.lidar);
-  if (!lidar) return BadInput("--lidar: " + lidar.message());
+  if (!lidar) return BadInput(lidar.status().Prefixed("--lidar: "));
   o.lidar = *lidar;
   if (c.layers && !o.lidar.elevation_table_deg.empty())
-    return BadInput("--layers sets the paper lidar's uniform fan; --lidar " + c.lidar +
-                    " has its own elevation table");
+    return BadInput(StatusCode::kInconsistent,
+                    "--layers sets the paper lidar's uniform fan; --lidar " + c.lidar +
+                        " has its own elevation table");
   if (c.layers && o.lidar.pattern == sim::ScanPattern::kRosette)
-    return BadInput("--layers: --lidar " + c.lidar + " has no layers");
+    return BadInput(StatusCode::kInconsistent, "--layers: --lidar " + c.lidar + " has no layers");
   if (c.scan_time) {
     if (o.lidar.pattern != sim::ScanPattern::kRosette)
-      return BadInput("--scan-time is the integration time of a non-repetitive lidar (livox-*)");
+      return BadInput(StatusCode::kInconsistent,
+                      "--scan-time is the integration time of a non-repetitive lidar (livox-*)");
     o.lidar.rosette.scan_time_s = *c.scan_time;
   }
   if (c.no_ring_field) o.lidar.ring_field = false;
@@ -144,29 +147,31 @@ int RunSimulate(const SimulateCommandOptions& c) {
   if (c.lens == "fisheye") o.camera = sim::SimulationOptions::FisheyeCamera();
   if (c.field_of_view) {
     if (c.lens != "fisheye")
-      return BadInput("--field-of-view is a fisheye lens's (--lens fisheye)");
+      return BadInput(StatusCode::kInconsistent,
+                      "--field-of-view is a fisheye lens's (--lens fisheye)");
     o.render.field_of_view_deg = *c.field_of_view;
   }
   if (c.focal) {
-    if (!(*c.focal > 0)) return BadInput("--focal must be positive");
+    if (!(*c.focal > 0)) return BadInput(StatusCode::kBadValue, "--focal must be positive");
     o.camera.fy *= *c.focal / o.camera.fx;
     o.camera.fx = *c.focal;
   }
   if (!c.distortion.empty()) {
     o.camera.distortion.clear();
     if (!ParseNumbers(c.distortion, &o.camera.distortion))
-      return BadInput("--distortion '" + c.distortion + "' should be numbers separated by commas");
+      return BadInput(StatusCode::kBadValue,
+                      "--distortion '" + c.distortion + "' should be numbers separated by commas");
   }
   for (const std::string& f : c.faults) {
     const std::string bad = ApplyFault(f, &o.faults);
-    if (!bad.empty()) return BadInput(bad);
+    if (!bad.empty()) return BadInput(StatusCode::kBadValue, bad);
   }
   ProgressLine progress;
   auto summary = sim::SimulateDataset(
       o, c.out_dir, c.ground_truth,
       [&](const std::string& stage, double fraction) { progress.Update(stage, fraction); });
   progress.Done();
-  if (!summary) return BadInput(summary.message());
+  if (!summary) return BadInput(summary);
   std::cout << "simulated " << summary->poses << " poses x " << o.scans_per_pose << " scans in "
             << summary->seconds << " s\n"
             << "dataset:      " << summary->dataset.string() << "\n"

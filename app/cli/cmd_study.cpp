@@ -41,17 +41,17 @@ int RunStudyCommand(const StudyCommandOptions& c) {
   o.focal_noise = c.focal_noise_percent / 100;
   o.centre_noise_px = c.centre_noise_px;
   std::string why;
-  if (!o.Check(&why)) return BadInput(why);
+  if (!o.Check(&why)) return BadInput(StatusCode::kBadValue, why);
   // Before the trials, not after them: a folder that cannot take the result fails at once.
   const Status folder = CheckNewFolder(c.out_dir);
-  if (!folder) return BadInput(folder.message());
+  if (!folder) return BadInput(folder);
   ProgressLine progress;
   auto result = sim::RunStudy(
       o, [&](const std::string& stage, double fraction) { progress.Update(stage, fraction); });
   progress.Done();
-  if (!result) return BadInput(result.message());
+  if (!result) return BadInput(result);
   const Status written = sim::WriteStudy(*result, c.out_dir);
-  if (!written) return BadInput(written.message());
+  if (!written) return BadInput(written);
   std::cout << "study: " << o.trials << " trials x " << o.rig.poses << " poses, intrinsics "
             << sim::ToString(o.intrinsics) << ", " << result->rows.size() << " solves in "
             << result->seconds << " s\n"

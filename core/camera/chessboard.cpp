@@ -44,7 +44,7 @@ bool ChessboardOptions::Check(std::string* why) const {
 StatusOr<ChessboardCalibration> CalibrateFromChessboards(
     const std::vector<std::filesystem::path>& images, const ChessboardOptions& o) {
   std::string why;
-  if (!o.Check(&why)) return Status::Error(why);
+  if (!o.Check(&why)) return Status::Error(StatusCode::kBadValue, why);
   const cv::Size pattern(o.columns, o.rows);
   std::vector<cv::Point3f> board;
   for (int r = 0; r < o.rows; ++r)
@@ -59,7 +59,8 @@ StatusOr<ChessboardCalibration> CalibrateFromChessboards(
     if (!image) return image.status();
     if (size.area() == 0) size = image->size();
     if (image->size() != size)
-      return Status::Error(FileError(path, "its size differs from the first image's"));
+      return Status::Error(StatusCode::kInconsistent,
+                           FileError(path, "its size differs from the first image's"));
     std::vector<cv::Point2f> found;
     if (!cv::findChessboardCorners(*image, pattern, found,
                                    cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE)) {
@@ -83,9 +84,10 @@ StatusOr<ChessboardCalibration> CalibrateFromChessboards(
   // leave them to each other.
   constexpr size_t kMinViews = 3, kRecommendedViews = 10;
   if (corners.size() < kMinViews)
-    return Status::Error("the chessboard was found in " + std::to_string(corners.size()) +
-                         " images; " + std::to_string(kMinViews) + " are needed at least (" +
-                         std::to_string(kRecommendedViews) + " or more recommended)");
+    return Status::Error(StatusCode::kTooFew,
+                         "the chessboard was found in " + std::to_string(corners.size()) +
+                             " images; " + std::to_string(kMinViews) + " are needed at least (" +
+                             std::to_string(kRecommendedViews) + " or more recommended)");
   cv::Mat K = cv::Mat::eye(3, 3, CV_64F), D;
   std::vector<cv::Mat> rvecs, tvecs;
   const bool fisheye = o.lens == LensModel::kFisheye;
@@ -103,7 +105,7 @@ StatusOr<ChessboardCalibration> CalibrateFromChessboards(
       out.rms_px = cv::calibrateCamera(object, corners, size, K, D, rvecs, tvecs, flags);
     }
   } catch (const cv::Exception& e) {
-    return Status::Error("OpenCV's calibration failed: " + e.msg);
+    return Status::Error(StatusCode::kNotDetermined, "OpenCV's calibration failed: " + e.msg);
   }
   Intrinsics& k = out.intrinsics;
   k.lens = o.lens;
@@ -117,7 +119,8 @@ StatusOr<ChessboardCalibration> CalibrateFromChessboards(
   k.image_width = size.width;
   k.image_height = size.height;
   if (!k.Check(&why))
-    return Status::Error("the chessboard calibration gave unusable intrinsics: " + why);
+    return Status::Error(StatusCode::kNotDetermined,
+                         "the chessboard calibration gave unusable intrinsics: " + why);
   return out;
 }
 

@@ -25,14 +25,20 @@ std::string LowerExtension(const fs::path& path) {
 Status CheckRegularFile(const fs::path& path) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
-  if (!fs::exists(status)) return Status::Error(FileError(path, "file does not exist"));
-  if (fs::is_directory(status)) return Status::Error(FileError(path, "is a folder, not a file"));
+  if (!fs::exists(status))
+    return Status::Error(StatusCode::kNotFound, FileError(path, "file does not exist"));
+  if (fs::is_directory(status))
+    return Status::Error(StatusCode::kNotAFile, FileError(path, "is a folder, not a file"));
   if (!fs::is_regular_file(status))
-    return Status::Error(FileError(
-        path, "is not a regular file (a pipe, a device or a socket): ringcal reads only files"));
+    return Status::Error(
+        StatusCode::kNotAFile,
+        FileError(
+            path,
+            "is not a regular file (a pipe, a device or a socket): ringcal reads only files"));
   const std::uintmax_t size = fs::file_size(path, ec);
   if (!ec && size > kMaxInputFileBytes)
     return Status::Error(
+        StatusCode::kTooLarge,
         FileError(path, "is " + std::to_string(size >> 20) + " MiB, larger than the " +
                             std::to_string(kMaxInputFileBytes >> 20) + " MiB ringcal reads"));
   return Status::Ok();
@@ -41,9 +47,10 @@ Status CheckRegularFile(const fs::path& path) {
 StatusOr<std::string> ReadFileBytes(const fs::path& path) {
   if (Status regular = CheckRegularFile(path); !regular.ok()) return regular;
   std::ifstream in(path, std::ios::binary);
-  if (!in) return Status::Error(FileError(path, "cannot be opened for reading"));
+  if (!in)
+    return Status::Error(StatusCode::kUnreadable, FileError(path, "cannot be opened for reading"));
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) return Status::Error(FileError(path, "read error"));
+  if (in.bad()) return Status::Error(StatusCode::kUnreadable, FileError(path, "read error"));
   return bytes;
 }
 
@@ -73,9 +80,13 @@ Status CheckOutputs(const std::vector<fs::path>& outputs, const std::vector<fs::
   for (const fs::path& out : outputs) {
     const fs::path k = key(out);
     for (const fs::path& in : input_keys)
-      if (k == in) return Status::Error(FileError(out, "is an input of this run; not overwritten"));
+      if (k == in)
+        return Status::Error(StatusCode::kWouldOverwrite,
+                             FileError(out, "is an input of this run; not overwritten"));
     for (const fs::path& other : seen)
-      if (k == other) return Status::Error(FileError(out, "is named for two outputs of this run"));
+      if (k == other)
+        return Status::Error(StatusCode::kWouldOverwrite,
+                             FileError(out, "is named for two outputs of this run"));
     seen.push_back(k);
   }
   return Status::Ok();

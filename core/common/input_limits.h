@@ -15,4 +15,9 @@ constexpr int kMaxLidarLayers = 1024;
 // bound also keeps the int casts of coordinates read as doubles safe.
 constexpr int kMaxImageSidePx = 100000;
 
+// Poses a dataset may hold (a manifest's list, a folder's pairs, a simulated dataset): a
+// calibration takes six to some tens; a thousand is a folder of a recording's frames paired by
+// mistake, and each pose costs its detection's time and memory.
+constexpr int kMaxPoses = 1000;
+
 }  // namespace ringcal

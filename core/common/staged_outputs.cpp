@@ -46,6 +46,7 @@ Status WriteAll(const fs::path& target, const fs::path& temporary, const std::st
   const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0)
     return Status::Error(
+        StatusCode::kWriteFailed,
         FileError(target, std::string("cannot be written: ") + std::strerror(errno)));
   size_t written = 0;
   while (written < content.size()) {
@@ -54,17 +55,18 @@ Status WriteAll(const fs::path& target, const fs::path& temporary, const std::st
       if (errno == EINTR) continue;
       const std::string reason = std::strerror(errno);
       ::close(fd);
-      return Status::Error(FileError(target, "write failed: " + reason));
+      return Status::Error(StatusCode::kWriteFailed, FileError(target, "write failed: " + reason));
     }
     written += static_cast<size_t>(n);
   }
   if (::fsync(fd) != 0) {
     const std::string reason = std::strerror(errno);
     ::close(fd);
-    return Status::Error(FileError(target, "write failed: " + reason));
+    return Status::Error(StatusCode::kWriteFailed, FileError(target, "write failed: " + reason));
   }
   if (::close(fd) != 0)
-    return Status::Error(FileError(target, std::string("write failed: ") + std::strerror(errno)));
+    return Status::Error(StatusCode::kWriteFailed,
+                         FileError(target, std::string("write failed: ") + std::strerror(errno)));
   return Status::Ok();
 }
 
@@ -74,11 +76,14 @@ Status CheckWritable(const fs::path& path) {
   std::error_code ec;
   const fs::path dir = FolderOf(path);
   if (!fs::is_directory(dir, ec))
-    return Status::Error(FileError(path, "its folder '" + dir.string() + "' does not exist"));
+    return Status::Error(StatusCode::kNotFound,
+                         FileError(path, "its folder '" + dir.string() + "' does not exist"));
   const fs::file_status existing = fs::status(path, ec);
   if (fs::exists(existing) && !fs::is_regular_file(existing))
-    return Status::Error(FileError(
-        path, "is not a regular file (a folder, a device, a pipe or a socket): not replaced"));
+    return Status::Error(
+        StatusCode::kNotAFile,
+        FileError(path,
+                  "is not a regular file (a folder, a device, a pipe or a socket): not replaced"));
   return Status::Ok();
 }
 
@@ -111,12 +116,14 @@ Status StagedFiles::MakeFolder(const fs::path& dir) {
   std::error_code ec;
   if (fs::is_directory(dir, ec)) return Status::Ok();
   if (fs::exists(fs::symlink_status(dir, ec)))
-    return Status::Error(FileError(dir, "exists and is not a folder"));
+    return Status::Error(StatusCode::kNotAFile, FileError(dir, "exists and is not a folder"));
   if (!fs::is_directory(FolderOf(dir), ec))
     return Status::Error(
+        StatusCode::kNotFound,
         FileError(dir, "its folder '" + FolderOf(dir).string() + "' does not exist"));
   if (!fs::create_directory(dir, ec) || ec)
-    return Status::Error(FileError(dir, "cannot create the folder: " + ec.message()));
+    return Status::Error(StatusCode::kWriteFailed,
+                         FileError(dir, "cannot create the folder: " + ec.message()));
   made_folders_.push_back(dir);
   return Status::Ok();
 }
@@ -146,6 +153,7 @@ Status StagedFiles::Commit() {
     Status s = CheckWritable(e.path);
     if (s.ok() && ::rename(e.temporary.c_str(), e.path.c_str()) != 0)
       s = Status::Error(
+          StatusCode::kWriteFailed,
           FileError(e.path, std::string("cannot replace the file: ") + std::strerror(errno)));
     if (!s.ok()) {
       // What is renamed is whole and stays; the rest is removed by the destructor.
@@ -161,9 +169,11 @@ Status CheckNewFolder(const fs::path& dir) {
   std::error_code ec;
   if (fs::exists(fs::symlink_status(dir, ec)) &&
       !(fs::is_directory(dir, ec) && fs::is_empty(dir, ec)))
-    return Status::Error(FileError(dir, "exists and is not an empty folder; not overwritten"));
+    return Status::Error(StatusCode::kWouldOverwrite,
+                         FileError(dir, "exists and is not an empty folder; not overwritten"));
   if (!fs::is_directory(FolderOf(dir), ec))
     return Status::Error(
+        StatusCode::kNotFound,
         FileError(dir, "its folder '" + FolderOf(dir).string() + "' does not exist"));
   return Status::Ok();
 }
@@ -177,8 +187,9 @@ StagedFolder::StagedFolder(fs::path dir) : dir_(std::move(dir)) {
   std::error_code ec;
   // create_directory fails on anything already there: a staging folder is only ever our own.
   if (!fs::create_directory(staging, ec) || ec) {
-    status_ = Status::Error(FileError(
-        dir_, "cannot create the folder beside it: " + (ec ? ec.message() : "the name is taken")));
+    status_ = Status::Error(StatusCode::kWriteFailed,
+                            FileError(dir_, "cannot create the folder beside it: " +
+                                                (ec ? ec.message() : "the name is taken")));
     return;
   }
   staging_ = staging;
@@ -195,7 +206,7 @@ Status StagedFolder::Unstaged(const Status& s) const {
   const std::string from = staging_.string(), to = dir_.string();
   for (size_t at = message.find(from); at != std::string::npos; at = message.find(from, at))
     message.replace(at, from.size(), to), at += to.size();
-  return Status::Error(message);
+  return Status::Error(s.code(), message);
 }
 
 Status StagedFolder::Commit() {
@@ -203,7 +214,9 @@ Status StagedFolder::Commit() {
   std::error_code ec;
   if (fs::is_directory(dir_, ec)) fs::remove(dir_, ec);  // the empty one CheckNewFolder allowed
   fs::rename(staging_, dir_, ec);
-  if (ec) return Status::Error(FileError(dir_, "cannot create the folder: " + ec.message()));
+  if (ec)
+    return Status::Error(StatusCode::kWriteFailed,
+                         FileError(dir_, "cannot create the folder: " + ec.message()));
   committed_ = true;
   return Status::Ok();
 }

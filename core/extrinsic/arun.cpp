@@ -19,7 +19,8 @@ StatusOr<Rigid3> ArunInitialGuess(const std::vector<PosePair>& poses, const Arun
     for (const FeaturePair& f : p.features) pairs.push_back(&f);
   const size_t n = pairs.size();
   if (n < 3 && !(o.normal_weight > 0 && n >= 2))
-    return Status::Error("the initial guess needs 3 poses at least, got " + std::to_string(n));
+    return Status::Error(StatusCode::kTooFew,
+                         "the initial guess needs 3 poses at least, got " + std::to_string(n));
   Eigen::Vector3d lbar = Eigen::Vector3d::Zero(), cbar = Eigen::Vector3d::Zero();
   for (const FeaturePair* p : pairs) lbar += p->lidar.centre, cbar += p->camera.centre;
   lbar /= static_cast<double>(n);
@@ -40,7 +41,8 @@ StatusOr<Rigid3> ArunInitialGuess(const std::vector<PosePair>& poses, const Arun
   D(2, 2) = (V * U.transpose()).determinant() < 0 ? -1.0 : 1.0;  // a reflection is not a rotation
   const Eigen::Matrix3d R = V * D * U.transpose();               // eq. 17
   const Eigen::Vector3d t = cbar - R * lbar;                     // eq. 18
-  if (!R.allFinite() || !t.allFinite()) return Status::Error("the initial guess is not finite");
+  if (!R.allFinite() || !t.allFinite())
+    return Status::Error(StatusCode::kNotDetermined, "the initial guess is not finite");
   return Rigid3(R, t);
 }
 

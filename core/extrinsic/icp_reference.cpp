@@ -28,7 +28,8 @@ StatusOr<Rigid3> IcpReference(const std::vector<PosePair>& poses, const Rigid3& 
   for (const PosePair& pose : poses)
     for (const FeaturePair& p : pose.features) {
       if (!p.lidar.IsCircle() || !p.camera.IsCircle())
-        return Status::Error("the ICP reference matches circles only; this target has none");
+        return Status::Error(StatusCode::kUnsupported,
+                             "the ICP reference matches circles only; this target has none");
       for (const Eigen::Vector3d& q : SampleCircle(p.lidar, points_per_circle))
         source->push_back(
             pcl::PointXYZ(q.cast<float>().x(), q.cast<float>().y(), q.cast<float>().z()));
@@ -45,7 +46,8 @@ StatusOr<Rigid3> IcpReference(const std::vector<PosePair>& poses, const Rigid3& 
   icp.setMaxCorrespondenceDistance(kIcpMaxCorrespondenceM);
   pcl::PointCloud<pcl::PointXYZ> aligned;
   icp.align(aligned, initial.Matrix());
-  if (!icp.hasConverged()) return Status::Error("PCL's ICP did not converge");
+  if (!icp.hasConverged())
+    return Status::Error(StatusCode::kNotDetermined, "PCL's ICP did not converge");
   const Eigen::Matrix4d m = icp.getFinalTransformation();
   return Rigid3::FromMatrix(m, kIcpOrthonormality);
 }

@@ -23,12 +23,14 @@ Rigid3::Rigid3(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translati
     : rotation_(Canonical(Eigen::Quaterniond(rotation))), translation_(translation) {}
 
 StatusOr<Rigid3> Rigid3::FromMatrix(const Eigen::Matrix4d& m, double tolerance) {
-  if (!m.allFinite()) return Status::Error("the transform holds NaN or infinite values");
+  if (!m.allFinite())
+    return Status::Error(StatusCode::kBadValue, "the transform holds NaN or infinite values");
   if (m.row(3).head<3>().cwiseAbs().maxCoeff() > tolerance || std::abs(m(3, 3) - 1.0) > tolerance)
-    return Status::Error("the last row of the 4x4 transform is not [0 0 0 1]");
+    return Status::Error(StatusCode::kBadValue,
+                         "the last row of the 4x4 transform is not [0 0 0 1]");
   const Eigen::Matrix3d r = m.topLeftCorner<3, 3>();
   std::string why;
-  if (!IsRotationMatrix(r, tolerance, &why)) return Status::Error(why);
+  if (!IsRotationMatrix(r, tolerance, &why)) return Status::Error(StatusCode::kBadValue, why);
   return Rigid3(NearestRotation(r), m.topRightCorner<3, 1>());
 }
 

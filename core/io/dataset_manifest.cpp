@@ -67,37 +67,45 @@ void EmitLidarBox(YAML::Emitter& out, const char* key, const LidarBox& box) {
 
 // Checks that `relative` names an existing file inside `root`; returns the reason otherwise.
 // With `missing` set, a path that is inside but names nothing is not refused: *missing says so.
-std::string CheckInside(const fs::path& root, const std::string& relative,
-                        std::string* missing = nullptr) {
-  if (relative.empty()) return "an empty path";
+Status CheckInside(const fs::path& root, const std::string& relative,
+                   std::string* missing = nullptr) {
+  if (relative.empty()) return Status::Error(StatusCode::kBadValue, "an empty path");
   const fs::path rel(relative);
-  if (rel.is_absolute()) return "'" + relative + "' is an absolute path; paths must be relative";
+  if (rel.is_absolute())
+    return Status::Error(StatusCode::kBadValue,
+                         "'" + relative + "' is an absolute path; paths must be relative");
   std::error_code ec;
   const fs::path full = fs::weakly_canonical(root / rel, ec);
   const fs::path base = fs::weakly_canonical(root, ec);
   auto [b, f] = std::mismatch(base.begin(), base.end(), full.begin(), full.end());
-  if (b != base.end()) return "'" + relative + "' points outside the dataset folder";
+  if (b != base.end())
+    return Status::Error(StatusCode::kBadValue,
+                         "'" + relative + "' points outside the dataset folder");
   if (!fs::exists(full, ec)) {
-    if (!missing) return "'" + relative + "' does not exist";
+    if (!missing) return Status::Error(StatusCode::kNotFound, "'" + relative + "' does not exist");
     *missing = "'" + relative + "' does not exist";
-    return "";
+    return Status::Ok();
   }
-  if (fs::is_directory(full, ec)) return "'" + relative + "' is a folder, not a file";
-  return "";
+  if (fs::is_directory(full, ec))
+    return Status::Error(StatusCode::kNotAFile, "'" + relative + "' is a folder, not a file");
+  return Status::Ok();
 }
 
 StatusOr<Dataset> ParseManifest(const YAML::Node& doc, const fs::path& manifest,
                                 std::vector<std::string>* warnings) {
-  auto error = [&](const std::string& reason) {
-    return Status::Error(FileError(manifest, reason));
+  auto error = [&](StatusCode code, const std::string& reason) {
+    return Status::Error(code, FileError(manifest, reason));
   };
-  if (!doc.IsMap()) return error("the manifest is not a YAML mapping of keys");
+  if (!doc.IsMap())
+    return error(StatusCode::kMalformed, "the manifest is not a YAML mapping of keys");
   std::string err;
   const auto format = yaml::Get<std::string>(doc["format"], "format", "a string", &err);
   if (!format)
-    return error("key 'format' is missing (expected '" + std::string(kDatasetFormat) + "')");
+    return error(StatusCode::kNotFound,
+                 "key 'format' is missing (expected '" + std::string(kDatasetFormat) + "')");
   if (*format != kDatasetFormat)
-    return error("format is '" + *format + "', this ringcal reads '" + kDatasetFormat + "'");
+    return error(StatusCode::kUnsupported,
+                 "format is '" + *format + "', this ringcal reads '" + kDatasetFormat + "'");
   yaml::WarnUnknownKeys(doc, {"format", "target", "camera", "lidar", "poses"}, "", warnings);
 
   Dataset d;
@@ -106,16 +114,17 @@ StatusOr<Dataset> ParseManifest(const YAML::Node& doc, const fs::path& manifest,
   const YAML::Node target = doc["target"];
   if (target.IsDefined() && !target.IsNull()) {
     std::string why;
-    if (!ParseTarget(target, &d.target, warnings, &why)) return error(why);
+    StatusCode code = StatusCode::kBadValue;
+    if (!ParseTarget(target, &d.target, warnings, &why, &code)) return error(code, why);
   } else {
     warnings->push_back("no 'target' given; assuming " + DefaultRingRadiiText());
   }
   std::string why;
-  if (!d.target.Check(&why)) return error(why);
+  if (!d.target.Check(&why)) return error(StatusCode::kBadValue, why);
 
   const YAML::Node camera = doc["camera"];
   if (camera.IsDefined() && !camera.IsNull()) {
-    if (!camera.IsMap()) return error("key 'camera' should be a mapping");
+    if (!camera.IsMap()) return error(StatusCode::kBadValue, "key 'camera' should be a mapping");
     yaml::WarnUnknownKeys(camera, {"intrinsics", "image_width", "image_height"}, "camera.",
                           warnings);
     if (auto v = yaml::Get<std::string>(camera["intrinsics"], "camera.intrinsics", "a path", &err))
@@ -123,91 +132,103 @@ StatusOr<Dataset> ParseManifest(const YAML::Node& doc, const fs::path& manifest,
     const char* px = "a whole number of pixels";
     d.camera.image_width = yaml::Get<int>(camera["image_width"], "camera.image_width", px, &err);
     d.camera.image_height = yaml::Get<int>(camera["image_height"], "camera.image_height", px, &err);
-    if (!err.empty()) return error(err);
+    if (!err.empty()) return error(StatusCode::kBadValue, err);
     for (const auto& side : {d.camera.image_width, d.camera.image_height})
-      if (side && *side <= 0) return error("camera image size must be positive");
+      if (side && *side <= 0)
+        return error(StatusCode::kBadValue, "camera image size must be positive");
     if (!d.camera.intrinsics.empty()) {
-      const std::string bad = CheckInside(d.root, d.camera.intrinsics);
-      if (!bad.empty()) return error("camera intrinsics: " + bad);
+      const Status bad = CheckInside(d.root, d.camera.intrinsics);
+      if (!bad.ok()) return error(bad.code(), "camera intrinsics: " + bad.message());
     }
   }
 
   const YAML::Node lidar = doc["lidar"];
   if (lidar.IsDefined() && !lidar.IsNull()) {
-    if (!lidar.IsMap()) return error("key 'lidar' should be a mapping");
+    if (!lidar.IsMap()) return error(StatusCode::kBadValue, "key 'lidar' should be a mapping");
     yaml::WarnUnknownKeys(lidar, {"layers", "roi"}, "lidar.", warnings);
     d.lidar.layers = yaml::Get<int>(lidar["layers"], "lidar.layers", "a whole number", &err);
-    if (!err.empty()) return error(err);
+    if (!err.empty()) return error(StatusCode::kBadValue, err);
     if (lidar["roi"].IsDefined() && !lidar["roi"].IsNull()) {
       d.lidar.roi = ParseLidarBox(lidar["roi"], "lidar.roi", &err);
-      if (!d.lidar.roi) return error(err);
+      if (!d.lidar.roi) return error(StatusCode::kBadValue, err);
     }
     if (d.lidar.layers && (*d.lidar.layers <= 0 || *d.lidar.layers > kMaxLidarLayers))
-      return error("lidar.layers must be 1 to " + std::to_string(kMaxLidarLayers));
+      return error(StatusCode::kBadValue,
+                   "lidar.layers must be 1 to " + std::to_string(kMaxLidarLayers));
   }
 
   const YAML::Node poses = doc["poses"];
-  if (!poses.IsDefined() || poses.IsNull()) return error("key 'poses' is missing");
-  if (!poses.IsSequence()) return error("key 'poses' should be a list of poses");
-  if (poses.size() == 0) return error("the list 'poses' is empty");
+  if (!poses.IsDefined() || poses.IsNull())
+    return error(StatusCode::kNotFound, "key 'poses' is missing");
+  if (!poses.IsSequence())
+    return error(StatusCode::kBadValue, "key 'poses' should be a list of poses");
+  if (poses.size() == 0) return error(StatusCode::kBadValue, "the list 'poses' is empty");
+  if (poses.size() > static_cast<size_t>(kMaxPoses))
+    return error(StatusCode::kTooLarge, "the list 'poses' holds " + std::to_string(poses.size()) +
+                                            " poses; ringcal reads at most " +
+                                            std::to_string(kMaxPoses));
   std::set<std::string> ids;
   for (size_t i = 0; i < poses.size(); ++i) {
     const YAML::Node p = poses[i];
     const std::string at = "poses[" + std::to_string(i) + "]";
-    if (!p.IsMap()) return error(at + " should be a mapping with id, image and scans");
+    if (!p.IsMap())
+      return error(StatusCode::kBadValue, at + " should be a mapping with id, image and scans");
     yaml::WarnUnknownKeys(p, {"id", "image", "scans", "image_roi", "lidar_roi"}, at + ".",
                           warnings);
     PoseEntry e;
     auto id = yaml::Get<std::string>(p["id"], at + ".id", "a string", &err);
-    if (!err.empty()) return error(err);
-    if (!id || id->empty()) return error(at + " has no 'id'");
-    if (!IsValidPoseId(*id, &why)) return error(at + ".id: " + why);
+    if (!err.empty()) return error(StatusCode::kBadValue, err);
+    if (!id || id->empty()) return error(StatusCode::kNotFound, at + " has no 'id'");
+    if (!IsValidPoseId(*id, &why)) return error(StatusCode::kBadValue, at + ".id: " + why);
     e.id = *id;
     const std::string pose = "pose '" + e.id + "'";
-    if (!ids.insert(e.id).second) return error(pose + ": the id is used twice");
+    if (!ids.insert(e.id).second)
+      return error(StatusCode::kInconsistent, pose + ": the id is used twice");
     auto image = yaml::Get<std::string>(p["image"], at + ".image", "a path", &err);
-    if (!err.empty()) return error(pose + ": " + err);
-    if (!image) return error(pose + " has no 'image'");
+    if (!err.empty()) return error(StatusCode::kBadValue, pose + ": " + err);
+    if (!image) return error(StatusCode::kNotFound, pose + " has no 'image'");
     e.image = *image;
     const YAML::Node scans = p["scans"];
-    if (!scans.IsDefined() || scans.IsNull()) return error(pose + " has no 'scans'");
+    if (!scans.IsDefined() || scans.IsNull())
+      return error(StatusCode::kNotFound, pose + " has no 'scans'");
     if (scans.IsScalar()) {
       e.scans.push_back(scans.Scalar());
     } else if (scans.IsSequence()) {
       for (size_t k = 0; k < scans.size(); ++k) {
         auto s = yaml::Get<std::string>(scans[k], at + ".scans", "a list of paths", &err);
-        if (!err.empty()) return error(pose + ": " + err);
+        if (!err.empty()) return error(StatusCode::kBadValue, pose + ": " + err);
         if (s) e.scans.push_back(*s);
       }
     } else {
-      return error(pose + ": 'scans' should be a list of paths");
+      return error(StatusCode::kBadValue, pose + ": 'scans' should be a list of paths");
     }
-    if (e.scans.empty()) return error(pose + ": the list 'scans' is empty");
+    if (e.scans.empty()) return error(StatusCode::kBadValue, pose + ": the list 'scans' is empty");
     const YAML::Node roi = p["image_roi"];
     if (roi.IsDefined() && !roi.IsNull()) {
       std::vector<double> v;
       for (size_t k = 0; roi.IsSequence() && k < roi.size(); ++k) {
         auto x = yaml::Get<double>(roi[k], at + ".image_roi", "a number", &err);
-        if (!err.empty()) return error(pose + ": " + err);
+        if (!err.empty()) return error(StatusCode::kBadValue, pose + ": " + err);
         v.push_back(x.value_or(-1));
       }
       ImageRoi r;
-      if (!ParseImageRoi(v, &r, &why)) return error(pose + ": image_roi " + why);
+      if (!ParseImageRoi(v, &r, &why))
+        return error(StatusCode::kBadValue, pose + ": image_roi " + why);
       e.image_roi = r;
     }
     if (p["lidar_roi"].IsDefined() && !p["lidar_roi"].IsNull()) {
       e.lidar_roi = ParseLidarBox(p["lidar_roi"], "lidar_roi", &err);
-      if (!e.lidar_roi) return error(pose + ": " + err);
+      if (!e.lidar_roi) return error(StatusCode::kBadValue, pose + ": " + err);
     }
     // A pose's file that is not there fails that pose when it is detected, not the dataset.
     std::string missing;
-    std::string bad = CheckInside(d.root, e.image, &missing);
-    if (!bad.empty()) return error(pose + " image: " + bad);
+    Status bad = CheckInside(d.root, e.image, &missing);
+    if (!bad.ok()) return error(bad.code(), pose + " image: " + bad.message());
     if (!missing.empty()) warnings->push_back(pose + " image: " + missing);
     for (const std::string& s : e.scans) {
       missing.clear();
       bad = CheckInside(d.root, s, &missing);
-      if (!bad.empty()) return error(pose + " scan: " + bad);
+      if (!bad.ok()) return error(bad.code(), pose + " scan: " + bad.message());
       if (!missing.empty()) warnings->push_back(pose + " scan: " + missing);
     }
     d.poses.push_back(std::move(e));
@@ -228,8 +249,9 @@ StatusOr<Dataset> ReadDatasetManifest(const fs::path& manifest_or_folder,
   auto bytes = ReadFileBytes(manifest);
   if (!bytes) return bytes.status();
   std::string err;
-  const YAML::Node doc = yaml::Parse(*bytes, &err);
-  if (!err.empty()) return Status::Error(FileError(manifest, err));
+  StatusCode code = StatusCode::kMalformed;
+  const YAML::Node doc = yaml::Parse(*bytes, &err, &code);
+  if (!err.empty()) return Status::Error(code, FileError(manifest, err));
   const size_t first_warning = warnings->size();
   auto dataset = ParseManifest(doc, manifest, warnings);
   for (size_t i = first_warning; i < warnings->size(); ++i)
@@ -274,13 +296,15 @@ Status WriteDatasetManifest(const Dataset& d, const fs::path& manifest_path) {
     out << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::EndMap;
-  if (!out.good()) return Status::Error(FileError(manifest_path, out.GetLastError()));
+  if (!out.good())
+    return Status::Error(StatusCode::kWriteFailed, FileError(manifest_path, out.GetLastError()));
   return WriteFileAtomically(manifest_path, std::string(out.c_str()) + "\n");
 }
 
 StatusOr<Dataset> OpenDataset(const fs::path& path, std::vector<std::string>* warnings) {
   std::error_code ec;
-  if (!fs::exists(path, ec)) return Status::Error(FileError(path, "does not exist"));
+  if (!fs::exists(path, ec))
+    return Status::Error(StatusCode::kNotFound, FileError(path, "does not exist"));
   if (fs::is_directory(path, ec) && !fs::exists(path / kManifestName, ec))
     return PairDatasetByStem(path, warnings);
   return ReadDatasetManifest(path, warnings);

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "common/files.h"
+#include "common/input_limits.h"
 #include "io/dataset.h"
 
 namespace ringcal {
@@ -19,7 +20,9 @@ StatusOr<Dataset> PairDatasetByStem(const fs::path& folder, std::vector<std::str
   std::vector<std::string> local;
   if (!warnings) warnings = &local;
   std::error_code ec;
-  if (!fs::is_directory(folder, ec)) return Status::Error(FileError(folder, "is not a folder"));
+  if (!fs::is_directory(folder, ec))
+    return Status::Error(fs::exists(folder, ec) ? StatusCode::kNotAFile : StatusCode::kNotFound,
+                         FileError(folder, "is not a folder"));
 
   std::map<std::string, std::string> images;  // stem -> file name
   std::vector<std::string> scans;
@@ -37,7 +40,9 @@ StatusOr<Dataset> PairDatasetByStem(const fs::path& folder, std::vector<std::str
       scans.push_back(name);
     }
   }
-  if (ec) return Status::Error(FileError(folder, "cannot list the folder: " + ec.message()));
+  if (ec)
+    return Status::Error(StatusCode::kUnreadable,
+                         FileError(folder, "cannot list the folder: " + ec.message()));
   std::sort(scans.begin(), scans.end());
 
   Dataset d;
@@ -73,9 +78,17 @@ StatusOr<Dataset> PairDatasetByStem(const fs::path& folder, std::vector<std::str
   for (const std::string& scan : scans)
     if (!used_scans.count(scan))
       warnings->push_back(FileError(folder / scan, "no image named like this scan, skipped"));
+  if (d.poses.size() > static_cast<size_t>(kMaxPoses))
+    return Status::Error(StatusCode::kTooLarge,
+                         FileError(folder, "pairs " + std::to_string(d.poses.size()) +
+                                               " images with scans; ringcal reads at most " +
+                                               std::to_string(kMaxPoses) + " poses"));
   if (d.poses.empty())
-    return Status::Error(FileError(
-        folder, "no dataset.yaml and no image/scan pairs (NAME.png with NAME.pcd or NAME_*.pcd)"));
+    return Status::Error(
+        StatusCode::kNotFound,
+        FileError(
+            folder,
+            "no dataset.yaml and no image/scan pairs (NAME.png with NAME.pcd or NAME_*.pcd)"));
   return d;
 }
 

@@ -31,10 +31,12 @@ StatusOr<Rigid3> ParseKitti(const std::string& text) {
     if (!out) continue;
     double v;
     while (ls >> v) out->push_back(v);
-    if (!ls.eof()) return Status::Error("line '" + key + "' holds something that is not a number");
+    if (!ls.eof())
+      return Status::Error(StatusCode::kBadValue,
+                           "line '" + key + "' holds something that is not a number");
   }
-  if (R.size() != 9) return Status::Error("no line 'R:' with 9 numbers");
-  if (T.size() != 3) return Status::Error("no line 'T:' with 3 numbers");
+  if (R.size() != 9) return Status::Error(StatusCode::kNotFound, "no line 'R:' with 9 numbers");
+  if (T.size() != 3) return Status::Error(StatusCode::kNotFound, "no line 'T:' with 3 numbers");
   Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) m(i, j) = R[3 * i + j];

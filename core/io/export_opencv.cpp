@@ -41,22 +41,24 @@ constexpr int kHomogeneousValues = 16;
 StatusOr<Rigid3> ReadMatrix4(const std::string& text, const char* key) {
   try {
     cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
-    if (!fs.isOpened()) return Status::Error("OpenCV cannot parse the text");
+    if (!fs.isOpened())
+      return Status::Error(StatusCode::kMalformed, "OpenCV cannot parse the text");
     const cv::FileNode node = fs[key];
-    if (const std::string bad = CheckOpenCvMatrix(node, key, kHomogeneousValues); !bad.empty())
-      return Status::Error(bad);
+    if (Status bad = CheckOpenCvMatrix(node, key, kHomogeneousValues); !bad.ok()) return bad;
     cv::Mat m;
     node >> m;
     if (m.rows != 4 || m.cols != 4)
-      return Status::Error(std::string("'") + key + "' should be a 4x4 matrix");
+      return Status::Error(StatusCode::kBadValue,
+                           std::string("'") + key + "' should be a 4x4 matrix");
     m.convertTo(m, CV_64F);
     Eigen::Matrix4d e;
     cv::cv2eigen(m, e);
     return Rigid3::FromMatrix(e);
   } catch (const cv::Exception& e) {
-    return Status::Error("OpenCV cannot parse the text: " + e.msg);
+    return Status::Error(StatusCode::kMalformed, "OpenCV cannot parse the text: " + e.msg);
   } catch (const std::exception& e) {  // its parser can give up with a std::length_error
-    return Status::Error(std::string("OpenCV cannot parse the text: ") + e.what());
+    return Status::Error(StatusCode::kMalformed,
+                         std::string("OpenCV cannot parse the text: ") + e.what());
   }
 }
 

@@ -30,8 +30,9 @@ StatusOr<Rigid3> ToCameraLidar(const Rigid3& T_parent_child, const std::string& 
                                const std::string& child, const ExportOptions& o) {
   if (parent == o.camera_frame && child == o.lidar_frame) return T_parent_child;
   if (parent == o.lidar_frame && child == o.camera_frame) return T_parent_child.Inverse();
-  return Status::Error("the frames are '" + parent + "' -> '" + child + "', expected '" +
-                       o.camera_frame + "' and '" + o.lidar_frame + "'");
+  return Status::Error(StatusCode::kInconsistent, "the frames are '" + parent + "' -> '" + child +
+                                                      "', expected '" + o.camera_frame + "' and '" +
+                                                      o.lidar_frame + "'");
 }
 
 std::string Comment(const Link& l) {
@@ -103,20 +104,24 @@ StatusOr<Rigid3> ParseRos(const std::string& text, const ExportOptions& o) {
     double v[7];
     const char* keys[7] = {"x", "y", "z", "qx", "qy", "qz", "qw"};
     for (int i = 0; i < 7; ++i) {
-      if (!flags.count(keys[i])) return Status::Error(std::string("no --") + keys[i] + " flag");
+      if (!flags.count(keys[i]))
+        return Status::Error(StatusCode::kNotFound, std::string("no --") + keys[i] + " flag");
       char* end = nullptr;
       v[i] = std::strtod(flags[keys[i]].c_str(), &end);
-      if (*end != '\0') return Status::Error(std::string("--") + keys[i] + " is not a number");
+      if (*end != '\0')
+        return Status::Error(StatusCode::kBadValue,
+                             std::string("--") + keys[i] + " is not a number");
     }
     if (!flags.count("frame-id") || !flags.count("child-frame-id"))
-      return Status::Error("no --frame-id or --child-frame-id");
+      return Status::Error(StatusCode::kNotFound, "no --frame-id or --child-frame-id");
     const Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);
     if (std::abs(q.norm() - 1.0) > kReadTolerance)
-      return Status::Error("the quaternion is not unit");
+      return Status::Error(StatusCode::kBadValue, "the quaternion is not unit");
     return ToCameraLidar(Rigid3(q, Eigen::Vector3d(v[0], v[1], v[2])), flags["frame-id"],
                          flags["child-frame-id"], o);
   }
-  return Status::Error("no 'ros2 run tf2_ros static_transform_publisher' line");
+  return Status::Error(StatusCode::kNotFound,
+                       "no 'ros2 run tf2_ros static_transform_publisher' line");
 }
 
 namespace {
@@ -137,17 +142,20 @@ std::string QuotedAfter(const std::string& text, const std::string& prefix, size
 StatusOr<Rigid3> ParseUrdf(const std::string& text, const ExportOptions& o) {
   const std::string p = QuotedAfter(text, "<parent link=\""),
                     c = QuotedAfter(text, "<child link=\"");
-  if (p.empty() || c.empty()) return Status::Error("no <parent link> or <child link>");
+  if (p.empty() || c.empty())
+    return Status::Error(StatusCode::kNotFound, "no <parent link> or <child link>");
   size_t after_xyz = 0;
   const std::string xyz_text = QuotedAfter(text, "<origin xyz=\"", 0, &after_xyz);
   const std::string rpy_text = xyz_text.empty() || text.compare(after_xyz, 6, " rpy=\"") != 0
                                    ? std::string()
                                    : QuotedAfter(text, " rpy=\"", after_xyz);
-  if (xyz_text.empty() || rpy_text.empty()) return Status::Error("no <origin xyz=... rpy=...>");
+  if (xyz_text.empty() || rpy_text.empty())
+    return Status::Error(StatusCode::kNotFound, "no <origin xyz=... rpy=...>");
   std::istringstream xyz(xyz_text), rpy(rpy_text);
   Eigen::Vector3d t, a;
   if (!(xyz >> t.x() >> t.y() >> t.z()) || !(rpy >> a.x() >> a.y() >> a.z()))
-    return Status::Error("<origin> xyz and rpy should hold three numbers each");
+    return Status::Error(StatusCode::kBadValue,
+                         "<origin> xyz and rpy should hold three numbers each");
   return ToCameraLidar(Rigid3(MatrixFromRollPitchYaw(a.x(), a.y(), a.z()), t), p, c, o);
 }
 

@@ -75,7 +75,7 @@ std::string DefaultExportFileName(ExportFormat format) {
   return "export.txt";
 }
 
-bool ExportOptions::Check(std::string* why) const {
+bool ExportOptions::Check(std::string* why, StatusCode* code) const {
   // A ROS frame name: a letter or '_', then letters, digits, '_' or '/'; checked by hand (a
   // std::regex recurses once per character: a 50,000-character name overflowed the stack).
   constexpr size_t kMaxFrameName = 256;  // characters; ROS's own names are far shorter
@@ -92,11 +92,13 @@ bool ExportOptions::Check(std::string* why) const {
       if (why)
         *why = "frame name '" + ShownText(*f) + "' must be letters, digits, '_' or '/' (up to " +
                std::to_string(kMaxFrameName) + " characters)";
+      if (code) *code = StatusCode::kBadValue;
       return false;
     }
   }
   if (camera_frame == lidar_frame) {
     if (why) *why = "the camera and lidar frames must have different names";
+    if (code) *code = StatusCode::kInconsistent;
     return false;
   }
   return true;
@@ -105,8 +107,10 @@ bool ExportOptions::Check(std::string* why) const {
 StatusOr<std::string> ExportToText(ExportFormat format, const CalibrationResult& result,
                                    const ExportOptions& options) {
   std::string why;
-  if (!options.Check(&why)) return Status::Error(why);
-  if (!result.T_camera_lidar.IsFinite()) return Status::Error("the transform is not finite");
+  StatusCode code = StatusCode::kBadValue;
+  if (!options.Check(&why, &code)) return Status::Error(code, why);
+  if (!result.T_camera_lidar.IsFinite())
+    return Status::Error(StatusCode::kBadValue, "the transform is not finite");
   switch (format) {
     case ExportFormat::kOpenCv:
       return exports::OpenCvText(result);
@@ -119,13 +123,13 @@ StatusOr<std::string> ExportToText(ExportFormat format, const CalibrationResult&
     case ExportFormat::kAutoware:
       return exports::AutowareText(result);
   }
-  return Status::Error("unknown export format");
+  return Status::Error(StatusCode::kInternal, "unknown export format");
 }
 
 Status WriteExport(ExportFormat format, const CalibrationResult& result,
                    const std::filesystem::path& path, const ExportOptions& options) {
   auto text = ExportToText(format, result, options);
-  if (!text) return Status::Error(FileError(path, "not written: " + text.message()));
+  if (!text) return Status::Error(text.code(), FileError(path, "not written: " + text.message()));
   return WriteFileAtomically(path, *text);
 }
 
@@ -143,7 +147,7 @@ StatusOr<Rigid3> TransformFromExport(ExportFormat format, const std::string& tex
     case ExportFormat::kAutoware:
       return exports::ParseAutoware(text);
   }
-  return Status::Error("unknown export format");
+  return Status::Error(StatusCode::kInternal, "unknown export format");
 }
 
 StatusOr<ExportRequest> ParseExportRequest(const std::string& spec) {
@@ -151,11 +155,13 @@ StatusOr<ExportRequest> ParseExportRequest(const std::string& spec) {
   std::string names;
   for (ExportFormat f : AllExportFormats()) names += (names.empty() ? "" : ", ") + ToString(f);
   if (colon == std::string::npos || colon == 0 || colon + 1 == spec.size())
-    return Status::Error("--export '" + spec + "' should be FORMAT:FILE, FORMAT one of " + names);
+    return Status::Error(StatusCode::kBadValue,
+                         "--export '" + spec + "' should be FORMAT:FILE, FORMAT one of " + names);
   const auto format = ExportFormatFromString(spec.substr(0, colon));
   if (!format)
-    return Status::Error("--export '" + spec + "': unknown format '" + spec.substr(0, colon) +
-                         "' (one of " + names + ")");
+    return Status::Error(StatusCode::kBadValue, "--export '" + spec + "': unknown format '" +
+                                                    spec.substr(0, colon) + "' (one of " + names +
+                                                    ")");
   return ExportRequest{*format, spec.substr(colon + 1)};
 }
 

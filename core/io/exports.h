@@ -36,7 +36,9 @@ struct ExportOptions {
   // ROS and URDF: publish the camera as child of the lidar (T_lidar_camera) instead of the lidar
   // as child of the camera (T_camera_lidar).
   bool inverse = false;
-  bool Check(std::string* why) const;
+  // False with the reason in *why, and its kind in *code when given (kBadValue for a name that is
+  // not a frame name, kInconsistent for the same name twice).
+  bool Check(std::string* why, StatusCode* code = nullptr) const;
 };
 
 StatusOr<std::string> ExportToText(ExportFormat format, const CalibrationResult& result,

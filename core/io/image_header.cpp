@@ -136,20 +136,29 @@ ImageHeader ReadImageHeader(const std::string& b) {
   return h;
 }
 
-std::string CheckImageHeader(const std::string& bytes) {
+std::string CheckImageHeader(const std::string& bytes, StatusCode* code) {
+  auto refuse = [code](StatusCode kind, std::string why) {
+    if (code) *code = kind;
+    return why;
+  };
   const ImageHeader h = ReadImageHeader(bytes);
-  if (h.format.empty()) return "not an image ringcal reads (PNG, JPEG, BMP, TIFF, PGM/PPM/PBM)";
+  if (h.format.empty())
+    return refuse(StatusCode::kMalformed,
+                  "not an image ringcal reads (PNG, JPEG, BMP, TIFF, PGM/PPM/PBM)");
   if (h.width == 0 || h.height == 0)
-    return "the " + h.format + " header is cut short or gives no image size";
+    return refuse(StatusCode::kMalformed,
+                  "the " + h.format + " header is cut short or gives no image size");
   if (h.width > static_cast<size_t>(kMaxImageSidePx) ||
       h.height > static_cast<size_t>(kMaxImageSidePx))
-    return "the " + h.format + " header claims " + std::to_string(h.width) + " x " +
-           std::to_string(h.height) + " pixels, wider or taller than the " +
-           std::to_string(kMaxImageSidePx) + " ringcal reads";
+    return refuse(StatusCode::kTooLarge,
+                  "the " + h.format + " header claims " + std::to_string(h.width) + " x " +
+                      std::to_string(h.height) + " pixels, wider or taller than the " +
+                      std::to_string(kMaxImageSidePx) + " ringcal reads");
   if (h.width > kMaxImagePixels / h.height)
-    return "the " + h.format + " header claims " + std::to_string(h.width) + " x " +
-           std::to_string(h.height) + " pixels, more than the " +
-           std::to_string(kMaxImagePixels / 1'000'000) + " megapixels ringcal decodes";
+    return refuse(StatusCode::kTooLarge,
+                  "the " + h.format + " header claims " + std::to_string(h.width) + " x " +
+                      std::to_string(h.height) + " pixels, more than the " +
+                      std::to_string(kMaxImagePixels / 1'000'000) + " megapixels ringcal decodes");
   return "";
 }
 

@@ -6,6 +6,8 @@
 #include <cstddef>
 #include <string>
 
+#include "common/status.h"
+
 namespace ringcal {
 
 // The largest picture ringcal decodes, in pixels: 100 megapixels, past any camera on a vehicle
@@ -23,7 +25,8 @@ struct ImageHeader {
 ImageHeader ReadImageHeader(const std::string& bytes);
 
 // "" when ringcal may hand `bytes` to a decoder: a format it reads, a size in the header, at
-// most kMaxImagePixels. Otherwise the reason, for a message that names the file.
-std::string CheckImageHeader(const std::string& bytes);
+// most kMaxImagePixels. Otherwise the reason, for a message that names the file, and its kind in
+// *code when given (kMalformed: not an image or a header cut short; kTooLarge: beyond a limit).
+std::string CheckImageHeader(const std::string& bytes, StatusCode* code = nullptr);
 
 }  // namespace ringcal

@@ -9,11 +9,13 @@ namespace {
 
 // A list of numbers; an error naming `key` otherwise.
 bool Numbers(const YAML::Node& node, const std::string& key, std::vector<double>* out,
-             std::string* error) {
+             std::string* error, StatusCode* code) {
   if (!node.IsDefined() || node.IsNull()) {
     *error = "key '" + key + "' is missing";
+    *code = StatusCode::kNotFound;
     return false;
   }
+  *code = StatusCode::kBadValue;  // every refusal from here on: a value of the wrong type
   if (!node.IsSequence()) {
     *error = "key '" + key + "' should be a list of numbers";
     return false;
@@ -32,23 +34,28 @@ bool Numbers(const YAML::Node& node, const std::string& key, std::vector<double>
 
 // A ROS {rows, cols, data} matrix.
 bool RosMatrix(const YAML::Node& node, const std::string& key, std::vector<double>* values,
-               int* rows, int* cols, std::string* err) {
+               int* rows, int* cols, std::string* err, StatusCode* code) {
   if (!node.IsDefined() || node.IsNull()) {
     *err = "key '" + key + "' is missing";
+    *code = StatusCode::kNotFound;
     return false;
   }
   // A key absent from a mapping is a zombie node in yaml-cpp: asking its type throws.
   if (!node.IsMap() || !node["data"].IsDefined() || !node["data"].IsSequence()) {
     *err = "key '" + key + "' should be a mapping with rows, cols and a list 'data'";
+    *code = StatusCode::kBadValue;
     return false;
   }
   *rows = yaml::Get<int>(node["rows"], key + ".rows", "a whole number", err).value_or(-1);
   *cols = yaml::Get<int>(node["cols"], key + ".cols", "a whole number", err).value_or(-1);
-  if (!Numbers(node["data"], key + ".data", values, err)) return false;
+  if (!Numbers(node["data"], key + ".data", values, err, code)) return false;
   if (*rows < 0 || *cols < 0 || static_cast<size_t>(*rows) * *cols != values->size()) {
-    if (err->empty())
+    *code = StatusCode::kBadValue;  // rows or cols of the wrong type
+    if (err->empty()) {
       *err = "key '" + key + "': rows x cols does not match the " + std::to_string(values->size()) +
              " values of 'data'";
+      *code = StatusCode::kInconsistent;
+    }
     return false;
   }
   return true;
@@ -56,7 +63,8 @@ bool RosMatrix(const YAML::Node& node, const std::string& key, std::vector<doubl
 
 // fx, fy, cx, cy from a row-major 3x3 camera matrix.
 bool FromCameraMatrix(const std::vector<double>& m, const std::string& key, Intrinsics* k,
-                      std::string* error) {
+                      std::string* error, StatusCode* code) {
+  *code = StatusCode::kBadValue;  // every refusal here: the matrix is not a camera matrix
   if (m.size() != 9) {
     *error = "key '" + key + "' should hold 9 numbers (3x3), it holds " + std::to_string(m.size());
     return false;
@@ -74,11 +82,14 @@ bool FromCameraMatrix(const std::vector<double>& m, const std::string& key, Intr
 
 // The lens from an optional distortion_model key and the coefficients read.
 bool SetLens(const YAML::Node& model_node, const std::string& key, Intrinsics* k,
-             std::string* error) {
+             std::string* error, StatusCode* code) {
   const auto model = yaml::Get<std::string>(model_node, key, "a string", error);
-  if (!error->empty()) return false;
+  if (!error->empty()) {
+    *code = StatusCode::kBadValue;
+    return false;
+  }
   if (!model) return true;  // no model named: a pinhole, OpenCV's order
-  const auto lens = LensOfDistortionModel(*model, k->distortion.size(), key, error);
+  const auto lens = LensOfDistortionModel(*model, k->distortion.size(), key, error, code);
   if (!lens) return false;
   k->lens = *lens;
   return true;
@@ -87,13 +98,15 @@ bool SetLens(const YAML::Node& model_node, const std::string& key, Intrinsics* k
 }  // namespace
 
 std::optional<LensModel> LensOfDistortionModel(const std::string& name, size_t count,
-                                               const std::string& key, std::string* error) {
+                                               const std::string& key, std::string* error,
+                                               StatusCode* code) {
   auto expect = [&](LensModel lens, std::initializer_list<size_t> counts,
                     const char* what) -> std::optional<LensModel> {
     for (size_t c : counts)
       if (c == count) return lens;
     *error = "key '" + key + "': distortion model '" + name + "' takes " + what + ", there are " +
              std::to_string(count);
+    *code = StatusCode::kInconsistent;
     return std::nullopt;
   };
   if (name == "plumb_bob") return expect(LensModel::kPinhole, {0, 4, 5}, "4 or 5 coefficients");
@@ -105,6 +118,7 @@ std::optional<LensModel> LensOfDistortionModel(const std::string& name, size_t c
   *error = "key '" + key + "': distortion model '" + name +
            "' is not supported (plumb_bob, rational_polynomial, radtan, equidistant, fisheye, "
            "none)";
+  *code = StatusCode::kUnsupported;
   return std::nullopt;
 }
 
@@ -115,50 +129,62 @@ std::string DistortionModelName(const Intrinsics& k) {
   return "";
 }
 
-std::optional<Intrinsics> FromRosCalibration(const YAML::Node& doc, std::string* error) {
+std::optional<Intrinsics> FromRosCalibration(const YAML::Node& doc, std::string* error,
+                                             StatusCode* code) {
   Intrinsics k;
   std::vector<double> m;
   int rows = 0, cols = 0;
-  if (!RosMatrix(doc["camera_matrix"], "camera_matrix", &m, &rows, &cols, error)) return {};
+  if (!RosMatrix(doc["camera_matrix"], "camera_matrix", &m, &rows, &cols, error, code)) return {};
   if (rows != 3 || cols != 3) {
     *error = "key 'camera_matrix' should be 3x3";
+    *code = StatusCode::kBadValue;
     return {};
   }
-  if (!FromCameraMatrix(m, "camera_matrix", &k, error)) return {};
+  if (!FromCameraMatrix(m, "camera_matrix", &k, error, code)) return {};
   if (doc["distortion_coefficients"].IsDefined()) {
     if (!RosMatrix(doc["distortion_coefficients"], "distortion_coefficients", &k.distortion, &rows,
-                   &cols, error))
+                   &cols, error, code))
       return {};
     if (rows != 1 && cols != 1) {
       *error = "key 'distortion_coefficients' should be 1xN or Nx1";
+      *code = StatusCode::kBadValue;
       return {};
     }
   }
-  if (!SetLens(doc["distortion_model"], "distortion_model", &k, error)) return {};
+  if (!SetLens(doc["distortion_model"], "distortion_model", &k, error, code)) return {};
   k.image_width =
       yaml::Get<int>(doc["image_width"], "image_width", "a whole number", error).value_or(0);
   k.image_height =
       yaml::Get<int>(doc["image_height"], "image_height", "a whole number", error).value_or(0);
-  if (!error->empty()) return {};
+  if (!error->empty()) {
+    *code = StatusCode::kBadValue;
+    return {};
+  }
   return k;
 }
 
-std::optional<Intrinsics> FromCameraInfoMessage(const YAML::Node& doc, std::string* error) {
+std::optional<Intrinsics> FromCameraInfoMessage(const YAML::Node& doc, std::string* error,
+                                                StatusCode* code) {
   // ROS 1 prints the matrices in capitals, ROS 2 in small letters.
   const bool ros2 = !doc["K"].IsDefined();
   const std::string k_key = ros2 ? "k" : "K", d_key = ros2 ? "d" : "D";
   Intrinsics k;
   std::vector<double> m;
-  if (!Numbers(doc[k_key], k_key, &m, error) || !FromCameraMatrix(m, k_key, &k, error)) return {};
-  if (doc[d_key].IsDefined() && !Numbers(doc[d_key], d_key, &k.distortion, error)) return {};
-  if (!SetLens(doc["distortion_model"], "distortion_model", &k, error)) return {};
+  if (!Numbers(doc[k_key], k_key, &m, error, code) || !FromCameraMatrix(m, k_key, &k, error, code))
+    return {};
+  if (doc[d_key].IsDefined() && !Numbers(doc[d_key], d_key, &k.distortion, error, code)) return {};
+  if (!SetLens(doc["distortion_model"], "distortion_model", &k, error, code)) return {};
   k.image_width = yaml::Get<int>(doc["width"], "width", "a whole number", error).value_or(0);
   k.image_height = yaml::Get<int>(doc["height"], "height", "a whole number", error).value_or(0);
-  if (!error->empty()) return {};
+  if (!error->empty()) {
+    *code = StatusCode::kBadValue;
+    return {};
+  }
   return k;
 }
 
-std::optional<Intrinsics> FromKalibrCamchain(const YAML::Node& doc, std::string* error) {
+std::optional<Intrinsics> FromKalibrCamchain(const YAML::Node& doc, std::string* error,
+                                             StatusCode* code) {
   // cam0, or the one camera of a chain with another name. (A node of yaml-cpp assigned to
   // another shares it, and an absent key's node cannot be assigned to: copies only, here.)
   std::string name = "cam0";
@@ -169,6 +195,7 @@ std::optional<Intrinsics> FromKalibrCamchain(const YAML::Node& doc, std::string*
     if (!entry.second.IsMap() || !entry.second["intrinsics"].IsDefined()) continue;
     if (cam) {
       *error = "a Kalibr camchain of several cameras without cam0: which one is not clear";
+      *code = StatusCode::kNotFound;
       return {};
     }
     name = entry.first.IsScalar() ? entry.first.Scalar() : "?";
@@ -176,21 +203,27 @@ std::optional<Intrinsics> FromKalibrCamchain(const YAML::Node& doc, std::string*
   }
   if (!cam || !cam->IsMap()) {
     *error = "key 'cam0' should be a camera's mapping";
+    *code = StatusCode::kBadValue;
     return {};
   }
   const std::string at = name + ".";
   const auto camera_model =
       yaml::Get<std::string>((*cam)["camera_model"], at + "camera_model", "a string", error);
-  if (!error->empty()) return {};
+  if (!error->empty()) {
+    *code = StatusCode::kBadValue;
+    return {};
+  }
   if (camera_model && *camera_model != "pinhole") {
     *error = "key '" + at + "camera_model': '" + *camera_model +
              "' is not supported (pinhole, with distortion_model radtan, equidistant or none)";
+    *code = StatusCode::kUnsupported;
     return {};
   }
   std::vector<double> in;
-  if (!Numbers((*cam)["intrinsics"], at + "intrinsics", &in, error)) return {};
+  if (!Numbers((*cam)["intrinsics"], at + "intrinsics", &in, error, code)) return {};
   if (in.size() != 4) {
     *error = "key '" + at + "intrinsics' should be [fu, fv, pu, pv]";
+    *code = StatusCode::kBadValue;
     return {};
   }
   Intrinsics k;
@@ -199,18 +232,19 @@ std::optional<Intrinsics> FromKalibrCamchain(const YAML::Node& doc, std::string*
   k.cx = in[2];
   k.cy = in[3];
   if ((*cam)["distortion_coeffs"].IsDefined() &&
-      !Numbers((*cam)["distortion_coeffs"], at + "distortion_coeffs", &k.distortion, error))
+      !Numbers((*cam)["distortion_coeffs"], at + "distortion_coeffs", &k.distortion, error, code))
     return {};
-  if (!SetLens((*cam)["distortion_model"], at + "distortion_model", &k, error)) return {};
+  if (!SetLens((*cam)["distortion_model"], at + "distortion_model", &k, error, code)) return {};
   if ((*cam)["resolution"].IsDefined()) {
     std::vector<double> size;
-    if (!Numbers((*cam)["resolution"], at + "resolution", &size, error)) return {};
+    if (!Numbers((*cam)["resolution"], at + "resolution", &size, error, code)) return {};
     auto whole = [](double v) {
       return v >= 0 && v <= kMaxImageSidePx && v == static_cast<int>(v);
     };
     if (size.size() != 2 || !whole(size[0]) || !whole(size[1])) {
       *error = "key '" + at + "resolution' should be [width, height] in whole pixels, at most " +
                std::to_string(kMaxImageSidePx);
+      *code = StatusCode::kBadValue;
       return {};
     }
     k.image_width = static_cast<int>(size[0]);

@@ -19,7 +19,7 @@ namespace {
 
 StatusOr<Intrinsics> Finish(Intrinsics k, const fs::path& path) {
   std::string why;
-  if (!k.Check(&why)) return Status::Error(FileError(path, why));
+  if (!k.Check(&why)) return Status::Error(StatusCode::kBadValue, FileError(path, why));
   return k;
 }
 
@@ -28,40 +28,42 @@ StatusOr<Intrinsics> Finish(Intrinsics k, const fs::path& path) {
 constexpr int kMaxMatrixValues = 14;
 
 StatusOr<Intrinsics> ReadOpenCv(const std::string& text, const fs::path& path) {
-  auto error = [&](const std::string& reason) { return Status::Error(FileError(path, reason)); };
+  auto error = [&](StatusCode code, const std::string& reason) {
+    return Status::Error(code, FileError(path, reason));
+  };
   Intrinsics k;
   try {
     cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
-    if (!fs.isOpened()) return error("OpenCV cannot parse the file");
+    if (!fs.isOpened()) return error(StatusCode::kMalformed, "OpenCV cannot parse the file");
     const cv::FileNode km = fs["camera_matrix"];
-    if (km.empty()) return error("key 'camera_matrix' is missing");
-    if (const std::string bad = CheckOpenCvMatrix(km, "camera_matrix", kMaxMatrixValues);
-        !bad.empty())
-      return error(bad);
+    if (km.empty()) return error(StatusCode::kNotFound, "key 'camera_matrix' is missing");
+    if (const Status bad = CheckOpenCvMatrix(km, "camera_matrix", kMaxMatrixValues); !bad.ok())
+      return error(bad.code(), bad.message());
     cv::Mat m;
     km >> m;
     if (m.rows != 3 || m.cols != 3)
-      return error("'camera_matrix' should be a 3x3 matrix, it is " + std::to_string(m.rows) + "x" +
-                   std::to_string(m.cols));
+      return error(StatusCode::kBadValue, "'camera_matrix' should be a 3x3 matrix, it is " +
+                                              std::to_string(m.rows) + "x" +
+                                              std::to_string(m.cols));
     m.convertTo(m, CV_64F);
     if (m.at<double>(0, 1) != 0.0 || m.at<double>(1, 0) != 0.0 || m.at<double>(2, 0) != 0.0 ||
         m.at<double>(2, 1) != 0.0 || m.at<double>(2, 2) != 1.0)
-      return error("'camera_matrix' should be [fx 0 cx; 0 fy cy; 0 0 1] (ringcal models no skew)");
+      return error(StatusCode::kBadValue,
+                   "'camera_matrix' should be [fx 0 cx; 0 fy cy; 0 0 1] (ringcal models no skew)");
     k.fx = m.at<double>(0, 0);
     k.fy = m.at<double>(1, 1);
     k.cx = m.at<double>(0, 2);
     k.cy = m.at<double>(1, 2);
     const cv::FileNode dn = fs["distortion_coefficients"];
     if (!dn.empty()) {
-      if (const std::string bad =
-              CheckOpenCvMatrix(dn, "distortion_coefficients", kMaxMatrixValues);
-          !bad.empty())
-        return error(bad);
+      if (const Status bad = CheckOpenCvMatrix(dn, "distortion_coefficients", kMaxMatrixValues);
+          !bad.ok())
+        return error(bad.code(), bad.message());
       cv::Mat d;
       dn >> d;
       if (!d.empty()) {
         if (d.rows != 1 && d.cols != 1)
-          return error("'distortion_coefficients' should be 1xN or Nx1");
+          return error(StatusCode::kBadValue, "'distortion_coefficients' should be 1xN or Nx1");
         d.convertTo(d, CV_64F);
         k.distortion.assign(d.begin<double>(), d.end<double>());
       }
@@ -70,36 +72,42 @@ StatusOr<Intrinsics> ReadOpenCv(const std::string& text, const fs::path& path) {
     // fisheye_model flag (or a plain fisheye one).
     const cv::FileNode model = fs["distortion_model"];
     if (!model.empty()) {
-      if (!model.isString()) return error("key 'distortion_model' should be a string");
+      if (!model.isString())
+        return error(StatusCode::kBadValue, "key 'distortion_model' should be a string");
       std::string why;
+      StatusCode code = StatusCode::kUnsupported;
       const auto lens = intrinsics_forms::LensOfDistortionModel(
-          static_cast<std::string>(model), k.distortion.size(), "distortion_model", &why);
-      if (!lens) return error(why);
+          static_cast<std::string>(model), k.distortion.size(), "distortion_model", &why, &code);
+      if (!lens) return error(code, why);
       k.lens = *lens;
     }
     for (const char* flag : {"fisheye_model", "fisheye"}) {
       const cv::FileNode f = fs[flag];
       if (f.empty()) continue;
-      if (!f.isInt()) return error(std::string("key '") + flag + "' should be 0 or 1");
+      if (!f.isInt())
+        return error(StatusCode::kBadValue, std::string("key '") + flag + "' should be 0 or 1");
       if (static_cast<int>(f) != 0) {
         if (!model.empty() && k.lens != LensModel::kFisheye)
-          return error(std::string("key '") + flag + "' says fisheye, 'distortion_model' does not");
+          return error(StatusCode::kInconsistent,
+                       std::string("key '") + flag + "' says fisheye, 'distortion_model' does not");
         k.lens = LensModel::kFisheye;
       }
     }
     const cv::FileNode w = fs["image_width"], h = fs["image_height"];
     if (!w.empty()) {
-      if (!w.isInt()) return error("key 'image_width' should be a whole number");
+      if (!w.isInt())
+        return error(StatusCode::kBadValue, "key 'image_width' should be a whole number");
       k.image_width = static_cast<int>(w);
     }
     if (!h.empty()) {
-      if (!h.isInt()) return error("key 'image_height' should be a whole number");
+      if (!h.isInt())
+        return error(StatusCode::kBadValue, "key 'image_height' should be a whole number");
       k.image_height = static_cast<int>(h);
     }
   } catch (const cv::Exception& e) {
-    return error("OpenCV cannot parse the file: " + e.msg);
+    return error(StatusCode::kMalformed, "OpenCV cannot parse the file: " + e.msg);
   } catch (const std::exception& e) {  // its parser can give up with a std::length_error
-    return error(std::string("OpenCV cannot parse the file: ") + e.what());
+    return error(StatusCode::kMalformed, std::string("OpenCV cannot parse the file: ") + e.what());
   }
   return Finish(k, path);
 }
@@ -117,14 +125,18 @@ bool IsKalibrCamchain(const YAML::Node& doc) {
 StatusOr<Intrinsics> ReadIntrinsics(const fs::path& path) {
   auto text = ReadFileBytes(path);
   if (!text) return text.status();
-  if (text->empty()) return Status::Error(FileError(path, "the file is empty"));
+  if (text->empty())
+    return Status::Error(StatusCode::kMalformed, FileError(path, "the file is empty"));
   if (text->rfind("%YAML:1.0", 0) == 0 || text->rfind("%YAML 1.0", 0) == 0)
     return ReadOpenCv(*text, path);
-  auto error = [&](const std::string& reason) { return Status::Error(FileError(path, reason)); };
+  auto error = [&](StatusCode code, const std::string& reason) {
+    return Status::Error(code, FileError(path, reason));
+  };
   std::string err;
-  const YAML::Node doc = yaml::Parse(*text, &err);
-  if (!err.empty()) return error(err);
-  if (!doc.IsMap()) return error("not an intrinsics YAML mapping");
+  StatusCode code = StatusCode::kMalformed;
+  const YAML::Node doc = yaml::Parse(*text, &err, &code);
+  if (!err.empty()) return error(code, err);
+  if (!doc.IsMap()) return error(StatusCode::kMalformed, "not an intrinsics YAML mapping");
   std::optional<Intrinsics> k;
   // ROS calibration files by their camera_matrix, or by their other keys when it is missing.
   bool ros_calibration = false;
@@ -132,16 +144,17 @@ StatusOr<Intrinsics> ReadIntrinsics(const fs::path& path) {
                           "projection_matrix", "camera_name", "image_width"})
     ros_calibration = ros_calibration || doc[key].IsDefined();
   if (ros_calibration)
-    k = intrinsics_forms::FromRosCalibration(doc, &err);
+    k = intrinsics_forms::FromRosCalibration(doc, &err, &code);
   else if (doc["K"].IsDefined() || doc["k"].IsDefined())
-    k = intrinsics_forms::FromCameraInfoMessage(doc, &err);
+    k = intrinsics_forms::FromCameraInfoMessage(doc, &err, &code);
   else if (IsKalibrCamchain(doc))
-    k = intrinsics_forms::FromKalibrCamchain(doc, &err);
+    k = intrinsics_forms::FromKalibrCamchain(doc, &err, &code);
   else
     return error(
+        StatusCode::kMalformed,
         "not an intrinsics file ringcal knows: no camera_matrix (OpenCV, ROS calibration), K or k "
         "(a CameraInfo message) or cam0 (Kalibr camchain) key");
-  if (!k) return error(err);
+  if (!k) return error(code, err);
   return Finish(*k, path);
 }
 
@@ -164,7 +177,8 @@ std::string IntrinsicsToOpenCvYaml(const Intrinsics& k) {
 
 Status WriteIntrinsicsOpenCv(const Intrinsics& k, const fs::path& path) {
   std::string why;
-  if (!k.Check(&why)) return Status::Error(FileError(path, "not written: " + why));
+  if (!k.Check(&why))
+    return Status::Error(StatusCode::kBadValue, FileError(path, "not written: " + why));
   return WriteFileAtomically(path, IntrinsicsToOpenCvYaml(k));
 }
 

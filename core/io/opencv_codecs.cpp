@@ -66,25 +66,37 @@ const Plugin& LoadedPlugin() {
 
 constexpr size_t kWhySize = 400;
 
+// What the plugin's entry points return (opencv_codecs_plugin.cpp): 1 done, 2 refused as too
+// large, anything else (0) not done.
+constexpr int kPluginDone = 1;
+constexpr int kPluginTooLarge = 2;
+
+// The kind of a missing or foreign plugin: this ringcal, as installed, cannot read or write the
+// format.
+constexpr StatusCode kNoPlugin = StatusCode::kUnsupported;
+
 }  // namespace
 
 StatusOr<cv::Mat> OpenCvDecode(const std::string& bytes, bool gray) {
   const Plugin& p = LoadedPlugin();
-  if (!p.decode) return Status::Error(p.why);
+  if (!p.decode) return Status::Error(kNoPlugin, p.why);
   cv::Mat image;
   char why[kWhySize] = {0};
-  if (!p.decode(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), gray ? 1 : 0,
-                &image, why, sizeof why))
-    return Status::Error(why);
+  const int done = p.decode(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(),
+                            gray ? 1 : 0, &image, why, sizeof why);
+  if (done != kPluginDone)
+    return Status::Error(done == kPluginTooLarge ? StatusCode::kTooLarge : StatusCode::kMalformed,
+                         why);
   return image;
 }
 
 StatusOr<std::string> OpenCvEncode(const std::string& extension, const cv::Mat& image) {
   const Plugin& p = LoadedPlugin();
-  if (!p.encode) return Status::Error(p.why);
+  if (!p.encode) return Status::Error(kNoPlugin, p.why);
   std::string bytes;
   char why[kWhySize] = {0};
-  if (!p.encode(extension.c_str(), &image, &bytes, why, sizeof why)) return Status::Error(why);
+  if (p.encode(extension.c_str(), &image, &bytes, why, sizeof why) != kPluginDone)
+    return Status::Error(StatusCode::kWriteFailed, why);
   return bytes;
 }
 

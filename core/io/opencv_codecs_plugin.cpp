@@ -12,6 +12,12 @@ void Say(char* why, size_t size, const std::string& text) {
   std::snprintf(why, size, "%s", text.c_str());
 }
 
+// What the entry points return (io/opencv_codecs.cpp reads it): 1 done, 0 not done (the reason
+// in `why`), 2 not done because the picture is too large to hold.
+constexpr int kDone = 1;
+constexpr int kNotDone = 0;
+constexpr int kTooLarge = 2;
+
 }  // namespace
 
 extern "C" __attribute__((visibility("default"))) int ringcal_opencv_decode(
@@ -21,16 +27,16 @@ extern "C" __attribute__((visibility("default"))) int ringcal_opencv_decode(
     *out = cv::imdecode(raw, gray ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR);
   } catch (const cv::Exception& e) {
     Say(why, why_size, "OpenCV cannot decode the image: " + e.msg);
-    return 0;
+    return kNotDone;
   } catch (const std::bad_alloc&) {  // a damaged header can claim a huge image
     Say(why, why_size, "OpenCV cannot decode the image: too large");
-    return 0;
+    return kTooLarge;
   }
   if (out->empty()) {
     Say(why, why_size, "OpenCV cannot decode the image (corrupt, truncated or unknown format)");
-    return 0;
+    return kNotDone;
   }
-  return 1;
+  return kDone;
 }
 
 extern "C" __attribute__((visibility("default"))) int ringcal_opencv_encode(
@@ -39,12 +45,12 @@ extern "C" __attribute__((visibility("default"))) int ringcal_opencv_encode(
   try {
     if (!cv::imencode(extension, *image, buffer)) {
       Say(why, why_size, "OpenCV cannot encode the image");
-      return 0;
+      return kNotDone;
     }
   } catch (const cv::Exception& e) {
     Say(why, why_size, "OpenCV cannot encode the image: " + e.msg);
-    return 0;
+    return kNotDone;
   }
   out->assign(buffer.begin(), buffer.end());
-  return 1;
+  return kDone;
 }

@@ -6,10 +6,12 @@
 #include <opencv2/core/persistence.hpp>
 #include <string>
 
+#include "common/status.h"
+
 namespace ringcal {
 
-// "" when `node` is an OpenCV matrix (rows, cols, data) of at most `max_values` values, as many
-// as rows x cols; otherwise why not, naming `key`.
-std::string CheckOpenCvMatrix(const cv::FileNode& node, const std::string& key, int max_values);
+// Ok when `node` is an OpenCV matrix (rows, cols, data) of at most `max_values` values, as many
+// as rows x cols; otherwise why not, naming `key` (no file name: the caller adds it).
+Status CheckOpenCvMatrix(const cv::FileNode& node, const std::string& key, int max_values);
 
 }  // namespace ringcal

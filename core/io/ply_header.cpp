@@ -32,7 +32,7 @@ struct Element {
 
 }  // namespace
 
-std::string CheckPlyClaim(const fs::path& path) {
+Status CheckPlyClaim(const fs::path& path) {
   const std::string head = ReadFileHead(path, kMaxCloudHeaderBytes);
   std::istringstream in(head);
   std::string line, format;
@@ -46,7 +46,8 @@ std::string CheckPlyClaim(const fs::path& path) {
     std::string key;
     words >> key;
     if (n == 0) {
-      if (key != "ply") return "not a PLY file (no 'ply' on its first line)";
+      if (key != "ply")
+        return Status::Error(StatusCode::kMalformed, "not a PLY file (no 'ply' on its first line)");
     } else if (key == "format") {
       words >> format;
     } else if (key == "element") {
@@ -54,29 +55,42 @@ std::string CheckPlyClaim(const fs::path& path) {
       words >> name >> count;
       if (count.empty() || count.find_first_not_of("0123456789") != std::string::npos ||
           count.size() > 12)
-        return "not a readable PLY file (element '" + name + "' has the count '" + count + "')";
+        return Status::Error(StatusCode::kMalformed, "not a readable PLY file (element '" + name +
+                                                         "' has the count '" + count + "')");
       elements.push_back({std::stod(count), 0, 0});
     } else if (key == "property") {
-      if (elements.empty()) return "not a readable PLY file (a property before any element)";
+      if (elements.empty())
+        return Status::Error(StatusCode::kMalformed,
+                             "not a readable PLY file (a property before any element)");
       std::string type;
       words >> type;
       if (type == "list") words >> type;  // the type of its count, which a record holds at least
       const size_t bytes = TypeBytes(type);
-      if (bytes == 0) return "not a readable PLY file (property type '" + type + "')";
+      if (bytes == 0)
+        return Status::Error(StatusCode::kMalformed,
+                             "not a readable PLY file (property type '" + type + "')");
       Element& e = elements.back();
-      if (++e.properties > kMaxProperties) return "not a readable PLY file (too many properties)";
+      if (++e.properties > kMaxProperties)
+        return Status::Error(StatusCode::kTooLarge,
+                             "not a readable PLY file (too many properties)");
       e.binary_bytes += bytes;  // a list: its count at least
     } else if (key == "end_header") {
       ended = true;
       break;
     } else if (key != "comment" && key != "obj_info" && !key.empty()) {
-      return "not a readable PLY file (header line " + std::to_string(n + 1) +
-             " is not format, element, property, comment or end_header)";
+      return Status::Error(StatusCode::kMalformed,
+                           "not a readable PLY file (header line " + std::to_string(n + 1) +
+                               " is not format, element, property, comment or end_header)");
     }
   }
-  if (!ended) return "not a readable PLY file (no end_header in its first megabyte)";
+  // A header that fills the megabyte read is too long; one that stops short, cut short.
+  if (!ended)
+    return Status::Error(
+        head.size() >= kMaxCloudHeaderBytes ? StatusCode::kTooLarge : StatusCode::kMalformed,
+        "not a readable PLY file (no end_header in its first megabyte)");
   if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
-    return "not a readable PLY file (format '" + format + "')";
+    return Status::Error(format.empty() ? StatusCode::kMalformed : StatusCode::kUnsupported,
+                         "not a readable PLY file (format '" + format + "')");
   std::error_code ec;
   const auto size = static_cast<double>(fs::file_size(path, ec));
   const double body = size > static_cast<double>(read) ? size - static_cast<double>(read) : 0;
@@ -88,10 +102,11 @@ std::string CheckPlyClaim(const fs::path& path) {
                                                                   std::max<size_t>(1, e.properties)
                                                             : std::max<size_t>(1, e.binary_bytes));
   if (need > body + 1)
-    return "the PLY header claims more records than its " +
-           std::to_string(static_cast<long long>(body)) + " bytes of " + format +
-           " data can hold (a damaged or hostile file)";
-  return "";
+    return Status::Error(StatusCode::kInconsistent,
+                         "the PLY header claims more records than its " +
+                             std::to_string(static_cast<long long>(body)) + " bytes of " + format +
+                             " data can hold (a damaged or hostile file)");
+  return Status::Ok();
 }
 
 }  // namespace ringcal

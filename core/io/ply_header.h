@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <string>
 
+#include "common/status.h"
+
 namespace ringcal {
 
 // The bounds both point cloud readers (PLY here, PCD in scan_pcd.cpp) check a header's claims
@@ -16,10 +18,10 @@ constexpr size_t kMaxCloudHeaderBytes = size_t{1} << 20;
 // end without its separator, one byte of slack.
 constexpr double kMinAsciiValueBytes = 2;
 
-// "" when the header is whole (ply, format, elements and their properties, end_header in the
+// Ok when the header is whole (ply, format, elements and their properties, end_header in the
 // first megabyte) and every element's records fit in the bytes after it: a binary record takes
 // its properties' bytes at least (a list its count), an ASCII one two bytes a property (a digit
-// and a separator). Otherwise the reason, for a message that names the file.
-std::string CheckPlyClaim(const std::filesystem::path& path);
+// and a separator). Otherwise the reason, for a message that names the file (the caller adds it).
+Status CheckPlyClaim(const std::filesystem::path& path);
 
 }  // namespace ringcal

@@ -83,7 +83,7 @@ bool WritableAsPngOrJpeg(const cv::Mat& image) {
   return image.depth() == CV_8U && (image.channels() == 1 || image.channels() == 3);
 }
 
-cv::Mat DecodePng(const std::string& bytes, bool gray, std::string* why) {
+cv::Mat DecodePng(const std::string& bytes, bool gray, std::string* why, StatusCode* code) {
   PngState state;
   state.in = &bytes;
   cv::Mat image;
@@ -93,11 +93,13 @@ cv::Mat DecodePng(const std::string& bytes, bool gray, std::string* why) {
   if (!info) {
     png_destroy_read_struct(&png, nullptr, nullptr);
     *why = "libpng could not start";
+    if (code) *code = StatusCode::kInternal;
     return {};
   }
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
     *why = std::string("cannot decode the PNG (damaged): ") + state.message;
+    if (code) *code = StatusCode::kMalformed;
     return {};
   }
   png_set_read_fn(png, &state, PngRead);
@@ -122,6 +124,7 @@ cv::Mat DecodePng(const std::string& bytes, bool gray, std::string* why) {
   if (channels != (gray ? 1 : 3)) {
     png_destroy_read_struct(&png, &info, nullptr);
     *why = "the PNG has an unexpected channel layout";
+    if (code) *code = StatusCode::kUnsupported;
     return {};
   }
   // The header's size was bounded before any decoding (io/image_header.h).
@@ -134,7 +137,7 @@ cv::Mat DecodePng(const std::string& bytes, bool gray, std::string* why) {
   return image;
 }
 
-cv::Mat DecodeJpeg(const std::string& bytes, bool gray, std::string* why) {
+cv::Mat DecodeJpeg(const std::string& bytes, bool gray, std::string* why, StatusCode* code) {
   cv::Mat image;
   jpeg_decompress_struct info;
   JpegError error;
@@ -142,6 +145,7 @@ cv::Mat DecodeJpeg(const std::string& bytes, bool gray, std::string* why) {
   if (setjmp(error.jump)) {
     jpeg_destroy_decompress(&info);
     *why = std::string("cannot decode the JPEG (damaged): ") + error.message;
+    if (code) *code = StatusCode::kMalformed;
     image.release();
     return {};
   }

@@ -8,13 +8,17 @@
 #include <opencv2/core.hpp>
 #include <string>
 
+#include "common/status.h"
+
 namespace ringcal {
 
-// The picture in `bytes`, 8-bit grey (CV_8UC1) or BGR (CV_8UC3). Empty, with *why set, when the
-// bytes are damaged; empty with *why left empty when this codec does not take the file (a
-// CMYK JPEG, say) and another decoder should.
-cv::Mat DecodePng(const std::string& bytes, bool gray, std::string* why);
-cv::Mat DecodeJpeg(const std::string& bytes, bool gray, std::string* why);
+// The picture in `bytes`, 8-bit grey (CV_8UC1) or BGR (CV_8UC3). Empty, with *why set (and its
+// kind in *code when given), when the bytes are damaged; empty with *why left empty when this
+// codec does not take the file (a CMYK JPEG, say) and another decoder should.
+cv::Mat DecodePng(const std::string& bytes, bool gray, std::string* why,
+                  StatusCode* code = nullptr);
+cv::Mat DecodeJpeg(const std::string& bytes, bool gray, std::string* why,
+                   StatusCode* code = nullptr);
 
 // Whether EncodePng and EncodeJpeg take the picture's kind: 8-bit grey or BGR.
 bool WritableAsPngOrJpeg(const cv::Mat& image);

@@ -140,36 +140,43 @@ std::string ResultToYaml(const CalibrationResult& result) {
 StatusOr<CalibrationResult> ReadResult(const fs::path& path) {
   auto text = ReadFileBytes(path);
   if (!text) return text.status();
-  if (text->empty()) return Status::Error(FileError(path, "the file is empty"));
+  if (text->empty())
+    return Status::Error(StatusCode::kMalformed, FileError(path, "the file is empty"));
   json tree;
   if (IsYaml(path)) {
     std::string err;
-    const YAML::Node doc = yaml::Parse(*text, &err);
-    if (!err.empty()) return Status::Error(FileError(path, err));
+    StatusCode code = StatusCode::kMalformed;
+    const YAML::Node doc = yaml::Parse(*text, &err, &code);
+    if (!err.empty()) return Status::Error(code, FileError(path, err));
     YamlWalk walk;
     tree = YamlToJson(doc, &walk);
-    if (!walk.error.empty()) return Status::Error(FileError(path, "not read: " + walk.error));
+    if (!walk.error.empty())  // too deep, or too many values
+      return Status::Error(StatusCode::kTooLarge, FileError(path, "not read: " + walk.error));
   } else {
     if (const std::string deep = CheckTextNesting(*text); !deep.empty())
-      return Status::Error(FileError(path, "not read: " + deep));
+      return Status::Error(StatusCode::kTooLarge, FileError(path, "not read: " + deep));
     try {
       tree = json::parse(*text);
     } catch (const json::exception& e) {  // parse_error, or out_of_range for a number like 1e999
-      return Status::Error(FileError(path, std::string("not valid JSON: ") + e.what()));
+      return Status::Error(StatusCode::kMalformed,
+                           FileError(path, std::string("not valid JSON: ") + e.what()));
     }
   }
   std::string err;
-  auto result = ResultFromTree(tree, &err);
-  if (!result) return Status::Error(FileError(path, err));
+  StatusCode code = StatusCode::kBadValue;
+  auto result = ResultFromTree(tree, &err, &code);
+  if (!result) return Status::Error(code, FileError(path, err));
   return *result;
 }
 
 StatusOr<std::string> ResultFileText(const CalibrationResult& result, const fs::path& path) {
   const std::string ext = LowerExtension(path);
   if (ext != ".json" && !IsYaml(path))
-    return Status::Error(FileError(path, "the result file must end in .json, .yaml or .yml"));
+    return Status::Error(StatusCode::kBadValue,
+                         FileError(path, "the result file must end in .json, .yaml or .yml"));
   if (!result.T_camera_lidar.IsFinite())
-    return Status::Error(FileError(path, "not written: the transform is not finite"));
+    return Status::Error(StatusCode::kBadValue,
+                         FileError(path, "not written: the transform is not finite"));
   return IsYaml(path) ? ResultToYaml(result) : ResultToJson(result);
 }
 

@@ -77,7 +77,8 @@ ordered_json AccuracyToTree(const extrinsic::Accuracy& a) {
 // Damage in a file, not accuracy: a misplacement beyond this (m or px) is no result's.
 constexpr double kMaxAccuracyValue = 1e6;
 
-bool AccuracyFromTree(const json& j, extrinsic::Accuracy* a, std::string* error) {
+bool AccuracyFromTree(const json& j, extrinsic::Accuracy* a, std::string* error, StatusCode* code) {
+  *code = StatusCode::kBadValue;  // every refusal but a list of too many ranges
   if (!j.is_object()) {
     *error = "'accuracy' should be a mapping";
     return false;
@@ -100,6 +101,7 @@ bool AccuracyFromTree(const json& j, extrinsic::Accuracy* a, std::string* error)
   if (!j["at_range"].is_array() || j["at_range"].size() > extrinsic::kAccuracyRanges.size()) {
     *error = "'accuracy.at_range' should be a list of at most " +
              std::to_string(extrinsic::kAccuracyRanges.size()) + " ranges";
+    if (j["at_range"].is_array()) *code = StatusCode::kTooLarge;
     return false;
   }
   for (const json& r : j["at_range"]) {
@@ -134,10 +136,12 @@ ordered_json ParameterSettingsToTree(const std::vector<ParameterSetting>& settin
 }
 
 std::optional<std::vector<ParameterSetting>> ParameterSettingsFromTree(const json& j,
-                                                                       std::string* error) {
+                                                                       std::string* error,
+                                                                       StatusCode* code) {
   if (!j.is_object() || j.size() > kMaxParameterSettings) {
     *error = "'parameters' should be a mapping of at most " +
              std::to_string(kMaxParameterSettings) + " keys";
+    if (code) *code = j.is_object() ? StatusCode::kTooLarge : StatusCode::kBadValue;
     return std::nullopt;
   }
   std::vector<ParameterSetting> settings;
@@ -150,6 +154,7 @@ std::optional<std::vector<ParameterSetting>> ParameterSettingsFromTree(const jso
       settings.push_back({key, v.get<std::string>()});
     } else {
       *error = "'parameters." + key + "' should be a number, true/false or a name";
+      if (code) *code = StatusCode::kBadValue;
       return std::nullopt;
     }
   }
@@ -217,38 +222,47 @@ ReasonCode ReasonCodeFromTree(const json& value) {
   return ReasonFromName(value.get<std::string>()).value_or(ReasonCode::kUnspecified);
 }
 
-std::optional<CalibrationResult> ResultFromTree(const json& j, std::string* error) {
+std::optional<CalibrationResult> ResultFromTree(const json& j, std::string* error,
+                                                StatusCode* code) {
+  StatusCode unused = StatusCode::kOk;
+  if (!code) code = &unused;
+  // A refusal of the kind given (ReadMatrix and ReadNumber refuse values of the wrong type).
+  auto fail = [code](StatusCode kind) {
+    *code = kind;
+    return std::nullopt;
+  };
   if (!j.is_object()) {
     *error = "not a ringcal result (the top level is not a mapping)";
-    return std::nullopt;
+    return fail(StatusCode::kMalformed);
   }
   if (!j.contains("format") || !j["format"].is_string()) {
     *error = "key 'format' is missing (expected '" + std::string(kResultFormat) + "')";
-    return std::nullopt;
+    return fail(StatusCode::kNotFound);
   }
   if (j["format"].get<std::string>() != kResultFormat) {
     *error = "format is '" + j["format"].get<std::string>() + "', this ringcal reads '" +
              kResultFormat + "'";
-    return std::nullopt;
+    return fail(StatusCode::kUnsupported);
   }
   CalibrationResult r;
   if (!j.contains("T_camera_lidar")) {
     *error = "key 'T_camera_lidar' is missing";
-    return std::nullopt;
+    return fail(StatusCode::kNotFound);
   }
   Eigen::Matrix4d m;
-  if (!ReadMatrix<4, 4>(j["T_camera_lidar"], "T_camera_lidar", &m, error)) return std::nullopt;
+  if (!ReadMatrix<4, 4>(j["T_camera_lidar"], "T_camera_lidar", &m, error))
+    return fail(StatusCode::kBadValue);
   auto T = Rigid3::FromMatrix(m, kReadTolerance);
   if (!T) {
     *error = "'T_camera_lidar': " + T.message();
-    return std::nullopt;
+    return fail(T.code());
   }
   // A rig's sensors are metres apart; a translation beyond this makes the inverse overflow.
   constexpr double kMaxRigTranslationM = 1e4;
   if (T->translation().cwiseAbs().maxCoeff() > kMaxRigTranslationM) {
     *error = "'T_camera_lidar': a translation of more than " +
              std::to_string(static_cast<int>(kMaxRigTranslationM)) + " m is not a sensor rig's";
-    return std::nullopt;
+    return fail(StatusCode::kBadValue);
   }
   r.T_camera_lidar = *T;
 
@@ -256,44 +270,45 @@ std::optional<CalibrationResult> ResultFromTree(const json& j, std::string* erro
   if (j.contains("translation")) {
     Eigen::Matrix<double, 1, 3> tr;
     if (!ReadMatrix<1, 3>(json::array({j["translation"]}), "translation", &tr, error))
-      return std::nullopt;
+      return fail(StatusCode::kBadValue);
     if ((tr.transpose() - r.T_camera_lidar.translation()).norm() > kReadTolerance) {
       *error = "'translation' disagrees with the last column of 'T_camera_lidar'";
-      return std::nullopt;
+      return fail(StatusCode::kInconsistent);
     }
   }
   if (j.contains("quaternion_xyzw")) {
     Eigen::Matrix<double, 1, 4> qv;
     if (!ReadMatrix<1, 4>(json::array({j["quaternion_xyzw"]}), "quaternion_xyzw", &qv, error))
-      return std::nullopt;
+      return fail(StatusCode::kBadValue);
     const Eigen::Quaterniond q(qv(3), qv(0), qv(1), qv(2));
     if (std::abs(q.norm() - 1.0) > kReadTolerance ||
         q.normalized().angularDistance(r.T_camera_lidar.rotation()) > kReadTolerance) {
       *error = "'quaternion_xyzw' disagrees with the rotation of 'T_camera_lidar'";
-      return std::nullopt;
+      return fail(StatusCode::kInconsistent);
     }
   }
   if (j.contains("covariance") && !j["covariance"].is_null()) {
     Eigen::Matrix<double, 6, 6> c;
-    if (!ReadMatrix<6, 6>(j["covariance"], "covariance", &c, error)) return std::nullopt;
+    if (!ReadMatrix<6, 6>(j["covariance"], "covariance", &c, error))
+      return fail(StatusCode::kBadValue);
     r.covariance = c;
   }
   if (j.contains("intrinsics") && !j["intrinsics"].is_null()) {
     const json& in = j["intrinsics"];
     if (!in.is_object()) {
       *error = "'intrinsics' should be a mapping";
-      return std::nullopt;
+      return fail(StatusCode::kBadValue);
     }
     Intrinsics k;
     for (auto [key, out] : {std::pair{"fx", &k.fx}, {"fy", &k.fy}, {"cx", &k.cx}, {"cy", &k.cy}})
-      if (!ReadNumber(in, key, out, error)) return std::nullopt;
+      if (!ReadNumber(in, key, out, error)) return fail(StatusCode::kBadValue);
     if (in.contains("model")) {
       const auto model = in["model"].is_string()
                              ? IntrinsicsSourceFromString(in["model"].get<std::string>())
                              : std::nullopt;
       if (!model) {
         *error = "'intrinsics.model' should be one of given, one-focal, two-focal, joint";
-        return std::nullopt;
+        return fail(StatusCode::kBadValue);
       }
       r.camera_model = *model;
     }
@@ -302,19 +317,19 @@ std::optional<CalibrationResult> ResultFromTree(const json& j, std::string* erro
                                                : std::nullopt;
       if (!lens) {
         *error = "'intrinsics.lens' should be pinhole or fisheye";
-        return std::nullopt;
+        return fail(StatusCode::kBadValue);
       }
       k.lens = *lens;
     }
     if (in.contains("distortion")) {
       if (!in["distortion"].is_array()) {
         *error = "'intrinsics.distortion' should be a list of numbers";
-        return std::nullopt;
+        return fail(StatusCode::kBadValue);
       }
       for (const json& v : in["distortion"]) {
         if (!v.is_number()) {
           *error = "'intrinsics.distortion' should be a list of numbers";
-          return std::nullopt;
+          return fail(StatusCode::kBadValue);
         }
         k.distortion.push_back(v.get<double>());
       }
@@ -324,7 +339,7 @@ std::optional<CalibrationResult> ResultFromTree(const json& j, std::string* erro
       if (!in.contains(key)) continue;
       if (!in[key].is_number_integer()) {
         *error = std::string("'intrinsics.") + key + "' should be a whole number";
-        return std::nullopt;
+        return fail(StatusCode::kBadValue);
       }
       *out = in[key].get<int>();
     }
@@ -332,23 +347,24 @@ std::optional<CalibrationResult> ResultFromTree(const json& j, std::string* erro
       const json& sg = in["sigma"];
       if (!sg.is_object()) {
         *error = "'intrinsics.sigma' should be a mapping of fx, fy, cx, cy";
-        return std::nullopt;
+        return fail(StatusCode::kBadValue);
       }
       Eigen::Vector4d v = Eigen::Vector4d::Zero();
       for (auto [key, out] : {std::pair{"fx", &v(0)}, {"fy", &v(1)}, {"cx", &v(2)}, {"cy", &v(3)}})
-        if (!ReadNumber(sg, key, out, error)) return std::nullopt;
+        if (!ReadNumber(sg, key, out, error)) return fail(StatusCode::kBadValue);
       if (!(v.minCoeff() >= 0)) {
         *error = "'intrinsics.sigma' values should be 0 or more";
-        return std::nullopt;
+        return fail(StatusCode::kBadValue);
       }
       r.intrinsics_sigma = v;
       if (sg.contains("k1") || sg.contains("k2")) {
         Eigen::Vector2d d = Eigen::Vector2d::Zero();
         for (auto [key, out] : {std::pair{"k1", &d(0)}, {"k2", &d(1)}})
-          if (sg.contains(key) && !ReadNumber(sg, key, out, error)) return std::nullopt;
+          if (sg.contains(key) && !ReadNumber(sg, key, out, error))
+            return fail(StatusCode::kBadValue);
         if (!(d.minCoeff() >= 0)) {
           *error = "'intrinsics.sigma' values should be 0 or more";
-          return std::nullopt;
+          return fail(StatusCode::kBadValue);
         }
         r.distortion_sigma = d;
       }
@@ -356,32 +372,33 @@ std::optional<CalibrationResult> ResultFromTree(const json& j, std::string* erro
     std::string why;
     if (!k.Check(&why)) {
       *error = "'intrinsics': " + why;
-      return std::nullopt;
+      return fail(StatusCode::kBadValue);
     }
     r.intrinsics = k;
   }
   if (j.contains("poses")) {
     if (!j["poses"].is_array()) {
       *error = "'poses' should be a list";
-      return std::nullopt;
+      return fail(StatusCode::kBadValue);
     }
     for (const json& pj : j["poses"]) {
       if (!pj.is_object() || !pj.contains("id") || !pj["id"].is_string()) {
         *error = "every entry of 'poses' needs a string 'id'";
-        return std::nullopt;
+        return fail(pj.is_object() && !pj.contains("id") ? StatusCode::kNotFound
+                                                         : StatusCode::kBadValue);
       }
       PoseOutcome p;
       p.id = pj["id"].get<std::string>();
       if (pj.contains("used")) {
         if (!pj["used"].is_boolean()) {
           *error = "pose '" + p.id + "': 'used' should be true or false";
-          return std::nullopt;
+          return fail(StatusCode::kBadValue);
         }
         p.used = pj["used"].get<bool>();
       }
       if (!ReadNumber(pj, "residual_rms", &p.residual_rms, error)) {
         *error = "pose '" + p.id + "': " + *error;
-        return std::nullopt;
+        return fail(StatusCode::kBadValue);
       }
       if (pj.contains("reason") && pj["reason"].is_string())
         p.reason = pj["reason"].get<std::string>();
@@ -394,14 +411,14 @@ std::optional<CalibrationResult> ResultFromTree(const json& j, std::string* erro
       r.poses.push_back(p);
     }
   }
-  if (!ReadNumber(j, "residual_rms", &r.residual_rms, error)) return std::nullopt;
+  if (!ReadNumber(j, "residual_rms", &r.residual_rms, error)) return fail(StatusCode::kBadValue);
   if (j.contains("accuracy")) {
     extrinsic::Accuracy a;
-    if (!AccuracyFromTree(j["accuracy"], &a, error)) return std::nullopt;
+    if (!AccuracyFromTree(j["accuracy"], &a, error, code)) return std::nullopt;
     r.accuracy = a;
   }
   if (j.contains("parameters")) {
-    auto settings = ParameterSettingsFromTree(j["parameters"], error);
+    auto settings = ParameterSettingsFromTree(j["parameters"], error, code);
     if (!settings) return std::nullopt;
     r.parameters = std::move(*settings);
   }

@@ -21,12 +21,16 @@ StatusOr<Scan> ReadKittiBin(const std::filesystem::path& path) {
   auto bytes = ReadFileBytes(path);
   if (!bytes) return bytes.status();
   constexpr size_t kRecord = 4 * sizeof(float);
-  if (bytes->empty()) return Status::Error(FileError(path, "the scan is empty (0 points)"));
+  if (bytes->empty())
+    return Status::Error(StatusCode::kBadValue, FileError(path, "the scan is empty (0 points)"));
   if (bytes->size() % kRecord != 0)
-    return Status::Error(FileError(
-        path, "size " + std::to_string(bytes->size()) +
-                  " bytes is not a multiple of 16: not a KITTI scan (float32 x y z reflectance), "
-                  "or truncated"));
+    return Status::Error(
+        StatusCode::kMalformed,
+        FileError(
+            path,
+            "size " + std::to_string(bytes->size()) +
+                " bytes is not a multiple of 16: not a KITTI scan (float32 x y z reflectance), "
+                "or truncated"));
   Scan scan;
   scan.has_intensity = true;
   const size_t n = bytes->size() / kRecord;
@@ -40,12 +44,14 @@ StatusOr<Scan> ReadKittiBin(const std::filesystem::path& path) {
     }
     if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
       return Status::Error(
+          StatusCode::kBadValue,
           FileError(path, "point " + std::to_string(i) + " has an infinite coordinate"));
     for (int k = 0; k < 3; ++k)
       if (std::abs(v[k]) > kMaxScanCoordinateM)
-        return Status::Error(FileError(path, "point " + std::to_string(i) +
-                                                 " has a coordinate of " + std::to_string(v[k]) +
-                                                 " m, beyond any lidar's range"));
+        return Status::Error(
+            StatusCode::kBadValue,
+            FileError(path, "point " + std::to_string(i) + " has a coordinate of " +
+                                std::to_string(v[k]) + " m, beyond any lidar's range"));
     ScanPoint p;
     p.x = v[0];
     p.y = v[1];
@@ -54,7 +60,8 @@ StatusOr<Scan> ReadKittiBin(const std::filesystem::path& path) {
     scan.points.push_back(p);
   }
   if (scan.points.empty())
-    return Status::Error(FileError(path, "no finite point in the scan (all NaN)"));
+    return Status::Error(StatusCode::kBadValue,
+                         FileError(path, "no finite point in the scan (all NaN)"));
   return scan;
 }
 
@@ -66,6 +73,7 @@ StatusOr<Scan> ReadScan(const std::filesystem::path& path) {
   if (ext == ".ply") return ReadPclScan(path, true);
   if (ext == ".bin") return ReadKittiBin(path);
   return Status::Error(
+      StatusCode::kUnsupported,
       FileError(path, "unknown scan format '" + ext + "' (ringcal reads .pcd, .ply and .bin)"));
 }
 

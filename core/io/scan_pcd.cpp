@@ -84,7 +84,7 @@ const pcl::PCLPointField* FindField(const pcl::PCLPointCloud2& cloud, const std:
 // compressed) expands a 3-byte back-reference to 264 bytes at most.
 constexpr size_t kMaxLzfExpansion = 88;  // 264 / 3
 
-std::string CheckPcdClaim(const fs::path& path) {
+Status CheckPcdClaim(const fs::path& path) {
   const std::string head = ReadFileHead(path, kMaxCloudHeaderBytes);
   std::istringstream in(head);
   std::string line;
@@ -104,22 +104,28 @@ std::string CheckPcdClaim(const fs::path& path) {
       for (std::string word; words >> word;) {
         if (word.size() > 7 || word.find_first_not_of("0123456789") != std::string::npos ||
             std::stoul(word) == 0 || std::stoul(word) > (1u << 20))
-          return "not a readable PCD file (bad " + key + " '" + ShownText(word) +
-                 "' in the header)";
+          return Status::Error(
+              StatusCode::kMalformed,
+              "not a readable PCD file (bad " + key + " '" + ShownText(word) + "' in the header)");
         numbers.push_back(std::stoul(word));
       }
     } else if (key == "WIDTH" || key == "HEIGHT") {
       long long v = -1;
       words >> v;
       if (v < 0 || v > (1LL << 40))
-        return "not a readable PCD file (bad " + key + " in the header)";
+        return Status::Error(StatusCode::kMalformed,
+                             "not a readable PCD file (bad " + key + " in the header)");
       (key == "WIDTH" ? width : height) = static_cast<size_t>(v);
     } else if (key == "DATA") {
       words >> data;
       break;
     }
   }
-  if (data.empty()) return "not a readable PCD file (no DATA line in its first megabyte)";
+  // A header that fills the megabyte read is too long; one that stops short, cut short.
+  if (data.empty())
+    return Status::Error(
+        head.size() >= kMaxCloudHeaderBytes ? StatusCode::kTooLarge : StatusCode::kMalformed,
+        "not a readable PCD file (no DATA line in its first megabyte)");
   size_t values = 0, point_bytes = 0;  // per point; COUNT is 1 a field where absent
   for (size_t i = 0; i < sizes.size(); ++i) {
     const size_t count = i < counts.size() ? counts[i] : 1;
@@ -140,28 +146,33 @@ std::string CheckPcdClaim(const fs::path& path) {
     // The body opens with its compressed and uncompressed sizes; PCL allocates the second.
     uint32_t sizes_of_body[2] = {0, 0};
     if (read + sizeof(sizes_of_body) > head.size())
-      return "truncated: no compressed body after the header";
+      return Status::Error(StatusCode::kMalformed,
+                           "truncated: no compressed body after the header");
     std::memcpy(sizes_of_body, head.data() + read, sizeof(sizes_of_body));
     if (sizes_of_body[0] > body - sizeof(sizes_of_body) ||
         static_cast<double>(sizes_of_body[1]) != static_cast<double>(width) * height * point_bytes)
-      return "the compressed body's sizes (" + std::to_string(sizes_of_body[0]) + " bytes, " +
-             std::to_string(sizes_of_body[1]) + " uncompressed) do not match the file and its " +
-             "header (a damaged or hostile file)";
+      return Status::Error(StatusCode::kInconsistent,
+                           "the compressed body's sizes (" + std::to_string(sizes_of_body[0]) +
+                               " bytes, " + std::to_string(sizes_of_body[1]) +
+                               " uncompressed) do not match the file and its " +
+                               "header (a damaged or hostile file)");
   } else {
-    return "not a readable PCD file (DATA '" + data +
-           "' is not ascii, binary or binary_compressed)";
+    return Status::Error(
+        StatusCode::kUnsupported,
+        "not a readable PCD file (DATA '" + data + "' is not ascii, binary or binary_compressed)");
   }
   if (points > room)
-    return "the header says " + std::to_string(static_cast<long long>(points)) +
-           " points, more than its " + std::to_string(body) + " bytes of " + data +
-           " data can hold (a damaged or hostile file)";
-  return "";
+    return Status::Error(StatusCode::kInconsistent,
+                         "the header says " + std::to_string(static_cast<long long>(points)) +
+                             " points, more than its " + std::to_string(body) + " bytes of " +
+                             data + " data can hold (a damaged or hostile file)");
+  return Status::Ok();
 }
 
 // Checks the header of a PCD against the file size before PCL maps the body, and that an ASCII
 // body has as many points as the header says.
-std::string CheckPcdBody(const fs::path& path) {
-  if (std::string claim = CheckPcdClaim(path); !claim.empty()) return claim;
+Status CheckPcdBody(const fs::path& path) {
+  if (Status claim = CheckPcdClaim(path); !claim.ok()) return claim;
   pcl::PCLPointCloud2 header;
   Eigen::Vector4f origin;
   Eigen::Quaternionf orientation;
@@ -169,10 +180,12 @@ std::string CheckPcdBody(const fs::path& path) {
   unsigned int data_idx = 0;
   pcl::PCDReader reader;
   if (reader.readHeader(path.string(), header, origin, orientation, version, type, data_idx) < 0)
-    return "not a readable PCD file (bad or missing header)";
-  if (header.fields.empty()) return "not a readable PCD file (no FIELDS in the header)";
+    return Status::Error(StatusCode::kMalformed, "not a readable PCD file (bad or missing header)");
+  if (header.fields.empty())
+    return Status::Error(StatusCode::kMalformed,
+                         "not a readable PCD file (no FIELDS in the header)");
   const size_t points = static_cast<size_t>(header.width) * header.height;
-  if (points == 0) return "the scan is empty (0 points)";
+  if (points == 0) return Status::Error(StatusCode::kBadValue, "the scan is empty (0 points)");
   std::error_code ec;
   const auto size = fs::file_size(path, ec);
   if (type == 0) {  // ascii: count the non-empty lines after the header
@@ -183,15 +196,20 @@ std::string CheckPcdBody(const fs::path& path) {
     while (std::getline(in, line))
       if (line.find_first_not_of(" \t\r") != std::string::npos) ++lines;
     if (lines != points)
-      return "the header says " + std::to_string(points) + " points but the file holds " +
-             std::to_string(lines);
+      return Status::Error(StatusCode::kInconsistent, "the header says " + std::to_string(points) +
+                                                          " points but the file holds " +
+                                                          std::to_string(lines));
   } else if (type == 1) {  // binary: the body must hold points * point_step bytes
     const size_t need = data_idx + points * header.point_step;
     if (size < need)
-      return "truncated: the header says " + std::to_string(points) + " points (" +
-             std::to_string(need) + " bytes) but the file has " + std::to_string(size) + " bytes";
+      return Status::Error(StatusCode::kMalformed,
+                           "truncated: the header says " + std::to_string(points) + " points (" +
+                               std::to_string(need) + " bytes) but the file has " +
+                               std::to_string(size) + " bytes");
   } else {  // binary_compressed: two uint32 sizes, then the compressed bytes
-    if (size < data_idx + 8) return "truncated: no compressed body after the header";
+    if (size < data_idx + 8)
+      return Status::Error(StatusCode::kMalformed,
+                           "truncated: no compressed body after the header");
     // As PCL itself read the header (a file without WIDTH takes its POINTS): PCL trusts the
     // uncompressed size and copies the points out of it, so it must be exactly theirs.
     uint32_t sizes[2] = {0, 0};
@@ -201,23 +219,28 @@ std::string CheckPcdBody(const fs::path& path) {
     if (!in || sizes[1] == 0 ||
         static_cast<double>(sizes[1]) != static_cast<double>(points) * header.point_step ||
         sizes[0] > size - data_idx - 8)
-      return "the compressed body's sizes (" + std::to_string(sizes[0]) + " bytes, " +
-             std::to_string(sizes[1]) + " uncompressed) do not match the file and its header " +
-             "(a damaged or hostile file)";
+      return Status::Error(StatusCode::kInconsistent,
+                           "the compressed body's sizes (" + std::to_string(sizes[0]) + " bytes, " +
+                               std::to_string(sizes[1]) +
+                               " uncompressed) do not match the file and its header " +
+                               "(a damaged or hostile file)");
   }
-  return "";
+  return Status::Ok();
 }
 
 StatusOr<Scan> Extract(const pcl::PCLPointCloud2& cloud, const fs::path& path) {
-  auto error = [&](const std::string& reason) { return Status::Error(FileError(path, reason)); };
+  auto error = [&](StatusCode code, const std::string& reason) {
+    return Status::Error(code, FileError(path, reason));
+  };
   const size_t n = static_cast<size_t>(cloud.width) * cloud.height;
-  if (n == 0) return error("the scan is empty (0 points)");
+  if (n == 0) return error(StatusCode::kBadValue, "the scan is empty (0 points)");
   if (cloud.point_step == 0 || cloud.data.size() < n * cloud.point_step)
-    return error("the point data is shorter than the header says (" + std::to_string(n) +
-                 " points)");
+    return error(StatusCode::kInconsistent, "the point data is shorter than the header says (" +
+                                                std::to_string(n) + " points)");
   const pcl::PCLPointField* xyz[3] = {FindField(cloud, "x"), FindField(cloud, "y"),
                                       FindField(cloud, "z")};
-  if (!xyz[0] || !xyz[1] || !xyz[2]) return error("the scan has no x, y, z fields");
+  if (!xyz[0] || !xyz[1] || !xyz[2])
+    return error(StatusCode::kNotFound, "the scan has no x, y, z fields");
   const pcl::PCLPointField* intensity = FindField(cloud, "intensity");
   if (!intensity) intensity = FindField(cloud, "reflectance");
   const pcl::PCLPointField* layer = nullptr;
@@ -226,7 +249,9 @@ StatusOr<Scan> Extract(const pcl::PCLPointCloud2& cloud, const fs::path& path) {
   for (const pcl::PCLPointField* f : {xyz[0], xyz[1], xyz[2], intensity, layer}) {
     if (!f) continue;
     if (FieldSize(f->datatype) == 0 || f->offset + FieldSize(f->datatype) > cloud.point_step)
-      return error("field '" + f->name + "' has an unknown type or lies outside the point record");
+      return error(
+          FieldSize(f->datatype) == 0 ? StatusCode::kUnsupported : StatusCode::kInconsistent,
+          "field '" + f->name + "' has an unknown type or lies outside the point record");
   }
 
   Scan scan;
@@ -242,11 +267,12 @@ StatusOr<Scan> Extract(const pcl::PCLPointCloud2& cloud, const fs::path& path) {
       continue;
     }
     if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
-      return error("point " + std::to_string(i) + " has an infinite coordinate");
+      return error(StatusCode::kBadValue,
+                   "point " + std::to_string(i) + " has an infinite coordinate");
     for (double c : v)
       if (std::abs(c) > kMaxScanCoordinateM)
-        return error("point " + std::to_string(i) + " has a coordinate of " + std::to_string(c) +
-                     " m, beyond any lidar's range");
+        return error(StatusCode::kBadValue, "point " + std::to_string(i) + " has a coordinate of " +
+                                                std::to_string(c) + " m, beyond any lidar's range");
     ScanPoint p;
     p.x = static_cast<float>(v[0]);
     p.y = static_cast<float>(v[1]);
@@ -259,13 +285,16 @@ StatusOr<Scan> Extract(const pcl::PCLPointCloud2& cloud, const fs::path& path) {
       const double value = ReadValue(rec + layer->offset, layer->datatype);
       if (!std::isfinite(value) || value < 0 || value >= kMaxLidarLayers ||
           value != std::floor(value))
-        return error("point " + std::to_string(i) + " has layer index " + std::to_string(value) +
-                     "; layers are whole numbers from 0 to " + std::to_string(kMaxLidarLayers - 1));
+        return error(StatusCode::kBadValue, "point " + std::to_string(i) + " has layer index " +
+                                                std::to_string(value) +
+                                                "; layers are whole numbers from 0 to " +
+                                                std::to_string(kMaxLidarLayers - 1));
       p.layer = static_cast<int>(value);
     }
     scan.points.push_back(p);
   }
-  if (scan.points.empty()) return error("no finite point in the scan (all NaN)");
+  if (scan.points.empty())
+    return error(StatusCode::kBadValue, "no finite point in the scan (all NaN)");
   return scan;
 }
 
@@ -274,25 +303,29 @@ StatusOr<Scan> Extract(const pcl::PCLPointCloud2& cloud, const fs::path& path) {
 StatusOr<Scan> ReadPclScan(const fs::path& path, bool ply) {
   if (Status regular = CheckRegularFile(path); !regular.ok()) return regular;
   std::error_code ec;
-  if (fs::file_size(path, ec) == 0) return Status::Error(FileError(path, "the file is empty"));
+  if (fs::file_size(path, ec) == 0)
+    return Status::Error(StatusCode::kMalformed, FileError(path, "the file is empty"));
   QuietThirdPartyLogging();  // PCL's reasons on stderr; ringcal names the file instead
   pcl::PCLPointCloud2 cloud;
   try {
     if (ply) {
-      const std::string bad = CheckPlyClaim(path);
-      if (!bad.empty()) return Status::Error(FileError(path, bad));
+      const Status bad = CheckPlyClaim(path);
+      if (!bad.ok()) return Status::Error(bad.code(), FileError(path, bad.message()));
       pcl::PLYReader reader;
       if (reader.read(path.string(), cloud) < 0)
-        return Status::Error(FileError(path, "not a readable PLY file (PCL's reader failed)"));
+        return Status::Error(StatusCode::kMalformed,
+                             FileError(path, "not a readable PLY file (PCL's reader failed)"));
     } else {
-      const std::string bad = CheckPcdBody(path);
-      if (!bad.empty()) return Status::Error(FileError(path, bad));
+      const Status bad = CheckPcdBody(path);
+      if (!bad.ok()) return Status::Error(bad.code(), FileError(path, bad.message()));
       pcl::PCDReader reader;
       if (reader.read(path.string(), cloud) < 0)
-        return Status::Error(FileError(path, "corrupt PCD body (PCL's reader failed)"));
+        return Status::Error(StatusCode::kMalformed,
+                             FileError(path, "corrupt PCD body (PCL's reader failed)"));
     }
   } catch (const std::exception& e) {
-    return Status::Error(FileError(path, std::string("PCL cannot read the scan: ") + e.what()));
+    return Status::Error(StatusCode::kMalformed,
+                         FileError(path, std::string("PCL cannot read the scan: ") + e.what()));
   }
   return Extract(cloud, path);
 }
@@ -355,7 +388,9 @@ Status WriteScanPcd(const Scan& scan, const fs::path& path, PcdEncoding encoding
     } catch (const std::exception&) {
       rc = -1;
     }
-    return rc < 0 ? Status::Error(FileError(path, "PCL cannot write the scan")) : Status::Ok();
+    return rc < 0 ? Status::Error(StatusCode::kWriteFailed,
+                                  FileError(path, "PCL cannot write the scan"))
+                  : Status::Ok();
   });
   if (!written.ok()) return written;
   return file.Commit();

@@ -32,7 +32,9 @@ bool GetPair(const YAML::Node& node, const std::string& key, bool whole, double 
 }  // namespace
 
 bool ParseTarget(const YAML::Node& node, TargetSpec* t, std::vector<std::string>* warnings,
-                 std::string* why) {
+                 std::string* why, StatusCode* code) {
+  // The kind of every refusal below but a missing key's: a value of the wrong type or shape.
+  *code = StatusCode::kBadValue;
   if (!node.IsMap()) {
     *why = "key 'target' should be a mapping";
     return false;
@@ -65,6 +67,7 @@ bool ParseTarget(const YAML::Node& node, TargetSpec* t, std::vector<std::string>
     double pair[2];
     if (!node["inner_corners"].IsDefined()) {
       *why = "key 'target.inner_corners' is missing (inner corners along the width, the height)";
+      *code = StatusCode::kNotFound;
       return false;
     }
     if (!GetPair(node["inner_corners"], "inner_corners", true, pair, why)) return false;
@@ -75,6 +78,7 @@ bool ParseTarget(const YAML::Node& node, TargetSpec* t, std::vector<std::string>
     if (auto v = yaml::Get<double>(node["square"], "target.square", num, &err)) c.square = *v;
     if (err.empty() && !node["square"].IsDefined()) {
       *why = "key 'target.square' is missing (a square's side in metres)";
+      *code = StatusCode::kNotFound;
       return false;
     }
     if (node["pattern_offset"].IsDefined() && !node["pattern_offset"].IsNull()) {

@@ -4,9 +4,10 @@
 
 namespace ringcal::yaml {
 
-YAML::Node Parse(const std::string& text, std::string* error) {
+YAML::Node Parse(const std::string& text, std::string* error, StatusCode* code) {
   if (const std::string deep = CheckTextNesting(text); !deep.empty()) {
     *error = "not read: " + deep;
+    *code = StatusCode::kTooLarge;
     return YAML::Node();
   }
   try {
@@ -16,6 +17,7 @@ YAML::Node Parse(const std::string& text, std::string* error) {
   } catch (const YAML::Exception& e) {
     *error = std::string("not valid YAML: ") + e.what();
   }
+  *code = StatusCode::kMalformed;
   return YAML::Node();
 }
 

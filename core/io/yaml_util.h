@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "common/status.h"
+
 namespace ringcal::yaml {
 
 // Reads node as T. On a wrong type, sets *error to "key 'where' should be <what>" and returns
@@ -41,8 +43,9 @@ inline std::string Where(const YAML::Node& node) {
   return " (line " + std::to_string(m.line + 1) + ")";
 }
 
-// Parses a whole YAML document from text; on a syntax error, or brackets nested deeper than
-// kMaxTextNesting (common/text_limits.h), returns a null node and sets *error to the reason.
-YAML::Node Parse(const std::string& text, std::string* error);
+// Parses a whole YAML document from text; on a syntax error (kMalformed), or brackets nested
+// deeper than kMaxTextNesting (common/text_limits.h, kTooLarge), returns a null node and sets
+// *error to the reason and *code to its kind.
+YAML::Node Parse(const std::string& text, std::string* error, StatusCode* code);
 
 }  // namespace ringcal::yaml

@@ -61,16 +61,17 @@ Status Parameter::Set(const ParameterValue& value, SessionOptions* options) cons
       const bool whole = v && (type == ParameterType::kReal || std::floor(*v) == *v);
       if (!v || !whole || !(*v >= min && *v <= max))
         return Status::Error(
+            StatusCode::kBadValue,
             Quoted(key) + " should be " +
-            (type == ParameterType::kInteger ? "a whole number" : std::string("a number")) +
-            " from " + Number(min) + " to " + Number(max) + (unit.empty() ? "" : " " + unit) +
-            (zero_means.empty() ? "" : " (0: " + zero_means + ")") +
-            (v ? ", not " + Number(*v) : ""));
+                (type == ParameterType::kInteger ? "a whole number" : std::string("a number")) +
+                " from " + Number(min) + " to " + Number(max) + (unit.empty() ? "" : " " + unit) +
+                (zero_means.empty() ? "" : " (0: " + zero_means + ")") +
+                (v ? ", not " + Number(*v) : ""));
       break;
     }
     case ParameterType::kBool:
       if (!std::holds_alternative<bool>(value))
-        return Status::Error(Quoted(key) + " should be true or false");
+        return Status::Error(StatusCode::kBadValue, Quoted(key) + " should be true or false");
       break;
     case ParameterType::kChoice: {
       const std::string* v = std::get_if<std::string>(&value);
@@ -81,8 +82,8 @@ Status Parameter::Set(const ParameterValue& value, SessionOptions* options) cons
         names += (names.empty() ? "" : ", ") + c.value;
       }
       if (!known)
-        return Status::Error(Quoted(key) + " should be one of " + names +
-                             (v ? ", not '" + *v + "'" : ""));
+        return Status::Error(StatusCode::kBadValue, Quoted(key) + " should be one of " + names +
+                                                        (v ? ", not '" + *v + "'" : ""));
       break;
     }
   }
@@ -103,13 +104,15 @@ StatusOr<ParameterValue> Parameter::Parse(const std::string& text) const {
       char* end = nullptr;
       const double v = std::strtod(text.c_str(), &end);
       if (text.empty() || *end != '\0' || !std::isfinite(v))
-        return Status::Error(Quoted(key) + ": '" + text + "' is not a number");
+        return Status::Error(StatusCode::kBadValue,
+                             Quoted(key) + ": '" + text + "' is not a number");
       return ParameterValue(v);
     }
     case ParameterType::kBool:
       if (text == "true" || text == "on" || text == "yes") return ParameterValue(true);
       if (text == "false" || text == "off" || text == "no") return ParameterValue(false);
-      return Status::Error(Quoted(key) + " should be true or false, not '" + text + "'");
+      return Status::Error(StatusCode::kBadValue,
+                           Quoted(key) + " should be true or false, not '" + text + "'");
     case ParameterType::kChoice:
       break;
   }
@@ -148,9 +151,9 @@ Status ApplyParameterSettings(const std::vector<ParameterSetting>& settings,
   for (const ParameterSetting& s : settings) {
     const Parameter* p = FindParameter(s.key);
     if (!p)
-      return Status::Error("no parameter " + Quoted(s.key) +
-                           " (ringcal calibrate "
-                           "--help-parameters lists them)");
+      return Status::Error(StatusCode::kBadValue, "no parameter " + Quoted(s.key) +
+                                                      " (ringcal calibrate "
+                                                      "--help-parameters lists them)");
     if (const Status st = p->Set(s.value, &o); !st.ok()) return st;
   }
   *options = o;
@@ -160,16 +163,16 @@ Status ApplyParameterSettings(const std::vector<ParameterSetting>& settings,
 Status SetParameterFromText(const std::string& assignment, SessionOptions* options) {
   const size_t eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
-    return Status::Error("--set '" + assignment + "': should be KEY=VALUE");
+    return Status::Error(StatusCode::kBadValue, "--set '" + assignment + "': should be KEY=VALUE");
   const std::string key = assignment.substr(0, eq);
   const Parameter* p = FindParameter(key);
   if (!p)
-    return Status::Error("--set: no parameter " + Quoted(key) +
-                         " (ringcal calibrate --help-parameters lists them)");
+    return Status::Error(
+        StatusCode::kBadValue,
+        "--set: no parameter " + Quoted(key) + " (ringcal calibrate --help-parameters lists them)");
   auto value = p->Parse(assignment.substr(eq + 1));
-  if (!value) return Status::Error("--set: " + value.message());
-  if (const Status s = p->Set(*value, options); !s.ok())
-    return Status::Error("--set: " + s.message());
+  if (!value) return value.status().Prefixed("--set: ");
+  if (const Status s = p->Set(*value, options); !s.ok()) return s.Prefixed("--set: ");
   return Status::Ok();
 }
 

@@ -30,27 +30,12 @@ constexpr const char* kJointNeedsPinhole =
     "distortion, and this intrinsics file has distortion: use --camera-model given";
 }  // namespace
 
-std::string PoseState::Verdict() const {
-  if (!detected) return "not detected yet";
-  if (!load_error.empty()) return load_error;
-  if (!lidar.usable) return "lidar: " + lidar.verdict;
-  if (!camera.usable) return "camera: " + camera.verdict;
-  return "ok";
-}
-
-ReasonCode PoseState::Code() const {
-  if (!detected) return ReasonCode::kNotDetected;
-  if (!load_error.empty()) return ReasonCode::kUnreadable;
-  if (!lidar.usable) return lidar.code;
-  if (!camera.usable) return camera.code;
-  return ReasonCode::kOk;
-}
-
-std::string PoseState::Side() const {
-  if (!detected || !load_error.empty()) return "";
-  if (!lidar.usable) return "lidar";
-  if (!camera.usable) return "camera";
-  return "";
+PoseState::Reason PoseState::FirstReason() const {
+  if (!detected) return {"not detected yet", ReasonCode::kNotDetected, ""};
+  if (!load_error.empty()) return {load_error, ReasonCode::kUnreadable, ""};
+  if (!lidar.usable) return {"lidar: " + lidar.verdict, lidar.code, "lidar"};
+  if (!camera.usable) return {"camera: " + camera.verdict, camera.code, "camera"};
+  return {"ok", ReasonCode::kOk, ""};
 }
 
 StatusOr<Session> Session::Open(const std::filesystem::path& path,
@@ -64,7 +49,8 @@ StatusOr<Session> Session::Open(const std::filesystem::path& path,
 StatusOr<Session> Session::FromDataset(Dataset dataset,
                                        const std::filesystem::path& intrinsics_file,
                                        const SessionOptions& options) {
-  if (std::string why; !options.Check(&why)) return Status::Error("the options: " + why);
+  if (std::string why; !options.Check(&why))
+    return Status::Error(StatusCode::kBadValue, "the options: " + why);
   Session s;
   s.dataset_ = std::move(dataset);
   s.options_ = options;
@@ -83,11 +69,13 @@ StatusOr<Session> Session::FromDataset(Dataset dataset,
   if (s.model_ == IntrinsicsSource::kJoint && s.given_) {
     // The file's intrinsics are the joint refinement's start; it refines a pinhole without
     // distortion (the edge points' ideal pixels are then the image's).
-    if (s.given_->HasDistortion()) return Status::Error(FileError(k_file, kJointNeedsPinhole));
+    if (s.given_->HasDistortion())
+      return Status::Error(StatusCode::kUnsupported, FileError(k_file, kJointNeedsPinhole));
     s.intrinsics_ = *s.given_;
   } else if (s.model_ == IntrinsicsSource::kGiven) {
     if (!s.given_)
-      return Status::Error(FileError(s.dataset_.root,
+      return Status::Error(StatusCode::kNotFound,
+                           FileError(s.dataset_.root,
                                      "no camera intrinsics: the dataset names none "
                                      "(camera.intrinsics) and no --intrinsics FILE was given; "
                                      "use --camera-model two-focal to estimate them from the "
@@ -95,15 +83,19 @@ StatusOr<Session> Session::FromDataset(Dataset dataset,
     s.intrinsics_ = *s.given_;
   } else {
     if (!s.dataset_.target.IsRing())
-      return Status::Error(FileError(
-          s.given_ ? k_file : s.dataset_.root,
-          "intrinsics from the target (one-focal, two-focal) come from the ring's conics; a "
-          "chessboard target needs the camera's intrinsics file (camera.intrinsics, or "
-          "--intrinsics FILE; `ringcal intrinsics --chessboard` makes one)"));
+      return Status::Error(
+          StatusCode::kUnsupported,
+          FileError(
+              s.given_ ? k_file : s.dataset_.root,
+              "intrinsics from the target (one-focal, two-focal) come from the ring's conics; a "
+              "chessboard target needs the camera's intrinsics file (camera.intrinsics, or "
+              "--intrinsics FILE; `ringcal intrinsics --chessboard` makes one)"));
     if (s.given_ && s.given_->lens == LensModel::kFisheye)
-      return Status::Error(FileError(k_file, kTargetIntrinsicsArePinhole));
+      return Status::Error(StatusCode::kUnsupported,
+                           FileError(k_file, kTargetIntrinsicsArePinhole));
     if ((options.principal_point == PrincipalPoint::kGiven) && !s.given_)
-      return Status::Error(FileError(s.dataset_.root,
+      return Status::Error(StatusCode::kNotFound,
+                           FileError(s.dataset_.root,
                                      "--principal-point given: no intrinsics file to take it "
                                      "from (camera.intrinsics or --intrinsics FILE)"));
     s.intrinsics_.image_width = s.dataset_.camera.image_width.value_or(0);

@@ -48,9 +48,16 @@ struct PoseState {
   std::vector<lidar::PlainBoardDetection> board_candidates;  // likeliest first
   int board_choice = -1;  // which candidate is the board (ChooseBoards), -1: none
   bool Usable() const { return detected && load_error.empty() && lidar.usable && camera.usable; }
-  std::string Verdict() const;  // "ok", or the first reason the pose cannot be used
-  ReasonCode Code() const;      // the same as a code
-  std::string Side() const;     // which sensor gave it: "camera", "lidar", or ""
+  // The first reason the pose cannot be used, in words and as a code, and which sensor gave it.
+  struct Reason {
+    std::string words;  // "ok" when usable
+    ReasonCode code;
+    std::string side;  // "camera", "lidar", or ""
+  };
+  Reason FirstReason() const;
+  std::string Verdict() const { return FirstReason().words; }
+  ReasonCode Code() const { return FirstReason().code; }
+  std::string Side() const { return FirstReason().side; }
 };
 
 // With intrinsics estimated from the target: where the principal point comes from.

@@ -25,19 +25,21 @@ Status ReadParameters(json p, SessionOptions* o) {
   if (p.contains("principal_point_value")) {
     const json v = p["principal_point_value"];
     if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
-      return Status::Error("'principal_point_value' should be [x, y] in pixels");
+      return Status::Error(StatusCode::kBadValue,
+                           "'principal_point_value' should be [x, y] in pixels");
     p["principal_point_x"] = v[0];
     p["principal_point_y"] = v[1];
     p.erase("principal_point_value");
   }
   if (p.contains("principal_point") && p["principal_point"] == ToString(PrincipalPoint::kValue) &&
       !(p.contains("principal_point_x") && p.contains("principal_point_y")))
-    return Status::Error(
-        "'principal_point' is value: 'principal_point_x' and 'principal_point_y' "
-        "should say where, px");
+    return Status::Error(StatusCode::kBadValue,
+                         "'principal_point' is value: 'principal_point_x' and 'principal_point_y' "
+                         "should say where, px");
   std::string why;
-  auto settings = ParameterSettingsFromTree(p, &why);
-  if (!settings) return Status::Error(why);
+  StatusCode code = StatusCode::kBadValue;
+  auto settings = ParameterSettingsFromTree(p, &why, &code);
+  if (!settings) return Status::Error(code, why);
   return ApplyParameterSettings(*settings, o);
 }
 
@@ -79,17 +81,24 @@ StatusOr<SessionFile> ReadSessionFile(const fs::path& path) {
   auto text = ReadFileBytes(path);
   if (!text) return text.status();
   if (const std::string deep = CheckTextNesting(*text); !deep.empty())
-    return Status::Error(FileError(path, "not read: " + deep));
+    return Status::Error(StatusCode::kTooLarge, FileError(path, "not read: " + deep));
   json j;
   try {
     j = json::parse(*text);
   } catch (const json::exception& e) {  // parse_error, or out_of_range for a number like 1e999
-    return Status::Error(FileError(path, std::string("not valid JSON: ") + e.what()));
+    return Status::Error(StatusCode::kMalformed,
+                         FileError(path, std::string("not valid JSON: ") + e.what()));
   }
-  auto error = [&](const std::string& why) { return Status::Error(FileError(path, why)); };
+  // Most of what a session file can get wrong is a value; the other kinds are said where they
+  // arise.
+  auto error = [&](const std::string& why, StatusCode code = StatusCode::kBadValue) {
+    return Status::Error(code, FileError(path, why));
+  };
   if (!j.is_object() || !j.contains("format") || j["format"] != kSessionFormat)
-    return error(std::string("not a ringcal session (format ") + kSessionFormat + " expected)");
-  if (!j.contains("dataset") || !j["dataset"].is_string()) return error("key 'dataset' is missing");
+    return error(std::string("not a ringcal session (format ") + kSessionFormat + " expected)",
+                 StatusCode::kUnsupported);
+  if (!j.contains("dataset") || !j["dataset"].is_string())
+    return error("key 'dataset' is missing", StatusCode::kNotFound);
   SessionFile s;
   s.dataset =
       (fs::absolute(path).parent_path() / j["dataset"].get<std::string>()).lexically_normal();
@@ -150,12 +159,13 @@ StatusOr<SessionFile> ReadSessionFile(const fs::path& path) {
     const json& p = j["parameters"];
     if (!p.is_object()) return error("'parameters' should be an object");
     if (const Status st = ReadParameters(p, &s.options); !st.ok())
-      return error("'parameters': " + st.message());
+      return error("'parameters': " + st.message(), st.code());
   }
   if (j.contains("result") && !j["result"].is_null()) {
     std::string why;
-    auto r = ResultFromTree(j["result"], &why);
-    if (!r) return error("'result': " + why);
+    StatusCode code = StatusCode::kBadValue;
+    auto r = ResultFromTree(j["result"], &why, &code);
+    if (!r) return error("'result': " + why, code);
     s.result = *r;
   }
   if (s.result && j.contains("summary") && !j["summary"].is_null()) {
@@ -224,7 +234,8 @@ StatusOr<Session> OpenSessionFile(const SessionFile& file, const fs::path& intri
                                   std::vector<std::string>* warnings) {
   std::error_code ec;
   if (!fs::exists(file.dataset, ec))
-    return Status::Error(FileError(file.dataset, "the session's dataset is not there"));
+    return Status::Error(StatusCode::kNotFound,
+                         FileError(file.dataset, "the session's dataset is not there"));
   auto dataset = OpenDataset(file.dataset, warnings);
   if (!dataset) return dataset.status();
   PutSessionRegions(file.image_rois, file.lidar_rois, &*dataset, warnings);

@@ -1,6 +1,7 @@
 #include "pipeline/summary_json.h"
 
 #include <cmath>
+#include <limits>
 
 #include "io/result_json.h"
 
@@ -200,6 +201,10 @@ std::optional<extrinsic::CalibrateSummary> SummaryFromTree(const json& j, std::s
   if (!Number(j, "residual_rms", &s.residual_rms, why) || !Number(j, "rounds", &rounds, why) ||
       !Number(j, "edge_offset", &edge, why) || !Number(j, "hole_shrink", &hole, why))
     return std::nullopt;
+  if (!(rounds >= 0 && rounds <= std::numeric_limits<int>::max() && rounds == std::floor(rounds))) {
+    *why = "'rounds' should be a whole number of refinement rounds, from 0";
+    return std::nullopt;
+  }
   s.rounds = static_cast<int>(rounds);
   if (std::isfinite(edge)) s.edge_offset = edge;
   if (std::isfinite(hole)) s.hole_shrink = hole;

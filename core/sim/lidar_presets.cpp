@@ -109,7 +109,8 @@ StatusOr<LidarModel> LidarPreset(const std::string& name) {
   if (name == "livox-avia") return Rosette(name, 70.4, 77.2, 240000);
   std::string known;
   for (const std::string& n : LidarPresetNames()) known += (known.empty() ? "" : ", ") + n;
-  return Status::Error("unknown lidar '" + name + "' (known: " + known + ")");
+  return Status::Error(StatusCode::kBadValue,
+                       "unknown lidar '" + name + "' (known: " + known + ")");
 }
 
 }  // namespace ringcal::sim

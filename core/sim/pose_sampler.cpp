@@ -6,6 +6,7 @@
 
 #include "camera/projection.h"
 #include "geometry/rotation.h"
+#include "lidar/lidar_detector.h"
 
 namespace ringcal::sim {
 
@@ -188,10 +189,12 @@ StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& o, std::
   const double fan = 0.5 * (o.lidar.layers - 1) * o.lidar.layer_spacing_deg * kDeg;
   const bool rosette = o.lidar.pattern == ScanPattern::kRosette;
   // The paper's rule (every layer crosses the hole) for a uniform fan unless told otherwise;
-  // with a real sensor's table, at least min_layers_crossing layers (2 when not told).
+  // with a real sensor's table, at least min_layers_crossing layers, and when not told the
+  // fewest the lidar detector can use (lidar::kFewestLayersOnHole).
   const bool every_layer =
       !rosette && o.min_layers_crossing == 0 && o.lidar.elevation_table_deg.empty();
-  const int wanted = every_layer ? o.lidar.layers : std::max(2, o.min_layers_crossing);
+  const int wanted =
+      every_layer ? o.lidar.layers : std::max(lidar::kFewestLayersOnHole, o.min_layers_crossing);
   // How far from the target's centre the layers may cross it, m: the hole's radius. A few
   // layers anywhere across a chessboard's board (half its shorter side; the check on the beams
   // below keeps every layer on it); a fan of many layers holds its middle.
@@ -246,7 +249,9 @@ StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& o, std::
           LowestCorner(target) < -o.ground_height)
         continue;
       if (rosette) {
-        if (f.few_layers) return Status::Error("a lidar without layers has no few-layers fault");
+        if (f.few_layers)
+          return Status::Error(StatusCode::kInconsistent,
+                               "a lidar without layers has no few-layers fault");
         if (!HoleInFieldOfView(pose.scene, o.lidar, kRosetteMarginDeg * kDeg)) continue;
       } else {
         pose.beams_through_hole =
@@ -288,11 +293,13 @@ StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& o, std::
     }
     if (!placed)
       return Status::Error(
+          StatusCode::kInconsistent,
           "cannot place pose " + std::to_string(i + 1) +
-          (chessboard ? " so that the lidar's layers cross the board and the board is inside the "
-                        "image"
-                      : " so that every layer crosses the hole and the ring is inside the image") +
-          "; check the extrinsic, the fields of view and the distances");
+              (chessboard
+                   ? " so that the lidar's layers cross the board and the board is inside the "
+                     "image"
+                   : " so that every layer crosses the hole and the ring is inside the image") +
+              "; check the extrinsic, the fields of view and the distances");
   }
   for (size_t j = 0; j < o.placed_boards.size(); ++j) {
     SampledPose pose;
@@ -307,8 +314,8 @@ StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& o, std::
     char id[16];
     std::snprintf(id, sizeof(id), "p%02d", o.poses + static_cast<int>(j) + 1);
     if (!TargetInImage(target, o))
-      return Status::Error(std::string("placed board ") + id +
-                           ": the camera does not see it whole");
+      return Status::Error(StatusCode::kInconsistent, std::string("placed board ") + id +
+                                                          ": the camera does not see it whole");
     pose.id = id;
     poses.push_back(std::move(pose));
   }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "common/input_limits.h"
 #include "geometry/rotation.h"
 #include "sim/number_text.h"
 
@@ -9,10 +10,10 @@ namespace ringcal::sim {
 
 namespace {
 
-// Poses a dataset may hold: it bounds the rejection sampling (up to pose_sampler.cpp's kMaxTries
-// draws a pose) and the files written. The ids run p01 to p1000 ("p%02d"), so from p100 on they
-// no longer sort by name.
-constexpr int kMaxSimPoses = 1000;
+// Poses a simulated dataset may hold, the placed boards with them: any dataset's bound, which
+// also bounds the rejection sampling (up to pose_sampler.cpp's kMaxTries draws a pose) and the
+// files written. The ids run p01 to p1000 ("p%02d"), so from p100 on they no longer sort by name.
+constexpr int kMaxSimPoses = kMaxPoses;
 // Scans a pose may hold: its files are scan_000.pcd to scan_999.pcd (simulator.cpp's "%03d"), so
 // this limit and that format change together.
 constexpr int kMaxSimScansPerPose = 1000;
@@ -109,6 +110,8 @@ bool SimulationOptions::Check(std::string* why) const {
   };
   if (poses < 1 || poses > kMaxSimPoses)
     return fail("--poses must be 1 to " + std::to_string(kMaxSimPoses));
+  if (placed_boards.size() > static_cast<size_t>(kMaxSimPoses - poses))
+    return fail("the poses and the placed boards are more than " + std::to_string(kMaxSimPoses));
   if (scans_per_pose < 1 || scans_per_pose > kMaxSimScansPerPose)
     return fail("--scans must be 1 to " + std::to_string(kMaxSimScansPerPose));
   for (const Rigid3& b : placed_boards)
@@ -159,7 +162,8 @@ bool SimulationOptions::Check(std::string* why) const {
     return fail("more faulty poses (" + std::to_string(faults.Total()) + ") than poses");
   if (image_format != "png" && image_format != "jpg")
     return fail("the image format must be png or jpg");
-  if (!(contour_noise_px >= 0)) return fail("--pixel-noise must not be negative");
+  if (!(contour_noise_px >= 0 && contour_noise_px <= kMaxContourNoisePx))
+    return fail("--pixel-noise must be 0 to " + NumberText(kMaxContourNoisePx) + " px");
   return true;
 }
 

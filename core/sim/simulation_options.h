@@ -28,6 +28,10 @@ namespace ringcal::sim {
 Rigid3 ExtrinsicFromAngles(double alpha_deg, double beta_deg, double rho_deg,
                            const Eigen::Vector3d& delta);
 
+// px: the largest contour noise `ringcal simulate --pixel-noise` and the study take; beyond it a
+// ring's contour is no ellipse.
+inline constexpr double kMaxContourNoisePx = 50;
+
 struct Faults {
   int mismatched_pairs = 0;  // pairs of poses whose images are exchanged
   int occluded = 0;          // poses whose ring is partly hidden (in the image)
@@ -53,7 +57,7 @@ struct SimulationOptions {
   double target_azimuth_max_deg = 60.0;
   int min_beams_through_hole = 3;  // per layer, for the layer to count as crossing the hole
   // Layers that must cross the hole. 0: every layer of a uniform fan (the paper's rule, for
-  // lidars of few layers), and 2 for a lidar with an elevation table.
+  // lidars of few layers), and lidar::kFewestLayersOnHole (2) for a lidar with an elevation table.
   int min_layers_crossing = 0;
   double image_margin_px = 8.0;  // the whole ring stays this far inside the image
 

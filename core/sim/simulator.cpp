@@ -89,7 +89,7 @@ StatusOr<SimulationSummary> SimulateDataset(const SimulationOptions& o, const fs
     if (progress) progress(stage, fraction);
   };
   std::string why;
-  if (!o.Check(&why)) return Status::Error("simulation options: " + why);
+  if (!o.Check(&why)) return Status::Error(StatusCode::kBadValue, "simulation options: " + why);
   // Written whole or not at all: any return before the Commit below leaves nothing behind.
   StagedFolder folder(out_dir);
   if (!folder.status()) return folder.status();

@@ -39,10 +39,10 @@ constexpr size_t kMaxNoiseLevels = kIntrinsicsRng - kContourRng;
 
 // StudyOptions::Check's limits. Trials: they bound a study's run time and its rows in memory.
 constexpr int kMaxStudyTrials = 100000;
-// px: the largest contour noise; beyond it a ring's contour is no ellipse.
-constexpr double kMaxContourNoisePx = 50;
-// Contour points per circle: an ellipse has 5 unknowns, 8 points leave some to spare.
-constexpr int kMinContourPoints = 8;
+// Contour points per circle: an ellipse has 5 unknowns, 8 points leave some to spare. At most one
+// a pixel of the longest ring edge ringcal's images hold (a ring filling a 4000-pixel-wide image
+// is ~12000 px round): more say nothing new, and each trial's fits take time with them.
+constexpr int kMinContourPoints = 8, kMaxContourPoints = 12000;
 // The perturbed intrinsics' noise stays below these: relative focal noise (50 % is no camera
 // model) and principal point noise, px (the perturbed point stays near the image's middle).
 constexpr double kMaxFocalNoise = 0.5, kMaxCentreNoisePx = 100;
@@ -120,7 +120,7 @@ StatusOr<StudyCamera> StudyIntrinsicsFor(const StudyOptions& o, const std::vecto
   t.outer_radius = o.rig.target.outer_radius;
   t.inner_radius = o.rig.target.inner_radius;
   const TargetIntrinsicsResult k = EstimateIntrinsicsFromRings(views, t);
-  if (!k.usable) return Status::Error("intrinsics: " + k.verdict);
+  if (!k.usable) return Status::Error(StatusCode::kNotDetermined, "intrinsics: " + k.verdict);
   return StudyCamera{k.intrinsics, k.covariance};
 }
 
@@ -326,8 +326,9 @@ bool StudyOptions::Check(std::string* why) const {
     for (size_t j = 0; j < i; ++j)
       if (noise_px[j] == noise_px[i]) return fail("--noise lists a level twice");
   }
-  if (contour_points < kMinContourPoints)
-    return fail("at least " + std::to_string(kMinContourPoints) + " contour points per circle");
+  if (contour_points < kMinContourPoints || contour_points > kMaxContourPoints)
+    return fail("contour points per circle must be " + std::to_string(kMinContourPoints) + " to " +
+                std::to_string(kMaxContourPoints));
   if (threads < 0) return fail("threads must not be negative");
   if (!(focal_noise >= 0 && focal_noise < kMaxFocalNoise))
     return fail("--focal-noise must be 0 to " + NumberText(100 * kMaxFocalNoise) + " %");
@@ -340,12 +341,12 @@ StatusOr<StudyResult> RunStudy(const StudyOptions& o, const ProgressFn& progress
                                const std::atomic<bool>* cancel) {
   const auto start = std::chrono::steady_clock::now();
   std::string why;
-  if (!o.Check(&why)) return Status::Error("study options: " + why);
+  if (!o.Check(&why)) return Status::Error(StatusCode::kBadValue, "study options: " + why);
   {
     // The rig must be able to hold the poses at all before the trials start (trial 0's poses).
     std::mt19937_64 rng = SeededRng(o.seed, 0, kPoseRng);
     auto poses = SamplePoses(o.rig, rng);
-    if (!poses) return Status::Error("study rig: " + poses.message());
+    if (!poses) return poses.status().Prefixed("study rig: ");
   }
   std::vector<std::vector<StudyRow>> per_trial(static_cast<size_t>(o.trials));
   std::atomic<int> next{0}, done{0};
@@ -374,8 +375,9 @@ StatusOr<StudyResult> RunStudy(const StudyOptions& o, const ProgressFn& progress
   for (int i = 1; i < threads; ++i) pool.emplace_back(work);
   work();
   for (std::thread& th : pool) th.join();
-  if (cancel && *cancel) return Status::Error("the study was cancelled");
-  if (!errors.empty()) return Status::Error("internal error in " + errors.front());
+  if (cancel && *cancel) return Status::Error(StatusCode::kCancelled, "the study was cancelled");
+  if (!errors.empty())
+    return Status::Error(StatusCode::kInternal, "internal error in " + errors.front());
 
   StudyResult result;
   result.options = o;

@@ -333,5 +333,16 @@ TEST(CalibrateCli, BadInputExitsTwo) {
   EXPECT_NE(bad_reject.err.find("p99"), std::string::npos);
 }
 
+TEST(CalibrateCli, ADatasetThatDoesNotExistIsNotFound) {
+  test::TempDir dir;
+  const fs::path missing = dir / "no_such_dataset";
+  const test::CliRun c =
+      test::Ringcal("calibrate " + missing.string() + " -o " + (dir / "r.json").string(), dir);
+  EXPECT_EQ(c.code, 2) << c.err;
+  EXPECT_EQ(c.err.rfind("ringcal: error [not_found]: ", 0), 0u) << c.err;
+  EXPECT_NE(c.err.find(missing.string()), std::string::npos) << c.err;
+  EXPECT_FALSE(fs::exists(dir / "r.json"));
+}
+
 }  // namespace
 }  // namespace ringcal

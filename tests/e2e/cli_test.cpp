@@ -19,6 +19,14 @@ namespace fs = std::filesystem;
 using test::CliRun;
 using test::Ringcal;
 
+// The line of `text` that starts with `start`; "" when none does.
+std::string LineStartingWith(const std::string& text, const std::string& start) {
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind(start, 0) == 0) return line;
+  return "";
+}
+
 TEST(Cli, HelpAndVersion) {
   test::TempDir dir;
   const CliRun help = Ringcal("--help", dir);
@@ -79,11 +87,14 @@ TEST(Cli, CheckTellsARegionThatMissesItsImageOrScans) {
   ASSERT_TRUE(WriteDatasetManifest(*d, ds / "dataset.yaml").ok());
   const CliRun r = Ringcal("check " + ds.path().string(), dir);
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("pose 'p02': its image_roi starts at (700, 10), outside the 640x480 image"),
-            std::string::npos)
-      << r.err;
-  EXPECT_NE(r.err.find("pose 'p03': none of its"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("(lidar_roi)"), std::string::npos) << r.err;
+  // One line per region that misses, its kind inconsistent, naming the pose, its key and the
+  // values at fault.
+  const std::string p02 = LineStartingWith(r.err, "ringcal: error [inconsistent]: pose 'p02': ");
+  EXPECT_NE(p02.find("image_roi"), std::string::npos) << r.err;
+  EXPECT_NE(p02.find("(700, 10)"), std::string::npos) << r.err;
+  EXPECT_NE(p02.find("640x480"), std::string::npos) << r.err;
+  const std::string p03 = LineStartingWith(r.err, "ringcal: error [inconsistent]: pose 'p03': ");
+  EXPECT_NE(p03.find("(lidar_roi)"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("2 problem(s)"), std::string::npos) << r.err;
 }
 

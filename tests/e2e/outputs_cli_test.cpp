@@ -60,7 +60,7 @@ TEST(OutputsCli, OverlayIntoAFolderPairedByNameIsRefusedAndNoImageChanges) {
                         " -o " + pair.string(),
                     dir);
   EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_NE(r.err.find("is an input of this run"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("[would_overwrite]"), std::string::npos) << r.err;
   EXPECT_EQ(test::ReadText(pair / "p02.png"), before);
   EXPECT_EQ(Names(pair).size(), 6u);
 }
@@ -84,8 +84,22 @@ TEST(OutputsCli, CheckDoesNotWriteItsManifestOverAFileOfTheDataset) {
   const test::CliRun r = test::Ringcal(
       "check " + ds.string() + " --write-manifest " + (ds / "p02" / "image.png").string(), dir);
   EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_NE(r.err.find("is an input"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("[would_overwrite]"), std::string::npos) << r.err;
   EXPECT_EQ(test::ReadText(ds / "p02" / "image.png"), before);
+}
+
+TEST(OutputsCli, CalibrateDoesNotWriteItsResultOverTheDatasetsManifest) {
+  test::TempDir dir;
+  const fs::path ds = CopyOfSample(dir);
+  const fs::path manifest = ds / "dataset.yaml";
+  const std::string before = test::ReadText(manifest);
+  const test::CliRun r =
+      test::Ringcal("calibrate " + ds.string() + " -o " + manifest.string(), dir);
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(r.err.rfind("ringcal: error [would_overwrite]: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(manifest.string()), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("T_camera_lidar"), std::string::npos) << "solved first: " << r.out;
+  EXPECT_EQ(test::ReadText(manifest), before);
 }
 
 TEST(OutputsCli, AScanThatCannotBeReadIsNamedWhileItsPoseGoesOn) {

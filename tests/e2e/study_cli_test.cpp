@@ -29,7 +29,7 @@ TEST(StudyCli, BadOptionsAndAFolderInUseExitTwo) {
   test::WriteText(used / "notes.txt", "mine");
   test::CliRun r = test::Ringcal("study --trials 1 -o " + used.string(), dir);
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("not an empty folder"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("[would_overwrite]"), std::string::npos) << r.err;
   EXPECT_EQ(test::ReadText(used / "notes.txt"), "mine");
   r = test::Ringcal("study --trials 0 -o " + (dir / "a").string(), dir);
   EXPECT_EQ(r.code, 2);
