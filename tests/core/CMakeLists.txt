@@ -26,6 +26,7 @@ ringcal_test(ringcal_core_tests core
     image_roi_test.cpp
     dense_hole_test.cpp
     hostile_input_test.cpp
+    input_limits_test.cpp
     intrinsics_forms_test.cpp
     intrinsics_io_test.cpp
     joint_refine_test.cpp

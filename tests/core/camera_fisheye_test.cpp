@@ -9,6 +9,7 @@
 
 #include "camera/camera_detector.h"
 #include "camera/projection.h"
+#include "common/status.h"
 #include "pipeline/overlay.h"
 #include "pipeline/session.h"
 #include "sim/camera_sim.h"
@@ -130,7 +131,7 @@ TEST(FisheyeRing, IntrinsicsFromTheTargetAreRefusedForAFisheyeNamingTheFile) {
     auto refused = pipeline::Session::Open(sample, fisheye, o, nullptr);
     ASSERT_FALSE(refused.ok());
     EXPECT_NE(refused.message().find("camera_info.yaml"), std::string::npos) << refused.message();
-    EXPECT_NE(refused.message().find("fisheye"), std::string::npos) << refused.message();
+    EXPECT_EQ(refused.code(), StatusCode::kUnsupported) << refused.message();
   }
   o.camera_model = IntrinsicsSource::kGiven;
   auto given = pipeline::Session::Open(sample, fisheye, o, nullptr);

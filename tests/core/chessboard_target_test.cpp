@@ -7,6 +7,7 @@
 
 #include "camera/chessboard_pose.h"
 #include "camera/projection.h"
+#include "common/status.h"
 #include "extrinsic/calibrate.h"
 #include "extrinsic/matches.h"
 #include "geometry/rotation.h"
@@ -30,15 +31,18 @@ poses:
   - {id: p1, image: p1.png, scans: [p1.pcd]}
 )";
 
-std::string ManifestError(const std::string& from, const std::string& to) {
+Status ManifestStatus(const std::string& from, const std::string& to) {
   test::TempDir dir;
   std::string text = kBoard;
   text.replace(text.find(from), from.size(), to);
   test::WriteText(dir / "dataset.yaml", text);
   test::WriteText(dir / "p1.png", "x");
   test::WriteText(dir / "p1.pcd", "x");
-  auto d = ReadDatasetManifest(dir.path());
-  return d ? "" : d.message();
+  return ReadDatasetManifest(dir.path()).status();
+}
+
+std::string ManifestError(const std::string& from, const std::string& to) {
+  return ManifestStatus(from, to).message();
 }
 
 TEST(ChessboardTarget, ManifestReadsAndWritesTheKeys) {
@@ -65,8 +69,10 @@ TEST(ChessboardTarget, BadKeysAreRefusedNamingTheKey) {
   EXPECT_NE(ManifestError("[5, 7]", "[5]").find("target.inner_corners"), std::string::npos);
   EXPECT_NE(ManifestError("square: 0.095", "square: 0").find("target.square"), std::string::npos);
   EXPECT_NE(ManifestError("square: 0.095", "square: -1").find("target.square"), std::string::npos);
-  EXPECT_NE(ManifestError("square: 0.095", "square: 0.2").find("larger than target.board_width"),
-            std::string::npos);
+  // A pattern wider than the board: the key it does not fit.
+  const Status wide = ManifestStatus("square: 0.095", "square: 0.2");
+  EXPECT_EQ(wide.code(), StatusCode::kBadValue) << wide.message();
+  EXPECT_NE(wide.message().find("target.board_width"), std::string::npos) << wide.message();
   EXPECT_NE(ManifestError("  board_height: 0.85\n", "").find("target.board_height"),
             std::string::npos);
   EXPECT_NE(ManifestError("type: chessboard", "type: checkers").find("target.type"),

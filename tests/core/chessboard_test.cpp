@@ -8,6 +8,7 @@
 
 #include "camera/chessboard.h"
 #include "camera/projection.h"
+#include "common/status.h"
 #include "io/image_io.h"
 #include "io/intrinsics_io.h"
 #include "test_util.h"
@@ -129,9 +130,10 @@ TEST(Chessboard, TooFewBoardsIsAnErrorNamingTheCount) {
   ChessboardOptions o;
   auto none = CalibrateFromChessboards({}, o);
   ASSERT_FALSE(none.ok());
+  EXPECT_EQ(none.code(), StatusCode::kTooFew) << none.message();
   EXPECT_NE(none.message().find("found in 0 images"), std::string::npos) << none.message();
   o.columns = 1;
-  EXPECT_FALSE(CalibrateFromChessboards({}, o).ok());
+  EXPECT_EQ(CalibrateFromChessboards({}, o).code(), StatusCode::kBadValue);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/status.h"
 #include "test_util.h"
 
 namespace ringcal {
@@ -25,6 +26,7 @@ TEST(Files, AtomicWriteIntoMissingFolderFailsAndNamesTheFile) {
   test::TempDir dir;
   const Status s = WriteFileAtomically(dir / "no/such/folder/out.txt", "x");
   ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.code(), StatusCode::kNotFound) << s.message();
   EXPECT_NE(s.message().find("out.txt"), std::string::npos);
 }
 
@@ -32,7 +34,7 @@ TEST(Files, ReadMissingFileNamesIt) {
   auto r = ReadFileBytes("/nonexistent/ringcal/file.yaml");
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.message().find("/nonexistent/ringcal/file.yaml"), std::string::npos);
-  EXPECT_NE(r.message().find("does not exist"), std::string::npos);
+  EXPECT_EQ(r.code(), StatusCode::kNotFound) << r.message();
 }
 
 // A file larger than ringcal reads is refused by its size before a byte is read (a sparse file:
@@ -46,7 +48,8 @@ TEST(Files, AFileLargerThanRingcalReadsIsRefusedNamingItAndItsSize) {
   ASSERT_FALSE(s.ok());
   EXPECT_NE(s.message().find("huge.pcd"), std::string::npos) << s.message();
   EXPECT_NE(s.message().find(std::to_string(kMaxInputFileBytes >> 20)), std::string::npos);
-  EXPECT_FALSE(ReadFileBytes(big).ok());
+  EXPECT_EQ(s.code(), StatusCode::kTooLarge) << s.message();
+  EXPECT_EQ(ReadFileBytes(big).code(), StatusCode::kTooLarge);
   std::filesystem::resize_file(big, 1000);
   EXPECT_TRUE(CheckRegularFile(big).ok());
 }

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "common/files.h"
+#include "common/status.h"
 #include "common/text_limits.h"
 #include "io/dataset.h"
 #include "io/exports.h"
@@ -30,12 +31,11 @@ TEST(HostileInput, APipeIsNeverOpenedAsAScanAnImageOrAnIntrinsicsFile) {
     const auto path = dir / name;
     ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0) << std::strerror(errno);
     // Each would block forever in open() waiting for a writer.
-    const std::string message = std::string(name) == "image.png" ? ReadImage(path).message()
-                                : std::string(name) == "camera.yaml"
-                                    ? ReadIntrinsics(path).message()
-                                    : ReadScan(path).message();
-    EXPECT_NE(message.find(name), std::string::npos) << message;
-    EXPECT_NE(message.find("not a regular file"), std::string::npos) << message;
+    const Status refused = std::string(name) == "image.png"     ? ReadImage(path).status()
+                           : std::string(name) == "camera.yaml" ? ReadIntrinsics(path).status()
+                                                                : ReadScan(path).status();
+    EXPECT_NE(refused.message().find(name), std::string::npos) << refused.message();
+    EXPECT_EQ(refused.code(), StatusCode::kNotAFile) << refused.message();
   }
 }
 
@@ -49,12 +49,16 @@ TEST(HostileInput, AFileLargerThanRingcalReadsIsRefusedByEveryReaderBeforeItIsRe
     test::WriteText(path, std::string(kHeader) + "WIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA binary\n");
     std::filesystem::resize_file(path, kMaxInputFileBytes + 4096);
     const std::string n = name;
-    const std::string message = n == "image.png"      ? ReadImage(path).message()
-                                : n == "camera.yaml"  ? ReadIntrinsics(path).message()
-                                : n == "dataset.yaml" ? ReadDatasetManifest(path).message()
-                                                      : ReadScan(path).message();
-    EXPECT_NE(message.find(name), std::string::npos) << message;
-    EXPECT_NE(message.find("larger than"), std::string::npos) << message;
+    const Status refused = n == "image.png"      ? ReadImage(path).status()
+                           : n == "camera.yaml"  ? ReadIntrinsics(path).status()
+                           : n == "dataset.yaml" ? ReadDatasetManifest(path).status()
+                                                 : ReadScan(path).status();
+    EXPECT_NE(refused.message().find(name), std::string::npos) << refused.message();
+    EXPECT_EQ(refused.code(), StatusCode::kTooLarge) << refused.message();
+    // The limit, for the user to read.
+    EXPECT_NE(refused.message().find(std::to_string(kMaxInputFileBytes >> 20) + " MiB"),
+              std::string::npos)
+        << refused.message();
   }
 }
 
@@ -66,6 +70,7 @@ TEST(HostileInput, APcdClaimingMorePointsThanItsBodyHoldsIsRefusedBeforePclReads
                                          "POINTS 300000000\nDATA ascii\n1 2 3\n4 5 6\n");
   auto ascii = ReadScan(dir / "ascii.pcd");
   ASSERT_FALSE(ascii.ok());
+  EXPECT_EQ(ascii.code(), StatusCode::kInconsistent) << ascii.message();
   EXPECT_NE(ascii.message().find("300000000 points"), std::string::npos) << ascii.message();
   EXPECT_NE(ascii.message().find("ascii.pcd"), std::string::npos) << ascii.message();
   // A compressed body that says it unpacks to 4 GB for a header of 10 points.
@@ -78,6 +83,7 @@ TEST(HostileInput, APcdClaimingMorePointsThanItsBodyHoldsIsRefusedBeforePclReads
   test::WriteText(dir / "lzf.pcd", compressed);
   auto lzf = ReadScan(dir / "lzf.pcd");
   ASSERT_FALSE(lzf.ok());
+  EXPECT_EQ(lzf.code(), StatusCode::kInconsistent) << lzf.message();
   EXPECT_NE(lzf.message().find("4000000000 uncompressed"), std::string::npos) << lzf.message();
 }
 
@@ -90,14 +96,14 @@ TEST(HostileInput, ValuesBeyondAnyRigAreRefusedNotTurnedInfinite) {
                   "POINTS 2\nDATA ascii\n1 2 3\n1e300 0 0\n");
   auto far = ReadScan(dir / "far.pcd");
   ASSERT_FALSE(far.ok());
-  EXPECT_NE(far.message().find("beyond any lidar's range"), std::string::npos) << far.message();
+  EXPECT_EQ(far.code(), StatusCode::kBadValue) << far.message();
   // A result whose translation would make its inverse overflow (export --inverse wrote -inf).
   test::WriteText(dir / "huge.json",
                   R"({"format": "ringcal-result/1", "T_camera_lidar": [[1, 0, 0, 1e308],)"
                   R"( [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]})");
   auto huge = ReadResult(dir / "huge.json");
   ASSERT_FALSE(huge.ok());
-  EXPECT_NE(huge.message().find("not a sensor rig's"), std::string::npos) << huge.message();
+  EXPECT_EQ(huge.code(), StatusCode::kBadValue) << huge.message();
 }
 
 TEST(HostileInput, AValidPcdWithALongCommentedHeaderIsRead) {
@@ -121,7 +127,7 @@ TEST(HostileInput, ResultsThatRecurseOrExpandThroughAliasesAreRefused) {
   test::WriteText(dir / "loop.yaml", "format: ringcal-result/1\nloop: &x [ *x ]\n");
   auto loop = ReadResult(dir / "loop.yaml");
   ASSERT_FALSE(loop.ok());
-  EXPECT_NE(loop.message().find("recursive alias"), std::string::npos) << loop.message();
+  EXPECT_EQ(loop.code(), StatusCode::kTooLarge) << loop.message();
   // Nine levels of ten aliases each: a billion values from under a kilobyte.
   std::string laughs =
       "format: ringcal-result/1\na0: &a0 [lol, lol, lol, lol, lol, lol, lol, lol, lol, lol]\n";
@@ -135,7 +141,7 @@ TEST(HostileInput, ResultsThatRecurseOrExpandThroughAliasesAreRefused) {
   test::WriteText(dir / "laughs.yaml", laughs);
   auto bomb = ReadResult(dir / "laughs.yaml");
   ASSERT_FALSE(bomb.ok());
-  EXPECT_NE(bomb.message().find("aliases expanding"), std::string::npos) << bomb.message();
+  EXPECT_EQ(bomb.code(), StatusCode::kTooLarge) << bomb.message();
   EXPECT_NE(bomb.message().find("laughs.yaml"), std::string::npos) << bomb.message();
 }
 
@@ -147,11 +153,12 @@ TEST(HostileInput, DeeplyNestedJsonAndYamlAreRefusedBeforeTheParser) {
   test::WriteText(dir / "deep.json", deep);
   auto json = ReadResult(dir / "deep.json");
   ASSERT_FALSE(json.ok());
+  EXPECT_EQ(json.code(), StatusCode::kTooLarge) << json.message();
   EXPECT_NE(json.message().find("nested 200001 levels deep"), std::string::npos) << json.message();
   test::WriteText(dir / "deep.yaml", "x: " + std::string(100000, '[') + std::string(100000, ']'));
   auto yaml = ReadResult(dir / "deep.yaml");
   ASSERT_FALSE(yaml.ok());
-  EXPECT_NE(yaml.message().find("levels deep"), std::string::npos) << yaml.message();
+  EXPECT_EQ(yaml.code(), StatusCode::kTooLarge) << yaml.message();
   // Quotes, escapes, apostrophes in words and comments are not nesting.
   EXPECT_EQ(BracketNesting(R"({"a": "[[[[\"[[", "b": [1, {"c": 2}]})"), 3u);
   EXPECT_EQ(BracketNesting("name: O'Neil [x]\n# [[[[ a comment\nq: '[[it''s]]'\n"), 1u);
@@ -171,6 +178,7 @@ TEST(HostileInput, PoseIdsThatWouldNameFilesElsewhereAreRefusedNamingTheManifest
     ASSERT_FALSE(d.ok());
     EXPECT_NE(d.message().find("dataset.yaml"), std::string::npos) << d.message();
     EXPECT_NE(d.message().find("poses[0].id"), std::string::npos) << d.message();
+    EXPECT_EQ(d.code(), StatusCode::kBadValue) << d.message();
   }
   std::string why;
   EXPECT_TRUE(IsValidPoseId("pose-17_b.2", &why)) << why;
@@ -183,7 +191,7 @@ TEST(HostileInput, OnlyARegularFileIsReplacedByAWrite) {
   for (const char* name : {"pipe", "folder"}) {
     const Status s = WriteFileAtomically(dir / name, "text");
     ASSERT_FALSE(s.ok()) << name;
-    EXPECT_NE(s.message().find("not replaced"), std::string::npos) << s.message();
+    EXPECT_EQ(s.code(), StatusCode::kNotAFile) << s.message();
   }
   EXPECT_TRUE(std::filesystem::is_fifo(dir / "pipe"));
   EXPECT_TRUE(std::filesystem::is_directory(dir / "folder"));
@@ -204,11 +212,11 @@ TEST(HostileInput, AnOutputThatIsAnInputOrAnotherOutputIsRefused) {
        {"dataset.yaml", "p01/image.png", "p03/../p02/scan_000.pcd", "camera.yaml"}) {
     const Status s = CheckOutputs({"/tmp/ringcal-out.json", sample / name}, inputs);
     ASSERT_FALSE(s.ok()) << name;
-    EXPECT_NE(s.message().find("is an input of this run"), std::string::npos) << s.message();
+    EXPECT_EQ(s.code(), StatusCode::kWouldOverwrite) << s.message();
   }
   const Status twice = CheckOutputs({"out/same.json", "out/./same.json"}, inputs);
   ASSERT_FALSE(twice.ok());
-  EXPECT_NE(twice.message().find("two outputs"), std::string::npos) << twice.message();
+  EXPECT_EQ(twice.code(), StatusCode::kWouldOverwrite) << twice.message();
   EXPECT_TRUE(CheckOutputs({"out/result.json", "out/calib.txt"}, inputs).ok());
 }
 
@@ -216,8 +224,10 @@ TEST(HostileInput, AHugeFrameNameIsRefusedNotMatchedByARecursiveRegex) {
   ExportOptions o;
   o.camera_frame = std::string(50000, 'a');
   std::string why;
-  EXPECT_FALSE(o.Check(&why));
-  EXPECT_NE(why.find("up to 256 characters"), std::string::npos) << why;
+  StatusCode code = StatusCode::kOk;
+  EXPECT_FALSE(o.Check(&why, &code));
+  EXPECT_EQ(code, StatusCode::kBadValue) << why;
+  EXPECT_NE(why.find("up to 256 characters"), std::string::npos) << why;  // the limit
   EXPECT_LT(why.size(), 200u);  // the name is shown cut short
   o.camera_frame = "base_link/camera_optical_frame";
   EXPECT_TRUE(o.Check(&why)) << why;

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "common/status.h"
+
 namespace ringcal {
 namespace {
 
@@ -15,6 +17,14 @@ std::string Encoded(const std::string& ext, const cv::Mat& image) {
   std::vector<uchar> buffer;
   EXPECT_TRUE(cv::imencode(ext, image, buffer)) << ext;
   return std::string(buffer.begin(), buffer.end());
+}
+
+// The kind CheckImageHeader gives a refusal of `bytes`; kOk when it takes them.
+StatusCode RefusalCode(const std::string& bytes) {
+  StatusCode code = StatusCode::kOk;
+  const std::string why = CheckImageHeader(bytes, &code);
+  EXPECT_EQ(why.empty(), code == StatusCode::kOk) << why;
+  return code;
 }
 
 TEST(ImageHeader, ReadsTheSizeOfEveryFormatRingcalDecodes) {
@@ -38,15 +48,22 @@ TEST(ImageHeader, ReadsTheSizeOfEveryFormatRingcalDecodes) {
 }
 
 TEST(ImageHeader, RefusesOtherFormatsCutHeadersAndHugeClaims) {
-  EXPECT_NE(CheckImageHeader("GIF89a....").find("not an image ringcal reads"), std::string::npos);
-  EXPECT_NE(CheckImageHeader("").find("not an image ringcal reads"), std::string::npos);
+  // Not a format ringcal reads.
+  EXPECT_EQ(RefusalCode("GIF89a...."), StatusCode::kMalformed);
+  EXPECT_EQ(ReadImageHeader("GIF89a....").format, "");
+  EXPECT_EQ(RefusalCode(""), StatusCode::kMalformed);
   const std::string png = Encoded(".png", cv::Mat(4, 4, CV_8UC1, cv::Scalar(0)));
-  EXPECT_NE(CheckImageHeader(png.substr(0, 18)).find("cut short"), std::string::npos);
+  // A header cut short: the format known, no size.
+  EXPECT_EQ(RefusalCode(png.substr(0, 18)), StatusCode::kMalformed);
+  EXPECT_EQ(ReadImageHeader(png.substr(0, 18)).format, "PNG");
+  EXPECT_EQ(ReadImageHeader(png.substr(0, 18)).width, 0u);
   // A PGM one pixel past the bound, and one exactly at it.
-  EXPECT_NE(CheckImageHeader("P5 10001 10000 255\n").find("more than the 100 megapixels"),
-            std::string::npos);
+  EXPECT_EQ(RefusalCode("P5 10001 10000 255\n"), StatusCode::kTooLarge);
+  EXPECT_NE(CheckImageHeader("P5 10001 10000 255\n").find("100 megapixels"), std::string::npos);
   EXPECT_EQ(CheckImageHeader("P5 10000 10000 255\n"), "");
-  EXPECT_NE(CheckImageHeader("P5 0 10 255\n").find("no image size"), std::string::npos);
+  EXPECT_EQ(RefusalCode("P5 10000 10000 255\n"), StatusCode::kOk);
+  EXPECT_EQ(RefusalCode("P5 0 10 255\n"), StatusCode::kMalformed);  // no image size
+  EXPECT_EQ(ReadImageHeader("P5 0 10 255\n").width, 0u);
 }
 
 }  // namespace

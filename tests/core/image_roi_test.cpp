@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "common/status.h"
 #include "io/dataset.h"
 #include "pipeline/overlay.h"
 #include "pipeline/session.h"
@@ -110,6 +111,7 @@ TEST(ImageRoi, BadRegionsInTheManifestAreRefusedNamingThePose) {
     EXPECT_NE(d.message().find("dataset.yaml"), std::string::npos) << d.message();
     EXPECT_NE(d.message().find("pose 'a'"), std::string::npos) << d.message();
     EXPECT_NE(d.message().find("image_roi"), std::string::npos) << d.message();
+    EXPECT_EQ(d.code(), StatusCode::kBadValue) << d.message();
   }
 }
 
@@ -137,6 +139,7 @@ TEST(ImageRoi, TheSessionFileKeepsRegionsAndClearedOnes) {
   ASSERT_FALSE(bad.ok());
   EXPECT_NE(bad.message().find("bad.ringcal"), std::string::npos) << bad.message();
   EXPECT_NE(bad.message().find("pose 'p03'"), std::string::npos) << bad.message();
+  EXPECT_EQ(bad.code(), StatusCode::kBadValue) << bad.message();
   for (const char* box : {R"({"min": [0, 0, 0]})", R"({"min": [0, 0, 0], "max": [1, 0, 1]})",
                           R"({"min": [0, 0, 0], "max": [1, "a", 1]})", "[1, 2]"}) {
     test::WriteText(dir / "box.ringcal",
@@ -146,6 +149,7 @@ TEST(ImageRoi, TheSessionFileKeepsRegionsAndClearedOnes) {
     ASSERT_FALSE(refused.ok()) << box;
     EXPECT_NE(refused.message().find("'lidar_roi' of pose 'p04'"), std::string::npos)
         << refused.message();
+    EXPECT_EQ(refused.code(), StatusCode::kBadValue) << refused.message();
   }
 }
 

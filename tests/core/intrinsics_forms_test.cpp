@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "common/status.h"
 #include "io/intrinsics_io.h"
 #include "test_util.h"
 
@@ -153,8 +154,8 @@ TEST(IntrinsicsForms, AKalibrChainsOnlyCameraIsReadWhateverItsName) {
   two += Replaced(Replaced(kKalibr, "cam0:", "cam2:"), "1176.93, 1177.72", "900, 900");
   auto unclear = Read(dir, "two.yaml", two);
   ASSERT_FALSE(unclear.ok());
-  EXPECT_NE(unclear.message().find("several cameras without cam0"), std::string::npos)
-      << unclear.message();
+  EXPECT_EQ(unclear.code(), StatusCode::kNotFound) << unclear.message();  // which one, not said
+  EXPECT_NE(unclear.message().find("cam0"), std::string::npos) << unclear.message();
   auto with_cam0 = Read(dir, "with_cam0.yaml", two + kKalibr);
   ASSERT_TRUE(with_cam0.ok()) << with_cam0.message();
   EXPECT_EQ(with_cam0->fx, 1176.93);

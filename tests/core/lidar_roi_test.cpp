@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/status.h"
 #include "io/dataset.h"
 #include "io/scan_io.h"
 #include "pipeline/detections_json.h"
@@ -97,6 +98,7 @@ TEST(LidarRoi, MalformedBoxesAreRefusedNamingTheKey) {
       EXPECT_NE(d.message().find("dataset.yaml"), std::string::npos) << d.message();
       EXPECT_NE(d.message().find(per_pose ? "pose 'a': lidar_roi" : "lidar.roi"), std::string::npos)
           << d.message();
+      EXPECT_EQ(d.code(), StatusCode::kBadValue) << d.message();
     }
   }
 }

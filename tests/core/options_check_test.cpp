@@ -9,6 +9,7 @@
 #include "camera/camera_detector.h"
 #include "camera/chessboard_pose.h"
 #include "camera/ellipse_fit.h"
+#include "common/status.h"
 #include "extrinsic/calibrate.h"
 #include "pipeline/parameters.h"
 #include "pipeline/session.h"
@@ -75,6 +76,7 @@ TEST(OptionsCheck, TheSolverAndTheSessionRefuseOptionsOutOfRange) {
   auto opened =
       pipeline::Session::Open(test::DataDir() / "../../resources/sample", {}, session, &warnings);
   ASSERT_FALSE(opened.ok());
+  EXPECT_EQ(opened.code(), StatusCode::kBadValue) << opened.message();
   EXPECT_NE(opened.message().find("outlier_factor is -1"), std::string::npos) << opened.message();
 }
 

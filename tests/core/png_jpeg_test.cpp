@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "common/status.h"
 #include "io/image_io.h"
 #include "test_util.h"
 
@@ -100,10 +101,13 @@ TEST(PngJpeg, DamagedFilesGiveAReason) {
     const std::string bytes = Encoded(ext, Picture(CV_8UC3));
     for (const size_t keep : {bytes.size() / 2, size_t{40}}) {
       std::string cut = bytes.substr(0, keep), why;
-      const cv::Mat m = ext == ".png" ? DecodePng(cut, true, &why) : DecodeJpeg(cut, true, &why);
+      StatusCode code = StatusCode::kOk;
+      const cv::Mat m =
+          ext == ".png" ? DecodePng(cut, true, &why, &code) : DecodeJpeg(cut, true, &why, &code);
       // libjpeg pads a cut stream with grey and says so only as a warning: a picture, or a reason.
       if (m.empty()) {
-        EXPECT_NE(why.find("cannot decode"), std::string::npos) << ext << " " << keep;
+        EXPECT_FALSE(why.empty()) << ext << " " << keep;
+        EXPECT_EQ(code, StatusCode::kMalformed) << ext << " " << keep << ": " << why;
       }
     }
     std::string flipped = bytes, why;
@@ -111,9 +115,11 @@ TEST(PngJpeg, DamagedFilesGiveAReason) {
     (void)(ext == ".png" ? DecodePng(flipped, false, &why) : DecodeJpeg(flipped, false, &why));
   }
   std::string why;
+  StatusCode code = StatusCode::kOk;
   const std::string png = Encoded(".png", Picture(CV_8UC1));
-  EXPECT_TRUE(DecodePng(png.substr(0, png.size() / 2), true, &why).empty());
-  EXPECT_NE(why.find("cannot decode the PNG (damaged)"), std::string::npos) << why;
+  EXPECT_TRUE(DecodePng(png.substr(0, png.size() / 2), true, &why, &code).empty());
+  EXPECT_FALSE(why.empty());
+  EXPECT_EQ(code, StatusCode::kMalformed) << why;
 }
 
 TEST(PngJpeg, OtherFormatsStillReadThroughOpenCv) {

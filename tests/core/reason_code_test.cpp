@@ -1,12 +1,14 @@
 // Reasons as codes: every code has one name that reads back to it, a refused pose's code and side
 // travel through the result file (an unknown or missing name reads as unspecified, never as an
-// error), and the session gives the operator's and the detectors' refusals their codes.
+// error), and the session gives the operator's and the detectors' refusals their codes. A bad
+// input's StatusCode has one name the same way, and keeps it when its message is prefixed.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 #include <set>
 
 #include "common/reason.h"
+#include "common/status.h"
 #include "io/result.h"
 #include "pipeline/session.h"
 #include "test_util.h"
@@ -26,6 +28,41 @@ TEST(ReasonCode, EveryCodeHasOneNameThatReadsBackToIt) {
   EXPECT_GE(names.size(), 20u);
   EXPECT_FALSE(ReasonFromName("martian").has_value());
   EXPECT_FALSE(ReasonFromName("").has_value());
+}
+
+// A bad input's kind (common/status.h): each code has one name, the CLI prints it and a script
+// reads it back; kInternal is the last code.
+TEST(StatusCode, EachCodeHasOneNameThatReadsBack) {
+  std::set<std::string> names;
+  for (int c = static_cast<int>(StatusCode::kOk); c <= static_cast<int>(StatusCode::kInternal);
+       ++c) {
+    const auto code = static_cast<StatusCode>(c);
+    const std::string name = StatusCodeName(code);
+    EXPECT_FALSE(name.empty()) << c;
+    EXPECT_TRUE(names.insert(name).second) << name << " names two codes";
+    EXPECT_EQ(StatusCodeFromName(name), code) << name;
+  }
+  EXPECT_EQ(names.size(), static_cast<size_t>(StatusCode::kInternal) + 1);
+  EXPECT_EQ(std::string(StatusCodeName(StatusCode::kNotFound)), "not_found");
+  EXPECT_FALSE(StatusCodeFromName("martian").has_value());
+  EXPECT_FALSE(StatusCodeFromName("").has_value());
+}
+
+TEST(StatusCode, PrefixedKeepsTheCodeAndPutsTheContextFirst) {
+  const Status bad = Status::Error(StatusCode::kBadValue, "'x' should be a number");
+  const Status said = bad.Prefixed("--set: ");
+  EXPECT_FALSE(said.ok());
+  EXPECT_EQ(said.code(), StatusCode::kBadValue);
+  EXPECT_EQ(said.message(), "--set: 'x' should be a number");
+  EXPECT_EQ(bad.message(), "'x' should be a number");  // the original as it was
+  const Status ok = Status::Ok().Prefixed("--set: ");
+  EXPECT_TRUE(ok.ok());
+  EXPECT_EQ(ok.code(), StatusCode::kOk);
+  EXPECT_EQ(ok.message(), "");
+  // A StatusOr gives its status's code, kOk with a value.
+  const StatusOr<int> none = Status::Error(StatusCode::kTooFew, "2 poses; 3 needed");
+  EXPECT_EQ(none.code(), StatusCode::kTooFew);
+  EXPECT_EQ(StatusOr<int>(3).code(), StatusCode::kOk);
 }
 
 TEST(ReasonCode, APosesCodeAndSideGoThroughTheResultFile) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/status.h"
 #include "geometry/rotation.h"
 
 namespace ringcal {
@@ -43,7 +44,7 @@ TEST(Rigid3, FromMatrixRoundTripsAndRejectsNonRotations) {
   reflection(2, 2) = -1;
   auto r = Rigid3::FromMatrix(reflection);
   ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.message().find("reflection"), std::string::npos);
+  EXPECT_EQ(r.code(), StatusCode::kBadValue) << r.message();
 
   Eigen::Matrix4d bottom = T.Matrix();
   bottom(3, 0) = 0.5;

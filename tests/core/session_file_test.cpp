@@ -2,6 +2,7 @@
 // bad values are refused with the file and the key named.
 #include <gtest/gtest.h>
 
+#include "common/status.h"
 #include "pipeline/session_file.h"
 #include "test_util.h"
 
@@ -68,6 +69,7 @@ TEST(SessionFile, BadParametersNameTheFileAndTheKey) {
     ASSERT_FALSE(r.ok()) << body;
     EXPECT_NE(r.message().find("bad.ringcal"), std::string::npos) << r.message();
     EXPECT_NE(r.message().find(key), std::string::npos) << r.message();
+    EXPECT_EQ(r.code(), StatusCode::kBadValue) << r.message();
   }
 }
 
@@ -157,6 +159,7 @@ TEST(SessionFile, TheSummaryRoundTripsAndADamagedOneIsRefused) {
     ASSERT_FALSE(bad.ok()) << body;
     EXPECT_NE(bad.message().find("bad.ringcal"), std::string::npos) << bad.message();
     EXPECT_NE(bad.message().find(key), std::string::npos) << bad.message();
+    EXPECT_EQ(bad.code(), StatusCode::kBadValue) << bad.message();
   }
 }
 

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "common/status.h"
 #include "io/dataset.h"
 #include "io/intrinsics_io.h"
 #include "io/result.h"
@@ -166,7 +167,7 @@ TEST(SessionJoint, AFileWithDistortionIsRefusedNamingIt) {
   auto session = pipeline::Session::Open(kSample, dir / "distorted.yaml", o, nullptr);
   ASSERT_FALSE(session.ok());
   EXPECT_NE(session.message().find("distorted.yaml"), std::string::npos) << session.message();
-  EXPECT_NE(session.message().find("without distortion"), std::string::npos) << session.message();
+  EXPECT_EQ(session.code(), StatusCode::kUnsupported) << session.message();
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "camera/projection.h"
+#include "common/status.h"
 #include "io/dataset.h"
 #include "io/image_io.h"
 #include "io/intrinsics_io.h"
@@ -294,6 +295,7 @@ TEST(Simulator, PlacedBoardsFollowTheRandomPosesWhichStayTheSame) {
   o.placed_boards = {sim::PlaceBoard(Eigen::Vector3d(0, 6, 0), 0, 0, 0)};  // beside the camera
   auto unseen = sim::SimulateDataset(o, dir / "c");
   ASSERT_FALSE(unseen.ok());
+  EXPECT_EQ(unseen.code(), StatusCode::kInconsistent) << unseen.message();
   EXPECT_NE(unseen.message().find("placed board p05"), std::string::npos) << unseen.message();
 }
 
@@ -335,7 +337,7 @@ TEST(Simulator, RefusesToOverwriteAFolderAndBadOptions) {
   test::WriteText(dir / "ds/keep.txt", "precious");
   auto s = sim::SimulateDataset(SmallOptions(1), dir / "ds");
   ASSERT_FALSE(s.ok());
-  EXPECT_NE(s.message().find("not overwritten"), std::string::npos);
+  EXPECT_EQ(s.code(), StatusCode::kWouldOverwrite) << s.message();
   EXPECT_EQ(test::ReadText(dir / "ds/keep.txt"), "precious");
   sim::SimulationOptions bad = SmallOptions(1);
   bad.faults.mismatched_pairs = 3;

@@ -11,6 +11,7 @@
 #include <set>
 
 #include "common/files.h"
+#include "common/status.h"
 #include "test_util.h"
 
 namespace ringcal {
@@ -77,14 +78,14 @@ TEST(StagedOutputs, ANodeOrAFolderIsNeverReplacedAndTheCheckComesFirst) {
   for (const char* name : {"pipe", "folder.json"}) {
     const Status s = CheckWritable(dir / name);
     ASSERT_FALSE(s.ok()) << name;
-    EXPECT_NE(s.message().find("not replaced"), std::string::npos) << s.message();
+    EXPECT_EQ(s.code(), StatusCode::kNotAFile) << s.message();
     StagedFiles files;
     EXPECT_FALSE(files.Add(dir / name, "x").ok());
   }
   EXPECT_TRUE(fs::is_fifo(dir / "pipe"));
   EXPECT_TRUE(fs::is_directory(dir / "folder.json"));
-  EXPECT_NE(CheckWritable(dir / "none" / "a.json").message().find("does not exist"),
-            std::string::npos);
+  const Status no_folder = CheckWritable(dir / "none" / "a.json");
+  EXPECT_EQ(no_folder.code(), StatusCode::kNotFound) << no_folder.message();
   EXPECT_TRUE(CheckWritable(dir / "new.json").ok());
 }
 
@@ -124,13 +125,14 @@ TEST(StagedOutputs, AStagedFolderAppearsOnCommitAndIsOnlyEverItsOwn) {
   const Status inside = first.Unstaged(WriteFileAtomically(first.path() / "x" / "b.txt", "b"));
   EXPECT_NE(inside.message().find((dir / "out" / "x" / "b.txt").string()), std::string::npos)
       << inside.message();
+  EXPECT_EQ(inside.code(), StatusCode::kNotFound) << inside.message();  // and keeps its kind
   ASSERT_TRUE(first.Commit().ok());
   EXPECT_EQ(test::ReadText(dir / "out" / "a.txt"), "a");
   EXPECT_FALSE(second.Commit().ok());  // the folder is there now, with something in it
   EXPECT_EQ(test::ReadText(dir / ".out.tmp" / "keep.txt"), "the user's");
   StagedFolder again(dir / "out");
   ASSERT_FALSE(again.status().ok());
-  EXPECT_NE(again.status().message().find("not an empty folder"), std::string::npos);
+  EXPECT_EQ(again.status().code(), StatusCode::kWouldOverwrite) << again.status().message();
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "common/status.h"
 #include "io/image_io.h"
 #include "sim/study.h"
 #include "sim/study_report.h"
@@ -105,17 +106,20 @@ TEST(Study, RefusesBadOptions) {
   sim::StudyOptions o = Small(0);
   auto r = sim::RunStudy(o);
   ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.code(), StatusCode::kBadValue) << r.message();
   EXPECT_NE(r.message().find("--trials"), std::string::npos) << r.message();
   o = Small(1);
   o.tests = {3};
   r = sim::RunStudy(o);
   ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.code(), StatusCode::kBadValue) << r.message();
   EXPECT_NE(r.message().find("--test"), std::string::npos) << r.message();
   o = Small(1);
   o.noise_px = {1.0, 2.0, 1.0};
   r = sim::RunStudy(o);
   ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.message().find("twice"), std::string::npos) << r.message();
+  EXPECT_EQ(r.code(), StatusCode::kBadValue) << r.message();
+  EXPECT_NE(r.message().find("--noise"), std::string::npos) << r.message();
 }
 
 TEST(Study, WritesTheTableTheSummaryAndTheFigureAndKeepsAFolderInUse) {
@@ -143,6 +147,7 @@ TEST(Study, WritesTheTableTheSummaryAndTheFigureAndKeepsAFolderInUse) {
   test::WriteText(used / "mine.txt", "keep me");
   const Status s = sim::WriteStudy(*r, used);
   ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.code(), StatusCode::kWouldOverwrite) << s.message();
   EXPECT_NE(s.message().find(used.string()), std::string::npos) << s.message();
   EXPECT_EQ(test::ReadText(used / "mine.txt"), "keep me");
   EXPECT_FALSE(fs::exists(used / "study.csv"));
