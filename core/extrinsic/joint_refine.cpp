@@ -48,7 +48,9 @@ Eigen::Vector4d Vector(const Intrinsics& k) {
   return Eigen::Vector4d(k.fx, k.fy, k.cx, k.cy);
 }
 
-struct PoseState {
+// A pose's circle as the problem's unknowns (its centre, its normal's two angles, each edge
+// point's angle on it) with the whitenings of the lidar's centre and normal.
+struct CircleUnknowns {
   double c[3];
   double angles[2];
   std::vector<double> psi;
@@ -82,7 +84,7 @@ class JointProblem {
         *why = "pose " + p.view.id + ": its lidar circle carries no covariance";
         return false;
       }
-      PoseState& s = states_[v];
+      CircleUnknowns& s = states_[v];
       for (int i = 0; i < 3; ++i) s.c[i] = pose->centre(i);
       NormalToAngles(pose->normal, s.angles);
       const double sign = (T0.RotationMatrix() * p.lidar_normal).dot(pose->normal) < 0 ? -1 : 1;
@@ -131,7 +133,7 @@ class JointProblem {
     const double lidar_scale = std::sqrt(lidar_scale2_);
     size_t n_camera = 0;
     for (size_t v = 0; v < poses_.size(); ++v) {
-      PoseState& s = states_[v];
+      CircleUnknowns& s = states_[v];
       size_t j = 0;
       for (int ring = 0; ring < 2; ++ring) {
         for (const Eigen::Vector2d& u : Edges(v, ring)) {
@@ -150,7 +152,7 @@ class JointProblem {
       ordering->AddElementToGroup(s.angles, 1);
     }
     for (size_t v = 0; v < poses_.size(); ++v) {
-      PoseState& s = states_[v];
+      CircleUnknowns& s = states_[v];
       problem.AddResidualBlock(
           new ceres::AutoDiffCostFunction<LidarCentreCost, 3, 3, 3, 3>(
               new LidarCentreCost{R0_, s.centre_whitening / lidar_scale, poses_[v].lidar_centre}),
@@ -230,7 +232,7 @@ class JointProblem {
     ceres::Covariance cov(cov_options);
     std::vector<std::pair<const double*, const double*>> pairs = {{w_, w_}, {w_, t_}, {t_, t_}};
     for (size_t v = 0; v < poses_.size(); ++v) {
-      const PoseState& s = states_[v];
+      const CircleUnknowns& s = states_[v];
       for (const double* b : {s.c, s.angles}) {
         pairs.emplace_back(w_, b);
         pairs.emplace_back(t_, b);
@@ -243,7 +245,7 @@ class JointProblem {
     const double lidar_scale = std::sqrt(lidar_scale2_);
     double dof = 0;
     for (size_t v = 0; v < poses_.size(); ++v) {
-      PoseState& s = states_[v];
+      CircleUnknowns& s = states_[v];
       // Unknowns in the order w (3), t (3), c (3), angles (2).
       Eigen::Matrix<double, 11, 11> sigma;
       GatherCovariance(cov, {w_, t_, s.c, s.angles}, {3, 3, 3, 2}, &sigma);
@@ -306,7 +308,7 @@ class JointProblem {
   double d_[2] = {0, 0};  // k1, k2
   Eigen::Matrix3d R0_ = Eigen::Matrix3d::Identity();
   double w_[3] = {0, 0, 0}, t_[3] = {0, 0, 0};
-  std::vector<PoseState> states_;
+  std::vector<CircleUnknowns> states_;
   std::vector<EdgeContour> contours_;
   double edge_variance_ = 1;  // px^2 per coordinate
   double edge_inflation_ = 1, lidar_scale2_ = 1, lidar_ratio_ = 1;
