@@ -1,15 +1,12 @@
 #include "common/reason.h"
 
+#include "common/code_names.h"
+
 namespace ringcal {
 
 namespace {
 
-struct Named {
-  ReasonCode code;
-  const char* name;
-};
-
-constexpr Named kNames[] = {
+constexpr CodeName<ReasonCode> kNames[] = {
     {ReasonCode::kUnspecified, "unspecified"},
     {ReasonCode::kOk, "ok"},
     {ReasonCode::kNotDetected, "not_detected"},
@@ -45,15 +42,11 @@ constexpr Named kNames[] = {
 }  // namespace
 
 const char* ReasonName(ReasonCode code) {
-  for (const Named& n : kNames)
-    if (n.code == code) return n.name;
-  return "unspecified";
+  return NameOfCode(kNames, code, "unspecified");
 }
 
 std::optional<ReasonCode> ReasonFromName(const std::string& name) {
-  for (const Named& n : kNames)
-    if (name == n.name) return n.code;
-  return std::nullopt;
+  return CodeOfName(kNames, name);
 }
 
 }  // namespace ringcal

@@ -1,15 +1,12 @@
 #include "common/status.h"
 
+#include "common/code_names.h"
+
 namespace ringcal {
 
 namespace {
 
-struct Named {
-  StatusCode code;
-  const char* name;
-};
-
-constexpr Named kNames[] = {
+constexpr CodeName<StatusCode> kNames[] = {
     {StatusCode::kOk, "ok"},
     {StatusCode::kNotFound, "not_found"},
     {StatusCode::kNotAFile, "not_a_file"},
@@ -30,15 +27,11 @@ constexpr Named kNames[] = {
 }  // namespace
 
 const char* StatusCodeName(StatusCode code) {
-  for (const Named& n : kNames)
-    if (n.code == code) return n.name;
-  return "internal";
+  return NameOfCode(kNames, code, "internal");
 }
 
 std::optional<StatusCode> StatusCodeFromName(const std::string& name) {
-  for (const Named& n : kNames)
-    if (name == n.name) return n.code;
-  return std::nullopt;
+  return CodeOfName(kNames, name);
 }
 
 }  // namespace ringcal
