@@ -244,8 +244,10 @@ StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& o, std::
       pose.scene.room = o.lidar.SeesAllAround();
       if (o.ground_height > 0) pose.scene.ground_height = o.ground_height;
       // A board stands on the ground, never in it (checked off the ring's paper path, whose old
-      // benchmarks it would change; there the ground is below the layers and out of the image).
-      if ((!every_layer || chessboard) && pose.scene.ground_height &&
+      // benchmarks it would change; there the ground is below the layers and out of the image,
+      // except for a few-layers fault, which puts the ring below the fan: checked there too, so
+      // that the fault stays the lidar's alone and the camera still sees the whole ring).
+      if ((!every_layer || chessboard || f.few_layers) && pose.scene.ground_height &&
           LowestCorner(target) < -o.ground_height)
         continue;
       if (rosette) {
@@ -257,7 +259,11 @@ StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& o, std::
         pose.beams_through_hole =
             chessboard ? BeamsOnBoard(pose.scene, o.lidar) : BeamsThroughHole(pose.scene, o.lidar);
         const int crossing = LayersCrossing(pose.beams_through_hole, o.min_beams_through_hole);
-        if (f.few_layers ? crossing != 1 : crossing < wanted) continue;
+        // A few-layers fault: one layer through the hole, and no beam of any other (a layer that
+        // grazes the hole's edge with a beam or two is one the detector may count).
+        if (f.few_layers ? crossing != 1 || LayersCrossing(pose.beams_through_hole, 1) != 1
+                         : crossing < wanted)
+          continue;
         if (every_layer && !f.few_layers && crossing != o.lidar.layers) continue;
       }
       if (!TargetInImage(target, o)) continue;

@@ -299,6 +299,38 @@ TEST(Simulator, PlacedBoardsFollowTheRandomPosesWhichStayTheSame) {
   EXPECT_NE(unseen.message().find("placed board p05"), std::string::npos) << unseen.message();
 }
 
+// A few-layers fault is the lidar's alone: the board stands on the ground, not in it, and the
+// camera sees the whole ring; one layer crosses the hole and no beam of another touches it (a
+// layer grazing its edge is one the detector may count).
+TEST(Simulator, AFewLayersFaultHidesNothingFromTheCameraAndLetsOneLayerThrough) {
+  sim::SimulationOptions o = sim::SimulationOptions::Default();
+  o.poses = 6;
+  o.faults.few_layers = 3;
+  int faulty = 0;
+  for (uint64_t seed = 1; seed <= 8; ++seed) {
+    std::mt19937_64 rng(seed);
+    auto poses = sim::SamplePoses(o, rng);
+    ASSERT_TRUE(poses.ok()) << poses.message();
+    for (const sim::SampledPose& pose : *poses) {
+      if (!pose.faults.few_layers) continue;
+      ++faulty;
+      const sim::Board& board = pose.scene.boards[0];
+      for (double sx : {-0.5, 0.5})
+        for (double sy : {-0.5, 0.5})
+          EXPECT_GE((board.T_lidar_board *
+                     Eigen::Vector3d(sx * board.shape.width, sy * board.shape.height, 0))
+                        .z(),
+                    -o.ground_height)
+              << "seed " << seed << " " << pose.id;
+      EXPECT_TRUE(sim::TargetInImage(board, o)) << "seed " << seed << " " << pose.id;
+      int touched = 0;
+      for (int n : pose.beams_through_hole) touched += n > 0;
+      EXPECT_EQ(touched, 1) << "seed " << seed << " " << pose.id;
+    }
+  }
+  EXPECT_EQ(faulty, 8 * 3);
+}
+
 TEST(Simulator, InjectsTheRequestedFaults) {
   test::TempDir dir;
   sim::SimulationOptions o = SmallOptions(8);
