@@ -22,6 +22,8 @@ const QSize kMinWindow(320, 240);
 constexpr int kMaxWindowSide = 16384;
 // ms: --screenshot waits this long after the window is ready, for the 3D view's first frame.
 constexpr int kScreenshotDelayMs = 500;
+// Exit status of a --screenshot run whose picture could not be written.
+constexpr int kExitScreenshotNotSaved = 1;
 
 }  // namespace
 
@@ -98,7 +100,7 @@ int main(int argc, char** argv) {
     auto take = [&window, file] {
       QTimer::singleShot(kScreenshotDelayMs, &window, [&window, file] {
         const bool saved = window.grab().save(file);
-        QApplication::exit(saved ? 0 : 1);
+        QApplication::exit(saved ? ringcal::cli::kExitOk : kExitScreenshotNotSaved);
       });
     };
     if (parser.isSet(calibrate))

@@ -105,6 +105,7 @@ add_library(ringcal_core STATIC
   pipeline/parameter_list.cpp
   pipeline/parameters.cpp
   pipeline/pose_regions.cpp
+  pipeline/pose_spread.cpp
   pipeline/session_file.cpp
   pipeline/session_options.cpp
   pipeline/session_gates.cpp

@@ -37,6 +37,9 @@ namespace {
 // Points drawn of one pose at most, every k-th of its scans' points: a 128-layer lidar's sweep is
 // 262,144 points and a pose has several, more than VTK turns smoothly on a machine without a GPU.
 constexpr size_t kMaxDrawnPoints = 200000;
+// How near a click must fall to a point for "Pick target" to take it, as a share of the window's
+// diagonal: about a point's spacing at the default view, so that a near miss still picks.
+constexpr double kPickToleranceOfDiagonal = 0.01;
 
 std::vector<std::filesystem::path> ScanFiles(const Dataset& dataset, size_t index) {
   std::vector<std::filesystem::path> files;
@@ -217,7 +220,7 @@ QPoint LidarView::WidgetPointOf(const Eigen::Vector3d& lidar) const {
 
 std::optional<Eigen::Vector3d> LidarView::PickAt(const QPoint& point) const {
   vtkNew<vtkPointPicker> picker;
-  picker->SetTolerance(0.01);  // of the window's diagonal
+  picker->SetTolerance(kPickToleranceOfDiagonal);
   picker->PickFromListOn();
   if (!selected_points_) return std::nullopt;
   picker->AddPickList(selected_points_);  // the selected pose's points, with All poses on too
@@ -270,7 +273,7 @@ void LidarView::Rebuild() {
     const bool selected = static_cast<int>(i) == selected_;
     if (selected || all_->isChecked()) AddPose(i, selected);
     // With every pose drawn, which is which.
-    if (all_->isChecked() && poses_[i].detected && poses_[i].lidar.normal.norm() > 0.5)
+    if (all_->isChecked() && poses_[i].detected && poses_[i].lidar.HasFit())
       AddLabel(dataset_.poses[i].id, poses_[i].lidar.centre + Eigen::Vector3d(0, 0, 0.45));
   }
   if (T_camera_lidar_ && intrinsics_.fx > 0 && intrinsics_.image_width > 0) {
@@ -293,7 +296,7 @@ void LidarView::Rebuild() {
     int n = 0;
     for (size_t i = 0; i < poses_.size(); ++i) {
       const bool shown = static_cast<int>(i) == selected_ || all_->isChecked();
-      if (shown && poses_[i].detected && poses_[i].lidar.normal.norm() > 0.5) {
+      if (shown && poses_[i].detected && poses_[i].lidar.HasFit()) {
         focus += poses_[i].lidar.centre;
         ++n;
       }
@@ -312,7 +315,7 @@ void LidarView::Rebuild() {
       Eigen::AlignedBox3d box(Eigen::Vector3d::Zero());
       for (size_t i = 0; i < poses_.size(); ++i) {
         const bool shown = static_cast<int>(i) == selected_ || all_->isChecked();
-        if (shown && poses_[i].detected && poses_[i].lidar.normal.norm() > 0.5)
+        if (shown && poses_[i].detected && poses_[i].lidar.HasFit())
           box.extend(poses_[i].lidar.centre + Eigen::Vector3d::Constant(0.5)),
               box.extend(poses_[i].lidar.centre - Eigen::Vector3d::Constant(0.5));
       }

@@ -109,7 +109,7 @@ void LidarView::AddPose(size_t index, bool selected) {
     }
     Add("border", PointCloud(pts, colours, selected ? 7.0f : 4.0f));
   }
-  if (d.normal.norm() < 0.5) return;
+  if (!d.HasFit()) return;
   const Rgb white{240, 240, 240};
   if (pose.board_choice >= 0) {
     AddBoard(pose, selected);

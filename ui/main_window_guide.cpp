@@ -6,51 +6,34 @@
 
 #include "job_runner.h"
 #include "main_window.h"
+#include "pipeline/pose_spread.h"
 #include "pose_advice.h"
 
 namespace ringcal::ui {
 
-namespace {
-
-// Below these the used poses leave a direction of the transform to few, similar views: the
-// rotation about the boards' common normal rests on the circles' centres alone when every board
-// faces the same way, and the translation along the range on one distance.
-constexpr double kMinNormalSpreadDeg = 15;  // largest angle between two used poses' normals
-constexpr double kMinRangeSpreadM = 1.0;    // farthest minus nearest used target
-
-}  // namespace
-
 QString PoseToAdd(const std::vector<const pipeline::PoseState*>& used) {
-  if (used.size() < 2) return {};
-  double spread = 0, near = INFINITY, far = 0;
-  for (const pipeline::PoseState* a : used) {
-    near = std::min(near, a->lidar.centre.norm());
-    far = std::max(far, a->lidar.centre.norm());
-    for (const pipeline::PoseState* b : used)
-      spread =
-          std::max(spread, std::acos(std::clamp(a->lidar.normal.dot(b->lidar.normal), -1.0, 1.0)) *
-                               180 / M_PI);
-  }
-  if (spread < kMinNormalSpreadDeg)
+  if (used.size() < 2) return {};  // a spread needs a pair
+  const pipeline::PoseSpread spread = pipeline::SpreadOf(used);
+  if (spread.NormalsTooAlike())
     return QObject::tr(
                "The boards all face nearly the same way (within %1 deg): add a pose with "
                "the board turned left or right, or tilted.")
-        .arg(spread, 0, 'f', 0);
-  if (far - near < kMinRangeSpreadM)
+        .arg(spread.normals_deg, 0, 'f', 0);
+  if (spread.RangesTooAlike())
     return QObject::tr("The targets all stand %1 to %2 m away: add a pose nearer or farther.")
-        .arg(near, 0, 'f', 1)
-        .arg(far, 0, 'f', 1);
+        .arg(spread.nearest_m, 0, 'f', 1)
+        .arg(spread.farthest_m, 0, 'f', 1);
   return {};
 }
 
 QString NextPoseSentence(const extrinsic::NextPoseHint& h) {
   constexpr double kToDeg = 180 / M_PI;
-  const QString turn = std::abs(h.yaw) < 1e-9
+  const QString turn = h.FacesTheLidar()
                            ? QObject::tr("facing the lidar")
                            : QObject::tr("its face turned %1 deg to the %2")
                                  .arg(std::abs(h.yaw) * kToDeg, 0, 'f', 0)
                                  .arg(h.yaw > 0 ? QObject::tr("right") : QObject::tr("left"));
-  const QString tip = std::abs(h.pitch) < 1e-9
+  const QString tip = h.Upright()
                           ? QObject::tr("upright")
                           : QObject::tr("tipped %1 deg %2")
                                 .arg(std::abs(h.pitch) * kToDeg, 0, 'f', 0)

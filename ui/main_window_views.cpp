@@ -53,6 +53,9 @@ constexpr int kPosesDockMaxShare = 38, kResultsDockMaxShare = 36;
 // Percent of the window's height the results take under the picture on a narrow window: the
 // picture keeps more than half.
 constexpr int kNarrowResultsShare = 42;
+// Percent of the results' width the summary may take beside the chart on a narrow window: the
+// chart keeps at least a quarter.
+constexpr int kNarrowSummaryMaxShare = 76;
 }  // namespace
 
 void MainWindow::ShowView(int index) {
@@ -228,7 +231,7 @@ void MainWindow::FitResultsDock(const QString& text) {
     // Beside the chart: the summary its width (and a scroll bar's), the chart the rest.
     const int summary = content + results_->verticalScrollBar()->sizeHint().width() + 4;
     const int total = results_split_->width();
-    const int shown = std::min(summary, total * 76 / 100);  // the chart keeps the rest
+    const int shown = std::min(summary, total * kNarrowSummaryMaxShare / 100);
     results_split_->setSizes({shown, total - shown});
     return;
   }
@@ -335,12 +338,12 @@ void MainWindow::BuildPictureControls() {
   // Overlay: how the lidar impacts are drawn.
   auto* opacity = new QSlider(Qt::Horizontal);
   opacity->setObjectName("overlayOpacity");
-  opacity->setRange(10, 100);
+  opacity->setRange(static_cast<int>(100 * pipeline::kMinOverlayOpacity), 100);  // percent
   opacity->setValue(static_cast<int>(100 * overlay_options_.opacity));
   opacity->setMaximumWidth(140);
   auto* size = new QSpinBox;
   size->setObjectName("overlayPointSize");
-  size->setRange(1, 8);
+  size->setRange(1, pipeline::kMaxOverlayPointRadiusPx);
   size->setValue(overlay_options_.point_radius);
   size->setSuffix(tr(" px"));
   connect(opacity, &QSlider::valueChanged, this, [this](int v) {

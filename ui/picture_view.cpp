@@ -16,6 +16,17 @@
 
 namespace ringcal::ui {
 
+namespace {
+// Screen pixels per image pixel: beyond 16 a pixel is a tile and nothing more is seen; below 0.1
+// chosen (0.05 fitted, so that a large image fits a small window) the ring is a few pixels.
+constexpr double kMaxZoom = 16, kMinZoom = 0.1, kMinFitZoom = 0.05;
+// A zoom step equal to the present zoom up to rounding is not the next one (ratio).
+constexpr double kZoomStepTolerance = 1.001;
+// px of the image: a drag narrower or lower than this is a click or a twitch of the mouse, not a
+// region (a region of 1 px, which the manifest takes, can still be typed into it).
+constexpr int kMinDrawnRegionSidePx = 2;
+}  // namespace
+
 PictureView::PictureView(const QString& name, const QString& placeholder, QWidget* parent)
     : QWidget(parent) {
   label_ = new QLabel(placeholder);
@@ -116,7 +127,7 @@ void PictureView::SetPlaceholder(const QString& text) {
 
 void PictureView::SetZoom(double zoom) {
   fit_ = false;
-  zoom_ = std::clamp(zoom, 0.1, 16.0);
+  zoom_ = std::clamp(zoom, kMinZoom, kMaxZoom);
   const int i = zoom_box_->findData(zoom_);
   if (i >= 0 && i != zoom_box_->currentIndex()) zoom_box_->setCurrentIndex(i);
   Show();
@@ -153,7 +164,7 @@ void PictureView::Show() {
     const QSize room = scroll_->size() - QSize(2, 2) * scroll_->frameWidth();
     zoom_ = std::clamp(std::min(static_cast<double>(room.width()) / picture_.width(),
                                 static_cast<double>(room.height()) / picture_.height()),
-                       0.05, 16.0);
+                       kMinFitZoom, kMaxZoom);
   }
   const QSize size = picture_.size() * zoom_;
   label_->setPixmap(QPixmap::fromImage(
@@ -177,11 +188,11 @@ bool PictureView::eventFilter(QObject* watched, QEvent* event) {
     int next = -1;
     for (int i = 1; i < zoom_box_->count(); ++i) {  // item 0 is Fit
       const double z = zoom_box_->itemData(i).toDouble();
-      if (in && z > zoom_ * 1.001) {
+      if (in && z > zoom_ * kZoomStepTolerance) {
         next = i;
         break;
       }
-      if (!in && z < zoom_ / 1.001) next = i;
+      if (!in && z < zoom_ / kZoomStepTolerance) next = i;
     }
     if (next > 0) ZoomAt(zoom_box_->itemData(next).toDouble(), wheel->position().toPoint());
     return true;
@@ -228,7 +239,8 @@ bool PictureView::RegionEvent(QEvent* event, QMouseEvent* mouse) {
                              static_cast<int>(std::ceil(std::max(a.y(), b.y()))) - 1));
     const QRect rect = drawn & picture_.rect();
     SetRegionMode(false);
-    if (rect.width() >= 2 && rect.height() >= 2) emit regionDrawn(rect);
+    if (rect.width() >= kMinDrawnRegionSidePx && rect.height() >= kMinDrawnRegionSidePx)
+      emit regionDrawn(rect);
     return true;
   }
   return event->type() == QEvent::MouseButtonPress || event->type() == QEvent::MouseMove;

@@ -4,6 +4,7 @@
 #include <QColor>
 #include <QStringList>
 #include <cmath>
+#include <limits>
 
 namespace ringcal::ui {
 
@@ -161,7 +162,9 @@ QVariant PoseTableModel::data(const QModelIndex& index, int role) const {
   }
   if (role == kSortRole) {
     if (index.column() == kResidual)
-      return r.outcome && r.outcome->residual_rms > 0 ? r.outcome->residual_rms : 1e9;
+      return r.outcome && r.outcome->residual_rms > 0
+                 ? r.outcome->residual_rms
+                 : std::numeric_limits<double>::infinity();  // after every residual
     if (index.column() == kUse) return r.rejected ? 1 : 0;
     return data(index, Qt::DisplayRole);
   }

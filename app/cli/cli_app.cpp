@@ -75,7 +75,7 @@ int Run(int argc, char** argv) {
     return exit_code;
   } catch (const std::exception& e) {
     std::cerr << "ringcal: internal error: " << e.what() << "\n";
-    return 1;
+    return kExitInternalError;
   }
 }
 

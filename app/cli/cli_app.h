@@ -16,6 +16,7 @@ namespace ringcal::cli {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitBadInput = 2;         // unreadable or invalid file or option
 inline constexpr int kExitCannotCalibrate = 3;  // too few usable poses, degenerate, not converged
+inline constexpr int kExitInternalError = 1;    // ringcal's own fault (an exception escaped)
 
 // Parses argv, runs the subcommand, returns the exit status. Never throws.
 int Run(int argc, char** argv);

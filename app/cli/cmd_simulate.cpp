@@ -8,6 +8,7 @@
 #include "cli/cli_app.h"
 #include "cli/progress.h"
 #include "domain/target.h"
+#include "lidar/lidar_detector.h"
 #include "sim/lidar_presets.h"
 #include "sim/number_text.h"
 #include "sim/simulator.h"
@@ -24,8 +25,8 @@ struct SimulateCommandOptions {
   std::optional<int> min_layers;
   bool no_ring_field = false;
   std::optional<int> poses, scans, layers;
-  uint64_t seed = 1;
-  double pixel_noise = 0.0;
+  uint64_t seed = sim::SimulationOptions{}.seed;
+  double pixel_noise = sim::SimulationOptions{}.contour_noise_px;
   std::optional<double> lidar_noise, image_noise, distance_min, distance_max;
   std::string ground_truth;
   std::string distortion;
@@ -60,7 +61,8 @@ bool ParseNumbers(const std::string& text, std::vector<double>* out) {
 std::string ApplyFault(const std::string& spec, sim::Faults* f) {
   const size_t eq = spec.find('=');
   const std::string name = spec.substr(0, eq);
-  int count = 1;
+  constexpr int kDefaultFaultCount = 1;  // a fault named without a count: one pose (or pair)
+  int count = kDefaultFaultCount;
   if (eq != std::string::npos) {
     try {
       count = std::stoi(spec.substr(eq + 1));
@@ -233,7 +235,8 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
                       ", " + NumberText(paper_lidar.layer_spacing_deg) + " deg apart)");
   cmd->add_option("--min-layers", o->min_layers,
                   "Layers that must cross each pose's hole (default: every layer of the paper "
-                  "lidar, 2 of the others)");
+                  "lidar, " +
+                      std::to_string(lidar::kFewestLayersOnHole) + " of the others)");
   cmd->add_option("--scan-time", o->scan_time,
                   "Integration time of one scan of a non-repetitive lidar, s (default " +
                       NumberText(sim::RosetteModel{}.scan_time_s) + ")");

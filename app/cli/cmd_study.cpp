@@ -28,10 +28,7 @@ struct StudyCommandOptions {
 
 int RunStudyCommand(const StudyCommandOptions& c) {
   sim::StudyOptions o;
-  if (c.test == "1" || c.test == "2")
-    o.tests = {std::stoi(c.test)};
-  else
-    o.tests = {1, 2};
+  if (c.test == "1" || c.test == "2") o.tests = {std::stoi(c.test)};  // "all": the default, both
   o.trials = c.trials;
   o.noise_px = c.noise;
   o.seed = c.seed;

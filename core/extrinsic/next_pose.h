@@ -16,6 +16,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -38,6 +39,11 @@ struct NextPoseHint {
   // positive: its face looking up, the top tipped back).
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   double distance = 0, bearing = 0, height = 0, yaw = 0, pitch = 0;
+  // Whether the board faces the lidar (no yaw) and stands upright (no pitch). The turns it is
+  // chosen from hold an exact 0; the tolerance, rad, only absorbs rounding.
+  static constexpr double kStraightToleranceRad = 1e-9;
+  bool FacesTheLidar() const { return std::abs(yaw) < kStraightToleranceRad; }
+  bool Upright() const { return std::abs(pitch) < kStraightToleranceRad; }
 };
 
 // "camera x (right)", "camera y (down)", "camera z (forward)".

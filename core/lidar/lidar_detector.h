@@ -58,6 +58,10 @@ struct LidarDetection : Verdict {  // verdict: "ok", or why the pose cannot be u
   CircleFitOptions circle_fit{};
   std::vector<bool> board_dark;
   bool spot_fitted = false;  // the circle's radius was freed for the lidar's spot
+  // Whether a centre and normal were fitted (the ring's circle, a chessboard's board): a fitted
+  // normal is a unit vector, an unfitted one zero, so half a unit tells them apart.
+  bool HasFit() const { return normal.norm() > kFittedNormalMinNorm; }
+  static constexpr double kFittedNormalMinNorm = 0.5;
 };
 
 // Merges the pose's scans (their azimuths differ, so the border is sampled finely), finds the

@@ -23,6 +23,8 @@ constexpr double kMinDrawnRangeM = 0.3;
 // Without a range scale given, the colours span the drawn points' ranges less this share at each
 // end (2 %: a stray far return does not squeeze the scene into one colour).
 constexpr size_t kRangeClipDivisor = 50;
+// m: the colours' span when every drawn point lies at one range (a flat wall facing the lidar).
+constexpr double kFallbackRangeSpanM = 1;
 
 // The range colours' key, at the picture's bottom left: the scale as a bar between its two ends
 // in metres, on a dark backing so that it reads over any image. Sized to the picture.
@@ -146,7 +148,7 @@ cv::Mat DrawOverlay(const cv::Mat& image, const std::vector<Scan>& scans, const 
     std::sort(sorted.begin(), sorted.end());
     lo = sorted[sorted.size() / kRangeClipDivisor];
     hi = sorted[sorted.size() - 1 - sorted.size() / kRangeClipDivisor];
-    if (!(hi > lo)) hi = lo + 1;
+    if (!(hi > lo)) hi = lo + kFallbackRangeSpanM;
   }
   cv::Mat layer = out.clone();
   // The colour scale once: 256 turbo colours.

@@ -16,11 +16,17 @@
 
 namespace ringcal::pipeline {
 
+// The range the workbench offers for the impacts' look: fainter than a tenth the points read as
+// "nothing projected"; dots wider than 8 px cover the ring's edges they are checked against.
+constexpr double kMinOverlayOpacity = 0.1;
+constexpr int kMaxOverlayPointRadiusPx = 8;
+
 struct OverlayOptions {
   double min_range = 0, max_range = 0;  // colour scale, m; 0 = from the points
-  int point_radius = 2;                 // pixels
-  double opacity = 0.85;
-  bool legend = true;  // the range colours' key at the bottom left, in metres
+  // pixels: a dot a lidar impact, small enough that a 640-px image's ring edge stays visible
+  int point_radius = 2;
+  double opacity = 0.85;  // of the dots over the image: the image shows through a little
+  bool legend = true;     // the range colours' key at the bottom left, in metres
 };
 
 // Points of an ellipse fitted in ideal pixels (the pinhole's undistorted ones, or those of a

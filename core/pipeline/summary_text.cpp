@@ -30,7 +30,7 @@ constexpr double kRingRangeM = 5;
 
 // How the hinted board is turned about the vertical and tipped about its horizontal axis.
 std::string Turn(const extrinsic::NextPoseHint& h) {
-  if (std::abs(h.yaw) < 1e-9) return "facing the lidar";
+  if (h.FacesTheLidar()) return "facing the lidar";
   std::string out;
   Append(&out, "its face turned %.0f deg to the %s", std::abs(h.yaw) * kToDeg,
          h.yaw > 0 ? "right" : "left");
@@ -38,7 +38,7 @@ std::string Turn(const extrinsic::NextPoseHint& h) {
 }
 
 std::string Tip(const extrinsic::NextPoseHint& h) {
-  if (std::abs(h.pitch) < 1e-9) return "upright";
+  if (h.Upright()) return "upright";
   std::string out;
   Append(&out, "tipped %.0f deg %s", std::abs(h.pitch) * kToDeg, h.pitch > 0 ? "back" : "forward");
   return out;
