@@ -84,8 +84,8 @@ int main(int argc, char** argv) {
   if (parser.isSet(calibrate))
     QObject::connect(&window, &ringcal::ui::MainWindow::detectionFinished, &window,
                      [&window] { window.Calibrate(); });
-  if (view == "overlay") window.ShowView(1);
-  if (view == "3d") window.ShowView(2);
+  if (view == "overlay") window.ShowView(ringcal::ui::MainWindow::kOverlayView);
+  if (view == "3d") window.ShowView(ringcal::ui::MainWindow::kLidarView);
   if (view == "parameters")
     if (auto* dock = window.findChild<QDockWidget*>("parametersDock")) dock->raise();
   const QStringList args = parser.positionalArguments();

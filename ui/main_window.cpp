@@ -46,6 +46,8 @@ namespace ringcal::ui {
 namespace {
 
 const QSize kThumbnail(48, 36);
+// Steps of the progress bar: a job's fraction done shown to a thousandth.
+constexpr int kProgressSteps = 1000;
 
 // Small pictures of the poses' images for the pose table, run on the worker after detection: the
 // poses from out->size() on, so a job cancelled part way leaves the rest to the next job.
@@ -116,8 +118,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   views_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Ignored);
   setAcceptDrops(true);
   connect(views_, &QTabWidget::currentChanged, this, [this](int index) {
-    if (index == 1 && overlay_row_ != CurrentPose()) ShowOverlay(CurrentPose());
-    if (index == 2 && lidar_row_ != CurrentPose()) ShowLidar(CurrentPose());
+    if (index == kOverlayView && overlay_row_ != CurrentPose()) ShowOverlay(CurrentPose());
+    if (index == kLidarView && lidar_row_ != CurrentPose()) ShowLidar(CurrentPose());
   });
 
   pose_model_ = new PoseTableModel(this);
@@ -176,13 +178,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   log_dock->setWidget(log_);
   addDockWidget(Qt::BottomDockWidgetArea, log_dock);
   resizeDocks({poses, results_dock}, {360, 470}, Qt::Horizontal);
-  resizeDocks({log_dock}, {120}, Qt::Vertical);
+  resizeDocks({log_dock}, {kLogDockHeightPx}, Qt::Vertical);
 
   BuildMenus({poses, results_dock, parameters_dock, log_dock});
 
   progress_ = new QProgressBar;
   progress_->setObjectName("progressBar");
-  progress_->setRange(0, 1000);
+  progress_->setRange(0, kProgressSteps);
   progress_->setMaximumWidth(260);
   progress_->hide();
   cancel_ = new QPushButton(tr("Cancel"));
@@ -340,7 +342,7 @@ void MainWindow::SetTitle(const QString& name) {
 }
 
 void MainWindow::ShowStage(const QString& stage, double fraction) {
-  progress_->setValue(static_cast<int>(1000 * fraction));
+  progress_->setValue(static_cast<int>(kProgressSteps * fraction));
   // One line, cut with an ellipsis to the bar (a long stage wrapped onto two clipped lines); the
   // whole of it in the tooltip. '%' is the bar's placeholder character.
   const int room = progress_->contentsRect().width() - 8;

@@ -85,7 +85,9 @@ class MainWindow : public QMainWindow {
   // Writes the HTML report of the last result (pipeline/report_html.h) on the worker thread;
   // false without a result or while a job runs. reportFinished says how it went.
   bool SaveReport(const QString& path);
-  void ShowView(int index);  // 0 = image, 1 = overlay, 2 = 3D lidar
+  // The picture tabs, in their order.
+  enum View : int { kImageView = 0, kOverlayView = 1, kLidarView = 2 };
+  void ShowView(View view);
 
   // What the undo commands apply: a pose's use flag (and the table's box), a parameter set.
   void ApplyUse(const QString& id, bool use);
@@ -134,6 +136,9 @@ class MainWindow : public QMainWindow {
   void reportFinished(bool ok);
 
  private:
+  // px: the log dock's height under the views, when the window is built and when the layout
+  // changes: a few lines of the log, the picture keeping the rest.
+  static constexpr int kLogDockHeightPx = 120;
   void BuildPictureControls();
   // The Image tab's toggles named for what the target draws (the ring's or a chessboard's).
   void NamePictureControls(TargetType type);

@@ -87,7 +87,7 @@ bool MainWindow::OpenDataset(const QString& path) {
     thumbnails_.clear();
     // The first pose's scan points at once in the 3D view, while the poses are detected (a
     // 128-layer dataset's detection takes seconds; the view draws its detection when it ends).
-    if (views_->currentIndex() == 2 && !dataset->poses.empty())
+    if (views_->currentIndex() == kLidarView && !dataset->poses.empty())
       lidar_view_->SetPoses(session_->dataset(), session_->poses(), session_->intrinsics(), 0,
                             std::nullopt);
     StartDetect();

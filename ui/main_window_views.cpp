@@ -58,8 +58,8 @@ constexpr int kNarrowResultsShare = 42;
 constexpr int kNarrowSummaryMaxShare = 76;
 }  // namespace
 
-void MainWindow::ShowView(int index) {
-  views_->setCurrentIndex(index);
+void MainWindow::ShowView(View view) {
+  views_->setCurrentIndex(view);
 }
 
 void MainWindow::ShowPose(int row) {
@@ -100,7 +100,7 @@ void MainWindow::ShowImage(int row) {
 void MainWindow::ShowOverlay(int row) {
   if (!CanShowPose(row)) return;
   overlay_row_ = -1;
-  if (!last_solve_.result || views_->currentIndex() != 1) return;
+  if (!last_solve_.result || views_->currentIndex() != kOverlayView) return;
   const Dataset& d = session_->dataset();
   overlay_tab_->SetPicture(OverlayPicture(
       d, d.poses[static_cast<size_t>(row)], session_->poses()[static_cast<size_t>(row)],
@@ -111,7 +111,7 @@ void MainWindow::ShowOverlay(int row) {
 void MainWindow::ShowLidar(int row) {
   if (!CanShowPose(row)) return;
   lidar_row_ = -1;
-  if (views_->currentIndex() != 2) return;
+  if (views_->currentIndex() != kLidarView) return;
   std::optional<Rigid3> T;
   if (last_solve_.result) T = last_solve_.result->T_camera_lidar;
   lidar_view_->SetPoses(session_->dataset(), session_->poses(), session_->intrinsics(), row, T);
@@ -253,7 +253,7 @@ bool MainWindow::ArrangeDocks() {
     tabifyDockWidget(results_dock_, log_dock_);
   } else {
     addDockWidget(Qt::BottomDockWidgetArea, log_dock_);
-    resizeDocks({log_dock_}, {120}, Qt::Vertical);
+    resizeDocks({log_dock_}, {kLogDockHeightPx}, Qt::Vertical);
   }
   results_split_->setOrientation(narrow ? Qt::Horizontal : Qt::Vertical);
   if (narrow) resizeDocks({results_dock_}, {height() * kNarrowResultsShare / 100}, Qt::Vertical);

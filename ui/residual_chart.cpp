@@ -5,18 +5,14 @@
 #include <cmath>
 #include <iterator>
 
+#include "common/axis_ticks.h"
+
 namespace ringcal::ui {
 
 namespace {
 constexpr int kRow = 18, kTop = 22, kLabel = 56, kRight = 16;
-
-// A round step for the axis ticks: 1, 2 or 5 times a power of ten.
-double NiceStep(double span) {
-  const double raw = span / 4, p = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0})
-    if (raw <= m * p) return m * p;
-  return 10 * p;
-}
+// Ticks on the residual axis: at most this many steps.
+constexpr int kTicks = 4;
 }  // namespace
 
 ResidualChart::ResidualChart(QWidget* parent) : QWidget(parent) {
@@ -68,7 +64,7 @@ void ResidualChart::paintEvent(QPaintEvent*) {
   double top = 1e-3;
   for (const ResidualBar& b : bars_)
     if (b.used || !any_used) top = std::max({top, b.residual_mm, b.loo_mm});
-  const double step = NiceStep(top);
+  const double step = AxisTickStep(top, kTicks);
   top = step * std::ceil(top / step);
   const int width = std::max(40, this->width() - kLabel - kRight);
   auto x = [&](double mm) { return kLabel + static_cast<int>(width * std::min(mm, top) / top); };

@@ -40,8 +40,10 @@ int Run(int argc, char** argv) {
     app.set_version_flag("--version", std::string(kSoftware));
     app.require_subcommand(1);
     app.footer(
-        "Exit status: 0 success, 2 bad input (the file, the reason and its kind on stderr), 3 "
-        "calibration not possible.\nFile formats: docs/formats.md.");
+        "Exit status: " + std::to_string(kExitOk) + " success, " + std::to_string(kExitBadInput) +
+        " bad input (the file, the reason and its kind on stderr), " +
+        std::to_string(kExitCannotCalibrate) + " calibration not possible, " +
+        std::to_string(kExitInternalError) + " internal error.\nFile formats: docs/formats.md.");
     bool verbose = false;
     app.add_flag("-v,--verbose", verbose, "Log debug messages");
 

@@ -33,7 +33,7 @@ struct CalibrateCommandOptions {
   std::string reject;
   std::vector<std::string> exports;
   std::string report;
-  std::string method = "refine";
+  std::string method = extrinsic::ToString(extrinsic::CalibrateOptions{}.method);
   bool no_leave_one_out = false;
   double max_sigma_mm = 1000 * extrinsic::CalibrateOptions{}.max_translation_sigma;
   std::vector<std::string> sets;  // KEY=VALUE, over the session file's and the options above
@@ -203,12 +203,12 @@ void AddCalibrateCommand(CLI::App& app, int* exit_code) {
                   "Also write a self-contained HTML report: the transform, the poses and their "
                   "overlays");
   CLI::Option* method =
-      cmd->add_option("--method", o->method, "refine (default), arun (initial guess only) or icp")
+      cmd->add_option("--method", o->method, "refine, arun (initial guess only) or icp")
           ->capture_default_str();
   CLI::Option* max_sigma =
       cmd->add_option("--max-sigma", o->max_sigma_mm,
-                      "Refuse (exit 3) a result whose translation 1-sigma is above this, mm (0: "
-                      "no limit)")
+                      "Refuse (exit " + std::to_string(kExitCannotCalibrate) +
+                          ") a result whose translation 1-sigma is above this, mm (0: no limit)")
           ->capture_default_str();
   AddSetOption(cmd, &o->sets);
   cmd->add_flag("--no-leave-one-out", o->no_leave_one_out, "Skip the per-pose influence check");

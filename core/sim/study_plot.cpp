@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/axis_ticks.h"
 #include "io/image_io.h"
 #include "sim/study_report.h"
 
@@ -32,14 +33,8 @@ const Series kSeries[] = {
     {"joint", cv::Scalar(60, 160, 60), "refinement, intrinsics with the lidar"}};
 constexpr int kSeriesCount = static_cast<int>(std::size(kSeries));
 
-// A tick step of 1, 2 or 5 times a power of ten giving about five ticks up to `top`.
-double TickStep(double top) {
-  const double raw = std::max(top, 1e-9) / 5;
-  const double power = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0})
-    if (m * power >= raw) return m * power;
-  return 10 * power;
-}
+// Ticks on the error axis: at most this many steps.
+constexpr int kTicks = 5;
 
 std::string Number(double v) {
   char text[32];
@@ -59,7 +54,7 @@ void DrawPanel(cv::Mat& img, cv::Point origin, const std::string& title, const s
                const std::vector<int>& series, Spread StudyCell::*quantity, double largest) {
   const int w = kPanelWidth - kLeft - kRight, h = kPanelHeight - kTop - kBottom;
   const cv::Point o(origin.x + kLeft, origin.y + kTop);
-  const double step = TickStep(largest > 0 ? largest : 1);
+  const double step = AxisTickStep(largest > 0 ? largest : 1, kTicks);
   const double top = step * std::ceil((largest > 0 ? largest : 1) / step);
   auto y_of = [&](double v) { return o.y + h - static_cast<int>(std::lround(v / top * h)); };
   for (double v = 0; v <= top + 1e-9; v += step) {

@@ -44,7 +44,7 @@ TEST(ChessboardWorkbench, TheRealRecordingShowsItsBoardsInBothViews) {
   EXPECT_TRUE(toggles.contains("Lidar")) << toggles.join(", ").toStdString();
   EXPECT_FALSE(toggles.contains("Ellipses")) << toggles.join(", ").toStdString();
   window.pose_view()->selectRow(16);  // pose17
-  window.ShowView(2);
+  window.ShowView(ui::MainWindow::kLidarView);
   ui::LidarView* view = window.lidar_view();
   EXPECT_EQ(view->ActorCount("board-points"), 1);
   EXPECT_EQ(view->ActorCount("rectangle"), 1);

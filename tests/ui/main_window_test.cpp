@@ -72,7 +72,7 @@ TEST(MainWindow, TheFirstPosesPointsAreDrawnWhileThePosesAreDetected) {
   // points are on screen as the dataset opens, its detection drawn when it ends.
   ui::MainWindow window;
   window.show();
-  window.ShowView(2);
+  window.ShowView(ui::MainWindow::kLidarView);
   QSignalSpy detected(&window, &ui::MainWindow::detectionFinished);
   ASSERT_TRUE(window.OpenDataset(
       QString::fromStdString(test::DataDir().string() + "/../../resources/sample")));
@@ -108,7 +108,7 @@ TEST(MainWindow, ScansWithoutLayersAreColouredByIntensity) {
   ASSERT_TRUE(window.OpenDataset(QString::fromStdString((dir / "rosette").string())));
   ASSERT_TRUE(detected.wait(20000));
   window.SelectPose(0);
-  window.ShowView(2);
+  window.ShowView(ui::MainWindow::kLidarView);
   QApplication::processEvents();
   auto* colour = window.lidar_view()->findChild<QComboBox*>("colourBy");
   ASSERT_NE(colour, nullptr);
@@ -116,7 +116,7 @@ TEST(MainWindow, ScansWithoutLayersAreColouredByIntensity) {
   EXPECT_FALSE(colour->model()->flags(colour->model()->index(0, 0)) & Qt::ItemIsEnabled);
   OpenSample(window);  // the paper's 4 layers
   window.SelectPose(0);
-  window.ShowView(2);
+  window.ShowView(ui::MainWindow::kLidarView);
   QApplication::processEvents();
   EXPECT_TRUE(colour->model()->flags(colour->model()->index(0, 0)) & Qt::ItemIsEnabled);
 }
@@ -127,7 +127,7 @@ TEST(MainWindow, TheLidarViewHoldsThePosesPointsAndCirclesAndTheCameraAfterCalib
   QSignalSpy done(&window, &ui::MainWindow::calibrationFinished);
   OpenSample(window);
   window.pose_view()->selectRow(2);
-  window.ShowView(2);
+  window.ShowView(ui::MainWindow::kLidarView);
   ui::LidarView* view = window.lidar_view();
   EXPECT_EQ(view->ActorCount("points"), 1);
   EXPECT_EQ(view->ActorCount("border"), 1);
@@ -243,7 +243,8 @@ TEST(MainWindow, CalibratesOnTheWorkerWhileTheWindowStaysResponsive) {
             << " ms\n";
   EXPECT_TRUE(window.results_view()->toPlainText().contains("T_camera_lidar"));
   EXPECT_FALSE(Cell(window, 0, ui::PoseTableModel::kResidual).isEmpty());
-  window.ShowView(1);  // the overlay view draws the projected points when shown
+  window.ShowView(
+      ui::MainWindow::kOverlayView);  // the overlay view draws the projected points when shown
   EXPECT_FALSE(window.overlay_view()->pixmap(Qt::ReturnByValue).isNull());
 }
 

@@ -66,7 +66,7 @@ TEST(ImageRegion, DrawnAroundOneOfTwoRingsTheCameraUsesIt) {
     EXPECT_NE(CameraVerdict(window, 0).find("Draw region"), std::string::npos)
         << CameraVerdict(window, 0);
     window.SelectPose(0);
-    window.ShowView(0);
+    window.ShowView(ui::MainWindow::kImageView);
     QApplication::processEvents();
 
     // Escape leaves region mode; Draw region, then a drag: the rectangle, not a pan.
@@ -181,7 +181,7 @@ TEST(LidarRegion, PickingTheTargetInThe3dViewGivesThePoseABox) {
   const Eigen::Vector3d target(t["centre_lidar"][0], t["centre_lidar"][1], t["centre_lidar"][2]);
 
   window.SelectPose(row);
-  window.ShowView(2);
+  window.ShowView(ui::MainWindow::kLidarView);
   QApplication::processEvents();
   ui::LidarView* view = window.lidar_view();
   EXPECT_EQ(view->ActorCount("roi"), 0);

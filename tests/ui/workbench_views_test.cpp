@@ -84,7 +84,7 @@ TEST(Workbench, ImageLayersToggleZoomAndOverlayControls) {
   QApplication::sendEvent(window.image_tab()->findChild<QScrollArea*>()->viewport(), &wheel);
   EXPECT_DOUBLE_EQ(window.image_tab()->zoom(), 1.5);
   // Overlay: a lower opacity draws another picture.
-  window.ShowView(1);
+  window.ShowView(ui::MainWindow::kOverlayView);
   const QImage before = window.overlay_view()->pixmap(Qt::ReturnByValue).toImage();
   auto* opacity = window.findChild<QSlider*>("overlayOpacity");
   ASSERT_NE(opacity, nullptr);
