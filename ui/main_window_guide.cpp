@@ -38,12 +38,16 @@ QString NextPoseSentence(const extrinsic::NextPoseHint& h) {
                           : QObject::tr("tipped %1 deg %2")
                                 .arg(std::abs(h.pitch) * kToDeg, 0, 'f', 0)
                                 .arg(h.pitch > 0 ? QObject::tr("back") : QObject::tr("forward"));
+  const QString bearing =
+      h.Ahead() ? QObject::tr("straight ahead")
+                : QObject::tr("%1 deg to the %2")
+                      .arg(std::abs(h.bearing) * kToDeg, 0, 'f', 0)
+                      .arg(h.bearing >= 0 ? QObject::tr("left") : QObject::tr("right"));
   return QObject::tr(
-             "Next pose: the board %1 m away, %2 deg to the %3, %4 m %5 the lidar, %6, "
-             "%7, would take the worst axis, %8, from %9 to %10 mm of 1-sigma.")
+             "Next pose: the board %1 m away, %2, %3 m %4 the lidar, %5, "
+             "%6, would take the worst axis, %7, from %8 to %9 mm of 1-sigma.")
       .arg(h.distance, 0, 'f', 1)
-      .arg(std::abs(h.bearing) * kToDeg, 0, 'f', 0)
-      .arg(h.bearing >= 0 ? QObject::tr("left") : QObject::tr("right"))
+      .arg(bearing)
       .arg(std::abs(h.height), 0, 'f', 2)
       .arg(h.height >= 0 ? QObject::tr("above") : QObject::tr("below"))
       .arg(turn, tip, QString::fromUtf8(extrinsic::AxisName(h.axis)))

@@ -44,6 +44,9 @@ struct NextPoseHint {
   static constexpr double kStraightToleranceRad = 1e-9;
   bool FacesTheLidar() const { return std::abs(yaw) < kStraightToleranceRad; }
   bool Upright() const { return std::abs(pitch) < kStraightToleranceRad; }
+  // Whether it stands straight ahead of the lidar as the sentences give its bearing, to the
+  // degree: one that rounds to 0 would read "0 deg to the left".
+  bool Ahead() const { return std::lround(std::abs(bearing) * 180 / M_PI) == 0; }
 };
 
 // "camera x (right)", "camera y (down)", "camera z (forward)".

@@ -37,6 +37,14 @@ std::string Turn(const extrinsic::NextPoseHint& h) {
   return out;
 }
 
+// Where the hinted board stands seen from the lidar: "straight ahead", "20 deg left".
+std::string Bearing(const extrinsic::NextPoseHint& h) {
+  if (h.Ahead()) return "straight ahead";
+  std::string out;
+  Append(&out, "%.0f deg %s", std::abs(h.bearing) * kToDeg, h.bearing >= 0 ? "left" : "right");
+  return out;
+}
+
 std::string Tip(const extrinsic::NextPoseHint& h) {
   if (h.Upright()) return "upright";
   std::string out;
@@ -67,9 +75,8 @@ void AppendAccuracy(std::string* out, const extrinsic::CalibrateSummary& s,
   if (s.next_pose) {
     const extrinsic::NextPoseHint& h = *s.next_pose;
     Append(out, "next pose: %s worst, %.2f mm;\n", extrinsic::AxisName(h.axis), 1000 * h.sigma_now);
-    Append(out, "  board at %.1f m, %.0f deg %s, %.2f m %s,\n", h.distance,
-           std::abs(h.bearing) * kToDeg, h.bearing >= 0 ? "left" : "right", std::abs(h.height),
-           h.height >= 0 ? "up" : "down");
+    Append(out, "  board at %.1f m, %s, %.2f m %s,\n", h.distance, Bearing(h).c_str(),
+           std::abs(h.height), h.height >= 0 ? "up" : "down");
     Append(out, "  %s, %s:\n", Turn(h).c_str(), Tip(h).c_str());
     Append(out, "  %.2f mm expected\n", 1000 * h.sigma_after);
   }
@@ -189,10 +196,9 @@ std::string FormatSummary(const extrinsic::CalibrateSummary& s, const Calibratio
 
 std::string DescribeNextPose(const extrinsic::NextPoseHint& h) {
   std::string out;
-  Append(&out, "a board at %.1f m, %.0f deg %s, %.2f m %s, %s, %s (%s 1-sigma %.2f -> %.2f mm)",
-         h.distance, std::abs(h.bearing) * kToDeg, h.bearing >= 0 ? "left" : "right",
-         std::abs(h.height), h.height >= 0 ? "up" : "down", Turn(h).c_str(), Tip(h).c_str(),
-         extrinsic::AxisName(h.axis), 1000 * h.sigma_now, 1000 * h.sigma_after);
+  Append(&out, "a board at %.1f m, %s, %.2f m %s, %s, %s (%s 1-sigma %.2f -> %.2f mm)", h.distance,
+         Bearing(h).c_str(), std::abs(h.height), h.height >= 0 ? "up" : "down", Turn(h).c_str(),
+         Tip(h).c_str(), extrinsic::AxisName(h.axis), 1000 * h.sigma_now, 1000 * h.sigma_after);
   return out;
 }
 

@@ -77,5 +77,18 @@ TEST(SummaryText, APoseWithoutAResidualOrALeaveOneOutShowsADash) {
   EXPECT_NE(PoseLine(FormatSummary(s, r, true, 10), "p03").find("  lidar: ok?"), std::string::npos);
 }
 
+// The next pose in words: straight ahead when its bearing reads 0 to the degree.
+TEST(SummaryText, TheNextPoseSaysStraightAheadForABoardInFrontOfTheLidar) {
+  extrinsic::NextPoseHint h;
+  h.distance = 2.7;
+  h.bearing = 0.3 * M_PI / 180;
+  const std::string ahead = DescribeNextPose(h);
+  EXPECT_NE(ahead.find("straight ahead"), std::string::npos) << ahead;
+  EXPECT_EQ(ahead.find("0 deg left"), std::string::npos) << ahead;
+  h.bearing = -20 * M_PI / 180;
+  const std::string right = DescribeNextPose(h);
+  EXPECT_NE(right.find("20 deg right"), std::string::npos) << right;
+}
+
 }  // namespace
 }  // namespace ringcal::pipeline

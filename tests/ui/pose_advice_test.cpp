@@ -35,5 +35,24 @@ TEST(PoseAdvice, AsksForWhatTheUsedPosesLack) {
   EXPECT_TRUE(Advice({Pose(3, 0)}).isEmpty());  // one pose says nothing about spread
 }
 
+// The hinted board's bearing, turn and tip as the sentence gives them to the degree: a board
+// straight ahead is said so, never "0 deg to the left".
+TEST(PoseAdvice, TheNextPoseSentenceSaysStraightAheadAndFacingForZeroAngles) {
+  extrinsic::NextPoseHint h;
+  h.distance = 2.7;
+  const QString ahead = ui::NextPoseSentence(h);
+  EXPECT_TRUE(ahead.contains("straight ahead")) << ahead.toStdString();
+  EXPECT_TRUE(ahead.contains("facing the lidar")) << ahead.toStdString();
+  EXPECT_TRUE(ahead.contains("upright")) << ahead.toStdString();
+  EXPECT_FALSE(ahead.contains("deg to the")) << ahead.toStdString();
+  h.bearing = 0.2 * M_PI / 180;  // reads 0 to the degree
+  EXPECT_TRUE(ui::NextPoseSentence(h).contains("straight ahead"));
+  h.bearing = 20 * M_PI / 180;
+  h.yaw = -30 * M_PI / 180;
+  const QString turned = ui::NextPoseSentence(h);
+  EXPECT_TRUE(turned.contains("20 deg to the left")) << turned.toStdString();
+  EXPECT_TRUE(turned.contains("turned 30 deg to the left")) << turned.toStdString();
+}
+
 }  // namespace
 }  // namespace ringcal
