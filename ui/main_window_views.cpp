@@ -30,6 +30,7 @@
 #include "lidar_view.h"
 #include "main_window.h"
 #include "picture_view.h"
+#include "pipeline/overlay.h"
 #include "pipeline/summary_text.h"
 #include "pose_pictures.h"
 #include "pose_table_model.h"
@@ -55,7 +56,7 @@ constexpr int kPosesDockMaxShare = 38, kResultsDockMaxShare = 36;
 constexpr int kNarrowResultsShare = 42;
 // Percent of the results' width the summary may take beside the chart on a narrow window: the
 // chart keeps at least a quarter.
-constexpr int kNarrowSummaryMaxShare = 76;
+constexpr int kNarrowSummaryMaxShare = 75;
 }  // namespace
 
 void MainWindow::ShowView(View view) {

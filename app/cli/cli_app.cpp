@@ -20,7 +20,8 @@ void WarnUnreadScans(const std::string& pose_id, const std::vector<std::string>&
 int BadInput(const Status& status) {
   std::cerr << "ringcal: error [" << StatusCodeName(status.code()) << "]: " << status.message()
             << "\n";
-  return kExitBadInput;
+  // ringcal's own fault is not the input's: the exit status says so too.
+  return status.code() == StatusCode::kInternal ? kExitInternalError : kExitBadInput;
 }
 
 int BadInput(StatusCode code, const std::string& message) {

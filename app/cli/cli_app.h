@@ -22,7 +22,8 @@ inline constexpr int kExitInternalError = 1;    // ringcal's own fault (an excep
 int Run(int argc, char** argv);
 
 // "ringcal: error [<kind>]: <message>" on stderr, the kind being the status code's name (what a
-// script compares; docs/formats.md lists them); returns kExitBadInput.
+// script compares; docs/formats.md lists them); returns kExitBadInput (kExitInternalError for
+// kInternal).
 int BadInput(const Status& status);
 int BadInput(StatusCode code, const std::string& message);
 template <typename T>

@@ -25,6 +25,13 @@ std::string LowerExtension(const fs::path& path) {
 Status CheckRegularFile(const fs::path& path) {
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
+  // Other than "not there" (the path or a folder on its way): a folder on the way that may not be
+  // searched, a loop of links.
+  const bool absent =
+      ec == std::errc::no_such_file_or_directory || ec == std::errc::not_a_directory;
+  if (ec && !absent)
+    return Status::Error(StatusCode::kUnreadable,
+                         FileError(path, "cannot be looked at: " + ec.message()));
   if (!fs::exists(status))
     return Status::Error(StatusCode::kNotFound, FileError(path, "file does not exist"));
   if (fs::is_directory(status))

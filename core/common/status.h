@@ -21,20 +21,24 @@ namespace ringcal {
 // before kInternal, which stays the last: tests walk the codes up to it.
 enum class StatusCode {
   kOk,
-  kNotFound,        // a file, folder, key, pose or camera named that is not there
-  kNotAFile,        // there, but not what is needed: a folder for a file, a device, a link loop
-  kUnreadable,      // there, but the system refuses to read it (permissions, an I/O error)
+  kNotFound,        // a file, folder, pose, camera or required key that is not there
+  kNotAFile,        // there, but not the kind of entry needed: a folder for a file (or the
+                    // reverse), a device, a pipe
+  kUnreadable,      // the system refuses to look at it or read it (permissions, a link loop,
+                    // an I/O error)
   kTooLarge,        // beyond a limit ringcal states: bytes, pixels, values, nesting, counts
   kMalformed,       // cannot be parsed: syntax, truncated, corrupt, of another format
   kBadValue,        // parsed, but a value is of the wrong type, out of range or not allowed
   kUnsupported,     // a format, version, encoding or model this ringcal does not read
   kInconsistent,    // each part valid, but they disagree: sizes, duplicates, pairs
-  kWouldOverwrite,  // an output that would replace an input or a folder's other files
+  kWouldOverwrite,  // an output that would replace an input, a folder's other files, or another
+                    // output of the same run
   kWriteFailed,     // an output that could not be written (nothing damaged is left)
   kTooFew,          // fewer than a job needs: images showing the pattern, poses, views
   kNotDetermined,   // enough data, but they do not determine the estimate (degenerate, diverged)
   kCancelled,       // the user stopped the work
-  kInternal,        // ringcal's own fault (a Status built wrongly), never the user's
+  kInternal,        // ringcal's or a library's own failure (a Status built wrongly, a trial that
+                    // threw, libpng unable to start), never the user's: the CLI exits 1
 };
 
 // The code's name: "not_found".

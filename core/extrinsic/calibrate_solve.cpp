@@ -1,4 +1,5 @@
 // One solve of a set of poses (calibrate_steps.h).
+#include "common/status.h"
 #include "extrinsic/calibrate_steps.h"
 #include "extrinsic/consensus.h"
 #include "extrinsic/consistency.h"
@@ -12,7 +13,10 @@ Solved Solve(const std::vector<PosePair>& poses, const CalibrateOptions& o,
   Solved s;
   auto guess = RobustInitialGuess(poses, o.arun, o.consensus);
   if (!guess) {
-    s.Refuse(ReasonCode::kDegenerate, guess.message());  // the closed form found no transform
+    // Too few poses for the closed form, or poses from which it finds no transform.
+    s.Refuse(
+        guess.code() == StatusCode::kTooFew ? ReasonCode::kTooFewPoses : ReasonCode::kDegenerate,
+        guess.message());
     return s;
   }
   s.initial = *guess;
@@ -24,7 +28,9 @@ Solved Solve(const std::vector<PosePair>& poses, const CalibrateOptions& o,
     case Method::kIcp: {
       auto icp = IcpReference(poses, *guess, o.refine.points_per_circle);
       if (!icp) {
-        s.Refuse(ReasonCode::kNotConverged, icp.message());
+        s.Refuse(icp.code() == StatusCode::kUnsupported ? ReasonCode::kUnsupported
+                                                        : ReasonCode::kNotConverged,
+                 icp.message());
         return s;
       }
       s.T = *icp;

@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/status.h"
 #include "io/result.h"
 
 namespace ringcal {

@@ -50,7 +50,7 @@ double Tolerance(const lidar::PlainBoardDetection& c) {
 }
 
 // Two camera boards closer than this in direction fix no rotation between them (deg).
-constexpr double kMinNormalSpreadDeg = 10.0;
+constexpr double kMinBoardPairSpreadDeg = 10.0;
 // The fewest poses with board candidates among which boards are chosen together: fewer leave no
 // majority to tell the board from a wall.
 constexpr size_t kMinPosesToChoose = 3;
@@ -110,7 +110,7 @@ void ChooseBoards(std::vector<PoseState>* poses) {
   for (size_t i = 0; i < seen.size(); ++i)
     for (size_t j = i + 1; j < seen.size(); ++j) {
       const Eigen::Vector3d &ci = seen[i]->camera.normal, &cj = seen[j]->camera.normal;
-      if (AngleDeg(ci, cj) < kMinNormalSpreadDeg) continue;
+      if (AngleDeg(ci, cj) < kMinBoardPairSpreadDeg) continue;
       for (size_t a = 0; a < seen[i]->board_candidates.size(); ++a)
         for (size_t b = 0; b < seen[j]->board_candidates.size(); ++b) {
           if (!usable(seen[i], a) || !usable(seen[j], b)) continue;

@@ -17,7 +17,8 @@
 namespace ringcal::pipeline {
 
 // The range the workbench offers for the impacts' look: fainter than a tenth the points read as
-// "nothing projected"; dots wider than 8 px cover the ring's edges they are checked against.
+// "nothing projected"; dots of a radius beyond 8 px cover the ring's edges they are checked
+// against.
 constexpr double kMinOverlayOpacity = 0.1;
 constexpr int kMaxOverlayPointRadiusPx = 8;
 

@@ -89,16 +89,14 @@ StatusOr<SessionFile> ReadSessionFile(const fs::path& path) {
     return Status::Error(StatusCode::kMalformed,
                          FileError(path, std::string("not valid JSON: ") + e.what()));
   }
-  // Most of what a session file can get wrong is a value; the other kinds are said where they
-  // arise.
-  auto error = [&](const std::string& why, StatusCode code = StatusCode::kBadValue) {
+  auto error = [&](StatusCode code, const std::string& why) {
     return Status::Error(code, FileError(path, why));
   };
   if (!j.is_object() || !j.contains("format") || j["format"] != kSessionFormat)
-    return error(std::string("not a ringcal session (format ") + kSessionFormat + " expected)",
-                 StatusCode::kUnsupported);
+    return error(StatusCode::kUnsupported,
+                 std::string("not a ringcal session (format ") + kSessionFormat + " expected)");
   if (!j.contains("dataset") || !j["dataset"].is_string())
-    return error("key 'dataset' is missing", StatusCode::kNotFound);
+    return error(StatusCode::kNotFound, "key 'dataset' is missing");
   SessionFile s;
   s.dataset =
       (fs::absolute(path).parent_path() / j["dataset"].get<std::string>()).lexically_normal();
@@ -111,13 +109,15 @@ StatusOr<SessionFile> ReadSessionFile(const fs::path& path) {
     if (before.is_absolute() && fs::exists(before, ec)) s.dataset = before;
   }
   if (j.contains("rejected")) {
-    if (!j["rejected"].is_object()) return error("'rejected' should map pose ids to reasons");
+    if (!j["rejected"].is_object())
+      return error(StatusCode::kBadValue, "'rejected' should map pose ids to reasons");
     for (auto it = j["rejected"].begin(); it != j["rejected"].end(); ++it)
       s.rejected[it.key()] = it->is_string() ? it->get<std::string>() : kRejectedByOperator;
   }
   if (j.contains("image_roi")) {
     if (!j["image_roi"].is_object())
-      return error("'image_roi' should map pose ids to [x, y, width, height] or null");
+      return error(StatusCode::kBadValue,
+                   "'image_roi' should map pose ids to [x, y, width, height] or null");
     for (auto it = j["image_roi"].begin(); it != j["image_roi"].end(); ++it) {
       if (it->is_null()) {
         s.image_rois[it.key()] = std::nullopt;
@@ -129,13 +129,14 @@ StatusOr<SessionFile> ReadSessionFile(const fs::path& path) {
       ImageRoi r;
       std::string why;
       if (!ParseImageRoi(v, &r, &why))
-        return error("'image_roi' of pose '" + it.key() + "' " + why);
+        return error(StatusCode::kBadValue, "'image_roi' of pose '" + it.key() + "' " + why);
       s.image_rois[it.key()] = r;
     }
   }
   if (j.contains("lidar_roi")) {
     if (!j["lidar_roi"].is_object())
-      return error("'lidar_roi' should map pose ids to {min: [x, y, z], max: [x, y, z]} or null");
+      return error(StatusCode::kBadValue,
+                   "'lidar_roi' should map pose ids to {min: [x, y, z], max: [x, y, z]} or null");
     for (auto it = j["lidar_roi"].begin(); it != j["lidar_roi"].end(); ++it) {
       if (it->is_null()) {
         s.lidar_rois[it.key()] = std::nullopt;
@@ -144,7 +145,7 @@ StatusOr<SessionFile> ReadSessionFile(const fs::path& path) {
       LidarBox box;
       std::string why;
       if (!ParseLidarBox(Corner(*it, "min"), Corner(*it, "max"), &box, &why))
-        return error("'lidar_roi' of pose '" + it.key() + "' " + why);
+        return error(StatusCode::kBadValue, "'lidar_roi' of pose '" + it.key() + "' " + why);
       s.lidar_rois[it.key()] = box;
     }
   }
@@ -152,26 +153,26 @@ StatusOr<SessionFile> ReadSessionFile(const fs::path& path) {
     const auto m = j["method"].is_string()
                        ? extrinsic::MethodFromString(j["method"].get<std::string>())
                        : std::nullopt;
-    if (!m) return error("'method' should be refine, arun or icp");
+    if (!m) return error(StatusCode::kBadValue, "'method' should be refine, arun or icp");
     s.options.solver.method = *m;
   }
   if (j.contains("parameters")) {
     const json& p = j["parameters"];
-    if (!p.is_object()) return error("'parameters' should be an object");
+    if (!p.is_object()) return error(StatusCode::kBadValue, "'parameters' should be an object");
     if (const Status st = ReadParameters(p, &s.options); !st.ok())
-      return error("'parameters': " + st.message(), st.code());
+      return error(st.code(), "'parameters': " + st.message());
   }
   if (j.contains("result") && !j["result"].is_null()) {
     std::string why;
     StatusCode code = StatusCode::kBadValue;
     auto r = ResultFromTree(j["result"], &why, &code);
-    if (!r) return error("'result': " + why, code);
+    if (!r) return error(code, "'result': " + why);
     s.result = *r;
   }
   if (s.result && j.contains("summary") && !j["summary"].is_null()) {
     std::string why;
     s.summary = SummaryFromTree(j["summary"], &why);
-    if (!s.summary) return error("'summary': " + why);
+    if (!s.summary) return error(StatusCode::kBadValue, "'summary': " + why);
   }
   return s;
 }

@@ -245,8 +245,9 @@ StatusOr<std::vector<SampledPose>> SamplePoses(const SimulationOptions& o, std::
       if (o.ground_height > 0) pose.scene.ground_height = o.ground_height;
       // A board stands on the ground, never in it (checked off the ring's paper path, whose old
       // benchmarks it would change; there the ground is below the layers and out of the image,
-      // except for a few-layers fault, which puts the ring below the fan: checked there too, so
-      // that the fault stays the lidar's alone and the camera still sees the whole ring).
+      // except for a few-layers fault, which puts the ring at the fan's top or bottom edge, where
+      // below it may reach the ground: checked there too, so that the fault stays the lidar's
+      // alone and the camera still sees the whole ring).
       if ((!every_layer || chessboard || f.few_layers) && pose.scene.ground_height &&
           LowestCorner(target) < -o.ground_height)
         continue;

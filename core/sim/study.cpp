@@ -39,9 +39,9 @@ constexpr size_t kMaxNoiseLevels = kIntrinsicsRng - kContourRng;
 
 // StudyOptions::Check's limits. Trials: they bound a study's run time and its rows in memory.
 constexpr int kMaxStudyTrials = 100000;
-// Contour points per circle: an ellipse has 5 unknowns, 8 points leave some to spare. At most one
-// a pixel of the longest ring edge ringcal's images hold (a ring filling a 4000-pixel-wide image
-// is ~12000 px round): more say nothing new, and each trial's fits take time with them.
+// Contour points per circle: an ellipse has 5 unknowns, 8 points leave some to spare. At most about
+// one a pixel of a ring filling a 4000-pixel-wide study camera (~12000 px round; the paper's is
+// 640 wide): more say nothing new, and every trial's fits take time and memory with them.
 constexpr int kMinContourPoints = 8, kMaxContourPoints = 12000;
 // The perturbed intrinsics' noise stays below these: relative focal noise (50 % is no camera
 // model) and principal point noise, px (the perturbed point stays near the image's middle).

@@ -37,6 +37,21 @@ TEST(Files, ReadMissingFileNamesIt) {
   EXPECT_EQ(r.code(), StatusCode::kNotFound) << r.message();
 }
 
+// A path the system will not look at is unreadable, not missing: a loop of links here (a folder
+// that may not be searched is the other case, which root, running the tests, can always search).
+TEST(Files, ALoopOfLinksIsUnreadableNotMissing) {
+  test::TempDir dir;
+  std::filesystem::create_symlink(dir / "b", dir / "a");
+  std::filesystem::create_symlink(dir / "a", dir / "b");
+  auto loop = ReadFileBytes(dir / "a");
+  ASSERT_FALSE(loop.ok());
+  EXPECT_EQ(loop.code(), StatusCode::kUnreadable) << loop.message();
+  EXPECT_NE(loop.message().find("a'"), std::string::npos) << loop.message();
+  // Through a file where a folder should be: not there.
+  test::WriteText(dir / "f", "x");
+  EXPECT_EQ(ReadFileBytes(dir / "f" / "g").code(), StatusCode::kNotFound);
+}
+
 // A file larger than ringcal reads is refused by its size before a byte is read (a sparse file:
 // the test writes nothing).
 TEST(Files, AFileLargerThanRingcalReadsIsRefusedNamingItAndItsSize) {

@@ -213,10 +213,12 @@ TEST(HostileInput, AnOutputThatIsAnInputOrAnotherOutputIsRefused) {
     const Status s = CheckOutputs({"/tmp/ringcal-out.json", sample / name}, inputs);
     ASSERT_FALSE(s.ok()) << name;
     EXPECT_EQ(s.code(), StatusCode::kWouldOverwrite) << s.message();
+    EXPECT_NE(s.message().find("input"), std::string::npos) << s.message();  // which of the two
   }
   const Status twice = CheckOutputs({"out/same.json", "out/./same.json"}, inputs);
   ASSERT_FALSE(twice.ok());
   EXPECT_EQ(twice.code(), StatusCode::kWouldOverwrite) << twice.message();
+  EXPECT_NE(twice.message().find("two outputs"), std::string::npos) << twice.message();
   EXPECT_TRUE(CheckOutputs({"out/result.json", "out/calib.txt"}, inputs).ok());
 }
 
