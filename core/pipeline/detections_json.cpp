@@ -44,8 +44,9 @@ std::string DetectionsToJson(const Session& session) {
     ordered_json j;
     j["id"] = p.id;
     j["usable"] = p.Usable();
-    j["verdict"] = p.Verdict();
-    j["code"] = ReasonName(p.Code());
+    const PoseState::Reason why = p.FirstReason();
+    j["verdict"] = why.words;
+    j["code"] = ReasonName(why.code);
     if (p.detected && p.load_error.empty()) {
       ordered_json l;
       l["usable"] = p.lidar.usable;

@@ -339,7 +339,8 @@ Session::SolveOutcome Session::Solve(const std::atomic<bool>* cancel, const Prog
     if (rejected != rejected_.end()) {
       o.Refuse(ReasonCode::kRejectedByOperator, rejected->second);
     } else if (!p.Usable()) {
-      o.Refuse(p.Code(), p.Verdict(), p.Side());
+      const PoseState::Reason why = p.FirstReason();
+      o.Refuse(why.code, why.words, why.side);
     } else if (solved != out.summary.poses.end()) {
       o = *solved;  // the solve's verdict, as the result file keeps it
     }
